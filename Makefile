@@ -1,0 +1,43 @@
+# Two commands do everything on a fresh machine:
+#   make run   - venv + pinned deps, colcon build, run the paper scenario
+#   make test  - same set-up, then the pytest suite
+# Both are idempotent: the venv is rebuilt only when requirements.txt changes.
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+PKGS   := rover_common rover_sim rover_observer rover_guidance rover_slam rover_control rover_bringup
+SRCPATH := $(subst $(eval) ,:,$(addprefix $(CURDIR)/src/,$(PKGS)))
+export PYTHONPATH := $(SRCPATH)
+export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
+export PYTHONDONTWRITEBYTECODE := 1
+
+.PHONY: venv build run headless test bench clean
+
+venv: $(VENV)/.stamp
+$(VENV)/.stamp: requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -r requirements.txt
+	touch $@
+
+# colcon build into build/ and install/ (the layout `ros2 run` reads).
+build: $(VENV)/.stamp install/.stamp
+install/.stamp: $(VENV)/.stamp $(shell find src -type f -not -path '*/__pycache__/*' 2>/dev/null)
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(VENV)/bin/colcon --log-base build/log build --base-paths src --build-base build --install-base install --merge-install >build.log 2>&1 || (cat build.log; exit 1)
+	touch $@
+
+run: build
+	$(PY) -m rover_bringup.headless --out bags/paper_run
+
+headless: venv
+	$(PY) -m rover_bringup.headless
+
+test: build
+	$(PY) -m pytest -q test
+
+bench: build
+	$(PY) bench/bench_graph.py
+
+clean:
+	rm -rf build install log build.log

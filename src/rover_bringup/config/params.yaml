@@ -1,0 +1,97 @@
+# Parameters of every node of the rover graph (ROS 2 params file).
+# "paper" = a value printed in the paper (Tables I-V); "ours" = a value the paper leaves
+# open and we chose (see README, "Paper vs. our choices"). The scenario (start, goal, rough
+# regions, landmarks, seed) lives in scenario_*.yaml and overrides the matching values here
+# when a node's scenario_file parameter names it.
+/**:
+  ros__parameters:
+    dt_s: 0.09                       # paper Table II: sampling time
+    use_sim_time: true               # ours: the simulator publishes /clock
+
+simulator:
+  ros__parameters:
+    clock_mode: lockstep             # ours: lockstep | realtime
+    command_timeout_s: 2.0           # ours: lockstep wait before holding the last command
+    duration_s: 400.0                # ours
+    substeps: 9                      # ours: 10 ms internal integration step
+    seed: 1                          # ours
+    start_pose: [1.0, 3.0, 0.0]      # paper (x, y); ours (psi)
+    rough_regions: [2.15, 3.1917, 0.5, 1.5, 40.0]   # ours (centre, radius per NOTES); paper C_c, L_c
+    mass_kg: 0.480                   # paper Table I
+    inertia_kgm2: 0.00594            # paper Table I
+    half_length_l_m: 0.075           # paper Table I (2l = 0.150 m)
+    half_gauge_b_m: 0.055            # paper Table I (2b = 0.110 m)
+    slip_nominal: 0.05               # ours
+    slip_rough: 0.25                 # ours
+    gravity_mps2: 1.62               # ours (Moon)
+    friction_coeff_mu_x: 0.2         # ours
+    soil_exponent_n: 1.0             # ours (lunar regolith, Bekker)
+    soil_k_c: 1400.0                 # ours
+    soil_k_phi: 820000.0             # ours
+    track_width_b_w_m: 0.03          # ours
+    bulldozing_u: 1.0                # ours
+    bulldozing_q_a_n: 0.005          # ours
+    odom_speed_std_mps: 0.002        # ours
+    odom_yaw_rate_std_radps: 0.005   # ours
+
+range_bearing_sensor:
+  ros__parameters:
+    seed: 1                          # ours
+    landmarks: [1.6, 1.9, 2.6, 4.6, 3.6, 2.3, 4.4, 5.0, 5.4, 2.7, 6.2, 5.3, 7.6, 3.0, 8.0, 4.8]  # ours
+    max_range_m: 3.0                 # ours
+    min_range_m: 0.05                # ours
+    field_of_view_rad: 3.141592653589793   # ours (180 deg)
+    range_noise_std_m: 0.01          # paper Table III
+    bearing_noise_std_rad: 0.017453292519943295  # paper Table III (1 deg)
+
+dac_observer:
+  ros__parameters:
+    mass_kg: 0.480                   # paper Table I
+    inertia_kgm2: 0.00594            # paper Table I
+    observer_q: [1.0, 100.0, 1.0]    # paper Table IV
+    observer_r: 1.0                  # paper Table IV
+    threshold_on_mps2: 0.4           # paper Table V (z_bar_t1)
+    threshold_off_mps2: 0.35         # ours (hysteresis)
+    samples_on: 2                    # ours
+    samples_off: 5                   # ours
+
+ekf_slam:
+  ros__parameters:
+    initial_pose: [1.0, 3.0, 0.0]    # paper (x, y); ours (psi)
+    initial_pose_std: [0.001, 0.001, 0.001]   # ours
+    system_noise_var: [0.0001, 0.0001, 0.00030461741978670857]   # paper Table III
+    observation_noise_var: [0.0001, 0.00030461741978670857]      # paper Table III (read as 2 entries)
+    association_gate: 9.21           # ours (chi2 2 dof, 99 %)
+    new_landmark_gate: 13.82         # ours (chi2 2 dof, 99.9 %)
+    max_landmarks: 200               # ours
+
+potential_guidance:
+  ros__parameters:
+    goal: [7.0, 4.0]                 # paper Table II
+    c_s: 0.06                        # paper Table II
+    l_s: 0.3                         # paper Table II
+    obstacle_c_r: 0.0001             # paper Table II
+    obstacle_l_r: 0.5                # paper Table II
+    hazard_c_r: 0.3                  # paper Table V
+    hazard_l_r: 0.6                  # paper Table V
+    sigmoid_gamma: 2.5               # paper Table V
+    sigmoid_z_bar: 0.4               # paper Table V
+    hazard_initial: [100.0, 100.0]   # paper Table V
+    hazard_distance_r_m: 0.3         # ours
+    avoidance_mode: origin_free      # ours (paper = eqs. 32-33 as printed)
+    circulation_gain: 1.0            # ours
+    default_side: 1                  # ours
+    lookahead_norm: euclidean        # ours (per_axis = printed)
+    goal_tolerance_m: 0.3            # ours
+    hazard_merge_radius_m: 0.8       # ours
+    max_speed_mps: 0.0               # ours (0 = no cap)
+    reverse_while_detected: true     # ours
+
+di_controller:
+  ros__parameters:
+    mass_kg: 0.480                   # paper Table I
+    inertia_kgm2: 0.00594            # paper Table I
+    half_gauge_b_m: 0.055            # paper Table I
+    lqr_q: [100.0, 100.0]            # paper Table II
+    lqr_r: 1.0                       # paper Table II
+    max_track_thrust_n: 0.6          # ours

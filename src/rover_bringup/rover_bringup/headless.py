@@ -1,0 +1,318 @@
+"""Headless runner: the graph's cores composed in the graph's order, without ROS.
+
+    python -m rover_bringup.headless [--params P] [--scenario S] [--set node.param=value ...]
+                                     [--json out.json] [--trajectory out.csv] [--out PREFIX]
+
+Per control step k (stamp t_k = k dT), exactly as the node graph does it:
+
+1. simulator: publishes the true pose and the track odometry measured at t_k;
+2. sensor: range/bearing of visible landmarks from the true pose (eqs. 39-40);
+3. observer: advances eqs. (30)-(31) with step k-1's odometry and command, detects;
+4. EKF-SLAM: predicts with step k-1's odometry (eq. 38), updates with z(k);
+5. guidance: potentials from the SLAM pose/map and the observer (eqs. 21-36);
+6. controller: DI + LQR (eqs. 13, 19) -> (U_c, M_c);
+7. simulator: integrates eqs. (1)-(2) over [t_k, t_k+1] holding that command.
+
+Every value that crosses a message in the graph goes through the same conversion here
+(``rover_common.codec``), so the trajectories agree to the last bit.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import yaml
+
+from rover_common import codec
+from rover_common.params import ParamError, load_params_file, node_params, resolve
+from rover_common.scenario import ScenarioError
+from rover_control.settings import CONTROLLER_SPECS, build_controller
+from rover_guidance import settings as guidance_settings
+from rover_guidance.settings import GUIDANCE_SPECS, build_guidance
+from rover_observer.settings import OBSERVER_SPECS, build_observer
+from rover_observer.stepper import ObserverStepper
+from rover_sim import settings as sim_settings
+from rover_sim.dynamics import measure_odometry, thrusts_from_force_moment
+from rover_sim.settings import (ODOMETRY_STREAM, SENSOR_SPECS, SENSOR_STREAM, SIM_SPECS, build_sensor,
+                                build_sim, rng_stream)
+from rover_sim.terrain import rough_indicator
+from rover_slam import settings as slam_settings
+from rover_slam.settings import SLAM_SPECS, build_slam
+from rover_slam.stepper import slam_step
+
+NODE_SPECS = {
+    'simulator': SIM_SPECS,
+    'range_bearing_sensor': SENSOR_SPECS,
+    'dac_observer': OBSERVER_SPECS,
+    'ekf_slam': SLAM_SPECS,
+    'potential_guidance': GUIDANCE_SPECS,
+    'di_controller': CONTROLLER_SPECS,
+}
+ROS_BUILTINS = {'use_sim_time'}
+CONFIG_DIR = Path(__file__).resolve().parent.parent / 'config'
+
+
+def default_config_path(name: str) -> Path:
+    """A config file from the source tree, or from the installed share directory."""
+    local = CONFIG_DIR / name
+    if local.exists():
+        return local
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return Path(get_package_share_directory('rover_bringup')) / 'config' / name
+    except Exception:  # noqa: BLE001 - fall back to the source path for the error message
+        return local
+
+
+class RunError(ValueError):
+    """The run could not be configured."""
+
+
+def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
+    """``node.param=value`` (value parsed as YAML) -> {node: {param: value}}."""
+    out: dict[str, dict[str, Any]] = {}
+    for item in items:
+        key, sep, raw = item.partition('=')
+        node, dot, param = key.partition('.')
+        if not sep or not dot or not node or not param:
+            raise RunError(f'override {item!r} must look like node.param=value')
+        out.setdefault(node, {})[param] = yaml.safe_load(raw)
+    return out
+
+
+def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
+                overrides: Mapping[str, Mapping[str, Any]] | None = None) -> dict[str, dict[str, Any]]:
+    """Every node's parameter values as the graph's nodes would resolve them."""
+    params = load_params_file(params_path)
+    overrides = overrides or {}
+    unknown = set(overrides) - set(NODE_SPECS)
+    if unknown:
+        raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
+    out = {}
+    for node, specs in NODE_SPECS.items():
+        values = {k: v for k, v in node_params(params, node).items() if k not in ROS_BUILTINS}
+        values.update(overrides.get(node, {}))
+        if scenario_path:
+            values['scenario_file'] = str(scenario_path)
+        out[node] = resolve(specs, values)
+    return out
+
+
+@dataclass
+class RunResult:
+    summary: dict[str, Any]
+    rows: list[dict[str, float]] = field(default_factory=list)
+
+
+TRAJECTORY_FIELDS = ('t_s', 'x_m', 'y_m', 'psi_rad', 'v_mps', 'omega_radps', 'x_est_m', 'y_est_m',
+                     'psi_est_rad', 'z_t1_hat', 'z_r1_hat', 'z_t1_true', 'detected', 'x_c_m', 'y_c_m',
+                     'psi_c_rad', 'v_c_mps', 'u_c_n', 'm_c_nm', 'f1_n', 'f2_n', 'resistance_n',
+                     'roughness', 'landmarks_mapped')
+
+
+def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
+        keep_rows: bool = True, progress: bool = False) -> RunResult:
+    """Run one scenario headless; ``values`` from :func:`resolve_all`."""
+    sim_v, sim_scenario = sim_settings.apply_scenario(values['simulator'])
+    sensor_v, _ = sim_settings.apply_scenario(values['range_bearing_sensor'])
+    guidance_v = guidance_settings.apply_scenario(values['potential_guidance'])
+    slam_v = slam_settings.apply_scenario(values['ekf_slam'])
+    sim = build_sim(sim_v)
+    sensor = build_sensor(sensor_v)
+    observer = ObserverStepper(build_observer(values['dac_observer']))
+    slam = build_slam(slam_v)
+    guidance = build_guidance(guidance_v)
+    controller = build_controller(values['di_controller'])
+    dt = sim.dt_s
+    odom_rng = rng_stream(sim_v['seed'], ODOMETRY_STREAM)
+    sensor_rng = rng_stream(sensor_v['seed'], SENSOR_STREAM)
+    field_ = sim.dynamics.field
+    regions = field_.regions
+    goal = guidance.config.goal_x_m, guidance.config.goal_y_m
+    tol = guidance.config.goal_tolerance_m
+
+    state = sim.start
+    prev_obs_input: tuple[float, float, float, float] | None = None
+    prev_odom: tuple[float, float] | None = None
+    n_steps = int(math.floor(sim_v['duration_s'] / dt + 1e-9))
+    if max_steps is not None:
+        n_steps = min(n_steps, max_steps)
+    rows: list[dict[str, float]] = []
+    first_detection_t = None
+    detection_onsets: list[dict[str, float]] = []
+    was_detected = False
+    goal_t = None
+    time_in_rough = 0.0
+    max_depth = 0.0
+    sq_pos = sq_yaw = 0.0
+    wall0 = time.perf_counter()
+    k = 0
+    for k in range(n_steps + 1):
+        t = codec.step_time_ns(k, dt) * 1e-9
+        # 1. simulator outputs at t_k
+        odom = measure_odometry(state, sim.odometry_noise, odom_rng)
+        truth_psi = codec.yaw_through_quaternion(state.psi_rad)
+        # 2. sensor
+        dets = sensor.observe(state.x_m, state.y_m, truth_psi, sensor_rng)
+        obs = [codec.range_bearing_through_point(d.range_m, d.bearing_rad) for d in dets]
+        # 3. observer
+        o = observer.step(prev_obs_input)
+        # 4. SLAM
+        slam_step(slam, previous_odometry=prev_odom, dt_s=dt, observations=obs)
+        est = slam.pose
+        est_psi = codec.yaw_through_quaternion(float(est[2]))
+        lms = [(float(a), float(b)) for a, b in slam.landmarks]
+        # 5. guidance
+        g = guidance.step(x_m=float(est[0]), y_m=float(est[1]), psi_rad=est_psi, landmarks_xy=lms,
+                          z_t1_hat=o.z_t1_hat, detected=o.detected)
+        psi_c = codec.yaw_through_quaternion(g.psi_c_rad)
+        # 6. controller
+        cmd = controller.compute(x_m=float(est[0]), y_m=float(est[1]), psi_rad=est_psi,
+                                 speed_mps=odom.speed_mps, yaw_rate_radps=odom.yaw_rate_radps,
+                                 x_c_m=g.x_c_m, y_c_m=g.y_c_m, psi_c_rad=psi_c,
+                                 z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, hold=g.goal_reached)
+        u_c, m_c = codec.wrench_to_thrust(*codec.thrust_to_wrench(cmd.u_c_n, cmd.m_c_nm))
+        tracks = thrusts_from_force_moment(u_c_n=u_c, m_c_nm=m_c,
+                                           half_gauge_b_m=sim.dynamics.rover.half_gauge_b_m)
+
+        # metrics (ground truth is allowed here, never inside the estimators)
+        roughness = field_.roughness(state.x_m, state.y_m)
+        if o.detected and not was_detected:
+            a1, a2 = sim.dynamics.track_slips(state)
+            touching = max(roughness, *(
+                rough_indicator(state.x_m + dx, state.y_m + dy, r) for r in regions
+                for dx, dy in ((-math.sin(state.psi_rad) * 0.055, math.cos(state.psi_rad) * 0.055),
+                               (math.sin(state.psi_rad) * 0.055, -math.cos(state.psi_rad) * 0.055)))) \
+                if regions else 0.0
+            detection_onsets.append({'t_s': t, 'x_m': state.x_m, 'y_m': state.y_m,
+                                     'on_rough_ground': bool(touching >= 0.05)})
+            if first_detection_t is None:
+                first_detection_t = t
+        was_detected = o.detected
+        if roughness >= 0.5:
+            time_in_rough += dt
+        for r in regions:
+            max_depth = max(max_depth, r.radius_m - math.hypot(state.x_m - r.x_m, state.y_m - r.y_m))
+        ex, ey = float(est[0]) - state.x_m, float(est[1]) - state.y_m
+        eyaw = math.atan2(math.sin(float(est[2]) - state.psi_rad), math.cos(float(est[2]) - state.psi_rad))
+        sq_pos += ex * ex + ey * ey
+        sq_yaw += eyaw * eyaw
+        if goal_t is None and g.goal_reached:
+            goal_t = t
+        if keep_rows:
+            rows.append({
+                't_s': t, 'x_m': state.x_m, 'y_m': state.y_m, 'psi_rad': state.psi_rad,
+                'v_mps': state.v_mps, 'omega_radps': state.omega_radps,
+                'x_est_m': float(est[0]), 'y_est_m': float(est[1]), 'psi_est_rad': float(est[2]),
+                'z_t1_hat': o.z_t1_hat, 'z_r1_hat': o.z_r1_hat,
+                'z_t1_true': sim.dynamics.true_disturbance(state, tracks),
+                'detected': float(o.detected), 'x_c_m': g.x_c_m, 'y_c_m': g.y_c_m,
+                'psi_c_rad': g.psi_c_rad, 'v_c_mps': g.v_c_mps, 'u_c_n': u_c, 'm_c_nm': m_c,
+                'f1_n': tracks.f1_n, 'f2_n': tracks.f2_n,
+                'resistance_n': field_.resistance(state.x_m, state.y_m), 'roughness': roughness,
+                'landmarks_mapped': float(len(lms))})
+        if progress and k % 500 == 0:
+            print(f'[headless] t={t:7.2f} s  goal distance={math.hypot(state.x_m - goal[0], state.y_m - goal[1]):5.2f} m'
+                  f'  detections={len(detection_onsets)}', file=sys.stderr)
+        if g.goal_reached and goal_t is not None and t - goal_t >= 2.0:
+            break  # goal reached and the rover has come to rest
+        # 7. simulator integrates with this command
+        prev_obs_input = (odom.speed_mps, odom.yaw_rate_radps, u_c, m_c)
+        prev_odom = (odom.speed_mps, odom.yaw_rate_radps)
+        state = sim.dynamics.step(state, tracks, dt)
+    wall = time.perf_counter() - wall0
+    steps = k + 1
+    final_dist = math.hypot(state.x_m - goal[0], state.y_m - goal[1])
+    summary = {
+        'scenario': sim_scenario.name if sim_scenario else 'params',
+        'seed': sim_v['seed'],
+        'avoidance_mode': guidance.config.mode.value,
+        'steps': steps,
+        'sim_time_s': round(codec.step_time_ns(k, dt) * 1e-9, 6),
+        'goal_reached': goal_t is not None,
+        'goal_reached_time_s': goal_t,
+        'goal_tolerance_m': tol,
+        'final_true_distance_to_goal_m': final_dist,
+        'first_detection_time_s': first_detection_t,
+        'detections': len(detection_onsets),
+        'false_detections_on_normal_ground': sum(1 for d in detection_onsets if not d['on_rough_ground']),
+        'detection_onsets': detection_onsets,
+        'time_in_rough_s': round(time_in_rough, 6),
+        'max_depth_in_rough_m': max(0.0, max_depth),
+        'slam_position_rmse_m': math.sqrt(sq_pos / steps),
+        'slam_heading_rmse_rad': math.sqrt(sq_yaw / steps),
+        'landmarks_mapped': len(slam.landmarks),
+        'landmarks_true': len(sensor.landmarks),
+        'wall_time_s': wall,
+        'realtime_factor': codec.step_time_ns(k, dt) * 1e-9 / wall if wall > 0 else None,
+    }
+    return RunResult(summary, rows)
+
+
+def format_summary(s: Mapping[str, Any]) -> str:
+    def f(v: Any, unit: str = '') -> str:
+        return 'never' if v is None else (f'{v:.2f}{unit}' if isinstance(v, float) else f'{v}{unit}')
+    lines = [
+        f"scenario {s['scenario']} (seed {s['seed']}, avoidance {s['avoidance_mode']})",
+        f"  goal reached:            {'yes' if s['goal_reached'] else 'NO'} at {f(s['goal_reached_time_s'], ' s')}"
+        f" (tolerance {s['goal_tolerance_m']} m; final true distance {s['final_true_distance_to_goal_m']:.3f} m)",
+        f"  first detection:         {f(s['first_detection_time_s'], ' s')}",
+        f"  detections (onsets):     {s['detections']}, false on normal ground: {s['false_detections_on_normal_ground']}",
+        f"  inside rough regions:    {s['time_in_rough_s']:.2f} s, max depth {s['max_depth_in_rough_m']:.3f} m",
+        f"  SLAM pose RMSE:          {s['slam_position_rmse_m']:.4f} m, {math.degrees(s['slam_heading_rmse_rad']):.3f} deg"
+        f" ({s['landmarks_mapped']} landmarks mapped of {s['landmarks_true']})",
+        f"  simulated {s['sim_time_s']:.2f} s in {s['wall_time_s']:.3f} s wall"
+        + (f" ({s['realtime_factor']:.0f}x real time)" if s.get('realtime_factor') else ''),
+    ]
+    return '\n'.join(lines)
+
+
+def write_trajectory(path: str | Path, rows: Sequence[Mapping[str, float]]) -> None:
+    with open(path, 'w', newline='') as fh:
+        w = csv.DictWriter(fh, fieldnames=TRAJECTORY_FIELDS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: repr(float(r[k])) for k in TRAJECTORY_FIELDS})
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog='headless_run', description=__doc__.split('\n\n')[0])
+    ap.add_argument('--params', default=str(default_config_path('params.yaml')))
+    ap.add_argument('--scenario', default=str(default_config_path('scenario_paper.yaml')),
+                    help="scenario YAML ('' to use the params file's values)")
+    ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE',
+                    help='override a parameter, e.g. potential_guidance.avoidance_mode=paper')
+    ap.add_argument('--json', help='write the summary as JSON here')
+    ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
+    ap.add_argument('--out', help='prefix: writes PREFIX.summary.json and PREFIX.trajectory.csv')
+    ap.add_argument('--progress', action='store_true')
+    args = ap.parse_args(argv)
+    try:
+        values = resolve_all(args.params, args.scenario or None, parse_overrides(args.set))
+        result = run(values, progress=args.progress)
+    except (ParamError, ScenarioError, RunError, ValueError) as exc:
+        print(f'headless_run: error: {exc}', file=sys.stderr)
+        return 2
+    print(format_summary(result.summary))
+    json_path = args.json or (f'{args.out}.summary.json' if args.out else None)
+    traj_path = args.trajectory or (f'{args.out}.trajectory.csv' if args.out else None)
+    if json_path:
+        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
+        Path(json_path).write_text(json.dumps(result.summary, indent=2) + '\n')
+        print(f'summary written to {json_path}')
+    if traj_path:
+        Path(traj_path).parent.mkdir(parents=True, exist_ok=True)
+        write_trajectory(traj_path, result.rows)
+        print(f'trajectory written to {traj_path}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Shared pure-Python helpers for the rover graph: exact-time synchroniser, message validation, scenario loading."""

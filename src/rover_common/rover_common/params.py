@@ -1,0 +1,109 @@
+"""Parameter specifications shared by the ROS nodes and the headless runner.
+
+Pure core: no rclpy. Each node module lists its parameters once as ``ParamSpec`` values;
+the node declares them as ROS parameters (with the description), and the headless runner
+resolves the same names from the same params YAML, so both build identical cores.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import yaml
+
+
+class ParamError(ValueError):
+    """A parameter value or params file is invalid."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class ParamSpec:
+    name: str
+    default: Any                # bool, int, float, str, list[float] or list[str]
+    description: str
+    source: str = 'ours'        # 'paper' (a value printed in the paper) or 'ours'
+
+
+def _coerce(spec: ParamSpec, value: Any) -> Any:
+    d = spec.default
+    if isinstance(d, bool):
+        if not isinstance(value, bool):
+            raise ParamError(f'{spec.name} must be a bool, got {value!r}')
+        return value
+    if isinstance(d, int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ParamError(f'{spec.name} must be an integer, got {value!r}')
+        return value
+    if isinstance(d, float):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ParamError(f'{spec.name} must be a number, got {value!r}')
+        if not math.isfinite(float(value)):
+            raise ParamError(f'{spec.name} must be finite, got {value!r}')
+        return float(value)
+    if isinstance(d, str):
+        if not isinstance(value, str):
+            raise ParamError(f'{spec.name} must be a string, got {value!r}')
+        return value
+    if isinstance(d, (list, tuple)):
+        if not isinstance(value, (list, tuple)):
+            raise ParamError(f'{spec.name} must be a list, got {value!r}')
+        out = []
+        for v in value:
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ParamError(f'{spec.name} must be a list of numbers, got {value!r}')
+            if not math.isfinite(float(v)):
+                raise ParamError(f'{spec.name} must contain finite numbers, got {value!r}')
+            out.append(float(v))
+        return out
+    raise ParamError(f'{spec.name}: unsupported default type {type(d).__name__}')
+
+
+def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any], *,
+            strict: bool = True) -> dict[str, Any]:
+    """Defaults overlaid with ``values`` (type-checked); unknown names raise when ``strict``."""
+    by_name = {s.name: s for s in specs}
+    out = {s.name: (list(s.default) if isinstance(s.default, (list, tuple)) else s.default)
+           for s in specs}
+    for key, value in values.items():
+        if key not in by_name:
+            if strict:
+                raise ParamError(f'unknown parameter {key!r}; known: {sorted(by_name)}')
+            continue
+        out[key] = _coerce(by_name[key], value)
+    return out
+
+
+def load_params_file(path: str | Path) -> dict[str, dict[str, Any]]:
+    """Read a ROS 2 params YAML (``<node>: ros__parameters: {...}``, ``/**`` wildcard merged).
+
+    Returns ``{node_name: {param: value}}`` with the wildcard section folded into every
+    node section (node values win) and kept under ``'/**'``.
+    """
+    p = Path(path)
+    try:
+        doc = yaml.safe_load(p.read_text())
+    except OSError as exc:
+        raise ParamError(f'cannot read params file {p}: {exc.strerror}') from exc
+    except yaml.YAMLError as exc:
+        raise ParamError(f'params file {p} is not valid YAML: {exc}') from exc
+    if not isinstance(doc, Mapping):
+        raise ParamError(f'params file {p} must be a mapping of node names')
+    sections: dict[str, dict[str, Any]] = {}
+    for node, body in doc.items():
+        if not isinstance(body, Mapping) or 'ros__parameters' not in body:
+            raise ParamError(f'{p}: section {node!r} needs a "ros__parameters:" mapping')
+        params = body['ros__parameters'] or {}
+        if not isinstance(params, Mapping):
+            raise ParamError(f'{p}: {node}.ros__parameters must be a mapping')
+        sections[str(node).lstrip('/')] = dict(params)
+    wildcard = sections.pop('**', {})
+    merged = {node: {**wildcard, **params} for node, params in sections.items()}
+    merged['/**'] = dict(wildcard)
+    return merged
+
+
+def node_params(params: Mapping[str, Mapping[str, Any]], node: str) -> dict[str, Any]:
+    """The parameters a node would receive from the file (wildcard + its own section)."""
+    return dict(params.get(node, params.get('/**', {})))

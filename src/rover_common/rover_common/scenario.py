@@ -1,0 +1,127 @@
+"""Scenario description (start, goal, rough regions, landmarks, seed), swappable as a YAML file.
+
+Pure core: no rclpy. File format::
+
+    scenario:
+      name: paper
+      seed: 1
+      start: [1.0, 3.0, 0.0]      # x [m], y [m], psi [rad]
+      goal: [7.0, 4.0]            # x [m], y [m]
+      duration_s: 400.0           # run time limit
+      rough_regions:
+        - {x_m: 2.4, y_m: 3.23, radius_m: 0.5, strength_c_c: 1.5, sharpness_l_c: 40.0}
+      landmarks: [[2.0, 2.0], [3.0, 4.5]]
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+
+class ScenarioError(ValueError):
+    """A scenario file or value is invalid."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class RegionSpec:
+    x_m: float
+    y_m: float
+    radius_m: float = 0.5
+    strength_c_c: float = 1.5
+    sharpness_l_c: float = 40.0
+
+
+@dataclass(frozen=True, kw_only=True)
+class Scenario:
+    name: str
+    seed: int
+    start: tuple[float, float, float]
+    goal: tuple[float, float]
+    duration_s: float
+    rough_regions: tuple[RegionSpec, ...]
+    landmarks: tuple[tuple[float, float], ...]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
+            raise ScenarioError(f'seed must be an integer >= 0, got {self.seed!r}')
+        for label, values in (('start', self.start), ('goal', self.goal)):
+            if not all(math.isfinite(v) for v in values):
+                raise ScenarioError(f'{label} must be finite, got {values!r}')
+        if not math.isfinite(self.duration_s) or self.duration_s <= 0.0:
+            raise ScenarioError(f'duration_s must be > 0, got {self.duration_s!r}')
+        if not self.landmarks:
+            raise ScenarioError('scenario needs at least one landmark (the SLAM has nothing to map)')
+        for lm in self.landmarks:
+            if len(lm) != 2 or not all(math.isfinite(v) for v in lm):
+                raise ScenarioError(f'landmark must be a finite [x, y] pair, got {lm!r}')
+        for r in self.rough_regions:
+            vals = (r.x_m, r.y_m, r.radius_m, r.strength_c_c, r.sharpness_l_c)
+            if not all(math.isfinite(v) for v in vals):
+                raise ScenarioError(f'rough region values must be finite, got {r!r}')
+            if r.radius_m <= 0.0 or r.sharpness_l_c <= 0.0 or r.strength_c_c < 0.0:
+                raise ScenarioError(f'rough region needs radius > 0, L_c > 0, C_c >= 0: {r!r}')
+
+    # Flattened forms for ROS parameters (double arrays).
+    @property
+    def landmarks_flat(self) -> list[float]:
+        return [float(v) for lm in self.landmarks for v in lm]
+
+    @property
+    def regions_flat(self) -> list[float]:
+        return [float(v) for r in self.rough_regions
+                for v in (r.x_m, r.y_m, r.radius_m, r.strength_c_c, r.sharpness_l_c)]
+
+
+def _floats(value: Any, n: int, label: str) -> tuple[float, ...]:
+    try:
+        out = tuple(float(v) for v in value)
+    except (TypeError, ValueError) as exc:
+        raise ScenarioError(f'{label} must be a list of {n} numbers, got {value!r}') from exc
+    if len(out) != n:
+        raise ScenarioError(f'{label} must have {n} numbers, got {len(out)}')
+    return out
+
+
+def scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
+    """Build a Scenario from the ``scenario:`` mapping of a file."""
+    if not isinstance(data, Mapping):
+        raise ScenarioError('scenario must be a mapping')
+    known = {'name', 'seed', 'start', 'goal', 'duration_s', 'rough_regions', 'landmarks'}
+    unknown = set(data) - known
+    if unknown:
+        raise ScenarioError(f'unknown scenario keys: {sorted(unknown)}')
+    try:
+        regions = tuple(RegionSpec(**{k: float(v) for k, v in r.items()})
+                        for r in data.get('rough_regions', []) or [])
+    except (TypeError, AttributeError, ValueError) as exc:
+        raise ScenarioError(f'bad rough_regions entry: {exc}') from exc
+    landmarks = tuple(_floats(lm, 2, 'landmark') for lm in data.get('landmarks', []) or [])
+    start = data.get('start', [1.0, 3.0, 0.0])
+    if len(start) == 2:
+        start = [*start, 0.0]
+    return Scenario(name=str(data.get('name', 'unnamed')), seed=data.get('seed', 0),
+                    start=_floats(start, 3, 'start'),  # type: ignore[arg-type]
+                    goal=_floats(data.get('goal', [7.0, 4.0]), 2, 'goal'),  # type: ignore[arg-type]
+                    duration_s=float(data.get('duration_s', 400.0)),
+                    rough_regions=regions, landmarks=landmarks)  # type: ignore[arg-type]
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read a scenario YAML file; raises ScenarioError with the file name on any problem."""
+    p = Path(path)
+    try:
+        doc = yaml.safe_load(p.read_text())
+    except OSError as exc:
+        raise ScenarioError(f'cannot read scenario file {p}: {exc.strerror}') from exc
+    except yaml.YAMLError as exc:
+        raise ScenarioError(f'scenario file {p} is not valid YAML: {exc}') from exc
+    if not isinstance(doc, Mapping) or 'scenario' not in doc:
+        raise ScenarioError(f'scenario file {p} must have a top-level "scenario:" mapping')
+    try:
+        return scenario_from_mapping(doc['scenario'])
+    except ScenarioError as exc:
+        raise ScenarioError(f'{p}: {exc}') from exc

@@ -1,0 +1,1 @@
+"""Dynamic-inversion controller (eqs. 7-20) with LQR gains."""

@@ -1,0 +1,291 @@
+"""Potential-field guidance, paper eqs. (21)-(28), with the moving repulsive potential (32)-(36).
+
+Pure core: no rclpy. Positions in the map frame [m]; the velocity field is in m/s.
+
+Two forms of the moving repulsive potential after detection, chosen by ``AvoidanceMode``:
+
+* ``PAPER`` -- eqs. (32)-(36) exactly as printed: the centre ``X_i = (X + R u_psi) / f``
+  with the current pose, recomputed every step once the rough terrain has been detected
+  (``[100, 100]`` before), ``L_ri = L_r f``. Dividing a map position by f makes the
+  potential depend on where the map origin is.
+* ``ORIGIN_FREE`` (ours, default) -- ``X_i = X_det + (R / f) u_psi_det``: the centre sits
+  ahead of the pose at the detection onset, at a distance that shrinks to R as f -> 1
+  (the "approaching" behaviour the paper describes), independent of the map origin. f is the
+  largest value seen during the detection episode, and the hazard stays in the map after
+  the episode ends (a remembered rough spot). A circulation term (ours) rotates part of the
+  repulsive gradient by 90 degrees, toward the side away from the goal line, so that a
+  hazard straight ahead of the goal does not create a stall (local minimum).
+"""
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from typing import NamedTuple, Sequence
+
+
+class GuidanceError(ValueError):
+    """Invalid guidance configuration or input."""
+
+
+class AvoidanceMode(enum.Enum):
+    PAPER = 'paper'
+    ORIGIN_FREE = 'origin_free'
+
+
+class LookaheadNorm(enum.Enum):
+    PER_AXIS = 'per_axis'     # eqs. (27)-(28) as printed: |x - x_d| and |y - y_d| separately
+    EUCLIDEAN = 'euclidean'   # ours: |X - X_d| for both axes (keeps x_c - x parallel to v)
+
+
+def steering_potential(x_m: float, y_m: float, x_d_m: float, y_d_m: float, *, c_s: float,
+                       l_s: float) -> float:
+    """Eq. (21): ``U_s = C_s sqrt(|X - X_d|^2 + L_s)``."""
+    return c_s * math.sqrt((x_m - x_d_m) ** 2 + (y_m - y_d_m) ** 2 + l_s)
+
+
+def steering_gradient(x_m: float, y_m: float, x_d_m: float, y_d_m: float, *, c_s: float,
+                      l_s: float) -> tuple[float, float]:
+    """Gradient of eq. (21): ``C_s (X - X_d) / sqrt(|X - X_d|^2 + L_s)``."""
+    dx, dy = x_m - x_d_m, y_m - y_d_m
+    k = c_s / math.sqrt(dx * dx + dy * dy + l_s)
+    return k * dx, k * dy
+
+
+def repulsive_potential(x_m: float, y_m: float, x_j_m: float, y_j_m: float, *, c_r: float,
+                        l_r: float) -> float:
+    """Eqs. (22)/(35): ``U_R = C_r exp(-|X - X_j| / L_r)``."""
+    return c_r * math.exp(-math.hypot(x_m - x_j_m, y_m - y_j_m) / l_r)
+
+
+def repulsive_gradient(x_m: float, y_m: float, x_j_m: float, y_j_m: float, *, c_r: float,
+                       l_r: float) -> tuple[float, float]:
+    """Gradient of eq. (22): ``-(C_r / L_r) exp(-d / L_r) (X - X_j) / d``; zero at the centre."""
+    dx, dy = x_m - x_j_m, y_m - y_j_m
+    d = math.hypot(dx, dy)
+    if d == 0.0:
+        return 0.0, 0.0
+    k = -c_r / l_r * math.exp(-d / l_r) / d
+    return k * dx, k * dy
+
+
+def sigmoid_gain(z_t1_hat: float, *, gamma: float, z_bar: float) -> float:
+    """Eq. (34): ``f = 1 / (1 + exp(-gamma (|z_t1_hat| - z_bar)))`` in (0, 1)."""
+    arg = -gamma * (abs(z_t1_hat) - z_bar)
+    if arg > 700.0:
+        return 1.0 / (1.0 + math.exp(700.0))
+    return 1.0 / (1.0 + math.exp(arg))
+
+
+def moving_centre_paper(x_m: float, y_m: float, psi_rad: float, *, r_m: float,
+                        f: float) -> tuple[float, float]:
+    """Eqs. (32)-(33) as printed: ``x_i = (x + R cos psi) / f``, ``y_i = (y + R sin psi) / f``."""
+    return (x_m + r_m * math.cos(psi_rad)) / f, (y_m + r_m * math.sin(psi_rad)) / f
+
+
+def moving_centre_origin_free(x_m: float, y_m: float, psi_rad: float, *, r_m: float,
+                              f: float) -> tuple[float, float]:
+    """Ours: ``X_i = X + (R / f) [cos psi, sin psi]`` (same as (32)-(33) when the origin is at X)."""
+    return x_m + r_m / f * math.cos(psi_rad), y_m + r_m / f * math.sin(psi_rad)
+
+
+def lookahead_factor(distance_m: float) -> float:
+    """Factor ``exp(-1 / |x - x_d|)`` of eqs. (27)-(28); its limit 0 at the goal."""
+    if distance_m <= 0.0:
+        return 0.0
+    return math.exp(-1.0 / distance_m)
+
+
+def heading_command(v_x: float, v_y: float) -> float:
+    """Eq. (26), four-quadrant: ``psi_c = atan2(v_y, v_x)``."""
+    return math.atan2(v_y, v_x)
+
+
+def speed_command(v_x: float, v_y: float) -> float:
+    """Eq. (25): ``v_c = sqrt(v_x^2 + v_y^2)``."""
+    return math.hypot(v_x, v_y)
+
+
+@dataclass(frozen=True, kw_only=True)
+class GuidanceConfig:
+    goal_x_m: float = 7.0                 # paper Table II
+    goal_y_m: float = 4.0                 # paper Table II
+    c_s: float = 0.06                     # paper Table II
+    l_s: float = 0.3                      # paper Table II
+    obstacle_c_r: float = 0.0001          # paper Table II (obstacle = mapped landmark)
+    obstacle_l_r: float = 0.5             # paper Table II
+    hazard_c_r: float = 0.3               # paper Table V
+    hazard_l_r: float = 0.6               # paper Table V
+    sigmoid_gamma: float = 2.5            # paper Table V (printed alpha)
+    sigmoid_z_bar: float = 0.4            # paper Table V
+    hazard_initial_x_m: float = 100.0     # paper Table V
+    hazard_initial_y_m: float = 100.0     # paper Table V
+    hazard_distance_r_m: float = 0.3      # ours: R of eqs. (32)-(33)
+    mode: AvoidanceMode = AvoidanceMode.ORIGIN_FREE    # ours (PAPER selectable)
+    circulation_gain: float = 1.0         # ours: tangential / radial ratio of the hazard field
+    default_side: int = 1                 # ours: +1 deviate to the right (hazard passes on the left)
+    lookahead_norm: LookaheadNorm = LookaheadNorm.EUCLIDEAN  # ours (PER_AXIS = printed)
+    goal_tolerance_m: float = 0.3         # ours: "goal reached" radius
+    hazard_merge_radius_m: float = 0.8    # ours: an onset this close to a known hazard re-arms it
+    max_speed_mps: float = 0.0            # ours: cap on |v| of eqs. (23)-(24) (0 = no cap)
+    reverse_while_detected: bool = True   # ours: back out of rough terrain instead of turning in it
+
+    def __post_init__(self) -> None:
+        for name in ('goal_x_m', 'goal_y_m', 'hazard_initial_x_m', 'hazard_initial_y_m'):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise GuidanceError(f'{name} must be finite, got {v!r}')
+        for name in ('c_s', 'l_s', 'obstacle_l_r', 'hazard_l_r', 'sigmoid_gamma',
+                     'hazard_distance_r_m', 'goal_tolerance_m'):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0.0:
+                raise GuidanceError(f'{name} must be a finite number > 0, got {v!r}')
+        for name in ('obstacle_c_r', 'hazard_c_r', 'sigmoid_z_bar', 'circulation_gain',
+                     'hazard_merge_radius_m', 'max_speed_mps'):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0.0:
+                raise GuidanceError(f'{name} must be a finite number >= 0, got {v!r}')
+        if self.default_side not in (-1, 1):
+            raise GuidanceError('default_side must be +1 or -1')
+        if not isinstance(self.mode, AvoidanceMode):
+            raise GuidanceError(f'mode must be an AvoidanceMode, got {self.mode!r}')
+        if not isinstance(self.lookahead_norm, LookaheadNorm):
+            raise GuidanceError(f'lookahead_norm must be a LookaheadNorm, got {self.lookahead_norm!r}')
+
+
+@dataclass
+class Hazard:
+    """A moving repulsive potential (eqs. 32-36) anchored at a detection onset."""
+
+    anchor_x_m: float
+    anchor_y_m: float
+    anchor_psi_rad: float
+    f: float
+    side: int
+    centre: tuple[float, float] = field(default=(0.0, 0.0))
+
+
+class GuidanceCommand(NamedTuple):
+    x_c_m: float        # eq. (27)
+    y_c_m: float        # eq. (28)
+    psi_c_rad: float    # eq. (26)
+    v_c_mps: float      # eq. (25)
+    v_x_mps: float      # eq. (23)
+    v_y_mps: float      # eq. (24)
+    goal_reached: bool
+    hazard_count: int
+
+
+class PotentialGuidance:
+    """Steering + obstacle + moving repulsive potentials -> position/heading command."""
+
+    def __init__(self, *, config: GuidanceConfig) -> None:
+        self.config = config
+        self.hazards: list[Hazard] = []
+        self._was_detected = False
+        self._ever_detected = False
+        self.goal_reached = False
+        self.paper_centre: tuple[float, float] = (config.hazard_initial_x_m, config.hazard_initial_y_m)
+        self.paper_f = 0.0
+        self._active: Hazard | None = None
+
+    def _nearest_hazard(self, x: float, y: float) -> Hazard | None:
+        """A known hazard whose centre lies within the merge radius of (x, y), if any."""
+        best, best_d = None, self.config.hazard_merge_radius_m
+        for h in self.hazards:
+            d = math.hypot(x - h.centre[0], y - h.centre[1])
+            if d <= best_d:
+                best, best_d = h, d
+        return best
+
+    # -- the moving repulsive potential -------------------------------------------------
+    def _update_hazards(self, x: float, y: float, psi: float, z_t1_hat: float,
+                        detected: bool) -> None:
+        cfg = self.config
+        f = sigmoid_gain(z_t1_hat, gamma=cfg.sigmoid_gamma, z_bar=cfg.sigmoid_z_bar)
+        if cfg.mode is AvoidanceMode.PAPER:
+            self._ever_detected = self._ever_detected or detected
+            if self._ever_detected:
+                self.paper_centre = moving_centre_paper(x, y, psi, r_m=cfg.hazard_distance_r_m, f=f)
+                self.paper_f = f
+            return
+        if detected and not self._was_detected:
+            self._active = self._nearest_hazard(x, y)
+        if detected and not self._was_detected and self._active is None:
+            gx, gy = cfg.goal_x_m - x, cfg.goal_y_m - y
+            hx, hy = math.cos(psi), math.sin(psi)
+            cross = gx * hy - gy * hx  # > 0: hazard lies left of the goal direction -> deviate right
+            if abs(cross) < 1e-3 * max(1e-9, math.hypot(gx, gy)):
+                side = cfg.default_side
+            else:
+                side = 1 if cross > 0.0 else -1
+            self.hazards.append(Hazard(x, y, psi, f, side))
+            self._active = self.hazards[-1]
+        if detected and self._active is not None:
+            self._active.f = max(self._active.f, f)
+        for h in self.hazards:
+            h.centre = moving_centre_origin_free(h.anchor_x_m, h.anchor_y_m, h.anchor_psi_rad,
+                                                 r_m=cfg.hazard_distance_r_m, f=h.f)
+        self._was_detected = detected
+
+    def _hazard_field(self, x: float, y: float) -> tuple[float, float]:
+        """Minus the gradient of the hazard potentials (35), plus our circulation term."""
+        cfg = self.config
+        vx = vy = 0.0
+        if cfg.mode is AvoidanceMode.PAPER:
+            if self._ever_detected:
+                gx, gy = repulsive_gradient(x, y, *self.paper_centre, c_r=cfg.hazard_c_r,
+                                            l_r=cfg.hazard_l_r * self.paper_f)
+                vx, vy = -gx, -gy
+            return vx, vy
+        for h in self.hazards:
+            gx, gy = repulsive_gradient(x, y, *h.centre, c_r=cfg.hazard_c_r,
+                                        l_r=cfg.hazard_l_r * h.f)
+            # radial push (-grad) and a tangential part rotated by +90 deg * side
+            k = cfg.circulation_gain * h.side
+            vx += -gx + k * gy
+            vy += -gy - k * gx
+        return vx, vy
+
+    # -- eqs. (23)-(28) ------------------------------------------------------------------
+    def step(self, *, x_m: float, y_m: float, psi_rad: float,
+             landmarks_xy: Sequence[tuple[float, float]], z_t1_hat: float,
+             detected: bool) -> GuidanceCommand:
+        """One guidance step from the estimated pose, mapped landmarks and the observer."""
+        vals = (x_m, y_m, psi_rad, z_t1_hat)
+        if not all(math.isfinite(v) for v in vals):
+            raise GuidanceError(f'guidance inputs must be finite, got {vals!r}')
+        cfg = self.config
+        self._update_hazards(x_m, y_m, psi_rad, z_t1_hat, detected)
+        dist = math.hypot(x_m - cfg.goal_x_m, y_m - cfg.goal_y_m)
+        if dist <= cfg.goal_tolerance_m:
+            self.goal_reached = True
+        gx, gy = steering_gradient(x_m, y_m, cfg.goal_x_m, cfg.goal_y_m, c_s=cfg.c_s, l_s=cfg.l_s)
+        v_x, v_y = -gx, -gy
+        for lx, ly in landmarks_xy:
+            if not (math.isfinite(lx) and math.isfinite(ly)):
+                raise GuidanceError('landmark coordinates must be finite')
+            ox, oy = repulsive_gradient(x_m, y_m, lx, ly, c_r=cfg.obstacle_c_r, l_r=cfg.obstacle_l_r)
+            v_x -= ox
+            v_y -= oy
+        hx, hy = self._hazard_field(x_m, y_m)
+        v_x += hx
+        v_y += hy
+        speed = math.hypot(v_x, v_y)
+        if cfg.max_speed_mps > 0.0 and speed > cfg.max_speed_mps:
+            v_x, v_y = v_x * cfg.max_speed_mps / speed, v_y * cfg.max_speed_mps / speed
+        if self.goal_reached:
+            return GuidanceCommand(x_m, y_m, psi_rad, 0.0, 0.0, 0.0, True, len(self.hazards))
+        if cfg.lookahead_norm is LookaheadNorm.EUCLIDEAN:
+            fx = fy = lookahead_factor(dist)
+        else:
+            fx = lookahead_factor(abs(x_m - cfg.goal_x_m))
+            fy = lookahead_factor(abs(y_m - cfg.goal_y_m))
+        psi_c = heading_command(v_x, v_y)
+        if (cfg.reverse_while_detected and detected
+                and abs(math.remainder(psi_c - psi_rad, 2.0 * math.pi)) > 0.5 * math.pi):
+            # A crawler can back up: keep the rear toward the field direction, so the
+            # position command (27)-(28) lies behind and the DI controller reverses.
+            psi_c = math.remainder(psi_c + math.pi, 2.0 * math.pi)
+        return GuidanceCommand(x_m + v_x * fx, y_m + v_y * fy, psi_c,
+                               speed_command(v_x, v_y), v_x, v_y, False, len(self.hazards))

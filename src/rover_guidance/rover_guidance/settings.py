@@ -1,0 +1,60 @@
+"""Parameters of the guidance node and the core they build (no rclpy)."""
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+from rover_common.params import ParamSpec
+from rover_common.scenario import load_scenario
+from rover_guidance.potentials import (AvoidanceMode, GuidanceConfig, GuidanceError, LookaheadNorm,
+                                       PotentialGuidance)
+
+GUIDANCE_SPECS = (
+    ParamSpec(name='dt_s', default=0.09, source='paper', description='guidance period [s] (Table II)'),
+    ParamSpec(name='scenario_file', default='', description='scenario YAML; its goal overrides the goal parameter'),
+    ParamSpec(name='goal', default=[7.0, 4.0], source='paper', description='destination x_d [m] (Table II)'),
+    ParamSpec(name='c_s', default=0.06, source='paper', description='steering potential C_s (Table II)'),
+    ParamSpec(name='l_s', default=0.3, source='paper', description='steering potential L_s (Table II)'),
+    ParamSpec(name='obstacle_c_r', default=0.0001, source='paper', description='obstacle potential C_r (Table II)'),
+    ParamSpec(name='obstacle_l_r', default=0.5, source='paper', description='obstacle potential L_r [m] (Table II)'),
+    ParamSpec(name='hazard_c_r', default=0.3, source='paper', description='sigmoid potential C_r (Table V)'),
+    ParamSpec(name='hazard_l_r', default=0.6, source='paper', description='sigmoid potential L_r [m] (Table V)'),
+    ParamSpec(name='sigmoid_gamma', default=2.5, source='paper', description='sigmoid gradient gamma (Table V, printed alpha)'),
+    ParamSpec(name='sigmoid_z_bar', default=0.4, source='paper', description='sigmoid threshold z_bar_t1 [m/s^2] (Table V)'),
+    ParamSpec(name='hazard_initial', default=[100.0, 100.0], source='paper', description='initial position of the moving potential [m] (Table V)'),
+    ParamSpec(name='hazard_distance_r_m', default=0.3, description='R of eqs. (32)-(33) [m]'),
+    ParamSpec(name='avoidance_mode', default='origin_free', description="'origin_free' (ours, default) or 'paper' (eqs. 32-33 as printed)"),
+    ParamSpec(name='circulation_gain', default=1.0, description='tangential/radial ratio of the hazard field (ours; 0 = pure gradient)'),
+    ParamSpec(name='default_side', default=1, description='+1: deviate right of a hazard dead ahead, -1: left'),
+    ParamSpec(name='lookahead_norm', default='euclidean', description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' (printed)"),
+    ParamSpec(name='goal_tolerance_m', default=0.3, description="'goal reached' radius [m]"),
+    ParamSpec(name='hazard_merge_radius_m', default=0.8, description='a detection onset this close to a known hazard centre re-arms it instead of adding one [m]'),
+    ParamSpec(name='reverse_while_detected', default=True, description='while rough terrain is detected, back out (psi_c = field direction + pi) instead of turning in place'),
+    ParamSpec(name='max_speed_mps', default=0.0, description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no cap'),
+)
+
+
+def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
+    out = dict(values)
+    if out.get('scenario_file'):
+        out['goal'] = list(load_scenario(out['scenario_file']).goal)
+    return out
+
+
+def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
+    try:
+        mode = AvoidanceMode(v['avoidance_mode'])
+        norm = LookaheadNorm(v['lookahead_norm'])
+    except ValueError as exc:
+        raise GuidanceError(str(exc)) from exc
+    if len(v['goal']) != 2 or len(v['hazard_initial']) != 2:
+        raise GuidanceError('goal and hazard_initial need [x, y]')
+    return PotentialGuidance(config=GuidanceConfig(
+        goal_x_m=v['goal'][0], goal_y_m=v['goal'][1], c_s=v['c_s'], l_s=v['l_s'],
+        obstacle_c_r=v['obstacle_c_r'], obstacle_l_r=v['obstacle_l_r'],
+        hazard_c_r=v['hazard_c_r'], hazard_l_r=v['hazard_l_r'], sigmoid_gamma=v['sigmoid_gamma'],
+        sigmoid_z_bar=v['sigmoid_z_bar'], hazard_initial_x_m=v['hazard_initial'][0],
+        hazard_initial_y_m=v['hazard_initial'][1], hazard_distance_r_m=v['hazard_distance_r_m'],
+        mode=mode, circulation_gain=v['circulation_gain'], default_side=v['default_side'],
+        lookahead_norm=norm, goal_tolerance_m=v['goal_tolerance_m'],
+        hazard_merge_radius_m=v['hazard_merge_radius_m'], max_speed_mps=v['max_speed_mps'],
+        reverse_while_detected=v['reverse_while_detected']))

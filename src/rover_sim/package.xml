@@ -1,0 +1,22 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>rover_sim</name>
+  <version>0.1.0</version>
+  <description>Terrain-and-dynamics simulator (eqs. 1-6, 44-45) and range/bearing sensor (39-40) of the rough-terrain rover.</description>
+  <maintainer email="rover-team@example.com">Rover team</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rover_common</exec_depend>
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

@@ -1,0 +1,42 @@
+"""Parameters of the EKF-SLAM node and the core they build (no rclpy)."""
+from __future__ import annotations
+
+import math
+from typing import Any, Mapping
+
+from rover_common.params import ParamSpec
+from rover_common.scenario import load_scenario
+from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, EkfSlamError
+
+SLAM_SPECS = (
+    ParamSpec(name='dt_s', default=0.09, source='paper', description='sampling period T [s] (Table II)'),
+    ParamSpec(name='scenario_file', default='', description='scenario YAML; its start overrides initial_pose'),
+    ParamSpec(name='initial_pose', default=[1.0, 3.0, 0.0], description='initial pose estimate x [m], y [m] (Table II), psi [rad]'),
+    ParamSpec(name='initial_pose_std', default=[0.001, 0.001, 0.001], description='initial pose std [m, m, rad]'),
+    ParamSpec(name='system_noise_var', default=[0.01 ** 2, 0.01 ** 2, (math.pi / 180.0) ** 2], source='paper', description='system noise variances per step [m^2, m^2, rad^2] (Table III)'),
+    ParamSpec(name='observation_noise_var', default=[0.01 ** 2, (math.pi / 180.0) ** 2], source='paper', description='observation noise variances [m^2, rad^2] (Table III, two entries)'),
+    ParamSpec(name='association_gate', default=9.21, description='Mahalanobis d^2 gate to accept a match (chi2 2 dof 99%)'),
+    ParamSpec(name='new_landmark_gate', default=13.82, description='min d^2 above which an observation starts a new landmark (chi2 2 dof 99.9%)'),
+    ParamSpec(name='max_landmarks', default=200, description='map size limit'),
+)
+
+
+def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
+    out = dict(values)
+    if out.get('scenario_file'):
+        out['initial_pose'] = list(load_scenario(out['scenario_file']).start)
+    return out
+
+
+def build_slam(v: Mapping[str, Any]) -> EkfSlam:
+    for name, n in (('initial_pose', 3), ('initial_pose_std', 3), ('system_noise_var', 3),
+                    ('observation_noise_var', 2)):
+        if len(v[name]) != n:
+            raise EkfSlamError(f'{name} needs {n} numbers, got {len(v[name])}')
+    return EkfSlam(config=EkfSlamConfig(
+        system_noise_cov_diag=tuple(v['system_noise_var']),
+        observation_noise_cov_diag=tuple(v['observation_noise_var']),
+        initial_pose=tuple(v['initial_pose']),
+        initial_pose_cov_diag=tuple(s * s for s in v['initial_pose_std']),
+        association_gate=v['association_gate'], new_landmark_gate=v['new_landmark_gate'],
+        max_landmarks=v['max_landmarks']))
