@@ -42,7 +42,6 @@ from rover_sim import settings as sim_settings
 from rover_sim.dynamics import measure_odometry, thrusts_from_force_moment
 from rover_sim.settings import (ODOMETRY_STREAM, SENSOR_SPECS, SENSOR_STREAM, SIM_SPECS, build_sensor,
                                 build_sim, rng_stream)
-from rover_sim.terrain import rough_indicator
 from rover_slam import settings as slam_settings
 from rover_slam.settings import SLAM_SPECS, build_slam
 from rover_slam.stepper import slam_step
@@ -112,9 +111,77 @@ class RunResult:
 
 
 TRAJECTORY_FIELDS = ('t_s', 'x_m', 'y_m', 'psi_rad', 'v_mps', 'omega_radps', 'x_est_m', 'y_est_m',
-                     'psi_est_rad', 'z_t1_hat', 'z_r1_hat', 'z_t1_true', 'detected', 'x_c_m', 'y_c_m',
-                     'psi_c_rad', 'v_c_mps', 'u_c_n', 'm_c_nm', 'f1_n', 'f2_n', 'resistance_n',
-                     'roughness', 'landmarks_mapped')
+                     'psi_est_rad', 'z_t1_hat', 'z_r1_hat', 'detected', 'x_c_m', 'y_c_m',
+                     'psi_c_rad', 'v_x_mps', 'v_y_mps', 'u_c_n', 'm_c_nm', 'landmarks_mapped')
+
+
+GOAL_SETTLE_S = 2.0  # after the goal is reached the run goes on this long (rover at rest), then ends
+
+
+def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat: float, z_r1_hat: float,
+             detected: bool, setpoint: tuple[float, float, float], velocity: tuple[float, float],
+             thrust: tuple[float, float], landmarks: int) -> dict[str, float]:
+    """One trajectory row; the launcher builds the same rows from the graph's topics."""
+    return {'t_s': t, 'x_m': state.x_m, 'y_m': state.y_m, 'psi_rad': state.psi_rad,
+            'v_mps': state.v_mps, 'omega_radps': state.omega_radps,
+            'x_est_m': est[0], 'y_est_m': est[1], 'psi_est_rad': est[2],
+            'z_t1_hat': z_t1_hat, 'z_r1_hat': z_r1_hat, 'detected': float(detected),
+            'x_c_m': setpoint[0], 'y_c_m': setpoint[1], 'psi_c_rad': setpoint[2],
+            'v_x_mps': velocity[0], 'v_y_mps': velocity[1], 'u_c_n': thrust[0], 'm_c_nm': thrust[1],
+            'landmarks_mapped': float(landmarks)}
+
+
+def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[float, float],
+              tolerance_m: float, scenario: str, seed: int, mode: str, landmarks_true: int,
+              wall_s: float) -> dict[str, Any]:
+    """Run summary from trajectory rows (ground truth is used here, never in the estimators)."""
+    from rover_sim.dynamics import RoverState
+    field_ = sim.dynamics.field
+    regions = field_.regions
+    b = sim.dynamics.rover.half_gauge_b_m
+    dt = sim.dt_s
+    onsets: list[dict[str, Any]] = []
+    was = False
+    goal_t = None
+    time_in_rough = 0.0
+    max_depth = 0.0
+    sq_pos = sq_yaw = 0.0
+    for r in rows:
+        x, y, psi = r['x_m'], r['y_m'], r['psi_rad']
+        det = r['detected'] > 0.5
+        rough = field_.roughness(x, y)
+        if det and not was:
+            nx, ny = -math.sin(psi) * b, math.cos(psi) * b
+            touching = max(rough, field_.roughness(x + nx, y + ny), field_.roughness(x - nx, y - ny))
+            onsets.append({'t_s': r['t_s'], 'x_m': x, 'y_m': y, 'on_rough_ground': bool(touching >= 0.05)})
+        was = det
+        if rough >= 0.5:
+            time_in_rough += dt
+        for reg in regions:
+            max_depth = max(max_depth, reg.radius_m - math.hypot(x - reg.x_m, y - reg.y_m))
+        ex, ey = r['x_est_m'] - x, r['y_est_m'] - y
+        eyaw = math.atan2(math.sin(r['psi_est_rad'] - psi), math.cos(r['psi_est_rad'] - psi))
+        sq_pos += ex * ex + ey * ey
+        sq_yaw += eyaw * eyaw
+        if goal_t is None and r['v_x_mps'] == 0.0 and r['v_y_mps'] == 0.0:
+            goal_t = r['t_s']
+    n = max(1, len(rows))
+    last = rows[-1] if rows else {'x_m': math.nan, 'y_m': math.nan, 't_s': 0.0, 'landmarks_mapped': 0.0}
+    sim_t = last['t_s']
+    first = onsets[0]['t_s'] if onsets else None
+    return {
+        'scenario': scenario, 'seed': seed, 'avoidance_mode': mode, 'steps': len(rows),
+        'sim_time_s': round(sim_t, 6),
+        'goal_reached': goal_t is not None, 'goal_reached_time_s': goal_t, 'goal_tolerance_m': tolerance_m,
+        'final_true_distance_to_goal_m': math.hypot(last['x_m'] - goal[0], last['y_m'] - goal[1]),
+        'first_detection_time_s': first, 'detections': len(onsets),
+        'false_detections_on_normal_ground': sum(1 for d in onsets if not d['on_rough_ground']),
+        'detection_onsets': onsets,
+        'time_in_rough_s': round(time_in_rough, 6), 'max_depth_in_rough_m': max(0.0, max_depth),
+        'slam_position_rmse_m': math.sqrt(sq_pos / n), 'slam_heading_rmse_rad': math.sqrt(sq_yaw / n),
+        'landmarks_mapped': int(last['landmarks_mapped']), 'landmarks_true': landmarks_true,
+        'wall_time_s': wall_s, 'realtime_factor': sim_t / wall_s if wall_s > 0 else None,
+    }
 
 
 def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
@@ -133,8 +200,6 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     dt = sim.dt_s
     odom_rng = rng_stream(sim_v['seed'], ODOMETRY_STREAM)
     sensor_rng = rng_stream(sensor_v['seed'], SENSOR_STREAM)
-    field_ = sim.dynamics.field
-    regions = field_.regions
     goal = guidance.config.goal_x_m, guidance.config.goal_y_m
     tol = guidance.config.goal_tolerance_m
 
@@ -145,15 +210,8 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     if max_steps is not None:
         n_steps = min(n_steps, max_steps)
     rows: list[dict[str, float]] = []
-    first_detection_t = None
-    detection_onsets: list[dict[str, float]] = []
-    was_detected = False
     goal_t = None
-    time_in_rough = 0.0
-    max_depth = 0.0
-    sq_pos = sq_yaw = 0.0
     wall0 = time.perf_counter()
-    k = 0
     for k in range(n_steps + 1):
         t = codec.step_time_ns(k, dt) * 1e-9
         # 1. simulator outputs at t_k
@@ -173,86 +231,35 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         g = guidance.step(x_m=float(est[0]), y_m=float(est[1]), psi_rad=est_psi, landmarks_xy=lms,
                           z_t1_hat=o.z_t1_hat, detected=o.detected)
         psi_c = codec.yaw_through_quaternion(g.psi_c_rad)
+        hold = g.v_x_mps == 0.0 and g.v_y_mps == 0.0
         # 6. controller
         cmd = controller.compute(x_m=float(est[0]), y_m=float(est[1]), psi_rad=est_psi,
                                  speed_mps=odom.speed_mps, yaw_rate_radps=odom.yaw_rate_radps,
                                  x_c_m=g.x_c_m, y_c_m=g.y_c_m, psi_c_rad=psi_c,
-                                 z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, hold=g.goal_reached)
+                                 z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, hold=hold)
         u_c, m_c = codec.wrench_to_thrust(*codec.thrust_to_wrench(cmd.u_c_n, cmd.m_c_nm))
-        tracks = thrusts_from_force_moment(u_c_n=u_c, m_c_nm=m_c,
-                                           half_gauge_b_m=sim.dynamics.rover.half_gauge_b_m)
-
-        # metrics (ground truth is allowed here, never inside the estimators)
-        roughness = field_.roughness(state.x_m, state.y_m)
-        if o.detected and not was_detected:
-            a1, a2 = sim.dynamics.track_slips(state)
-            touching = max(roughness, *(
-                rough_indicator(state.x_m + dx, state.y_m + dy, r) for r in regions
-                for dx, dy in ((-math.sin(state.psi_rad) * 0.055, math.cos(state.psi_rad) * 0.055),
-                               (math.sin(state.psi_rad) * 0.055, -math.cos(state.psi_rad) * 0.055)))) \
-                if regions else 0.0
-            detection_onsets.append({'t_s': t, 'x_m': state.x_m, 'y_m': state.y_m,
-                                     'on_rough_ground': bool(touching >= 0.05)})
-            if first_detection_t is None:
-                first_detection_t = t
-        was_detected = o.detected
-        if roughness >= 0.5:
-            time_in_rough += dt
-        for r in regions:
-            max_depth = max(max_depth, r.radius_m - math.hypot(state.x_m - r.x_m, state.y_m - r.y_m))
-        ex, ey = float(est[0]) - state.x_m, float(est[1]) - state.y_m
-        eyaw = math.atan2(math.sin(float(est[2]) - state.psi_rad), math.cos(float(est[2]) - state.psi_rad))
-        sq_pos += ex * ex + ey * ey
-        sq_yaw += eyaw * eyaw
-        if goal_t is None and g.goal_reached:
-            goal_t = t
-        if keep_rows:
-            rows.append({
-                't_s': t, 'x_m': state.x_m, 'y_m': state.y_m, 'psi_rad': state.psi_rad,
-                'v_mps': state.v_mps, 'omega_radps': state.omega_radps,
-                'x_est_m': float(est[0]), 'y_est_m': float(est[1]), 'psi_est_rad': float(est[2]),
-                'z_t1_hat': o.z_t1_hat, 'z_r1_hat': o.z_r1_hat,
-                'z_t1_true': sim.dynamics.true_disturbance(state, tracks),
-                'detected': float(o.detected), 'x_c_m': g.x_c_m, 'y_c_m': g.y_c_m,
-                'psi_c_rad': g.psi_c_rad, 'v_c_mps': g.v_c_mps, 'u_c_n': u_c, 'm_c_nm': m_c,
-                'f1_n': tracks.f1_n, 'f2_n': tracks.f2_n,
-                'resistance_n': field_.resistance(state.x_m, state.y_m), 'roughness': roughness,
-                'landmarks_mapped': float(len(lms))})
+        rows.append(make_row(t=t, state=state, est=(float(est[0]), float(est[1]), est_psi),
+                             z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, detected=o.detected,
+                             setpoint=(g.x_c_m, g.y_c_m, psi_c), velocity=(g.v_x_mps, g.v_y_mps),
+                             thrust=(u_c, m_c), landmarks=len(lms)))
         if progress and k % 500 == 0:
-            print(f'[headless] t={t:7.2f} s  goal distance={math.hypot(state.x_m - goal[0], state.y_m - goal[1]):5.2f} m'
-                  f'  detections={len(detection_onsets)}', file=sys.stderr)
-        if g.goal_reached and goal_t is not None and t - goal_t >= 2.0:
+            print(f'[headless] t={t:7.2f} s  goal distance={math.hypot(state.x_m - goal[0], state.y_m - goal[1]):5.2f} m',
+                  file=sys.stderr)
+        if hold and goal_t is None:
+            goal_t = t
+        if goal_t is not None and t - goal_t >= GOAL_SETTLE_S:
             break  # goal reached and the rover has come to rest
         # 7. simulator integrates with this command
         prev_obs_input = (odom.speed_mps, odom.yaw_rate_radps, u_c, m_c)
         prev_odom = (odom.speed_mps, odom.yaw_rate_radps)
-        state = sim.dynamics.step(state, tracks, dt)
+        state = sim.dynamics.step(state, thrusts_from_force_moment(
+            u_c_n=u_c, m_c_nm=m_c, half_gauge_b_m=sim.dynamics.rover.half_gauge_b_m), dt)
     wall = time.perf_counter() - wall0
-    steps = k + 1
-    final_dist = math.hypot(state.x_m - goal[0], state.y_m - goal[1])
-    summary = {
-        'scenario': sim_scenario.name if sim_scenario else 'params',
-        'seed': sim_v['seed'],
-        'avoidance_mode': guidance.config.mode.value,
-        'steps': steps,
-        'sim_time_s': round(codec.step_time_ns(k, dt) * 1e-9, 6),
-        'goal_reached': goal_t is not None,
-        'goal_reached_time_s': goal_t,
-        'goal_tolerance_m': tol,
-        'final_true_distance_to_goal_m': final_dist,
-        'first_detection_time_s': first_detection_t,
-        'detections': len(detection_onsets),
-        'false_detections_on_normal_ground': sum(1 for d in detection_onsets if not d['on_rough_ground']),
-        'detection_onsets': detection_onsets,
-        'time_in_rough_s': round(time_in_rough, 6),
-        'max_depth_in_rough_m': max(0.0, max_depth),
-        'slam_position_rmse_m': math.sqrt(sq_pos / steps),
-        'slam_heading_rmse_rad': math.sqrt(sq_yaw / steps),
-        'landmarks_mapped': len(slam.landmarks),
-        'landmarks_true': len(sensor.landmarks),
-        'wall_time_s': wall,
-        'realtime_factor': codec.step_time_ns(k, dt) * 1e-9 / wall if wall > 0 else None,
-    }
+    summary = summarize(rows, sim=sim, goal=goal, tolerance_m=tol,
+                        scenario=sim_scenario.name if sim_scenario else 'params', seed=sim_v['seed'],
+                        mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall)
+    if not keep_rows:
+        rows = []
     return RunResult(summary, rows)
 
 

@@ -16,7 +16,8 @@ def yaw_to_quaternion(yaw_rad: float) -> tuple[float, float, float, float]:
 
 def quaternion_to_yaw(x: float, y: float, z: float, w: float) -> float:
     """Quaternion -> yaw about +z in (-pi, pi] (general formula, valid for planar poses)."""
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return math.pi if yaw == -math.pi else yaw
 
 
 def yaw_through_quaternion(yaw_rad: float) -> float:

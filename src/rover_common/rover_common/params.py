@@ -21,7 +21,7 @@ class ParamError(ValueError):
 @dataclass(frozen=True, kw_only=True)
 class ParamSpec:
     name: str
-    default: Any                # bool, int, float, str, list[float] or list[str]
+    default: Any                # bool, int, float, str or list[float]
     description: str
     source: str = 'ours'        # 'paper' (a value printed in the paper) or 'ours'
 

@@ -88,6 +88,31 @@ def _floats(value: Any, n: int, label: str) -> tuple[float, ...]:
 
 def scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
     """Build a Scenario from the ``scenario:`` mapping of a file."""
+    try:
+        return _scenario_from_mapping(data)
+    except ScenarioError:
+        raise
+    except (TypeError, ValueError, AttributeError) as exc:
+        raise ScenarioError(f'invalid scenario value: {exc}') from exc
+
+
+def _number(data: Mapping[str, Any], key: str, default: float) -> float:
+    value = data.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ScenarioError(f'{key} must be a number, got {value!r}')
+    return float(value)
+
+
+def _list(data: Mapping[str, Any], key: str, default: Any) -> Any:
+    value = data.get(key, default)
+    if value is None:
+        return []
+    if not isinstance(value, (list, tuple)):
+        raise ScenarioError(f'{key} must be a list, got {value!r}')
+    return value
+
+
+def _scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
     if not isinstance(data, Mapping):
         raise ScenarioError('scenario must be a mapping')
     known = {'name', 'seed', 'start', 'goal', 'duration_s', 'rough_regions', 'landmarks'}
@@ -96,17 +121,20 @@ def scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
         raise ScenarioError(f'unknown scenario keys: {sorted(unknown)}')
     try:
         regions = tuple(RegionSpec(**{k: float(v) for k, v in r.items()})
-                        for r in data.get('rough_regions', []) or [])
+                        for r in _list(data, 'rough_regions', []))
     except (TypeError, AttributeError, ValueError) as exc:
         raise ScenarioError(f'bad rough_regions entry: {exc}') from exc
-    landmarks = tuple(_floats(lm, 2, 'landmark') for lm in data.get('landmarks', []) or [])
-    start = data.get('start', [1.0, 3.0, 0.0])
+    landmarks = tuple(_floats(lm, 2, 'landmark') for lm in _list(data, 'landmarks', []))
+    start = list(_list(data, 'start', [1.0, 3.0, 0.0]))
     if len(start) == 2:
         start = [*start, 0.0]
-    return Scenario(name=str(data.get('name', 'unnamed')), seed=data.get('seed', 0),
+    seed = data.get('seed', 0)
+    if isinstance(seed, bool) or not isinstance(seed, int):
+        raise ScenarioError(f'seed must be an integer, got {seed!r}')
+    return Scenario(name=str(data.get('name', 'unnamed')), seed=seed,
                     start=_floats(start, 3, 'start'),  # type: ignore[arg-type]
-                    goal=_floats(data.get('goal', [7.0, 4.0]), 2, 'goal'),  # type: ignore[arg-type]
-                    duration_s=float(data.get('duration_s', 400.0)),
+                    goal=_floats(_list(data, 'goal', [7.0, 4.0]), 2, 'goal'),  # type: ignore[arg-type]
+                    duration_s=_number(data, 'duration_s', 400.0),
                     rough_regions=regions, landmarks=landmarks)  # type: ignore[arg-type]
 
 

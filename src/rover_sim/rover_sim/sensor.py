@@ -60,7 +60,10 @@ def range_bearing(x_m: float, y_m: float, psi_rad: float,
 
 def validate_landmarks(landmarks_xy: Sequence[Sequence[float]]) -> np.ndarray:
     """Landmark map as an (n, 2) float array; raises SensorError on bad shape/values."""
-    arr = np.asarray(landmarks_xy, dtype=float)
+    try:
+        arr = np.asarray(landmarks_xy, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise SensorError(f'landmarks must be a list of [x, y] pairs: {exc}') from exc
     if arr.size == 0:
         raise SensorError('landmark map is empty: the sensor needs at least one landmark')
     if arr.ndim != 2 or arr.shape[1] != 2:

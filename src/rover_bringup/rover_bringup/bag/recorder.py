@@ -1,0 +1,356 @@
+"""rclpy recorder: serialized subscriptions streamed into a :class:`BagWriter`.
+
+Like ``ros2 bag record`` (Jazzy):
+
+* subscriptions are ``raw=True``: the CDR bytes go to the file untouched;
+* log time = ``received_timestamp`` of the rmw message info (node clock when
+  ``use_sim_time`` is true), publish time = ``source_timestamp``;
+* subscription QoS adapts to the publishers' offers (reliable / transient_local only if
+  every publisher offers it); ``offered_qos_profiles`` = the publishers' QoS, and
+  ``topic_type_hash`` = the publishers' ``TopicEndpointInfo.topic_type_hash`` when they
+  agree, else the hash from the installed type-description JSON;
+* topics are given explicitly (``name`` or ``name:pkg/msg/Type``) and/or discovered
+  from the graph every ``discovery_period_s`` (``all_topics``).
+
+In-process use (the node is spun by the caller's executor, or by the recorder's own
+thread)::
+
+    rec = Recorder.create('bags/run.mcap', ['/odom', '/cmd_vel'], context=ctx)
+    rec.spin_in_background()
+    ...
+    counts = rec.counts()
+    rec.close()
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Mapping, Union
+
+import rclpy
+from rclpy.context import Context
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
+                       ReliabilityPolicy)
+from rclpy.subscription import Subscription
+from rclpy.topic_endpoint_info import TopicEndpointInfo
+
+from .qos import QosProfile
+from .reader import BagError, get_message_class
+from .schema import SchemaError, normalize_type_name
+from .writer import BagWriter, TopicInfo, WriterError, WriterOptions
+
+__all__ = [
+    'Recorder',
+    'RecorderError',
+    'RecorderOptions',
+    'TopicSpec',
+    'profile_from_rclpy',
+]
+
+TopicSpec = Union[Mapping[str, Union[str, type, None]], Iterable[str]]
+
+
+class RecorderError(Exception):
+    """The recorder cannot be configured or started."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class RecorderOptions:
+    all_topics: bool = False
+    include_hidden: bool = False
+    exclude: tuple[str, ...] = ()
+    discovery_period_s: float = 0.25
+    qos_depth: int = 100
+    writer: WriterOptions = field(default_factory=WriterOptions)
+
+    def __post_init__(self) -> None:
+        if self.discovery_period_s <= 0:
+            raise RecorderError(f'discovery_period_s must be > 0, got {self.discovery_period_s}')
+        if self.qos_depth <= 0:
+            raise RecorderError(f'qos_depth must be > 0, got {self.qos_depth}')
+
+
+def profile_from_rclpy(qos: QoSProfile) -> QosProfile:
+    return QosProfile(
+        history=HistoryPolicy(qos.history).name.lower(),
+        depth=int(qos.depth),
+        reliability=ReliabilityPolicy(qos.reliability).name.lower(),
+        durability=DurabilityPolicy(qos.durability).name.lower(),
+        deadline_ns=qos.deadline.nanoseconds,
+        lifespan_ns=qos.lifespan.nanoseconds,
+        liveliness=LivelinessPolicy(qos.liveliness).name.lower(),
+        liveliness_lease_duration_ns=qos.liveliness_lease_duration.nanoseconds,
+        avoid_ros_namespace_conventions=bool(qos.avoid_ros_namespace_conventions),
+    )
+
+
+def _type_name_of(value: str | type | None) -> str | None:
+    if value is None:
+        return None
+    if isinstance(value, str):
+        return normalize_type_name(value)
+    module = value.__module__.split('.')  # e.g. geometry_msgs.msg._pose_stamped
+    return f'{module[0]}/{module[1]}/{value.__name__}'
+
+
+def _parse_topics(topics: TopicSpec) -> dict[str, str | None]:
+    out: dict[str, str | None] = {}
+    try:
+        if isinstance(topics, Mapping):
+            for name, value in topics.items():
+                out[name] = _type_name_of(value)
+        else:
+            for spec in topics:
+                name, sep, type_name = spec.partition(':')
+                out[name] = normalize_type_name(type_name) if sep else None
+    except SchemaError as exc:
+        raise RecorderError(str(exc)) from exc
+    for name in out:
+        if not name.startswith('/'):
+            raise RecorderError(f'topic {name!r} must be an absolute name (start with "/")')
+    return out
+
+
+def _is_hidden(name: str) -> bool:
+    return any(part.startswith('_') for part in name.split('/') if part)
+
+
+class Recorder:
+    """Record topics of ``node``'s graph into one ``.mcap`` file."""
+
+    def __init__(self, node: Node, path: str | os.PathLike[str], topics: TopicSpec = (), *,
+                 options: RecorderOptions = RecorderOptions(),
+                 _own_node: bool = False) -> None:
+        self.node = node
+        self._options = options
+        self._wanted = _parse_topics(topics)
+        if not self._wanted and not options.all_topics:
+            raise RecorderError('nothing to record: give topics or all_topics=True')
+        self._own_node = _own_node
+        self._lock = threading.Lock()
+        self._closed = False
+        self._subs: dict[str, Subscription] = {}
+        self._types: dict[str, str] = {}
+        self._skipped: set[str] = set()
+        self._counts: dict[str, int] = {}
+        self._thread: threading.Thread | None = None
+        self._executor: SingleThreadedExecutor | None = None
+        self._stop = threading.Event()
+        try:
+            self._writer = BagWriter(path, options=options.writer)
+        except WriterError as exc:
+            raise RecorderError(str(exc)) from exc
+        self.path = self._writer.path
+        try:
+            self._use_sim_time = bool(node.get_parameter('use_sim_time').value)
+            for name, type_name in self._wanted.items():
+                if type_name is not None:
+                    self._subscribe(name, type_name)
+            self._discover()
+            self._timer = node.create_timer(options.discovery_period_s, self._on_timer)
+        except BaseException:
+            self._writer.close()
+            for sub in self._subs.values():
+                node.destroy_subscription(sub)
+            raise
+
+    @classmethod
+    def create(cls, path: str | os.PathLike[str], topics: TopicSpec = (), *,
+               context: Context | None = None, node_name: str = 'rover_recorder',
+               options: RecorderOptions = RecorderOptions()) -> Recorder:
+        """Make a recorder with its own node (destroyed by :meth:`close`)."""
+        node = rclpy.create_node(node_name, context=context)
+        try:
+            return cls(node, path, topics, options=options, _own_node=True)
+        except BaseException:
+            node.destroy_node()
+            raise
+
+    # -- public ---------------------------------------------------------------------
+    def counts(self) -> dict[str, int]:
+        """Messages written per subscribed topic."""
+        with self._lock:
+            return dict(self._counts)
+
+    def topics(self) -> dict[str, str]:
+        """Subscribed topic -> type."""
+        with self._lock:
+            return dict(self._types)
+
+    def spin_in_background(self) -> None:
+        """Spin the recorder's node in a daemon thread with its own executor."""
+        if self._thread is not None:
+            return
+        self._executor = SingleThreadedExecutor(context=self.node.context)
+        self._executor.add_node(self.node)
+        executor = self._executor
+
+        def run() -> None:
+            try:
+                while not self._stop.is_set() and self.node.context.ok():
+                    executor.spin_once(timeout_sec=0.05)
+            except (ExternalShutdownException, KeyboardInterrupt):
+                pass
+
+        self._thread = threading.Thread(target=run, name='rover_recorder', daemon=True)
+        self._thread.start()
+
+    def close(self) -> None:
+        """Stop recording and finalise the file (summary + rosbag2 metadata); idempotent."""
+        with self._lock:
+            if self._closed:
+                return
+            self._closed = True
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=5.0)
+        try:
+            for name, type_name in self.topics().items():
+                if not self._writer.has_topic(name):
+                    self._register(name, type_name)
+        except (RecorderError, WriterError):
+            pass
+        try:
+            self._writer.close()
+        finally:
+            self._teardown()
+
+    def __enter__(self) -> Recorder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # -- internals ------------------------------------------------------------------
+    def _teardown(self) -> None:
+        if self._executor is not None:
+            try:
+                self._executor.remove_node(self.node)
+                self._executor.shutdown(timeout_sec=1.0)
+            except Exception:  # context may already be shut down by a signal
+                pass
+        for sub in list(self._subs.values()):
+            try:
+                self.node.destroy_subscription(sub)
+            except Exception:
+                pass
+        try:
+            self.node.destroy_timer(self._timer)
+        except Exception:
+            pass
+        if self._own_node:
+            try:
+                executor = self.node.executor
+                if executor is not None:
+                    executor.remove_node(self.node)
+                self.node.destroy_node()
+            except Exception:
+                pass
+
+    def _on_timer(self) -> None:
+        if self._closed:
+            return
+        self._discover()
+        try:
+            self._writer.flush_if_due()
+        except WriterError as exc:
+            self.node.get_logger().error(str(exc))
+
+    def _discover(self) -> None:
+        for name, types in self.node.get_topic_names_and_types():
+            if name in self._subs or name in self._skipped:
+                continue
+            if name in self._wanted:
+                expected = self._wanted[name]
+            elif self._options.all_topics:
+                if name in self._options.exclude or (
+                        _is_hidden(name) and not self._options.include_hidden):
+                    continue
+                expected = None
+            else:
+                continue
+            if len(types) != 1:
+                self._skip(name, f'it has several types {types}')
+                continue
+            type_name = normalize_type_name(types[0])
+            if expected is not None and expected != type_name:
+                self._skip(name, f'its type is {type_name}, not {expected}')
+                continue
+            self._subscribe(name, type_name)
+
+    def _skip(self, name: str, why: str) -> None:
+        self._skipped.add(name)
+        self.node.get_logger().warning(f'not recording {name}: {why}')
+
+    def _publishers(self, name: str) -> list[TopicEndpointInfo]:
+        try:
+            return list(self.node.get_publishers_info_by_topic(name))
+        except Exception:  # context shut down
+            return []
+
+    def _subscribe(self, name: str, type_name: str) -> None:
+        try:
+            msg_type = get_message_class(type_name)
+        except BagError as exc:
+            self._skip(name, str(exc))
+            return
+        endpoints = self._publishers(name)
+        qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=self._options.qos_depth)
+        if endpoints and not all(e.qos_profile.reliability == ReliabilityPolicy.RELIABLE
+                                 for e in endpoints):
+            qos.reliability = ReliabilityPolicy.BEST_EFFORT
+        if endpoints and all(e.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL
+                             for e in endpoints):
+            qos.durability = DurabilityPolicy.TRANSIENT_LOCAL
+        with self._lock:
+            self._types[name] = type_name
+            self._counts[name] = 0
+        if endpoints:
+            try:
+                self._register(name, type_name, endpoints)
+            except WriterError as exc:
+                with self._lock:
+                    del self._types[name], self._counts[name]
+                self._skip(name, str(exc))
+                return
+
+        def callback(data: bytes, info: Mapping[str, Any]) -> None:
+            self._on_message(name, type_name, data, info)
+
+        self._subs[name] = self.node.create_subscription(msg_type, name, callback, qos, raw=True)
+        self.node.get_logger().info(f'recording {name} [{type_name}]')
+
+    def _register(self, name: str, type_name: str,
+                  endpoints: list[TopicEndpointInfo] | None = None) -> None:
+        if endpoints is None:
+            endpoints = self._publishers(name)
+        hashes = {str(e.topic_type_hash) for e in endpoints} - {'INVALID'}
+        self._writer.add_topic(TopicInfo(
+            name=name, type=type_name,
+            offered_qos_profiles=tuple(profile_from_rclpy(e.qos_profile) for e in endpoints),
+            type_description_hash=hashes.pop() if len(hashes) == 1 else ''))
+
+    def _on_message(self, name: str, type_name: str, data: bytes,
+                    info: Mapping[str, Any]) -> None:
+        if self._closed:
+            return
+        if self._use_sim_time:
+            log_time = self.node.get_clock().now().nanoseconds
+        else:
+            log_time = int(info.get('received_timestamp') or 0) or time.time_ns()
+        publish_time = int(info.get('source_timestamp') or 0) or log_time
+        try:
+            if not self._writer.has_topic(name):
+                self._register(name, type_name)
+            self._writer.write(name, data, log_time_ns=log_time, publish_time_ns=publish_time)
+        except WriterError as exc:
+            if not self._closed:
+                self.node.get_logger().error(f'dropping a message on {name}: {exc}')
+            return
+        with self._lock:
+            self._counts[name] = self._counts.get(name, 0) + 1

@@ -1,0 +1,348 @@
+"""Streaming rosbag2-compatible MCAP writer (pure: no rclpy).
+
+Layout matches what ``rosbag2_storage_mcap`` (Jazzy) writes:
+
+* header profile ``ros2``;
+* one schema per message type, named ``pkg/msg/Type``, encoding ``ros2msg``, data =
+  full definition text (:func:`rover_bringup.bag.schema.message_definition`);
+* one channel per topic, message encoding ``cdr``, metadata ``offered_qos_profiles``
+  (YAML string, see :mod:`rover_bringup.bag.qos`) and ``topic_type_hash`` (``RIHS01_...``);
+* messages: log time = receive time, publish time = the sender's source timestamp
+  (both ns, as the caller gives them);
+* zstd-compressed chunks with message indexes; summary with schemas, channels,
+  statistics, chunk and metadata indexes;
+* on close, a metadata record ``rosbag2`` with key ``serialized_metadata`` holding the
+  bag-info YAML (metadata version 9) -- written just before the summary, as rosbag2's
+  ``update_metadata`` does on close.
+
+Memory is bounded by one chunk. Each completed chunk is handed to the OS at once
+(unbuffered sink), and :meth:`BagWriter.flush_if_due` closes the open chunk after
+``flush_interval_s``, so a SIGKILL loses at most the open chunk.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import threading
+import time
+from dataclasses import dataclass, field
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import yaml
+from mcap.writer import CompressionType, Writer
+
+from .qos import QosProfile, qos_profiles_to_yaml
+from .schema import SCHEMA_ENCODING, SchemaError, message_definition, normalize_type_name, type_hash
+
+__all__ = [
+    'BagWriter',
+    'LIBRARY',
+    'MESSAGE_ENCODING',
+    'METADATA_NAME',
+    'PROFILE',
+    'TopicInfo',
+    'WriterError',
+    'WriterOptions',
+]
+
+PROFILE = 'ros2'
+MESSAGE_ENCODING = 'cdr'
+METADATA_NAME = 'rosbag2'
+METADATA_KEY = 'serialized_metadata'
+METADATA_VERSION = 9
+
+
+def _pkg_version(name: str) -> str:
+    try:
+        return version(name)
+    except PackageNotFoundError:
+        return '0.0.0'
+
+
+LIBRARY = f'rover_bringup.bag {_pkg_version("rover_bringup")}; mcap-python {_pkg_version("mcap")}'
+
+
+class WriterError(Exception):
+    """The bag cannot be created or written."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class WriterOptions:
+    """Chunking/compression; defaults keep little data at risk if the process is killed."""
+
+    chunk_size: int = 256 * 1024
+    compression: str = 'zstd'  # 'zstd' | 'none'
+    flush_interval_s: float | None = 1.0
+    overwrite: bool = False
+    ros_distro: str = field(default_factory=lambda: os.environ.get('ROS_DISTRO', 'jazzy'))
+
+    def __post_init__(self) -> None:
+        if self.chunk_size <= 0:
+            raise WriterError(f'chunk_size must be > 0, got {self.chunk_size}')
+        if self.compression not in ('zstd', 'none'):
+            raise WriterError(f"compression must be 'zstd' or 'none', got {self.compression!r}")
+        if self.flush_interval_s is not None and self.flush_interval_s <= 0:
+            raise WriterError(f'flush_interval_s must be > 0 or None, got {self.flush_interval_s}')
+
+
+@dataclass(frozen=True, kw_only=True)
+class TopicInfo:
+    """rosbag2 ``TopicMetadata``."""
+
+    name: str
+    type: str
+    serialization_format: str = MESSAGE_ENCODING
+    offered_qos_profiles: tuple[QosProfile, ...] = ()
+    type_description_hash: str = ''
+
+
+class _Sink:
+    """Unbuffered file sink: every ``write`` reaches the kernel before returning."""
+
+    def __init__(self, path: Path, overwrite: bool) -> None:
+        self._file = io.FileIO(path, 'w' if overwrite else 'x')
+        self._pos = 0
+
+    def write(self, data: bytes | bytearray | memoryview) -> int:
+        view = memoryview(data)
+        while view:
+            written = self._file.write(view)
+            if written is None:  # pragma: no cover - only for non-blocking files
+                continue
+            view = view[written:]
+            self._pos += written
+        return len(data)
+
+    def tell(self) -> int:
+        return self._pos
+
+    def flush(self) -> None:
+        pass
+
+    def close(self) -> None:
+        self._file.close()
+
+
+@dataclass
+class _Topic:
+    info: TopicInfo
+    channel_id: int
+    count: int = 0
+
+
+class BagWriter:
+    """Write one rosbag2-style ``.mcap`` file. Thread-safe; usable as a context manager."""
+
+    def __init__(self, path: str | os.PathLike[str], *,
+                 options: WriterOptions = WriterOptions(),
+                 custom_data: Mapping[str, str] | None = None) -> None:
+        self.path = Path(path)
+        self._options = options
+        self._custom_data = dict(custom_data or {})
+        self._lock = threading.Lock()
+        self._topics: dict[str, _Topic] = {}
+        self._schemas: dict[str, int] = {}
+        self._start_ns: int | None = None
+        self._end_ns = 0
+        self._message_count = 0
+        self._open_chunk_since: float | None = None
+        self._closed = False
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._sink = _Sink(self.path, options.overwrite)
+        except FileExistsError as exc:
+            raise WriterError(f'{self.path} already exists (pass overwrite=True to replace it)') from exc
+        except OSError as exc:
+            raise WriterError(f'cannot create {self.path}: {exc.strerror or exc}') from exc
+        self._mcap = Writer(
+            self._sink,
+            chunk_size=options.chunk_size,
+            compression=(CompressionType.ZSTD if options.compression == 'zstd'
+                         else CompressionType.NONE),
+        )
+        self._mcap.start(profile=PROFILE, library=LIBRARY)
+
+    # -- topics ---------------------------------------------------------------------
+    def add_topic(self, info: TopicInfo) -> int:
+        """Register a topic (idempotent by name); returns its channel id."""
+        with self._lock:
+            self._check_open()
+            existing = self._topics.get(info.name)
+            if existing is not None:
+                if normalize_type_name(existing.info.type) != normalize_type_name(info.type):
+                    raise WriterError(
+                        f'topic {info.name!r} already registered with type '
+                        f'{existing.info.type!r}, not {info.type!r}')
+                return existing.channel_id
+            try:
+                type_name = normalize_type_name(info.type)
+                schema_id = self._schemas.get(type_name)
+                if schema_id is None:
+                    text = message_definition(type_name)
+                    schema_id = self._mcap.register_schema(
+                        name=type_name, encoding=SCHEMA_ENCODING, data=text.encode('utf-8'))
+                    self._schemas[type_name] = schema_id
+                hash_ = info.type_description_hash or type_hash(type_name)
+            except SchemaError as exc:
+                raise WriterError(f'cannot record topic {info.name!r}: {exc}') from exc
+            info = TopicInfo(name=info.name, type=type_name,
+                             serialization_format=info.serialization_format,
+                             offered_qos_profiles=tuple(info.offered_qos_profiles),
+                             type_description_hash=hash_)
+            channel_id = self._mcap.register_channel(
+                topic=info.name,
+                message_encoding=info.serialization_format,
+                schema_id=schema_id,
+                metadata={
+                    'offered_qos_profiles': qos_profiles_to_yaml(info.offered_qos_profiles),
+                    'topic_type_hash': hash_,
+                },
+            )
+            self._topics[info.name] = _Topic(info=info, channel_id=channel_id)
+            return channel_id
+
+    def has_topic(self, name: str) -> bool:
+        with self._lock:
+            return name in self._topics
+
+    # -- messages -------------------------------------------------------------------
+    def write(self, topic: str, data: bytes, *, log_time_ns: int,
+              publish_time_ns: int | None = None) -> None:
+        """Append one serialized (CDR) message of a registered topic."""
+        with self._lock:
+            self._check_open()
+            entry = self._topics.get(topic)
+            if entry is None:
+                raise WriterError(f'topic {topic!r} was not registered with add_topic()')
+            if log_time_ns < 0:
+                raise WriterError(f'negative log time {log_time_ns} on {topic!r}')
+            try:
+                self._mcap.add_message(
+                    channel_id=entry.channel_id, log_time=log_time_ns, data=bytes(data),
+                    publish_time=log_time_ns if publish_time_ns is None else publish_time_ns)
+            except OSError as exc:
+                raise WriterError(f'cannot write to {self.path}: {exc.strerror or exc}') from exc
+            entry.count += 1
+            self._message_count += 1
+            self._start_ns = log_time_ns if self._start_ns is None else min(self._start_ns, log_time_ns)
+            self._end_ns = max(self._end_ns, log_time_ns)
+            if self._open_chunk_since is None:
+                self._open_chunk_since = time.monotonic()
+            self._flush_if_due_locked()
+
+    def flush(self) -> None:
+        """Close the open chunk and hand it to the OS."""
+        with self._lock:
+            if not self._closed:
+                self._flush_locked()
+
+    def flush_if_due(self) -> None:
+        """Call periodically: flushes when the open chunk is older than ``flush_interval_s``."""
+        with self._lock:
+            if not self._closed:
+                self._flush_if_due_locked()
+
+    def _flush_if_due_locked(self) -> None:
+        interval = self._options.flush_interval_s
+        since = self._open_chunk_since
+        if interval is not None and since is not None and time.monotonic() - since >= interval:
+            self._flush_locked()
+
+    def _flush_locked(self) -> None:
+        try:
+            self._mcap.flush()
+        except OSError as exc:
+            raise WriterError(f'cannot write to {self.path}: {exc.strerror or exc}') from exc
+        self._open_chunk_since = None
+
+    # -- info -----------------------------------------------------------------------
+    def counts(self) -> dict[str, int]:
+        with self._lock:
+            return {name: t.count for name, t in self._topics.items()}
+
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
+    def bag_metadata(self) -> dict[str, Any]:
+        """rosbag2 ``BagMetadata`` (version 9) as a YAML-ready dict."""
+        with self._lock:
+            return self._bag_metadata_locked()
+
+    def _bag_metadata_locked(self) -> dict[str, Any]:
+        start = self._start_ns or 0
+        duration = self._end_ns - start if self._message_count else 0
+        topics: list[dict[str, Any]] = [
+            {
+                'topic_metadata': {
+                    'name': t.info.name,
+                    'type': t.info.type,
+                    'serialization_format': t.info.serialization_format,
+                    'offered_qos_profiles': [p.to_dict() for p in t.info.offered_qos_profiles],
+                    'type_description_hash': t.info.type_description_hash,
+                },
+                'message_count': t.count,
+            }
+            for t in self._topics.values()
+        ]
+        return {
+            'version': METADATA_VERSION,
+            'storage_identifier': 'mcap',
+            'duration': {'nanoseconds': duration},
+            'starting_time': {'nanoseconds_since_epoch': start},
+            'message_count': self._message_count,
+            'topics_with_message_count': topics,
+            'compression_format': '',
+            'compression_mode': '',
+            'relative_file_paths': [self.path.name],
+            'files': [{
+                'path': self.path.name,
+                'starting_time': {'nanoseconds_since_epoch': start},
+                'duration': {'nanoseconds': duration},
+                'message_count': self._message_count,
+            }],
+            'custom_data': dict(self._custom_data),
+            'ros_distro': self._options.ros_distro,
+        }
+
+    # -- lifecycle ------------------------------------------------------------------
+    def close(self) -> None:
+        """Write the ``rosbag2`` metadata record and the summary; idempotent."""
+        with self._lock:
+            if self._closed:
+                return
+            self._closed = True
+            try:
+                self._mcap.flush()
+                serialized = yaml.safe_dump(self._bag_metadata_locked(), sort_keys=False,
+                                            default_flow_style=False)
+                self._mcap.add_metadata(METADATA_NAME, {METADATA_KEY: serialized})
+                self._mcap.finish()
+            except OSError as exc:
+                raise WriterError(f'cannot finalise {self.path}: {exc.strerror or exc}') from exc
+            finally:
+                self._sink.close()
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise WriterError(f'{self.path} is already closed')
+
+    def __enter__(self) -> BagWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def write_messages(path: str | os.PathLike[str], topics: Sequence[TopicInfo],
+                   messages: Sequence[tuple[str, int, bytes]], *,
+                   options: WriterOptions = WriterOptions()) -> None:
+    """Convenience for tests/tools: write ``(topic, log_time_ns, data)`` tuples in one go."""
+    with BagWriter(path, options=options) as writer:
+        for info in topics:
+            writer.add_topic(info)
+        for topic, log_time_ns, data in messages:
+            writer.write(topic, data, log_time_ns=log_time_ns)

@@ -1,0 +1,384 @@
+"""Launcher: the whole rover graph in one process (one executor) or as one process per node.
+
+    python -m rover_bringup.launcher [--processes one|many] [--clock lockstep|realtime]
+        [--params P] [--scenario S] [--set node.param=value ...] [--record bags/run.mcap]
+        [--json out.json] [--trajectory out.csv] [--wall-timeout 900]
+
+The launcher adds a monitor node that matches every step's messages by exact stamp into the
+same trajectory rows the headless runner produces, prints progress, and ends the run on
+goal (plus the same 2 s settle as the headless runner), on the scenario's duration, on the
+wall timeout, or on Ctrl-C. Child processes get SIGINT, then SIGTERM, then SIGKILL, a few
+seconds apart; none is left behind. The summary (and JSON) is the headless runner's.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import rclpy
+from geometry_msgs.msg import (AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped,
+                               Vector3Stamped, WrenchStamped)
+from rclpy.context import Context
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default_config_path, format_summary,
+                                    make_row, parse_overrides, resolve_all, summarize, write_trajectory)
+from rover_common import codec
+from rover_common.params import ParamError, resolve
+from rover_common.ros import STEP_QOS, make_executor
+from rover_common.scenario import ScenarioError
+from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
+
+NODE_MODULES = {
+    'simulator': 'rover_sim.simulator_node',
+    'range_bearing_sensor': 'rover_sim.sensor_node',
+    'dac_observer': 'rover_observer.observer_node',
+    'ekf_slam': 'rover_slam.slam_node',
+    'potential_guidance': 'rover_guidance.guidance_node',
+    'di_controller': 'rover_control.controller_node',
+}
+MONITOR_TOPICS = {
+    'truth': ('/rover/ground_truth', PoseStamped),
+    'truth_twist': ('/rover/ground_truth_twist', TwistStamped),
+    'pose': ('/slam/pose', PoseWithCovarianceStamped),
+    'landmarks': ('/slam/landmarks', PoseArray),
+    'disturbance': ('/observer/disturbance', AccelStamped),
+    'rough_terrain': ('/observer/rough_terrain', Vector3Stamped),
+    'setpoint': ('/guidance/setpoint', PoseStamped),
+    'velocity': ('/guidance/velocity', TwistStamped),
+    'thrust': ('/control/thrust', WrenchStamped),
+}
+
+
+class TruthState:
+    """Duck-typed state for make_row."""
+
+    def __init__(self, x: float, y: float, psi: float, v: float, w: float) -> None:
+        self.x_m, self.y_m, self.psi_rad, self.v_mps, self.omega_radps = x, y, psi, v, w
+
+
+def _yaw(q: Any) -> float:
+    return codec.quaternion_to_yaw(q.x, q.y, q.z, q.w)
+
+
+class MonitorNode(Node):
+    """Assembles per-step rows from the graph's topics; decides when the run is over."""
+
+    def __init__(self, *, context: Context, last_step_ns: int, step_ns: int, goal: tuple[float, float],
+                 progress_every_s: float = 20.0, quiet: bool = False) -> None:
+        super().__init__('graph_monitor', context=context)
+        # A passive observer cannot rely on causality (messages of step k+1 may arrive before
+        # the last one of step k across processes), so steps are assembled in stamp order and
+        # none is dropped while it is incomplete.
+        self.step_ns = step_ns
+        self.pending: dict[int, dict[str, Any]] = {}
+        self.next_ns = 0
+        self.lost_steps = 0
+        self.rows: list[dict[str, float]] = []
+        self.goal = goal
+        self.last_step_ns = last_step_ns
+        self.goal_t: float | None = None
+        self.done_reason: str | None = None
+        self.detections = 0
+        self._was_detected = False
+        self.progress_every_s = progress_every_s
+        self._next_progress = 0.0
+        self.quiet = quiet
+        self.wall0 = time.monotonic()
+        self.counts: dict[str, int] = {t: 0 for t, _ in MONITOR_TOPICS.values()}
+        for key, (topic, typ) in MONITOR_TOPICS.items():
+            self.create_subscription(typ, topic, self._make_cb(key, topic), STEP_QOS)
+
+    def _make_cb(self, key: str, topic: str) -> Any:
+        def cb(msg: Any) -> None:
+            self.counts[topic] += 1
+            t_ns = codec.stamp_to_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
+            if t_ns < self.next_ns:
+                return  # a step already assembled (duplicate or replayed history)
+            self.pending.setdefault(t_ns, {})[key] = msg
+            while len(self.pending.get(self.next_ns, ())) == len(MONITOR_TOPICS) or self._skip_stuck():
+                group = self.pending.pop(self.next_ns, None)
+                if group is not None:
+                    self._row(self.next_ns, group)
+                self.next_ns += self.step_ns
+        return cb
+
+    def _skip_stuck(self) -> bool:
+        """Give up on an incomplete step once 500 later steps are complete (it was lost)."""
+        complete = sum(1 for g in self.pending.values() if len(g) == len(MONITOR_TOPICS))
+        if self.next_ns in self.pending and complete >= 500:
+            self.lost_steps += 1
+            self.pending.pop(self.next_ns)
+            return True
+        return False
+
+    def _row(self, t_ns: int, g: Mapping[str, Any]) -> None:
+        if self.done_reason is not None:
+            return
+        t = t_ns * 1e-9
+        tp, tw = g['truth'].pose, g['truth_twist'].twist
+        p = g['pose'].pose.pose
+        sp = g['setpoint'].pose
+        v = g['velocity'].twist.linear
+        u_c, m_c = codec.wrench_to_thrust(g['thrust'].wrench.force.x, g['thrust'].wrench.torque.z)
+        detected = g['rough_terrain'].vector.x == 1.0
+        self.rows.append(make_row(
+            t=t, state=TruthState(tp.position.x, tp.position.y, _yaw(tp.orientation), tw.linear.x, tw.angular.z),
+            est=(p.position.x, p.position.y, _yaw(p.orientation)),
+            z_t1_hat=g['disturbance'].accel.linear.x, z_r1_hat=g['disturbance'].accel.angular.z,
+            detected=detected, setpoint=(sp.position.x, sp.position.y, _yaw(sp.orientation)),
+            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['landmarks'].poses)))
+        if detected and not self._was_detected:
+            self.detections += 1
+        self._was_detected = detected
+        if self.goal_t is None and v.x == 0.0 and v.y == 0.0:
+            self.goal_t = t
+        if not self.quiet and t >= self._next_progress:
+            self._next_progress = t + self.progress_every_s
+            dist = math.hypot(tp.position.x - self.goal[0], tp.position.y - self.goal[1])
+            wall = time.monotonic() - self.wall0
+            print(f'[launch] sim t={t:7.2f} s  distance to goal {dist:5.2f} m  detections {self.detections}'
+                  f'  ({t / wall if wall > 0 else 0:.0f}x real time)', flush=True)
+        if self.goal_t is not None and t - self.goal_t >= GOAL_SETTLE_S:
+            self.done_reason = 'goal'
+        elif t_ns >= self.last_step_ns:
+            self.done_reason = 'duration'
+
+
+def _typed_overrides(values: Mapping[str, Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
+    return {n: dict(v) for n, v in values.items()}
+
+
+def _format_ros_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return 'true' if v else 'false'
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, (list, tuple)):
+        return '[' + ', '.join(_format_ros_value(x) for x in v) + ']'
+    return str(v)
+
+
+@dataclass
+class LaunchConfig:
+    params: str
+    scenario: str | None
+    processes: str = 'one'
+    clock: str = 'lockstep'
+    overrides: dict[str, dict[str, Any]] = field(default_factory=dict)
+    record: str | None = None
+    wall_timeout_s: float = 900.0
+    quiet: bool = False
+    executor: str = 'events'
+
+
+def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
+    """Typed per-node overrides: scenario file, clock mode, --set values (checked against specs)."""
+    out: dict[str, dict[str, Any]] = {}
+    for node, specs in NODE_SPECS.items():
+        over = dict(cfg.overrides.get(node, {}))
+        if cfg.scenario:
+            over['scenario_file'] = str(Path(cfg.scenario).resolve())
+        if node == 'simulator':
+            over['clock_mode'] = cfg.clock
+        typed = resolve(specs, over)
+        out[node] = {k: typed[k] for k in over}
+    return out
+
+
+class GraphRun:
+    """Starts the graph, spins until done, stops everything."""
+
+    def __init__(self, cfg: LaunchConfig) -> None:
+        self.cfg = cfg
+        unknown = set(cfg.overrides) - set(NODE_SPECS)
+        if unknown:
+            raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
+        self.values = resolve_all(cfg.params, cfg.scenario, cfg.overrides)
+        sim_v, self.scenario = sim_apply_scenario(self.values['simulator'])
+        self.sim_core = build_sim(sim_v)
+        self.sim_values = sim_v
+        self.overrides = node_overrides(cfg)
+        self.context = Context()
+        self.nodes: list[Node] = []
+        self.children: list[subprocess.Popen[bytes]] = []
+        self.recorder: Any = None
+        self.interrupted = False
+
+    # -- start --------------------------------------------------------------------------
+    def start(self) -> None:
+        rclpy.init(context=self.context, args=['--ros-args', '--params-file', str(self.cfg.params)])
+        g = self.values['potential_guidance']
+        from rover_guidance.settings import apply_scenario as g_apply
+        goal = tuple(g_apply(g)['goal'])
+        dt = self.sim_core.dt_s
+        last_step_ns = codec.step_time_ns(int(math.floor(self.sim_values['duration_s'] / dt + 1e-9)), dt)
+        self.monitor = MonitorNode(context=self.context, last_step_ns=last_step_ns,
+                                   step_ns=codec.step_time_ns(1, dt),
+                                   goal=goal, quiet=self.cfg.quiet)  # type: ignore[arg-type]
+        self.nodes.append(self.monitor)
+        if self.cfg.record:
+            from rover_bringup.recording import start_recorder
+            self.recorder = start_recorder(context=self.context, path=self.cfg.record)
+            self.nodes.append(self.recorder.node)
+        if self.cfg.processes == 'one':
+            for name, module in NODE_MODULES.items():
+                mod = __import__(module, fromlist=['main'])
+                cls = next(v for k, v in vars(mod).items() if k.endswith('Node') and k != 'RoverNode'
+                           and isinstance(v, type) and getattr(v, '__module__', '') == module)
+                params = [Parameter(k, value=v) for k, v in self.overrides[name].items()]
+                self.nodes.append(cls(context=self.context, parameter_overrides=params))
+        else:
+            for name, module in NODE_MODULES.items():
+                cmd = [sys.executable, '-m', module, '--ros-args', '--params-file', str(self.cfg.params)]
+                for k, v in self.overrides[name].items():
+                    cmd += ['-p', f'{k}:={_format_ros_value(v)}']
+                self.children.append(subprocess.Popen(cmd, env=os.environ.copy(), start_new_session=True))
+        self.executor = make_executor(self.context) if self.cfg.executor == 'events' else \
+            __import__('rclpy.executors', fromlist=['SingleThreadedExecutor']).SingleThreadedExecutor(context=self.context)
+        for n in self.nodes:
+            self.executor.add_node(n)
+
+    # -- run ----------------------------------------------------------------------------
+    def spin(self) -> str:
+        deadline = time.monotonic() + self.cfg.wall_timeout_s
+        try:
+            while self.monitor.done_reason is None:
+                if time.monotonic() > deadline:
+                    self.monitor.done_reason = 'wall timeout'
+                    break
+                dead = [c for c in self.children if c.poll() is not None]
+                if dead:
+                    self.monitor.done_reason = f'a node process exited (code {dead[0].returncode})'
+                    break
+                self.executor.spin_once(timeout_sec=0.1)
+        except KeyboardInterrupt:
+            self.interrupted = True
+            self.monitor.done_reason = 'interrupted (Ctrl-C)'
+        return self.monitor.done_reason or 'unknown'
+
+    # -- stop ---------------------------------------------------------------------------
+    def stop(self) -> None:
+        stop_children(self.children)
+        if self.recorder is not None:
+            try:
+                self.recorder.close()
+            except Exception as exc:  # noqa: BLE001 - report, keep stopping
+                print(f'[launch] recorder close failed: {exc}', file=sys.stderr)
+        for n in self.nodes:
+            try:
+                n.destroy_node()
+            except Exception:  # noqa: BLE001
+                pass
+        try:
+            self.executor.shutdown(timeout_sec=1.0)
+        except Exception:  # noqa: BLE001
+            pass
+        rclpy.try_shutdown(context=self.context)
+
+    def summary(self, wall_s: float) -> dict[str, Any]:
+        g = self.values['potential_guidance']
+        from rover_guidance.settings import apply_scenario as g_apply, build_guidance
+        gv = g_apply(g)
+        guidance = build_guidance(gv)
+        from rover_sim.settings import build_sensor
+        sensor = build_sensor(sim_apply_scenario(self.values['range_bearing_sensor'])[0])
+        s = summarize(self.monitor.rows, sim=self.sim_core, goal=tuple(gv['goal']),  # type: ignore[arg-type]
+                      tolerance_m=guidance.config.goal_tolerance_m,
+                      scenario=self.scenario.name if self.scenario else 'params', seed=self.sim_values['seed'],
+                      mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall_s)
+        s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
+                      'end_reason': self.monitor.done_reason, 'steps_lost_by_monitor': self.monitor.lost_steps,
+                      'topic_counts_seen_by_monitor': self.monitor.counts}
+        if self.recorder is not None:
+            s['recording'] = self.recorder.report()
+        return s
+
+
+def stop_children(children: Sequence[subprocess.Popen[bytes]], grace_s: float = 3.0) -> None:
+    """SIGINT, then SIGTERM, then SIGKILL, ``grace_s`` apart; reap every child."""
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+        alive = [c for c in children if c.poll() is None]
+        if not alive:
+            return
+        for c in alive:
+            try:
+                c.send_signal(sig)
+            except ProcessLookupError:
+                pass
+        deadline = time.monotonic() + grace_s
+        for c in alive:
+            try:
+                c.wait(timeout=max(0.0, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                pass
+
+
+def launch(cfg: LaunchConfig) -> tuple[dict[str, Any], list[dict[str, float]]]:
+    run = GraphRun(cfg)
+    wall0 = time.monotonic()
+    old = signal.getsignal(signal.SIGTERM)
+
+    def on_sigterm(*_: Any) -> None:
+        raise KeyboardInterrupt  # stop like Ctrl-C: children and recorder are shut down
+
+    signal.signal(signal.SIGTERM, on_sigterm)
+    try:
+        run.start()
+        run.spin()
+    finally:
+        signal.signal(signal.SIGTERM, old)
+        run.stop()
+    wall = time.monotonic() - wall0
+    return run.summary(wall), run.monitor.rows
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog='launch_graph', description=__doc__.split('\n\n')[0])
+    ap.add_argument('--params', default=str(default_config_path('params.yaml')))
+    ap.add_argument('--scenario', default=str(default_config_path('scenario_paper.yaml')))
+    ap.add_argument('--processes', choices=('one', 'many'), default='one')
+    ap.add_argument('--clock', choices=('lockstep', 'realtime'), default='lockstep')
+    ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE')
+    ap.add_argument('--record', help='record every topic to this .mcap file')
+    ap.add_argument('--json', help='write the summary as JSON here')
+    ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
+    ap.add_argument('--wall-timeout', type=float, default=900.0, help='wall-clock limit of the run [s]')
+    ap.add_argument('--executor', choices=('events', 'single'), default='events')
+    ap.add_argument('--quiet', action='store_true')
+    args = ap.parse_args(argv)
+    try:
+        cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
+                           clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
+                           wall_timeout_s=args.wall_timeout, quiet=args.quiet, executor=args.executor)
+        summary, rows = launch(cfg)
+    except (ParamError, ScenarioError, RunError, ValueError) as exc:
+        print(f'launch_graph: error: {exc}', file=sys.stderr)
+        return 2
+    print(format_summary(summary))
+    print(f"  ended by: {summary['graph']['end_reason']}")
+    if 'recording' in summary:
+        rec = summary['recording']
+        print(f"  recorded to {rec.get('path')}: {rec.get('total_recorded')} messages")
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(summary, indent=2) + '\n')
+        print(f'summary written to {args.json}')
+    if args.trajectory:
+        write_trajectory(args.trajectory, rows)
+        print(f'trajectory written to {args.trajectory}')
+    return 130 if summary['graph']['end_reason'].startswith('interrupted') else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,170 @@
+"""rclpy support shared by the rover nodes: parameters from ParamSpecs, QoS, input checks, main().
+
+This is the only module of rover_common that imports rclpy; the cores never do.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+from typing import Any, Callable, Iterable, Mapping, Sequence
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from rover_common.codec import stamp_to_ns
+from rover_common.params import ParamError, ParamSpec, resolve
+
+# Every per-step topic: reliable, transient-local so that a subscriber that matches late
+# (multi-process discovery) still receives the step it is waiting for, and keep-last 1000
+# (90 s of simulated steps) so that a reader outside the lockstep chain (monitor, recorder)
+# can fall far behind without losing messages, with bounded memory.
+STEP_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                      history=HistoryPolicy.KEEP_LAST, depth=1000)
+CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE,
+                       history=HistoryPolicy.KEEP_LAST, depth=10)
+
+MAP_FRAME = 'map'
+BASE_FRAME = 'base_link'
+ABSURD = 1e6  # any |value| above this in a pose/twist/force is rejected as absurd
+
+
+class BadMessage(ValueError):
+    """An incoming message that must be dropped (with a reason)."""
+
+
+def finite_values(label: str, values: Iterable[float], *, limit: float = ABSURD) -> None:
+    for v in values:
+        if not math.isfinite(v):
+            raise BadMessage(f'{label} has a non-finite value ({v!r})')
+        if abs(v) > limit:
+            raise BadMessage(f'{label} has an absurd magnitude ({v!r} > {limit:g})')
+
+
+def header_ns(msg: Any, *, frame_id: str | None, label: str) -> int:
+    """Stamp in ns after checking the frame; raises BadMessage."""
+    h = msg.header
+    if frame_id is not None and h.frame_id != frame_id:
+        raise BadMessage(f"{label} has frame_id '{h.frame_id}', expected '{frame_id}'")
+    return stamp_to_ns(h.stamp.sec, h.stamp.nanosec)
+
+
+def _ros_value(v: Any) -> Any:
+    return list(v) if isinstance(v, (list, tuple)) else v
+
+
+class RoverNode(Node):
+    """A Node that declares ParamSpecs, validates every set, and rate-limits warnings.
+
+    Subclasses set ``SPECS`` and ``LIVE`` (names that may change while running), and
+    implement ``validate(values)`` (build a candidate core, raise on invalid values) and
+    ``apply_live(values)``.
+    """
+
+    SPECS: Sequence[ParamSpec] = ()
+    LIVE: frozenset[str] = frozenset()
+
+    def __init__(self, name: str, **kwargs: Any) -> None:
+        super().__init__(name, **kwargs)
+        self._warn_last: dict[str, float] = {}
+        self.dropped: dict[str, int] = {}
+        self.running = False
+        for spec in self.SPECS:
+            self.declare_parameter(spec.name, _ros_value(spec.default), ParameterDescriptor(
+                description=f'{spec.description} [{spec.source}]'))
+        self.values = self._read_values()
+        self.validate(self.values)  # raises at start-up: the node refuses to start
+        self.add_on_set_parameters_callback(self._on_set)
+
+    # -- parameters -------------------------------------------------------------------
+    def _read_values(self, changes: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        raw = {s.name: self.get_parameter(s.name).value for s in self.SPECS}
+        raw.update(changes or {})
+        return resolve(self.SPECS, raw)
+
+    def _on_set(self, params: list[Parameter]) -> SetParametersResult:
+        changes = {p.name: p.value for p in params if p.name in {s.name for s in self.SPECS}}
+        if not changes:
+            return SetParametersResult(successful=True)
+        if self.running:
+            frozen = sorted(set(changes) - self.LIVE)
+            if frozen:
+                return SetParametersResult(successful=False, reason=(
+                    f'{", ".join(frozen)} cannot change while the node is running '
+                    f'(live parameters: {", ".join(sorted(self.LIVE)) or "none"}); restart the node'))
+        try:
+            candidate = self._read_values(changes)
+            self.validate(candidate)
+        except (ParamError, ValueError) as exc:
+            self.get_logger().warning(f'rejected parameter change {changes}: {exc}')
+            return SetParametersResult(successful=False, reason=str(exc))
+        self.values = candidate
+        self.apply_live(candidate)
+        return SetParametersResult(successful=True)
+
+    def validate(self, values: Mapping[str, Any]) -> None:  # pragma: no cover - overridden
+        raise NotImplementedError
+
+    def apply_live(self, values: Mapping[str, Any]) -> None:
+        """Apply accepted live changes (default: nothing is live)."""
+
+    # -- bad input --------------------------------------------------------------------
+    def warn_limited(self, key: str, text: str, period_s: float = 2.0) -> None:
+        now = time.monotonic()
+        if now - self._warn_last.get(key, -math.inf) >= period_s:
+            self._warn_last[key] = now
+            n = self.dropped.get(key, 0)
+            self.get_logger().warning(f'{text} (dropped {n} so far on {key})')
+
+    def drop(self, key: str, reason: str) -> None:
+        self.dropped[key] = self.dropped.get(key, 0) + 1
+        self.warn_limited(key, f'dropping message on {key}: {reason}')
+
+    def guarded(self, key: str, handler: Callable[[Any], None]) -> Callable[[Any], None]:
+        """Wrap a subscription callback: BadMessage/ValueError drop the message, never kill the node."""
+        def callback(msg: Any) -> None:
+            try:
+                handler(msg)
+            except BadMessage as exc:
+                self.drop(key, str(exc))
+            except ValueError as exc:  # a core rejected the values
+                self.drop(key, f'rejected by the core: {exc}')
+        return callback
+
+
+def make_executor(context: Any = None) -> Any:
+    """EventsExecutor when this rclpy has it (much lower latency), else SingleThreadedExecutor."""
+    try:
+        from rclpy.experimental import EventsExecutor
+        return EventsExecutor(context=context)
+    except (ImportError, AttributeError, TypeError):
+        return SingleThreadedExecutor(context=context)
+
+
+def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> int:
+    """Standard Jazzy main: init, spin, clean shutdown on Ctrl-C / external shutdown."""
+    rclpy.init(args=args)
+    try:
+        node = factory()
+    except (ParamError, ValueError) as exc:
+        print(f'error: invalid parameters: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    node.get_logger().info(f'{node.get_name()} is up')
+    executor = make_executor()
+    executor.add_node(node)
+    try:
+        # spin_once in a loop: EventsExecutor.spin() does not return on shutdown in this rclpy.
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        executor.shutdown(timeout_sec=1.0) if hasattr(executor, 'shutdown') else None
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0

@@ -1,0 +1,62 @@
+"""Range/bearing sensor node (eqs. 39-40): sees the world only through the true pose and the map.
+
+Subscribes  /rover/ground_truth        geometry_msgs/PoseStamped (map)
+Publishes   /rover/landmark_detections geometry_msgs/PoseArray   (base_link), one point per
+            detection at (r cos(phi), r sin(phi)); orientation identity. Same stamp as the pose.
+            An empty array means "nothing in view" and is published too (the SLAM waits for it).
+"""
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+from geometry_msgs.msg import Pose, PoseArray, PoseStamped
+
+from rover_common import codec
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,
+                              header_ns, run_node)
+from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
+
+
+class SensorNode(RoverNode):
+    SPECS = SENSOR_SPECS
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__('range_bearing_sensor', **kwargs)
+        values, _ = apply_scenario(self.values)
+        self.sensor = build_sensor(values)
+        self.rng = rng_stream(values['seed'], SENSOR_STREAM)
+        self.last_ns: int | None = None
+        self.pub = self.create_publisher(PoseArray, '/rover/landmark_detections', STEP_QOS)
+        self.create_subscription(PoseStamped, '/rover/ground_truth',
+                                 self.guarded('/rover/ground_truth', self.on_pose), STEP_QOS)
+        self.running = True
+
+    def validate(self, values: Mapping[str, Any]) -> None:
+        build_sensor(apply_scenario(values)[0])
+
+    def on_pose(self, msg: PoseStamped) -> None:
+        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='ground truth')
+        p, q = msg.pose.position, msg.pose.orientation
+        finite_values('ground truth', (p.x, p.y, q.x, q.y, q.z, q.w))
+        if abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) > 1e-6:
+            raise BadMessage('ground truth orientation is not a unit quaternion')
+        if self.last_ns is not None and t_ns <= self.last_ns:
+            raise BadMessage(f'ground truth stamp {t_ns} ns is not newer than {self.last_ns} ns')
+        self.last_ns = t_ns
+        psi = codec.quaternion_to_yaw(q.x, q.y, q.z, q.w)
+        out = PoseArray()
+        out.header.stamp, out.header.frame_id = msg.header.stamp, BASE_FRAME
+        for d in self.sensor.observe(p.x, p.y, psi, self.rng):
+            pose = Pose()
+            pose.position.x, pose.position.y = codec.range_bearing_to_point(d.range_m, d.bearing_rad)
+            pose.orientation.w = 1.0
+            out.poses.append(pose)
+        self.pub.publish(out)
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(SensorNode, args)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

@@ -1,0 +1,645 @@
+"""EKF-SLAM core (paper section III-C, eqs. 37-43): pure numpy, no ROS.
+
+State and frames
+----------------
+Full state ``x = [x, y, psi, x_1, y_1, ..., x_n, y_n]`` in the map frame
+(metres, metres, radians, then landmark positions in metres); the covariance
+``P`` is ``(3+2n, 3+2n)``.  Heading and bearings are wrapped to (-pi, pi].
+
+* Prediction, eqs. 37-38 and 43: the pose follows the track-odometry motion
+  model ``f`` (eq. 38) plus white system noise of covariance ``Q_sys``
+  (``EkfSlamConfig.system_noise_cov_diag``, added once per step, Table III);
+  landmarks are static (eq. 43).  Only the pose rows/columns of ``P`` change:
+  ``P_rr <- F P_rr F^T + Q_sys`` and ``P_rm <- F P_rm``, which is O(n).
+* Update, eqs. 39-40: range and bearing of landmark j seen from the pose,
+  with observation noise ``R_obs`` (``observation_noise_cov_diag``:
+  range m^2, bearing rad^2; the paper's eq. 41 swaps the letters Q/R, the
+  names here cannot be confused).  Observations are applied one at a time
+  (sequential EKF).  ``H`` is non-zero only in the 3 pose columns and the
+  2 columns of landmark j, so ``H P`` is a (2, dim) product with inner
+  dimension 5 (O(n)) and ``P -= K S K^T = (H P)^T S^-1 (H P)`` is a single
+  rank-2 update (O(n^2)).  No (dim, dim) Jacobian is ever built.
+* New landmarks: ``l = g(pose, z)`` (inverse of eqs. 39-40) with the full
+  cross-covariance ``P_ll = Gx P_rr Gx^T + Gz R_obs Gz^T`` and
+  ``P_l,all = Gx P_r,all`` (Gx, Gz the Jacobians of ``g``).
+* Data association (the paper does not say how observations are matched):
+  known correspondences via external ids, or unknown correspondences via
+  Mahalanobis gating, greedy nearest-first, at most one observation per
+  landmark per scan.  ``d^2 <= association_gate`` -> match;
+  no match and min ``d^2 > new_landmark_gate`` -> new landmark; otherwise the
+  observation is ambiguous and discarded.
+
+Use of filterpy
+---------------
+filterpy (``filterpy.kalman.ExtendedKalmanFilter``) is the *reference*
+implementation: the test suite checks that this module's sparse prediction and
+sparse update give the same ``x`` and ``P`` as filterpy's dense
+``ExtendedKalmanFilter.predict`` / ``.update`` on the same problem.  The
+runtime path does not import filterpy because its EKF is dense by design:
+``predict`` forms ``F P F^T`` with a full (dim, dim) ``F`` and ``update``
+forms the Joseph product ``(I - K H) P (I - K H)^T`` with a full (2, dim)
+``H`` -- both O(n^3) per step -- it has a fixed ``dim_x`` (no state
+augmentation for new landmarks), and its linear ``predict_x`` does not apply
+eq. 38.  Holding ``x``/``P`` in a filterpy instance while bypassing all of its
+methods would add nothing, so the O(n^2) update is written here and verified
+against filterpy instead.
+
+Errors
+------
+Every bad input (NaN/inf, non-positive variances, wrong shapes or types,
+``dt_s <= 0``) raises :class:`EkfSlamError` with a message naming the
+offending value; :meth:`EkfSlam.predict` and :meth:`EkfSlam.update` validate
+everything before they touch the state, so a rejected call leaves the filter
+exactly as it was.  The one error raised mid-update is a non-positive-definite
+innovation covariance (a diverged filter, not bad input); the state is then
+not restored.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Final
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+FloatArray = NDArray[np.float64]
+
+POSE_DIM: Final[int] = 3
+LANDMARK_DIM: Final[int] = 2
+OBS_DIM: Final[int] = 2
+_TWO_PI: Final[float] = 2.0 * math.pi
+# Below this predicted range (m) eqs. 39-40 are singular; such a pair is never matched.
+_MIN_PREDICTED_RANGE_M: Final[float] = 1e-6
+
+
+class EkfSlamError(ValueError):
+    """Bad input to the EKF-SLAM core (configuration, controls or observations)."""
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+def wrap_angle(angle_rad: float) -> float:
+    """Wrap an angle (rad) to (-pi, pi]."""
+    wrapped = math.pi - (math.pi - angle_rad) % _TWO_PI
+    if wrapped <= -math.pi:  # (pi - a) % 2pi may round up to exactly 2pi
+        wrapped += _TWO_PI
+    return wrapped
+
+
+def _wrap_angles(angles_rad: FloatArray) -> FloatArray:
+    """Vectorised :func:`wrap_angle`: element-wise to (-pi, pi]."""
+    wrapped = math.pi - np.mod(math.pi - angles_rad, _TWO_PI)
+    return np.where(wrapped <= -math.pi, wrapped + _TWO_PI, wrapped)
+
+
+def _finite_float(name: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise EkfSlamError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+    result = float(value)
+    if not math.isfinite(result):
+        raise EkfSlamError(f"{name} must be finite, got {result!r}")
+    return result
+
+
+def _finite_vector(name: str, value: ArrayLike, size: int) -> FloatArray:
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise EkfSlamError(f"{name} must be a numeric vector of length {size}: {exc}") from exc
+    if array.shape != (size,):
+        raise EkfSlamError(f"{name} must have shape ({size},), got {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise EkfSlamError(f"{name} must be finite, got {array.tolist()}")
+    return array
+
+
+def _positive_diag(name: str, value: object, size: int) -> tuple[float, ...]:
+    if not isinstance(value, (tuple, list)) or len(value) != size:
+        raise EkfSlamError(f"{name} must be a tuple of {size} variances, got {value!r}")
+    entries = tuple(_finite_float(f"{name}[{i}]", v) for i, v in enumerate(value))
+    for i, variance in enumerate(entries):
+        if variance <= 0.0:
+            raise EkfSlamError(f"{name}[{i}] must be a positive variance, got {variance!r}")
+    return entries
+
+
+def _inv_sym2(s00: float, s01: float, s11: float) -> tuple[float, float, float]:
+    """Inverse of the symmetric 2x2 innovation covariance [[s00, s01], [s01, s11]]."""
+    det = s00 * s11 - s01 * s01
+    if not (det > 0.0 and s00 > 0.0 and math.isfinite(det)):
+        raise EkfSlamError(
+            f"innovation covariance is not positive definite (det={det!r}); the filter diverged"
+        )
+    return s11 / det, -s01 / det, s00 / det
+
+
+# --------------------------------------------------------------------------- value types
+
+
+@dataclass(frozen=True, kw_only=True)
+class RangeBearing:
+    """One observation in the sensor frame (= base_link), eq. 39.
+
+    ``range_m`` > 0 in metres, ``bearing_rad`` in radians (wrapped on use).
+    """
+
+    range_m: float
+    bearing_rad: float
+
+    def __post_init__(self) -> None:
+        range_m = _finite_float("RangeBearing.range_m", self.range_m)
+        bearing_rad = _finite_float("RangeBearing.bearing_rad", self.bearing_rad)
+        if range_m <= 0.0:
+            raise EkfSlamError(f"RangeBearing.range_m must be > 0 m, got {range_m!r}")
+        object.__setattr__(self, "range_m", range_m)
+        object.__setattr__(self, "bearing_rad", bearing_rad)
+
+
+@dataclass(frozen=True, kw_only=True)
+class EkfSlamConfig:
+    """EKF-SLAM parameters (Table III noise, gates, map size); validated on construction."""
+
+    # Per-step pose noise Q_sys diag (m^2, m^2, rad^2), added to the pose (eq. 37), Table III.
+    system_noise_cov_diag: tuple[float, float, float] = (0.01**2, 0.01**2, (math.pi / 180) ** 2)
+    # Observation noise R_obs diag: range m^2, bearing rad^2 (Table III, read per NOTES.md).
+    observation_noise_cov_diag: tuple[float, float] = (0.01**2, (math.pi / 180) ** 2)
+    initial_pose: tuple[float, float, float] = (1.0, 3.0, 0.0)  # x m, y m, psi rad
+    initial_pose_cov_diag: tuple[float, float, float] = (1e-6, 1e-6, 1e-6)  # m^2, m^2, rad^2
+    association_gate: float = 9.21  # chi2(2 dof, 0.99): match if Mahalanobis d^2 <= this
+    new_landmark_gate: float = 13.82  # chi2(2 dof, 0.999): new landmark only if min d^2 > this
+    max_landmarks: int = 200
+
+    def __post_init__(self) -> None:
+        set_field = object.__setattr__
+        set_field(
+            self,
+            "system_noise_cov_diag",
+            _positive_diag("system_noise_cov_diag", self.system_noise_cov_diag, POSE_DIM),
+        )
+        set_field(
+            self,
+            "observation_noise_cov_diag",
+            _positive_diag("observation_noise_cov_diag", self.observation_noise_cov_diag, OBS_DIM),
+        )
+        set_field(
+            self,
+            "initial_pose_cov_diag",
+            _positive_diag("initial_pose_cov_diag", self.initial_pose_cov_diag, POSE_DIM),
+        )
+        if not isinstance(self.initial_pose, (tuple, list)) or len(self.initial_pose) != POSE_DIM:
+            raise EkfSlamError(f"initial_pose must be a tuple (x m, y m, psi rad), got {self.initial_pose!r}")
+        x0, y0, psi0 = (_finite_float(f"initial_pose[{i}]", v) for i, v in enumerate(self.initial_pose))
+        set_field(self, "initial_pose", (x0, y0, wrap_angle(psi0)))
+        association_gate = _finite_float("association_gate", self.association_gate)
+        new_landmark_gate = _finite_float("new_landmark_gate", self.new_landmark_gate)
+        if association_gate <= 0.0:
+            raise EkfSlamError(f"association_gate must be > 0, got {association_gate!r}")
+        if new_landmark_gate < association_gate:
+            raise EkfSlamError(
+                f"new_landmark_gate ({new_landmark_gate!r}) must be >= association_gate "
+                f"({association_gate!r})"
+            )
+        set_field(self, "association_gate", association_gate)
+        set_field(self, "new_landmark_gate", new_landmark_gate)
+        if (
+            isinstance(self.max_landmarks, bool)
+            or not isinstance(self.max_landmarks, (int, np.integer))
+            or self.max_landmarks < 1
+        ):
+            raise EkfSlamError(f"max_landmarks must be a positive integer, got {self.max_landmarks!r}")
+        set_field(self, "max_landmarks", int(self.max_landmarks))
+
+
+@dataclass(frozen=True, kw_only=True)
+class UpdateReport:
+    """Outcome of one :meth:`EkfSlam.update` call."""
+
+    associations: tuple[int | None, ...]  # landmark index per observation (None = discarded)
+    new_landmarks: tuple[int, ...]  # indices created in this update
+    nis: tuple[float, ...]  # NIS of each associated (not new) observation, in observation order
+    # observations discarded as ambiguous: min d^2 between the gates, their landmark taken by a
+    # nearer observation, a second sighting of a landmark created in this scan, or range ~ 0
+    rejected: int
+    discarded_map_full: int = 0  # would-be new landmarks dropped because max_landmarks is reached
+
+
+# --------------------------------------------------------------------------- models
+
+
+def _motion_increments(speed_mps: float, yaw_rate_radps: float, dt_s: float) -> tuple[float, float]:
+    """Validated (T V in m, T omega in rad) of eq. 38."""
+    speed = _finite_float("speed_mps", speed_mps)
+    yaw_rate = _finite_float("yaw_rate_radps", yaw_rate_radps)
+    dt = _finite_float("dt_s", dt_s)
+    if dt <= 0.0:
+        raise EkfSlamError(f"dt_s must be > 0 s, got {dt!r}")
+    return dt * speed, dt * yaw_rate
+
+
+def motion_model(pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> FloatArray:
+    """Eq. 38: ``[x + T V cos psi, y + T V sin psi, psi + T omega]`` (psi wrapped)."""
+    x, y, psi = _finite_vector("pose", pose, POSE_DIM)
+    step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    return np.array(
+        [x + step_m * math.cos(psi), y + step_m * math.sin(psi), wrap_angle(psi + turn_rad)]
+    )
+
+
+def motion_jacobian(pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> FloatArray:
+    """Jacobian F = d f / d X of eq. 38, (3, 3). ``yaw_rate_radps`` does not enter it."""
+    psi = float(_finite_vector("pose", pose, POSE_DIM)[2])
+    step_m, _ = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    return np.array([[1.0, 0.0, -step_m * math.sin(psi)], [0.0, 1.0, step_m * math.cos(psi)], [0.0, 0.0, 1.0]])
+
+
+def observation_model(pose: ArrayLike, landmark: ArrayLike) -> FloatArray:
+    """Eqs. 39-40: ``[sqrt(dx^2 + dy^2), atan2(dy, dx) - psi]`` (bearing wrapped), noise-free."""
+    x, y, psi = _finite_vector("pose", pose, POSE_DIM)
+    lx, ly = _finite_vector("landmark", landmark, LANDMARK_DIM)
+    dx, dy = lx - x, ly - y
+    return np.array([math.hypot(dx, dy), wrap_angle(math.atan2(dy, dx) - psi)])
+
+
+def observation_jacobian(pose: ArrayLike, landmark: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """Jacobians of eqs. 39-40: (dh/dpose (2, 3), dh/dlandmark (2, 2)).
+
+    All other columns of the full H are zero (the sparsity the update uses).
+    """
+    x, y, psi = _finite_vector("pose", pose, POSE_DIM)
+    lx, ly = _finite_vector("landmark", landmark, LANDMARK_DIM)
+    dx, dy = lx - x, ly - y
+    q = dx * dx + dy * dy
+    r = math.sqrt(q)
+    if r < _MIN_PREDICTED_RANGE_M:
+        raise EkfSlamError(f"landmark coincides with the pose (range {r!r} m): Jacobian undefined")
+    h_landmark = np.array([[dx / r, dy / r], [-dy / q, dx / q]])
+    h_pose = np.array([[-dx / r, -dy / r, 0.0], [dy / q, -dx / q, -1.0]])
+    return h_pose, h_landmark
+
+
+def inverse_observation(pose: ArrayLike, observation: ArrayLike) -> FloatArray:
+    """Inverse of eqs. 39-40: landmark ``[x + r cos(psi + b), y + r sin(psi + b)]`` (m)."""
+    x, y, psi = _finite_vector("pose", pose, POSE_DIM)
+    r, b = _finite_vector("observation", observation, OBS_DIM)
+    angle = psi + b
+    return np.array([x + r * math.cos(angle), y + r * math.sin(angle)])
+
+
+def inverse_observation_jacobians(pose: ArrayLike, observation: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """Jacobians of :func:`inverse_observation`: (Gx = dg/dpose (2, 3), Gz = dg/dz (2, 2))."""
+    _, _, psi = _finite_vector("pose", pose, POSE_DIM)
+    r, b = _finite_vector("observation", observation, OBS_DIM)
+    c, s = math.cos(psi + b), math.sin(psi + b)
+    g_pose = np.array([[1.0, 0.0, -r * s], [0.0, 1.0, r * c]])
+    g_obs = np.array([[c, -r * s], [s, r * c]])
+    return g_pose, g_obs
+
+
+# --------------------------------------------------------------------------- filter
+
+
+class EkfSlam:
+    """EKF-SLAM over pose + static point landmarks (eqs. 37-43), O(n^2) per observation."""
+
+    def __init__(self, *, config: EkfSlamConfig) -> None:
+        if not isinstance(config, EkfSlamConfig):
+            raise EkfSlamError(f"config must be an EkfSlamConfig, got {type(config).__name__}")
+        self._config = config
+        self._x: FloatArray = np.array(config.initial_pose, dtype=np.float64)
+        self._P: FloatArray = np.diag(np.array(config.initial_pose_cov_diag, dtype=np.float64))
+        self._r_obs: FloatArray = np.diag(np.array(config.observation_noise_cov_diag, dtype=np.float64))
+        self._r_range_m2, self._r_bearing_rad2 = config.observation_noise_cov_diag
+        self._index_of_id: dict[int, int] = {}
+
+    # ------------------------------------------------------------------ accessors
+
+    @property
+    def config(self) -> EkfSlamConfig:
+        return self._config
+
+    @property
+    def num_landmarks(self) -> int:
+        return int(self._x.shape[0] - POSE_DIM) // LANDMARK_DIM
+
+    @property
+    def pose(self) -> FloatArray:
+        """(3,) copy: x m, y m, psi rad (map frame)."""
+        return self._x[:POSE_DIM].copy()
+
+    @property
+    def pose_cov(self) -> FloatArray:
+        """(3, 3) copy of the pose covariance."""
+        return self._P[:POSE_DIM, :POSE_DIM].copy()
+
+    @property
+    def landmarks(self) -> FloatArray:
+        """(n, 2) copy of landmark positions (m, map frame), row = internal index."""
+        return self._x[POSE_DIM:].reshape(-1, LANDMARK_DIM).copy()
+
+    @property
+    def landmark_covs(self) -> FloatArray:
+        """(n, 2, 2) marginal covariance of each landmark (m^2)."""
+        rows = POSE_DIM + LANDMARK_DIM * np.arange(self.num_landmarks)[:, None] + np.arange(LANDMARK_DIM)
+        covs: FloatArray = self._P[rows[:, :, None], rows[:, None, :]]
+        return covs
+
+    @property
+    def state(self) -> FloatArray:
+        """(3 + 2n,) copy of the full state."""
+        return self._x.copy()
+
+    @property
+    def covariance(self) -> FloatArray:
+        """(3 + 2n, 3 + 2n) copy of the full covariance."""
+        return self._P.copy()
+
+    @property
+    def external_id_map(self) -> dict[int, int]:
+        """Copy of the external landmark id -> internal index map (known correspondences)."""
+        return dict(self._index_of_id)
+
+    def pose_nees(self, true_pose: Sequence[float]) -> float:
+        """Pose NEES ``e^T P_rr^-1 e`` with ``e = true - estimate`` (heading error wrapped)."""
+        error = _finite_vector("true_pose", true_pose, POSE_DIM) - self._x[:POSE_DIM]
+        error[2] = wrap_angle(float(error[2]))
+        return float(error @ np.linalg.solve(self._P[:POSE_DIM, :POSE_DIM], error))
+
+    # ------------------------------------------------------------------ prediction
+
+    def predict(self, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> None:
+        """Eqs. 37-38 and 43: propagate the pose; landmarks static. O(n)."""
+        step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+        x, P = self._x, self._P
+        psi = float(x[2])
+        cos_psi, sin_psi = math.cos(psi), math.sin(psi)
+        x[0] += step_m * cos_psi
+        x[1] += step_m * sin_psi
+        x[2] = wrap_angle(psi + turn_rad)
+        # F = I + f02 e0 e2^T + f12 e1 e2^T (motion_jacobian).  F P: two row operations on the
+        # pose rows; (F P) F^T: two column operations on the pose columns.  Landmark-landmark
+        # blocks are untouched, so this is O(n); P_rm <- F P_rm comes out of the row operations.
+        f02, f12 = -step_m * sin_psi, step_m * cos_psi
+        P[0] += f02 * P[2]
+        P[1] += f12 * P[2]
+        P[:, 0] += f02 * P[:, 2]
+        P[:, 1] += f12 * P[:, 2]
+        q_x, q_y, q_psi = self._config.system_noise_cov_diag
+        P[0, 0] += q_x
+        P[1, 1] += q_y
+        P[2, 2] += q_psi
+        p01 = 0.5 * (float(P[0, 1]) + float(P[1, 0]))  # the only entry not bitwise symmetric
+        P[0, 1] = p01
+        P[1, 0] = p01
+
+    # ------------------------------------------------------------------ update
+
+    def update(
+        self, observations: Sequence[RangeBearing], *, landmark_ids: Sequence[int] | None = None
+    ) -> UpdateReport:
+        """Eqs. 39-40: sequential EKF update with data association, then landmark initialisation.
+
+        ``landmark_ids=None``: unknown correspondences (Mahalanobis gates, greedy
+        nearest-first, one observation per landmark per scan).  Otherwise one
+        external id per observation: a known id updates its landmark, a new id
+        creates one.  Validation happens before any state change.
+        """
+        z = self._validate_observations(observations)
+        ids = None if landmark_ids is None else self._validate_ids(landmark_ids, len(z))
+        num_obs = len(z)
+        if num_obs == 0:
+            return UpdateReport(associations=(), new_landmarks=(), nis=(), rejected=0)
+
+        if ids is None:
+            matches, new_candidates, rejected = self._associate(z)
+        else:
+            matches, new_candidates = {}, []
+            for i, ext_id in enumerate(ids):
+                if ext_id in self._index_of_id:
+                    matches[i] = self._index_of_id[ext_id]
+                else:
+                    new_candidates.append(i)
+            rejected = 0
+
+        associations: list[int | None] = [None] * num_obs
+        nis: list[float] = []
+        for i in sorted(matches):
+            value = self._update_one(float(z[i, 0]), float(z[i, 1]), matches[i])
+            if value is None:  # landmark on top of the pose: unobservable, discard
+                rejected += 1
+                continue
+            associations[i] = matches[i]
+            nis.append(value)
+
+        new_landmarks: list[int] = []
+        map_full = 0
+        for i in new_candidates:
+            z_r, z_b = float(z[i, 0]), float(z[i, 1])
+            if ids is None and any(
+                (d2 := self._mahalanobis_sq(z_r, z_b, j)) is not None and d2 <= self._config.new_landmark_gate
+                for j in new_landmarks
+            ):
+                rejected += 1  # second sighting of a landmark created in this very scan
+                continue
+            if self.num_landmarks >= self._config.max_landmarks:
+                map_full += 1
+                continue
+            index = self._add_landmark(z_r, z_b)
+            if ids is not None:
+                self._index_of_id[ids[i]] = index
+            associations[i] = index
+            new_landmarks.append(index)
+
+        if matches:
+            self._P = 0.5 * (self._P + self._P.T)
+        return UpdateReport(
+            associations=tuple(associations),
+            new_landmarks=tuple(new_landmarks),
+            nis=tuple(nis),
+            rejected=rejected,
+            discarded_map_full=map_full,
+        )
+
+    # ------------------------------------------------------------------ internals
+
+    @staticmethod
+    def _validate_observations(observations: Sequence[RangeBearing]) -> FloatArray:
+        if isinstance(observations, (str, bytes)) or not isinstance(observations, Sequence):
+            raise EkfSlamError(f"observations must be a sequence of RangeBearing, got {type(observations).__name__}")
+        z = np.empty((len(observations), OBS_DIM))
+        for i, obs in enumerate(observations):
+            if not isinstance(obs, RangeBearing):
+                raise EkfSlamError(f"observations[{i}] must be a RangeBearing, got {type(obs).__name__}")
+            range_m, bearing_rad = obs.range_m, obs.bearing_rad
+            # Fast path for the normal case; the slow path produces the error message.
+            if not (
+                type(range_m) is float and type(bearing_rad) is float
+                and math.isfinite(range_m) and math.isfinite(bearing_rad) and range_m > 0.0
+            ):
+                range_m = _finite_float(f"observations[{i}].range_m", range_m)
+                bearing_rad = _finite_float(f"observations[{i}].bearing_rad", bearing_rad)
+                if range_m <= 0.0:
+                    raise EkfSlamError(f"observations[{i}].range_m must be > 0 m, got {range_m!r}")
+            z[i, 0] = range_m
+            z[i, 1] = wrap_angle(bearing_rad)
+        return z
+
+    @staticmethod
+    def _validate_ids(landmark_ids: Sequence[int], num_obs: int) -> list[int]:
+        if isinstance(landmark_ids, (str, bytes)) or not isinstance(landmark_ids, Sequence):
+            raise EkfSlamError(f"landmark_ids must be a sequence of int, got {type(landmark_ids).__name__}")
+        if len(landmark_ids) != num_obs:
+            raise EkfSlamError(f"landmark_ids has {len(landmark_ids)} entries for {num_obs} observations")
+        ids: list[int] = []
+        for i, ext_id in enumerate(landmark_ids):
+            if isinstance(ext_id, bool) or not isinstance(ext_id, (int, np.integer)):
+                raise EkfSlamError(f"landmark_ids[{i}] must be an int, got {ext_id!r}")
+            ids.append(int(ext_id))
+        if len(set(ids)) != len(ids):
+            raise EkfSlamError(f"landmark_ids contains duplicates in one scan: {ids}")
+        return ids
+
+    def _mahalanobis_all(self, z: FloatArray) -> FloatArray:
+        """Squared Mahalanobis distance of every observation to every landmark, (m, n). O(m n).
+
+        Same S = H P H^T + R_obs as the update, written out per landmark: with
+        u = l_j - (x, y), C = Cov(u), c = Cov(u, psi), d = (dx, dy), d' = (-dy, dx):
+        S_rr = d C d^T / q,  S_rb = d C d'^T / (r q) - d.c / r,
+        S_bb = d' C d'^T / q^2 - 2 d'.c / q + P_psipsi, plus R_obs on the diagonal.
+        """
+        n = self.num_landmarks
+        x, P = self._x, self._P
+        px, py, psi = x[:POSE_DIM].tolist()
+        lm = x[POSE_DIM:].reshape(n, LANDMARK_DIM)
+        dx, dy = lm[:, 0] - px, lm[:, 1] - py
+        q = dx * dx + dy * dy
+        observable = q > _MIN_PREDICTED_RANGE_M**2
+        q = np.where(observable, q, 1.0)
+        r = np.sqrt(q)
+        diag = np.diagonal(P)
+        cross = P[POSE_DIM:, :POSE_DIM].reshape(n, LANDMARK_DIM, POSE_DIM)  # Cov(l_j, pose)
+        (p00, p01, p02), (_, p11, p12), (_, _, p22) = P[:POSE_DIM, :POSE_DIM].tolist()
+        c_xx = diag[POSE_DIM::2] - 2.0 * cross[:, 0, 0] + p00
+        c_yy = diag[POSE_DIM + 1 :: 2] - 2.0 * cross[:, 1, 1] + p11
+        c_xy = np.diagonal(P, 1)[POSE_DIM::2] - cross[:, 0, 1] - cross[:, 1, 0] + p01
+        c_x = cross[:, 0, 2] - p02
+        c_y = cross[:, 1, 2] - p12
+        dcd = dx * dx * c_xx + 2.0 * dx * dy * c_xy + dy * dy * c_yy
+        pcp = dy * dy * c_xx - 2.0 * dx * dy * c_xy + dx * dx * c_yy
+        dcp = dx * dy * (c_yy - c_xx) + (dx * dx - dy * dy) * c_xy
+        s_rr = dcd / q + self._r_range_m2
+        s_rb = dcp / (r * q) - (dx * c_x + dy * c_y) / r
+        s_bb = pcp / (q * q) - 2.0 * (dx * c_y - dy * c_x) / q + p22 + self._r_bearing_rad2
+        det = s_rr * s_bb - s_rb * s_rb
+        nu_r = z[:, 0:1] - r
+        nu_b = _wrap_angles(z[:, 1:2] - (np.arctan2(dy, dx) - psi))
+        d2 = (nu_r * nu_r * s_bb - 2.0 * nu_r * nu_b * s_rb + nu_b * nu_b * s_rr) / det
+        d2[:, ~observable] = np.inf
+        result: FloatArray = d2
+        return result
+
+    def _associate(self, z: FloatArray) -> tuple[dict[int, int], list[int], int]:
+        """Unknown correspondences: gate, greedy nearest-first, one observation per landmark.
+
+        Returns (observation -> landmark matches, new-landmark candidates, rejected count).
+        """
+        num_obs = z.shape[0]
+        if self.num_landmarks == 0:
+            return {}, list(range(num_obs)), 0
+        d2 = self._mahalanobis_all(z)
+        obs_idx, lm_idx = np.nonzero(d2 <= self._config.association_gate)
+        matches: dict[int, int] = {}
+        taken: set[int] = set()
+        for k in np.argsort(d2[obs_idx, lm_idx], kind="stable").tolist():
+            i, j = int(obs_idx[k]), int(lm_idx[k])
+            if i not in matches and j not in taken:
+                matches[i] = j
+                taken.add(j)
+        new_candidates: list[int] = []
+        rejected = 0
+        new_gate = self._config.new_landmark_gate
+        for i, min_d2 in enumerate(d2.min(axis=1).tolist()):
+            if i in matches:
+                continue
+            if min_d2 > new_gate:
+                new_candidates.append(i)
+            else:  # between the gates, or its landmark was taken by a nearer observation
+                rejected += 1
+        return matches, new_candidates, rejected
+
+    def _sparse_innovation(
+        self, z_r: float, z_b: float, j: int
+    ) -> tuple[FloatArray, FloatArray, tuple[float, float, float]] | None:
+        """Innovation nu (eqs. 39-40, bearing wrapped), H P (2, dim) and S^-1 for landmark j.
+
+        H is non-zero only on columns [x, y, psi, x_j, y_j]; since P is symmetric,
+        H P = H_sparse (2, 5) @ P[those 5 rows] -- O(n), never a (2, dim) H.
+        S = H P H^T + R_obs then needs only the 5 matching columns of H P.
+        Returns None if the landmark sits on the pose (eqs. 39-40 singular).
+        """
+        col = POSE_DIM + LANDMARK_DIM * j
+        px, py, psi = self._x[:POSE_DIM].tolist()
+        lx, ly = self._x[col : col + LANDMARK_DIM].tolist()
+        dx, dy = lx - px, ly - py
+        q = dx * dx + dy * dy
+        r = math.sqrt(q)
+        if r < _MIN_PREDICTED_RANGE_M:
+            return None
+        # H = [[-a0, -a1, 0, a0, a1], [-b0, -b1, -1, b0, b1]] on columns (x, y, psi, x_j, y_j)
+        a0, a1, b0, b1 = dx / r, dy / r, -dy / q, dx / q
+        h = np.array(((-a0, -a1, 0.0, a0, a1), (-b0, -b1, -1.0, b0, b1)))
+        hp = h @ self._P[(0, 1, 2, col, col + 1), :]
+        (hp0x, hp0y, hp0p), (hp1x, hp1y, hp1p) = hp[:, :POSE_DIM].tolist()
+        (hp0lx, hp0ly), (hp1lx, hp1ly) = hp[:, col : col + LANDMARK_DIM].tolist()
+        s00 = a0 * (hp0lx - hp0x) + a1 * (hp0ly - hp0y) + self._r_range_m2
+        s01 = b0 * (hp0lx - hp0x) + b1 * (hp0ly - hp0y) - hp0p
+        s10 = a0 * (hp1lx - hp1x) + a1 * (hp1ly - hp1y)
+        s11 = b0 * (hp1lx - hp1x) + b1 * (hp1ly - hp1y) - hp1p + self._r_bearing_rad2
+        s_inv = _inv_sym2(s00, 0.5 * (s01 + s10), s11)
+        nu = np.array((z_r - r, wrap_angle(z_b - math.atan2(dy, dx) + psi)))
+        return nu, hp, s_inv
+
+    @staticmethod
+    def _nis(nu: FloatArray, s_inv: tuple[float, float, float]) -> float:
+        n0, n1 = nu.tolist()
+        i00, i01, i11 = s_inv
+        return float(n0 * n0 * i00 + 2.0 * n0 * n1 * i01 + n1 * n1 * i11)
+
+    def _mahalanobis_sq(self, z_r: float, z_b: float, j: int) -> float | None:
+        terms = self._sparse_innovation(z_r, z_b, j)
+        return None if terms is None else self._nis(terms[0], terms[2])
+
+    def _update_one(self, z_r: float, z_b: float, j: int) -> float | None:
+        """One sequential EKF update with landmark j; returns its NIS. O(n^2) (one rank-2 downdate)."""
+        terms = self._sparse_innovation(z_r, z_b, j)
+        if terms is None:
+            return None
+        nu, hp, s_inv = terms
+        i00, i01, i11 = s_inv
+        gain_t = np.array(((i00, i01), (i01, i11))) @ hp  # K^T = S^-1 H P, (2, dim)
+        self._x += nu @ gain_t
+        self._x[2] = wrap_angle(float(self._x[2]))
+        self._P -= gain_t.T @ hp  # K S K^T = (H P)^T S^-1 (H P)
+        return self._nis(nu, s_inv)
+
+    def _add_landmark(self, z_r: float, z_b: float) -> int:
+        """Append landmark g(pose, z) with full cross-covariance (Gx, Gz Jacobians of g)."""
+        x, P = self._x, self._P
+        dim = x.shape[0]
+        px, py, psi = float(x[0]), float(x[1]), float(x[2])
+        c, s = math.cos(psi + z_b), math.sin(psi + z_b)
+        g_pose = np.array([[1.0, 0.0, -z_r * s], [0.0, 1.0, z_r * c]])
+        g_obs = np.array([[c, -z_r * s], [s, z_r * c]])
+        p_l_all = g_pose @ P[:POSE_DIM, :]  # (2, dim) = Gx P_r,all
+        p_ll = p_l_all[:, :POSE_DIM] @ g_pose.T + g_obs @ self._r_obs @ g_obs.T
+        new_p = np.empty((dim + LANDMARK_DIM, dim + LANDMARK_DIM))
+        new_p[:dim, :dim] = P
+        new_p[dim:, :dim] = p_l_all
+        new_p[:dim, dim:] = p_l_all.T
+        new_p[dim:, dim:] = 0.5 * (p_ll + p_ll.T)
+        self._P = new_p
+        self._x = np.concatenate([x, [px + z_r * c, py + z_r * s]])
+        return self.num_landmarks - 1
