@@ -3,7 +3,10 @@
 #   make test  - same set-up, then the pytest suite
 # Both are idempotent: the venv is rebuilt only when requirements.txt changes.
 
+SHELL := /bin/bash
+.SHELLFLAGS := -o pipefail -c
 PYTHON ?= python3
+QUIET_PIP := 2>&1 | { grep -v "is ignored: it is neither a file nor a directory" || true; }
 VENV   := .venv
 PY     := $(VENV)/bin/python
 PKGS   := rover_common rover_sim rover_observer rover_guidance rover_slam rover_control rover_bringup
@@ -17,8 +20,7 @@ export PYTHONDONTWRITEBYTECODE := 1
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -r requirements.txt
+	$(PY) -m pip install -q -r requirements.txt $(QUIET_PIP)
 	touch $@
 
 # colcon build into build/ and install/ (the layout `ros2 run` reads).
@@ -27,11 +29,13 @@ install/.stamp: $(VENV)/.stamp $(shell find src -type f -not -path '*/__pycache_
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(VENV)/bin/colcon --log-base build/log build --base-paths src --build-base build --install-base install --merge-install >build.log 2>&1 || (cat build.log; exit 1)
 	touch $@
 
+# The paper scenario on the node graph (one process, lockstep), recorded to MCAP, with figures.
 run: build
-	$(PY) -m rover_bringup.headless --out bags/paper_run
+	$(PY) -m rover_bringup.launcher --record bags/paper_run.mcap --json bags/paper_run.summary.json
+	$(PY) -m rover_bringup.figures bags/paper_run.mcap
 
 headless: venv
-	$(PY) -m rover_bringup.headless
+	$(PY) -m rover_bringup.headless --out bags/paper_run_headless
 
 test: build
 	$(PY) -m pytest -q test

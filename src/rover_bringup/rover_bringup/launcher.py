@@ -17,7 +17,9 @@ import json
 import math
 import os
 import signal
+import struct
 import subprocess
+import tempfile
 import sys
 import time
 from dataclasses import dataclass, field
@@ -30,6 +32,7 @@ from geometry_msgs.msg import (AccelStamped, PoseArray, PoseStamped, PoseWithCov
 from rclpy.context import Context
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.serialization import deserialize_message
 
 from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default_config_path, format_summary,
                                     make_row, parse_overrides, resolve_all, summarize, write_trajectory)
@@ -60,6 +63,9 @@ MONITOR_TOPICS = {
 }
 
 
+_STAMP = struct.Struct('<iI')
+
+
 class TruthState:
     """Duck-typed state for make_row."""
 
@@ -84,34 +90,86 @@ class MonitorNode(Node):
         self.pending: dict[int, dict[str, Any]] = {}
         self.next_ns = 0
         self.lost_steps = 0
-        self.rows: list[dict[str, float]] = []
+        self.raw_steps: list[tuple[int, dict[str, bytes]]] = []
+        self._rows: list[dict[str, float]] = []
+        self._det_cache: list[tuple[int, bool]] = []
         self.goal = goal
         self.last_step_ns = last_step_ns
         self.goal_t: float | None = None
         self.done_reason: str | None = None
         self.detections = 0
-        self._was_detected = False
         self.progress_every_s = progress_every_s
         self._next_progress = 0.0
         self.quiet = quiet
         self.wall0 = time.monotonic()
         self.counts: dict[str, int] = {t: 0 for t, _ in MONITOR_TOPICS.values()}
         for key, (topic, typ) in MONITOR_TOPICS.items():
-            self.create_subscription(typ, topic, self._make_cb(key, topic), STEP_QOS)
+            self.create_subscription(typ, topic, self._make_cb(key, topic), STEP_QOS, raw=True)
 
     def _make_cb(self, key: str, topic: str) -> Any:
-        def cb(msg: Any) -> None:
+        # Serialized subscriptions: the stamp is read straight from the CDR header (little-endian
+        # CDR: 4-byte encapsulation, int32 sec, uint32 nanosec) and messages are only deserialised
+        # when a step is complete -- this keeps the monitor cheap next to the graph.
+        def cb(data: bytes) -> None:
             self.counts[topic] += 1
-            t_ns = codec.stamp_to_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
+            if len(data) < 12 or data[1] != 1:
+                return
+            sec, nsec = _STAMP.unpack_from(data, 4)
+            t_ns = codec.stamp_to_ns(sec, nsec)
             if t_ns < self.next_ns:
                 return  # a step already assembled (duplicate or replayed history)
-            self.pending.setdefault(t_ns, {})[key] = msg
+            self.pending.setdefault(t_ns, {})[key] = data
             while len(self.pending.get(self.next_ns, ())) == len(MONITOR_TOPICS) or self._skip_stuck():
                 group = self.pending.pop(self.next_ns, None)
                 if group is not None:
-                    self._row(self.next_ns, group)
+                    self._step_done(self.next_ns, group)
                 self.next_ns += self.step_ns
         return cb
+
+    def _step_done(self, t_ns: int, group: dict[str, bytes]) -> None:
+        """Per step only the velocity (goal test) is decoded; rows are decoded after the run."""
+        if self.done_reason is not None:
+            return
+        self.raw_steps.append((t_ns, group))
+        t = t_ns * 1e-9
+        v = deserialize_message(group['velocity'], TwistStamped).twist.linear
+        if self.goal_t is None and v.x == 0.0 and v.y == 0.0:
+            self.goal_t = t
+        if not self.quiet and t >= self._next_progress:
+            self._next_progress = t + self.progress_every_s
+            tp = deserialize_message(group['truth'], PoseStamped).pose
+            dist = math.hypot(tp.position.x - self.goal[0], tp.position.y - self.goal[1])
+            self.detections = sum(1 for r in self.rows_iter_detected())
+            wall = time.monotonic() - self.wall0
+            print(f'[launch] sim t={t:7.2f} s  distance to goal {dist:5.2f} m  detections {self.detections}'
+                  f'  ({t / wall if wall > 0 else 0:.0f}x real time)', flush=True)
+        if self.goal_t is not None and t - self.goal_t >= GOAL_SETTLE_S:
+            self.done_reason = 'goal'
+        elif t_ns >= self.last_step_ns:
+            self.done_reason = 'duration'
+
+    def rows_iter_detected(self) -> Any:
+        """Detection onsets so far (decodes only the small rough_terrain messages)."""
+        was = False
+        for _, g in self._detections_cache():
+            if g and not was:
+                yield True
+            was = g
+
+    def _detections_cache(self) -> list[tuple[int, bool]]:
+        cache = self._det_cache
+        for t_ns, group in self.raw_steps[len(cache):]:
+            cache.append((t_ns, deserialize_message(group['rough_terrain'], Vector3Stamped).vector.x == 1.0))
+        return cache
+
+    @property
+    def rows(self) -> list[dict[str, float]]:
+        """Trajectory rows, decoded on first use after the run."""
+        while len(self._rows) < len(self.raw_steps):
+            t_ns, group = self.raw_steps[len(self._rows)]
+            self._rows.append(self._row(t_ns, {k: deserialize_message(v, MONITOR_TOPICS[k][1])
+                                               for k, v in group.items()}))
+        return self._rows
 
     def _skip_stuck(self) -> bool:
         """Give up on an incomplete step once 500 later steps are complete (it was lost)."""
@@ -122,37 +180,20 @@ class MonitorNode(Node):
             return True
         return False
 
-    def _row(self, t_ns: int, g: Mapping[str, Any]) -> None:
-        if self.done_reason is not None:
-            return
-        t = t_ns * 1e-9
+    def _row(self, t_ns: int, g: Mapping[str, Any]) -> dict[str, float]:
         tp, tw = g['truth'].pose, g['truth_twist'].twist
         p = g['pose'].pose.pose
         sp = g['setpoint'].pose
         v = g['velocity'].twist.linear
         u_c, m_c = codec.wrench_to_thrust(g['thrust'].wrench.force.x, g['thrust'].wrench.torque.z)
-        detected = g['rough_terrain'].vector.x == 1.0
-        self.rows.append(make_row(
-            t=t, state=TruthState(tp.position.x, tp.position.y, _yaw(tp.orientation), tw.linear.x, tw.angular.z),
+        return make_row(
+            t=t_ns * 1e-9,
+            state=TruthState(tp.position.x, tp.position.y, _yaw(tp.orientation), tw.linear.x, tw.angular.z),
             est=(p.position.x, p.position.y, _yaw(p.orientation)),
             z_t1_hat=g['disturbance'].accel.linear.x, z_r1_hat=g['disturbance'].accel.angular.z,
-            detected=detected, setpoint=(sp.position.x, sp.position.y, _yaw(sp.orientation)),
-            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['landmarks'].poses)))
-        if detected and not self._was_detected:
-            self.detections += 1
-        self._was_detected = detected
-        if self.goal_t is None and v.x == 0.0 and v.y == 0.0:
-            self.goal_t = t
-        if not self.quiet and t >= self._next_progress:
-            self._next_progress = t + self.progress_every_s
-            dist = math.hypot(tp.position.x - self.goal[0], tp.position.y - self.goal[1])
-            wall = time.monotonic() - self.wall0
-            print(f'[launch] sim t={t:7.2f} s  distance to goal {dist:5.2f} m  detections {self.detections}'
-                  f'  ({t / wall if wall > 0 else 0:.0f}x real time)', flush=True)
-        if self.goal_t is not None and t - self.goal_t >= GOAL_SETTLE_S:
-            self.done_reason = 'goal'
-        elif t_ns >= self.last_step_ns:
-            self.done_reason = 'duration'
+            detected=g['rough_terrain'].vector.x == 1.0,
+            setpoint=(sp.position.x, sp.position.y, _yaw(sp.orientation)),
+            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['landmarks'].poses))
 
 
 def _typed_overrides(values: Mapping[str, Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
@@ -213,6 +254,8 @@ class GraphRun:
         self.nodes: list[Node] = []
         self.children: list[subprocess.Popen[bytes]] = []
         self.recorder: Any = None
+        self.sim_node: Any = None
+        self.published_steps: int | None = None
         self.interrupted = False
 
     # -- start --------------------------------------------------------------------------
@@ -230,14 +273,24 @@ class GraphRun:
         if self.cfg.record:
             from rover_bringup.recording import start_recorder
             self.recorder = start_recorder(context=self.context, path=self.cfg.record)
-            self.nodes.append(self.recorder.node)
+            self.recorder.add_run_context(
+                params_yaml=Path(self.cfg.params).read_text(),
+                scenario_yaml=Path(self.cfg.scenario).read_text() if self.cfg.scenario else '')
+            # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
+            # info (receive time), which this rclpy's EventsExecutor cannot deliver.
+            self.recorder.recorder.spin_in_background()
+        self.stats_file = os.path.join(tempfile.mkdtemp(prefix='rover_launch_'), 'simulator_stats.json')
+        self.overrides['simulator']['stats_file'] = self.stats_file
         if self.cfg.processes == 'one':
             for name, module in NODE_MODULES.items():
                 mod = __import__(module, fromlist=['main'])
                 cls = next(v for k, v in vars(mod).items() if k.endswith('Node') and k != 'RoverNode'
                            and isinstance(v, type) and getattr(v, '__module__', '') == module)
                 params = [Parameter(k, value=v) for k, v in self.overrides[name].items()]
-                self.nodes.append(cls(context=self.context, parameter_overrides=params))
+                node = cls(context=self.context, parameter_overrides=params)
+                if name == 'simulator':
+                    self.sim_node = node
+                self.nodes.append(node)
         else:
             for name, module in NODE_MODULES.items():
                 cmd = [sys.executable, '-m', module, '--ros-args', '--params-file', str(self.cfg.params)]
@@ -269,7 +322,12 @@ class GraphRun:
 
     # -- stop ---------------------------------------------------------------------------
     def stop(self) -> None:
+        # Stop the source first, then let the recorder and monitor drain what is in flight.
+        if self.sim_node is not None:
+            self.sim_node.finished = True
         stop_children(self.children)
+        self._drain()
+        self.published_steps = self._published_steps()
         if self.recorder is not None:
             try:
                 self.recorder.close()
@@ -286,6 +344,38 @@ class GraphRun:
             pass
         rclpy.try_shutdown(context=self.context)
 
+    def _drain(self, quiet_s: float = 0.3, limit_s: float = 3.0) -> None:
+        """Spin until nothing new has arrived for ``quiet_s`` (bounded by ``limit_s``)."""
+        if not hasattr(self, 'executor'):
+            return
+        def seen() -> int:
+            n = sum(self.monitor.counts.values())
+            return n + (sum(self.recorder.counts().values()) if self.recorder is not None else 0)
+        end = time.monotonic() + limit_s
+        last, last_change = seen(), time.monotonic()
+        try:
+            while time.monotonic() < end and time.monotonic() - last_change < quiet_s:
+                self.executor.spin_once(timeout_sec=0.05)
+                now = seen()
+                if now != last:
+                    last, last_change = now, time.monotonic()
+        except KeyboardInterrupt:
+            pass
+
+    def sim_stats(self) -> dict[str, Any] | None:
+        """The simulator's step/latency statistics (in-process object or its stats file)."""
+        if self.sim_node is not None:
+            return dict(self.sim_node.stats)
+        try:
+            with open(self.stats_file) as fh:
+                return dict(json.load(fh))
+        except (OSError, ValueError):
+            return None
+
+    def _published_steps(self) -> int | None:
+        st = self.sim_stats()
+        return None if st is None else int(st.get('published_steps', 0))
+
     def summary(self, wall_s: float) -> dict[str, Any]:
         g = self.values['potential_guidance']
         from rover_guidance.settings import apply_scenario as g_apply, build_guidance
@@ -300,8 +390,18 @@ class GraphRun:
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
                       'end_reason': self.monitor.done_reason, 'steps_lost_by_monitor': self.monitor.lost_steps,
                       'topic_counts_seen_by_monitor': self.monitor.counts}
+        st = self.sim_stats()
+        if st is not None:
+            lat = sorted(st.get('latencies_s', []))
+            def pct(q: float) -> float | None:
+                return lat[min(len(lat) - 1, int(q * len(lat)))] if lat else None
+            s['graph']['simulator'] = {
+                'published_steps': st.get('published_steps'), 'late_commands': st.get('late_commands'),
+                'command_timeouts': st.get('timeouts'), 'latency_p50_s': pct(0.50),
+                'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
+                'period_s': self.sim_core.dt_s}
         if self.recorder is not None:
-            s['recording'] = self.recorder.report()
+            s['recording'] = self.recorder.report(self.published_steps)
         return s
 
 

@@ -11,6 +11,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -74,8 +75,11 @@ class RoverNode(Node):
         self.dropped: dict[str, int] = {}
         self.running = False
         for spec in self.SPECS:
-            self.declare_parameter(spec.name, _ros_value(spec.default), ParameterDescriptor(
-                description=f'{spec.description} [{spec.source}]'))
+            try:
+                self.declare_parameter(spec.name, _ros_value(spec.default), ParameterDescriptor(
+                    description=f'{spec.description} [{spec.source}]'))
+            except ParameterException as exc:  # e.g. an override of the wrong ROS type
+                raise ParamError(f'{spec.name}: {exc}') from exc
         self.values = self._read_values()
         self.validate(self.values)  # raises at start-up: the node refuses to start
         self.add_on_set_parameters_callback(self._on_set)

@@ -10,7 +10,8 @@ Subscribes:
 
 Clock modes (parameter ``clock_mode``):
   lockstep -- step k+1 is computed only when the command stamped t_k has arrived (or after
-              ``command_timeout_s`` of wall time: the last command is held and a warning logged).
+              ``command_timeout_s`` of wall time: the last command is held and a warning logged;
+              for step 0, ``startup_timeout_s``, since discovery may take longer).
   realtime -- a wall timer steps every dT; a command that has not arrived is late: the
               last one is held and counted.
 """
@@ -60,7 +61,8 @@ class SimulatorNode(RoverNode):
         self.published_at: float | None = None
         self.received_for_k: TrackInputs | None = None
         self.finished = False
-        self.stats: dict[str, Any] = {'steps': 0, 'late_commands': 0, 'timeouts': 0, 'latencies_s': []}
+        self.stats: dict[str, Any] = {'steps': 0, 'published_steps': 0, 'late_commands': 0, 'timeouts': 0,
+                                      'latencies_s': []}
         self.pub_clock = self.create_publisher(Clock, '/clock', CLOCK_QOS)
         self.pub_truth = self.create_publisher(PoseStamped, '/rover/ground_truth', STEP_QOS)
         self.pub_truth_twist = self.create_publisher(TwistStamped, '/rover/ground_truth_twist', STEP_QOS)
@@ -115,6 +117,7 @@ class SimulatorNode(RoverNode):
         self.pub_truth.publish(pose)
         self.pub_truth_twist.publish(truth_twist)
         self.pub_odom.publish(odom)
+        self.stats['published_steps'] += 1
         self.waiting_since = self.published_at
 
     def advance(self, inputs: TrackInputs) -> None:
@@ -162,10 +165,15 @@ class SimulatorNode(RoverNode):
                 self.started = True
                 self.publish_step()
             return
-        if self.waiting_since is not None and now - self.waiting_since > self.values['command_timeout_s']:
+        # The command of step 0 may take as long as discovery of a multi-process graph
+        # (transient-local delivers it once matched), so it gets the start-up timeout.
+        limit = self.values['command_timeout_s']
+        if self.k == 0:
+            limit = max(limit, self.get_parameter('startup_timeout_s').value)
+        if self.waiting_since is not None and now - self.waiting_since > limit:
             self.stats['timeouts'] += 1
             self.get_logger().warning(
-                f'no command for t={self.t_ns * 1e-9:.2f} s after {self.values["command_timeout_s"]} s; '
+                f'no command for t={self.t_ns * 1e-9:.2f} s after {limit} s; '
                 f'holding the last command ({self.stats["timeouts"]} timeouts)')
             self.advance(self.command)
 
