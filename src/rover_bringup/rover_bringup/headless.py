@@ -22,6 +22,7 @@ import argparse
 import csv
 import json
 import math
+import signal
 import sys
 import time
 from dataclasses import dataclass, field
@@ -165,6 +166,21 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
         sq_yaw += eyaw * eyaw
         if goal_t is None and r['v_x_mps'] == 0.0 and r['v_y_mps'] == 0.0:
             goal_t = r['t_s']
+    # Avoidance time (cf. Fig. 6(c)): from the first detection until the rover has passed the
+    # region it detected, i.e. its progress along the start->goal line is beyond that disc.
+    avoid_t = None
+    if onsets and regions and rows:
+        sx, sy = rows[0]['x_m'], rows[0]['y_m']
+        ux, uy = goal[0] - sx, goal[1] - sy
+        norm = math.hypot(ux, uy) or 1.0
+        ux, uy = ux / norm, uy / norm
+        o = onsets[0]
+        reg = min(regions, key=lambda r: math.hypot(o['x_m'] - r.x_m, o['y_m'] - r.y_m))
+        beyond = (reg.x_m - sx) * ux + (reg.y_m - sy) * uy + reg.radius_m
+        for r in rows:
+            if r['t_s'] >= o['t_s'] and (r['x_m'] - sx) * ux + (r['y_m'] - sy) * uy > beyond:
+                avoid_t = r['t_s'] - o['t_s']
+                break
     n = max(1, len(rows))
     last = rows[-1] if rows else {'x_m': math.nan, 'y_m': math.nan, 't_s': 0.0, 'landmarks_mapped': 0.0}
     sim_t = last['t_s']
@@ -177,6 +193,7 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
         'first_detection_time_s': first, 'detections': len(onsets),
         'false_detections_on_normal_ground': sum(1 for d in onsets if not d['on_rough_ground']),
         'detection_onsets': onsets,
+        'avoidance_time_s': avoid_t,
         'time_in_rough_s': round(time_in_rough, 6), 'max_depth_in_rough_m': max(0.0, max_depth),
         'slam_position_rmse_m': math.sqrt(sq_pos / n), 'slam_heading_rmse_rad': math.sqrt(sq_yaw / n),
         'landmarks_mapped': int(last['landmarks_mapped']), 'landmarks_true': landmarks_true,
@@ -272,7 +289,8 @@ def format_summary(s: Mapping[str, Any]) -> str:
         f" (tolerance {s['goal_tolerance_m']} m; final true distance {s['final_true_distance_to_goal_m']:.3f} m)",
         f"  first detection:         {f(s['first_detection_time_s'], ' s')}",
         f"  detections (onsets):     {s['detections']}, false on normal ground: {s['false_detections_on_normal_ground']}",
-        f"  inside rough regions:    {s['time_in_rough_s']:.2f} s, max depth {s['max_depth_in_rough_m']:.3f} m",
+        f"  inside rough regions:    {s['time_in_rough_s']:.2f} s, max depth {s['max_depth_in_rough_m']:.3f} m;"
+        f" past the region {f(s['avoidance_time_s'], ' s')} after the first detection",
         f"  SLAM pose RMSE:          {s['slam_position_rmse_m']:.4f} m, {math.degrees(s['slam_heading_rmse_rad']):.3f} deg"
         f" ({s['landmarks_mapped']} landmarks mapped of {s['landmarks_true']})",
         f"  simulated {s['sim_time_s']:.2f} s in {s['wall_time_s']:.3f} s wall"
@@ -301,6 +319,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--out', help='prefix: writes PREFIX.summary.json and PREFIX.trajectory.csv')
     ap.add_argument('--progress', action='store_true')
     args = ap.parse_args(argv)
+    if hasattr(signal, 'SIGPIPE'):
+        signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends quietly
     try:
         values = resolve_all(args.params, args.scenario or None, parse_overrides(args.set))
         result = run(values, progress=args.progress)
