@@ -27,12 +27,14 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import rclpy
+import yaml
 from geometry_msgs.msg import (AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped,
                                Vector3Stamped, WrenchStamped)
 from rclpy.context import Context
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
+from rclpy.task import Future
 
 from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default_config_path, format_summary,
                                     make_row, parse_overrides, resolve_all, summarize, write_trajectory)
@@ -90,6 +92,7 @@ class MonitorNode(Node):
         self.pending: dict[int, dict[str, Any]] = {}
         self.next_ns = 0
         self.lost_steps = 0
+        self.done_future = Future()
         self.raw_steps: list[tuple[int, dict[str, bytes]]] = []
         self._rows: list[dict[str, float]] = []
         self._det_cache: list[tuple[int, bool]] = []
@@ -147,6 +150,8 @@ class MonitorNode(Node):
             self.done_reason = 'goal'
         elif t_ns >= self.last_step_ns:
             self.done_reason = 'duration'
+        if self.done_reason is not None and not self.done_future.done():
+            self.done_future.set_result(self.done_reason)
 
     def rows_iter_detected(self) -> Any:
         """Detection onsets so far (decodes only the small rough_terrain messages)."""
@@ -275,7 +280,8 @@ class GraphRun:
             self.recorder = start_recorder(context=self.context, path=self.cfg.record)
             self.recorder.add_run_context(
                 params_yaml=Path(self.cfg.params).read_text(),
-                scenario_yaml=Path(self.cfg.scenario).read_text() if self.cfg.scenario else '')
+                scenario_yaml=Path(self.cfg.scenario).read_text() if self.cfg.scenario else '',
+                overrides_yaml=yaml.safe_dump({n: dict(v) for n, v in self.cfg.overrides.items()}))
             # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
@@ -314,7 +320,9 @@ class GraphRun:
                 if dead:
                     self.monitor.done_reason = f'a node process exited (code {dead[0].returncode})'
                     break
-                self.executor.spin_once(timeout_sec=0.1)
+                # spin_until_future_complete runs the executor's loop natively (faster than
+                # spin_once per event); the timeout lets us check children and the deadline.
+                self.executor.spin_until_future_complete(self.monitor.done_future, timeout_sec=0.5)
         except KeyboardInterrupt:
             self.interrupted = True
             self.monitor.done_reason = 'interrupted (Ctrl-C)'

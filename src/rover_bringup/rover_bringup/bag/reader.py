@@ -106,6 +106,7 @@ class BagReader:
     def __init__(self, path: str | os.PathLike[str], *, recover: bool = False) -> None:
         self.path = Path(path)
         self._recover = recover
+        self._metadata: list[tuple[str, dict[str, str]]] | None = None
         self._file = self._open_file()
         try:
             self._size = os.fstat(self._file.fileno()).st_size
@@ -148,6 +149,29 @@ class BagReader:
                                  data=bytes(message.data))
         except _RECORD_ERRORS as exc:
             raise BagError(f'{self.path} is corrupt: {_describe(exc)}') from exc
+
+    def metadata(self, name: str) -> dict[str, str] | None:
+        """The last MCAP metadata record called ``name`` (keys/values), None if there is none."""
+        found: dict[str, str] | None = None
+        for record_name, data in self.metadata_records():
+            if record_name == name:
+                found = data
+        return found
+
+    def metadata_records(self) -> list[tuple[str, dict[str, str]]]:
+        """Every MCAP metadata record as (name, data), in file order."""
+        if self._metadata is None:
+            if self._info.recovered:
+                self._metadata = [(r.name, dict(r.metadata)) for r in self._scan()
+                                  if isinstance(r, Metadata)]
+            else:
+                self._file.seek(0)
+                reader = SeekingReader(self._file, validate_crcs=True)
+                try:
+                    self._metadata = [(m.name, dict(m.metadata)) for m in reader.iter_metadata()]
+                except _RECORD_ERRORS as exc:
+                    raise BagError(f'{self.path} is corrupt: {_describe(exc)}') from exc
+        return list(self._metadata)
 
     def close(self) -> None:
         self._file.close()

@@ -182,6 +182,13 @@ class Recorder:
         with self._lock:
             return dict(self._types)
 
+    def add_metadata(self, name: str, data: Mapping[str, str]) -> None:
+        """Store a metadata record (e.g. ``'rover_run'``: params/scenario text) in the bag."""
+        try:
+            self._writer.add_metadata(name, data)
+        except WriterError as exc:
+            raise RecorderError(str(exc)) from exc
+
     def spin_in_background(self) -> None:
         """Spin the recorder's node in a daemon thread with its own executor."""
         if self._thread is not None:

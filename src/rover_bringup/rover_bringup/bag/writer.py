@@ -208,6 +208,31 @@ class BagWriter:
         with self._lock:
             return name in self._topics
 
+    # -- metadata -------------------------------------------------------------------
+    def add_metadata(self, name: str, data: Mapping[str, str]) -> None:
+        """Write an MCAP metadata record ``name`` (string keys and values) right away.
+
+        For run context (e.g. the parameter and scenario text of a run); it reaches the
+        file at once, so a recovered (killed) recording still has it. The name
+        ``rosbag2`` is reserved for the bag-info record written on close. A later record
+        with the same name supersedes an earlier one for :meth:`BagReader.metadata`.
+        """
+        if not isinstance(name, str) or not name:
+            raise WriterError(f'metadata name must be a non-empty string, got {name!r}')
+        if name == METADATA_NAME:
+            raise WriterError(f'metadata name {METADATA_NAME!r} is reserved for the bag info')
+        items = dict(data)
+        for key, value in items.items():
+            if not isinstance(key, str) or not isinstance(value, str):
+                raise WriterError(f'metadata {name!r}: keys and values must be strings, '
+                                  f'got {key!r}: {type(value).__name__}')
+        with self._lock:
+            self._check_open()
+            try:
+                self._mcap.add_metadata(name, items)
+            except OSError as exc:
+                raise WriterError(f'cannot write to {self.path}: {exc.strerror or exc}') from exc
+
     # -- messages -------------------------------------------------------------------
     def write(self, topic: str, data: bytes, *, log_time_ns: int,
               publish_time_ns: int | None = None) -> None:

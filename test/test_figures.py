@@ -1,0 +1,201 @@
+"""Figures 5-8 from a recorded run; the CLI's error paths; the bag layer's run-context metadata."""
+from __future__ import annotations
+
+import os
+
+# DDS isolation before any rclpy context exists (Fast DDS accepts domain ids up to 232).
+os.environ['ROS_DOMAIN_ID'] = str(200 + os.getpid() % 33)
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+
+import shutil  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import pytest  # noqa: E402
+
+from rover_bringup import figures  # noqa: E402
+from rover_bringup.bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
+from rover_bringup.headless import default_config_path  # noqa: E402
+from rover_bringup.replay_offline import record_graph_run  # noqa: E402
+
+PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
+SUFFIXES = ('fig5_trajectory', 'fig6_states', 'fig7_disturbance', 'fig8_control')
+REPO = Path(__file__).resolve().parent.parent
+
+# 1 m from the start to the centre of a rough disc on the way to the goal: detection ~12 s.
+SHORT_SCENARIO = """\
+scenario:
+  name: short_test
+  seed: 3
+  start: [1.0, 3.0, 0.0]
+  goal: [7.0, 4.0]
+  duration_s: 18.0
+  rough_regions:
+    - {x_m: 2.0, y_m: 3.17, radius_m: 0.5, strength_c_c: 1.5, sharpness_l_c: 40.0}
+  landmarks:
+    - [1.6, 1.9]
+    - [2.6, 4.6]
+    - [3.6, 2.3]
+"""
+
+
+@pytest.fixture(scope='module')
+def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    d = tmp_path_factory.mktemp('figrun')
+    scenario = d / 'short.yaml'
+    scenario.write_text(SHORT_SCENARIO)
+    bag = d / 'run.mcap'
+    result = record_graph_run(bag, params=default_config_path('params.yaml'), scenario=scenario,
+                              wall_timeout_s=40.0)
+    assert result['finished'], result
+    assert result['steps'] == 201
+    assert all(result['counts'][t] == 201 for t in ('/slam/pose', '/control/thrust', '/observer/disturbance'))
+    return bag
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env['PYTHONPATH'] = os.pathsep.join(str(p) for p in sorted((REPO / 'src').iterdir()) if p.is_dir())
+    return env
+
+
+def _check_png(path: Path) -> None:
+    import matplotlib.image as mpimg
+    assert path.exists(), path
+    assert path.read_bytes()[:8] == PNG_MAGIC
+    assert path.stat().st_size > 20_000, (path, path.stat().st_size)
+    img = mpimg.imread(path)
+    assert img.shape[0] >= 400 and img.shape[1] >= 600
+    assert float(img[..., :3].std()) > 0.02  # not a blank canvas
+
+
+def test_figures_from_a_recorded_run(run_bag: Path, tmp_path: Path) -> None:
+    written, notes = figures.make_figures(run_bag, out_dir=tmp_path / 'out')
+    assert notes == []
+    assert [p.name for p in written] == [f'run_{s}.png' for s in SUFFIXES]
+    for p in written:
+        _check_png(p)
+
+
+def test_run_context_comes_from_the_bag(run_bag: Path, tmp_path: Path) -> None:
+    with BagReader(run_bag) as reader:
+        meta = reader.metadata('rover_run')
+        assert meta is not None and meta['scenario_yaml'] == SHORT_SCENARIO
+        ctx = figures.load_run_context(reader)
+        assert 'rover_run' in ctx.source
+        values = ctx.values()
+        assert values['simulator']['rough_regions'][:2] == [2.0, 3.17]
+        assert values['range_bearing_sensor']['landmarks'] == [1.6, 1.9, 2.6, 4.6, 3.6, 2.3]
+        # an explicit file replaces the recorded text
+        paper = default_config_path('scenario_paper.yaml')
+        ctx2 = figures.load_run_context(reader, scenario=paper)
+        assert ctx2.values()['simulator']['rough_regions'][:2] == [2.15, 3.1917]
+        data = figures.RunData.from_bag(reader)
+    rt = data.series['/observer/rough_terrain']
+    onsets = figures._onset_times(data)
+    assert len(onsets) >= 1 and 8.0 < onsets[0] < 16.0, onsets  # detection happened in the run
+    assert rt['threshold'][0] == 0.4
+    assert len(data.landmarks_est) == 3
+
+
+def test_cli_prints_paths_and_writes_beside_the_bag(run_bag: Path, tmp_path: Path) -> None:
+    bag = tmp_path / 'copy.mcap'
+    shutil.copy(run_bag, bag)
+    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.figures', str(bag)], env=_env(),
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.split()
+    assert lines == [str(tmp_path / f'copy_{s}.png') for s in SUFFIXES]
+    for line in lines:
+        _check_png(Path(line))
+
+
+def _one_error_line(capsys: pytest.CaptureFixture[str], rc: int) -> str:
+    out = capsys.readouterr()
+    assert rc == 2
+    lines = out.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith('figures: error: '), out.err
+    assert 'Traceback' not in out.err and out.out == ''
+    return lines[0]
+
+
+def test_cli_error_paths(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = ['--out-dir', str(tmp_path / 'none')]
+    assert 'cannot open' in _one_error_line(capsys, figures.main([str(tmp_path / 'nope.mcap'), *out]))
+    assert 'directory' in _one_error_line(capsys, figures.main([str(tmp_path), *out]))
+    empty = tmp_path / 'empty.mcap'
+    empty.write_bytes(b'')
+    assert 'empty' in _one_error_line(capsys, figures.main([str(empty), *out]))
+    text = tmp_path / 'notes.mcap'
+    text.write_text('this is not a bag\n' * 20)
+    assert 'not an MCAP file' in _one_error_line(capsys, figures.main([str(text), *out]))
+    truncated = tmp_path / 'truncated.mcap'
+    data = run_bag.read_bytes()
+    truncated.write_bytes(data[:len(data) * 2 // 3])
+    assert 'recover' in _one_error_line(capsys, figures.main([str(truncated), *out]))
+    # a bag without the graph's topics
+    only_clock = tmp_path / 'clock_only.mcap'
+    with BagWriter(only_clock) as w:
+        w.add_topic(TopicInfo(name='/clock', type='rosgraph_msgs/msg/Clock'))
+        w.write('/clock', b'\x00\x01\x00\x00' + bytes(8), log_time_ns=1)
+    line = _one_error_line(capsys, figures.main([str(only_clock), *out]))
+    assert '/rover/ground_truth' in line and '/control/thrust' in line
+    assert 'no figure' in _one_error_line(capsys, figures.main([str(only_clock), '--partial', *out]))
+    # a bad scenario file given explicitly
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('scenario: [1, 2\n')
+    assert 'bad.yaml' in _one_error_line(capsys, figures.main([str(run_bag), '--scenario', str(bad), *out]))
+    assert not (tmp_path / 'none').exists()
+
+
+def test_cli_error_in_a_fresh_process_has_no_traceback(tmp_path: Path) -> None:
+    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.figures', str(tmp_path / 'missing.mcap')],
+                          env=_env(), capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert proc.stdout == ''
+    assert proc.stderr.strip().count('\n') == 0 and 'Traceback' not in proc.stderr
+    assert proc.stderr.startswith('figures: error: cannot open')
+
+
+def test_recovered_and_partial_bags(run_bag: Path, tmp_path: Path) -> None:
+    truncated = tmp_path / 'killed.mcap'
+    data = run_bag.read_bytes()
+    truncated.write_bytes(data[:len(data) * 2 // 3])
+    with BagReader(truncated, recover=True) as reader:
+        assert reader.metadata('rover_run') is not None  # written at the start: survives a kill
+    written, _ = figures.make_figures(truncated, out_dir=tmp_path / 'rec', recover=True, partial=True)
+    assert written
+    for p in written:
+        _check_png(p)
+    # only the thrust topic -> with --partial just Fig. 8
+    thrust_only = tmp_path / 'thrust.mcap'
+    with BagReader(run_bag) as r, BagWriter(thrust_only) as w:
+        w.add_topic(TopicInfo(name='/control/thrust', type='geometry_msgs/msg/WrenchStamped'))
+        for m in r.messages(['/control/thrust']):
+            w.write(m.topic, m.data, log_time_ns=m.log_time_ns)
+    written, notes = figures.make_figures(thrust_only, out_dir=tmp_path / 'part', partial=True)
+    assert [p.name for p in written] == ['thrust_fig8_control.png'] and len(notes) == 3
+    _check_png(written[0])
+
+
+def test_bag_metadata_api(tmp_path: Path) -> None:
+    path = tmp_path / 'm.mcap'
+    with BagWriter(path) as w:
+        w.add_topic(TopicInfo(name='/clock', type='rosgraph_msgs/msg/Clock'))
+        w.add_metadata('rover_run', {'params_yaml': 'a: 1\n', 'scenario_yaml': ''})
+        w.write('/clock', b'\x00\x01\x00\x00' + bytes(8), log_time_ns=5)
+        w.add_metadata('rover_run', {'params_yaml': 'a: 2\n', 'scenario_yaml': ''})
+        with pytest.raises(WriterError, match='reserved'):
+            w.add_metadata('rosbag2', {'x': 'y'})
+        with pytest.raises(WriterError, match='strings'):
+            w.add_metadata('other', {'x': 1})  # type: ignore[dict-item]
+    with pytest.raises(WriterError, match='closed'):
+        w.add_metadata('late', {})
+    with BagReader(path) as r:
+        assert r.metadata('rover_run') == {'params_yaml': 'a: 2\n', 'scenario_yaml': ''}
+        assert r.metadata('absent') is None
+        assert [n for n, _ in r.metadata_records()] == ['rover_run', 'rover_run', 'rosbag2']
+        assert r.info.rosbag2_metadata is not None and r.info.message_count == 1
+    with BagReader(path, recover=True) as r:
+        assert r.metadata('rover_run') == {'params_yaml': 'a: 2\n', 'scenario_yaml': ''}
