@@ -333,14 +333,8 @@ def test_codec_range_bearing_and_stamps():
     assert codec.stamp_to_ns(*codec.ns_to_stamp(123_456_789_012)) == 123_456_789_012
 
 
-# ------------------------------------------------------- known bugs (strict xfail) ----
+# ------------------------------------------- regressions of bugs found while testing ----
 
-@pytest.mark.xfail(strict=True, raises=(TypeError, ValueError, AssertionError),
-                   reason='BUG rover_common/scenario.py scenario_from_mapping: a non-list start '
-                          '(len() on an int), a non-iterable landmarks value, or a non-numeric '
-                          'duration_s escape as bare TypeError/ValueError without the key name '
-                          '(and without the file name in load_scenario; headless.main does not '
-                          'catch TypeError, so the CLI dies with a traceback)')
 @pytest.mark.parametrize('patch, name', [
     ({'start': 5}, 'start'),
     ({'landmarks': 5}, 'landmark'),
@@ -360,19 +354,5 @@ def test_malformed_scenario_types_raise_scenario_error(tmp_path, patch, name):
     raise AssertionError('no error raised')
 
 
-@pytest.mark.xfail(strict=True, raises=ParamError,
-                   reason='BUG rover_common/params.py _coerce: ParamSpec documents list[str] defaults, '
-                          'but any list default is coerced as a list of numbers, so overriding a '
-                          'list[str] parameter always raises "must be a list of numbers"')
-def test_list_of_strings_parameter_can_be_overridden():
-    spec = ParamSpec(name='frames', default=['map', 'odom'], description='frame names')
-    assert resolve([spec], {'frames': ['map']}) == {'frames': ['map']}
-
-
-@pytest.mark.xfail(strict=True,
-                   reason='BUG (minor) rover_common/codec.py quaternion_to_yaw: documented range is '
-                          '(-pi, pi], but yaw -pi encodes to z = -1, w = 6e-17 and decodes to -pi '
-                          '(atan2(-1.2e-16, -1)); harmless for wrapped differences, but breaks the '
-                          'stated contract and differs from wrap_angle(-pi) = +pi')
 def test_quaternion_to_yaw_range_is_half_open():
     assert codec.yaw_through_quaternion(-math.pi) == pytest.approx(math.pi)

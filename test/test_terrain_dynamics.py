@@ -427,10 +427,6 @@ def test_sensor_errors():
         sensor.observe(float('nan'), 0.0, 0.0, np.random.default_rng(0))
 
 
-@pytest.mark.xfail(strict=True, raises=(ValueError, AssertionError),
-                   reason='BUG rover_sim/sensor.py validate_landmarks: a ragged landmark list such as '
-                          '[[1, 2], [3]] makes np.asarray raise a bare numpy ValueError ("inhomogeneous '
-                          'shape") instead of SensorError naming the landmarks')
 def test_ragged_landmark_list_raises_sensor_error():
     try:
         RangeBearingSensor(config=SensorConfig(), landmarks_xy=[[1.0, 2.0], [3.0]])

@@ -31,6 +31,7 @@ import yaml
 from geometry_msgs.msg import (AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped,
                                Vector3Stamped, WrenchStamped)
 from rclpy.context import Context
+from rclpy.signals import SignalHandlerOptions
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
@@ -262,10 +263,14 @@ class GraphRun:
         self.sim_node: Any = None
         self.published_steps: int | None = None
         self.interrupted = False
+        self.stop_signal: list[int] = []
 
     # -- start --------------------------------------------------------------------------
     def start(self) -> None:
-        rclpy.init(context=self.context, args=['--ros-args', '--params-file', str(self.cfg.params)])
+        # rclpy's signal handlers off: SIGINT/SIGTERM only set a flag (see launch()); a
+        # KeyboardInterrupt raised inside a native executor callback would not unwind cleanly.
+        rclpy.init(context=self.context, args=['--ros-args', '--params-file', str(self.cfg.params)],
+                   signal_handler_options=SignalHandlerOptions.NO)
         g = self.values['potential_guidance']
         from rover_guidance.settings import apply_scenario as g_apply
         goal = tuple(g_apply(g)['goal'])
@@ -313,6 +318,11 @@ class GraphRun:
         deadline = time.monotonic() + self.cfg.wall_timeout_s
         try:
             while self.monitor.done_reason is None:
+                if self.stop_signal:
+                    self.interrupted = True
+                    self.monitor.done_reason = 'interrupted (Ctrl-C)' if self.stop_signal[0] == signal.SIGINT \
+                        else 'interrupted (SIGTERM)'
+                    break
                 if time.monotonic() > deadline:
                     self.monitor.done_reason = 'wall timeout'
                     break
@@ -433,20 +443,26 @@ def stop_children(children: Sequence[subprocess.Popen[bytes]], grace_s: float = 
 
 
 def launch(cfg: LaunchConfig) -> tuple[dict[str, Any], list[dict[str, float]]]:
+    """Run the graph to its end; SIGINT/SIGTERM end it cleanly (children stopped, bag closed)."""
     run = GraphRun(cfg)
     wall0 = time.monotonic()
-    old = signal.getsignal(signal.SIGTERM)
+    old = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
 
-    def on_sigterm(*_: Any) -> None:
-        raise KeyboardInterrupt  # stop like Ctrl-C: children and recorder are shut down
+    def on_signal(signum: int, _frame: Any) -> None:
+        run.stop_signal.append(signum)
+        fut = getattr(getattr(run, 'monitor', None), 'done_future', None)
+        if fut is not None and not fut.done():
+            fut.set_result('interrupted')
 
-    signal.signal(signal.SIGTERM, on_sigterm)
+    for sig in old:
+        signal.signal(sig, on_signal)
     try:
         run.start()
         run.spin()
     finally:
-        signal.signal(signal.SIGTERM, old)
         run.stop()
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
     wall = time.monotonic() - wall0
     return run.summary(wall), run.monitor.rows
 

@@ -5,6 +5,7 @@ This is the only module of rover_common that imports rclpy; the cores never do.
 from __future__ import annotations
 
 import math
+import signal
 import sys
 import time
 from typing import Any, Callable, Iterable, Mapping, Sequence
@@ -15,6 +16,8 @@ from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.task import Future
+from rclpy.signals import SignalHandlerOptions
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from rover_common.codec import stamp_to_ns
@@ -150,8 +153,16 @@ def make_executor(context: Any = None) -> Any:
 
 
 def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> int:
-    """Standard Jazzy main: init, spin, clean shutdown on Ctrl-C / external shutdown."""
-    rclpy.init(args=args)
+    """Standard Jazzy main: init, spin, clean shutdown on Ctrl-C / SIGTERM / external shutdown.
+
+    SIGINT and SIGTERM only set a flag that the spin loop checks (rclpy's own handlers are
+    off): a KeyboardInterrupt raised inside a callback that the executor's native loop runs
+    surfaces as a pybind11 error or a callback exception with a traceback, not a clean exit.
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop: list[int] = []
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda signum, _frame: stop.append(signum))
     try:
         node = factory()
     except (ParamError, ValueError) as exc:
@@ -162,9 +173,11 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
     executor = make_executor()
     executor.add_node(node)
     try:
-        # spin_once in a loop: EventsExecutor.spin() does not return on shutdown in this rclpy.
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
+        # EventsExecutor.spin() does not return on shutdown in this rclpy; a never-completed
+        # future with a timeout runs the native loop and still notices shutdown.
+        never = Future()
+        while rclpy.ok() and not stop:
+            executor.spin_until_future_complete(never, timeout_sec=0.5)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

@@ -32,6 +32,9 @@ class ObserverStepper:
         return ObserverOutput(t.z1, r.z1, t.rate, r.rate, detected)
 
 
+MAX_STAMP_JUMP_NS = 60 * 1_000_000_000  # a stamp this far past the newest one is absurd
+
+
 class ObserverSequencer:
     """Orders odometry and thrust messages by stamp for the observer node (no rclpy).
 
@@ -52,12 +55,17 @@ class ObserverSequencer:
     def add_odometry(self, t_ns: int, speed: float, yaw_rate: float) -> list[tuple[int, ObserverOutput]]:
         if (self.last_ns is not None and t_ns <= self.last_ns) or t_ns in self.odometry:
             raise ValueError(f'odometry stamp {t_ns} ns is stale or duplicate')
+        newest = max([self.last_ns or 0, *self.odometry])
+        if (self.last_ns is not None or self.odometry) and t_ns > newest + MAX_STAMP_JUMP_NS:
+            raise ValueError(f'odometry stamp jumps {(t_ns - newest) * 1e-9:.1f} s ahead: absurd')
         self.odometry[t_ns] = (speed, yaw_rate)
         return self._drain()
 
     def add_thrust(self, t_ns: int, u_c: float, m_c: float) -> list[tuple[int, ObserverOutput]]:
         if (self.last_ns is not None and t_ns < self.last_ns) or t_ns in self.thrust:
             raise ValueError(f'thrust stamp {t_ns} ns is stale or duplicate')
+        if self.last_ns is not None and t_ns > self.last_ns + MAX_STAMP_JUMP_NS:
+            raise ValueError(f'thrust stamp jumps {(t_ns - self.last_ns) * 1e-9:.1f} s ahead: absurd')
         self.thrust[t_ns] = (u_c, m_c)
         return self._drain()
 

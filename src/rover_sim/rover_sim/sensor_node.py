@@ -17,6 +17,9 @@ from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, Rover
 from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
 
 
+MAX_STAMP_JUMP_NS = 60 * 1_000_000_000  # a stamp this far past the last one is absurd
+
+
 class SensorNode(RoverNode):
     SPECS = SENSOR_SPECS
 
@@ -42,6 +45,9 @@ class SensorNode(RoverNode):
             raise BadMessage('ground truth orientation is not a unit quaternion')
         if self.last_ns is not None and t_ns <= self.last_ns:
             raise BadMessage(f'ground truth stamp {t_ns} ns is not newer than {self.last_ns} ns')
+        if self.last_ns is not None and t_ns > self.last_ns + MAX_STAMP_JUMP_NS:
+            raise BadMessage(f'ground truth stamp jumps {(t_ns - self.last_ns) * 1e-9:.1f} s ahead '
+                             f'(more than {MAX_STAMP_JUMP_NS * 1e-9:.0f} s): absurd')
         self.last_ns = t_ns
         psi = codec.quaternion_to_yaw(q.x, q.y, q.z, q.w)
         out = PoseArray()

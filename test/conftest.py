@@ -1,0 +1,28 @@
+"""Test-run environment: an isolated ROS domain and localhost-only discovery, set at import.
+
+Every DDS participant of this run (in-process contexts and the processes the tests start,
+which inherit os.environ) shares one domain derived from the pid, in 100-200 so that it
+differs from other runs on the machine and from the 40-60 that test_bag_* pick for
+themselves (their ros_test_env sets and then restores these variables).
+"""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+os.environ['ROS_DOMAIN_ID'] = str(100 + os.getpid() % 101)
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+if not os.environ.get('AMENT_PREFIX_PATH'):
+    os.environ['AMENT_PREFIX_PATH'] = f'{ROOT / "install"}:{ROOT / ".venv"}'
+
+# The packages from src/ (as the Makefile's PYTHONPATH), for a bare `pytest` too; exported so
+# that subprocesses (`python -m rover_...`) find them as well.
+_src = [str(p) for p in sorted((ROOT / 'src').glob('rover_*')) if p.is_dir()]
+_missing = [p for p in _src if p not in sys.path]
+if _missing:
+    sys.path[:0] = _missing
+    os.environ['PYTHONPATH'] = os.pathsep.join(
+        _missing + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p])
