@@ -83,8 +83,27 @@ def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
         node, dot, param = key.partition('.')
         if not sep or not dot or not node or not param:
             raise RunError(f'override {item!r} must look like node.param=value')
-        out.setdefault(node, {})[param] = yaml.safe_load(raw)
+        try:
+            value = yaml.safe_load(raw)
+        except yaml.YAMLError as exc:
+            raise RunError(f'override {item!r}: value is not valid YAML ({exc.__class__.__name__})') from exc
+        if isinstance(value, str):
+            try:
+                value = float(value)  # YAML 1.1 reads 1e3 as a string
+            except ValueError:
+                pass
+        out.setdefault(node, {})[param] = value
     return out
+
+
+# Parameters that a scenario file sets; overriding them with --set while a scenario is in use
+# would be silently undone by the scenario, so it is refused with a clear message instead.
+SCENARIO_KEYS = {
+    'simulator': {'seed', 'start_pose', 'rough_regions', 'duration_s'},
+    'range_bearing_sensor': {'seed', 'landmarks'},
+    'potential_guidance': {'goal'},
+    'ekf_slam': {'initial_pose'},
+}
 
 
 def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
@@ -95,6 +114,12 @@ def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
     unknown = set(overrides) - set(NODE_SPECS)
     if unknown:
         raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
+    if scenario_path:
+        for node, over in overrides.items():
+            clash = sorted(set(over) & SCENARIO_KEYS.get(node, set()))
+            if clash:
+                raise RunError(f'{node}.{clash[0]} is set by the scenario file {scenario_path}; '
+                               "edit the scenario (or pass --scenario '' to use the params file)")
     out = {}
     for node, specs in NODE_SPECS.items():
         values = {k: v for k, v in node_params(params, node).items() if k not in ROS_BUILTINS}
@@ -240,7 +265,10 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         # 3. observer
         o = observer.step(prev_obs_input)
         # 4. SLAM
-        slam_step(slam, previous_odometry=prev_odom, dt_s=dt, observations=obs)
+        # the SLAM node predicts over the stamp difference in integer ns: do exactly the same
+        slam_step(slam, previous_odometry=prev_odom,
+                  dt_s=(codec.step_time_ns(k, dt) - codec.step_time_ns(k - 1, dt)) / 1e9,
+                  observations=obs)
         est = slam.pose
         est_psi = codec.yaw_through_quaternion(float(est[2]))
         lms = [(float(a), float(b)) for a, b in slam.landmarks]
@@ -255,7 +283,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
                                  x_c_m=g.x_c_m, y_c_m=g.y_c_m, psi_c_rad=psi_c,
                                  z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, hold=hold)
         u_c, m_c = codec.wrench_to_thrust(*codec.thrust_to_wrench(cmd.u_c_n, cmd.m_c_nm))
-        rows.append(make_row(t=t, state=state, est=(float(est[0]), float(est[1]), est_psi),
+        rows.append(make_row(t=t, state=state._replace(psi_rad=truth_psi), est=(float(est[0]), float(est[1]), est_psi),
                              z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, detected=o.detected,
                              setpoint=(g.x_c_m, g.y_c_m, psi_c), velocity=(g.v_x_mps, g.v_y_mps),
                              thrust=(u_c, m_c), landmarks=len(lms)))

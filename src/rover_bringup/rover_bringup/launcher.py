@@ -16,6 +16,7 @@ import argparse
 import json
 import math
 import os
+import shutil
 import signal
 import struct
 import subprocess
@@ -264,6 +265,8 @@ class GraphRun:
         self.published_steps: int | None = None
         self.interrupted = False
         self.stop_signal: list[int] = []
+        self.tmpdir: str | None = None
+        self.final_sim_stats: dict[str, Any] | None = None
 
     # -- start --------------------------------------------------------------------------
     def start(self) -> None:
@@ -290,7 +293,8 @@ class GraphRun:
             # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
-        self.stats_file = os.path.join(tempfile.mkdtemp(prefix='rover_launch_'), 'simulator_stats.json')
+        self.tmpdir = tempfile.mkdtemp(prefix='rover_launch_')
+        self.stats_file = os.path.join(self.tmpdir, 'simulator_stats.json')
         self.overrides['simulator']['stats_file'] = self.stats_file
         if self.cfg.processes == 'one':
             for name, module in NODE_MODULES.items():
@@ -306,7 +310,9 @@ class GraphRun:
             for name, module in NODE_MODULES.items():
                 cmd = [sys.executable, '-m', module, '--ros-args', '--params-file', str(self.cfg.params)]
                 for k, v in self.overrides[name].items():
-                    cmd += ['-p', f'{k}:={_format_ros_value(v)}']
+                    # node-qualified: a bare `-p k:=v` is a /** wildcard and would lose to the
+                    # node's own section of the params file
+                    cmd += ['-p', f'{name}:{k}:={_format_ros_value(v)}']
                 self.children.append(subprocess.Popen(cmd, env=os.environ.copy(), start_new_session=True))
         self.executor = make_executor(self.context) if self.cfg.executor == 'events' else \
             __import__('rclpy.executors', fromlist=['SingleThreadedExecutor']).SingleThreadedExecutor(context=self.context)
@@ -346,6 +352,9 @@ class GraphRun:
         stop_children(self.children)
         self._drain()
         self.published_steps = self._published_steps()
+        self.final_sim_stats = self.sim_stats()
+        if self.tmpdir is not None:
+            shutil.rmtree(self.tmpdir, ignore_errors=True)
         if self.recorder is not None:
             try:
                 self.recorder.close()
@@ -382,6 +391,8 @@ class GraphRun:
 
     def sim_stats(self) -> dict[str, Any] | None:
         """The simulator's step/latency statistics (in-process object or its stats file)."""
+        if self.final_sim_stats is not None:
+            return self.final_sim_stats
         if self.sim_node is not None:
             return dict(self.sim_node.stats)
         try:
@@ -414,7 +425,7 @@ class GraphRun:
             def pct(q: float) -> float | None:
                 return lat[min(len(lat) - 1, int(q * len(lat)))] if lat else None
             s['graph']['simulator'] = {
-                'published_steps': st.get('published_steps'), 'late_commands': st.get('late_commands'),
+                'clock_mode': st.get('clock_mode'), 'published_steps': st.get('published_steps'), 'late_commands': st.get('late_commands'),
                 'command_timeouts': st.get('timeouts'), 'latency_p50_s': pct(0.50),
                 'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
                 'period_s': self.sim_core.dt_s}
@@ -481,6 +492,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
+    if not (math.isfinite(args.wall_timeout) and args.wall_timeout > 0):
+        print(f'launch_graph: error: --wall-timeout must be a finite number > 0, got {args.wall_timeout}',
+              file=sys.stderr)
+        return 2
     try:
         cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,

@@ -61,7 +61,7 @@ class SimulatorNode(RoverNode):
         self.published_at: float | None = None
         self.received_for_k: TrackInputs | None = None
         self.finished = False
-        self.stats: dict[str, Any] = {'steps': 0, 'published_steps': 0, 'late_commands': 0, 'timeouts': 0,
+        self.stats: dict[str, Any] = {'clock_mode': values['clock_mode'], 'steps': 0, 'published_steps': 0, 'late_commands': 0, 'timeouts': 0,
                                       'latencies_s': []}
         self.pub_clock = self.create_publisher(Clock, '/clock', CLOCK_QOS)
         self.pub_truth = self.create_publisher(PoseStamped, '/rover/ground_truth', STEP_QOS)

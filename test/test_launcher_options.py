@@ -1,0 +1,54 @@
+"""Launcher and runner options reach the nodes, and bad options fail cleanly (review findings)."""
+from __future__ import annotations
+
+import glob
+import os
+import tempfile
+from pathlib import Path
+
+import pytest
+import yaml
+
+from rover_bringup import headless
+from rover_bringup.headless import RunError, default_config_path, parse_overrides, resolve_all
+from rover_bringup.launcher import LaunchConfig, launch
+
+PARAMS = default_config_path('params.yaml')
+SCENARIO = default_config_path('scenario_paper.yaml')
+
+
+def short_scenario(tmp_path: Path, duration_s: float) -> Path:
+    doc = yaml.safe_load(SCENARIO.read_text())
+    doc['scenario']['duration_s'] = duration_s
+    p = tmp_path / 'short.yaml'
+    p.write_text(yaml.safe_dump(doc))
+    return p
+
+
+def test_overrides_parse_yaml_errors_and_exponents() -> None:
+    with pytest.raises(RunError, match='not valid YAML'):
+        parse_overrides(['simulator.seed=[1'])
+    assert parse_overrides(['simulator.command_timeout_s=1e3']) == {'simulator': {'command_timeout_s': 1000.0}}
+
+
+def test_scenario_controlled_parameter_cannot_be_overridden_silently(capsys) -> None:
+    with pytest.raises(RunError, match='set by the scenario file'):
+        resolve_all(PARAMS, SCENARIO, {'simulator': {'seed': 7}})
+    assert headless.main(['--set', 'simulator.seed=7']) == 2
+    assert 'set by the scenario file' in capsys.readouterr().err
+    # without a scenario the same override is honoured
+    assert resolve_all(PARAMS, None, {'simulator': {'seed': 7}})['simulator']['seed'] == 7
+
+
+@pytest.mark.parametrize('processes', ['one', 'many'])
+def test_clock_mode_and_overrides_reach_the_nodes(tmp_path: Path, processes: str) -> None:
+    before = set(glob.glob(os.path.join(tempfile.gettempdir(), 'rover_launch_*')))
+    summary, rows = launch(LaunchConfig(params=str(PARAMS), scenario=str(short_scenario(tmp_path, 1.8)),
+                                        processes=processes, clock='realtime', quiet=True,
+                                        wall_timeout_s=60.0,
+                                        overrides={'simulator': {'command_timeout_s': 5.0}}))
+    assert summary['graph']['simulator']['clock_mode'] == 'realtime'
+    assert summary['graph']['end_reason'] == 'duration'
+    assert len(rows) == 21  # steps 0..20 of a 1.8 s run
+    after = set(glob.glob(os.path.join(tempfile.gettempdir(), 'rover_launch_*')))
+    assert after <= before, 'the launcher left its temporary directory behind'
