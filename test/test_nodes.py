@@ -110,7 +110,8 @@ def test_simulator_lockstep_command_timeout_holds_last_command(drivers: list[Dri
 
 
 def test_simulator_realtime_steps_on_wall_clock(drivers: list[Driver]) -> None:
-    d = _driver(drivers, 'simulator', params={'clock_mode': 'realtime'})
+    # The wall clock starts with the first command, or after startup_timeout_s without one.
+    d = _driver(drivers, 'simulator', params={'clock_mode': 'realtime', 'startup_timeout_s': 0.3})
     d.wait_outputs(2, timeout_s=10.0)  # steps 1..3 without any command
     assert d.node.stats['late_commands'] >= 2
 

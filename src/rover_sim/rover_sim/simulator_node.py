@@ -12,8 +12,9 @@ Clock modes (parameter ``clock_mode``):
   lockstep -- step k+1 is computed only when the command stamped t_k has arrived (or after
               ``command_timeout_s`` of wall time: the last command is held and a warning logged;
               for step 0, ``startup_timeout_s``, since discovery may take longer).
-  realtime -- a wall timer steps every dT; a command that has not arrived is late: the
-              last one is held and counted.
+  realtime -- a wall timer steps every dT once the first command has arrived (or after
+              ``startup_timeout_s``); a command that has not arrived by the next tick is
+              late: the last one is held and counted.
 """
 from __future__ import annotations
 
@@ -184,6 +185,11 @@ class SimulatorNode(RoverNode):
             if self._graph_ready() or time.monotonic() - self.start_wall > self.get_parameter('startup_timeout_s').value:
                 self.started = True
                 self.publish_step()
+            return
+        if self.k == 0 and self.received_for_k is None and \
+                time.monotonic() - self.start_wall <= self.get_parameter('startup_timeout_s').value:
+            # The wall clock starts with the first command: before it, the graph is still
+            # discovering itself (multi-process), which is not a late command.
             return
         if self.received_for_k is None:
             self.stats['late_commands'] += 1
