@@ -52,3 +52,10 @@ def test_clock_mode_and_overrides_reach_the_nodes(tmp_path: Path, processes: str
     assert len(rows) == 21  # steps 0..20 of a 1.8 s run
     after = set(glob.glob(os.path.join(tempfile.gettempdir(), 'rover_launch_*')))
     assert after <= before, 'the launcher left its temporary directory behind'
+
+
+def test_invalid_override_fails_before_any_process_starts(capsys) -> None:
+    from rover_bringup import launcher
+    rc = launcher.main(['--processes', 'many', '--quiet', '--set', 'potential_guidance.c_s=-1.0'])
+    assert rc == 2
+    assert 'c_s' in capsys.readouterr().err

@@ -130,6 +130,16 @@ def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
     return out
 
 
+def validate_all(values: Mapping[str, Mapping[str, Any]]) -> None:
+    """Build every core once from resolved values: raises the core's error on a bad value."""
+    build_sim(sim_settings.apply_scenario(values['simulator'])[0])
+    build_sensor(sim_settings.apply_scenario(values['range_bearing_sensor'])[0])
+    build_observer(values['dac_observer'])
+    build_slam(slam_settings.apply_scenario(values['ekf_slam']))
+    build_guidance(guidance_settings.apply_scenario(values['potential_guidance']))
+    build_controller(values['di_controller'])
+
+
 @dataclass
 class RunResult:
     summary: dict[str, Any]

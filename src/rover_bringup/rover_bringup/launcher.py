@@ -39,7 +39,8 @@ from rclpy.serialization import deserialize_message
 from rclpy.task import Future
 
 from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default_config_path, format_summary,
-                                    make_row, parse_overrides, resolve_all, summarize, write_trajectory)
+                                    make_row, parse_overrides, resolve_all, summarize, validate_all,
+                                    write_trajectory)
 from rover_common import codec
 from rover_common.params import ParamError, resolve
 from rover_common.ros import STEP_QOS, make_executor
@@ -253,6 +254,7 @@ class GraphRun:
         if unknown:
             raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
         self.values = resolve_all(cfg.params, cfg.scenario, cfg.overrides)
+        validate_all(self.values)  # a bad value fails here, before any process starts
         sim_v, self.scenario = sim_apply_scenario(self.values['simulator'])
         self.sim_core = build_sim(sim_v)
         self.sim_values = sim_v
@@ -349,6 +351,10 @@ class GraphRun:
         # Stop the source first, then let the recorder and monitor drain what is in flight.
         if self.sim_node is not None:
             self.sim_node.finished = True
+        if self.children:
+            # the simulator (first child) first: a node stopping before it would make its
+            # last step count as a late command in real-time mode
+            stop_children(self.children[:1])
         stop_children(self.children)
         self._drain()
         self.published_steps = self._published_steps()
