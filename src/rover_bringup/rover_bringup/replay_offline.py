@@ -88,20 +88,7 @@ NODES: dict[str, NodeIO] = {
 SIMULATOR = NodeIO('rover_sim.simulator_node', 'SimulatorNode', ('/control/thrust',),
                    ('/clock', '/rover/ground_truth', '/rover/ground_truth_twist', '/rover/odometry'))
 
-GRAPH_TOPICS = {
-    '/clock': 'rosgraph_msgs/msg/Clock',
-    '/rover/ground_truth': 'geometry_msgs/msg/PoseStamped',
-    '/rover/ground_truth_twist': 'geometry_msgs/msg/TwistStamped',
-    '/rover/odometry': 'geometry_msgs/msg/TwistStamped',
-    '/rover/landmark_detections': 'geometry_msgs/msg/PoseArray',
-    '/observer/disturbance': 'geometry_msgs/msg/AccelStamped',
-    '/observer/rough_terrain': 'geometry_msgs/msg/Vector3Stamped',
-    '/slam/pose': 'geometry_msgs/msg/PoseWithCovarianceStamped',
-    '/slam/landmarks': 'geometry_msgs/msg/PoseArray',
-    '/guidance/setpoint': 'geometry_msgs/msg/PoseStamped',
-    '/guidance/velocity': 'geometry_msgs/msg/TwistStamped',
-    '/control/thrust': 'geometry_msgs/msg/WrenchStamped',
-}
+from rover_bringup.recording import GRAPH_TOPICS  # noqa: E402 - one list of the graph's topics
 STEP_TOPICS = tuple(t for t in GRAPH_TOPICS if t != '/clock')
 
 

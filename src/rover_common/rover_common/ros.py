@@ -20,7 +20,7 @@ from rclpy.task import Future
 from rclpy.signals import SignalHandlerOptions
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from rover_common.codec import stamp_to_ns
+from rover_common.codec import quaternion_to_yaw, stamp_to_ns
 from rover_common.params import ParamError, ParamSpec, resolve
 
 # Every per-step topic: reliable, transient-local so that a subscriber that matches late
@@ -47,6 +47,14 @@ def finite_values(label: str, values: Iterable[float], *, limit: float = ABSURD)
             raise BadMessage(f'{label} has a non-finite value ({v!r})')
         if abs(v) > limit:
             raise BadMessage(f'{label} has an absurd magnitude ({v!r} > {limit:g})')
+
+
+def checked_yaw(q: Any, label: str) -> float:
+    """Yaw of a finite unit quaternion message field; raises BadMessage otherwise."""
+    finite_values(label, (q.x, q.y, q.z, q.w))
+    if abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) > 1e-6:
+        raise BadMessage(f'{label} orientation is not a unit quaternion')
+    return quaternion_to_yaw(q.x, q.y, q.z, q.w)
 
 
 def header_ns(msg: Any, *, frame_id: str | None, label: str) -> int:

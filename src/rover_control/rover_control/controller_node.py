@@ -16,18 +16,12 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, PoseStamped, PoseWithCovarianceStamped, TwistStamped, WrenchStamped
 
 from rover_common import codec
-from rover_common.ros import BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values, header_ns, run_node
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, checked_yaw, finite_values,
+                              header_ns, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_control.settings import CONTROLLER_SPECS, build_controller
 
 TOPICS = ('pose', 'setpoint', 'velocity', 'disturbance', 'odometry')
-
-
-def _yaw(q: Any, label: str) -> float:
-    finite_values(label, (q.x, q.y, q.z, q.w))
-    if abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) > 1e-6:
-        raise BadMessage(f'{label} orientation is not a unit quaternion')
-    return codec.quaternion_to_yaw(q.x, q.y, q.z, q.w)
 
 
 class ControllerNode(RoverNode):
@@ -57,13 +51,13 @@ class ControllerNode(RoverNode):
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='pose')
         p = msg.pose.pose.position
         finite_values('pose', (p.x, p.y))
-        self.offer('pose', t_ns, (p.x, p.y, _yaw(msg.pose.pose.orientation, 'pose')))
+        self.offer('pose', t_ns, (p.x, p.y, checked_yaw(msg.pose.pose.orientation, 'pose')))
 
     def on_setpoint(self, msg: PoseStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='setpoint')
         p = msg.pose.position
         finite_values('setpoint', (p.x, p.y))
-        self.offer('setpoint', t_ns, (p.x, p.y, _yaw(msg.pose.orientation, 'setpoint')))
+        self.offer('setpoint', t_ns, (p.x, p.y, checked_yaw(msg.pose.orientation, 'setpoint')))
 
     def on_velocity(self, msg: TwistStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='velocity')

@@ -12,8 +12,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,
-                              header_ns, run_node)
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, checked_yaw,
+                              finite_values, header_ns, run_node)
 from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
 
 
@@ -39,17 +39,15 @@ class SensorNode(RoverNode):
 
     def on_pose(self, msg: PoseStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='ground truth')
-        p, q = msg.pose.position, msg.pose.orientation
-        finite_values('ground truth', (p.x, p.y, q.x, q.y, q.z, q.w))
-        if abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) > 1e-6:
-            raise BadMessage('ground truth orientation is not a unit quaternion')
+        p = msg.pose.position
+        finite_values('ground truth', (p.x, p.y))
+        psi = checked_yaw(msg.pose.orientation, 'ground truth')
         if self.last_ns is not None and t_ns <= self.last_ns:
             raise BadMessage(f'ground truth stamp {t_ns} ns is not newer than {self.last_ns} ns')
         if self.last_ns is not None and t_ns > self.last_ns + MAX_STAMP_JUMP_NS:
             raise BadMessage(f'ground truth stamp jumps {(t_ns - self.last_ns) * 1e-9:.1f} s ahead '
                              f'(more than {MAX_STAMP_JUMP_NS * 1e-9:.0f} s): absurd')
         self.last_ns = t_ns
-        psi = codec.quaternion_to_yaw(q.x, q.y, q.z, q.w)
         out = PoseArray()
         out.header.stamp, out.header.frame_id = msg.header.stamp, BASE_FRAME
         for d in self.sensor.observe(p.x, p.y, psi, self.rng):
