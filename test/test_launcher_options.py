@@ -59,3 +59,13 @@ def test_invalid_override_fails_before_any_process_starts(capsys) -> None:
     rc = launcher.main(['--processes', 'many', '--quiet', '--set', 'potential_guidance.c_s=-1.0'])
     assert rc == 2
     assert 'c_s' in capsys.readouterr().err
+
+
+def test_multi_process_recording_loses_nothing(tmp_path: Path) -> None:
+    """The recorder subscribes once it sees a publisher and takes the transient-local history."""
+    bag = tmp_path / 'many.mcap'
+    summary, rows = launch(LaunchConfig(params=str(PARAMS), scenario=str(short_scenario(tmp_path, 9.0)),
+                                        processes='many', record=str(bag), quiet=True, wall_timeout_s=120.0))
+    rec = summary['recording']
+    assert rec['lost'] == 0, rec['topics']
+    assert all(c['recorded'] == len(rows) for c in rec['topics'].values()), rec['topics']

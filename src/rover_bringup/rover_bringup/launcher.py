@@ -267,6 +267,7 @@ class GraphRun:
         self.published_steps: int | None = None
         self.interrupted = False
         self.stop_signal: list[int] = []
+        self.published_counts: dict[str, int] = {}
         self.tmpdir: str | None = None
         self.final_sim_stats: dict[str, Any] | None = None
 
@@ -307,6 +308,7 @@ class GraphRun:
                 node = cls(context=self.context, parameter_overrides=params)
                 if name == 'simulator':
                     self.sim_node = node
+                self._count_publications(node)
                 self.nodes.append(node)
         else:
             for name, module in NODE_MODULES.items():
@@ -320,6 +322,18 @@ class GraphRun:
             __import__('rclpy.executors', fromlist=['SingleThreadedExecutor']).SingleThreadedExecutor(context=self.context)
         for n in self.nodes:
             self.executor.add_node(n)
+
+    def _count_publications(self, node: Node) -> None:
+        """In one process, count what every graph publisher really publishes, per topic."""
+        for pub in node.publishers:
+            topic = pub.topic_name
+            self.published_counts.setdefault(topic, 0)
+            original = pub.publish
+
+            def publish(msg: Any, _orig: Any = original, _topic: str = topic) -> None:
+                _orig(msg)
+                self.published_counts[_topic] += 1
+            pub.publish = publish  # type: ignore[method-assign]
 
     # -- run ----------------------------------------------------------------------------
     def spin(self) -> str:
@@ -436,7 +450,7 @@ class GraphRun:
                 'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
                 'period_s': self.sim_core.dt_s}
         if self.recorder is not None:
-            s['recording'] = self.recorder.report(self.published_steps)
+            s['recording'] = self.recorder.report(self.published_steps, self.published_counts or None)
         return s
 
 
@@ -514,7 +528,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(f"  ended by: {summary['graph']['end_reason']}")
     if 'recording' in summary:
         rec = summary['recording']
-        print(f"  recorded to {rec.get('path')}: {rec.get('total_recorded')} messages")
+        print(f"  recorded to {rec.get('path')}: {rec.get('total_recorded')} messages"
+              + (f", {rec['lost']} lost" if rec.get('lost') is not None else ''))
+        for topic, c in rec['topics'].items():
+            print(f"    {topic:28s} recorded {c['recorded']:6d}"
+                  + (f" / published {c['published']:6d}" if 'published' in c else ''))
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(summary, indent=2) + '\n')

@@ -31,7 +31,8 @@ class GraphRecorder:
         self.path = str(path)
         Path(self.path).parent.mkdir(parents=True, exist_ok=True)
         self.recorder = Recorder.create(self.path, dict(GRAPH_TOPICS), context=context,
-                                        options=RecorderOptions(qos_depth=1000,
+                                        options=RecorderOptions(qos_depth=1000, wait_for_publishers=True,
+                                                                discovery_period_s=0.05,
                                                                 writer=WriterOptions(overwrite=True)))
         self.node = self.recorder.node
         self.closed = False
@@ -50,15 +51,24 @@ class GraphRecorder:
             self.closed = True
             self.recorder.close()
 
-    def report(self, published_steps: int | None = None) -> dict[str, Any]:
+    def report(self, published_steps: int | None = None,
+               published: dict[str, int] | None = None) -> dict[str, Any]:
+        """Recorded versus published counts per topic.
+
+        ``published`` are counted publish calls (one-process graph); otherwise every topic is
+        expected once per simulated step (``published_steps``), marked ``published_inferred``.
+        """
         counts = self.counts()
-        per_topic = {t: {'recorded': counts.get(t, 0)} for t in GRAPH_TOPICS}
-        if published_steps is not None:
-            for t in per_topic:
+        per_topic: dict[str, dict[str, Any]] = {t: {'recorded': counts.get(t, 0)} for t in GRAPH_TOPICS}
+        for t in per_topic:
+            if published is not None and t in published:
+                per_topic[t]['published'] = published[t]
+            elif published_steps is not None:
                 per_topic[t]['published'] = published_steps
+                per_topic[t]['published_inferred'] = True
+        known = [v for v in per_topic.values() if 'published' in v]
         return {'path': self.path, 'total_recorded': sum(counts.values()), 'topics': per_topic,
-                'lost': (sum(max(0, v.get('published', 0) - v['recorded']) for v in per_topic.values())
-                         if published_steps is not None else None)}
+                'lost': sum(max(0, v['published'] - v['recorded']) for v in known) if known else None}
 
 
 def start_recorder(*, context: Context, path: str) -> GraphRecorder:

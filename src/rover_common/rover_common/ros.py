@@ -29,8 +29,10 @@ from rover_common.params import ParamError, ParamSpec, resolve
 # can fall far behind without losing messages, with bounded memory.
 STEP_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                       history=HistoryPolicy.KEEP_LAST, depth=1000)
-CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE,
-                       history=HistoryPolicy.KEEP_LAST, depth=10)
+# /clock offers transient-local too (volatile subscribers still match), so a recorder that
+# matches late gets the ticks it missed.
+CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                       history=HistoryPolicy.KEEP_LAST, depth=1000)
 
 MAP_FRAME = 'map'
 BASE_FRAME = 'base_link'

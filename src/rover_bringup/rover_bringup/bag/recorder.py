@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from typing import Any, Iterable, Mapping, Union
 
 import rclpy
+from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
@@ -66,6 +67,7 @@ class RecorderOptions:
     exclude: tuple[str, ...] = ()
     discovery_period_s: float = 0.25
     qos_depth: int = 100
+    wait_for_publishers: bool = False  # subscribe a topic only when a publisher is known
     writer: WriterOptions = field(default_factory=WriterOptions)
 
     def __post_init__(self) -> None:
@@ -152,7 +154,10 @@ class Recorder:
                 if type_name is not None:
                     self._subscribe(name, type_name)
             self._discover()
-            self._timer = node.create_timer(options.discovery_period_s, self._on_timer)
+            # Steady clock: with use_sim_time a ROS-time timer would depend on /clock reaching
+            # this node, and discovery and flushing must not wait for simulated time.
+            self._timer = node.create_timer(options.discovery_period_s, self._on_timer,
+                                            clock=Clock(clock_type=ClockType.STEADY_TIME))
         except BaseException:
             self._writer.close()
             for sub in self._subs.values():
@@ -307,6 +312,11 @@ class Recorder:
             self._skip(name, str(exc))
             return
         endpoints = self._publishers(name)
+        if not endpoints and self._options.wait_for_publishers:
+            # Subscribe only once a publisher is known, so the QoS can follow its offer: a
+            # transient-local publisher then replays the history a late subscriber missed
+            # (multi-process graphs start before discovery has finished). Retried by _discover.
+            return
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=self._options.qos_depth)
         if endpoints and not all(e.qos_profile.reliability == ReliabilityPolicy.RELIABLE
                                  for e in endpoints):
