@@ -26,3 +26,13 @@ if _missing:
     sys.path[:0] = _missing
     os.environ['PYTHONPATH'] = os.pathsep.join(
         _missing + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p])
+
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture(scope='session')
+def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The short recorded run (test/short_run.py), recorded once per test session."""
+    from short_run import record_short_run
+    return record_short_run(tmp_path_factory.mktemp('shortrun'))

@@ -17,41 +17,12 @@ import pytest  # noqa: E402
 from rover_bringup import figures  # noqa: E402
 from rover_bringup.bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
 from rover_bringup.headless import default_config_path  # noqa: E402
-from rover_bringup.replay_offline import record_graph_run  # noqa: E402
 
 PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
 SUFFIXES = ('fig5_trajectory', 'fig6_states', 'fig7_disturbance', 'fig8_control')
 REPO = Path(__file__).resolve().parent.parent
 
-# 1 m from the start to the centre of a rough disc on the way to the goal: detection ~12 s.
-SHORT_SCENARIO = """\
-scenario:
-  name: short_test
-  seed: 3
-  start: [1.0, 3.0, 0.0]
-  goal: [7.0, 4.0]
-  duration_s: 18.0
-  rough_regions:
-    - {x_m: 2.0, y_m: 3.17, radius_m: 0.5, strength_c_c: 1.5, sharpness_l_c: 40.0}
-  landmarks:
-    - [1.6, 1.9]
-    - [2.6, 4.6]
-    - [3.6, 2.3]
-"""
-
-
-@pytest.fixture(scope='module')
-def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    d = tmp_path_factory.mktemp('figrun')
-    scenario = d / 'short.yaml'
-    scenario.write_text(SHORT_SCENARIO)
-    bag = d / 'run.mcap'
-    result = record_graph_run(bag, params=default_config_path('params.yaml'), scenario=scenario,
-                              wall_timeout_s=40.0)
-    assert result['finished'], result
-    assert result['steps'] == 201
-    assert all(result['counts'][t] == 201 for t in ('/slam/pose', '/control/thrust', '/observer/disturbance'))
-    return bag
+from short_run import SHORT_SCENARIO  # noqa: E402,F401 - the run_bag fixture's scenario (conftest)
 
 
 def _env() -> dict[str, str]:

@@ -19,35 +19,10 @@ from rclpy.serialization import deserialize_message, serialize_message  # noqa: 
 from rover_bringup import replay_offline  # noqa: E402
 from rover_bringup.bag import BagMessage, BagReader, BagWriter, TopicInfo, get_message_class  # noqa: E402
 from rover_bringup.headless import default_config_path  # noqa: E402
-from rover_bringup.replay_offline import NODES, record_graph_run, replay  # noqa: E402
+from rover_bringup.replay_offline import NODES, replay  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
-SHORT_SCENARIO = """\
-scenario:
-  name: short_test
-  seed: 3
-  start: [1.0, 3.0, 0.0]
-  goal: [7.0, 4.0]
-  duration_s: 18.0
-  rough_regions:
-    - {x_m: 2.0, y_m: 3.17, radius_m: 0.5, strength_c_c: 1.5, sharpness_l_c: 40.0}
-  landmarks:
-    - [1.6, 1.9]
-    - [2.6, 4.6]
-    - [3.6, 2.3]
-"""
-
-
-@pytest.fixture(scope='module')
-def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    d = tmp_path_factory.mktemp('replayrun')
-    scenario = d / 'short.yaml'
-    scenario.write_text(SHORT_SCENARIO)
-    bag = d / 'run.mcap'
-    result = record_graph_run(bag, params=default_config_path('params.yaml'), scenario=scenario,
-                              wall_timeout_s=40.0)
-    assert result['finished'] and result['steps'] == 201, result
-    return bag
+from short_run import SHORT_SCENARIO  # noqa: E402,F401 - the run_bag fixture's scenario (conftest)
 
 
 def copy_bag(src: Path, dst: Path, *, keep_metadata: bool = True,

@@ -98,7 +98,7 @@ class MonitorNode(Node):
         self.done_future = Future()
         self.raw_steps: list[tuple[int, dict[str, bytes]]] = []
         self._rows: list[dict[str, float]] = []
-        self._det_cache: list[tuple[int, bool]] = []
+        self._was_detected = False
         self.goal = goal
         self.last_step_ns = last_step_ns
         self.goal_t: float | None = None
@@ -133,7 +133,8 @@ class MonitorNode(Node):
         return cb
 
     def _step_done(self, t_ns: int, group: dict[str, bytes]) -> None:
-        """Per step only the velocity (goal test) is decoded; rows are decoded after the run."""
+        """Per step only the velocity (goal test) and the detection flag are decoded; rows are
+        decoded after the run."""
         if self.done_reason is not None:
             return
         self.raw_steps.append((t_ns, group))
@@ -141,11 +142,14 @@ class MonitorNode(Node):
         v = deserialize_message(group['velocity'], TwistStamped).twist.linear
         if self.goal_t is None and v.x == 0.0 and v.y == 0.0:
             self.goal_t = t
+        detected = deserialize_message(group['rough_terrain'], Vector3Stamped).vector.x == 1.0
+        if detected and not self._was_detected:
+            self.detections += 1
+        self._was_detected = detected
         if not self.quiet and t >= self._next_progress:
             self._next_progress = t + self.progress_every_s
             tp = deserialize_message(group['truth'], PoseStamped).pose
             dist = math.hypot(tp.position.x - self.goal[0], tp.position.y - self.goal[1])
-            self.detections = sum(1 for r in self.rows_iter_detected())
             wall = time.monotonic() - self.wall0
             print(f'[launch] sim t={t:7.2f} s  distance to goal {dist:5.2f} m  detections {self.detections}'
                   f'  ({t / wall if wall > 0 else 0:.0f}x real time)', flush=True)
@@ -155,20 +159,6 @@ class MonitorNode(Node):
             self.done_reason = 'duration'
         if self.done_reason is not None and not self.done_future.done():
             self.done_future.set_result(self.done_reason)
-
-    def rows_iter_detected(self) -> Any:
-        """Detection onsets so far (decodes only the small rough_terrain messages)."""
-        was = False
-        for _, g in self._detections_cache():
-            if g and not was:
-                yield True
-            was = g
-
-    def _detections_cache(self) -> list[tuple[int, bool]]:
-        cache = self._det_cache
-        for t_ns, group in self.raw_steps[len(cache):]:
-            cache.append((t_ns, deserialize_message(group['rough_terrain'], Vector3Stamped).vector.x == 1.0))
-        return cache
 
     @property
     def rows(self) -> list[dict[str, float]]:
@@ -202,10 +192,6 @@ class MonitorNode(Node):
             detected=g['rough_terrain'].vector.x == 1.0,
             setpoint=(sp.position.x, sp.position.y, _yaw(sp.orientation)),
             velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['landmarks'].poses))
-
-
-def _typed_overrides(values: Mapping[str, Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
-    return {n: dict(v) for n, v in values.items()}
 
 
 def _format_ros_value(v: Any) -> str:

@@ -59,6 +59,13 @@ def checked_yaw(q: Any, label: str) -> float:
     return quaternion_to_yaw(q.x, q.y, q.z, q.w)
 
 
+def planar_pose(pose: Any, label: str) -> tuple[float, float, float]:
+    """(x, y, yaw) of a geometry_msgs/Pose with finite position and unit quaternion."""
+    p = pose.position
+    finite_values(label, (p.x, p.y))
+    return p.x, p.y, checked_yaw(pose.orientation, label)
+
+
 def header_ns(msg: Any, *, frame_id: str | None, label: str) -> int:
     """Stamp in ns after checking the frame; raises BadMessage."""
     h = msg.header

@@ -9,7 +9,7 @@ last emitted group is stale and rejected.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Generic, Sequence, TypeVar
+from typing import Generic, Sequence, TypeVar
 
 T = TypeVar('T')
 
@@ -67,8 +67,3 @@ class ExactTimeSynchronizer(Generic[T]):
     def pending(self) -> int:
         return len(self._groups)
 
-
-def require_keys(mapping: dict[str, Any], keys: Sequence[str]) -> None:
-    missing = [k for k in keys if k not in mapping]
-    if missing:
-        raise SyncError(f'missing {missing}')

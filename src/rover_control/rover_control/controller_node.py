@@ -16,8 +16,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, PoseStamped, PoseWithCovarianceStamped, TwistStamped, WrenchStamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, checked_yaw, finite_values,
-                              header_ns, run_node)
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,
+                              header_ns, planar_pose, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_control.settings import CONTROLLER_SPECS, build_controller
 
@@ -49,15 +49,11 @@ class ControllerNode(RoverNode):
 
     def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='pose')
-        p = msg.pose.pose.position
-        finite_values('pose', (p.x, p.y))
-        self.offer('pose', t_ns, (p.x, p.y, checked_yaw(msg.pose.pose.orientation, 'pose')))
+        self.offer('pose', t_ns, planar_pose(msg.pose.pose, 'pose'))
 
     def on_setpoint(self, msg: PoseStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='setpoint')
-        p = msg.pose.position
-        finite_values('setpoint', (p.x, p.y))
-        self.offer('setpoint', t_ns, (p.x, p.y, checked_yaw(msg.pose.orientation, 'setpoint')))
+        self.offer('setpoint', t_ns, planar_pose(msg.pose, 'setpoint'))
 
     def on_velocity(self, msg: TwistStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='velocity')

@@ -17,8 +17,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped, Vector3Stamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, checked_yaw, finite_values,
-                              header_ns, run_node)
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,
+                              header_ns, planar_pose, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario, build_guidance
 
@@ -51,9 +51,7 @@ class GuidanceNode(RoverNode):
 
     def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='pose')
-        p = msg.pose.pose.position
-        finite_values('pose', (p.x, p.y))
-        self.offer('pose', t_ns, (p.x, p.y, checked_yaw(msg.pose.pose.orientation, 'pose')))
+        self.offer('pose', t_ns, planar_pose(msg.pose.pose, 'pose'))
 
     def on_landmarks(self, msg: PoseArray) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='landmarks')

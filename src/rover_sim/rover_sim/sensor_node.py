@@ -12,8 +12,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, checked_yaw,
-                              finite_values, header_ns, run_node)
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, header_ns,
+                              planar_pose, run_node)
 from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
 
 
@@ -39,9 +39,7 @@ class SensorNode(RoverNode):
 
     def on_pose(self, msg: PoseStamped) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='ground truth')
-        p = msg.pose.position
-        finite_values('ground truth', (p.x, p.y))
-        psi = checked_yaw(msg.pose.orientation, 'ground truth')
+        x, y, psi = planar_pose(msg.pose, 'ground truth')
         if self.last_ns is not None and t_ns <= self.last_ns:
             raise BadMessage(f'ground truth stamp {t_ns} ns is not newer than {self.last_ns} ns')
         if self.last_ns is not None and t_ns > self.last_ns + MAX_STAMP_JUMP_NS:
@@ -50,7 +48,7 @@ class SensorNode(RoverNode):
         self.last_ns = t_ns
         out = PoseArray()
         out.header.stamp, out.header.frame_id = msg.header.stamp, BASE_FRAME
-        for d in self.sensor.observe(p.x, p.y, psi, self.rng):
+        for d in self.sensor.observe(x, y, psi, self.rng):
             pose = Pose()
             pose.position.x, pose.position.y = codec.range_bearing_to_point(d.range_m, d.bearing_rad)
             pose.orientation.w = 1.0

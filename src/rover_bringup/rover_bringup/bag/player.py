@@ -31,6 +31,7 @@ from rosgraph_msgs.msg import Clock
 
 from .qos import INFINITE_NS, QosProfile
 from .reader import BagError, BagMessage, BagReader, get_message_class
+from .recorder import destroy_own_node
 
 __all__ = [
     'CLOCK_TOPIC',
@@ -173,13 +174,7 @@ class Player:
         self._clock_pub = None
         self._reader.close()
         if self._own_node:
-            try:
-                executor = self.node.executor
-                if executor is not None:
-                    executor.remove_node(self.node)
-                self.node.destroy_node()
-            except Exception:
-                pass
+            destroy_own_node(self.node)
 
     def __enter__(self) -> Player:
         return self

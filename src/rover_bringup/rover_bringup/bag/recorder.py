@@ -56,6 +56,17 @@ __all__ = [
 TopicSpec = Union[Mapping[str, Union[str, type, None]], Iterable[str]]
 
 
+
+def destroy_own_node(node: Node) -> None:
+    """Detach a node from its executor and destroy it; quiet if the context is already gone."""
+    try:
+        executor = node.executor
+        if executor is not None:
+            executor.remove_node(node)
+        node.destroy_node()
+    except Exception:  # noqa: BLE001 - teardown must not raise
+        pass
+
 class RecorderError(Exception):
     """The recorder cannot be configured or started."""
 
@@ -256,13 +267,7 @@ class Recorder:
         except Exception:
             pass
         if self._own_node:
-            try:
-                executor = self.node.executor
-                if executor is not None:
-                    executor.remove_node(self.node)
-                self.node.destroy_node()
-            except Exception:
-                pass
+            destroy_own_node(self.node)
 
     def _on_timer(self) -> None:
         if self._closed:

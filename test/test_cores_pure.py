@@ -1,0 +1,28 @@
+"""Cores stay free of rclpy: the algorithms, settings/steppers and the headless runner import
+without it. rover_common/ros.py is the nodes' support module (the only rclpy module of
+rover_common) and is deliberately not in this list."""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+CORE_MODULES = (
+    'rover_sim.terrain', 'rover_sim.dynamics', 'rover_sim.sensor', 'rover_sim.settings',
+    'rover_observer.dac', 'rover_observer.settings', 'rover_observer.stepper',
+    'rover_guidance.potentials', 'rover_guidance.settings',
+    'rover_slam.ekf_slam', 'rover_slam.settings', 'rover_slam.stepper',
+    'rover_control.di', 'rover_control.settings',
+    'rover_common.params', 'rover_common.scenario', 'rover_common.codec', 'rover_common.sync',
+    'rover_bringup.headless',
+)
+
+
+def test_core_modules_do_not_import_rclpy() -> None:
+    code = ('import importlib, sys\n'
+            f'for m in {CORE_MODULES!r}:\n'
+            '    importlib.import_module(m)\n'
+            "bad = sorted(k for k in sys.modules if k == 'rclpy' or k.startswith('rclpy.'))\n"
+            'print(",".join(bad))\n')
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == '', f'cores pulled in rclpy: {out.stdout.strip()}'
