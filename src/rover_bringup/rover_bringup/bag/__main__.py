@@ -1,17 +1,29 @@
-"""``python -m rover_bringup.bag BAG [--recover]``: print a bag summary (like ``ros2 bag info``)."""
+"""``python -m rover_bringup.bag BAG [--recover] [--verify]``: print a bag summary.
+
+``python -m rover_bringup.bag info PATH`` prints what ``ros2 bag info PATH`` (Jazzy) prints,
+for a bag directory (from its ``metadata.yaml``, like rosbag2) or a single ``.mcap`` file
+(from the file's summary, like rosbag2's MCAP storage plugin). BAG may be either, too.
+"""
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import time
+from pathlib import Path
+from typing import Any
 
-from .reader import BagError, BagReader
+from .reader import BagError, BagReader, read_directory_metadata
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ['info']:
+        return info_main(argv[1:])
     parser = argparse.ArgumentParser(prog='python -m rover_bringup.bag',
                                      description='Show what an .mcap bag holds.')
-    parser.add_argument('bag', help='.mcap file')
+    parser.add_argument('bag', help='bag directory or .mcap file')
     parser.add_argument('--recover', action='store_true',
                         help='ignore the summary; scan up to the last complete chunk')
     parser.add_argument('--verify', action='store_true',
@@ -39,6 +51,115 @@ def main(argv: list[str] | None = None) -> int:
     for t in info.topics:
         print(f'  {t.name} | {t.type} | {t.message_count} msgs | {t.serialization_format} | '
               f'{t.type_description_hash or "no type hash"}')
+    return 0
+
+
+# -- ``info``: the ``ros2 bag info`` text -----------------------------------------------------
+_INDENT = ' ' * 19  # rosbag2: the longest field name plus one space
+
+
+def _format_size(size_b: int) -> str:
+    size, units, i = float(size_b), ('B', 'KiB', 'MiB', 'GiB', 'TiB'), 0
+    while size >= 1024 and i < 4:
+        size /= 1024
+        i += 1
+    return f'{size:.{0 if i == 0 else 1}f} {units[i]}'
+
+
+def _format_seconds(ns: int) -> str:
+    sec, frac = divmod(int(ns), 1_000_000_000)
+    return f'{sec}.{frac:09d}'
+
+
+def _format_time_point(ns: int) -> str:
+    sec, frac = divmod(int(ns), 1_000_000_000)
+    local = time.localtime(sec)
+    return (f"{time.strftime('%b %e %Y', local)} {time.strftime('%H:%M:%S', local)}.{frac:09d}"
+            f' ({_format_seconds(ns)})')
+
+
+def _lines(first: str, items: list[str]) -> list[str]:
+    if not items:
+        return [first]
+    return [first + items[0]] + [_INDENT + item for item in items[1:]]
+
+
+def format_ros2_info(meta: dict[str, Any], bag_size_b: int) -> str:
+    """The text ``ros2 bag info`` prints for rosbag2 ``BagMetadata`` ``meta`` (a dict as in
+    metadata.yaml). Service event topics are listed apart, as rosbag2 does."""
+    def is_service(t: dict[str, Any]) -> bool:
+        md = t['topic_metadata']
+        return md['name'].endswith('/_service_event') and md['type'].endswith('_Event')
+    topics = list(meta.get('topics_with_message_count') or [])
+    services = [t for t in topics if is_service(t)]
+    start = int(meta['starting_time']['nanoseconds_since_epoch'])
+    duration = int(meta['duration']['nanoseconds'])
+    out = ['']
+    out += _lines('Files:             ', [str(f) for f in meta.get('relative_file_paths') or []])
+    out.append(f'Bag size:          {_format_size(bag_size_b)}')
+    out.append(f"Storage id:        {meta.get('storage_identifier', '')}")
+    out.append(f"ROS Distro:        {meta.get('ros_distro') or 'unknown'}")
+    out.append(f'Duration:          {_format_seconds(duration)}s')
+    out.append(f'Start:             {_format_time_point(start)}')
+    out.append(f'End:               {_format_time_point(start + duration)}')
+    n_service = sum(int(t['message_count']) for t in services)
+    out.append(f"Messages:          {int(meta['message_count']) - n_service}")
+    out += _lines('Topic information: ', [
+        f"Topic: {t['topic_metadata']['name']} | Type: {t['topic_metadata']['type']} | "
+        f"Count: {t['message_count']} | Serialization Format: "
+        f"{t['topic_metadata']['serialization_format']}" for t in topics if not is_service(t)])
+    out.append(f'Service:           {len(services)}')
+    service_lines = [
+        f"Service: {t['topic_metadata']['name'][:-len('/_service_event')]} | "
+        f"Type: {t['topic_metadata']['type'][:-len('_Event')]} | "
+        f"Event Count: {t['message_count']} | Serialization Format: "
+        f"{t['topic_metadata']['serialization_format']}" for t in services]
+    out.append('Service information: ' + ('\n'.join(
+        [service_lines[0]] + [_INDENT + '  ' + s for s in service_lines[1:]])
+        if service_lines else ''))
+    return '\n'.join(out) + ('\n\n' if services else '\n')  # + print()'s newline
+
+
+def bag_metadata_of(path: str | os.PathLike[str]) -> tuple[dict[str, Any], int]:
+    """(rosbag2 BagMetadata dict, bag size in bytes) the way ``ros2 bag info`` finds them:
+    a directory's ``metadata.yaml`` (size: the files in the directory), else the file."""
+    p = Path(path)
+    if not p.exists():
+        raise BagError(f'Bag path {p} does not exist.')
+    if p.is_dir():
+        meta = read_directory_metadata(p)
+        if meta is None:
+            raise BagError(f'Could not find metadata in bag directory {p}')
+        size = sum(f.stat().st_size for f in p.iterdir() if f.is_file())
+        return meta, size
+    with BagReader(p) as reader:
+        info = reader.info
+    stored = info.rosbag2_metadata or {}
+    meta = {
+        'storage_identifier': 'mcap', 'relative_file_paths': [str(p)],
+        'ros_distro': stored.get('ros_distro', ''),
+        'starting_time': {'nanoseconds_since_epoch': info.start_ns},
+        'duration': {'nanoseconds': info.duration_ns}, 'message_count': info.message_count,
+        'topics_with_message_count': [
+            {'topic_metadata': {'name': t.name, 'type': t.type,
+                                'serialization_format': t.serialization_format},
+             'message_count': t.message_count} for t in info.topics],
+    }
+    return meta, p.stat().st_size
+
+
+def info_main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog='python -m rover_bringup.bag info',
+                                     description='Print what `ros2 bag info PATH` prints.')
+    parser.add_argument('bag', help='bag directory (with metadata.yaml) or .mcap file')
+    args = parser.parse_args(argv)
+    try:
+        meta, size = bag_metadata_of(args.bag)
+        text = format_ros2_info(meta, size)
+    except (BagError, KeyError, TypeError, ValueError, OSError) as exc:
+        print(f'{parser.prog}: error: {exc}', file=sys.stderr)
+        return 1
+    sys.stdout.write(text)
     return 0
 
 

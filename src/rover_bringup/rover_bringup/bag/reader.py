@@ -104,7 +104,7 @@ class BagReader:
     """Open a bag; see module docstring. Use as a context manager or call :meth:`close`."""
 
     def __init__(self, path: str | os.PathLike[str], *, recover: bool = False) -> None:
-        self.path = Path(path)
+        self.path = resolve_bag_file(path)  # a bag directory -> its one .mcap file
         self._recover = recover
         self._metadata: list[tuple[str, dict[str, str]]] | None = None
         self._file = self._open_file()
@@ -439,3 +439,53 @@ def decode(message: BagMessage) -> Any:
     except Exception as exc:  # rclpy raises plain Exception subclasses from C
         raise BagError(f'cannot decode a {message.type} message on {message.topic!r}: '
                        f'{_describe(exc)}') from exc
+
+
+# -- rosbag2 bag directories ---------------------------------------------------------------
+def read_directory_metadata(directory: str | os.PathLike[str]) -> dict[str, Any] | None:
+    """``rosbag2_bagfile_information`` of ``DIR/metadata.yaml``; None if there is no such file."""
+    target = Path(directory) / 'metadata.yaml'
+    try:
+        text = target.read_text(encoding='utf-8')
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        raise BagError(f'cannot read {target}: {exc.strerror or exc}') from exc
+    try:
+        node = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise BagError(f'{target} is not valid YAML') from exc
+    info = node.get('rosbag2_bagfile_information') if isinstance(node, dict) else None
+    if not isinstance(info, dict):
+        raise BagError(f'{target} has no rosbag2_bagfile_information mapping')
+    return info
+
+
+def resolve_bag_file(path: str | os.PathLike[str]) -> Path:
+    """The ``.mcap`` file of a bag given as a file or as a rosbag2 bag directory.
+
+    A directory's file is the one ``metadata.yaml`` lists (``relative_file_paths``); without
+    ``metadata.yaml`` (a recorder killed before it closed) the directory's only ``.mcap``
+    file. Split bags (several files) and non-MCAP storage are refused with the reason.
+    """
+    p = Path(path)
+    if not p.is_dir():
+        return p
+    meta = read_directory_metadata(p)
+    if meta is not None:
+        storage = meta.get('storage_identifier', 'mcap')
+        if storage != 'mcap':
+            raise BagError(f'{p}: storage {storage!r} is not supported (only mcap)')
+        files = [str(f) for f in meta.get('relative_file_paths') or []]
+        if len(files) != 1:
+            raise BagError(f'{p}: metadata.yaml lists {len(files)} storage files; only '
+                           f'one-file bags are supported')
+        target = p / files[0]
+        if not target.is_file():
+            raise BagError(f'{p}: metadata.yaml lists {files[0]}, which is missing')
+        return target
+    found = sorted(f for f in p.iterdir() if f.suffix == '.mcap' and f.is_file())
+    if len(found) != 1:
+        raise BagError(f'{p} is a directory without metadata.yaml and with {len(found)} '
+                       f'.mcap files (need exactly one)')
+    return found[0]

@@ -43,7 +43,7 @@ from rclpy.topic_endpoint_info import TopicEndpointInfo
 from .qos import QosProfile
 from .reader import BagError, get_message_class
 from .schema import SchemaError, normalize_type_name
-from .writer import BagWriter, TopicInfo, WriterError, WriterOptions
+from .writer import BagWriter, TopicInfo, WriterError, WriterOptions, open_writer
 
 __all__ = [
     'Recorder',
@@ -155,7 +155,7 @@ class Recorder:
         self._executor: SingleThreadedExecutor | None = None
         self._stop = threading.Event()
         try:
-            self._writer = BagWriter(path, options=options.writer)
+            self._writer = open_writer(path, options=options.writer)  # x.mcap or a bag dir
         except WriterError as exc:
             raise RecorderError(str(exc)) from exc
         self.path = self._writer.path

@@ -371,3 +371,72 @@ def write_messages(path: str | os.PathLike[str], topics: Sequence[TopicInfo],
             writer.add_topic(info)
         for topic, log_time_ns, data in messages:
             writer.write(topic, data, log_time_ns=log_time_ns)
+
+
+# -- rosbag2 bag directories ---------------------------------------------------------------
+BAG_METADATA_FILE = 'metadata.yaml'
+
+
+def is_bag_directory_target(path: str | os.PathLike[str]) -> bool:
+    """A recording target without the ``.mcap`` suffix is a bag directory (``ros2 bag -o``)."""
+    return Path(path).suffix.lower() != '.mcap'
+
+
+def bag_directory_file(directory: str | os.PathLike[str]) -> Path:
+    """``DIR/DIR_0.mcap``: the one storage file ``ros2 bag record -s mcap -o DIR`` writes."""
+    d = Path(directory)
+    return d / f'{d.name}_0.mcap'
+
+
+class BagDirectoryWriter(BagWriter):
+    """A rosbag2 bag directory: ``DIR/DIR_0.mcap`` plus ``DIR/metadata.yaml`` on close.
+
+    The MCAP file is the same as :class:`BagWriter` writes; ``metadata.yaml`` holds the same
+    bag info (``rosbag2_bagfile_information``, version 9) as the file's ``rosbag2`` record,
+    written on close, as rosbag2 does. ``ros2 bag`` refuses an existing output directory;
+    here an existing one is refused unless ``overwrite`` (then only the two files are
+    replaced; a stale ``metadata.yaml`` is removed first so a killed run never pairs a new
+    MCAP file with old metadata).
+    """
+
+    def __init__(self, directory: str | os.PathLike[str], *,
+                 options: WriterOptions = WriterOptions(),
+                 custom_data: Mapping[str, str] | None = None) -> None:
+        self.directory = Path(directory)
+        if self.directory.exists() and not self.directory.is_dir():
+            raise WriterError(f'{self.directory} exists and is not a directory')
+        if self.directory.is_dir() and any(self.directory.iterdir()) and not options.overwrite:
+            raise WriterError(f'output directory {self.directory} already exists and is not '
+                              f'empty (pass overwrite=True to replace the bag in it)')
+        try:
+            self.directory.mkdir(parents=True, exist_ok=True)
+            (self.directory / BAG_METADATA_FILE).unlink(missing_ok=True)
+        except OSError as exc:
+            raise WriterError(f'cannot create {self.directory}: {exc.strerror or exc}') from exc
+        super().__init__(bag_directory_file(self.directory), options=options,
+                         custom_data=custom_data)
+
+    def close(self) -> None:
+        """Finalise the MCAP file, then write ``metadata.yaml`` beside it; idempotent."""
+        was_closed = self.closed
+        super().close()
+        if was_closed:
+            return
+        meta = self.bag_metadata()
+        text = yaml.safe_dump({'rosbag2_bagfile_information': meta}, sort_keys=False,
+                              default_flow_style=False)
+        target = self.directory / BAG_METADATA_FILE
+        try:
+            tmp = target.with_suffix('.yaml.tmp')
+            tmp.write_text(text, encoding='utf-8')
+            os.replace(tmp, target)
+        except OSError as exc:
+            raise WriterError(f'cannot write {target}: {exc.strerror or exc}') from exc
+
+
+def open_writer(path: str | os.PathLike[str], *, options: WriterOptions = WriterOptions(),
+                custom_data: Mapping[str, str] | None = None) -> BagWriter:
+    """A :class:`BagWriter` for ``x.mcap``, a :class:`BagDirectoryWriter` for any other path."""
+    if is_bag_directory_target(path):
+        return BagDirectoryWriter(path, options=options, custom_data=custom_data)
+    return BagWriter(path, options=options, custom_data=custom_data)
