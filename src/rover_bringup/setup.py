@@ -11,7 +11,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
-        ('share/' + package_name + '/config', glob('config/*.yaml')),
+        ('share/' + package_name + '/config', glob('config/*.yaml') + glob('config/*.json')),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
@@ -25,7 +25,9 @@ setup(
             'headless_run = rover_bringup.headless:main',
             'record = rover_bringup.recorder_node:main',
             'play = rover_bringup.player:main',
-            'figures = rover_bringup.figures:main'
+            'figures = rover_bringup.figures:main',
+            'foxglove_bridge = rover_bringup.foxglove_bridge:main',
+            'markers = rover_bringup.markers_node:main',
         ],
     },
 )

@@ -1,8 +1,8 @@
 """Launcher: the whole rover graph in one process (one executor) or as one process per node.
 
     python -m rover_bringup.launcher [--processes one|many] [--clock lockstep|realtime]
-        [--params P] [--scenario S] [--set node.param=value ...] [--record bags/run.mcap]
-        [--json out.json] [--trajectory out.csv] [--wall-timeout 900]
+        [--params P] [--scenario S] [--set node.param=value ...] [--record bags/run.mcap|DIR]
+        [--foxglove [PORT]] [--json out.json] [--trajectory out.csv] [--wall-timeout 900]
 
 The launcher adds a monitor node that matches every step's messages by exact stamp into the
 same trajectory rows the headless runner produces, prints progress, and ends the run on
@@ -215,6 +215,7 @@ class LaunchConfig:
     wall_timeout_s: float = 900.0
     quiet: bool = False
     executor: str = 'events'
+    foxglove_port: int | None = None  # live view (rover_bringup.live_view); 0 = any free port
 
 
 def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
@@ -256,6 +257,7 @@ class GraphRun:
         self.published_counts: dict[str, int] = {}
         self.tmpdir: str | None = None
         self.final_sim_stats: dict[str, Any] | None = None
+        self.live_view: Any = None
 
     # -- start --------------------------------------------------------------------------
     def start(self) -> None:
@@ -304,6 +306,9 @@ class GraphRun:
                     # node's own section of the params file
                     cmd += ['-p', f'{name}:{k}:={_format_ros_value(v)}']
                 self.children.append(subprocess.Popen(cmd, env=os.environ.copy(), start_new_session=True))
+        if self.cfg.record or self.cfg.foxglove_port is not None:
+            from rover_bringup.live_view import attach_live_view  # markers (+ bridge): side outputs
+            self.live_view = attach_live_view(self)
         self.executor = make_executor(self.context) if self.cfg.executor == 'events' else \
             __import__('rclpy.executors', fromlist=['SingleThreadedExecutor']).SingleThreadedExecutor(context=self.context)
         for n in self.nodes:
@@ -361,6 +366,8 @@ class GraphRun:
         self.final_sim_stats = self.sim_stats()
         if self.tmpdir is not None:
             shutil.rmtree(self.tmpdir, ignore_errors=True)
+        if self.live_view is not None:
+            self.live_view.close()
         if self.recorder is not None:
             try:
                 self.recorder.close()
@@ -491,7 +498,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--processes', choices=('one', 'many'), default='one')
     ap.add_argument('--clock', choices=('lockstep', 'realtime'), default='lockstep')
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE')
-    ap.add_argument('--record', help='record every topic to this .mcap file')
+    ap.add_argument('--record', help='record every topic: x.mcap (one file) or DIR (a rosbag2 bag directory)')
+    ap.add_argument('--foxglove', nargs='?', const=8765, type=int, metavar='PORT',
+                    help='serve every topic over the Foxglove WebSocket protocol (default port 8765)')
     ap.add_argument('--json', help='write the summary as JSON here')
     ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
     ap.add_argument('--wall-timeout', type=float, default=900.0, help='wall-clock limit of the run [s]')
@@ -505,7 +514,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
-                           wall_timeout_s=args.wall_timeout, quiet=args.quiet, executor=args.executor)
+                           wall_timeout_s=args.wall_timeout, quiet=args.quiet, executor=args.executor,
+                           foxglove_port=args.foxglove)
         summary, rows = launch(cfg)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'launch_graph: error: {exc}', file=sys.stderr)

@@ -30,7 +30,8 @@ class GraphRecorder:
     def __init__(self, *, context: Context, path: str) -> None:
         self.path = str(path)
         Path(self.path).parent.mkdir(parents=True, exist_ok=True)
-        self.recorder = Recorder.create(self.path, dict(GRAPH_TOPICS), context=context,
+        from rover_bringup.markers import VIZ_TOPICS  # the marker scenes go into the bag too
+        self.recorder = Recorder.create(self.path, {**GRAPH_TOPICS, **VIZ_TOPICS}, context=context,
                                         options=RecorderOptions(qos_depth=1000, wait_for_publishers=True,
                                                                 discovery_period_s=0.05,
                                                                 writer=WriterOptions(overwrite=True)))

@@ -1,0 +1,213 @@
+"""Live view: the graph's topics over the Foxglove WebSocket protocol (``foxglove-sdk``).
+
+    ros2 run rover_bringup foxglove_bridge [--ros-args -p port:=8765 -p address:=127.0.0.1]
+    python -m rover_bringup.launcher --foxglove [PORT]          # the same bridge, in-process
+
+Like ``foxglove_bridge`` (the C++ ROS 2 bridge), every topic is relayed as the raw CDR bytes
+the publisher sent -- the subscriptions are ``raw=True``, nothing is deserialised or
+re-serialised in Python -- on a channel with message encoding ``cdr`` and a ``ros2msg``
+schema: the full message definition text, built by :mod:`rover_bringup.bag.schema` exactly
+as the recorder writes it into bags. Foxglove decodes the bytes itself, so any message type
+whose interface files are installed works.
+
+Topics are discovered from the ROS graph every ``discovery_period_s`` (steady clock) and
+advertised as they appear; a topic with several types, or a type whose definition is not
+installed, is skipped with a warning. The subscription QoS follows the publishers' offer
+(reliable only if every publisher is reliable) and is always volatile with a short queue:
+a live view wants the newest data, not history, and never holds the graph back. A channel
+with no client subscribed costs only the check ``has_sinks()``. Log time = the bridge
+node's clock (simulated time when ``use_sim_time`` is true, as in the launcher).
+"""
+from __future__ import annotations
+
+import sys
+from typing import Any, Callable, Iterable, Mapping
+
+import foxglove
+from foxglove import Channel, Schema
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from rover_bringup.bag.reader import BagError, get_message_class
+from rover_bringup.bag.schema import SCHEMA_ENCODING, SchemaError, message_definition, normalize_type_name
+from rover_common.params import ParamSpec
+
+DEFAULT_PORT = 8765  # the Foxglove app's default for "Foxglove WebSocket"
+BRIDGE_SPECS = (
+    ParamSpec(name='port', default=DEFAULT_PORT, description='Foxglove WebSocket port (0 = any free port)'),
+    ParamSpec(name='address', default='127.0.0.1', description="interface to listen on ('0.0.0.0' = all)"),
+    ParamSpec(name='topics', default='', description="comma-separated topics to relay ('' = every topic)"),
+    ParamSpec(name='discovery_period_s', default=0.5, description='graph discovery period [s] (steady clock)'),
+    ParamSpec(name='queue_depth', default=10, description='subscription queue per topic (volatile, keep-last)'),
+)
+
+
+class BridgeError(Exception):
+    """The bridge cannot start (port in use, bad option)."""
+
+
+def _is_hidden(name: str) -> bool:
+    return any(part.startswith('_') for part in name.split('/') if part)
+
+
+class FoxgloveBridge:
+    """Relays the topics of ``node``'s graph to a foxglove-sdk WebSocket server.
+
+    The node is spun by the caller (its executor); the server runs on foxglove-sdk's own
+    threads. ``topics``: names to relay (None = all discovered, hidden ones excluded).
+    """
+
+    def __init__(self, node: Node, *, port: int = DEFAULT_PORT, host: str = '127.0.0.1',
+                 topics: Iterable[str] | None = None, discovery_period_s: float = 0.5,
+                 queue_depth: int = 10, server_name: str = 'rover graph') -> None:
+        if not 0 <= int(port) <= 65535:
+            raise BridgeError(f'port must be in 0..65535, got {port}')
+        if discovery_period_s <= 0 or queue_depth <= 0:
+            raise BridgeError('discovery_period_s and queue_depth must be > 0')
+        self.node = node
+        self.wanted = None if topics is None else frozenset(t for t in topics if t)
+        self.queue_depth = int(queue_depth)
+        self.context = foxglove.Context()  # own context: channels of this bridge only
+        try:
+            self.server = foxglove.start_server(name=server_name, host=host, port=int(port),
+                                                context=self.context, supported_encodings=['cdr'])
+        except Exception as exc:  # foxglove raises RuntimeError-like errors from Rust
+            raise BridgeError(f'cannot start the Foxglove WebSocket server on {host}:{port}: {exc}') from exc
+        self.channels: dict[str, Channel] = {}
+        self.types: dict[str, str] = {}
+        self.relayed: dict[str, int] = {}
+        self._subs: dict[str, Any] = {}
+        self._skipped: set[str] = set()
+        self._closed = False
+        self.discover()
+        self._timer = node.create_timer(discovery_period_s, self.discover,
+                                        clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    @property
+    def port(self) -> int:
+        return int(self.server.port)
+
+    def discover(self) -> None:
+        """Bridge every (wanted) topic of the graph not bridged yet."""
+        if self._closed:
+            return
+        try:
+            names_types = self.node.get_topic_names_and_types()
+        except Exception:  # noqa: BLE001 - context going down
+            return
+        for name, types in names_types:
+            if name in self._subs or name in self._skipped:
+                continue
+            if self.wanted is not None:
+                if name not in self.wanted:
+                    continue
+            elif _is_hidden(name):
+                continue
+            if len(types) != 1:
+                self._skip(name, f'it has several types {types}')
+                continue
+            self._bridge(name, normalize_type_name(types[0]))
+
+    def _skip(self, name: str, why: str) -> None:
+        self._skipped.add(name)
+        self.node.get_logger().warning(f'not relaying {name} to Foxglove: {why}')
+
+    def _bridge(self, name: str, type_name: str) -> None:
+        try:
+            msg_type = get_message_class(type_name)
+            definition = message_definition(type_name)
+        except (BagError, SchemaError) as exc:
+            self._skip(name, str(exc))
+            return
+        channel = Channel(name, message_encoding='cdr', context=self.context,
+                          schema=Schema(name=type_name, encoding=SCHEMA_ENCODING,
+                                        data=definition.encode('utf-8')))
+        try:
+            endpoints = list(self.node.get_publishers_info_by_topic(name))
+        except Exception:  # noqa: BLE001
+            endpoints = []
+        reliable = bool(endpoints) and all(e.qos_profile.reliability == ReliabilityPolicy.RELIABLE
+                                           for e in endpoints)
+        qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=self.queue_depth,
+                         durability=DurabilityPolicy.VOLATILE,
+                         reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT)
+        self.channels[name] = channel
+        self.types[name] = type_name
+        self.relayed[name] = 0
+        self._subs[name] = self.node.create_subscription(msg_type, name, self._relay(name, channel), qos,
+                                                         raw=True)
+
+    def _relay(self, name: str, channel: Channel) -> Callable[[bytes], None]:
+        clock = self.node.get_clock()
+
+        def callback(data: bytes) -> None:
+            if self._closed or not channel.has_sinks():
+                return
+            channel.log(bytes(data), log_time=clock.now().nanoseconds)
+            self.relayed[name] += 1
+        return callback
+
+    def close(self) -> None:
+        """Stop the server and drop the subscriptions; idempotent."""
+        if self._closed:
+            return
+        self._closed = True
+        for resource in [self._timer, *self._subs.values()]:
+            try:
+                if resource is self._timer:
+                    self.node.destroy_timer(resource)
+                else:
+                    self.node.destroy_subscription(resource)
+            except Exception:  # noqa: BLE001 - teardown must not raise
+                pass
+        for channel in self.channels.values():
+            try:
+                channel.close()
+            except Exception:  # noqa: BLE001
+                pass
+        try:
+            self.server.stop()
+        except Exception:  # noqa: BLE001
+            pass
+
+
+def bridge_from_values(node: Node, values: Mapping[str, Any]) -> FoxgloveBridge:
+    topics = [t.strip() for t in values['topics'].split(',') if t.strip()]
+    return FoxgloveBridge(node, port=values['port'], host=values['address'], topics=topics or None,
+                          discovery_period_s=values['discovery_period_s'], queue_depth=values['queue_depth'])
+
+
+def main(args: list[str] | None = None) -> int:
+    """Stand-alone bridge node (``ros2 run rover_bringup foxglove_bridge``)."""
+    from rover_common.ros import RoverNode, run_node
+
+    class FoxgloveBridgeNode(RoverNode):
+        SPECS = BRIDGE_SPECS
+
+        def __init__(self, **kwargs: Any) -> None:
+            super().__init__('foxglove_bridge', **kwargs)
+            try:
+                self.bridge = bridge_from_values(self, self.values)
+            except BridgeError as exc:
+                raise ValueError(str(exc)) from exc
+            self.get_logger().info(f'Foxglove WebSocket on ws://{self.values["address"]}:{self.bridge.port}')
+            self.running = True
+
+        def validate(self, values: Mapping[str, Any]) -> None:
+            if not 0 <= values['port'] <= 65535:
+                raise ValueError(f'port must be in 0..65535, got {values["port"]}')
+            if values['discovery_period_s'] <= 0 or values['queue_depth'] <= 0:
+                raise ValueError('discovery_period_s and queue_depth must be > 0')
+
+        def destroy_node(self) -> None:
+            bridge = getattr(self, 'bridge', None)
+            if bridge is not None:
+                bridge.close()
+            super().destroy_node()
+
+    return run_node(FoxgloveBridgeNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,81 @@
+"""The launcher's side outputs: the marker node and the Foxglove bridge.
+
+``attach_live_view(run)`` is called by :class:`rover_bringup.launcher.GraphRun` when the run
+is recorded or viewed (``--record``, ``--foxglove``). It adds
+
+* the marker node (:mod:`rover_bringup.markers_node`) with the SLAM node's resolved
+  parameters (as ``slam.*``), in-process or as one more child process, so the recorded bag
+  holds the same /viz/* scenes a live viewer sees;
+* with ``--foxglove PORT``, a bridge node in the launcher's process relaying every topic of
+  the graph (:class:`rover_bringup.foxglove_bridge.FoxgloveBridge`).
+
+Neither publishes anything the six graph nodes read: the lockstep trajectory is unchanged.
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+from rclpy.parameter import Parameter
+
+
+def marker_values(run: Any) -> dict[str, Any]:
+    """The marker node's parameter values for this run (typed, checked)."""
+    from rover_bringup.markers_node import SLAM_PREFIX, SPECS
+    from rover_common.params import resolve
+    cfg = run.cfg
+    values: dict[str, Any] = {SLAM_PREFIX + k: v for k, v in run.values['ekf_slam'].items()}
+    scenario = str(Path(cfg.scenario).resolve()) if cfg.scenario else ''
+    values[SLAM_PREFIX + 'scenario_file'] = scenario
+    values['scenario_file'] = scenario
+    values['goal_tolerance_m'] = float(run.values['potential_guidance']['goal_tolerance_m'])
+    values['ground_truth_topic'] = '/rover/ground_truth'
+    return resolve(SPECS, values)
+
+
+class LiveView:
+    def __init__(self, run: Any) -> None:
+        import rclpy
+        self.markers_node: Any = None
+        self.markers_child: subprocess.Popen[bytes] | None = None
+        self.bridge: Any = None
+        self.bridge_node: Any = None
+        values = marker_values(run)
+        if run.cfg.processes == 'one':
+            from rover_bringup.markers_node import MarkersNode
+            self.markers_node = MarkersNode(context=run.context, parameter_overrides=[
+                Parameter(k, value=v) for k, v in values.items()])
+            run.nodes.append(self.markers_node)
+        else:
+            from rover_bringup.launcher import _format_ros_value
+            cmd = [sys.executable, '-m', 'rover_bringup.markers_node', '--ros-args',
+                   '--params-file', str(run.cfg.params)]
+            for k, v in values.items():
+                cmd += ['-p', f'rover_markers:{k}:={_format_ros_value(v)}']
+            self.markers_child = subprocess.Popen(cmd, env=os.environ.copy(), start_new_session=True)
+            run.children.append(self.markers_child)
+        port = getattr(run.cfg, 'foxglove_port', None)
+        if port is not None:
+            from rover_bringup.foxglove_bridge import BridgeError, FoxgloveBridge
+            from rover_bringup.headless import RunError
+            self.bridge_node = rclpy.create_node('foxglove_bridge', context=run.context)
+            run.nodes.append(self.bridge_node)
+            try:
+                self.bridge = FoxgloveBridge(self.bridge_node, port=port)
+            except BridgeError as exc:
+                raise RunError(str(exc)) from exc
+            if not run.cfg.quiet:
+                print(f'[launch] Foxglove WebSocket: ws://127.0.0.1:{self.bridge.port} '
+                      f'(Foxglove: Open connection -> Foxglove WebSocket)', flush=True)
+
+    def close(self) -> None:
+        if self.bridge is not None:
+            self.bridge.close()
+            self.bridge = None
+
+
+def attach_live_view(run: Any) -> LiveView:
+    return LiveView(run)

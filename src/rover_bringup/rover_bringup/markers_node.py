@@ -1,0 +1,216 @@
+"""Marker node: the run as visualization_msgs/MarkerArray scenes (a side output of the graph).
+
+Subscribes  /rover/odometry            geometry_msgs/TwistStamped   \\ the SLAM node's inputs
+            /rover/landmark_detections geometry_msgs/PoseArray      /  (for the ellipses)
+            /slam/pose                 geometry_msgs/PoseWithCovarianceStamped (map)
+            /slam/landmarks            geometry_msgs/PoseArray (map)
+            /observer/rough_terrain    geometry_msgs/Vector3Stamped (x = 1 when detected)
+            ground_truth_topic         geometry_msgs/PoseStamped (map), '' = none (a robot)
+            hazards_topic              geometry_msgs/PoseArray (map): hazards from guidance,
+                                       when published they replace the detection onsets
+Publishes   /viz/map /viz/landmarks /viz/hazards /viz/path  visualization_msgs/MarkerArray
+            (see :mod:`rover_bringup.markers`), reliable + transient-local (late joiners such
+            as a recorder or a Foxglove client get the last scenes).
+
+Landmark covariances: /slam/landmarks carries positions only, so this node runs its own copy
+of the EKF-SLAM core (:mod:`rover_slam.stepper`, the same code and the ``slam.*`` parameters
+of the SLAM node) on the same inputs, matched by exact stamp. It draws the ellipses only while
+that copy agrees with /slam/pose (within ``slam_check_tolerance_m``); otherwise it warns and
+draws the landmarks without ellipses. Nothing here feeds back into the graph: the lockstep
+run is unchanged by it.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Mapping
+
+from geometry_msgs.msg import Point, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped, Vector3Stamped
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from visualization_msgs.msg import Marker as MarkerMsg, MarkerArray
+
+from rover_bringup.markers import SCENES, VIZ_TOPICS, Marker, MarkerConfig, MarkerScene  # noqa: F401
+from rover_common import codec
+from rover_common.params import ParamSpec, resolve
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values, header_ns,
+                              planar_pose, run_node)
+from rover_common.scenario import load_scenario
+from rover_common.sync import ExactTimeSynchronizer
+from rover_slam.settings import SLAM_SPECS, apply_scenario as slam_apply_scenario, build_slam
+from rover_slam.stepper import slam_step
+
+SLAM_PREFIX = 'slam.'
+MARKER_SPECS = (
+    ParamSpec(name='publish_period_s', default=1.0, description='simulated time between two marker scenes [s]'),
+    ParamSpec(name='path_spacing_m', default=0.05, description='spacing of the drawn path points [m]'),
+    ParamSpec(name='ellipse_probability', default=0.95,
+              description='probability inside a landmark covariance ellipse (chi-square, 2 dof)'),
+    ParamSpec(name='goal_tolerance_m', default=0.3, description="'goal reached' ring radius [m] (as guidance)"),
+    ParamSpec(name='scenario_file', default='', description='scenario YAML: obstacles, rough regions, start, goal'),
+    ParamSpec(name='ground_truth_topic', default='',
+              description="ground-truth pose topic to draw ('' = none, e.g. on a robot)"),
+    ParamSpec(name='hazards_topic', default='/guidance/hazards',
+              description='PoseArray of mapped hazards; replaces the detection onsets when published'),
+    ParamSpec(name='slam_check_tolerance_m', default=1e-9,
+              description='max |own EKF copy - /slam/pose| for drawing ellipses [m]'),
+)
+SPECS = MARKER_SPECS + tuple(
+    ParamSpec(name=SLAM_PREFIX + s.name, default=s.default, description=f'as ekf_slam: {s.description}',
+              source=s.source) for s in SLAM_SPECS)
+VIZ_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                     history=HistoryPolicy.KEEP_LAST, depth=100)  # ours
+
+
+def slam_values(values: Mapping[str, Any]) -> dict[str, Any]:
+    """The ``slam.*`` parameters as the SLAM node's own (resolved against SLAM_SPECS)."""
+    return resolve(SLAM_SPECS, {k[len(SLAM_PREFIX):]: v for k, v in values.items() if k.startswith(SLAM_PREFIX)})
+
+
+def marker_config(values: Mapping[str, Any]) -> MarkerConfig:
+    return MarkerConfig(publish_period_s=values['publish_period_s'], path_spacing_m=values['path_spacing_m'],
+                        ellipse_probability=values['ellipse_probability'],
+                        goal_tolerance_m=values['goal_tolerance_m'])
+
+
+def build_scene(values: Mapping[str, Any]) -> MarkerScene:
+    cfg = marker_config(values)
+    if not values['scenario_file']:
+        return MarkerScene(cfg)
+    sc = load_scenario(values['scenario_file'])
+    return MarkerScene(cfg, landmarks_true=sc.landmarks,
+                       rough_regions=[(r.x_m, r.y_m, r.radius_m) for r in sc.rough_regions],
+                       start=sc.start[:2], goal=sc.goal)
+
+
+def to_msg(m: Marker, sec: int, nsec: int) -> MarkerMsg:
+    out = MarkerMsg()
+    out.header.stamp.sec, out.header.stamp.nanosec, out.header.frame_id = sec, nsec, MAP_FRAME
+    out.ns, out.id, out.type, out.action = m.ns, m.id, m.type, m.action
+    out.pose.position.x, out.pose.position.y, out.pose.position.z = m.x_m, m.y_m, m.z_m
+    o = out.pose.orientation
+    o.x, o.y, o.z, o.w = codec.yaw_to_quaternion(m.yaw_rad)
+    out.scale.x, out.scale.y, out.scale.z = m.scale
+    out.color.r, out.color.g, out.color.b, out.color.a = m.color.r, m.color.g, m.color.b, m.color.a
+    out.points = [Point(x=x, y=y, z=z) for x, y, z in m.points]
+    out.text = m.text
+    return out
+
+
+class MarkersNode(RoverNode):
+    SPECS = SPECS
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__('rover_markers', **kwargs)
+        self.scene = build_scene(self.values)
+        self.slam = build_slam(slam_apply_scenario(slam_values(self.values)))
+        self.prev: tuple[int, tuple[float, float]] | None = None
+        truth_topic = self.values['ground_truth_topic']
+        keys = ('odometry', 'detections', 'pose', 'landmarks', 'rough') + (('truth',) if truth_topic else ())
+        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(keys, queue_size=200)
+        self.pubs = {scene: self.create_publisher(MarkerArray, f'/viz/{scene}', VIZ_QOS) for scene in SCENES}
+        self.published = 0
+        self.slam_disagrees = 0
+        subs = [('odometry', TwistStamped, '/rover/odometry', self.on_odometry),
+                ('detections', PoseArray, '/rover/landmark_detections', self.on_detections),
+                ('pose', PoseWithCovarianceStamped, '/slam/pose', self.on_pose),
+                ('landmarks', PoseArray, '/slam/landmarks', self.on_landmarks),
+                ('rough', Vector3Stamped, '/observer/rough_terrain', self.on_rough)]
+        if truth_topic:
+            subs.append(('truth', PoseStamped, truth_topic, self.on_truth))
+        for _key, typ, topic, cb in subs:
+            self.create_subscription(typ, topic, self.guarded(topic, cb), STEP_QOS)
+        if self.values['hazards_topic']:
+            self.create_subscription(PoseArray, self.values['hazards_topic'],
+                                     self.guarded(self.values['hazards_topic'], self.on_hazards), VIZ_QOS)
+        self.running = True
+
+    def validate(self, values: Mapping[str, Any]) -> None:
+        build_scene(values)
+        build_slam(slam_apply_scenario(slam_values(values)))
+
+    # -- inputs (checked as the SLAM node checks them) ------------------------------------
+    def on_odometry(self, msg: TwistStamped) -> None:
+        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='odometry')
+        v, w = msg.twist.linear.x, msg.twist.angular.z
+        finite_values('odometry', (v, w), limit=100.0)
+        self.offer('odometry', t_ns, (v, w))
+
+    def on_detections(self, msg: PoseArray) -> None:
+        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='detections')
+        obs = []
+        for p in msg.poses:
+            finite_values('detection', (p.position.x, p.position.y), limit=1000.0)
+            r, b = codec.point_to_range_bearing(p.position.x, p.position.y)
+            if r <= 0.0:
+                raise BadMessage('detection at zero range')
+            obs.append((r, b))
+        self.offer('detections', t_ns, obs)
+
+    def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='slam pose')
+        self.offer('pose', t_ns, planar_pose(msg.pose.pose, 'slam pose'))
+
+    def on_landmarks(self, msg: PoseArray) -> None:
+        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='landmarks')
+        pts = []
+        for p in msg.poses:
+            finite_values('landmark', (p.position.x, p.position.y))
+            pts.append((p.position.x, p.position.y))
+        self.offer('landmarks', t_ns, pts)
+
+    def on_rough(self, msg: Vector3Stamped) -> None:
+        t_ns = header_ns(msg, frame_id=None, label='rough terrain')
+        self.offer('rough', t_ns, msg.vector.x == 1.0)
+
+    def on_truth(self, msg: PoseStamped) -> None:
+        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='ground truth')
+        x, y, _ = planar_pose(msg.pose, 'ground truth')
+        self.offer('truth', t_ns, (x, y))
+
+    def on_hazards(self, msg: PoseArray) -> None:
+        pts = []
+        for p in msg.poses:
+            finite_values('hazard', (p.position.x, p.position.y))
+            pts.append((p.position.x, p.position.y))
+        self.scene.external_hazards = pts
+
+    def offer(self, key: str, t_ns: int, value: Any) -> None:
+        status, groups = self.sync.add(key, t_ns, value)
+        if status != 'ok':
+            raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
+        for stamp, group in groups:
+            self.step(stamp, group)
+
+    # -- one step -------------------------------------------------------------------------
+    def step(self, t_ns: int, g: Mapping[str, Any]) -> None:
+        prev_odom, dt = None, 0.0
+        if self.prev is not None:
+            prev_odom, dt = self.prev[1], (t_ns - self.prev[0]) / 1e9
+        slam_step(self.slam, previous_odometry=prev_odom, dt_s=dt if prev_odom else 1.0,
+                  observations=g['detections'])
+        self.prev = (t_ns, g['odometry'])
+        own = self.slam.pose
+        x, y, psi = g['pose']
+        err = math.hypot(float(own[0]) - x, float(own[1]) - y)
+        covs = None
+        if err <= self.values['slam_check_tolerance_m'] and self.slam.num_landmarks == len(g['landmarks']):
+            covs = [c.tolist() for c in self.slam.landmark_covs]
+        else:
+            self.slam_disagrees += 1
+            self.warn_limited('slam_check', f'no landmark ellipses: this node\'s EKF copy is {err:.3g} m from '
+                              '/slam/pose (give it the SLAM node\'s parameters as slam.*)', period_s=10.0)
+        scenes = self.scene.step(t_ns, slam_pose=(x, y, psi), detected=g['rough'], landmarks=g['landmarks'],
+                                 landmark_covs=covs, true_pose=g.get('truth'))
+        if scenes is None:
+            return
+        sec, nsec = codec.ns_to_stamp(t_ns)
+        for scene, markers in scenes.items():
+            self.pubs[scene].publish(MarkerArray(markers=[to_msg(m, sec, nsec) for m in markers]))
+        self.published += 1
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(MarkersNode, args)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
