@@ -11,7 +11,7 @@ as the recorder writes it into bags. Foxglove decodes the bytes itself, so any m
 whose interface files are installed works.
 
 Topics are discovered from the ROS graph every ``discovery_period_s`` (steady clock) and
-advertised as they appear; a topic with several types, or a type whose definition is not
+advertised as soon as they have a publisher; a topic with several types, or a type whose definition is not
 installed, is skipped with a warning. The subscription QoS follows the publishers' offer
 (reliable only if every publisher is reliable) and is always volatile with a short queue:
 a live view wants the newest data, not history, and never holds the graph back. A channel
@@ -104,6 +104,11 @@ class FoxgloveBridge:
                     continue
             elif _is_hidden(name):
                 continue
+            try:
+                if self.node.count_publishers(name) == 0:
+                    continue  # only subscribers so far: nothing to relay (looked at again later)
+            except Exception:  # noqa: BLE001
+                return
             if len(types) != 1:
                 self._skip(name, f'it has several types {types}')
                 continue

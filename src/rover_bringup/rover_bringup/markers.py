@@ -155,7 +155,8 @@ class MarkerScene:
         self.est_path = _Path(config.path_spacing_m)
         self.true_path = _Path(config.path_spacing_m)
         self.hazard_onsets: list[Point] = []
-        self.hazard_segments: list[list[Point]] = []
+        self.hazard_segments: list[list[Point]] = []  # path points while detected
+        self._hazard_tails: list[Point] = []  # the last detected pose of each segment
         self.external_hazards: list[Point] | None = None  # /guidance/hazards, when published
         self._detected = False
         self._next_publish_ns: int | None = None
@@ -177,8 +178,11 @@ class MarkerScene:
         if detected and not self._detected:
             self.hazard_onsets.append((x, y))
             self.hazard_segments.append([(x, y)])
-        elif detected and moved:
-            self.hazard_segments[-1].append((x, y))
+            self._hazard_tails.append((x, y))
+        elif detected:
+            if moved:
+                self.hazard_segments[-1].append((x, y))
+            self._hazard_tails[-1] = (x, y)
         self._detected = detected
         self.landmarks = [(float(p[0]), float(p[1])) for p in landmarks]
         self.landmark_covs = None if landmark_covs is None else [
@@ -242,7 +246,8 @@ class MarkerScene:
         for i, (x, y) in enumerate(onsets):
             out.append(Marker(ns='hazards/detected', id=i, type=SPHERE, x_m=x, y_m=y, z_m=0.02,
                               scale=(0.12, 0.12, 0.12), color=Color(1.0, 0.1, 0.1, 0.8)))
-        for i, seg in enumerate(self.hazard_segments):
+        for i, (points, tail) in enumerate(zip(self.hazard_segments, self._hazard_tails)):
+            seg = points if points[-1] == tail else points + [tail]
             if len(seg) >= 2:
                 out.append(Marker(ns='hazards/detected_path', id=i, type=LINE_STRIP,
                                   scale=(0.03, 0.0, 0.0), color=RED, points=_pts(seg, 0.01)))
