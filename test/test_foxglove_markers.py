@@ -119,3 +119,47 @@ def test_marker_core_does_not_import_rclpy() -> None:
             "print(any(k == 'rclpy' or k.startswith('rclpy.') for k in sys.modules))\n")
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0 and out.stdout.strip() == 'False', out.stderr
+
+
+def test_marker_node_draws_ellipses_only_while_its_ekf_copy_agrees() -> None:
+    """The node's own EKF copy (same core, same slam.* parameters) gives the landmark
+    covariances; a /slam/pose it does not reproduce (other parameters) gets no ellipses."""
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.parameter import Parameter
+
+    from rover_bringup.markers_node import MarkersNode, slam_values
+    from rover_slam.settings import apply_scenario, build_slam
+    from rover_slam.stepper import slam_step
+    ctx = Context()
+    rclpy.init(context=ctx)
+    node = MarkersNode(context=ctx, parameter_overrides=[Parameter('publish_period_s', value=0.09)])
+    sent: dict[str, list] = {}
+    for scene, pub in node.pubs.items():
+        pub.publish = lambda msg, _s=scene: sent.setdefault(_s, []).append(msg)  # type: ignore[method-assign]
+    try:
+        twin = build_slam(apply_scenario(slam_values(node.values)))
+        obs = [(1.0, 0.25)]
+        slam_step(twin, previous_odometry=None, dt_s=1.0, observations=obs)
+        pose = (float(twin.pose[0]), float(twin.pose[1]), float(twin.pose[2]))
+        lms = [tuple(map(float, p)) for p in twin.landmarks]
+        node.step(0, {'odometry': (0.0, 0.0), 'detections': obs, 'pose': pose, 'landmarks': lms,
+                      'rough': False})
+        ns = [m.ns for m in sent['landmarks'][-1].markers]
+        assert ns == ['landmarks', 'landmarks/estimate', 'landmarks/covariance'] and node.slam_disagrees == 0
+        # the ellipse is the one of the twin's landmark covariance (95 %)
+        cov = twin.landmark_covs[0]
+        ring = sent['landmarks'][-1].markers[2].points
+        inv = np.linalg.inv(cov)
+        for p in ring:
+            d = np.array([p.x - lms[0][0], p.y - lms[0][1]])
+            assert d @ inv @ d == pytest.approx(ellipse_scale(0.95) ** 2, rel=1e-9)
+        # a SLAM node with other parameters: its pose is not reproduced -> no ellipses
+        node.step(90_000_000, {'odometry': (0.0, 0.0), 'detections': obs,
+                               'pose': (pose[0] + 0.01, pose[1], pose[2]), 'landmarks': lms, 'rough': True})
+        ns = [m.ns for m in sent['landmarks'][-1].markers]
+        assert ns == ['landmarks', 'landmarks/estimate'] and node.slam_disagrees == 1
+        assert [m.ns for m in sent['hazards'][-1].markers] == ['hazards', 'hazards/detected']
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
