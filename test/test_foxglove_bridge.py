@@ -231,6 +231,14 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
         assert msg.pose.pose.position.y == float(row['y_est_m'])
         assert msg.header.frame_id == 'map'
     assert stamps == sorted(stamps) and len(set(stamps)) == len(stamps)
+    # the side outputs (markers, bridge, recorder) leave the lockstep graph bit-identical to
+    # the headless runner, as test_graph checks without them
+    from rover_bringup.headless import default_config_path, resolve_all, run
+    ref = run(resolve_all(default_config_path('params.yaml'), scenario)).rows
+    assert len(ref) == len(rows) == 445
+    for r in ref:
+        got = rows[r['t_s']]
+        assert all(float(got[k]) == r[k] for k in ('x_m', 'y_m', 'x_est_m', 'y_est_m', 'z_t1_hat', 'u_c_n')), r['t_s']
     # the bag holds the scenes too (read with rosbags, as Foxglove or rosbag2 would)
     rosbags = pytest.importorskip('rosbags')  # noqa: F841
     from rosbags.rosbag2 import Reader
