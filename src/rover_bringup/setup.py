@@ -23,6 +23,7 @@ setup(
         'console_scripts': [
             'launch_graph = rover_bringup.launcher:main',
             'headless_run = rover_bringup.headless:main',
+            'campaign = rover_bringup.campaign:main',
             'record = rover_bringup.recorder_node:main',
             'play = rover_bringup.player:main',
             'figures = rover_bringup.figures:main'

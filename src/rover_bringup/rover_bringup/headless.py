@@ -31,6 +31,7 @@ from typing import Any, Mapping, Sequence
 
 import yaml
 
+from rover_bringup.metrics import summarize
 from rover_common import codec
 from rover_common.params import ParamError, load_params_file, node_params, resolve
 from rover_common.scenario import ScenarioError
@@ -148,7 +149,10 @@ class RunResult:
 
 TRAJECTORY_FIELDS = ('t_s', 'x_m', 'y_m', 'psi_rad', 'v_mps', 'omega_radps', 'x_est_m', 'y_est_m',
                      'psi_est_rad', 'z_t1_hat', 'z_r1_hat', 'detected', 'x_c_m', 'y_c_m',
-                     'psi_c_rad', 'v_x_mps', 'v_y_mps', 'u_c_n', 'm_c_nm', 'landmarks_mapped')
+                     'psi_c_rad', 'v_x_mps', 'v_y_mps', 'u_c_n', 'm_c_nm', 'landmarks_mapped',
+                     'p_xx', 'p_xy', 'p_xpsi', 'p_yy', 'p_ypsi', 'p_psipsi')
+# The SLAM pose covariance entries of a row, in the order of make_row's ``est_cov``.
+COV_FIELDS = TRAJECTORY_FIELDS[-6:]
 
 
 GOAL_SETTLE_S = 2.0  # after the goal is reached the run goes on this long (rover at rest), then ends
@@ -156,84 +160,21 @@ GOAL_SETTLE_S = 2.0  # after the goal is reached the run goes on this long (rove
 
 def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat: float, z_r1_hat: float,
              detected: bool, setpoint: tuple[float, float, float], velocity: tuple[float, float],
-             thrust: tuple[float, float], landmarks: int) -> dict[str, float]:
-    """One trajectory row; the launcher builds the same rows from the graph's topics."""
-    return {'t_s': t, 'x_m': state.x_m, 'y_m': state.y_m, 'psi_rad': state.psi_rad,
+             thrust: tuple[float, float], landmarks: int,
+             est_cov: Sequence[float]) -> dict[str, float]:
+    """One trajectory row; the launcher builds the same rows from the graph's topics.
+
+    ``est_cov`` is the SLAM pose covariance as (xx, xy, xpsi, yy, ypsi, psipsi).
+    """
+    row = {'t_s': t, 'x_m': state.x_m, 'y_m': state.y_m, 'psi_rad': state.psi_rad,
             'v_mps': state.v_mps, 'omega_radps': state.omega_radps,
             'x_est_m': est[0], 'y_est_m': est[1], 'psi_est_rad': est[2],
             'z_t1_hat': z_t1_hat, 'z_r1_hat': z_r1_hat, 'detected': float(detected),
             'x_c_m': setpoint[0], 'y_c_m': setpoint[1], 'psi_c_rad': setpoint[2],
             'v_x_mps': velocity[0], 'v_y_mps': velocity[1], 'u_c_n': thrust[0], 'm_c_nm': thrust[1],
             'landmarks_mapped': float(landmarks)}
-
-
-def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[float, float],
-              tolerance_m: float, scenario: str, seed: int, mode: str, landmarks_true: int,
-              wall_s: float) -> dict[str, Any]:
-    """Run summary from trajectory rows (ground truth is used here, never in the estimators)."""
-    from rover_sim.dynamics import RoverState
-    field_ = sim.dynamics.field
-    regions = field_.regions
-    b = sim.dynamics.rover.half_gauge_b_m
-    dt = sim.dt_s
-    onsets: list[dict[str, Any]] = []
-    was = False
-    goal_t = None
-    time_in_rough = 0.0
-    max_depth = 0.0
-    sq_pos = sq_yaw = 0.0
-    for r in rows:
-        x, y, psi = r['x_m'], r['y_m'], r['psi_rad']
-        det = r['detected'] > 0.5
-        rough = field_.roughness(x, y)
-        if det and not was:
-            nx, ny = -math.sin(psi) * b, math.cos(psi) * b
-            touching = max(rough, field_.roughness(x + nx, y + ny), field_.roughness(x - nx, y - ny))
-            onsets.append({'t_s': r['t_s'], 'x_m': x, 'y_m': y, 'on_rough_ground': bool(touching >= 0.05)})
-        was = det
-        if rough >= 0.5:
-            time_in_rough += dt
-        for reg in regions:
-            max_depth = max(max_depth, reg.radius_m - math.hypot(x - reg.x_m, y - reg.y_m))
-        ex, ey = r['x_est_m'] - x, r['y_est_m'] - y
-        eyaw = math.atan2(math.sin(r['psi_est_rad'] - psi), math.cos(r['psi_est_rad'] - psi))
-        sq_pos += ex * ex + ey * ey
-        sq_yaw += eyaw * eyaw
-        if goal_t is None and r['v_x_mps'] == 0.0 and r['v_y_mps'] == 0.0:
-            goal_t = r['t_s']
-    # Avoidance time (cf. Fig. 6(c)): from the first detection until the rover has passed the
-    # region it detected, i.e. its progress along the start->goal line is beyond that disc.
-    avoid_t = None
-    if onsets and regions and rows:
-        sx, sy = rows[0]['x_m'], rows[0]['y_m']
-        ux, uy = goal[0] - sx, goal[1] - sy
-        norm = math.hypot(ux, uy) or 1.0
-        ux, uy = ux / norm, uy / norm
-        o = onsets[0]
-        reg = min(regions, key=lambda r: math.hypot(o['x_m'] - r.x_m, o['y_m'] - r.y_m))
-        beyond = (reg.x_m - sx) * ux + (reg.y_m - sy) * uy + reg.radius_m
-        for r in rows:
-            if r['t_s'] >= o['t_s'] and (r['x_m'] - sx) * ux + (r['y_m'] - sy) * uy > beyond:
-                avoid_t = r['t_s'] - o['t_s']
-                break
-    n = max(1, len(rows))
-    last = rows[-1] if rows else {'x_m': math.nan, 'y_m': math.nan, 't_s': 0.0, 'landmarks_mapped': 0.0}
-    sim_t = last['t_s']
-    first = onsets[0]['t_s'] if onsets else None
-    return {
-        'scenario': scenario, 'seed': seed, 'avoidance_mode': mode, 'steps': len(rows),
-        'sim_time_s': round(sim_t, 6),
-        'goal_reached': goal_t is not None, 'goal_reached_time_s': goal_t, 'goal_tolerance_m': tolerance_m,
-        'final_true_distance_to_goal_m': math.hypot(last['x_m'] - goal[0], last['y_m'] - goal[1]),
-        'first_detection_time_s': first, 'detections': len(onsets),
-        'false_detections_on_normal_ground': sum(1 for d in onsets if not d['on_rough_ground']),
-        'detection_onsets': onsets,
-        'avoidance_time_s': avoid_t,
-        'time_in_rough_s': round(time_in_rough, 6), 'max_depth_in_rough_m': max(0.0, max_depth),
-        'slam_position_rmse_m': math.sqrt(sq_pos / n), 'slam_heading_rmse_rad': math.sqrt(sq_yaw / n),
-        'landmarks_mapped': int(last['landmarks_mapped']), 'landmarks_true': landmarks_true,
-        'wall_time_s': wall_s, 'realtime_factor': sim_t / wall_s if wall_s > 0 else None,
-    }
+    row.update(zip(COV_FIELDS, (float(c) for c in est_cov)))
+    return row
 
 
 def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
@@ -280,6 +221,8 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
                   dt_s=(codec.step_time_ns(k, dt) - codec.step_time_ns(k - 1, dt)) / 1e9,
                   observations=obs)
         est = slam.pose
+        pc = slam.pose_cov
+        est_cov = (pc[0, 0], pc[0, 1], pc[0, 2], pc[1, 1], pc[1, 2], pc[2, 2])
         est_psi = codec.yaw_through_quaternion(float(est[2]))
         lms = [(float(a), float(b)) for a, b in slam.landmarks]
         # 5. guidance
@@ -296,7 +239,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         rows.append(make_row(t=t, state=state._replace(psi_rad=truth_psi), est=(float(est[0]), float(est[1]), est_psi),
                              z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, detected=o.detected,
                              setpoint=(g.x_c_m, g.y_c_m, psi_c), velocity=(g.v_x_mps, g.v_y_mps),
-                             thrust=(u_c, m_c), landmarks=len(lms)))
+                             thrust=(u_c, m_c), landmarks=len(lms), est_cov=est_cov))
         if progress and k % 500 == 0:
             print(f'[headless] t={t:7.2f} s  goal distance={math.hypot(state.x_m - goal[0], state.y_m - goal[1]):5.2f} m',
                   file=sys.stderr)
@@ -312,7 +255,8 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     wall = time.perf_counter() - wall0
     summary = summarize(rows, sim=sim, goal=goal, tolerance_m=tol,
                         scenario=sim_scenario.name if sim_scenario else 'params', seed=sim_v['seed'],
-                        mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall)
+                        mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall,
+                        sensor=sensor, final_landmarks=lms)
     if not keep_rows:
         rows = []
     return RunResult(summary, rows)
@@ -321,16 +265,24 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
 def format_summary(s: Mapping[str, Any]) -> str:
     def f(v: Any, unit: str = '') -> str:
         return 'never' if v is None else (f'{v:.2f}{unit}' if isinstance(v, float) else f'{v}{unit}')
+    failed = [k for k, ok in s.get('success_checks', {}).items() if not ok]
+    nees = s.get('nees_mean')
     lines = [
         f"scenario {s['scenario']} (seed {s['seed']}, avoidance {s['avoidance_mode']})",
-        f"  goal reached:            {'yes' if s['goal_reached'] else 'NO'} at {f(s['goal_reached_time_s'], ' s')}"
+        f"  SUCCESS (by truth):      {'yes' if s.get('success') else 'NO'}"
+        + (f" (failed: {', '.join(failed)})" if failed else ''),
+        f"  goal reached (estimate): {'yes' if s['goal_reached'] else 'NO'} at {f(s['goal_reached_time_s'], ' s')}"
         f" (tolerance {s['goal_tolerance_m']} m; final true distance {s['final_true_distance_to_goal_m']:.3f} m)",
+        f"  SLAM final error:        {s.get('slam_final_position_error_m', math.nan):.3f} m;"
+        f" mean NEES {f(nees)} (95 % band {s['nees_band_95'][0]:.2f}-{s['nees_band_95'][1]:.2f})"
+        if 'nees_band_95' in s else '  SLAM final error:        n/a',
         f"  first detection:         {f(s['first_detection_time_s'], ' s')}",
         f"  detections (onsets):     {s['detections']}, false on normal ground: {s['false_detections_on_normal_ground']}",
         f"  inside rough regions:    {s['time_in_rough_s']:.2f} s, max depth {s['max_depth_in_rough_m']:.3f} m;"
         f" past the region {f(s['avoidance_time_s'], ' s')} after the first detection",
         f"  SLAM pose RMSE:          {s['slam_position_rmse_m']:.4f} m, {math.degrees(s['slam_heading_rmse_rad']):.3f} deg"
-        f" ({s['landmarks_mapped']} landmarks mapped of {s['landmarks_true']})",
+        f" ({s['landmarks_mapped']} landmarks mapped of {s['landmarks_true']},"
+        f" {f(s.get('landmarks_seen'))} seen, {f(s.get('duplicate_landmarks'))} duplicates)",
         f"  simulated {s['sim_time_s']:.2f} s in {s['wall_time_s']:.3f} s wall"
         + (f" ({s['realtime_factor']:.0f}x real time)" if s.get('realtime_factor') else ''),
     ]

@@ -191,7 +191,8 @@ class MonitorNode(Node):
             z_t1_hat=g['disturbance'].accel.linear.x, z_r1_hat=g['disturbance'].accel.angular.z,
             detected=g['rough_terrain'].vector.x == 1.0,
             setpoint=(sp.position.x, sp.position.y, _yaw(sp.orientation)),
-            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['landmarks'].poses))
+            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['landmarks'].poses),
+            est_cov=[g['pose'].pose.covariance[i] for i in (0, 1, 5, 7, 11, 35)])
 
 
 def _format_ros_value(v: Any) -> str:
@@ -411,6 +412,13 @@ class GraphRun:
         st = self.sim_stats()
         return None if st is None else int(st.get('published_steps', 0))
 
+    def _final_landmarks(self) -> list[tuple[float, float]]:
+        """The map of the last assembled step (the run's final map)."""
+        if not self.monitor.raw_steps:
+            return []
+        msg = deserialize_message(self.monitor.raw_steps[-1][1]['landmarks'], PoseArray)
+        return [(p.position.x, p.position.y) for p in msg.poses]
+
     def summary(self, wall_s: float) -> dict[str, Any]:
         g = self.values['potential_guidance']
         from rover_guidance.settings import apply_scenario as g_apply, build_guidance
@@ -421,7 +429,8 @@ class GraphRun:
         s = summarize(self.monitor.rows, sim=self.sim_core, goal=tuple(gv['goal']),  # type: ignore[arg-type]
                       tolerance_m=guidance.config.goal_tolerance_m,
                       scenario=self.scenario.name if self.scenario else 'params', seed=self.sim_values['seed'],
-                      mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall_s)
+                      mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall_s,
+                      sensor=sensor, final_landmarks=self._final_landmarks())
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
                       'end_reason': self.monitor.done_reason, 'steps_lost_by_monitor': self.monitor.lost_steps,
                       'topic_counts_seen_by_monitor': self.monitor.counts}

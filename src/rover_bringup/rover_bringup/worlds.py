@@ -1,0 +1,150 @@
+"""Random worlds like the paper's, for campaigns (pure core: no rclpy).
+
+A world is a :class:`rover_common.scenario.Scenario`, written as a scenario YAML so that
+any run of a campaign re-runs with the headless runner or the graph. World ``i`` of a
+campaign with seed ``S`` is drawn from ``numpy.random.default_rng([S, i])`` alone, so the
+worlds do not depend on how many are drawn, in which order, or on which worker.
+
+Ranges (all ours; "along" and "across" are relative to the straight start->goal line of
+length D):
+
+================  =============================  =============================
+item              ``standard``                   ``hard``
+================  =============================  =============================
+start->goal D     4.5-9 m                        3-10 m
+rough discs       1-3                            0-3
+disc radius       0.3-0.9 m                      0.3-1.0 m
+disc C_c / L_c    1.2-2.5 / 40                   1.2-2.5 / 40
+disc centre       along 1.2..D-1.0 m, across     same
+                  within +-(0.6 * radius)
+disc by the goal  probability 0.3: one disc      same
+                  1.0-1.6 m before the goal
+landmarks         3-9                            3-12
+landmark place    along -1..D+1 m, across        same
+                  0.6-2.5 m either side
+start heading     0.3: on the goal line; else    same
+                  uniform +-90 deg off it
+================  =============================  =============================
+
+Every world also keeps (ours): the start and the goal at least 0.3 m outside every disc;
+discs at least 0.3 m apart (edge to edge); the start drawn uniformly in [0, 10] x [0, 10] m
+and the goal line in any direction. The duration is ``120 + 60 * D`` s.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Final
+
+import numpy as np
+import yaml
+
+from rover_common.scenario import RegionSpec, Scenario, load_scenario
+
+PROFILES: Final[tuple[str, ...]] = ('standard', 'hard')
+CLEARANCE_M: Final[float] = 0.3      # ours: start/goal outside every disc, and disc gaps
+SHARPNESS_L_C: Final[float] = 40.0   # paper Table II
+_RANGES: Final[dict[str, dict[str, tuple[float, float]]]] = {
+    'standard': {'distance': (4.5, 9.0), 'discs': (1, 3), 'radius': (0.3, 0.9),
+                 'landmarks': (3, 9)},
+    'hard': {'distance': (3.0, 10.0), 'discs': (0, 3), 'radius': (0.3, 1.0),
+             'landmarks': (3, 12)},
+}
+
+
+class WorldError(ValueError):
+    """A world cannot be generated or written."""
+
+
+def profile_for(index: int, worlds: str) -> str:
+    """The range of world ``index``: ``standard``, ``hard``, or alternating for ``mixed``."""
+    if worlds == 'mixed':
+        return PROFILES[index % 2]
+    if worlds not in PROFILES:
+        raise WorldError(f"worlds must be one of {PROFILES + ('mixed',)}, got {worlds!r}")
+    return worlds
+
+
+def _outside(x: float, y: float, regions: list[RegionSpec]) -> bool:
+    return all(math.hypot(x - r.x_m, y - r.y_m) >= r.radius_m + CLEARANCE_M for r in regions)
+
+
+def generate_world(seed: int, index: int, profile: str) -> Scenario:
+    """World ``index`` of campaign ``seed`` in range ``profile`` (deterministic)."""
+    if profile not in PROFILES:
+        raise WorldError(f'profile must be one of {PROFILES}, got {profile!r}')
+    rng = np.random.default_rng([int(seed), int(index)])
+    rg = _RANGES[profile]
+    for _attempt in range(200):
+        d = float(rng.uniform(*rg['distance']))
+        sx, sy = (float(v) for v in rng.uniform(0.0, 10.0, 2))
+        line = float(rng.uniform(-math.pi, math.pi))
+        ux, uy = math.cos(line), math.sin(line)
+        nx, ny = -uy, ux
+        gx, gy = sx + d * ux, sy + d * uy
+
+        def at(along: float, across: float) -> tuple[float, float]:
+            return sx + along * ux + across * nx, sy + along * uy + across * ny
+
+        regions: list[RegionSpec] = []
+        n_discs = int(rng.integers(rg['discs'][0], rg['discs'][1] + 1))
+        near_goal = n_discs > 0 and rng.uniform() < 0.3
+        for j in range(n_discs):
+            r = float(rng.uniform(*rg['radius']))
+            if near_goal and j == 0:
+                along = d - float(rng.uniform(1.0, 1.6))
+            else:
+                along = float(rng.uniform(1.2, max(1.2, d - 1.0)))
+            across = float(rng.uniform(-0.6, 0.6)) * r
+            cx, cy = at(along, across)
+            cand = RegionSpec(x_m=cx, y_m=cy, radius_m=r,
+                              strength_c_c=float(rng.uniform(1.2, 2.5)),
+                              sharpness_l_c=SHARPNESS_L_C)
+            if all(math.hypot(cx - q.x_m, cy - q.y_m) >= r + q.radius_m + CLEARANCE_M
+                   for q in regions):
+                regions.append(cand)
+        if not (_outside(sx, sy, regions) and _outside(gx, gy, regions)):
+            continue
+        n_lm = int(rng.integers(rg['landmarks'][0], rg['landmarks'][1] + 1))
+        landmarks = []
+        for _ in range(n_lm):
+            along = float(rng.uniform(-1.0, d + 1.0))
+            across = float(rng.uniform(0.6, 2.5)) * (1.0 if rng.uniform() < 0.5 else -1.0)
+            landmarks.append(tuple(round(v, 4) for v in at(along, across)))
+        off = 0.0 if rng.uniform() < 0.3 else float(rng.uniform(-0.5 * math.pi, 0.5 * math.pi))
+        psi0 = math.remainder(line + off, 2.0 * math.pi)
+        return Scenario(
+            name=f'{profile}-{seed}-{index}', seed=int(rng.integers(0, 2 ** 31 - 1)),
+            start=(round(sx, 4), round(sy, 4), round(psi0, 6)), goal=(round(gx, 4), round(gy, 4)),
+            duration_s=round(120.0 + 60.0 * d, 1),
+            rough_regions=tuple(RegionSpec(x_m=round(r.x_m, 4), y_m=round(r.y_m, 4),
+                                           radius_m=round(r.radius_m, 4),
+                                           strength_c_c=round(r.strength_c_c, 4),
+                                           sharpness_l_c=r.sharpness_l_c) for r in regions),
+            landmarks=tuple(landmarks))  # type: ignore[arg-type]
+    raise WorldError(f'no valid world after 200 draws (seed {seed}, index {index})')
+
+
+def scenario_to_mapping(s: Scenario) -> dict:
+    """The ``scenario:`` document of a scenario file (inverse of ``scenario_from_mapping``)."""
+    return {'scenario': {
+        'name': s.name, 'seed': s.seed, 'start': list(s.start), 'goal': list(s.goal),
+        'duration_s': s.duration_s,
+        'rough_regions': [{'x_m': r.x_m, 'y_m': r.y_m, 'radius_m': r.radius_m,
+                           'strength_c_c': r.strength_c_c, 'sharpness_l_c': r.sharpness_l_c}
+                          for r in s.rough_regions],
+        'landmarks': [list(lm) for lm in s.landmarks]}}
+
+
+def write_scenario(s: Scenario, path: str | Path) -> Path:
+    """Write ``s`` as a scenario YAML that :func:`load_scenario` reads back to ``s``."""
+    p = Path(path)
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(f'# generated world {s.name} (rover_bringup.worlds)\n'
+                     + yaml.safe_dump(scenario_to_mapping(s), sort_keys=False))
+    except OSError as exc:
+        raise WorldError(f'cannot write scenario {p}: {exc.strerror}') from exc
+    if load_scenario(p) != s:
+        raise WorldError(f'scenario {p} does not read back to the generated world')
+    return p
