@@ -15,12 +15,18 @@ export PYTHONPATH := $(SRCPATH)
 export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
 export PYTHONDONTWRITEBYTECODE := 1
 
-.PHONY: venv build run headless test bench clean
+.PHONY: venv dask-extra build run headless test bench campaign clean
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q -r requirements.txt $(QUIET_PIP)
+	touch $@
+
+# The optional Dask engine of the campaign; `make test` installs it (its engine test needs it).
+dask-extra: $(VENV)/.dask-stamp
+$(VENV)/.dask-stamp: $(VENV)/.stamp requirements-dask.txt
+	$(PY) -m pip install -q -r requirements-dask.txt $(QUIET_PIP)
 	touch $@
 
 # colcon build into build/ and install/ (the layout `ros2 run` reads).
@@ -37,8 +43,14 @@ run: build
 headless: venv
 	$(PY) -m rover_bringup.headless --out bags/paper_run_headless
 
-test: build
+test: build dask-extra
 	$(PY) -m pytest -q test
+
+# Random worlds (both ranges) on the headless runner, scored on the true state.
+CAMPAIGN_N ?= 300
+CAMPAIGN_SEED ?= 1
+campaign: venv
+	$(PY) -m rover_bringup.campaign --n $(CAMPAIGN_N) --seed $(CAMPAIGN_SEED) --jobs 2 --out bags/campaign
 
 bench: build
 	$(PY) bench/bench_graph.py
