@@ -9,6 +9,16 @@ same trajectory rows the headless runner produces, prints progress, and ends the
 goal (plus the same 2 s settle as the headless runner), on the scenario's duration, on the
 wall timeout, or on Ctrl-C. Child processes get SIGINT, then SIGTERM, then SIGKILL, a few
 seconds apart; none is left behind. The summary (and JSON) is the headless runner's.
+
+Supervision: a child that dies ends the run at once (named, with its exit code or signal);
+a step that does not complete within ``--stall-timeout`` seconds of wall time ends it too
+(the missing topics are named). Children die with the launcher even when it is SIGKILLed
+(``PR_SET_PDEATHSIG``, rover_common.ros.die_with_parent). Step 0 waits for the start
+barrier: every node, the monitor and the recorder matched on all their topics.
+
+Exit codes (EXIT_CODES): 0 goal reached, 1 duration reached without the goal, 2 bad
+configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
+130 interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
 """
 from __future__ import annotations
 
@@ -43,9 +53,11 @@ from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default
                                     write_trajectory)
 from rover_common import codec
 from rover_common.params import ParamError, resolve
-from rover_common.ros import STEP_QOS, make_executor
+from rover_common.ros import PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer, all_matched, make_executor
 from rover_common.scenario import ScenarioError
 from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
+
+SIM_TOPICS = ('/clock', '/rover/ground_truth', '/rover/ground_truth_twist', '/rover/odometry')
 
 NODE_MODULES = {
     'simulator': 'rover_sim.simulator_node',
@@ -69,6 +81,21 @@ MONITOR_TOPICS = {
 
 
 _STAMP = struct.Struct('<iI')
+
+# How a run ended -> the launcher's exit code (README: "Exit codes").
+EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
+              'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
+STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
+
+
+def describe_exit(returncode: int) -> str:
+    """'exit code 1' or 'killed by SIGKILL' for a Popen return code."""
+    if returncode < 0:
+        try:
+            return f'killed by {signal.Signals(-returncode).name}'
+        except ValueError:
+            return f'killed by signal {-returncode}'
+    return f'exit code {returncode}'
 
 
 class TruthState:
@@ -109,8 +136,15 @@ class MonitorNode(Node):
         self.quiet = quiet
         self.wall0 = time.monotonic()
         self.counts: dict[str, int] = {t: 0 for t, _ in MONITOR_TOPICS.values()}
+        self.last_progress = time.monotonic()  # wall time of the last completed step
         for key, (topic, typ) in MONITOR_TOPICS.items():
             self.create_subscription(typ, topic, self._make_cb(key, topic), STEP_QOS, raw=True)
+        self.ready = ReadyAnnouncer(self, self.get_name(), lambda: all_matched(self.subscriptions))
+
+    def missing_topics(self) -> list[str]:
+        """Topics the next step still waits for."""
+        group = self.pending.get(self.next_ns, {})
+        return [topic for key, (topic, _) in MONITOR_TOPICS.items() if key not in group]
 
     def _make_cb(self, key: str, topic: str) -> Any:
         # Serialized subscriptions: the stamp is read straight from the CDR header (little-endian
@@ -130,6 +164,7 @@ class MonitorNode(Node):
                 if group is not None:
                     self._step_done(self.next_ns, group)
                 self.next_ns += self.step_ns
+                self.last_progress = time.monotonic()
         return cb
 
     def _step_done(self, t_ns: int, group: dict[str, bytes]) -> None:
@@ -215,6 +250,7 @@ class LaunchConfig:
     wall_timeout_s: float = 900.0
     quiet: bool = False
     executor: str = 'events'
+    stall_timeout_s: float = STALL_TIMEOUT_S
 
 
 def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
@@ -228,6 +264,11 @@ def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
             over['clock_mode'] = cfg.clock
         typed = resolve(specs, over)
         out[node] = {k: typed[k] for k in over}
+    # the start barrier: every other node, the monitor and (when recording) the recorder
+    barrier = [n for n in NODE_SPECS if n != 'simulator'] + ['graph_monitor']
+    if cfg.record:
+        barrier.append('rover_recorder')
+    out['simulator']['start_barrier_nodes'] = ','.join(barrier)
     return out
 
 
@@ -248,6 +289,9 @@ class GraphRun:
         self.context = Context()
         self.nodes: list[Node] = []
         self.children: list[subprocess.Popen[bytes]] = []
+        self.child_names: list[str] = []
+        self.end_kind: str | None = None
+        self.failure: dict[str, Any] | None = None
         self.recorder: Any = None
         self.sim_node: Any = None
         self.published_steps: int | None = None
@@ -279,6 +323,9 @@ class GraphRun:
                 params_yaml=Path(self.cfg.params).read_text(),
                 scenario_yaml=Path(self.cfg.scenario).read_text() if self.cfg.scenario else '',
                 overrides_yaml=yaml.safe_dump({n: dict(v) for n, v in self.cfg.overrides.items()}))
+            # joins the start barrier once every graph topic is matched to its publisher
+            self.recorder_ready = ReadyAnnouncer(self.recorder.node, self.recorder.node.get_name(),
+                                                 lambda: not self.recorder.recorder.unmatched())
             # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
@@ -303,7 +350,9 @@ class GraphRun:
                     # node-qualified: a bare `-p k:=v` is a /** wildcard and would lose to the
                     # node's own section of the params file
                     cmd += ['-p', f'{name}:{k}:={_format_ros_value(v)}']
-                self.children.append(subprocess.Popen(cmd, env=os.environ.copy(), start_new_session=True))
+                env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # die with the launcher
+                self.children.append(subprocess.Popen(cmd, env=env, start_new_session=True))
+                self.child_names.append(name)
         self.executor = make_executor(self.context) if self.cfg.executor == 'events' else \
             __import__('rclpy.executors', fromlist=['SingleThreadedExecutor']).SingleThreadedExecutor(context=self.context)
         for n in self.nodes:
@@ -323,28 +372,57 @@ class GraphRun:
 
     # -- run ----------------------------------------------------------------------------
     def spin(self) -> str:
-        deadline = time.monotonic() + self.cfg.wall_timeout_s
+        t0 = time.monotonic()
+        deadline = t0 + self.cfg.wall_timeout_s
+        # step 0 may wait for discovery and the start barrier (the simulator's start-up timeout)
+        first_step_s = float(self.overrides['simulator'].get('startup_timeout_s', 30.0)) + self.cfg.stall_timeout_s
+        m = self.monitor
+        m.last_progress = t0
         try:
-            while self.monitor.done_reason is None:
+            while m.done_reason is None:
+                now = time.monotonic()
                 if self.stop_signal:
                     self.interrupted = True
-                    self.monitor.done_reason = 'interrupted (Ctrl-C)' if self.stop_signal[0] == signal.SIGINT \
-                        else 'interrupted (SIGTERM)'
+                    sigint = self.stop_signal[0] == signal.SIGINT
+                    self.end_kind = 'interrupted_sigint' if sigint else 'interrupted_sigterm'
+                    m.done_reason = 'interrupted (Ctrl-C)' if sigint else 'interrupted (SIGTERM)'
                     break
-                if time.monotonic() > deadline:
-                    self.monitor.done_reason = 'wall timeout'
+                if now > deadline:
+                    self.end_kind, m.done_reason = 'wall_timeout', 'wall timeout'
                     break
-                dead = [c for c in self.children if c.poll() is not None]
+                dead = [(n, c) for n, c in zip(self.child_names, self.children) if c.poll() is not None]
                 if dead:
-                    self.monitor.done_reason = f'a node process exited (code {dead[0].returncode})'
+                    name, child = dead[0]
+                    how = describe_exit(child.returncode)
+                    self.failure = {'node': name, 'returncode': child.returncode,
+                                    'signal': signal.Signals(-child.returncode).name
+                                    if child.returncode < 0 and -child.returncode in signal.Signals._value2member_map_
+                                    else None,
+                                    'sim_time_s': m.next_ns * 1e-9}
+                    self.end_kind = 'node_died'
+                    m.done_reason = f'node {name} died ({how}) at sim t={m.next_ns * 1e-9:.2f} s'
+                    break
+                limit = first_step_s if m.next_ns == 0 else self.cfg.stall_timeout_s
+                if now - m.last_progress > limit:
+                    missing = m.missing_topics()
+                    self.failure = {'stalled_step_s': m.next_ns * 1e-9, 'missing_topics': missing,
+                                    'waited_s': now - m.last_progress}
+                    self.end_kind = 'stalled'
+                    m.done_reason = (f'stalled: step t={m.next_ns * 1e-9:.2f} s incomplete after '
+                                     f'{now - m.last_progress:.1f} s (missing {", ".join(missing)})')
                     break
                 # spin_until_future_complete runs the executor's loop natively (faster than
                 # spin_once per event); the timeout lets us check children and the deadline.
-                self.executor.spin_until_future_complete(self.monitor.done_future, timeout_sec=0.5)
+                self.executor.spin_until_future_complete(m.done_future, timeout_sec=0.25)
         except KeyboardInterrupt:
             self.interrupted = True
-            self.monitor.done_reason = 'interrupted (Ctrl-C)'
-        return self.monitor.done_reason or 'unknown'
+            self.end_kind = 'interrupted_sigint'
+            m.done_reason = 'interrupted (Ctrl-C)'
+        if self.end_kind is None:
+            self.end_kind = m.done_reason if m.done_reason in ('goal', 'duration') else 'stalled'
+        if m.done_reason and not self.cfg.quiet and self.end_kind not in ('goal', 'duration'):
+            print(f'[launch] {m.done_reason}', file=sys.stderr, flush=True)
+        return m.done_reason or 'unknown'
 
     # -- stop ---------------------------------------------------------------------------
     def stop(self) -> None:
@@ -423,7 +501,9 @@ class GraphRun:
                       scenario=self.scenario.name if self.scenario else 'params', seed=self.sim_values['seed'],
                       mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall_s)
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
-                      'end_reason': self.monitor.done_reason, 'steps_lost_by_monitor': self.monitor.lost_steps,
+                      'end_reason': self.monitor.done_reason, 'end_kind': self.end_kind,
+                      'exit_code': EXIT_CODES.get(self.end_kind or '', 1),
+                      'failure': self.failure, 'steps_lost_by_monitor': self.monitor.lost_steps,
                       'topic_counts_seen_by_monitor': self.monitor.counts}
         st = self.sim_stats()
         if st is not None:
@@ -434,14 +514,32 @@ class GraphRun:
                 'clock_mode': st.get('clock_mode'), 'published_steps': st.get('published_steps'), 'late_commands': st.get('late_commands'),
                 'command_timeouts': st.get('timeouts'), 'latency_p50_s': pct(0.50),
                 'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
-                'period_s': self.sim_core.dt_s}
+                'period_s': self.sim_core.dt_s, 'barrier_wait_s': st.get('barrier_wait_s'),
+                'barrier_missing': st.get('barrier_missing')}
         if self.recorder is not None:
-            s['recording'] = self.recorder.report(self.published_steps, self.published_counts or None)
+            published = self.published_counts or None
+            if published is None:
+                # many processes: a topic was published at least as often as any of our two
+                # independent subscribers saw it; the simulator's topics once per step
+                rec = self.recorder.counts()
+                from rover_bringup.recording import GRAPH_TOPICS
+                published = {t: max(rec.get(t, 0), self.monitor.counts.get(t, 0)) for t in GRAPH_TOPICS}
+                if self.published_steps is not None:
+                    for t in SIM_TOPICS:
+                        published[t] = max(published[t], self.published_steps)
+            s['recording'] = self.recorder.report(self.published_steps, published)
+            s['recording']['published_counted'] = bool(self.published_counts)
         return s
 
 
 def stop_children(children: Sequence[subprocess.Popen[bytes]], grace_s: float = 3.0) -> None:
     """SIGINT, then SIGTERM, then SIGKILL, ``grace_s`` apart; reap every child."""
+    for c in children:  # a stopped (SIGSTOP) child could not act on SIGINT
+        if c.poll() is None:
+            try:
+                c.send_signal(signal.SIGCONT)
+            except ProcessLookupError:
+                pass
     for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
         alive = [c for c in children if c.poll() is None]
         if not alive:
@@ -495,17 +593,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--json', help='write the summary as JSON here')
     ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
     ap.add_argument('--wall-timeout', type=float, default=900.0, help='wall-clock limit of the run [s]')
+    ap.add_argument('--stall-timeout', type=float, default=STALL_TIMEOUT_S,
+                    help='wall time a step may take before the run ends as stalled [s] (default %(default)s)')
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
-    if not (math.isfinite(args.wall_timeout) and args.wall_timeout > 0):
-        print(f'launch_graph: error: --wall-timeout must be a finite number > 0, got {args.wall_timeout}',
-              file=sys.stderr)
-        return 2
+    for opt, val in (('--wall-timeout', args.wall_timeout), ('--stall-timeout', args.stall_timeout)):
+        if not (math.isfinite(val) and val > 0):
+            print(f'launch_graph: error: {opt} must be a finite number > 0, got {val}', file=sys.stderr)
+            return 2
     try:
         cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
-                           wall_timeout_s=args.wall_timeout, quiet=args.quiet, executor=args.executor)
+                           wall_timeout_s=args.wall_timeout, quiet=args.quiet, executor=args.executor,
+                           stall_timeout_s=args.stall_timeout)
         summary, rows = launch(cfg)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'launch_graph: error: {exc}', file=sys.stderr)
@@ -518,7 +619,12 @@ def main(argv: Sequence[str] | None = None) -> int:
               + (f", {rec['lost']} lost" if rec.get('lost') is not None else ''))
         for topic, c in rec['topics'].items():
             print(f"    {topic:28s} recorded {c['recorded']:6d}"
-                  + (f" / published {c['published']:6d}" if 'published' in c else ''))
+                  + (f" / published {c['published']:6d}" if 'published' in c else '')
+                  + (f"  ({c['published'] - c['recorded']} lost)"
+                     if c.get('published', 0) > c['recorded'] else ''))
+        if not rec.get('published_counted'):
+            print('    (many processes: published = the most any subscriber saw; simulator topics '
+                  'once per step)')
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(summary, indent=2) + '\n')
@@ -526,7 +632,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.trajectory:
         write_trajectory(args.trajectory, rows)
         print(f'trajectory written to {args.trajectory}')
-    return 130 if summary['graph']['end_reason'].startswith('interrupted') else 0
+    code = int(summary['graph']['exit_code'])
+    print(f"  exit code {code} ({summary['graph']['end_kind']})")
+    return code
 
 
 if __name__ == '__main__':

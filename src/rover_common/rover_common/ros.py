@@ -4,7 +4,9 @@ This is the only module of rover_common that imports rclpy; the cores never do.
 """
 from __future__ import annotations
 
+import ctypes
 import math
+import os
 import signal
 import sys
 import time
@@ -19,6 +21,9 @@ from rclpy.parameter import Parameter
 from rclpy.task import Future
 from rclpy.signals import SignalHandlerOptions
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.clock import Clock as RosClock, ClockType
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import String
 
 from rover_common.codec import quaternion_to_yaw, stamp_to_ns
 from rover_common.params import ParamError, ParamSpec, resolve
@@ -33,6 +38,21 @@ STEP_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=Durabil
 # matches late gets the ticks it missed.
 CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                        history=HistoryPolicy.KEEP_LAST, depth=1000)
+
+# Start barrier (see StartBarrier): every node that must not miss step 0 publishes its
+# name here, latched, once each of its subscriptions is matched to a publisher.
+READY_TOPIC = '/rover/ready'
+READY_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                       history=HistoryPolicy.KEEP_LAST, depth=1)
+READY_SUB_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                           history=HistoryPolicy.KEEP_LAST, depth=100)
+# Array inputs longer than a node parameter are dropped (ours): topic -> (parameter, default).
+ARRAY_LIMITS: dict[str, tuple[str, int]] = {
+    '/rover/landmark_detections': ('max_detections_per_scan', 64),
+    '/slam/landmarks': ('max_map_landmarks', 1000),
+}
+MAX_CLOCK_JUMP_NS = 60 * 1_000_000_000  # a /clock tick this far past the last one is ignored
+PARENT_PID_ENV = 'ROVER_PARENT_PID'
 
 MAP_FRAME = 'map'
 BASE_FRAME = 'base_link'
@@ -78,22 +98,110 @@ def _ros_value(v: Any) -> Any:
     return list(v) if isinstance(v, (list, tuple)) else v
 
 
+def stamp_of(msg: Any) -> int | None:
+    """Header stamp in ns of a stamped message, None for a message without a header."""
+    stamp = getattr(getattr(msg, 'header', None), 'stamp', None)
+    return None if stamp is None else stamp_to_ns(stamp.sec, stamp.nanosec)
+
+
+def all_matched(subscriptions: Iterable[Any]) -> bool:
+    """True when every subscription has at least one matched publisher."""
+    subs = [s for s in subscriptions if s.topic_name != READY_TOPIC]
+    return bool(subs) and all(s.get_publisher_count() > 0 for s in subs)
+
+
+class ReadyAnnouncer:
+    """Start barrier, subscriber side: publish ``name`` on READY_TOPIC (latched) once ``ready()``.
+
+    Polled on the steady clock every ``period_s`` until it holds once. ``ready`` is normally
+    ``lambda: all_matched(node.subscriptions)``: each input is matched to its publisher, so
+    nothing published from then on is missed -- with transient-local or volatile QoS.
+    """
+
+    def __init__(self, node: Node, name: str, ready: Callable[[], bool], period_s: float = 0.05) -> None:
+        self.node, self.name, self._ready = node, name, ready
+        self.announced = False
+        self._pub = node.create_publisher(String, READY_TOPIC, READY_QOS)
+        self._timer = node.create_timer(period_s, self._poll, clock=RosClock(clock_type=ClockType.STEADY_TIME))
+
+    def _poll(self) -> None:
+        if self.announced:
+            return
+        try:
+            ok = self._ready()
+        except Exception:  # noqa: BLE001 - context going down
+            return
+        if ok:
+            self.announced = True
+            self._pub.publish(String(data=self.name))
+            self._timer.cancel()
+
+
+class StartBarrier:
+    """Start barrier, source side: which of the ``expected`` node names have announced ready."""
+
+    def __init__(self, node: Node, expected: Iterable[str]) -> None:
+        self.expected = frozenset(n for n in expected if n)
+        self.seen: set[str] = set()
+        if self.expected:
+            node.create_subscription(String, READY_TOPIC, lambda m: self.seen.add(m.data), READY_SUB_QOS)
+
+    def missing(self) -> list[str]:
+        return sorted(self.expected - self.seen)
+
+
+def parse_names(text: str) -> list[str]:
+    """'a, b,c' -> ['a', 'b', 'c'] (node-name lists in string parameters)."""
+    return [n.strip() for n in text.split(',') if n.strip()]
+
+
+def die_with_parent() -> None:
+    """When started by the launcher (PARENT_PID_ENV set): SIGKILL this process when the
+    launcher dies, even by SIGKILL (Linux ``prctl(PR_SET_PDEATHSIG)``); exit now if it has
+    already died. Elsewhere a no-op."""
+    want = os.environ.get(PARENT_PID_ENV)
+    if not want or not sys.platform.startswith('linux'):
+        return
+    pr_set_pdeathsig = 1
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(pr_set_pdeathsig, int(signal.SIGKILL), 0, 0, 0)
+    except (OSError, AttributeError):  # pragma: no cover - not glibc
+        return
+    if str(os.getppid()) != want:  # the parent died before prctl took effect
+        os._exit(1)
+
+
 class RoverNode(Node):
     """A Node that declares ParamSpecs, validates every set, and rate-limits warnings.
 
     Subclasses set ``SPECS`` and ``LIVE`` (names that may change while running), and
     implement ``validate(values)`` (build a candidate core, raise on invalid values) and
     ``apply_live(values)``.
+
+    Every input through :meth:`guarded` is also checked against the step clock: once a
+    /clock tick has been seen, a message stamped after the newest tick is not the step
+    being computed and is dropped (counted in ``dropped``), so it cannot take the place of
+    the real message of a later step; array inputs in ARRAY_LIMITS longer than their
+    parameter are dropped. ``ANNOUNCE_READY`` nodes join the start barrier (ReadyAnnouncer).
     """
 
     SPECS: Sequence[ParamSpec] = ()
     LIVE: frozenset[str] = frozenset()
+    STAMP_HORIZON = True
+    ANNOUNCE_READY = True
 
     def __init__(self, name: str, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)
         self._warn_last: dict[str, float] = {}
         self.dropped: dict[str, int] = {}
         self.running = False
+        self.clock_ns: int | None = None
+        self._array_limits: dict[str, tuple[str, int]] = {}
+        if self.STAMP_HORIZON:
+            self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS)
+        if self.ANNOUNCE_READY:
+            self.ready = ReadyAnnouncer(self, name, lambda: self.running and all_matched(self.subscriptions))
         for spec in self.SPECS:
             try:
                 self.declare_parameter(spec.name, _ros_value(spec.default), ParameterDescriptor(
@@ -148,10 +256,40 @@ class RoverNode(Node):
         self.dropped[key] = self.dropped.get(key, 0) + 1
         self.warn_limited(key, f'dropping message on {key}: {reason}')
 
+    def _on_clock(self, msg: Any) -> None:
+        t = stamp_to_ns(msg.clock.sec, msg.clock.nanosec)
+        if self.clock_ns is not None and t > self.clock_ns + MAX_CLOCK_JUMP_NS:
+            self.drop('/clock', f'tick {t * 1e-9:.3f} s jumps more than '
+                                f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past {self.clock_ns * 1e-9:.3f} s')
+            return
+        self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
+
+    def admit(self, key: str, msg: Any) -> None:
+        """Raise BadMessage for a message of a step other than the clock's, or an oversize array."""
+        if self.STAMP_HORIZON and self.clock_ns is not None:
+            t = stamp_of(msg)
+            if t is not None and t > self.clock_ns:
+                raise BadMessage(f'stamp {t * 1e-9:.3f} s is ahead of the clock '
+                                 f'({self.clock_ns * 1e-9:.3f} s): not the current step')
+        limit = self._array_limits.get(key)
+        if limit is not None:
+            poses = getattr(msg, 'poses', None)
+            n = self.get_parameter(limit[0]).value
+            if poses is not None and len(poses) > n:
+                raise BadMessage(f'{len(poses)} entries, more than {limit[0]} = {n}')
+
     def guarded(self, key: str, handler: Callable[[Any], None]) -> Callable[[Any], None]:
         """Wrap a subscription callback: BadMessage/ValueError drop the message, never kill the node."""
+        if key in ARRAY_LIMITS and key not in self._array_limits:
+            pname, default = ARRAY_LIMITS[key]
+            if not self.has_parameter(pname):
+                self.declare_parameter(pname, default, ParameterDescriptor(
+                    description=f'longest {key} array accepted; longer ones are dropped [ours]'))
+            self._array_limits[key] = ARRAY_LIMITS[key]
+
         def callback(msg: Any) -> None:
             try:
+                self.admit(key, msg)
                 handler(msg)
             except BadMessage as exc:
                 self.drop(key, str(exc))
@@ -176,6 +314,7 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
     off): a KeyboardInterrupt raised inside a callback that the executor's native loop runs
     surfaces as a pybind11 error or a callback exception with a traceback, not a clean exit.
     """
+    die_with_parent()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop: list[int] = []
     for sig in (signal.SIGINT, signal.SIGTERM):
@@ -194,7 +333,7 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
         # future with a timeout runs the native loop and still notices shutdown.
         never = Future()
         while rclpy.ok() and not stop:
-            executor.spin_until_future_complete(never, timeout_sec=0.5)
+            executor.spin_until_future_complete(never, timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

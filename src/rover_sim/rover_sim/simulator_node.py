@@ -30,7 +30,7 @@ from rosgraph_msgs.msg import Clock
 
 from rover_common import codec
 from rover_common.ros import (BASE_FRAME, CLOCK_QOS, MAP_FRAME, STEP_QOS, BadMessage, RoverNode,
-                              finite_values, header_ns, run_node)
+                              StartBarrier, finite_values, header_ns, parse_names, run_node)
 from rover_sim.dynamics import RoverState, TrackInputs, measure_odometry, thrusts_from_force_moment
 from rover_sim.settings import ODOMETRY_STREAM, SIM_SPECS, SimCore, apply_scenario, build_sim, rng_stream
 
@@ -45,6 +45,8 @@ def to_time(t_ns: int) -> Time:
 class SimulatorNode(RoverNode):
     SPECS = SIM_SPECS
     LIVE = frozenset({'command_timeout_s'})
+    STAMP_HORIZON = False  # on_thrust accepts only the current step's stamp
+    ANNOUNCE_READY = False  # the simulator is the start barrier
 
     def __init__(self, **kwargs: Any) -> None:
         self.core: SimCore | None = None
@@ -72,6 +74,10 @@ class SimulatorNode(RoverNode):
                                  self.guarded('/control/thrust', self.on_thrust), STEP_QOS)
         self.declare_parameter('stats_file', '')
         self.declare_parameter('startup_timeout_s', 30.0)
+        # Start barrier (ours): step 0 waits until these nodes announce that all their
+        # subscriptions are matched (rover_common.ros.ReadyAnnouncer), or startup_timeout_s.
+        self.declare_parameter('start_barrier_nodes', '')
+        self.barrier = StartBarrier(self, parse_names(self.get_parameter('start_barrier_nodes').value))
         self.started = False
         self.start_wall = time.monotonic()
         # Timers run on the steady wall clock: with use_sim_time the node clock would
@@ -154,7 +160,19 @@ class SimulatorNode(RoverNode):
             self.advance(inputs)
 
     def _graph_ready(self) -> bool:
-        return self.count_publishers('/control/thrust') > 0
+        return self.count_publishers('/control/thrust') > 0 and not self.barrier.missing()
+
+    def _start(self) -> None:
+        """Publish step 0: the barrier is complete, or the start-up timeout has passed."""
+        self.started = True
+        missing = self.barrier.missing()
+        self.stats['barrier_wait_s'] = time.monotonic() - self.start_wall
+        self.stats['barrier_missing'] = missing
+        if missing or self.count_publishers('/control/thrust') == 0:
+            self.get_logger().warning(
+                f'start barrier incomplete after {self.stats["barrier_wait_s"]:.1f} s '
+                f'(not ready: {", ".join(missing) or "no /control/thrust publisher"}); starting anyway')
+        self.publish_step()
 
     def on_lockstep_timer(self) -> None:
         if self.finished:
@@ -163,8 +181,7 @@ class SimulatorNode(RoverNode):
         if not self.started:
             timeout = self.get_parameter('startup_timeout_s').value
             if self._graph_ready() or now - self.start_wall > timeout:
-                self.started = True
-                self.publish_step()
+                self._start()
             return
         # The command of step 0 may take as long as discovery of a multi-process graph
         # (transient-local delivers it once matched), so it gets the start-up timeout.
@@ -183,8 +200,7 @@ class SimulatorNode(RoverNode):
             return
         if not self.started:
             if self._graph_ready() or time.monotonic() - self.start_wall > self.get_parameter('startup_timeout_s').value:
-                self.started = True
-                self.publish_step()
+                self._start()
             return
         if self.k == 0 and self.received_for_k is None and \
                 time.monotonic() - self.start_wall <= self.get_parameter('startup_timeout_s').value:

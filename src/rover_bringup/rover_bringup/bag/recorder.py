@@ -193,6 +193,22 @@ class Recorder:
         with self._lock:
             return dict(self._counts)
 
+    def unmatched(self) -> list[str]:
+        """Wanted topics not yet subscribed, or subscribed without a matched publisher.
+
+        With ``all_topics`` (nothing named), the discovered topics. Empty = nothing
+        published from now on can be missed (the start barrier waits for this)."""
+        names = set(self._wanted) | set(self._subs)
+        out = []
+        for name in sorted(names):
+            sub = self._subs.get(name)
+            try:
+                if sub is None or sub.get_publisher_count() == 0:
+                    out.append(name)
+            except Exception:  # noqa: BLE001 - context going down
+                out.append(name)
+        return out if names else ['(no topic discovered yet)']
+
     def topics(self) -> dict[str, str]:
         """Subscribed topic -> type."""
         with self._lock:
@@ -232,12 +248,16 @@ class Recorder:
         self._stop.set()
         if self._thread is not None:
             self._thread.join(timeout=5.0)
-        try:
-            for name, type_name in self.topics().items():
+        # Every topic asked for is in the file, even one whose publisher died (or never
+        # came) before the recorder subscribed: its type is known, its count is 0.
+        known = {n: t for n, t in self._wanted.items() if t is not None}
+        known.update(self.topics())
+        for name, type_name in known.items():
+            try:
                 if not self._writer.has_topic(name):
                     self._register(name, type_name)
-        except (RecorderError, WriterError):
-            pass
+            except (RecorderError, WriterError, SchemaError):
+                pass
         try:
             self._writer.close()
         finally:
