@@ -429,10 +429,15 @@ class GraphRun:
         # Stop the source first, then let the recorder and monitor drain what is in flight.
         if self.sim_node is not None:
             self.sim_node.finished = True
-        if self.children:
+        if self.children and self.children[0].poll() is None:
             # the simulator (first child) first: a node stopping before it would make its
-            # last step count as a late command in real-time mode
-            stop_children(self.children[:1])
+            # last step count as a late command in real-time mode. It stops stepping within
+            # one loop of run_node (0.1 s); its process exit is not waited for.
+            self.children[0].send_signal(signal.SIGINT)
+            try:
+                self.children[0].wait(timeout=0.3)
+            except subprocess.TimeoutExpired:
+                pass
         stop_children(self.children)
         self._drain()
         self.published_steps = self._published_steps()

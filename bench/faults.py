@@ -1,0 +1,319 @@
+"""Fault matrix: run every fault of issue 9 against the launcher and print what happened.
+
+    python bench/faults.py [--only NAME ...] [--markdown]
+
+Each row: the fault, the outcome, the launcher's exit code, and the messages lost (published
+minus recorded, summed over the graph topics, from the launcher's JSON; for a SIGKILLed
+launcher, what `--recover` reads back). Runs one fault at a time (2-core machine); the whole
+matrix takes a few minutes. The helpers (LaunchProcess, children_of, alive) are also used by
+test/test_faults_*.py.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+from queue import Empty, Queue
+from typing import Any, Callable, Sequence
+
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+CONFIG = ROOT / 'src' / 'rover_bringup' / 'config'
+MODULE_OF = {
+    'simulator': 'rover_sim.simulator_node',
+    'range_bearing_sensor': 'rover_sim.sensor_node',
+    'dac_observer': 'rover_observer.observer_node',
+    'ekf_slam': 'rover_slam.slam_node',
+    'potential_guidance': 'rover_guidance.guidance_node',
+    'di_controller': 'rover_control.controller_node',
+}
+
+
+def children_of(pid: int) -> list[int]:
+    try:
+        return [int(p) for p in Path(f'/proc/{pid}/task/{pid}/children').read_text().split()]
+    except OSError:
+        return []
+
+
+def alive(pid: int) -> bool:
+    """Running (not gone, not a zombie)."""
+    try:
+        stat = Path(f'/proc/{pid}/stat').read_text()
+    except OSError:
+        return False
+    return stat.rsplit(')', 1)[1].split()[0] != 'Z'
+
+
+def node_pids(launcher_pid: int) -> dict[str, int]:
+    """The launcher's children by node name."""
+    out = {}
+    for pid in children_of(launcher_pid):
+        try:
+            cmd = Path(f'/proc/{pid}/cmdline').read_bytes().split(b'\0')
+        except OSError:
+            continue
+        for name, mod in MODULE_OF.items():
+            if mod.encode() in cmd:
+                out[name] = pid
+    return out
+
+
+def scenario_file(path: Path, duration_s: float, **extra: Any) -> Path:
+    doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
+    doc['scenario']['duration_s'] = duration_s
+    doc['scenario'].update(extra)
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+class LaunchProcess:
+    """The launcher CLI in its own session, its output collected line by line."""
+
+    def __init__(self, args: Sequence[str], workdir: Path) -> None:
+        self.json = workdir / 'summary.json'
+        self.cmd = [sys.executable, '-m', 'rover_bringup.launcher', '--json', str(self.json), *args]
+        self.proc = subprocess.Popen(self.cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                     text=True, start_new_session=True, cwd=str(ROOT))
+        self.lines: list[str] = []
+        self._queue: Queue[str] = Queue()
+        self._reader = threading.Thread(
+            target=lambda: [self._queue.put(x) for x in iter(self.proc.stdout.readline, '')],  # type: ignore[union-attr]
+            daemon=True)
+        self._reader.start()
+
+    def _pump(self, timeout: float) -> bool:
+        try:
+            self.lines.append(self._queue.get(timeout=timeout))
+            return True
+        except Empty:
+            return False
+
+    def wait_for(self, pred: Callable[[str], bool], timeout_s: float) -> bool:
+        deadline = time.monotonic() + timeout_s
+        while not any(pred(x) for x in self.lines):
+            if self.proc.poll() is not None and self._queue.empty():
+                return False
+            if time.monotonic() > deadline:
+                return False
+            self._pump(0.05)
+        return True
+
+    def wait_progress(self, timeout_s: float = 90.0) -> bool:
+        """Until the first '[launch] sim t=' progress line (step 0 done)."""
+        return self.wait_for(lambda x: x.startswith('[launch] sim t='), timeout_s)
+
+    def finish(self, timeout_s: float = 60.0) -> tuple[int | None, str, dict[str, Any] | None]:
+        try:
+            rc: int | None = self.proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            rc = None
+            os.killpg(self.proc.pid, signal.SIGKILL)
+            self.proc.wait(timeout=10)
+        self._reader.join(timeout=5.0)
+        while self._pump(0.0):
+            pass
+        summary = json.loads(self.json.read_text()) if self.json.exists() else None
+        return rc, ''.join(self.lines), summary
+
+    def kill(self) -> None:
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+            self.proc.wait(timeout=10)
+
+
+def lost(summary: dict[str, Any] | None) -> int | None:
+    if not summary or 'recording' not in summary:
+        return None
+    return summary['recording'].get('lost')
+
+
+def recovered_count(bag: Path) -> tuple[int, str]:
+    from rover_bringup.bag import open_bag
+    with open_bag(bag, recover=True) as b:
+        return b.info.message_count, b.info.stop_reason or ''
+
+
+# -- faults ---------------------------------------------------------------------------------
+Row = dict[str, Any]
+
+
+def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
+    bag = tmp / 'run.mcap'
+    lp = LaunchProcess(['--processes', 'many', '--record', str(bag), '--scenario',
+                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    try:
+        if not lp.wait_progress():
+            return {'outcome': 'never started'}
+        time.sleep(after_s)
+        pid = node_pids(lp.proc.pid)[node]
+        os.kill(pid, signal.SIGKILL)
+        t0 = time.monotonic()
+        rc, out, s = lp.finish()
+        took = time.monotonic() - t0
+    finally:
+        lp.kill()
+    reason = s['graph']['end_reason'] if s else '?'
+    topics = s['recording']['topics'] if s else {}
+    return {'outcome': f'{reason}; launcher exited {took:.1f} s after the kill; '
+                       f'{len(topics)} topics in the bag',
+            'exit_code': rc, 'lost': lost(s), 'summary': s, 'took_s': took}
+
+
+def fault_stop_node(tmp: Path, node: str, stall_s: float = 3.0) -> Row:
+    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'), '--stall-timeout',
+                        str(stall_s), '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    try:
+        if not lp.wait_progress():
+            return {'outcome': 'never started'}
+        time.sleep(2.0)
+        os.kill(node_pids(lp.proc.pid)[node], signal.SIGSTOP)
+        t0 = time.monotonic()
+        rc, out, s = lp.finish()
+        took = time.monotonic() - t0
+    finally:
+        lp.kill()
+    reason = s['graph']['end_reason'] if s else '?'
+    return {'outcome': f'{reason}; exited {took:.1f} s after SIGSTOP', 'exit_code': rc,
+            'lost': lost(s), 'summary': s, 'took_s': took}
+
+
+def fault_kill_launcher(tmp: Path) -> Row:
+    bag = tmp / 'run.mcap'
+    lp = LaunchProcess(['--processes', 'many', '--record', str(bag), '--scenario',
+                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    try:
+        if not lp.wait_progress():
+            return {'outcome': 'never started'}
+        time.sleep(3.0)
+        pids = list(node_pids(lp.proc.pid).values())
+        os.kill(lp.proc.pid, signal.SIGKILL)
+        lp.proc.wait(timeout=10)
+        time.sleep(3.0)
+        orphans = [p for p in pids if alive(p)]
+    finally:
+        for p in pids if 'pids' in locals() else []:
+            if alive(p):
+                os.kill(p, signal.SIGKILL)
+        lp.kill()
+    n, why = recovered_count(bag)
+    return {'outcome': f'{len(orphans)} of {len(pids)} children alive 3 s later; '
+                       f'--recover reads {n} messages ({why})',
+            'exit_code': -signal.SIGKILL, 'lost': None, 'orphans': orphans, 'recovered': n}
+
+
+def fault_signal_launcher(tmp: Path, sig: int) -> Row:
+    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'), '--scenario',
+                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    try:
+        if not lp.wait_progress():
+            return {'outcome': 'never started'}
+        time.sleep(2.0)
+        os.kill(lp.proc.pid, sig)
+        rc, out, s = lp.finish()
+    finally:
+        lp.kill()
+    return {'outcome': s['graph']['end_reason'] if s else '?', 'exit_code': rc, 'lost': lost(s),
+            'summary': s}
+
+
+def fault_clean_run(tmp: Path, processes: str = 'many', duration_s: float = 30.0) -> Row:
+    lp = LaunchProcess(['--processes', processes, '--record', str(tmp / 'run.mcap'), '--scenario',
+                        str(scenario_file(tmp / 's.yaml', duration_s))], tmp)
+    rc, out, s = lp.finish(timeout_s=300.0)
+    return {'outcome': s['graph']['end_reason'] if s else '?', 'exit_code': rc, 'lost': lost(s),
+            'summary': s}
+
+
+def fault_config(tmp: Path, kind: str) -> Row:
+    scen = tmp / 'bad.yaml'
+    doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
+    if kind == 'no goal':
+        del doc['scenario']['goal']
+        scen.write_text(yaml.safe_dump(doc))
+    elif kind == 'YAML syntax error':
+        scen.write_text('scenario:\n  name: x\n  goal: [7.0, 4.0\n  seed: 1\n')
+    elif kind == 'undecodable file':
+        scen.write_bytes(b'scenario:\n  name: \xff\xfe\x00bad\n')
+    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.launcher', '--quiet', '--scenario', str(scen)],
+                          capture_output=True, text=True, cwd=str(ROOT), timeout=120)
+    err = [x for x in proc.stderr.splitlines() if x.strip()]
+    return {'outcome': (err[-1] if err else '(no message)').replace(str(tmp) + '/', ''),
+            'exit_code': proc.returncode, 'lost': None, 'stderr_lines': len(err)}
+
+
+def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
+    src = ROOT / 'bags' / 'paper_run.mcap'
+    data = bytearray(src.read_bytes())
+    rng = random.Random(9)
+    for _ in range(flips):
+        i = rng.randrange(1000, len(data) - 1000)
+        data[i] ^= 0xFF
+    bag = tmp / 'damaged.mcap'
+    bag.write_bytes(bytes(data))
+    from rover_bringup.bag import open_bag
+    with open_bag(src) as b:
+        total = b.info.message_count
+    n, why = recovered_count(bag)
+    return {'outcome': f'--recover reads {n} of {total} messages', 'exit_code': None,
+            'lost': total - n, 'recovered': n, 'total': total}
+
+
+FAULTS: dict[str, Callable[[Path], Row]] = {
+    'clean run (many processes, 30 s)': lambda t: fault_clean_run(t),
+    'SIGKILL simulator': lambda t: fault_kill_node(t, 'simulator'),
+    'SIGKILL ekf_slam': lambda t: fault_kill_node(t, 'ekf_slam'),
+    'SIGKILL di_controller': lambda t: fault_kill_node(t, 'di_controller'),
+    'SIGSTOP ekf_slam (stalled node)': lambda t: fault_stop_node(t, 'ekf_slam'),
+    'SIGKILL launcher': fault_kill_launcher,
+    'SIGINT launcher': lambda t: fault_signal_launcher(t, signal.SIGINT),
+    'SIGTERM launcher': lambda t: fault_signal_launcher(t, signal.SIGTERM),
+    'scenario without goal': lambda t: fault_config(t, 'no goal'),
+    'scenario YAML syntax error': lambda t: fault_config(t, 'YAML syntax error'),
+    'undecodable scenario file': lambda t: fault_config(t, 'undecodable file'),
+    'paper bag with 20 flipped bytes': fault_damaged_bag,
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--only', nargs='+', default=[], help='substrings of fault names to run')
+    ap.add_argument('--json', help='write the rows as JSON here')
+    args = ap.parse_args(argv)
+    rows = []
+    for name, fn in FAULTS.items():
+        if args.only and not any(o.lower() in name.lower() for o in args.only):
+            continue
+        with tempfile.TemporaryDirectory(prefix='rover_fault_') as tmp:
+            t0 = time.monotonic()
+            try:
+                row = fn(Path(tmp))
+            except Exception as exc:  # noqa: BLE001 - a broken fault is a row too
+                row = {'outcome': f'bench error: {type(exc).__name__}: {exc}', 'exit_code': None, 'lost': None}
+            row['fault'], row['wall_s'] = name, time.monotonic() - t0
+        rows.append(row)
+        print(f"[faults] {name}: {row['outcome']} (exit {row.get('exit_code')}, lost {row.get('lost')}, "
+              f"{row['wall_s']:.0f} s)", file=sys.stderr, flush=True)
+    print('| fault | outcome | exit code | messages lost |')
+    print('|---|---|---|---|')
+    for r in rows:
+        lost_s = '-' if r.get('lost') is None else str(r['lost'])
+        code = '-' if r.get('exit_code') is None else str(r['exit_code'])
+        print(f"| {r['fault']} | {r['outcome']} | {code} | {lost_s} |")
+    if args.json:
+        Path(args.json).write_text(json.dumps([{k: v for k, v in r.items() if k != 'summary'} for r in rows],
+                                              indent=2, default=str) + '\n')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

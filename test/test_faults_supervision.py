@@ -1,0 +1,87 @@
+"""Issue 9, supervision: a dead or stalled node ends the run with a named reason and a finalised
+bag; children never outlive the launcher, even when it is SIGKILLed."""
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
+from faults import LaunchProcess, alive, node_pids, scenario_file  # noqa: E402
+
+from rover_bringup.bag import open_bag  # noqa: E402
+from rover_bringup.launcher import EXIT_CODES  # noqa: E402
+from rover_bringup.recording import GRAPH_TOPICS  # noqa: E402
+
+
+def _start(tmp_path: Path, *extra: str) -> LaunchProcess:
+    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp_path / 'run.mcap'), '--scenario',
+                        str(scenario_file(tmp_path / 's.yaml', 400.0)), '--wall-timeout', '200', *extra],
+                       tmp_path)
+    if not lp.wait_progress(120.0):
+        lp.kill()
+        pytest.fail('launcher made no progress:\n' + ''.join(lp.lines))
+    return lp
+
+
+def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path: Path) -> None:
+    lp = _start(tmp_path)
+    try:
+        time.sleep(1.0)
+        os.kill(node_pids(lp.proc.pid)['ekf_slam'], signal.SIGKILL)
+        rc, out, summary = lp.finish(60.0)
+    finally:
+        lp.kill()
+    assert rc == EXIT_CODES['node_died'] == 3, out
+    assert summary is not None
+    g = summary['graph']
+    assert g['failure']['node'] == 'ekf_slam' and g['failure']['signal'] == 'SIGKILL', g
+    assert 'node ekf_slam died (killed by SIGKILL)' in out
+    with open_bag(tmp_path / 'run.mcap') as bag:  # finalised: opens without recovery
+        assert not bag.info.recovered
+        counts = {t.name: t.message_count for t in bag.info.topics}
+    assert set(counts) == set(GRAPH_TOPICS), counts
+    # everything up to the death: the downstream topics stop at most one step before the source
+    steps = summary['graph']['simulator']['published_steps']
+    assert all(counts[t] == steps for t in ('/clock', '/rover/ground_truth', '/rover/odometry')), counts
+    assert min(counts.values()) >= steps - 1 > 0, (steps, counts)
+    assert summary['recording']['lost'] == 0
+
+
+def test_a_stalled_node_ends_the_run_within_the_stall_timeout(tmp_path: Path) -> None:
+    lp = _start(tmp_path, '--stall-timeout', '2')
+    try:
+        pid = node_pids(lp.proc.pid)['di_controller']
+        os.kill(pid, signal.SIGSTOP)
+        rc, out, summary = lp.finish(60.0)
+    finally:
+        lp.kill()
+    assert rc == EXIT_CODES['stalled'] == 4, out
+    assert summary is not None and summary['graph']['end_kind'] == 'stalled'
+    assert summary['graph']['failure']['missing_topics'] == ['/control/thrust'], summary['graph']
+    assert 'stalled: step t=' in out and 'missing /control/thrust' in out
+    assert not alive(pid)
+
+
+def test_children_die_with_a_sigkilled_launcher(tmp_path: Path) -> None:
+    lp = _start(tmp_path)
+    pids = list(node_pids(lp.proc.pid).values())
+    try:
+        assert len(pids) == 6, pids
+        time.sleep(2.0)  # more than the recorder's flush interval (1 s)
+        os.kill(lp.proc.pid, signal.SIGKILL)
+        lp.proc.wait(timeout=10)
+        time.sleep(3.0)
+        survivors = [p for p in pids if alive(p)]
+        assert survivors == [], survivors
+        with open_bag(tmp_path / 'run.mcap', recover=True) as bag:  # what the recorder flushed
+            assert bag.info.message_count > 0
+    finally:
+        for p in pids:
+            if alive(p):
+                os.kill(p, signal.SIGKILL)
+        lp.kill()
