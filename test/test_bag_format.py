@@ -217,8 +217,11 @@ def test_corrupt_chunk_raises_bag_error_while_reading(tmp_path: Path,
     path.write_bytes(bytes(data))
     with BagReader(path) as reader, pytest.raises(BagError, match='corrupt'):
         list(reader.messages())
-    with BagReader(path, recover=True) as reader:  # recovery stops before the bad chunk
-        assert reader.info.message_count == 0 and 'corrupt record' in reader.info.stop_reason
+    with BagReader(path, recover=True) as reader:  # recovery skips the bad chunk, reads on
+        got = [decode(m) for m in reader.messages(['/pose'])]
+        assert 'skipped 1 damaged span' in reader.info.stop_reason, reader.info.stop_reason
+        assert reader.info.message_count == len(got) + 1  # and the /poses message
+    assert 0 < len(got) < len(bag[1]) and got == bag[1][len(bag[1]) - len(got):]
 
 
 def test_truncated_file_recovers_complete_chunks(tmp_path: Path,

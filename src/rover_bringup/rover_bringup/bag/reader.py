@@ -4,9 +4,10 @@ Two paths:
 
 * normal: needs the MCAP footer and summary (a file closed properly); messages come in
   log-time order through the chunk indexes, chunk CRCs are checked;
-* ``recover=True``: ignores the summary and scans the data section record by record,
-  stopping at the first incomplete or corrupt record -- a file whose recorder was
-  SIGKILLed is read up to its last complete chunk. Messages come in file order.
+* ``recover=True``: ignores the summary and scans the data section record by record --
+  a file whose recorder was SIGKILLed is read up to its last complete chunk; a damaged
+  chunk is skipped and the scan resumes at the next valid chunk (as ``mcap recover``
+  does). Messages come in file order.
 
 Every problem (missing, empty, non-MCAP, truncated, corrupt) is raised as
 :class:`BagError` with a one-line message.
@@ -48,7 +49,8 @@ __all__ = [
 MAGIC = b'\x89MCAP0\r\n'
 _FOOTER_RECORD_SIZE = 1 + 8 + 8 + 8 + 4
 _RECORD_ERRORS = (McapError, ValueError, struct.error, KeyError, EOFError, OSError,
-                  zstandard.ZstdError, IndexError)
+                  zstandard.ZstdError, IndexError, UnicodeDecodeError, MemoryError, OverflowError)
+_KNOWN_OPCODES = frozenset(int(o) for o in Opcode)
 
 
 class BagError(Exception):
@@ -107,6 +109,7 @@ class BagReader:
         self.path = Path(path)
         self._recover = recover
         self._metadata: list[tuple[str, dict[str, str]]] | None = None
+        self._data: bytes | None = None  # whole file, loaded only to resynchronise a scan
         self._file = self._open_file()
         try:
             self._size = os.fstat(self._file.fileno()).st_size
@@ -267,37 +270,111 @@ class BagReader:
 
     # -- scanning (recovery) --------------------------------------------------------
     def _scan(self) -> Iterator[Schema | Channel | Message | Metadata | str]:
-        """Yield data-section records in file order; finally yield a str: why it stopped."""
+        """Yield data-section records in file order; finally yield a str: why it stopped.
+
+        A damaged record (bad CRC, unparsable, impossible length) is skipped: like
+        ``mcap recover``, the scan looks for the next byte offset where a complete chunk
+        with a valid CRC starts and reads on from there. The damaged spans are counted in
+        the final str (``skipped``). Schemas and channels known only from a damaged chunk
+        are taken from the summary section when it is intact (``_summary_records``).
+        """
+        yield from self._summary_records()
         offset = len(MAGIC)
+        skipped: list[tuple[int, int]] = []
+
+        def done(why: str) -> str:
+            if not skipped:
+                return why
+            lost = sum(b - a for a, b in skipped)
+            text = (f'skipped {len(skipped)} damaged span(s), {lost} bytes, at byte(s) '
+                    + ', '.join(str(a) for a, _ in skipped[:5]) + (' ...' if len(skipped) > 5 else ''))
+            return f'{text}; {why}' if why else text
+
         while True:
             head = self._read_at(offset, 9)
             if len(head) < 9:
-                yield 'end of file without a summary (truncated)'
+                yield done('end of file without a summary (truncated)')
                 return
             opcode, length = struct.unpack('<BQ', head)
+            bad: str | None = None
+            inner: list[Any] = []
             if offset + 9 + length > self._size:
-                yield f'incomplete record at byte {offset} (truncated)'
-                return
-            body = self._file.read(length)
-            if opcode in (Opcode.DATA_END, Opcode.FOOTER):
-                yield ''
-                return
-            try:
-                if opcode == Opcode.CHUNK:
-                    chunk = _parse_record(opcode, body)
-                    if not isinstance(chunk, Chunk):
-                        raise ValueError('unparsable chunk')
-                    inner = breakup_chunk(chunk, validate_crc=True)
-                else:
-                    record = _parse_record(opcode, body)
-                    inner = [] if record is None else [record]
-            except _RECORD_ERRORS as exc:
-                yield f'corrupt record at byte {offset}: {_describe(exc)}'
-                return
+                bad = f'incomplete record at byte {offset} (truncated)'
+            else:
+                body = self._file.read(length)
+                if opcode in (Opcode.DATA_END, Opcode.FOOTER):
+                    yield done('')
+                    return
+                try:
+                    inner = self._records_of(opcode, body)
+                except _RECORD_ERRORS as exc:
+                    bad = f'corrupt record at byte {offset}: {_describe(exc)}'
+            if bad is not None:
+                nxt = self._next_chunk(offset + 1)
+                if nxt is None:
+                    yield done(bad)
+                    return
+                skipped.append((offset, nxt))
+                offset = nxt
+                continue
             for record in inner:
                 if isinstance(record, (Schema, Channel, Message, Metadata)):
                     yield record
             offset += 9 + length
+
+    def _records_of(self, opcode: int, body: bytes) -> list[Any]:
+        if opcode == Opcode.CHUNK:
+            chunk = _parse_record(opcode, body)
+            if not isinstance(chunk, Chunk):
+                raise ValueError('unparsable chunk')
+            return list(breakup_chunk(chunk, validate_crc=True))
+        if opcode not in _KNOWN_OPCODES:
+            raise ValueError(f'unknown opcode 0x{opcode:02x}')
+        record = _parse_record(opcode, body)
+        return [] if record is None else [record]
+
+    def _next_chunk(self, start: int) -> int | None:
+        """Offset of the next complete, CRC-valid chunk record at or after ``start``."""
+        if self._data is None:
+            self._file.seek(0)
+            self._data = self._file.read()
+        data = self._data
+        pos = start
+        while True:
+            pos = data.find(bytes([Opcode.CHUNK]), pos)
+            if pos < 0 or pos + 9 > len(data):
+                return None
+            length = struct.unpack_from('<Q', data, pos + 1)[0]
+            if pos + 9 + length <= len(data):
+                try:
+                    self._records_of(Opcode.CHUNK, data[pos + 9:pos + 9 + length])
+                    return pos
+                except _RECORD_ERRORS:
+                    pass
+            pos += 1
+
+    def _summary_records(self) -> Iterator[Schema | Channel]:
+        """Schemas and channels of an intact summary section (else nothing)."""
+        if not self._has_footer():
+            return
+        try:
+            footer_at = self._size - len(MAGIC) - _FOOTER_RECORD_SIZE
+            summary_start = struct.unpack_from('<Q', self._read_at(footer_at + 9, 8))[0]
+            if not len(MAGIC) < summary_start <= footer_at:
+                return
+            offset = summary_start
+            found: list[Schema | Channel] = []
+            while offset < footer_at:
+                opcode, length = struct.unpack('<BQ', self._read_at(offset, 9))
+                if offset + 9 + length > footer_at:
+                    return
+                body = self._file.read(length)
+                if opcode in (Opcode.SCHEMA, Opcode.CHANNEL):
+                    found.append(_parse_record(opcode, body))
+                offset += 9 + length
+        except _RECORD_ERRORS:
+            return
+        yield from found
 
     def _scan_info(self, header: Header) -> BagInfo:
         schemas: dict[int, Schema] = {}
@@ -343,9 +420,8 @@ class BagReader:
                 channels[record.id] = record
             elif isinstance(record, Message):
                 channel = channels.get(record.channel_id)
-                if channel is None:
-                    raise BagError(f'{self.path} is corrupt: message on unknown channel '
-                                   f'{record.channel_id}')
+                if channel is None:  # its channel record was in a damaged chunk
+                    continue
                 if wanted is not None and channel.topic not in wanted:
                     continue
                 if start_ns is not None and record.log_time < start_ns:
