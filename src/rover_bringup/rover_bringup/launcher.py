@@ -53,7 +53,8 @@ from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default
                                     write_trajectory)
 from rover_common import codec
 from rover_common.params import ParamError, resolve
-from rover_common.ros import PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer, all_matched, make_executor
+from rosgraph_msgs.msg import Clock
+from rover_common.ros import ARRAY_LIMITS, CLOCK_QOS, PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer, all_matched, make_executor
 from rover_common.scenario import ScenarioError
 from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
 
@@ -86,6 +87,18 @@ _STAMP = struct.Struct('<iI')
 EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
               'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
 STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
+
+
+def _array_length(data: bytes) -> int:
+    """Entries of a serialized PoseArray (CDR: header stamp, frame_id string, then the
+    sequence length), without deserialising it; a huge number when unreadable."""
+    try:
+        n = struct.unpack_from('<I', data, 12)[0]
+        at = 16 + n
+        at += -at % 4
+        return int(struct.unpack_from('<I', data, at)[0])
+    except struct.error:
+        return 1 << 31
 
 
 def describe_exit(returncode: int) -> str:
@@ -137,8 +150,11 @@ class MonitorNode(Node):
         self.wall0 = time.monotonic()
         self.counts: dict[str, int] = {t: 0 for t, _ in MONITOR_TOPICS.values()}
         self.last_progress = time.monotonic()  # wall time of the last completed step
+        self.clock_ns: int | None = None
+        self.early: dict[int, set[str]] = {}
         for key, (topic, typ) in MONITOR_TOPICS.items():
             self.create_subscription(typ, topic, self._make_cb(key, topic), STEP_QOS, raw=True)
+        self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS, raw=True)
         self.ready = ReadyAnnouncer(self, self.get_name(), lambda: all_matched(self.subscriptions))
 
     def missing_topics(self) -> list[str]:
@@ -150,6 +166,8 @@ class MonitorNode(Node):
         # Serialized subscriptions: the stamp is read straight from the CDR header (little-endian
         # CDR: 4-byte encapsulation, int32 sec, uint32 nanosec) and messages are only deserialised
         # when a step is complete -- this keeps the monitor cheap next to the graph.
+        limit = ARRAY_LIMITS[topic][1] if topic in ARRAY_LIMITS else None
+
         def cb(data: bytes) -> None:
             self.counts[topic] += 1
             if len(data) < 12 or data[1] != 1:
@@ -158,14 +176,42 @@ class MonitorNode(Node):
             t_ns = codec.stamp_to_ns(sec, nsec)
             if t_ns < self.next_ns:
                 return  # a step already assembled (duplicate or replayed history)
-            self.pending.setdefault(t_ns, {})[key] = data
-            while len(self.pending.get(self.next_ns, ())) == len(MONITOR_TOPICS) or self._skip_stuck():
-                group = self.pending.pop(self.next_ns, None)
-                if group is not None:
-                    self._step_done(self.next_ns, group)
-                self.next_ns += self.step_ns
-                self.last_progress = time.monotonic()
+            if limit is not None and _array_length(data) > limit:
+                return  # dropped by the nodes too (rover_common.ros.ARRAY_LIMITS)
+            group = self.pending.setdefault(t_ns, {})
+            early = self.early.setdefault(t_ns, set())
+            if key in group and key not in early:
+                return  # keep the first message that came in its step's time
+            # A message stamped ahead of /clock is not (yet) its step's: it is kept only
+            # until one comes in time (a future-stamped fake must not replace the real one).
+            group[key] = data
+            if self.clock_ns is not None and t_ns > self.clock_ns:
+                early.add(key)
+            else:
+                early.discard(key)
+            self._advance()
         return cb
+
+    def _on_clock(self, data: bytes) -> None:
+        if len(data) >= 12 and data[1] == 1:
+            t = codec.stamp_to_ns(*_STAMP.unpack_from(data, 4))
+            self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
+            self._advance()
+
+    def _complete(self, t_ns: int) -> bool:
+        if len(self.pending.get(t_ns, ())) != len(MONITOR_TOPICS):
+            return False
+        # an entry that came early is final once the clock has moved past its step
+        return not self.early.get(t_ns) or (self.clock_ns is not None and self.clock_ns > t_ns)
+
+    def _advance(self) -> None:
+        while self._complete(self.next_ns) or self._skip_stuck():
+            group = self.pending.pop(self.next_ns, None)
+            self.early.pop(self.next_ns, None)
+            if group is not None:
+                self._step_done(self.next_ns, group)
+            self.next_ns += self.step_ns
+            self.last_progress = time.monotonic()
 
     def _step_done(self, t_ns: int, group: dict[str, bytes]) -> None:
         """Per step only the velocity (goal test) and the detection flag are decoded; rows are
@@ -210,6 +256,7 @@ class MonitorNode(Node):
         if self.next_ns in self.pending and complete >= 500:
             self.lost_steps += 1
             self.pending.pop(self.next_ns)
+            self.early.pop(self.next_ns, None)
             return True
         return False
 

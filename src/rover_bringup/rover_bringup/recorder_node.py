@@ -3,7 +3,9 @@
     python -m rover_bringup.recorder_node --output bags/x.mcap --topics /a /b:pkg/msg/T
     python -m rover_bringup.recorder_node -o bags/x.mcap --all [--ros-args ...]
 
-Ctrl-C / SIGINT / SIGTERM finalise the file; after SIGKILL it is readable up to the last
+Joins the simulator's start barrier (rover_common.ros.ReadyAnnouncer, node name
+``rover_recorder``) once its topics are matched: add it to the simulator's
+``start_barrier_nodes`` to record from step 0. Ctrl-C / SIGINT / SIGTERM finalise the file; after SIGKILL it is readable up to the last
 complete chunk (``python -m rover_bringup.bag x.mcap --recover``).
 """
 
@@ -18,6 +20,7 @@ from rclpy.utilities import remove_ros_args
 
 from rover_bringup.bag.recorder import Recorder, RecorderError, RecorderOptions
 from rover_bringup.bag.writer import WriterError, WriterOptions
+from rover_common.ros import ReadyAnnouncer
 
 PROG = 'record'
 
@@ -66,6 +69,9 @@ def main(args: list[str] | None = None) -> int:
         node.destroy_node()
         rclpy.try_shutdown()
         return 1
+    # Start barrier: a simulator whose start_barrier_nodes names this node waits for this
+    # announcement (every named or discovered topic matched) before step 0.
+    ReadyAnnouncer(node, node.get_name(), lambda: not recorder.unmatched())
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):

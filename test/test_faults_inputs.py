@@ -1,0 +1,217 @@
+"""Issue 9, inputs cannot wreck state: on every input topic of the graph, a message stamped at a
+future step (and, for arrays, one with more entries than the limit) is dropped, and the run's
+outputs are bit-identical to the run without it."""
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+from typing import Any, Callable
+
+import pytest
+import rclpy
+from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped, PoseWithCovarianceStamped,
+                               TwistStamped, Vector3Stamped, WrenchStamped)
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rosgraph_msgs.msg import Clock
+
+from rover_bringup.headless import default_config_path
+from rover_bringup.launcher import LaunchConfig, launch
+from rover_common import codec
+from rover_common.ros import CLOCK_QOS, STEP_QOS
+
+DT_NS = 90_000_000
+INJECT_AT = 10  # clock step at which the fake is published
+AHEAD = 2       # steps ahead of the clock it is stamped
+
+
+def _stamp(msg: Any, step: int, frame: str) -> Any:
+    sec, nsec = codec.ns_to_stamp(step * DT_NS)
+    msg.header.stamp.sec, msg.header.stamp.nanosec, msg.header.frame_id = sec, nsec, frame
+    return msg
+
+
+def _poses(n: int) -> list[Pose]:
+    out = []
+    for i in range(n):
+        p = Pose()
+        p.position.x, p.position.y, p.orientation.w = 0.5 + (i % 7) * 0.1, 0.2, 1.0
+        out.append(p)
+    return out
+
+
+def _pose_cov(step: int) -> PoseWithCovarianceStamped:
+    m = _stamp(PoseWithCovarianceStamped(), step, 'map')
+    m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.orientation.w = 5.0, 5.0, 1.0
+    return m
+
+
+def _pose(step: int) -> PoseStamped:
+    m = _stamp(PoseStamped(), step, 'map')
+    m.pose.position.x, m.pose.position.y, m.pose.orientation.w = 5.0, 5.0, 1.0
+    return m
+
+
+def _twist(step: int, frame: str) -> TwistStamped:
+    m = _stamp(TwistStamped(), step, frame)
+    m.twist.linear.x, m.twist.linear.y, m.twist.angular.z = 0.5, 0.5, 0.3
+    return m
+
+
+def _thrust(step: int) -> WrenchStamped:
+    m = _stamp(WrenchStamped(), step, 'base_link')
+    m.wrench.force.x, m.wrench.torque.z = 0.5, 0.1
+    return m
+
+
+def _accel(step: int) -> AccelStamped:
+    m = _stamp(AccelStamped(), step, 'base_link')
+    m.accel.linear.x, m.accel.angular.z = 3.0, 1.0
+    return m
+
+
+def _rough(step: int) -> Vector3Stamped:
+    m = _stamp(Vector3Stamped(), step, 'base_link')
+    m.vector.x, m.vector.y, m.vector.z = 1.0, 3.0, 0.4
+    return m
+
+
+def _array(step: int, frame: str, n: int) -> PoseArray:
+    m = _stamp(PoseArray(), step, frame)
+    m.poses = _poses(n)
+    return m
+
+
+# topic -> (type, [fakes as functions of the clock step k])
+FAKES: dict[str, tuple[type, list[Callable[[int], Any]]]] = {
+    '/control/thrust': (WrenchStamped, [lambda k: _thrust(k + AHEAD)]),
+    '/rover/ground_truth': (PoseStamped, [lambda k: _pose(k + AHEAD)]),
+    '/rover/odometry': (TwistStamped, [lambda k: _twist(k + AHEAD, 'base_link')]),
+    '/rover/landmark_detections': (PoseArray, [lambda k: _array(k + AHEAD, 'base_link', 3),
+                                               lambda k: _array(k + AHEAD + 1, 'base_link', 10000),
+                                               lambda k: _array(k, 'base_link', 65)]),
+    '/slam/pose': (PoseWithCovarianceStamped, [lambda k: _pose_cov(k + AHEAD)]),
+    '/slam/landmarks': (PoseArray, [lambda k: _array(k + AHEAD, 'map', 3),
+                                    lambda k: _array(k, 'map', 1001)]),
+    '/observer/disturbance': (AccelStamped, [lambda k: _accel(k + AHEAD)]),
+    '/observer/rough_terrain': (Vector3Stamped, [lambda k: _rough(k + AHEAD)]),
+    '/guidance/setpoint': (PoseStamped, [lambda k: _pose(k + AHEAD)]),
+    '/guidance/velocity': (TwistStamped, [lambda k: _twist(k + AHEAD, 'map')]),
+}
+
+
+class Injector:
+    """Own context: publishes the fakes on ``topic`` when /clock reaches INJECT_AT."""
+
+    def __init__(self, topic: str) -> None:
+        typ, self.fakes = FAKES[topic]
+        self.ctx = Context()
+        rclpy.init(context=self.ctx)
+        self.node = rclpy.create_node('fault_injector', context=self.ctx)
+        self.pub = self.node.create_publisher(typ, topic, STEP_QOS)
+        self.sent = 0
+        self.node.create_subscription(Clock, '/clock', self.on_clock, CLOCK_QOS)
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.node)
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self.spin, daemon=True)
+        self.thread.start()
+
+    def on_clock(self, msg: Clock) -> None:
+        k = round(codec.stamp_to_ns(msg.clock.sec, msg.clock.nanosec) / DT_NS)
+        if k == INJECT_AT and not self.sent:
+            for fake in self.fakes:
+                self.pub.publish(fake(k))
+                self.sent += 1
+
+    def spin(self) -> None:
+        while not self.stop.is_set():
+            self.ex.spin_once(timeout_sec=0.02)
+
+    def close(self) -> None:
+        self.stop.set()
+        self.thread.join(timeout=5)
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.ctx)
+
+
+def _run(tmp_path: Path, name: str) -> tuple[dict[str, Any], list[dict[str, float]]]:
+    import yaml
+    doc = yaml.safe_load(default_config_path('scenario_paper.yaml').read_text())
+    doc['scenario']['duration_s'] = 2.7  # steps 0..30
+    scen = tmp_path / 'short.yaml'
+    scen.write_text(yaml.safe_dump(doc))
+    return launch(LaunchConfig(params=str(default_config_path('params.yaml')), scenario=str(scen),
+                               record=str(tmp_path / f'{name}.mcap'), quiet=True, wall_timeout_s=120.0))
+
+
+@pytest.fixture(scope='module')
+def reference(tmp_path_factory: pytest.TempPathFactory) -> list[dict[str, float]]:
+    summary, rows = _run(tmp_path_factory.mktemp('ref'), 'ref')
+    assert summary['graph']['end_reason'] == 'duration' and len(rows) == 31
+    return rows
+
+
+@pytest.mark.parametrize('topic', sorted(FAKES))
+def test_a_fake_input_changes_nothing(tmp_path: Path, reference: list[dict[str, float]], topic: str) -> None:
+    inj = Injector(topic)
+    try:
+        summary, rows = _run(tmp_path, 'faked')
+    finally:
+        inj.close()
+    assert inj.sent == len(FAKES[topic][1])
+    rec = summary['recording']['topics'][topic]
+    assert rec['recorded'] == 31 + inj.sent, rec  # the fakes did reach the graph
+    assert summary['graph']['end_reason'] == 'duration'
+    assert rows == reference  # bit for bit
+
+
+# -- the checks themselves, on one node without DDS traffic ----------------------------------
+@pytest.fixture
+def ctx() -> Any:
+    c = Context()
+    rclpy.init(context=c)
+    yield c
+    rclpy.try_shutdown(context=c)
+
+
+def _clock(step: int) -> Clock:
+    m = Clock()
+    m.clock.sec, m.clock.nanosec = codec.ns_to_stamp(step * DT_NS)
+    return m
+
+
+def test_a_stamp_ahead_of_the_clock_is_dropped_and_counted(ctx: Context) -> None:
+    from rover_sim.sensor_node import SensorNode
+    node = SensorNode(context=ctx)
+    published: list[Any] = []
+    node.pub.publish = published.append  # type: ignore[method-assign]
+    cb = node.guarded('/rover/ground_truth', node.on_pose)
+    try:
+        cb(_pose(0))  # before any /clock tick: no step is known, accepted
+        node._on_clock(_clock(10))
+        cb(_pose(11))  # one step ahead of the clock
+        cb(_pose(10 + 10**6))  # absurdly ahead
+        assert node.dropped == {'/rover/ground_truth': 2} and len(published) == 1
+        cb(_pose(10))
+        assert len(published) == 2 and node.dropped['/rover/ground_truth'] == 2
+        node._on_clock(_clock(10 + 10**4))  # a /clock jump of 15 min is ignored
+        assert node.clock_ns == 10 * DT_NS and node.dropped['/clock'] == 1
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize('n, dropped', [(64, 0), (65, 1), (10000, 1)])
+def test_more_detections_than_the_limit_are_dropped(ctx: Context, n: int, dropped: int) -> None:
+    from rover_slam.slam_node import SlamNode
+    node = SlamNode(context=ctx)
+    try:
+        assert node.get_parameter('max_detections_per_scan').value == 64
+        offered: list[Any] = []
+        node.offer = lambda topic, t, value: offered.append(value)  # type: ignore[method-assign]
+        node._on_clock(_clock(3))
+        node.guarded('/rover/landmark_detections', node.on_detections)(_array(3, 'base_link', n))
+        assert node.dropped.get('/rover/landmark_detections', 0) == dropped
+        assert len(offered) == 1 - dropped
+    finally:
+        node.destroy_node()
