@@ -154,7 +154,8 @@ def test_scenario_overrides_node_values(tmp_path):
 
 
 def test_scenario_two_element_start_gets_zero_heading():
-    sc = scenario_from_mapping({'start': [1.0, 2.0], 'landmarks': [[0.0, 0.0]]})
+    sc = scenario_from_mapping({'start': [1.0, 2.0], 'goal': [3.0, 4.0], 'rough_regions': [],
+                                'landmarks': [[0.0, 0.0]]})
     assert sc.start == (1.0, 2.0, 0.0)
 
 

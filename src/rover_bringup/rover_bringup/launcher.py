@@ -330,6 +330,9 @@ class GraphRun:
         self.values = resolve_all(cfg.params, cfg.scenario, cfg.overrides)
         validate_all(self.values)  # a bad value fails here, before any process starts
         sim_v, self.scenario = sim_apply_scenario(self.values['simulator'])
+        if self.scenario is not None and self.scenario.defaults_used:
+            print(f'[launch] scenario {cfg.scenario}: defaults used: {", ".join(self.scenario.defaults_used)}',
+                  file=sys.stderr, flush=True)
         self.sim_core = build_sim(sim_v)
         self.sim_values = sim_v
         self.overrides = node_overrides(cfg)

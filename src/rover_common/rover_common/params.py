@@ -75,6 +75,28 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any], *,
     return out
 
 
+def read_yaml(path: str | Path, error: type[ValueError], what: str) -> Any:
+    """Parse a YAML file; every problem raises ``error`` naming the file, on one line.
+
+    Syntax errors read ``file:line:col: not valid YAML: problem`` (1-based, like a compiler)."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding='utf-8')
+    except UnicodeDecodeError as exc:
+        raise error(f'{p}: {what} is not UTF-8 text (bad byte at offset {exc.start})') from exc
+    except OSError as exc:
+        raise error(f'cannot read {what} {p}: {exc.strerror}') from exc
+    try:
+        return yaml.safe_load(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f'{p}:{mark.line + 1}:{mark.column + 1}' if mark is not None else str(p)
+        problem = ' '.join(str(exc.problem or exc.context or 'syntax error').split())
+        raise error(f'{where}: {what} is not valid YAML: {problem}') from exc
+    except yaml.YAMLError as exc:
+        raise error(f'{p}: {what} is not valid YAML: {" ".join(str(exc).split())}') from exc
+
+
 def load_params_file(path: str | Path) -> dict[str, dict[str, Any]]:
     """Read a ROS 2 params YAML (``<node>: ros__parameters: {...}``, ``/**`` wildcard merged).
 
@@ -82,12 +104,7 @@ def load_params_file(path: str | Path) -> dict[str, dict[str, Any]]:
     node section (node values win) and kept under ``'/**'``.
     """
     p = Path(path)
-    try:
-        doc = yaml.safe_load(p.read_text())
-    except OSError as exc:
-        raise ParamError(f'cannot read params file {p}: {exc.strerror}') from exc
-    except yaml.YAMLError as exc:
-        raise ParamError(f'params file {p} is not valid YAML: {exc}') from exc
+    doc = read_yaml(p, ParamError, 'params file')
     if not isinstance(doc, Mapping):
         raise ParamError(f'params file {p} must be a mapping of node names')
     sections: dict[str, dict[str, Any]] = {}

@@ -11,6 +11,10 @@ Pure core: no rclpy. File format::
       rough_regions:
         - {x_m: 2.4, y_m: 3.23, radius_m: 0.5, strength_c_c: 1.5, sharpness_l_c: 40.0}
       landmarks: [[2.0, 2.0], [3.0, 4.5]]
+      landmark_dropouts: [[30.0, 45.0]]   # optional: the sensor sees nothing in [30, 45) s
+
+start, goal, rough_regions (may be []) and landmarks are required; name, seed (0),
+duration_s (400 s) have defaults, listed in ``defaults_used``; landmark_dropouts is optional.
 """
 from __future__ import annotations
 
@@ -19,7 +23,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
+from rover_common.params import read_yaml
+
+
+# start, goal, rough_regions and landmarks must be given; these have defaults (README), and a
+# run prints the ones it used (Scenario.defaults_used).
+REQUIRED = ('start', 'goal', 'rough_regions', 'landmarks')
+DEFAULTS: dict[str, Any] = {'name': 'unnamed', 'seed': 0, 'duration_s': 400.0}
+OPTIONAL = ('landmark_dropouts',)  # absent = none
 
 
 class ScenarioError(ValueError):
@@ -44,6 +55,8 @@ class Scenario:
     duration_s: float
     rough_regions: tuple[RegionSpec, ...]
     landmarks: tuple[tuple[float, float], ...]
+    landmark_dropouts: tuple[tuple[float, float], ...] = ()
+    defaults_used: tuple[str, ...] = ()  # optional keys the file left out (DEFAULTS)
 
     def __post_init__(self) -> None:
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
@@ -58,6 +71,10 @@ class Scenario:
         for lm in self.landmarks:
             if len(lm) != 2 or not all(math.isfinite(v) for v in lm):
                 raise ScenarioError(f'landmark must be a finite [x, y] pair, got {lm!r}')
+        for w in self.landmark_dropouts:
+            if len(w) != 2 or not all(math.isfinite(v) for v in w) or not 0.0 <= w[0] < w[1]:
+                raise ScenarioError(f'landmark_dropouts entries must be [t_start_s, t_end_s] with '
+                                    f'0 <= t_start_s < t_end_s, got {w!r}')
         for r in self.rough_regions:
             vals = (r.x_m, r.y_m, r.radius_m, r.strength_c_c, r.sharpness_l_c)
             if not all(math.isfinite(v) for v in vals):
@@ -115,38 +132,40 @@ def _list(data: Mapping[str, Any], key: str, default: Any) -> Any:
 def _scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
     if not isinstance(data, Mapping):
         raise ScenarioError('scenario must be a mapping')
-    known = {'name', 'seed', 'start', 'goal', 'duration_s', 'rough_regions', 'landmarks'}
+    known = set(REQUIRED) | set(DEFAULTS) | set(OPTIONAL)
     unknown = set(data) - known
     if unknown:
         raise ScenarioError(f'unknown scenario keys: {sorted(unknown)}')
+    missing = [k for k in REQUIRED if k not in data]
+    if missing:
+        raise ScenarioError(f'scenario needs {", ".join(missing)} (required: {", ".join(REQUIRED)}; '
+                            f'rough_regions may be [])')
     try:
         regions = tuple(RegionSpec(**{k: float(v) for k, v in r.items()})
                         for r in _list(data, 'rough_regions', []))
     except (TypeError, AttributeError, ValueError) as exc:
         raise ScenarioError(f'bad rough_regions entry: {exc}') from exc
     landmarks = tuple(_floats(lm, 2, 'landmark') for lm in _list(data, 'landmarks', []))
-    start = list(_list(data, 'start', [1.0, 3.0, 0.0]))
+    start = list(_list(data, 'start', None))
     if len(start) == 2:
         start = [*start, 0.0]
-    seed = data.get('seed', 0)
+    seed = data.get('seed', DEFAULTS['seed'])
     if isinstance(seed, bool) or not isinstance(seed, int):
         raise ScenarioError(f'seed must be an integer, got {seed!r}')
-    return Scenario(name=str(data.get('name', 'unnamed')), seed=seed,
+    dropouts = tuple(_floats(w, 2, 'landmark_dropouts entry') for w in _list(data, 'landmark_dropouts', []))
+    return Scenario(name=str(data.get('name', DEFAULTS['name'])), seed=seed,
                     start=_floats(start, 3, 'start'),  # type: ignore[arg-type]
-                    goal=_floats(_list(data, 'goal', [7.0, 4.0]), 2, 'goal'),  # type: ignore[arg-type]
-                    duration_s=_number(data, 'duration_s', 400.0),
-                    rough_regions=regions, landmarks=landmarks)  # type: ignore[arg-type]
+                    goal=_floats(_list(data, 'goal', None), 2, 'goal'),  # type: ignore[arg-type]
+                    duration_s=_number(data, 'duration_s', DEFAULTS['duration_s']),
+                    rough_regions=regions, landmarks=landmarks,  # type: ignore[arg-type]
+                    landmark_dropouts=dropouts,  # type: ignore[arg-type]
+                    defaults_used=tuple(f'{k}={DEFAULTS[k]!r}' for k in DEFAULTS if k not in data))
 
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read a scenario YAML file; raises ScenarioError with the file name on any problem."""
     p = Path(path)
-    try:
-        doc = yaml.safe_load(p.read_text())
-    except OSError as exc:
-        raise ScenarioError(f'cannot read scenario file {p}: {exc.strerror}') from exc
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f'scenario file {p} is not valid YAML: {exc}') from exc
+    doc = read_yaml(p, ScenarioError, 'scenario file')
     if not isinstance(doc, Mapping) or 'scenario' not in doc:
         raise ScenarioError(f'scenario file {p} must have a top-level "scenario:" mapping')
     try:
