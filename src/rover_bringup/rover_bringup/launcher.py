@@ -86,6 +86,7 @@ _STAMP = struct.Struct('<iI')
 # How a run ended -> the launcher's exit code (README: "Exit codes").
 EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
               'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
+WATCHDOG_PERIODS = 3  # ours: real time, controller inputs older than this -> zero thrust
 STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
 
 
@@ -316,6 +317,8 @@ def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
     if cfg.record:
         barrier.append('rover_recorder')
     out['simulator']['start_barrier_nodes'] = ','.join(barrier)
+    if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)
+        out['di_controller'].setdefault('watchdog_periods', WATCHDOG_PERIODS)
     return out
 
 

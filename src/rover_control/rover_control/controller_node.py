@@ -8,11 +8,19 @@ Subscribes  /slam/pose            geometry_msgs/PoseWithCovarianceStamped (map)
 Publishes   /control/thrust       geometry_msgs/WrenchStamped (base_link):
                                   force.x = U_c = F1 + F2 [N], torque.z = -M_c = b (F2 - F1) [N m]
 All five inputs are matched by exact stamp t_k; the command carries t_k.
+
+Safety watchdog (real time; parameter ``watchdog_periods`` N, 0 = off, the launcher sets it
+in real-time mode): when no complete input set has arrived for N control periods of wall
+time, the node warns once and commands zero thrust, stamped with the current /clock step,
+once per step; it resumes as soon as fresh inputs complete a step. (Holding a moving
+command is what the simulator would do otherwise.)
 """
 from __future__ import annotations
 
+import time
 from typing import Any, Mapping
 
+from rclpy.clock import Clock as RosClock, ClockType
 from geometry_msgs.msg import AccelStamped, PoseStamped, PoseWithCovarianceStamped, TwistStamped, WrenchStamped
 
 from rover_common import codec
@@ -39,7 +47,37 @@ class ControllerNode(RoverNode):
                                ('/observer/disturbance', AccelStamped, self.on_disturbance),
                                ('/rover/odometry', TwistStamped, self.on_odometry)):
             self.create_subscription(typ, topic, self.guarded(topic, cb), STEP_QOS)
+        self.declare_parameter('watchdog_periods', 0)
+        self.last_fresh: float | None = None  # wall time of the last complete input set
+        self.last_command_ns: int | None = None
+        self.watchdog_tripped = False
+        self.watchdog_commands = 0
+        self.create_timer(self.values['dt_s'] / 3.0, self.on_watchdog,
+                          clock=RosClock(clock_type=ClockType.STEADY_TIME))
         self.running = True
+
+    def on_watchdog(self) -> None:
+        n = self.get_parameter('watchdog_periods').value
+        if n <= 0 or self.last_fresh is None or self.clock_ns is None:
+            return
+        age = time.monotonic() - self.last_fresh
+        if age <= n * self.values['dt_s']:
+            return
+        if not self.watchdog_tripped:
+            self.watchdog_tripped = True
+            self.get_logger().warning(
+                f'watchdog: inputs are {age:.2f} s old (more than {n} periods); commanding zero thrust')
+        if self.last_command_ns is None or self.clock_ns > self.last_command_ns:
+            self.watchdog_commands += 1
+            self.send(self.clock_ns, 0.0, 0.0)
+
+    def send(self, stamp: int, u_c: float, m_c: float) -> None:
+        out = WrenchStamped()
+        sec, nsec = codec.ns_to_stamp(stamp)
+        out.header.stamp.sec, out.header.stamp.nanosec, out.header.frame_id = sec, nsec, BASE_FRAME
+        out.wrench.force.x, out.wrench.torque.z = codec.thrust_to_wrench(u_c, m_c)
+        self.last_command_ns = stamp
+        self.pub.publish(out)
 
     def validate(self, values: Mapping[str, Any]) -> None:
         build_controller(values)
@@ -85,11 +123,13 @@ class ControllerNode(RoverNode):
                                           psi_c_rad=psi_c, z_t1_hat=z_t1, z_r1_hat=z_r1,
                                           hold=(v_x == 0.0 and v_y == 0.0))
             finite_values('thrust command', (cmd.u_c_n, cmd.m_c_nm))
-            out = WrenchStamped()
-            sec, nsec = codec.ns_to_stamp(stamp)
-            out.header.stamp.sec, out.header.stamp.nanosec, out.header.frame_id = sec, nsec, BASE_FRAME
-            out.wrench.force.x, out.wrench.torque.z = codec.thrust_to_wrench(cmd.u_c_n, cmd.m_c_nm)
-            self.pub.publish(out)
+            self.last_fresh = time.monotonic()
+            if self.watchdog_tripped:
+                self.watchdog_tripped = False
+                self.get_logger().info('watchdog: fresh inputs again; resuming control')
+            if self.last_command_ns is not None and stamp <= self.last_command_ns:
+                continue  # the watchdog already commanded this step
+            self.send(stamp, cmd.u_c_n, cmd.m_c_nm)
 
 
 def main(args: list[str] | None = None) -> int:
