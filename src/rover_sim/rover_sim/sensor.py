@@ -111,3 +111,9 @@ class RangeBearingSensor:
                                  wrap_angle(phi + self.config.bearing_noise_std_rad * float(n_phi)),
                                  j))
         return out
+
+
+def in_dropout(t_s: float, windows: Sequence[Sequence[float]]) -> bool:
+    """True inside a landmark dropout window [t_start_s, t_end_s) of the scenario (ours):
+    the sensor sees nothing then and draws no noise (the SLAM coasts on odometry)."""
+    return any(w[0] <= t_s < w[1] for w in windows)

@@ -3,7 +3,8 @@
 Subscribes  /rover/ground_truth        geometry_msgs/PoseStamped (map)
 Publishes   /rover/landmark_detections geometry_msgs/PoseArray   (base_link), one point per
             detection at (r cos(phi), r sin(phi)); orientation identity. Same stamp as the pose.
-            An empty array means "nothing in view" and is published too (the SLAM waits for it).
+            An empty array means "nothing in view" and is published too (the SLAM waits for it);
+            inside a scenario's landmark_dropouts window every array is empty.
 """
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 from rover_common import codec
 from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, header_ns,
                               planar_pose, run_node)
+from rover_sim.sensor import in_dropout
 from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
 
 
@@ -25,8 +27,9 @@ class SensorNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__('range_bearing_sensor', **kwargs)
-        values, _ = apply_scenario(self.values)
+        values, scenario = apply_scenario(self.values)
         self.sensor = build_sensor(values)
+        self.dropouts = scenario.landmark_dropouts if scenario is not None else ()
         self.rng = rng_stream(values['seed'], SENSOR_STREAM)
         self.last_ns: int | None = None
         self.pub = self.create_publisher(PoseArray, '/rover/landmark_detections', STEP_QOS)
@@ -48,7 +51,8 @@ class SensorNode(RoverNode):
         self.last_ns = t_ns
         out = PoseArray()
         out.header.stamp, out.header.frame_id = msg.header.stamp, BASE_FRAME
-        for d in self.sensor.observe(x, y, psi, self.rng):
+        dets = [] if in_dropout(t_ns * 1e-9, self.dropouts) else self.sensor.observe(x, y, psi, self.rng)
+        for d in dets:
             pose = Pose()
             pose.position.x, pose.position.y = codec.range_bearing_to_point(d.range_m, d.bearing_rad)
             pose.orientation.w = 1.0
