@@ -129,6 +129,14 @@ class LaunchProcess:
         if self.proc.poll() is None:
             os.killpg(self.proc.pid, signal.SIGKILL)
             self.proc.wait(timeout=10)
+        self.remove_tmp()
+
+    def remove_tmp(self) -> None:
+        """A SIGKILLed launcher cannot remove its temporary directory (named by its pid)."""
+        import glob
+        import shutil
+        for d in glob.glob(os.path.join(tempfile.gettempdir(), f'rover_launch_{self.proc.pid}_*')):
+            shutil.rmtree(d, ignore_errors=True)
 
 
 def lost(summary: dict[str, Any] | None) -> int | None:
@@ -200,6 +208,7 @@ def fault_kill_launcher(tmp: Path) -> Row:
         lp.proc.wait(timeout=10)
         time.sleep(3.0)
         orphans = [p for p in pids if alive(p)]
+        lp.remove_tmp()
     finally:
         for p in pids if 'pids' in locals() else []:
             if alive(p):
@@ -268,6 +277,93 @@ def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
             'lost': total - n, 'recovered': n, 'total': total}
 
 
+def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
+    """Own context: at clock step 100 publish a 10000-point PoseArray stamped at step 105."""
+    import rclpy
+    from geometry_msgs.msg import Pose, PoseArray
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from rosgraph_msgs.msg import Clock
+    from rover_common import codec
+    from rover_common.ros import CLOCK_QOS, STEP_QOS
+    ctx = Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node('fault_injector', context=ctx)
+    pub = node.create_publisher(PoseArray, '/rover/landmark_detections', STEP_QOS)
+    dt = 90_000_000
+
+    def on_clock(m: Clock) -> None:
+        if not sent and codec.stamp_to_ns(m.clock.sec, m.clock.nanosec) >= 100 * dt:
+            msg = PoseArray()
+            msg.header.stamp.sec, msg.header.stamp.nanosec = codec.ns_to_stamp(105 * dt)
+            msg.header.frame_id = 'base_link'
+            for i in range(10000):
+                q = Pose()
+                q.position.x, q.position.y, q.orientation.w = 0.3 + (i % 50) * 0.05, 0.1 * (i % 7), 1.0
+                msg.poses.append(q)
+            pub.publish(msg)
+            sent.append(1)
+    node.create_subscription(Clock, '/clock', on_clock, CLOCK_QOS)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    while not stop.is_set():
+        ex.spin_once(timeout_sec=0.02)
+    node.destroy_node()
+    rclpy.try_shutdown(context=ctx)
+
+
+def fault_future_detections(tmp: Path) -> Row:
+    scen = str(scenario_file(tmp / 's.yaml', 30.0))
+    ref = LaunchProcess(['--quiet', '--scenario', scen, '--trajectory', str(tmp / 'ref.csv')], tmp)
+    ref.finish(300.0)
+    stop, sent = threading.Event(), []
+    th = threading.Thread(target=_inject_future_detections, args=(stop, sent), daemon=True)
+    th.start()
+    time.sleep(1.0)
+    lp = LaunchProcess(['--quiet', '--record', str(tmp / 'run.mcap'), '--scenario', scen,
+                        '--trajectory', str(tmp / 'faked.csv')], tmp)
+    rc, out, s = lp.finish(300.0)
+    stop.set()
+    th.join(timeout=10)
+    same = (tmp / 'ref.csv').read_bytes() == (tmp / 'faked.csv').read_bytes()
+    rec = s['recording']['topics']['/rover/landmark_detections'] if s else {}
+    return {'outcome': f"{'sent' if sent else 'NOT sent'}; dropped (recorded {rec.get('recorded')} of "
+                       f"{rec.get('published')} steps + 1 fake); trajectory bit-identical to the clean run: "
+                       f"{'yes' if same else 'NO'}",
+            'exit_code': rc, 'lost': lost(s), 'summary': s}
+
+
+def fault_landmark_dropout(tmp: Path) -> Row:
+    doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
+    doc['scenario']['landmark_dropouts'] = [[20.0, 60.0]]
+    scen = tmp / 'dropout.yaml'
+    scen.write_text(yaml.safe_dump(doc))
+    lp = LaunchProcess(['--quiet', '--scenario', str(scen)], tmp)
+    rc, out, s = lp.finish(600.0)
+    if not s:
+        return {'outcome': 'no summary', 'exit_code': rc, 'lost': None}
+    return {'outcome': f"landmarks invisible 20-60 s: {s['graph']['end_reason']}, goal at "
+                       f"{s.get('goal_reached_time_s')} s, SLAM RMSE {s.get('slam_position_rmse_m', float('nan')):.3f} m",
+            'exit_code': rc, 'lost': None, 'summary': s}
+
+
+def fault_realtime_watchdog(tmp: Path) -> Row:
+    lp = LaunchProcess(['--processes', 'many', '--clock', 'realtime', '--record', str(tmp / 'run.mcap'),
+                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    try:
+        if not lp.wait_progress():
+            return {'outcome': 'never started'}
+        time.sleep(3.0)
+        os.kill(node_pids(lp.proc.pid)['ekf_slam'], signal.SIGSTOP)
+        rc, out, s = lp.finish()
+    finally:
+        lp.kill()
+    warned = out.count('watchdog: inputs are')
+    return {'outcome': f"real time, ekf_slam stopped: controller warned {warned}x and commanded zero "
+                       f"thrust; {s['graph']['end_reason'] if s else '?'}",
+            'exit_code': rc, 'lost': lost(s), 'summary': s}
+
+
 FAULTS: dict[str, Callable[[Path], Row]] = {
     'clean run (many processes, 30 s)': lambda t: fault_clean_run(t),
     'SIGKILL simulator': lambda t: fault_kill_node(t, 'simulator'),
@@ -277,6 +373,9 @@ FAULTS: dict[str, Callable[[Path], Row]] = {
     'SIGKILL launcher': fault_kill_launcher,
     'SIGINT launcher': lambda t: fault_signal_launcher(t, signal.SIGINT),
     'SIGTERM launcher': lambda t: fault_signal_launcher(t, signal.SIGTERM),
+    'SIGSTOP ekf_slam in real time (watchdog)': fault_realtime_watchdog,
+    'future-stamped 10000-point PoseArray on /rover/landmark_detections': fault_future_detections,
+    'landmarks invisible 20-60 s (scenario landmark_dropouts)': fault_landmark_dropout,
     'scenario without goal': lambda t: fault_config(t, 'no goal'),
     'scenario YAML syntax error': lambda t: fault_config(t, 'YAML syntax error'),
     'undecodable scenario file': lambda t: fault_config(t, 'undecodable file'),

@@ -382,7 +382,7 @@ class GraphRun:
             # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
-        self.tmpdir = tempfile.mkdtemp(prefix='rover_launch_')
+        self.tmpdir = tempfile.mkdtemp(prefix=f'rover_launch_{os.getpid()}_')  # pid: see bench/faults.py
         self.stats_file = os.path.join(self.tmpdir, 'simulator_stats.json')
         self.overrides['simulator']['stats_file'] = self.stats_file
         if self.cfg.processes == 'one':
