@@ -64,3 +64,33 @@ def test_an_odometry_gap_does_not_make_the_observer_diverge() -> None:
     assert stamps == sorted(stamps) and len(stamps) == 170
     z = [abs(o.z_t1_hat) for _, o in out]
     assert all(math.isfinite(v) for v in z) and max(z[-50:]) < 1.0, max(z[-50:])
+
+
+def test_an_odometry_gap_does_not_make_the_slam_diverge() -> None:
+    """Straight drive at 0.05 m/s, no landmarks in view, odometry lost for steps 50-79: the
+    SLAM node skips the incomplete steps, predicts across the gap with the last odometry, and
+    lands where dead reckoning without a gap does (eq. 38 is exact for omega = 0)."""
+    import rclpy
+    from rclpy.context import Context
+    from rover_slam.slam_node import SlamNode
+    ctx = Context()
+    rclpy.init(context=ctx)
+    node = SlamNode(context=ctx)
+    poses: list[PoseWithCovarianceStamped] = []
+    node.pub_pose.publish = poses.append  # type: ignore[method-assign]
+    node.pub_map.publish = lambda m: None  # type: ignore[method-assign]
+    dt = 90_000_000
+    try:
+        for k in range(120):
+            if not 50 <= k < 80:
+                node.offer('odometry', k * dt, (0.05, 0.0))
+            node.offer('detections', k * dt, [])
+        x0 = node.values['initial_pose'][0]
+        assert len(poses) == 90 and node.sync.stats.dropped_incomplete == 30
+        last = poses[-1].pose
+        assert math.isclose(last.pose.position.x, x0 + 0.05 * 119 * 0.09, abs_tol=1e-9)
+        var = [p.pose.covariance[0] for p in poses]
+        assert all(math.isfinite(v) for v in var) and var[-1] > var[48]
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
