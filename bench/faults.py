@@ -172,7 +172,9 @@ def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
         lp.kill()
     reason = s['graph']['end_reason'] if s else '?'
     topics = s['recording']['topics'] if s else {}
-    return {'outcome': f'{reason}; launcher exited {took:.1f} s after the kill; '
+    stop_s = s['graph'].get('stop_s') if s else None
+    return {'outcome': f'{reason}; graph stopped and bag closed {stop_s or float("nan"):.1f} s after '
+                       f'the death was seen, launcher exited {took:.1f} s after the kill; '
                        f'{len(topics)} topics in the bag',
             'exit_code': rc, 'lost': lost(s), 'summary': s, 'took_s': took}
 

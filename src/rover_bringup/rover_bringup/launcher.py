@@ -353,6 +353,7 @@ class GraphRun:
         self.published_counts: dict[str, int] = {}
         self.tmpdir: str | None = None
         self.final_sim_stats: dict[str, Any] | None = None
+        self.stop_s: float | None = None
 
     # -- start --------------------------------------------------------------------------
     def start(self) -> None:
@@ -480,28 +481,34 @@ class GraphRun:
     # -- stop ---------------------------------------------------------------------------
     def stop(self) -> None:
         # Stop the source first, then let the recorder and monitor drain what is in flight.
+        t_stop = time.monotonic()
         if self.sim_node is not None:
             self.sim_node.finished = True
         if self.children and self.children[0].poll() is None:
             # the simulator (first child) first: a node stopping before it would make its
             # last step count as a late command in real-time mode. It stops stepping within
-            # one loop of run_node (0.1 s); its process exit is not waited for.
+            # one loop of run_node (0.1 s).
             self.children[0].send_signal(signal.SIGINT)
-            try:
-                self.children[0].wait(timeout=0.3)
-            except subprocess.TimeoutExpired:
-                pass
-        stop_children(self.children)
+        # The other nodes finish the step in flight while the monitor and recorder drain it;
+        # then they are signalled and the bag is finalised before their exits are awaited.
         self._drain()
-        self.published_steps = self._published_steps()
-        self.final_sim_stats = self.sim_stats()
-        if self.tmpdir is not None:
-            shutil.rmtree(self.tmpdir, ignore_errors=True)
+        for c in self.children[1:]:
+            if c.poll() is None:
+                try:
+                    c.send_signal(signal.SIGINT)
+                except ProcessLookupError:
+                    pass
         if self.recorder is not None:
             try:
                 self.recorder.close()
             except Exception as exc:  # noqa: BLE001 - report, keep stopping
                 print(f'[launch] recorder close failed: {exc}', file=sys.stderr)
+        self.stop_s = time.monotonic() - t_stop  # graph stopped, bag finalised
+        stop_children(self.children)  # escalate (SIGTERM, SIGKILL) and reap every child
+        self.published_steps = self._published_steps()  # the simulator's stats file, once it exited
+        self.final_sim_stats = self.sim_stats()
+        if self.tmpdir is not None:
+            shutil.rmtree(self.tmpdir, ignore_errors=True)
         for n in self.nodes:
             try:
                 n.destroy_node()
@@ -561,7 +568,8 @@ class GraphRun:
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
                       'end_reason': self.monitor.done_reason, 'end_kind': self.end_kind,
                       'exit_code': EXIT_CODES.get(self.end_kind or '', 1),
-                      'failure': self.failure, 'steps_lost_by_monitor': self.monitor.lost_steps,
+                      'failure': self.failure, 'stop_s': self.stop_s,
+                      'steps_lost_by_monitor': self.monitor.lost_steps,
                       'topic_counts_seen_by_monitor': self.monitor.counts}
         st = self.sim_stats()
         if st is not None:
