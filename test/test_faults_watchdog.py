@@ -79,3 +79,18 @@ def test_watchdog_is_off_by_default() -> None:
     finally:
         node.destroy_node()
         rclpy.try_shutdown(context=ctx)
+
+
+def test_the_launcher_turns_the_watchdog_on_in_real_time_only() -> None:
+    from rover_bringup.headless import RunError, default_config_path
+    from rover_bringup.launcher import LaunchConfig, node_overrides
+    params = str(default_config_path('params.yaml'))
+    rt = node_overrides(LaunchConfig(params=params, scenario=None, clock='realtime'))
+    assert rt['di_controller']['watchdog_periods'] == 3
+    assert 'watchdog_periods' not in node_overrides(LaunchConfig(params=params, scenario=None))['di_controller']
+    custom = node_overrides(LaunchConfig(params=params, scenario=None, clock='realtime',
+                                         overrides={'di_controller': {'watchdog_periods': 5},
+                                                    'ekf_slam': {'max_detections_per_scan': 10}}))
+    assert custom['di_controller']['watchdog_periods'] == 5 and custom['ekf_slam']['max_detections_per_scan'] == 10
+    with pytest.raises(RunError, match='watchdog_periods'):
+        node_overrides(LaunchConfig(params=params, scenario=None, overrides={'di_controller': {'watchdog_periods': 1.5}}))

@@ -301,17 +301,48 @@ class LaunchConfig:
     stall_timeout_s: float = STALL_TIMEOUT_S
 
 
+# Node parameters outside the ParamSpecs (declared by the node itself, not in params.yaml):
+# settable with --set; name -> (type, check, meaning).
+NODE_ONLY_PARAMS: dict[str, dict[str, tuple[type, str]]] = {
+    'simulator': {'startup_timeout_s': (float, 'wall time step 0 waits for discovery and the start barrier [s]')},
+    'di_controller': {'watchdog_periods': (int, 'real time: inputs older than this many periods -> zero thrust (0 = off)')},
+    'ekf_slam': {'max_detections_per_scan': (int, 'longer /rover/landmark_detections arrays are dropped')},
+    'potential_guidance': {'max_map_landmarks': (int, 'longer /slam/landmarks arrays are dropped')},
+}
+
+
+def split_node_only(overrides: Mapping[str, Mapping[str, Any]]) -> tuple[dict[str, dict[str, Any]],
+                                                                        dict[str, dict[str, Any]]]:
+    """(spec overrides, node-only overrides); a node-only value of the wrong type raises."""
+    spec: dict[str, dict[str, Any]] = {}
+    only: dict[str, dict[str, Any]] = {}
+    for node, values in overrides.items():
+        for k, v in values.items():
+            known = NODE_ONLY_PARAMS.get(node, {})
+            if k in known and not any(k == s.name for s in NODE_SPECS.get(node, ())):
+                typ = known[k][0]
+                if isinstance(v, bool) or not isinstance(v, (int, float)) or (typ is int and not isinstance(v, int)) \
+                        or not math.isfinite(v) or v < 0:
+                    raise RunError(f'{node}.{k} must be a {typ.__name__} >= 0, got {v!r}')
+                only.setdefault(node, {})[k] = typ(v)
+            else:
+                spec.setdefault(node, {})[k] = v
+    return spec, only
+
+
 def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
     """Typed per-node overrides: scenario file, clock mode, --set values (checked against specs)."""
     out: dict[str, dict[str, Any]] = {}
+    spec_over, only = split_node_only(cfg.overrides)
     for node, specs in NODE_SPECS.items():
-        over = dict(cfg.overrides.get(node, {}))
+        over = dict(spec_over.get(node, {}))
         if cfg.scenario:
             over['scenario_file'] = str(Path(cfg.scenario).resolve())
         if node == 'simulator':
             over['clock_mode'] = cfg.clock
         typed = resolve(specs, over)
         out[node] = {k: typed[k] for k in over}
+        out[node].update(only.get(node, {}))
     # the start barrier: every other node, the monitor and (when recording) the recorder
     barrier = [n for n in NODE_SPECS if n != 'simulator'] + ['graph_monitor']
     if cfg.record:
@@ -330,7 +361,7 @@ class GraphRun:
         unknown = set(cfg.overrides) - set(NODE_SPECS)
         if unknown:
             raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
-        self.values = resolve_all(cfg.params, cfg.scenario, cfg.overrides)
+        self.values = resolve_all(cfg.params, cfg.scenario, split_node_only(cfg.overrides)[0])
         validate_all(self.values)  # a bad value fails here, before any process starts
         sim_v, self.scenario = sim_apply_scenario(self.values['simulator'])
         if self.scenario is not None and self.scenario.defaults_used:
