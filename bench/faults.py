@@ -197,10 +197,31 @@ def fault_stop_node(tmp: Path, node: str, stall_s: float = 3.0) -> Row:
             'lost': lost(s), 'summary': s, 'took_s': took}
 
 
+def _stamps(bag: Path, recover: bool) -> dict[str, list[int]]:
+    """Header stamps (ns) per topic, read from the CDR bytes (every graph type starts with one)."""
+    import struct
+    from rover_bringup.bag import open_bag
+    out: dict[str, list[int]] = {}
+    with open_bag(bag, recover=recover) as b:
+        for m in b.messages():
+            if m.topic.startswith('/rover/ready') or len(m.data) < 12:
+                continue
+            sec, nsec = struct.unpack_from('<iI', m.data, 4)
+            out.setdefault(m.topic, []).append(sec * 1_000_000_000 + nsec)
+    return out
+
+
 def fault_kill_launcher(tmp: Path) -> Row:
+    """SIGKILL the launcher; a stand-alone recorder_node (not killed) is the witness of what was
+    published, so the tail the launcher's recorder lost is counted."""
     bag = tmp / 'run.mcap'
+    witness_bag = tmp / 'witness.mcap'
+    witness = subprocess.Popen([sys.executable, '-m', 'rover_bringup.recorder_node', '-o', str(witness_bag),
+                                '--all', '--discovery-period', '0.05'], cwd=str(ROOT),
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     lp = LaunchProcess(['--processes', 'many', '--record', str(bag), '--scenario',
                         str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    pids: list[int] = []
     try:
         if not lp.wait_progress():
             return {'outcome': 'never started'}
@@ -212,14 +233,26 @@ def fault_kill_launcher(tmp: Path) -> Row:
         orphans = [p for p in pids if alive(p)]
         lp.remove_tmp()
     finally:
-        for p in pids if 'pids' in locals() else []:
+        for p in pids:
             if alive(p):
                 os.kill(p, signal.SIGKILL)
         lp.kill()
+        witness.send_signal(signal.SIGINT)
+        witness.wait(timeout=30)
     n, why = recovered_count(bag)
-    return {'outcome': f'{len(orphans)} of {len(pids)} children alive 3 s later; '
-                       f'--recover reads {n} messages ({why})',
-            'exit_code': -signal.SIGKILL, 'lost': None, 'orphans': orphans, 'recovered': n}
+    got, ref = _stamps(bag, True), _stamps(witness_bag, False)
+    tail = 0
+    for topic, stamps in ref.items():
+        newest = max(got.get(topic, [-1]))
+        tail += sum(1 for t in stamps if t > newest)
+    ref_last = max(ref.get('/clock', [0]))
+    got_last = max(got.get('/clock', [0]))
+    lag_steps = (ref_last - got_last) / 90_000_000
+    return {'outcome': f'{len(orphans)} of {len(pids)} children alive 3 s later; --recover reads {n} '
+                       f'messages; the recovered bag ends {lag_steps:.0f} steps (sim '
+                       f'{(ref_last - got_last) * 1e-9:.2f} s) before the last published one '
+                       f'(the recorder flushes every 1 s of wall time)',
+            'exit_code': -signal.SIGKILL, 'lost': tail, 'orphans': orphans, 'recovered': n}
 
 
 def fault_signal_launcher(tmp: Path, sig: int) -> Row:
@@ -243,6 +276,23 @@ def fault_clean_run(tmp: Path, processes: str = 'many', duration_s: float = 30.0
     rc, out, s = lp.finish(timeout_s=300.0)
     return {'outcome': s['graph']['end_reason'] if s else '?', 'exit_code': rc, 'lost': lost(s),
             'summary': s}
+
+
+def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
+    """A clean recorded run next to ``hogs`` busy-looping processes (start-of-recording loss)."""
+    procs = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(hogs)]
+    try:
+        row = fault_clean_run(tmp)
+    finally:
+        for p in procs:
+            p.kill()
+            p.wait()
+    s = row.get('summary') or {}
+    rec = s.get('recording', {})
+    first = rec.get('topics', {}).get('/clock', {})
+    row['outcome'] = (f"{row['outcome']} with {hogs} CPU hogs; recorded {rec.get('total_recorded')} messages, "
+                      f"/clock {first.get('recorded')} of {first.get('published')}")
+    return row
 
 
 def fault_config(tmp: Path, kind: str) -> Row:
@@ -368,6 +418,7 @@ def fault_realtime_watchdog(tmp: Path) -> Row:
 
 FAULTS: dict[str, Callable[[Path], Row]] = {
     'clean run (many processes, 30 s)': lambda t: fault_clean_run(t),
+    'clean run next to 2 CPU hogs (many processes, 30 s)': fault_clean_run_loaded,
     'SIGKILL simulator': lambda t: fault_kill_node(t, 'simulator'),
     'SIGKILL ekf_slam': lambda t: fault_kill_node(t, 'ekf_slam'),
     'SIGKILL di_controller': lambda t: fault_kill_node(t, 'di_controller'),
