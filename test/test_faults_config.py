@@ -64,3 +64,16 @@ def test_undecodable_files_are_named(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert launcher.main(['--quiet', '--scenario', str(p)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and 'binary.yaml' in err[0], err
+
+
+def test_params_left_to_their_defaults_are_printed(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from rover_bringup.headless import NODE_SPECS
+    from rover_common.params import defaults_used
+    params = default_config_path('params.yaml')
+    assert defaults_used(load_params_file(params), NODE_SPECS) == []  # the shipped file sets everything
+    text = params.read_text().replace('    mass_kg: 0.480                   # paper Table I\n', '', 1)
+    p = tmp_path / 'params.yaml'
+    p.write_text(text)
+    assert defaults_used(load_params_file(p), NODE_SPECS) == ['simulator.mass_kg=0.48']
+    launcher.GraphRun(launcher.LaunchConfig(params=str(p), scenario=str(SCENARIO)))
+    assert 'defaults used: simulator.mass_kg=0.48' in capsys.readouterr().err

@@ -52,7 +52,7 @@ from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default
                                     make_row, parse_overrides, resolve_all, summarize, validate_all,
                                     write_trajectory)
 from rover_common import codec
-from rover_common.params import ParamError, resolve
+from rover_common.params import ParamError, defaults_used, load_params_file, resolve
 from rosgraph_msgs.msg import Clock
 from rover_common.ros import ARRAY_LIMITS, CLOCK_QOS, PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer, all_matched, make_executor
 from rover_common.scenario import ScenarioError
@@ -362,6 +362,9 @@ class GraphRun:
         if unknown:
             raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
         self.values = resolve_all(cfg.params, cfg.scenario, split_node_only(cfg.overrides)[0])
+        left = defaults_used(load_params_file(cfg.params), NODE_SPECS)
+        if left:
+            print(f'[launch] params file {cfg.params}: defaults used: {", ".join(left)}', file=sys.stderr, flush=True)
         validate_all(self.values)  # a bad value fails here, before any process starts
         sim_v, self.scenario = sim_apply_scenario(self.values['simulator'])
         if self.scenario is not None and self.scenario.defaults_used:
