@@ -1,6 +1,6 @@
 """Issue 9, inputs cannot wreck state: on every input topic of the graph, a message stamped at a
-future step (and, for arrays, one with more entries than the limit) is dropped, and the run's
-outputs are bit-identical to the run without it."""
+future step or at the step already computed (and, for arrays, one with more entries than the
+limit) is dropped, and the run's outputs are bit-identical to the run without it."""
 from __future__ import annotations
 
 import threading
@@ -100,11 +100,22 @@ FAKES: dict[str, tuple[type, list[Callable[[int], Any]]]] = {
 }
 
 
+def _past(fake: Callable[[int], Any]) -> Callable[[int], Any]:
+    """The same fake, stamped at the step before the clock's (already computed)."""
+    def make(k: int) -> Any:
+        m = fake(k)
+        m.header.stamp.sec, m.header.stamp.nanosec = codec.ns_to_stamp((k - 1) * DT_NS)
+        return m
+    return make
+
+
 class Injector:
     """Own context: publishes the fakes on ``topic`` when /clock reaches INJECT_AT."""
 
-    def __init__(self, topic: str) -> None:
+    def __init__(self, topic: str, past: bool = False) -> None:
         typ, self.fakes = FAKES[topic]
+        if past:
+            self.fakes = [_past(f) for f in self.fakes]
         self.ctx = Context()
         rclpy.init(context=self.ctx)
         self.node = rclpy.create_node('fault_injector', context=self.ctx)
@@ -152,9 +163,11 @@ def reference(tmp_path_factory: pytest.TempPathFactory) -> list[dict[str, float]
     return rows
 
 
+@pytest.mark.parametrize('when', ['future', 'past'])
 @pytest.mark.parametrize('topic', sorted(FAKES))
-def test_a_fake_input_changes_nothing(tmp_path: Path, reference: list[dict[str, float]], topic: str) -> None:
-    inj = Injector(topic)
+def test_a_fake_input_changes_nothing(tmp_path: Path, reference: list[dict[str, float]], topic: str,
+                                      when: str) -> None:
+    inj = Injector(topic, past=when == 'past')
     try:
         summary, rows = _run(tmp_path, 'faked')
     finally:
