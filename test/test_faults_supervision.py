@@ -85,3 +85,23 @@ def test_children_die_with_a_sigkilled_launcher(tmp_path: Path) -> None:
             if alive(p):
                 os.kill(p, signal.SIGKILL)
         lp.kill()
+
+
+def test_a_crashing_callback_in_one_process_ends_the_run_as_a_dead_node(tmp_path: Path,
+                                                                         monkeypatch: pytest.MonkeyPatch) -> None:
+    from rover_bringup.headless import default_config_path
+    from rover_bringup.launcher import LaunchConfig, launch
+    import rover_guidance.guidance_node as guidance
+    original = guidance.GuidanceNode.offer
+
+    def offer(self: object, topic: str, t_ns: int, value: object) -> None:
+        if t_ns >= 20 * 90_000_000:
+            raise RuntimeError('injected crash')
+        original(self, topic, t_ns, value)  # type: ignore[arg-type]
+    monkeypatch.setattr(guidance.GuidanceNode, 'offer', offer)
+    summary, rows = launch(LaunchConfig(params=str(default_config_path('params.yaml')),
+                                        scenario=str(scenario_file(tmp_path / 's.yaml', 9.0)), quiet=True,
+                                        stall_timeout_s=2.0, wall_timeout_s=60.0))
+    g = summary['graph']
+    assert g['exit_code'] == EXIT_CODES['node_died'] and 'injected crash' in g['failure']['error'], g
+    assert len(rows) == 20

@@ -506,6 +506,10 @@ class GraphRun:
             self.interrupted = True
             self.end_kind = 'interrupted_sigint'
             m.done_reason = 'interrupted (Ctrl-C)'
+        except Exception as exc:  # noqa: BLE001 - one process: a node's callback crashed
+            self.failure = {'node': None, 'error': f'{type(exc).__name__}: {exc}', 'sim_time_s': m.next_ns * 1e-9}
+            self.end_kind = 'node_died'
+            m.done_reason = f'a node crashed ({type(exc).__name__}: {exc}) at sim t={m.next_ns * 1e-9:.2f} s'
         if self.end_kind is None:
             self.end_kind = m.done_reason if m.done_reason in ('goal', 'duration') else 'stalled'
         if m.done_reason and not self.cfg.quiet and self.end_kind not in ('goal', 'duration'):
@@ -571,6 +575,8 @@ class GraphRun:
                     last, last_change = now, time.monotonic()
         except KeyboardInterrupt:
             pass
+        except Exception as exc:  # noqa: BLE001 - a crashing callback must not stop the stop
+            print(f'[launch] while draining: {type(exc).__name__}: {exc}', file=sys.stderr)
 
     def sim_stats(self) -> dict[str, Any] | None:
         """The simulator's step/latency statistics (in-process object or its stats file)."""
