@@ -110,6 +110,18 @@ def all_matched(subscriptions: Iterable[Any]) -> bool:
     return bool(subs) and all(s.get_publisher_count() > 0 for s in subs)
 
 
+def writers_matched(node: Node) -> bool:
+    """True when each of ``node``'s publishers is matched to every subscriber the graph knows
+    of on its topic (the writer side of the match, which volatile delivery needs)."""
+    for pub in node.publishers:
+        topic = pub.topic_name
+        if topic in (READY_TOPIC, '/rosout', '/parameter_events'):
+            continue
+        if pub.get_subscription_count() < node.count_subscribers(topic):
+            return False
+    return True
+
+
 class ReadyAnnouncer:
     """Start barrier, subscriber side: publish ``name`` on READY_TOPIC (latched) once ``ready()``.
 
@@ -201,7 +213,8 @@ class RoverNode(Node):
         if self.STAMP_HORIZON:
             self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS)
         if self.ANNOUNCE_READY:
-            self.ready = ReadyAnnouncer(self, name, lambda: self.running and all_matched(self.subscriptions))
+            self.ready = ReadyAnnouncer(self, name, lambda: self.running and all_matched(self.subscriptions)
+                                        and writers_matched(self))
         for spec in self.SPECS:
             try:
                 self.declare_parameter(spec.name, _ros_value(spec.default), ParameterDescriptor(

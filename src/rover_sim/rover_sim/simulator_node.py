@@ -30,7 +30,8 @@ from rosgraph_msgs.msg import Clock
 
 from rover_common import codec
 from rover_common.ros import (BASE_FRAME, CLOCK_QOS, MAP_FRAME, STEP_QOS, BadMessage, RoverNode,
-                              StartBarrier, finite_values, header_ns, parse_names, run_node)
+                              StartBarrier, finite_values, header_ns, parse_names, run_node,
+                              writers_matched)
 from rover_sim.dynamics import RoverState, TrackInputs, measure_odometry, thrusts_from_force_moment
 from rover_sim.settings import ODOMETRY_STREAM, SIM_SPECS, SimCore, apply_scenario, build_sim, rng_stream
 
@@ -160,7 +161,8 @@ class SimulatorNode(RoverNode):
             self.advance(inputs)
 
     def _graph_ready(self) -> bool:
-        return self.count_publishers('/control/thrust') > 0 and not self.barrier.missing()
+        return (self.count_publishers('/control/thrust') > 0 and not self.barrier.missing()
+                and writers_matched(self))
 
     def _start(self) -> None:
         """Publish step 0: the barrier is complete, or the start-up timeout has passed."""
