@@ -316,16 +316,24 @@ def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
     src = ROOT / 'bags' / 'paper_run.mcap'
     data = bytearray(src.read_bytes())
     rng = random.Random(9)
+    hits = []
     for _ in range(flips):
         i = rng.randrange(1000, len(data) - 1000)
         data[i] ^= 0xFF
+        hits.append(i)
+    from mcap.reader import make_reader
+    with open(src, 'rb') as f:
+        chunks = make_reader(f).get_summary().chunk_indexes  # type: ignore[union-attr]
+    damaged = sum(1 for c in chunks if any(c.chunk_start_offset <= i < c.chunk_start_offset + c.chunk_length
+                                           for i in hits))
     bag = tmp / 'damaged.mcap'
     bag.write_bytes(bytes(data))
     from rover_bringup.bag import open_bag
     with open_bag(src) as b:
         total = b.info.message_count
     n, why = recovered_count(bag)
-    return {'outcome': f'--recover reads {n} of {total} messages', 'exit_code': None,
+    return {'outcome': f'--recover reads {n} of {total} messages ({damaged} of {len(chunks)} chunks '
+                       f'damaged and skipped)', 'exit_code': None,
             'lost': total - n, 'recovered': n, 'total': total}
 
 
@@ -379,8 +387,9 @@ def fault_future_detections(tmp: Path) -> Row:
     th.join(timeout=10)
     same = (tmp / 'ref.csv').read_bytes() == (tmp / 'faked.csv').read_bytes()
     rec = s['recording']['topics']['/rover/landmark_detections'] if s else {}
-    return {'outcome': f"{'sent' if sent else 'NOT sent'}; dropped (recorded {rec.get('recorded')} of "
-                       f"{rec.get('published')} steps + 1 fake); trajectory bit-identical to the clean run: "
+    return {'outcome': f"{'sent' if sent else 'NOT sent'}; dropped by ekf_slam (the bag has "
+                       f"{rec.get('recorded')} = {rec.get('published')} steps + the fake); trajectory "
+                       f"bit-identical to the clean run: "
                        f"{'yes' if same else 'NO'}",
             'exit_code': rc, 'lost': lost(s), 'summary': s}
 
