@@ -81,14 +81,16 @@ class LaunchProcess:
 
     def __init__(self, args: Sequence[str], workdir: Path) -> None:
         self.json = workdir / 'summary.json'
-        self.cmd = [sys.executable, '-m', 'rover_bringup.launcher', '--json', str(self.json), *args]
+        self.cmd = [sys.executable, '-m', 'rover_bringup.launcher', '--json', str(self.json),
+                    *args]
         self.proc = subprocess.Popen(self.cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                      text=True, start_new_session=True, cwd=str(ROOT))
         self.lines: list[str] = []
         self._queue: Queue[str] = Queue()
+        out = self.proc.stdout
+        assert out is not None
         self._reader = threading.Thread(
-            target=lambda: [self._queue.put(x) for x in iter(self.proc.stdout.readline, '')],  # type: ignore[union-attr]
-            daemon=True)
+            target=lambda: [self._queue.put(x) for x in iter(out.readline, '')], daemon=True)
         self._reader.start()
 
     def _pump(self, timeout: float) -> bool:
@@ -173,15 +175,17 @@ def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
     reason = s['graph']['end_reason'] if s else '?'
     topics = s['recording']['topics'] if s else {}
     stop_s = s['graph'].get('stop_s') if s else None
-    return {'outcome': f'{reason}; graph stopped and bag closed {stop_s or float("nan"):.1f} s after '
+    stop_text = f'{stop_s:.1f}' if stop_s is not None else '?'
+    return {'outcome': f'{reason}; graph stopped and bag closed {stop_text} s after '
                        f'the death was seen, launcher exited {took:.1f} s after the kill; '
                        f'{len(topics)} topics in the bag',
             'exit_code': rc, 'lost': lost(s), 'summary': s, 'took_s': took}
 
 
 def fault_stop_node(tmp: Path, node: str, stall_s: float = 3.0) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'), '--stall-timeout',
-                        str(stall_s), '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'),
+                        '--stall-timeout', str(stall_s),
+                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
     try:
         if not lp.wait_progress():
             return {'outcome': 'never started'}
@@ -216,8 +220,9 @@ def fault_kill_launcher(tmp: Path) -> Row:
     published, so the tail the launcher's recorder lost is counted."""
     bag = tmp / 'run.mcap'
     witness_bag = tmp / 'witness.mcap'
-    witness = subprocess.Popen([sys.executable, '-m', 'rover_bringup.recorder_node', '-o', str(witness_bag),
-                                '--all', '--discovery-period', '0.05'], cwd=str(ROOT),
+    witness = subprocess.Popen([sys.executable, '-m', 'rover_bringup.recorder_node',
+                                '-o', str(witness_bag), '--all', '--discovery-period', '0.05'],
+                               cwd=str(ROOT),
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     lp = LaunchProcess(['--processes', 'many', '--record', str(bag), '--scenario',
                         str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
@@ -248,7 +253,8 @@ def fault_kill_launcher(tmp: Path) -> Row:
     ref_last = max(ref.get('/clock', [0]))
     got_last = max(got.get('/clock', [0]))
     lag_steps = (ref_last - got_last) / 90_000_000
-    return {'outcome': f'{len(orphans)} of {len(pids)} children alive 3 s later; --recover reads {n} '
+    return {'outcome': f'{len(orphans)} of {len(pids)} children alive 3 s later; '
+                       f'--recover reads {n} '
                        f'messages; the recovered bag ends {lag_steps:.0f} steps (sim '
                        f'{(ref_last - got_last) * 1e-9:.2f} s) before the last published one '
                        f'(the recorder flushes every 1 s of wall time)',
@@ -290,7 +296,8 @@ def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
     s = row.get('summary') or {}
     rec = s.get('recording', {})
     first = rec.get('topics', {}).get('/clock', {})
-    row['outcome'] = (f"{row['outcome']} with {hogs} CPU hogs; recorded {rec.get('total_recorded')} messages, "
+    row['outcome'] = (f"{row['outcome']} with {hogs} CPU hogs; recorded "
+                      f"{rec.get('total_recorded')} messages, "
                       f"/clock {first.get('recorded')} of {first.get('published')}")
     return row
 
@@ -305,7 +312,8 @@ def fault_config(tmp: Path, kind: str) -> Row:
         scen.write_text('scenario:\n  name: x\n  goal: [7.0, 4.0\n  seed: 1\n')
     elif kind == 'undecodable file':
         scen.write_bytes(b'scenario:\n  name: \xff\xfe\x00bad\n')
-    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.launcher', '--quiet', '--scenario', str(scen)],
+    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.launcher', '--quiet',
+                           '--scenario', str(scen)],
                           capture_output=True, text=True, cwd=str(ROOT), timeout=120)
     err = [x for x in proc.stderr.splitlines() if x.strip()]
     return {'outcome': (err[-1] if err else '(no message)').replace(str(tmp) + '/', ''),
@@ -324,15 +332,17 @@ def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
     from mcap.reader import make_reader
     with open(src, 'rb') as f:
         chunks = make_reader(f).get_summary().chunk_indexes  # type: ignore[union-attr]
-    damaged = sum(1 for c in chunks if any(c.chunk_start_offset <= i < c.chunk_start_offset + c.chunk_length
-                                           for i in hits))
+    damaged = sum(1 for c in chunks
+                  if any(c.chunk_start_offset <= i < c.chunk_start_offset + c.chunk_length
+                         for i in hits))
     bag = tmp / 'damaged.mcap'
     bag.write_bytes(bytes(data))
     from rover_bringup.bag import open_bag
     with open_bag(src) as b:
         total = b.info.message_count
     n, why = recovered_count(bag)
-    return {'outcome': f'--recover reads {n} of {total} messages ({damaged} of {len(chunks)} chunks '
+    return {'outcome': f'--recover reads {n} of {total} messages '
+                       f'({damaged} of {len(chunks)} chunks '
                        f'damaged and skipped)', 'exit_code': None,
             'lost': total - n, 'recovered': n, 'total': total}
 
@@ -359,7 +369,8 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
             msg.header.frame_id = 'base_link'
             for i in range(10000):
                 q = Pose()
-                q.position.x, q.position.y, q.orientation.w = 0.3 + (i % 50) * 0.05, 0.1 * (i % 7), 1.0
+                q.position.x, q.position.y = 0.3 + (i % 50) * 0.05, 0.1 * (i % 7)
+                q.orientation.w = 1.0
                 msg.poses.append(q)
             pub.publish(msg)
             sent.append(1)
@@ -388,7 +399,8 @@ def fault_future_detections(tmp: Path) -> Row:
     same = (tmp / 'ref.csv').read_bytes() == (tmp / 'faked.csv').read_bytes()
     rec = s['recording']['topics']['/rover/landmark_detections'] if s else {}
     return {'outcome': f"{'sent' if sent else 'NOT sent'}; dropped by ekf_slam (the bag has "
-                       f"{rec.get('recorded')} = {rec.get('published')} steps + the fake); trajectory "
+                       f"{rec.get('recorded')} = {rec.get('published')} steps + the fake); "
+                       f"trajectory "
                        f"bit-identical to the clean run: "
                        f"{'yes' if same else 'NO'}",
             'exit_code': rc, 'lost': lost(s), 'summary': s}
@@ -404,12 +416,14 @@ def fault_landmark_dropout(tmp: Path) -> Row:
     if not s:
         return {'outcome': 'no summary', 'exit_code': rc, 'lost': None}
     return {'outcome': f"landmarks invisible 20-60 s: {s['graph']['end_reason']}, goal at "
-                       f"{s.get('goal_reached_time_s')} s, SLAM RMSE {s.get('slam_position_rmse_m', float('nan')):.3f} m",
+                       f"{s.get('goal_reached_time_s')} s, "
+                       f"SLAM RMSE {s.get('slam_position_rmse_m', float('nan')):.3f} m",
             'exit_code': rc, 'lost': None, 'summary': s}
 
 
 def fault_realtime_watchdog(tmp: Path) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--clock', 'realtime', '--record', str(tmp / 'run.mcap'),
+    lp = LaunchProcess(['--processes', 'many', '--clock', 'realtime',
+                        '--record', str(tmp / 'run.mcap'),
                         '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
     try:
         if not lp.wait_progress():
@@ -420,7 +434,8 @@ def fault_realtime_watchdog(tmp: Path) -> Row:
     finally:
         lp.kill()
     warned = out.count('watchdog: inputs are')
-    return {'outcome': f"real time, ekf_slam stopped: controller warned {warned}x and commanded zero "
+    return {'outcome': f"real time, ekf_slam stopped: controller warned {warned}x and "
+                       f"commanded zero "
                        f"thrust; {s['graph']['end_reason'] if s else '?'}",
             'exit_code': rc, 'lost': lost(s), 'summary': s}
 
@@ -459,10 +474,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             try:
                 row = fn(Path(tmp))
             except Exception as exc:  # noqa: BLE001 - a broken fault is a row too
-                row = {'outcome': f'bench error: {type(exc).__name__}: {exc}', 'exit_code': None, 'lost': None}
+                row = {'outcome': f'bench error: {type(exc).__name__}: {exc}',
+                       'exit_code': None, 'lost': None}
             row['fault'], row['wall_s'] = name, time.monotonic() - t0
         rows.append(row)
-        print(f"[faults] {name}: {row['outcome']} (exit {row.get('exit_code')}, lost {row.get('lost')}, "
+        print(f"[faults] {name}: {row['outcome']} (exit {row.get('exit_code')}, "
+              f"lost {row.get('lost')}, "
               f"{row['wall_s']:.0f} s)", file=sys.stderr, flush=True)
     print('| fault | outcome | exit code | messages lost |')
     print('|---|---|---|---|')
@@ -471,8 +488,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         code = '-' if r.get('exit_code') is None else str(r['exit_code'])
         print(f"| {r['fault']} | {r['outcome']} | {code} | {lost_s} |")
     if args.json:
-        Path(args.json).write_text(json.dumps([{k: v for k, v in r.items() if k != 'summary'} for r in rows],
-                                              indent=2, default=str) + '\n')
+        slim = [{k: v for k, v in r.items() if k != 'summary'} for r in rows]
+        Path(args.json).write_text(json.dumps(slim, indent=2, default=str) + '\n')
     return 0
 
 

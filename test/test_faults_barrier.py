@@ -34,7 +34,8 @@ def test_simulator_waits_for_every_named_node() -> None:
     rclpy.init(context=ctx)
     ex = SingleThreadedExecutor(context=ctx)
     sim = SimulatorNode(context=ctx, parameter_overrides=[
-        Parameter('start_barrier_nodes', value='late_one, other'), Parameter('startup_timeout_s', value=30.0)])
+        Parameter('start_barrier_nodes', value='late_one, other'),
+        Parameter('startup_timeout_s', value=30.0)])
     helper = rclpy.create_node('helper', context=ctx)
     helper.create_publisher(WrenchStamped, '/control/thrust', STEP_QOS)  # a controller exists
     gate = {'late_one': False, 'other': False}

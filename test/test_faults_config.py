@@ -30,7 +30,8 @@ def test_a_scenario_without_a_required_key_fails(tmp_path: Path, key: str) -> No
         load_scenario(_scenario(tmp_path, key))
 
 
-def test_defaults_are_listed_and_printed(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_defaults_are_listed_and_printed(tmp_path: Path,
+                                         capsys: pytest.CaptureFixture[str]) -> None:
     sc = load_scenario(_scenario(tmp_path, 'seed'))
     assert sc.seed == 0 and sc.defaults_used == ('seed=0',)
     assert load_scenario(SCENARIO).defaults_used == ()
@@ -66,12 +67,15 @@ def test_undecodable_files_are_named(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert len(err) == 1 and 'binary.yaml' in err[0], err
 
 
-def test_params_left_to_their_defaults_are_printed(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_params_left_to_their_defaults_are_printed(tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
     from rover_bringup.headless import NODE_SPECS
     from rover_common.params import defaults_used
     params = default_config_path('params.yaml')
-    assert defaults_used(load_params_file(params), NODE_SPECS) == []  # the shipped file sets everything
-    text = params.read_text().replace('    mass_kg: 0.480                   # paper Table I\n', '', 1)
+    # the shipped file sets everything
+    assert defaults_used(load_params_file(params), NODE_SPECS) == []
+    text = params.read_text().replace(
+        '    mass_kg: 0.480                   # paper Table I\n', '', 1)
     p = tmp_path / 'params.yaml'
     p.write_text(text)
     assert defaults_used(load_params_file(p), NODE_SPECS) == ['simulator.mass_kg=0.48']

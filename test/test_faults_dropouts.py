@@ -22,13 +22,15 @@ from rover_sim.sensor import in_dropout  # noqa: E402
 
 
 def test_in_dropout_is_half_open() -> None:
-    assert in_dropout(5.0, [(5.0, 9.0)]) and not in_dropout(9.0, [(5.0, 9.0)]) and not in_dropout(1.0, [])
+    assert in_dropout(5.0, [(5.0, 9.0)]) and not in_dropout(9.0, [(5.0, 9.0)])
+    assert not in_dropout(1.0, [])
 
 
 def test_landmark_dropout_slam_coasts_and_the_run_goes_on(tmp_path: Path) -> None:
     scen = scenario_file(tmp_path / 'd.yaml', 14.4, landmark_dropouts=[[4.5, 12.6]])
     bag = tmp_path / 'd.mcap'
-    summary, rows = launch(LaunchConfig(params=str(default_config_path('params.yaml')), scenario=str(scen),
+    summary, rows = launch(LaunchConfig(params=str(default_config_path('params.yaml')),
+                                        scenario=str(scen),
                                         record=str(bag), quiet=True, wall_timeout_s=120.0))
     assert summary['graph']['end_reason'] == 'duration' and len(rows) == 161
     with open_bag(bag) as b:

@@ -9,8 +9,9 @@ from typing import Any, Callable
 
 import pytest
 import rclpy
-from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped, PoseWithCovarianceStamped,
-                               TwistStamped, Vector3Stamped, WrenchStamped)
+from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped,
+                               PoseWithCovarianceStamped, TwistStamped, Vector3Stamped,
+                               WrenchStamped)
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rosgraph_msgs.msg import Clock
@@ -153,7 +154,8 @@ def _run(tmp_path: Path, name: str) -> tuple[dict[str, Any], list[dict[str, floa
     scen = tmp_path / 'short.yaml'
     scen.write_text(yaml.safe_dump(doc))
     return launch(LaunchConfig(params=str(default_config_path('params.yaml')), scenario=str(scen),
-                               record=str(tmp_path / f'{name}.mcap'), quiet=True, wall_timeout_s=120.0))
+                               record=str(tmp_path / f'{name}.mcap'), quiet=True,
+                               wall_timeout_s=120.0))
 
 
 @pytest.fixture(scope='module')
@@ -165,8 +167,8 @@ def reference(tmp_path_factory: pytest.TempPathFactory) -> list[dict[str, float]
 
 @pytest.mark.parametrize('when', ['future', 'past'])
 @pytest.mark.parametrize('topic', sorted(FAKES))
-def test_a_fake_input_changes_nothing(tmp_path: Path, reference: list[dict[str, float]], topic: str,
-                                      when: str) -> None:
+def test_a_fake_input_changes_nothing(tmp_path: Path, reference: list[dict[str, float]],
+                                      topic: str, when: str) -> None:
     inj = Injector(topic, past=when == 'past')
     try:
         summary, rows = _run(tmp_path, 'faked')

@@ -19,9 +19,9 @@ from rover_bringup.recording import GRAPH_TOPICS  # noqa: E402
 
 
 def _start(tmp_path: Path, *extra: str) -> LaunchProcess:
-    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp_path / 'run.mcap'), '--scenario',
-                        str(scenario_file(tmp_path / 's.yaml', 400.0)), '--wall-timeout', '200', *extra],
-                       tmp_path)
+    scenario = scenario_file(tmp_path / 's.yaml', 400.0)
+    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp_path / 'run.mcap'),
+                        '--scenario', str(scenario), '--wall-timeout', '200', *extra], tmp_path)
     if not lp.wait_progress(120.0):
         lp.kill()
         pytest.fail('launcher made no progress:\n' + ''.join(lp.lines))
@@ -47,7 +47,8 @@ def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path
     assert set(counts) == set(GRAPH_TOPICS), counts
     # everything up to the death: the downstream topics stop at most one step before the source
     steps = summary['graph']['simulator']['published_steps']
-    assert all(counts[t] == steps for t in ('/clock', '/rover/ground_truth', '/rover/odometry')), counts
+    sim_topics = ('/clock', '/rover/ground_truth', '/rover/odometry')
+    assert all(counts[t] == steps for t in sim_topics), counts
     assert min(counts.values()) >= steps - 1 > 0, (steps, counts)
     assert summary['recording']['lost'] == 0
 
@@ -87,8 +88,8 @@ def test_children_die_with_a_sigkilled_launcher(tmp_path: Path) -> None:
         lp.kill()
 
 
-def test_a_crashing_callback_in_one_process_ends_the_run_as_a_dead_node(tmp_path: Path,
-                                                                         monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_crashing_callback_in_one_process_ends_the_run_as_a_dead_node(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     from rover_bringup.headless import default_config_path
     from rover_bringup.launcher import LaunchConfig, launch
     import rover_guidance.guidance_node as guidance
@@ -100,8 +101,10 @@ def test_a_crashing_callback_in_one_process_ends_the_run_as_a_dead_node(tmp_path
         original(self, topic, t_ns, value)  # type: ignore[arg-type]
     monkeypatch.setattr(guidance.GuidanceNode, 'offer', offer)
     summary, rows = launch(LaunchConfig(params=str(default_config_path('params.yaml')),
-                                        scenario=str(scenario_file(tmp_path / 's.yaml', 9.0)), quiet=True,
+                                        scenario=str(scenario_file(tmp_path / 's.yaml', 9.0)),
+                                        quiet=True,
                                         stall_timeout_s=2.0, wall_timeout_s=60.0))
     g = summary['graph']
-    assert g['exit_code'] == EXIT_CODES['node_died'] and 'injected crash' in g['failure']['error'], g
+    assert g['exit_code'] == EXIT_CODES['node_died'], g
+    assert 'injected crash' in g['failure']['error'], g
     assert len(rows) == 20

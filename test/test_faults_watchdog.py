@@ -26,10 +26,13 @@ def controller() -> Any:
     from rover_control.controller_node import ControllerNode
     ctx = Context()
     rclpy.init(context=ctx)
-    node = ControllerNode(context=ctx, parameter_overrides=[Parameter('watchdog_periods', value=3)])
+    node = ControllerNode(context=ctx,
+                          parameter_overrides=[Parameter('watchdog_periods', value=3)])
     sent: list[tuple[int, float, float]] = []
-    node.pub.publish = lambda m: sent.append(  # type: ignore[method-assign]
-        (codec.stamp_to_ns(m.header.stamp.sec, m.header.stamp.nanosec), m.wrench.force.x, m.wrench.torque.z))
+    def publish(m: Any) -> None:
+        t = codec.stamp_to_ns(m.header.stamp.sec, m.header.stamp.nanosec)
+        sent.append((t, m.wrench.force.x, m.wrench.torque.z))
+    node.pub.publish = publish  # type: ignore[method-assign]
     yield node, sent
     node.destroy_node()
     rclpy.try_shutdown(context=ctx)
@@ -38,8 +41,9 @@ def controller() -> Any:
 def _step(node: Any, k: int) -> None:
     t = k * DT_NS
     node._on_clock(_clock(k))
-    for topic, value in (('pose', (1.0, 3.0, 0.0)), ('setpoint', (1.5, 3.2, 0.3)), ('velocity', (0.05, 0.01)),
-                         ('disturbance', (0.0, 0.0)), ('odometry', (0.02, 0.0))):
+    for topic, value in (('pose', (1.0, 3.0, 0.0)), ('setpoint', (1.5, 3.2, 0.3)),
+                         ('velocity', (0.05, 0.01)), ('disturbance', (0.0, 0.0)),
+                         ('odometry', (0.02, 0.0))):
         node.offer(topic, t, value)
 
 
@@ -87,10 +91,13 @@ def test_the_launcher_turns_the_watchdog_on_in_real_time_only() -> None:
     params = str(default_config_path('params.yaml'))
     rt = node_overrides(LaunchConfig(params=params, scenario=None, clock='realtime'))
     assert rt['di_controller']['watchdog_periods'] == 3
-    assert 'watchdog_periods' not in node_overrides(LaunchConfig(params=params, scenario=None))['di_controller']
+    lockstep = node_overrides(LaunchConfig(params=params, scenario=None))
+    assert 'watchdog_periods' not in lockstep['di_controller']
     custom = node_overrides(LaunchConfig(params=params, scenario=None, clock='realtime',
                                          overrides={'di_controller': {'watchdog_periods': 5},
                                                     'ekf_slam': {'max_detections_per_scan': 10}}))
-    assert custom['di_controller']['watchdog_periods'] == 5 and custom['ekf_slam']['max_detections_per_scan'] == 10
+    assert custom['di_controller']['watchdog_periods'] == 5
+    assert custom['ekf_slam']['max_detections_per_scan'] == 10
     with pytest.raises(RunError, match='watchdog_periods'):
-        node_overrides(LaunchConfig(params=params, scenario=None, overrides={'di_controller': {'watchdog_periods': 1.5}}))
+        node_overrides(LaunchConfig(params=params, scenario=None,
+                                    overrides={'di_controller': {'watchdog_periods': 1.5}}))

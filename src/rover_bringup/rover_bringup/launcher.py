@@ -54,7 +54,8 @@ from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default
 from rover_common import codec
 from rover_common.params import ParamError, defaults_used, load_params_file, resolve
 from rosgraph_msgs.msg import Clock
-from rover_common.ros import ARRAY_LIMITS, CLOCK_QOS, PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer, all_matched, make_executor
+from rover_common.ros import (ARRAY_LIMITS, CLOCK_QOS, PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer,
+                              all_matched, make_executor)
 from rover_common.scenario import ScenarioError
 from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
 
@@ -304,10 +305,14 @@ class LaunchConfig:
 # Node parameters outside the ParamSpecs (declared by the node itself, not in params.yaml):
 # settable with --set; name -> (type, check, meaning).
 NODE_ONLY_PARAMS: dict[str, dict[str, tuple[type, str]]] = {
-    'simulator': {'startup_timeout_s': (float, 'wall time step 0 waits for discovery and the start barrier [s]')},
-    'di_controller': {'watchdog_periods': (int, 'real time: inputs older than this many periods -> zero thrust (0 = off)')},
-    'ekf_slam': {'max_detections_per_scan': (int, 'longer /rover/landmark_detections arrays are dropped')},
-    'potential_guidance': {'max_map_landmarks': (int, 'longer /slam/landmarks arrays are dropped')},
+    'simulator': {'startup_timeout_s': (
+        float, 'wall time step 0 waits for discovery and the start barrier [s]')},
+    'di_controller': {'watchdog_periods': (
+        int, 'real time: inputs older than this many periods -> zero thrust (0 = off)')},
+    'ekf_slam': {'max_detections_per_scan': (
+        int, 'longer /rover/landmark_detections arrays are dropped')},
+    'potential_guidance': {'max_map_landmarks': (
+        int, 'longer /slam/landmarks arrays are dropped')},
 }
 
 
@@ -321,8 +326,9 @@ def split_node_only(overrides: Mapping[str, Mapping[str, Any]]) -> tuple[dict[st
             known = NODE_ONLY_PARAMS.get(node, {})
             if k in known and not any(k == s.name for s in NODE_SPECS.get(node, ())):
                 typ = known[k][0]
-                if isinstance(v, bool) or not isinstance(v, (int, float)) or (typ is int and not isinstance(v, int)) \
-                        or not math.isfinite(v) or v < 0:
+                bad_type = isinstance(v, bool) or not isinstance(v, (int, float)) \
+                    or (typ is int and not isinstance(v, int))
+                if bad_type or not math.isfinite(v) or v < 0:
                     raise RunError(f'{node}.{k} must be a {typ.__name__} >= 0, got {v!r}')
                 only.setdefault(node, {})[k] = typ(v)
             else:
@@ -364,12 +370,14 @@ class GraphRun:
         self.values = resolve_all(cfg.params, cfg.scenario, split_node_only(cfg.overrides)[0])
         left = defaults_used(load_params_file(cfg.params), NODE_SPECS)
         if left:
-            print(f'[launch] params file {cfg.params}: defaults used: {", ".join(left)}', file=sys.stderr, flush=True)
+            print(f'[launch] params file {cfg.params}: defaults used: {", ".join(left)}',
+                  file=sys.stderr, flush=True)
         validate_all(self.values)  # a bad value fails here, before any process starts
         sim_v, self.scenario = sim_apply_scenario(self.values['simulator'])
         if self.scenario is not None and self.scenario.defaults_used:
-            print(f'[launch] scenario {cfg.scenario}: defaults used: {", ".join(self.scenario.defaults_used)}',
-                  file=sys.stderr, flush=True)
+            used = ', '.join(self.scenario.defaults_used)
+            print(f'[launch] scenario {cfg.scenario}: defaults used: {used}', file=sys.stderr,
+                  flush=True)
         self.sim_core = build_sim(sim_v)
         self.sim_values = sim_v
         self.overrides = node_overrides(cfg)
@@ -417,7 +425,8 @@ class GraphRun:
             # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
-        self.tmpdir = tempfile.mkdtemp(prefix=f'rover_launch_{os.getpid()}_')  # pid: see bench/faults.py
+        # named by pid: a SIGKILLed launcher's can be found (bench/faults.py)
+        self.tmpdir = tempfile.mkdtemp(prefix=f'rover_launch_{os.getpid()}_')
         self.stats_file = os.path.join(self.tmpdir, 'simulator_stats.json')
         self.overrides['simulator']['stats_file'] = self.stats_file
         if self.cfg.processes == 'one':
@@ -463,7 +472,8 @@ class GraphRun:
         t0 = time.monotonic()
         deadline = t0 + self.cfg.wall_timeout_s
         # step 0 may wait for discovery and the start barrier (the simulator's start-up timeout)
-        first_step_s = float(self.overrides['simulator'].get('startup_timeout_s', 30.0)) + self.cfg.stall_timeout_s
+        startup_s = float(self.overrides['simulator'].get('startup_timeout_s', 30.0))
+        first_step_s = startup_s + self.cfg.stall_timeout_s
         m = self.monitor
         m.last_progress = t0
         try:
@@ -478,13 +488,14 @@ class GraphRun:
                 if now > deadline:
                     self.end_kind, m.done_reason = 'wall_timeout', 'wall timeout'
                     break
-                dead = [(n, c) for n, c in zip(self.child_names, self.children) if c.poll() is not None]
+                dead = [(n, c) for n, c in zip(self.child_names, self.children)
+                        if c.poll() is not None]
                 if dead:
                     name, child = dead[0]
                     how = describe_exit(child.returncode)
                     self.failure = {'node': name, 'returncode': child.returncode,
                                     'signal': signal.Signals(-child.returncode).name
-                                    if child.returncode < 0 and -child.returncode in signal.Signals._value2member_map_
+                                    if -child.returncode in {int(x) for x in signal.Signals}
                                     else None,
                                     'sim_time_s': m.next_ns * 1e-9}
                     self.end_kind = 'node_died'
@@ -497,7 +508,8 @@ class GraphRun:
                                     'waited_s': now - m.last_progress}
                     self.end_kind = 'stalled'
                     m.done_reason = (f'stalled: step t={m.next_ns * 1e-9:.2f} s incomplete after '
-                                     f'{now - m.last_progress:.1f} s (missing {", ".join(missing)})')
+                                     f'{now - m.last_progress:.1f} s '
+                                     f'(missing {", ".join(missing)})')
                     break
                 # spin_until_future_complete runs the executor's loop natively (faster than
                 # spin_once per event); the timeout lets us check children and the deadline.
@@ -507,9 +519,10 @@ class GraphRun:
             self.end_kind = 'interrupted_sigint'
             m.done_reason = 'interrupted (Ctrl-C)'
         except Exception as exc:  # noqa: BLE001 - one process: a node's callback crashed
-            self.failure = {'node': None, 'error': f'{type(exc).__name__}: {exc}', 'sim_time_s': m.next_ns * 1e-9}
+            error = f'{type(exc).__name__}: {exc}'
+            self.failure = {'node': None, 'error': error, 'sim_time_s': m.next_ns * 1e-9}
             self.end_kind = 'node_died'
-            m.done_reason = f'a node crashed ({type(exc).__name__}: {exc}) at sim t={m.next_ns * 1e-9:.2f} s'
+            m.done_reason = f'a node crashed ({error}) at sim t={m.next_ns * 1e-9:.2f} s'
         if self.end_kind is None:
             self.end_kind = m.done_reason if m.done_reason in ('goal', 'duration') else 'stalled'
         if m.done_reason and not self.cfg.quiet and self.end_kind not in ('goal', 'duration'):
@@ -543,7 +556,7 @@ class GraphRun:
                 print(f'[launch] recorder close failed: {exc}', file=sys.stderr)
         self.stop_s = time.monotonic() - t_stop  # graph stopped, bag finalised
         stop_children(self.children)  # escalate (SIGTERM, SIGKILL) and reap every child
-        self.published_steps = self._published_steps()  # the simulator's stats file, once it exited
+        self.published_steps = self._published_steps()  # the simulator's stats file (exited)
         self.final_sim_stats = self.sim_stats()
         if self.tmpdir is not None:
             shutil.rmtree(self.tmpdir, ignore_errors=True)
@@ -629,7 +642,8 @@ class GraphRun:
                 # independent subscribers saw it; the simulator's topics once per step
                 rec = self.recorder.counts()
                 from rover_bringup.recording import GRAPH_TOPICS
-                published = {t: max(rec.get(t, 0), self.monitor.counts.get(t, 0)) for t in GRAPH_TOPICS}
+                published = {t: max(rec.get(t, 0), self.monitor.counts.get(t, 0))
+                             for t in GRAPH_TOPICS}
                 if self.published_steps is not None:
                     for t in SIM_TOPICS:
                         published[t] = max(published[t], self.published_steps)
@@ -700,19 +714,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
     ap.add_argument('--wall-timeout', type=float, default=900.0, help='wall-clock limit of the run [s]')
     ap.add_argument('--stall-timeout', type=float, default=STALL_TIMEOUT_S,
-                    help='wall time a step may take before the run ends as stalled [s] (default %(default)s)')
+                    help='wall time a step may take before the run ends as stalled [s] '
+                         '(default %(default)s)')
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
-    for opt, val in (('--wall-timeout', args.wall_timeout), ('--stall-timeout', args.stall_timeout)):
+    for opt, val in (('--wall-timeout', args.wall_timeout),
+                     ('--stall-timeout', args.stall_timeout)):
         if not (math.isfinite(val) and val > 0):
-            print(f'launch_graph: error: {opt} must be a finite number > 0, got {val}', file=sys.stderr)
+            print(f'launch_graph: error: {opt} must be a finite number > 0, got {val}',
+                  file=sys.stderr)
             return 2
     try:
         cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
-                           wall_timeout_s=args.wall_timeout, quiet=args.quiet, executor=args.executor,
-                           stall_timeout_s=args.stall_timeout)
+                           wall_timeout_s=args.wall_timeout, quiet=args.quiet,
+                           executor=args.executor, stall_timeout_s=args.stall_timeout)
         summary, rows = launch(cfg)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'launch_graph: error: {exc}', file=sys.stderr)

@@ -5,7 +5,8 @@
 
 Joins the simulator's start barrier (rover_common.ros.ReadyAnnouncer, node name
 ``rover_recorder``) once its topics are matched: add it to the simulator's
-``start_barrier_nodes`` to record from step 0. Ctrl-C / SIGINT / SIGTERM finalise the file; after SIGKILL it is readable up to the last
+``start_barrier_nodes`` to record from step 0. Ctrl-C / SIGINT / SIGTERM finalise the file;
+after SIGKILL it is readable up to the last
 complete chunk (``python -m rover_bringup.bag x.mcap --recover``).
 """
 

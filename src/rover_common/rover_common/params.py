@@ -126,12 +126,14 @@ def node_params(params: Mapping[str, Mapping[str, Any]], node: str) -> dict[str,
     return dict(params.get(node, params.get('/**', {})))
 
 
-def defaults_used(params: Mapping[str, Mapping[str, Any]], specs_by_node: Mapping[str, Sequence[ParamSpec]],
+def defaults_used(params: Mapping[str, Mapping[str, Any]],
+                  specs_by_node: Mapping[str, Sequence[ParamSpec]],
                   skip: frozenset[str] = frozenset({'scenario_file'})) -> list[str]:
     """``node.name=default`` for every parameter the params file leaves to its ParamSpec default
     (the README's parameter table documents them); a run prints these."""
     out = []
     for node, specs in specs_by_node.items():
         section = node_params(params, node)
-        out += [f'{node}.{s.name}={s.default!r}' for s in specs if s.name not in section and s.name not in skip]
+        out += [f'{node}.{s.name}={s.default!r}' for s in specs
+                if s.name not in section and s.name not in skip]
     return out

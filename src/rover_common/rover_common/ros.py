@@ -42,9 +42,11 @@ CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=Durabi
 # Start barrier (see StartBarrier): every node that must not miss step 0 publishes its
 # name here, latched, once each of its subscriptions is matched to a publisher.
 READY_TOPIC = '/rover/ready'
-READY_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+READY_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.TRANSIENT_LOCAL,
                        history=HistoryPolicy.KEEP_LAST, depth=1)
-READY_SUB_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+READY_SUB_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
+                           durability=DurabilityPolicy.TRANSIENT_LOCAL,
                            history=HistoryPolicy.KEEP_LAST, depth=100)
 # Array inputs longer than a node parameter are dropped (ours): topic -> (parameter, default).
 ARRAY_LIMITS: dict[str, tuple[str, int]] = {
@@ -130,11 +132,13 @@ class ReadyAnnouncer:
     nothing published from then on is missed -- with transient-local or volatile QoS.
     """
 
-    def __init__(self, node: Node, name: str, ready: Callable[[], bool], period_s: float = 0.05) -> None:
+    def __init__(self, node: Node, name: str, ready: Callable[[], bool],
+                 period_s: float = 0.05) -> None:
         self.node, self.name, self._ready = node, name, ready
         self.announced = False
         self._pub = node.create_publisher(String, READY_TOPIC, READY_QOS)
-        self._timer = node.create_timer(period_s, self._poll, clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        self._timer = node.create_timer(period_s, self._poll,
+                                        clock=RosClock(clock_type=ClockType.STEADY_TIME))
 
     def _poll(self) -> None:
         if self.announced:
@@ -156,7 +160,8 @@ class StartBarrier:
         self.expected = frozenset(n for n in expected if n)
         self.seen: set[str] = set()
         if self.expected:
-            node.create_subscription(String, READY_TOPIC, lambda m: self.seen.add(m.data), READY_SUB_QOS)
+            node.create_subscription(String, READY_TOPIC, lambda m: self.seen.add(m.data),
+                                     READY_SUB_QOS)
 
     def missing(self) -> list[str]:
         return sorted(self.expected - self.seen)
@@ -213,7 +218,8 @@ class RoverNode(Node):
         if self.STAMP_HORIZON:
             self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS)
         if self.ANNOUNCE_READY:
-            self.ready = ReadyAnnouncer(self, name, lambda: self.running and all_matched(self.subscriptions)
+            self.ready = ReadyAnnouncer(self, name, lambda: self.running
+                                        and all_matched(self.subscriptions)
                                         and writers_matched(self))
         for spec in self.SPECS:
             try:
@@ -273,12 +279,13 @@ class RoverNode(Node):
         t = stamp_to_ns(msg.clock.sec, msg.clock.nanosec)
         if self.clock_ns is not None and t > self.clock_ns + MAX_CLOCK_JUMP_NS:
             self.drop('/clock', f'tick {t * 1e-9:.3f} s jumps more than '
-                                f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past {self.clock_ns * 1e-9:.3f} s')
+                                f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past '
+                                f'{self.clock_ns * 1e-9:.3f} s')
             return
         self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
 
     def admit(self, key: str, msg: Any) -> None:
-        """Raise BadMessage for a message of a step other than the clock's, or an oversize array."""
+        """Raise BadMessage for a message of a step after the clock's, or an oversize array."""
         if self.STAMP_HORIZON and self.clock_ns is not None:
             t = stamp_of(msg)
             if t is not None and t > self.clock_ns:

@@ -138,8 +138,8 @@ def _scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
         raise ScenarioError(f'unknown scenario keys: {sorted(unknown)}')
     missing = [k for k in REQUIRED if k not in data]
     if missing:
-        raise ScenarioError(f'scenario needs {", ".join(missing)} (required: {", ".join(REQUIRED)}; '
-                            f'rough_regions may be [])')
+        raise ScenarioError(f'scenario needs {", ".join(missing)} '
+                            f'(required: {", ".join(REQUIRED)}; rough_regions may be [])')
     try:
         regions = tuple(RegionSpec(**{k: float(v) for k, v in r.items()})
                         for r in _list(data, 'rough_regions', []))
@@ -152,7 +152,8 @@ def _scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
     seed = data.get('seed', DEFAULTS['seed'])
     if isinstance(seed, bool) or not isinstance(seed, int):
         raise ScenarioError(f'seed must be an integer, got {seed!r}')
-    dropouts = tuple(_floats(w, 2, 'landmark_dropouts entry') for w in _list(data, 'landmark_dropouts', []))
+    dropouts = tuple(_floats(w, 2, 'landmark_dropouts entry')
+                     for w in _list(data, 'landmark_dropouts', []))
     return Scenario(name=str(data.get('name', DEFAULTS['name'])), seed=seed,
                     start=_floats(start, 3, 'start'),  # type: ignore[arg-type]
                     goal=_floats(_list(data, 'goal', None), 2, 'goal'),  # type: ignore[arg-type]

@@ -66,7 +66,8 @@ class ControllerNode(RoverNode):
         if not self.watchdog_tripped:
             self.watchdog_tripped = True
             self.get_logger().warning(
-                f'watchdog: inputs are {age:.2f} s old (more than {n} periods); commanding zero thrust')
+                f'watchdog: inputs are {age:.2f} s old (more than {n} periods); '
+                f'commanding zero thrust')
         if self.last_command_ns is None or self.clock_ns > self.last_command_ns:
             self.watchdog_commands += 1
             self.send(self.clock_ns, 0.0, 0.0)

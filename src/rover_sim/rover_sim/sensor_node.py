@@ -51,7 +51,8 @@ class SensorNode(RoverNode):
         self.last_ns = t_ns
         out = PoseArray()
         out.header.stamp, out.header.frame_id = msg.header.stamp, BASE_FRAME
-        dets = [] if in_dropout(t_ns * 1e-9, self.dropouts) else self.sensor.observe(x, y, psi, self.rng)
+        dropout = in_dropout(t_ns * 1e-9, self.dropouts)
+        dets = [] if dropout else self.sensor.observe(x, y, psi, self.rng)
         for d in dets:
             pose = Pose()
             pose.position.x, pose.position.y = codec.range_bearing_to_point(d.range_m, d.bearing_rad)

@@ -78,7 +78,8 @@ class SimulatorNode(RoverNode):
         # Start barrier (ours): step 0 waits until these nodes announce that all their
         # subscriptions are matched (rover_common.ros.ReadyAnnouncer), or startup_timeout_s.
         self.declare_parameter('start_barrier_nodes', '')
-        self.barrier = StartBarrier(self, parse_names(self.get_parameter('start_barrier_nodes').value))
+        self.barrier = StartBarrier(
+            self, parse_names(self.get_parameter('start_barrier_nodes').value))
         self.started = False
         self.start_wall = time.monotonic()
         # Timers run on the steady wall clock: with use_sim_time the node clock would
@@ -173,7 +174,8 @@ class SimulatorNode(RoverNode):
         if missing or self.count_publishers('/control/thrust') == 0:
             self.get_logger().warning(
                 f'start barrier incomplete after {self.stats["barrier_wait_s"]:.1f} s '
-                f'(not ready: {", ".join(missing) or "no /control/thrust publisher"}); starting anyway')
+                f'(not ready: {", ".join(missing) or "no /control/thrust publisher"}); '
+                f'starting anyway')
         self.publish_step()
 
     def on_lockstep_timer(self) -> None:

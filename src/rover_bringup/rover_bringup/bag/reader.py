@@ -286,8 +286,8 @@ class BagReader:
             if not skipped:
                 return why
             lost = sum(b - a for a, b in skipped)
-            text = (f'skipped {len(skipped)} damaged span(s), {lost} bytes, at byte(s) '
-                    + ', '.join(str(a) for a, _ in skipped[:5]) + (' ...' if len(skipped) > 5 else ''))
+            at = ', '.join(str(a) for a, _ in skipped[:5]) + (' ...' if len(skipped) > 5 else '')
+            text = f'skipped {len(skipped)} damaged span(s), {lost} bytes, at byte(s) {at}'
             return f'{text}; {why}' if why else text
 
         while True:
