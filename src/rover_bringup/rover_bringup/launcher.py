@@ -9,6 +9,16 @@ same trajectory rows the headless runner produces, prints progress, and ends the
 goal (plus the same 2 s settle as the headless runner), on the scenario's duration, on the
 wall timeout, or on Ctrl-C. Child processes get SIGINT, then SIGTERM, then SIGKILL, a few
 seconds apart; none is left behind. The summary (and JSON) is the headless runner's.
+
+Supervision: a child that dies ends the run at once (named, with its exit code or signal);
+a step that does not complete within ``--stall-timeout`` seconds of wall time ends it too
+(the missing topics are named). Children die with the launcher even when it is SIGKILLed
+(``PR_SET_PDEATHSIG``, rover_common.ros.die_with_parent). Step 0 waits for the start
+barrier: every node, the monitor and the recorder matched on all their topics.
+
+Exit codes (EXIT_CODES): 0 goal reached, 1 duration reached without the goal, 2 bad
+configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
+130 interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
 """
 from __future__ import annotations
 
@@ -42,10 +52,14 @@ from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default
                                     make_row, parse_overrides, resolve_all, summarize, validate_all,
                                     write_trajectory)
 from rover_common import codec
-from rover_common.params import ParamError, resolve
-from rover_common.ros import STEP_QOS, make_executor
+from rover_common.params import ParamError, defaults_used, load_params_file, resolve
+from rosgraph_msgs.msg import Clock
+from rover_common.ros import (ARRAY_LIMITS, CLOCK_QOS, PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer,
+                              all_matched, make_executor)
 from rover_common.scenario import ScenarioError
 from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
+
+SIM_TOPICS = ('/clock', '/rover/ground_truth', '/rover/ground_truth_twist', '/rover/odometry')
 
 NODE_MODULES = {
     'simulator': 'rover_sim.simulator_node',
@@ -69,6 +83,34 @@ MONITOR_TOPICS = {
 
 
 _STAMP = struct.Struct('<iI')
+
+# How a run ended -> the launcher's exit code (README: "Exit codes").
+EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
+              'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
+WATCHDOG_PERIODS = 3  # ours: real time, controller inputs older than this -> zero thrust
+STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
+
+
+def _array_length(data: bytes) -> int:
+    """Entries of a serialized PoseArray (CDR: header stamp, frame_id string, then the
+    sequence length), without deserialising it; a huge number when unreadable."""
+    try:
+        n = struct.unpack_from('<I', data, 12)[0]
+        at = 16 + n
+        at += -at % 4
+        return int(struct.unpack_from('<I', data, at)[0])
+    except struct.error:
+        return 1 << 31
+
+
+def describe_exit(returncode: int) -> str:
+    """'exit code 1' or 'killed by SIGKILL' for a Popen return code."""
+    if returncode < 0:
+        try:
+            return f'killed by {signal.Signals(-returncode).name}'
+        except ValueError:
+            return f'killed by signal {-returncode}'
+    return f'exit code {returncode}'
 
 
 class TruthState:
@@ -109,13 +151,25 @@ class MonitorNode(Node):
         self.quiet = quiet
         self.wall0 = time.monotonic()
         self.counts: dict[str, int] = {t: 0 for t, _ in MONITOR_TOPICS.values()}
+        self.last_progress = time.monotonic()  # wall time of the last completed step
+        self.clock_ns: int | None = None
+        self.early: dict[int, set[str]] = {}
         for key, (topic, typ) in MONITOR_TOPICS.items():
             self.create_subscription(typ, topic, self._make_cb(key, topic), STEP_QOS, raw=True)
+        self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS, raw=True)
+        self.ready = ReadyAnnouncer(self, self.get_name(), lambda: all_matched(self.subscriptions))
+
+    def missing_topics(self) -> list[str]:
+        """Topics the next step still waits for."""
+        group = self.pending.get(self.next_ns, {})
+        return [topic for key, (topic, _) in MONITOR_TOPICS.items() if key not in group]
 
     def _make_cb(self, key: str, topic: str) -> Any:
         # Serialized subscriptions: the stamp is read straight from the CDR header (little-endian
         # CDR: 4-byte encapsulation, int32 sec, uint32 nanosec) and messages are only deserialised
         # when a step is complete -- this keeps the monitor cheap next to the graph.
+        limit = ARRAY_LIMITS[topic][1] if topic in ARRAY_LIMITS else None
+
         def cb(data: bytes) -> None:
             self.counts[topic] += 1
             if len(data) < 12 or data[1] != 1:
@@ -124,13 +178,42 @@ class MonitorNode(Node):
             t_ns = codec.stamp_to_ns(sec, nsec)
             if t_ns < self.next_ns:
                 return  # a step already assembled (duplicate or replayed history)
-            self.pending.setdefault(t_ns, {})[key] = data
-            while len(self.pending.get(self.next_ns, ())) == len(MONITOR_TOPICS) or self._skip_stuck():
-                group = self.pending.pop(self.next_ns, None)
-                if group is not None:
-                    self._step_done(self.next_ns, group)
-                self.next_ns += self.step_ns
+            if limit is not None and _array_length(data) > limit:
+                return  # dropped by the nodes too (rover_common.ros.ARRAY_LIMITS)
+            group = self.pending.setdefault(t_ns, {})
+            early = self.early.setdefault(t_ns, set())
+            if key in group and key not in early:
+                return  # keep the first message that came in its step's time
+            # A message stamped ahead of /clock is not (yet) its step's: it is kept only
+            # until one comes in time (a future-stamped fake must not replace the real one).
+            group[key] = data
+            if self.clock_ns is not None and t_ns > self.clock_ns:
+                early.add(key)
+            else:
+                early.discard(key)
+            self._advance()
         return cb
+
+    def _on_clock(self, data: bytes) -> None:
+        if len(data) >= 12 and data[1] == 1:
+            t = codec.stamp_to_ns(*_STAMP.unpack_from(data, 4))
+            self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
+            self._advance()
+
+    def _complete(self, t_ns: int) -> bool:
+        if len(self.pending.get(t_ns, ())) != len(MONITOR_TOPICS):
+            return False
+        # an entry that came early is final once the clock has moved past its step
+        return not self.early.get(t_ns) or (self.clock_ns is not None and self.clock_ns > t_ns)
+
+    def _advance(self) -> None:
+        while self._complete(self.next_ns) or self._skip_stuck():
+            group = self.pending.pop(self.next_ns, None)
+            self.early.pop(self.next_ns, None)
+            if group is not None:
+                self._step_done(self.next_ns, group)
+            self.next_ns += self.step_ns
+            self.last_progress = time.monotonic()
 
     def _step_done(self, t_ns: int, group: dict[str, bytes]) -> None:
         """Per step only the velocity (goal test) and the detection flag are decoded; rows are
@@ -175,6 +258,7 @@ class MonitorNode(Node):
         if self.next_ns in self.pending and complete >= 500:
             self.lost_steps += 1
             self.pending.pop(self.next_ns)
+            self.early.pop(self.next_ns, None)
             return True
         return False
 
@@ -217,19 +301,63 @@ class LaunchConfig:
     quiet: bool = False
     executor: str = 'events'
     foxglove_port: int | None = None  # live view (rover_bringup.live_view); 0 = any free port
+    stall_timeout_s: float = STALL_TIMEOUT_S
+
+
+# Node parameters outside the ParamSpecs (declared by the node itself, not in params.yaml):
+# settable with --set; name -> (type, check, meaning).
+NODE_ONLY_PARAMS: dict[str, dict[str, tuple[type, str]]] = {
+    'simulator': {'startup_timeout_s': (
+        float, 'wall time step 0 waits for discovery and the start barrier [s]')},
+    'di_controller': {'watchdog_periods': (
+        int, 'real time: inputs older than this many periods -> zero thrust (0 = off)')},
+    'ekf_slam': {'max_detections_per_scan': (
+        int, 'longer /rover/landmark_detections arrays are dropped')},
+    'potential_guidance': {'max_map_landmarks': (
+        int, 'longer /slam/landmarks arrays are dropped')},
+}
+
+
+def split_node_only(overrides: Mapping[str, Mapping[str, Any]]) -> tuple[dict[str, dict[str, Any]],
+                                                                        dict[str, dict[str, Any]]]:
+    """(spec overrides, node-only overrides); a node-only value of the wrong type raises."""
+    spec: dict[str, dict[str, Any]] = {}
+    only: dict[str, dict[str, Any]] = {}
+    for node, values in overrides.items():
+        for k, v in values.items():
+            known = NODE_ONLY_PARAMS.get(node, {})
+            if k in known and not any(k == s.name for s in NODE_SPECS.get(node, ())):
+                typ = known[k][0]
+                bad_type = isinstance(v, bool) or not isinstance(v, (int, float)) \
+                    or (typ is int and not isinstance(v, int))
+                if bad_type or not math.isfinite(v) or v < 0:
+                    raise RunError(f'{node}.{k} must be a {typ.__name__} >= 0, got {v!r}')
+                only.setdefault(node, {})[k] = typ(v)
+            else:
+                spec.setdefault(node, {})[k] = v
+    return spec, only
 
 
 def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
     """Typed per-node overrides: scenario file, clock mode, --set values (checked against specs)."""
     out: dict[str, dict[str, Any]] = {}
+    spec_over, only = split_node_only(cfg.overrides)
     for node, specs in NODE_SPECS.items():
-        over = dict(cfg.overrides.get(node, {}))
+        over = dict(spec_over.get(node, {}))
         if cfg.scenario:
             over['scenario_file'] = str(Path(cfg.scenario).resolve())
         if node == 'simulator':
             over['clock_mode'] = cfg.clock
         typed = resolve(specs, over)
         out[node] = {k: typed[k] for k in over}
+        out[node].update(only.get(node, {}))
+    # the start barrier: every other node, the monitor and (when recording) the recorder
+    barrier = [n for n in NODE_SPECS if n != 'simulator'] + ['graph_monitor']
+    if cfg.record:
+        barrier.append('rover_recorder')
+    out['simulator']['start_barrier_nodes'] = ','.join(barrier)
+    if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)
+        out['di_controller'].setdefault('watchdog_periods', WATCHDOG_PERIODS)
     return out
 
 
@@ -241,15 +369,26 @@ class GraphRun:
         unknown = set(cfg.overrides) - set(NODE_SPECS)
         if unknown:
             raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
-        self.values = resolve_all(cfg.params, cfg.scenario, cfg.overrides)
+        self.values = resolve_all(cfg.params, cfg.scenario, split_node_only(cfg.overrides)[0])
+        left = defaults_used(load_params_file(cfg.params), NODE_SPECS)
+        if left:
+            print(f'[launch] params file {cfg.params}: defaults used: {", ".join(left)}',
+                  file=sys.stderr, flush=True)
         validate_all(self.values)  # a bad value fails here, before any process starts
         sim_v, self.scenario = sim_apply_scenario(self.values['simulator'])
+        if self.scenario is not None and self.scenario.defaults_used:
+            used = ', '.join(self.scenario.defaults_used)
+            print(f'[launch] scenario {cfg.scenario}: defaults used: {used}', file=sys.stderr,
+                  flush=True)
         self.sim_core = build_sim(sim_v)
         self.sim_values = sim_v
         self.overrides = node_overrides(cfg)
         self.context = Context()
         self.nodes: list[Node] = []
         self.children: list[subprocess.Popen[bytes]] = []
+        self.child_names: list[str] = []
+        self.end_kind: str | None = None
+        self.failure: dict[str, Any] | None = None
         self.recorder: Any = None
         self.sim_node: Any = None
         self.published_steps: int | None = None
@@ -259,6 +398,7 @@ class GraphRun:
         self.tmpdir: str | None = None
         self.final_sim_stats: dict[str, Any] | None = None
         self.live_view: Any = None
+        self.stop_s: float | None = None
 
     # -- start --------------------------------------------------------------------------
     def start(self) -> None:
@@ -282,10 +422,14 @@ class GraphRun:
                 params_yaml=Path(self.cfg.params).read_text(),
                 scenario_yaml=Path(self.cfg.scenario).read_text() if self.cfg.scenario else '',
                 overrides_yaml=yaml.safe_dump({n: dict(v) for n, v in self.cfg.overrides.items()}))
+            # joins the start barrier once every graph topic is matched to its publisher
+            self.recorder_ready = ReadyAnnouncer(self.recorder.node, self.recorder.node.get_name(),
+                                                 lambda: not self.recorder.recorder.unmatched())
             # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
-        self.tmpdir = tempfile.mkdtemp(prefix='rover_launch_')
+        # named by pid: a SIGKILLed launcher's can be found (bench/faults.py)
+        self.tmpdir = tempfile.mkdtemp(prefix=f'rover_launch_{os.getpid()}_')
         self.stats_file = os.path.join(self.tmpdir, 'simulator_stats.json')
         self.overrides['simulator']['stats_file'] = self.stats_file
         if self.cfg.processes == 'one':
@@ -306,7 +450,9 @@ class GraphRun:
                     # node-qualified: a bare `-p k:=v` is a /** wildcard and would lose to the
                     # node's own section of the params file
                     cmd += ['-p', f'{name}:{k}:={_format_ros_value(v)}']
-                self.children.append(subprocess.Popen(cmd, env=os.environ.copy(), start_new_session=True))
+                env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # die with the launcher
+                self.children.append(subprocess.Popen(cmd, env=env, start_new_session=True))
+                self.child_names.append(name)
         if self.cfg.record or self.cfg.foxglove_port is not None:
             from rover_bringup.live_view import attach_live_view  # markers (+ bridge): side outputs
             self.live_view = attach_live_view(self)
@@ -329,44 +475,86 @@ class GraphRun:
 
     # -- run ----------------------------------------------------------------------------
     def spin(self) -> str:
-        deadline = time.monotonic() + self.cfg.wall_timeout_s
+        t0 = time.monotonic()
+        deadline = t0 + self.cfg.wall_timeout_s
+        # step 0 may wait for discovery and the start barrier (the simulator's start-up timeout)
+        startup_s = float(self.overrides['simulator'].get('startup_timeout_s', 30.0))
+        first_step_s = startup_s + self.cfg.stall_timeout_s
+        m = self.monitor
+        m.last_progress = t0
         try:
-            while self.monitor.done_reason is None:
+            while m.done_reason is None:
+                now = time.monotonic()
                 if self.stop_signal:
                     self.interrupted = True
-                    self.monitor.done_reason = 'interrupted (Ctrl-C)' if self.stop_signal[0] == signal.SIGINT \
-                        else 'interrupted (SIGTERM)'
+                    sigint = self.stop_signal[0] == signal.SIGINT
+                    self.end_kind = 'interrupted_sigint' if sigint else 'interrupted_sigterm'
+                    m.done_reason = 'interrupted (Ctrl-C)' if sigint else 'interrupted (SIGTERM)'
                     break
-                if time.monotonic() > deadline:
-                    self.monitor.done_reason = 'wall timeout'
+                if now > deadline:
+                    self.end_kind, m.done_reason = 'wall_timeout', 'wall timeout'
                     break
-                dead = [c for c in self.children if c.poll() is not None]
+                dead = [(n, c) for n, c in zip(self.child_names, self.children)
+                        if c.poll() is not None]
                 if dead:
-                    self.monitor.done_reason = f'a node process exited (code {dead[0].returncode})'
+                    name, child = dead[0]
+                    how = describe_exit(child.returncode)
+                    self.failure = {'node': name, 'returncode': child.returncode,
+                                    'signal': signal.Signals(-child.returncode).name
+                                    if -child.returncode in {int(x) for x in signal.Signals}
+                                    else None,
+                                    'sim_time_s': m.next_ns * 1e-9}
+                    self.end_kind = 'node_died'
+                    m.done_reason = f'node {name} died ({how}) at sim t={m.next_ns * 1e-9:.2f} s'
+                    break
+                limit = first_step_s if m.next_ns == 0 else self.cfg.stall_timeout_s
+                if now - m.last_progress > limit:
+                    missing = m.missing_topics()
+                    self.failure = {'stalled_step_s': m.next_ns * 1e-9, 'missing_topics': missing,
+                                    'waited_s': now - m.last_progress}
+                    self.end_kind = 'stalled'
+                    m.done_reason = (f'stalled: step t={m.next_ns * 1e-9:.2f} s incomplete after '
+                                     f'{now - m.last_progress:.1f} s '
+                                     f'(missing {", ".join(missing)})')
                     break
                 # spin_until_future_complete runs the executor's loop natively (faster than
                 # spin_once per event); the timeout lets us check children and the deadline.
-                self.executor.spin_until_future_complete(self.monitor.done_future, timeout_sec=0.5)
+                self.executor.spin_until_future_complete(m.done_future, timeout_sec=0.25)
         except KeyboardInterrupt:
             self.interrupted = True
-            self.monitor.done_reason = 'interrupted (Ctrl-C)'
-        return self.monitor.done_reason or 'unknown'
+            self.end_kind = 'interrupted_sigint'
+            m.done_reason = 'interrupted (Ctrl-C)'
+        except Exception as exc:  # noqa: BLE001 - one process: a node's callback crashed
+            error = f'{type(exc).__name__}: {exc}'
+            self.failure = {'node': None, 'error': error, 'sim_time_s': m.next_ns * 1e-9}
+            self.end_kind = 'node_died'
+            m.done_reason = f'a node crashed ({error}) at sim t={m.next_ns * 1e-9:.2f} s'
+        if self.end_kind is None:
+            self.end_kind = m.done_reason if m.done_reason in ('goal', 'duration') else 'stalled'
+        if m.done_reason and not self.cfg.quiet and self.end_kind not in ('goal', 'duration'):
+            print(f'[launch] {m.done_reason}', file=sys.stderr, flush=True)
+        return m.done_reason or 'unknown'
 
     # -- stop ---------------------------------------------------------------------------
     def stop(self) -> None:
         # Stop the source first, then let the recorder and monitor drain what is in flight.
+        t_stop = time.monotonic()
         if self.sim_node is not None:
             self.sim_node.finished = True
-        if self.children:
+        if self.children and self.children[0].poll() is None:
             # the simulator (first child) first: a node stopping before it would make its
-            # last step count as a late command in real-time mode
-            stop_children(self.children[:1])
-        stop_children(self.children)
+            # last step count as a late command in real-time mode. It stops stepping within
+            # one loop of run_node (0.1 s).
+            self.children[0].send_signal(signal.SIGINT)
+        # The other nodes finish the step in flight while the monitor and recorder drain it;
+        # then they are signalled and the bag is finalised before their exits are awaited.
         self._drain()
-        self.published_steps = self._published_steps()
-        self.final_sim_stats = self.sim_stats()
-        if self.tmpdir is not None:
-            shutil.rmtree(self.tmpdir, ignore_errors=True)
+        for c in self.children[1:]:
+            if c.poll() is None:
+                try:
+                    c.send_signal(signal.SIGINT)
+                except ProcessLookupError:
+                    pass
         if self.live_view is not None:
             self.live_view.close()
         if self.recorder is not None:
@@ -374,6 +562,12 @@ class GraphRun:
                 self.recorder.close()
             except Exception as exc:  # noqa: BLE001 - report, keep stopping
                 print(f'[launch] recorder close failed: {exc}', file=sys.stderr)
+        self.stop_s = time.monotonic() - t_stop  # graph stopped, bag finalised
+        stop_children(self.children)  # escalate (SIGTERM, SIGKILL) and reap every child
+        self.published_steps = self._published_steps()  # the simulator's stats file (exited)
+        self.final_sim_stats = self.sim_stats()
+        if self.tmpdir is not None:
+            shutil.rmtree(self.tmpdir, ignore_errors=True)
         for n in self.nodes:
             try:
                 n.destroy_node()
@@ -402,6 +596,8 @@ class GraphRun:
                     last, last_change = now, time.monotonic()
         except KeyboardInterrupt:
             pass
+        except Exception as exc:  # noqa: BLE001 - a crashing callback must not stop the stop
+            print(f'[launch] while draining: {type(exc).__name__}: {exc}', file=sys.stderr)
 
     def sim_stats(self) -> dict[str, Any] | None:
         """The simulator's step/latency statistics (in-process object or its stats file)."""
@@ -439,7 +635,10 @@ class GraphRun:
                       mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall_s,
                       sensor=sensor, final_landmarks=self._final_landmarks())
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
-                      'end_reason': self.monitor.done_reason, 'steps_lost_by_monitor': self.monitor.lost_steps,
+                      'end_reason': self.monitor.done_reason, 'end_kind': self.end_kind,
+                      'exit_code': EXIT_CODES.get(self.end_kind or '', 1),
+                      'failure': self.failure, 'stop_s': self.stop_s,
+                      'steps_lost_by_monitor': self.monitor.lost_steps,
                       'topic_counts_seen_by_monitor': self.monitor.counts}
         st = self.sim_stats()
         if st is not None:
@@ -450,14 +649,33 @@ class GraphRun:
                 'clock_mode': st.get('clock_mode'), 'published_steps': st.get('published_steps'), 'late_commands': st.get('late_commands'),
                 'command_timeouts': st.get('timeouts'), 'latency_p50_s': pct(0.50),
                 'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
-                'period_s': self.sim_core.dt_s}
+                'period_s': self.sim_core.dt_s, 'barrier_wait_s': st.get('barrier_wait_s'),
+                'barrier_missing': st.get('barrier_missing')}
         if self.recorder is not None:
-            s['recording'] = self.recorder.report(self.published_steps, self.published_counts or None)
+            published = self.published_counts or None
+            if published is None:
+                # many processes: a topic was published at least as often as any of our two
+                # independent subscribers saw it; the simulator's topics once per step
+                rec = self.recorder.counts()
+                from rover_bringup.recording import GRAPH_TOPICS
+                published = {t: max(rec.get(t, 0), self.monitor.counts.get(t, 0))
+                             for t in GRAPH_TOPICS}
+                if self.published_steps is not None:
+                    for t in SIM_TOPICS:
+                        published[t] = max(published[t], self.published_steps)
+            s['recording'] = self.recorder.report(self.published_steps, published)
+            s['recording']['published_counted'] = bool(self.published_counts)
         return s
 
 
 def stop_children(children: Sequence[subprocess.Popen[bytes]], grace_s: float = 3.0) -> None:
     """SIGINT, then SIGTERM, then SIGKILL, ``grace_s`` apart; reap every child."""
+    for c in children:  # a stopped (SIGSTOP) child could not act on SIGINT
+        if c.poll() is None:
+            try:
+                c.send_signal(signal.SIGCONT)
+            except ProcessLookupError:
+                pass
     for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
         alive = [c for c in children if c.poll() is None]
         if not alive:
@@ -513,17 +731,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--json', help='write the summary as JSON here')
     ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
     ap.add_argument('--wall-timeout', type=float, default=900.0, help='wall-clock limit of the run [s]')
+    ap.add_argument('--stall-timeout', type=float, default=STALL_TIMEOUT_S,
+                    help='wall time a step may take before the run ends as stalled [s] '
+                         '(default %(default)s)')
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
-    if not (math.isfinite(args.wall_timeout) and args.wall_timeout > 0):
-        print(f'launch_graph: error: --wall-timeout must be a finite number > 0, got {args.wall_timeout}',
-              file=sys.stderr)
-        return 2
+    for opt, val in (('--wall-timeout', args.wall_timeout),
+                     ('--stall-timeout', args.stall_timeout)):
+        if not (math.isfinite(val) and val > 0):
+            print(f'launch_graph: error: {opt} must be a finite number > 0, got {val}',
+                  file=sys.stderr)
+            return 2
     try:
         cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
-                           wall_timeout_s=args.wall_timeout, quiet=args.quiet, executor=args.executor,
+                           wall_timeout_s=args.wall_timeout, quiet=args.quiet,
+                           executor=args.executor, stall_timeout_s=args.stall_timeout,
                            foxglove_port=args.foxglove)
         summary, rows = launch(cfg)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
@@ -537,7 +761,12 @@ def main(argv: Sequence[str] | None = None) -> int:
               + (f", {rec['lost']} lost" if rec.get('lost') is not None else ''))
         for topic, c in rec['topics'].items():
             print(f"    {topic:28s} recorded {c['recorded']:6d}"
-                  + (f" / published {c['published']:6d}" if 'published' in c else ''))
+                  + (f" / published {c['published']:6d}" if 'published' in c else '')
+                  + (f"  ({c['published'] - c['recorded']} lost)"
+                     if c.get('published', 0) > c['recorded'] else ''))
+        if not rec.get('published_counted'):
+            print('    (many processes: published = the most any subscriber saw; simulator topics '
+                  'once per step)')
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(summary, indent=2) + '\n')
@@ -545,7 +774,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.trajectory:
         write_trajectory(args.trajectory, rows)
         print(f'trajectory written to {args.trajectory}')
-    return 130 if summary['graph']['end_reason'].startswith('interrupted') else 0
+    code = int(summary['graph']['exit_code'])
+    print(f"  exit code {code} ({summary['graph']['end_kind']})")
+    return code
 
 
 if __name__ == '__main__':

@@ -55,8 +55,11 @@ class LiveView:
                    '--params-file', str(run.cfg.params)]
             for k, v in values.items():
                 cmd += ['-p', f'rover_markers:{k}:={_format_ros_value(v)}']
-            self.markers_child = subprocess.Popen(cmd, env=os.environ.copy(), start_new_session=True)
+            from rover_common.ros import PARENT_PID_ENV
+            env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # dies with the launcher
+            self.markers_child = subprocess.Popen(cmd, env=env, start_new_session=True)
             run.children.append(self.markers_child)
+            run.child_names.append('rover_markers')  # supervised like the graph's nodes
         port = getattr(run.cfg, 'foxglove_port', None)
         if port is not None:
             from rover_bringup.foxglove_bridge import BridgeError, FoxgloveBridge
