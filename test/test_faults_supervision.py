@@ -44,12 +44,14 @@ def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path
     with open_bag(tmp_path / 'run.mcap') as bag:  # finalised: opens without recovery
         assert not bag.info.recovered
         counts = {t.name: t.message_count for t in bag.info.topics}
-    assert set(counts) == set(GRAPH_TOPICS), counts
+    # every graph topic is in the bag (the live view's /viz/* marker scenes are recorded too)
+    assert set(GRAPH_TOPICS) <= set(counts), counts
+    assert all(t in GRAPH_TOPICS or t.startswith('/viz/') for t in counts), counts
     # everything up to the death: the downstream topics stop at most one step before the source
     steps = summary['graph']['simulator']['published_steps']
     sim_topics = ('/clock', '/rover/ground_truth', '/rover/odometry')
     assert all(counts[t] == steps for t in sim_topics), counts
-    assert min(counts.values()) >= steps - 1 > 0, (steps, counts)
+    assert min(counts[t] for t in GRAPH_TOPICS) >= steps - 1 > 0, (steps, counts)
     assert summary['recording']['lost'] == 0
 
 

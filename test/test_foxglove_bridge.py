@@ -203,7 +203,8 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
         if proc.poll() is None:
             proc.kill()
             proc.wait()
-    assert proc.returncode == 0, out.decode(errors='replace')[-3000:]
+    # the 40 s scenario ends on its duration: exit code 1 (launcher.EXIT_CODES)
+    assert proc.returncode == 1, out.decode(errors='replace')[-3000:]
     log = channels.pop('_log')
     assert len(payloads) >= 10, (len(payloads), ' | '.join(log))
     for topic in GRAPH + VIZ:
