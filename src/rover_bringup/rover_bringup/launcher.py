@@ -3,6 +3,14 @@
     python -m rover_bringup.launcher [--processes one|many] [--clock lockstep|realtime]
         [--params P] [--scenario S] [--set node.param=value ...] [--record bags/run.mcap|DIR]
         [--foxglove [PORT]] [--json out.json] [--trajectory out.csv] [--wall-timeout 900]
+        [--namespace /rover1 | --rover /rover1=scenario_a.yaml --rover /rover2=scenario_b.yaml]
+
+Namespaces (issue 10): every node uses relative topic names, so ``--namespace /rover1`` moves
+the whole rover -- nodes, topics, start barrier and its clock (/rover1/clock; use_sim_time
+follows it through ``-r /clock:=clock``). ``--rover NS=SCENARIO`` (repeatable) runs several
+rovers at once on one domain, each a run of its own (monitor, recorder, summary, JSON), its
+output paths suffixed with the namespace (bags/run.mcap -> bags/run_rover1.mcap); the exit
+code is the largest of theirs.
 
 The launcher adds a monitor node that matches every step's messages by exact stamp into the
 same trajectory rows the headless runner produces, prints progress, and ends the run on
@@ -54,11 +62,13 @@ from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default
 from rover_common import codec
 from rover_common.params import ParamError, defaults_used, load_params_file, resolve
 from rosgraph_msgs.msg import Clock
-from rover_common.ros import (ARRAY_LIMITS, CLOCK_QOS, PARENT_PID_ENV, STEP_QOS, ReadyAnnouncer,
-                              all_matched, make_executor)
+from rover_common.ros import (ARRAY_LIMITS, CLOCK_REMAP_ARGS, CLOCK_SUB_QOS, CLOCK_TOPIC,
+                              PARENT_PID_ENV, STEP_SUB_QOS, ReadyAnnouncer, all_matched,
+                              make_executor, normalize_namespace, resolve_topic)
 from rover_common.scenario import ScenarioError
 from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
 
+# Topic-table names (the default namespace '/'); a namespaced rover uses resolve_topic(ns, ...).
 SIM_TOPICS = ('/clock', '/rover/ground_truth', '/rover/ground_truth_twist', '/rover/odometry')
 
 NODE_MODULES = {
@@ -150,28 +160,34 @@ class MonitorNode(Node):
         self._next_progress = 0.0
         self.quiet = quiet
         self.wall0 = time.monotonic()
-        self.counts: dict[str, int] = {t: 0 for t, _ in MONITOR_TOPICS.values()}
+        # the names this rover's topics have in its namespace (relative names, resolved)
+        self.names = {t: resolve_topic(self.get_namespace(), t[1:])
+                      for t, _ in MONITOR_TOPICS.values()}
+        self.counts: dict[str, int] = {self.names[t]: 0 for t, _ in MONITOR_TOPICS.values()}
         self.last_progress = time.monotonic()  # wall time of the last completed step
         self.clock_ns: int | None = None
         self.early: dict[int, set[str]] = {}
         for key, (topic, typ) in MONITOR_TOPICS.items():
-            self.create_subscription(typ, topic, self._make_cb(key, topic), STEP_QOS, raw=True)
-        self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS, raw=True)
+            self.create_subscription(typ, topic[1:], self._make_cb(key, topic), STEP_SUB_QOS,
+                                     raw=True)
+        self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS, raw=True)
         self.ready = ReadyAnnouncer(self, self.get_name(), lambda: all_matched(self.subscriptions))
 
     def missing_topics(self) -> list[str]:
         """Topics the next step still waits for."""
         group = self.pending.get(self.next_ns, {})
-        return [topic for key, (topic, _) in MONITOR_TOPICS.items() if key not in group]
+        return [self.names[topic] for key, (topic, _) in MONITOR_TOPICS.items()
+                if key not in group]
 
     def _make_cb(self, key: str, topic: str) -> Any:
         # Serialized subscriptions: the stamp is read straight from the CDR header (little-endian
         # CDR: 4-byte encapsulation, int32 sec, uint32 nanosec) and messages are only deserialised
         # when a step is complete -- this keeps the monitor cheap next to the graph.
         limit = ARRAY_LIMITS[topic][1] if topic in ARRAY_LIMITS else None
+        name = self.names[topic]
 
         def cb(data: bytes) -> None:
-            self.counts[topic] += 1
+            self.counts[name] += 1
             if len(data) < 12 or data[1] != 1:
                 return
             sec, nsec = _STAMP.unpack_from(data, 4)
@@ -302,6 +318,7 @@ class LaunchConfig:
     executor: str = 'events'
     foxglove_port: int | None = None  # live view (rover_bringup.live_view); 0 = any free port
     stall_timeout_s: float = STALL_TIMEOUT_S
+    namespace: str = '/'  # the rover's ROS namespace: every node, topic and its clock move
 
 
 # Node parameters outside the ParamSpecs (declared by the node itself, not in params.yaml):
@@ -366,6 +383,7 @@ class GraphRun:
 
     def __init__(self, cfg: LaunchConfig) -> None:
         self.cfg = cfg
+        self.namespace = normalize_namespace(cfg.namespace)  # ValueError: not a namespace
         unknown = set(cfg.overrides) - set(NODE_SPECS)
         if unknown:
             raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
@@ -404,7 +422,21 @@ class GraphRun:
     def start(self) -> None:
         # rclpy's signal handlers off: SIGINT/SIGTERM only set a flag (see launch()); a
         # KeyboardInterrupt raised inside a native executor callback would not unwind cleanly.
-        rclpy.init(context=self.context, args=['--ros-args', '--params-file', str(self.cfg.params)],
+        # named by pid: a SIGKILLed launcher's can be found (bench/faults.py)
+        self.tmpdir = tempfile.mkdtemp(prefix=f'rover_launch_{os.getpid()}_')
+        self.stats_file = os.path.join(self.tmpdir, 'simulator_stats.json')
+        self.overrides['simulator']['stats_file'] = self.stats_file
+        # A namespace moves every node of this context (`-r __ns:=NS`), and the use_sim_time
+        # clock follows the rover's own clock topic (`-r /clock:=clock` -> NS/clock). The
+        # params file's node sections ('simulator:') match only '/simulator', so a
+        # namespaced copy ('/rover1/simulator:') is written.
+        self.ros_args: list[str] = []
+        self.params_file = str(self.cfg.params)
+        if self.namespace != '/':
+            self.ros_args = ['-r', f'__ns:={self.namespace}', *CLOCK_REMAP_ARGS]
+            self.params_file = self.namespaced_params_file('graph')
+        rclpy.init(context=self.context,
+                   args=['--ros-args', '--params-file', self.params_file, *self.ros_args],
                    signal_handler_options=SignalHandlerOptions.NO)
         g = self.values['potential_guidance']
         from rover_guidance.settings import apply_scenario as g_apply
@@ -417,7 +449,8 @@ class GraphRun:
         self.nodes.append(self.monitor)
         if self.cfg.record:
             from rover_bringup.recording import start_recorder
-            self.recorder = start_recorder(context=self.context, path=self.cfg.record)
+            self.recorder = start_recorder(context=self.context, path=self.cfg.record,
+                                           namespace=self.namespace)
             self.recorder.add_run_context(
                 params_yaml=Path(self.cfg.params).read_text(),
                 scenario_yaml=Path(self.cfg.scenario).read_text() if self.cfg.scenario else '',
@@ -428,10 +461,6 @@ class GraphRun:
             # Own thread and SingleThreadedExecutor: the recorder's callbacks take the message
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
-        # named by pid: a SIGKILLed launcher's can be found (bench/faults.py)
-        self.tmpdir = tempfile.mkdtemp(prefix=f'rover_launch_{os.getpid()}_')
-        self.stats_file = os.path.join(self.tmpdir, 'simulator_stats.json')
-        self.overrides['simulator']['stats_file'] = self.stats_file
         if self.cfg.processes == 'one':
             for name, module in NODE_MODULES.items():
                 mod = __import__(module, fromlist=['main'])
@@ -445,11 +474,7 @@ class GraphRun:
                 self.nodes.append(node)
         else:
             for name, module in NODE_MODULES.items():
-                cmd = [sys.executable, '-m', module, '--ros-args', '--params-file', str(self.cfg.params)]
-                for k, v in self.overrides[name].items():
-                    # node-qualified: a bare `-p k:=v` is a /** wildcard and would lose to the
-                    # node's own section of the params file
-                    cmd += ['-p', f'{name}:{k}:={_format_ros_value(v)}']
+                cmd = self.child_command(module, name, self.overrides[name])
                 env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # die with the launcher
                 self.children.append(subprocess.Popen(cmd, env=env, start_new_session=True))
                 self.child_names.append(name)
@@ -460,6 +485,36 @@ class GraphRun:
             __import__('rclpy.executors', fromlist=['SingleThreadedExecutor']).SingleThreadedExecutor(context=self.context)
         for n in self.nodes:
             self.executor.add_node(n)
+
+    def namespaced_params_file(self, tag: str,
+                               extra: Mapping[str, Mapping[str, Any]] | None = None) -> str:
+        """The params file with its node sections qualified by the namespace ('simulator:' ->
+        '/rover1/simulator:'; '/**' kept), ``extra`` values merged into their node's section."""
+        data = yaml.safe_load(Path(self.cfg.params).read_text()) or {}
+        out: dict[str, Any] = {}
+        for key, section in data.items():
+            out[key if str(key).startswith('/') else f'{self.namespace}/{key}'] = section
+        for node, values in (extra or {}).items():
+            section = out.setdefault(f'{self.namespace}/{node}', {})
+            params = section.setdefault('ros__parameters', {})
+            params.update({k: list(v) if isinstance(v, tuple) else v for k, v in values.items()})
+        assert self.tmpdir is not None
+        path = os.path.join(self.tmpdir, f'params_{tag}.yaml')
+        Path(path).write_text(yaml.safe_dump(out, sort_keys=False))
+        return path
+
+    def child_command(self, module: str, name: str, values: Mapping[str, Any]) -> list[str]:
+        """The command line of the child process running node ``name`` with ``values``."""
+        cmd = [sys.executable, '-m', module, '--ros-args']
+        if self.namespace == '/':
+            cmd += ['--params-file', str(self.cfg.params)]
+            for k, v in values.items():
+                # node-qualified: a bare `-p k:=v` is a /** wildcard and would lose to the
+                # node's own section of the params file
+                cmd += ['-p', f'{name}:{k}:={_format_ros_value(v)}']
+        else:  # `-p node:k:=v` matches only '/node': the values go into the namespaced file
+            cmd += ['--params-file', self.namespaced_params_file(name, {name: values})]
+        return cmd + self.ros_args
 
     def _count_publications(self, node: Node) -> None:
         """In one process, count what every graph publisher really publishes, per topic."""
@@ -635,6 +690,7 @@ class GraphRun:
                       mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall_s,
                       sensor=sensor, final_landmarks=self._final_landmarks())
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
+                      'namespace': self.namespace,
                       'end_reason': self.monitor.done_reason, 'end_kind': self.end_kind,
                       'exit_code': EXIT_CODES.get(self.end_kind or '', 1),
                       'failure': self.failure, 'stop_s': self.stop_s,
@@ -657,11 +713,11 @@ class GraphRun:
                 # many processes: a topic was published at least as often as any of our two
                 # independent subscribers saw it; the simulator's topics once per step
                 rec = self.recorder.counts()
-                from rover_bringup.recording import GRAPH_TOPICS
                 published = {t: max(rec.get(t, 0), self.monitor.counts.get(t, 0))
-                             for t in GRAPH_TOPICS}
+                             for t in self.recorder.topics}
                 if self.published_steps is not None:
                     for t in SIM_TOPICS:
+                        t = resolve_topic(self.namespace, t[1:])
                         published[t] = max(published[t], self.published_steps)
             s['recording'] = self.recorder.report(self.published_steps, published)
             s['recording']['published_counted'] = bool(self.published_counts)
@@ -718,6 +774,66 @@ def launch(cfg: LaunchConfig) -> tuple[dict[str, Any], list[dict[str, float]]]:
     return run.summary(wall), run.monitor.rows
 
 
+def launch_rovers(cfgs: Sequence[LaunchConfig]) -> list[tuple[dict[str, Any], list[dict[str, float]]]]:
+    """Several rovers at once on one domain, one namespace each, in this process: each is a
+    GraphRun of its own (context, monitor, recorder, summary), spun in its own thread.
+    SIGINT/SIGTERM end every run. Returns (summary, rows) per rover, in ``cfgs`` order."""
+    import threading
+    spaces = [normalize_namespace(c.namespace) for c in cfgs]
+    if len(set(spaces)) != len(spaces):
+        raise RunError(f'two rovers in one namespace: {spaces} (give each its own)')
+    runs = [GraphRun(c) for c in cfgs]
+    wall0 = time.monotonic()
+    old = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+
+    def on_signal(signum: int, _frame: Any) -> None:
+        for run in runs:
+            run.stop_signal.append(signum)
+
+    for sig in old:
+        signal.signal(sig, on_signal)
+    walls: dict[int, float] = {}
+    try:
+        for run in runs:
+            run.start()
+
+        def spin(i: int, run: GraphRun) -> None:
+            run.spin()
+            walls[i] = time.monotonic() - wall0
+        threads = [threading.Thread(target=spin, args=(i, r), name=f'rover{i}', daemon=True)
+                   for i, r in enumerate(runs)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            while t.is_alive():  # join in slices: the main thread keeps handling signals
+                t.join(timeout=0.2)
+    finally:
+        for run in runs:
+            run.stop()
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+    wall = time.monotonic() - wall0
+    return [(run.summary(walls.get(i, wall)), run.monitor.rows) for i, run in enumerate(runs)]
+
+
+def per_rover_path(path: str | None, namespace: str) -> str | None:
+    """'bags/run.mcap' -> 'bags/run_rover1.mcap', 'bags/run' -> 'bags/run_rover1' (a bag
+    directory), 'out.json' -> 'out_rover1.json' for the rover in '/rover1'."""
+    if not path:
+        return path
+    tag = normalize_namespace(namespace).strip('/').replace('/', '_') or 'root'
+    p = Path(path)
+    return str(p.with_name(f'{p.stem}_{tag}{p.suffix}')) if p.suffix else f'{path}_{tag}'
+
+
+def parse_rover(text: str) -> tuple[str, str]:
+    """'/rover1=scenario.yaml' -> ('/rover1', 'scenario.yaml')."""
+    ns, sep, scenario = text.partition('=')
+    if not sep or not ns.strip() or not scenario.strip():
+        raise RunError(f'--rover wants NAMESPACE=SCENARIO, got {text!r}')
+    return normalize_namespace(ns), scenario.strip()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog='launch_graph', description=__doc__.split('\n\n')[0])
     ap.add_argument('--params', default=str(default_config_path('params.yaml')))
@@ -734,6 +850,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--stall-timeout', type=float, default=STALL_TIMEOUT_S,
                     help='wall time a step may take before the run ends as stalled [s] '
                          '(default %(default)s)')
+    ap.add_argument('--namespace', default='/', metavar='NS',
+                    help="the rover's ROS namespace (default '/'): nodes, topics and its clock "
+                         "move to NS (e.g. /rover1/slam/pose, /rover1/clock)")
+    ap.add_argument('--rover', action='append', default=[], metavar='NS=SCENARIO',
+                    help='run one rover per --rover at once on this domain, in namespace NS on '
+                         'SCENARIO; --record/--json/--trajectory get a _NS suffix per rover')
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
@@ -748,11 +870,37 @@ def main(argv: Sequence[str] | None = None) -> int:
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
                            wall_timeout_s=args.wall_timeout, quiet=args.quiet,
                            executor=args.executor, stall_timeout_s=args.stall_timeout,
-                           foxglove_port=args.foxglove)
-        summary, rows = launch(cfg)
+                           foxglove_port=args.foxglove,
+                           namespace=normalize_namespace(args.namespace))
+        if not args.rover:
+            summary, rows = launch(cfg)
+            return _report(summary, rows, args.json, args.trajectory)
+        if args.namespace != '/':
+            raise RunError('give --namespace or --rover NS=SCENARIO, not both')
+        import dataclasses
+        cfgs = []
+        for i, text in enumerate(args.rover):
+            ns, scenario = parse_rover(text)
+            cfgs.append(dataclasses.replace(
+                cfg, namespace=ns, scenario=scenario, record=per_rover_path(args.record, ns),
+                foxglove_port=args.foxglove if i == 0 else None))  # one bridge sees all rovers
+        results = launch_rovers(cfgs)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'launch_graph: error: {exc}', file=sys.stderr)
         return 2
+    codes = []
+    for c, (summary, rows) in zip(cfgs, results):
+        print(f'== rover {c.namespace} ({c.scenario})')
+        codes.append(_report(summary, rows, per_rover_path(args.json, c.namespace),
+                             per_rover_path(args.trajectory, c.namespace)))
+    code = max(codes)  # 0 only when every rover reached its goal
+    print(f'exit code {code} (the largest of the rovers\' {codes})')
+    return code
+
+
+def _report(summary: dict[str, Any], rows: list[dict[str, float]], json_path: str | None,
+            trajectory_path: str | None) -> int:
+    """Print one rover's summary, write its JSON/CSV; its exit code."""
     print(format_summary(summary))
     print(f"  ended by: {summary['graph']['end_reason']}")
     if 'recording' in summary:
@@ -767,13 +915,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not rec.get('published_counted'):
             print('    (many processes: published = the most any subscriber saw; simulator topics '
                   'once per step)')
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(summary, indent=2) + '\n')
-        print(f'summary written to {args.json}')
-    if args.trajectory:
-        write_trajectory(args.trajectory, rows)
-        print(f'trajectory written to {args.trajectory}')
+    if json_path:
+        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
+        Path(json_path).write_text(json.dumps(summary, indent=2) + '\n')
+        print(f'summary written to {json_path}')
+    if trajectory_path:
+        write_trajectory(trajectory_path, rows)
+        print(f'trajectory written to {trajectory_path}')
     code = int(summary['graph']['exit_code'])
     print(f"  exit code {code} ({summary['graph']['end_kind']})")
     return code

@@ -32,7 +32,7 @@ def marker_values(run: Any) -> dict[str, Any]:
     values[SLAM_PREFIX + 'scenario_file'] = scenario
     values['scenario_file'] = scenario
     values['goal_tolerance_m'] = float(run.values['potential_guidance']['goal_tolerance_m'])
-    values['ground_truth_topic'] = '/rover/ground_truth'
+    values['ground_truth_topic'] = 'rover/ground_truth'  # relative: the rover's namespace
     return resolve(SPECS, values)
 
 
@@ -50,11 +50,7 @@ class LiveView:
                 Parameter(k, value=v) for k, v in values.items()])
             run.nodes.append(self.markers_node)
         else:
-            from rover_bringup.launcher import _format_ros_value
-            cmd = [sys.executable, '-m', 'rover_bringup.markers_node', '--ros-args',
-                   '--params-file', str(run.cfg.params)]
-            for k, v in values.items():
-                cmd += ['-p', f'rover_markers:{k}:={_format_ros_value(v)}']
+            cmd = run.child_command('rover_bringup.markers_node', 'rover_markers', values)
             from rover_common.ros import PARENT_PID_ENV
             env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # dies with the launcher
             self.markers_child = subprocess.Popen(cmd, env=env, start_new_session=True)

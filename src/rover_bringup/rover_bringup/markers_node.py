@@ -11,6 +11,8 @@ Subscribes  /rover/odometry            geometry_msgs/TwistStamped   \\ the SLAM 
 Publishes   /viz/map /viz/landmarks /viz/hazards /viz/path  visualization_msgs/MarkerArray
             (see :mod:`rover_bringup.markers`), reliable + transient-local (late joiners such
             as a recorder or a Foxglove client get the last scenes).
+Names are relative (shown in the default namespace); every subscription is reliable and
+volatile (rover_common.ros.STEP_SUB_QOS), so any reliable publisher is accepted.
 
 Landmark covariances: /slam/landmarks carries positions only, so this node runs its own copy
 of the EKF-SLAM core (:mod:`rover_slam.stepper`, the same code and the ``slam.*`` parameters
@@ -31,7 +33,7 @@ from visualization_msgs.msg import Marker as MarkerMsg, MarkerArray
 from rover_bringup.markers import SCENES, VIZ_TOPICS, Marker, MarkerConfig, MarkerScene  # noqa: F401
 from rover_common import codec
 from rover_common.params import ParamSpec, resolve
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values, header_ns,
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_SUB_QOS, BadMessage, RoverNode, finite_values, header_ns,
                               planar_pose, run_node)
 from rover_common.scenario import load_scenario
 from rover_common.sync import ExactTimeSynchronizer
@@ -48,7 +50,7 @@ MARKER_SPECS = (
     ParamSpec(name='scenario_file', default='', description='scenario YAML: obstacles, rough regions, start, goal'),
     ParamSpec(name='ground_truth_topic', default='',
               description="ground-truth pose topic to draw ('' = none, e.g. on a robot)"),
-    ParamSpec(name='hazards_topic', default='/guidance/hazards',
+    ParamSpec(name='hazards_topic', default='guidance/hazards',
               description='PoseArray of mapped hazards; replaces the detection onsets when published'),
     ParamSpec(name='slam_check_tolerance_m', default=1e-9,
               description='max |own EKF copy - /slam/pose| for drawing ellipses [m]'),
@@ -106,21 +108,23 @@ class MarkersNode(RoverNode):
         truth_topic = self.values['ground_truth_topic']
         keys = ('odometry', 'detections', 'pose', 'landmarks', 'rough') + (('truth',) if truth_topic else ())
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(keys, queue_size=200)
-        self.pubs = {scene: self.create_publisher(MarkerArray, f'/viz/{scene}', VIZ_QOS) for scene in SCENES}
+        self.pubs = {scene: self.create_publisher(MarkerArray, f'viz/{scene}', VIZ_QOS) for scene in SCENES}
         self.published = 0
         self.slam_disagrees = 0
-        subs = [('odometry', TwistStamped, '/rover/odometry', self.on_odometry),
-                ('detections', PoseArray, '/rover/landmark_detections', self.on_detections),
-                ('pose', PoseWithCovarianceStamped, '/slam/pose', self.on_pose),
-                ('landmarks', PoseArray, '/slam/landmarks', self.on_landmarks),
-                ('rough', Vector3Stamped, '/observer/rough_terrain', self.on_rough)]
+        subs = [('odometry', TwistStamped, 'rover/odometry', self.on_odometry),
+                ('detections', PoseArray, 'rover/landmark_detections', self.on_detections),
+                ('pose', PoseWithCovarianceStamped, 'slam/pose', self.on_pose),
+                ('landmarks', PoseArray, 'slam/landmarks', self.on_landmarks),
+                ('rough', Vector3Stamped, 'observer/rough_terrain', self.on_rough)]
         if truth_topic:
             subs.append(('truth', PoseStamped, truth_topic, self.on_truth))
         for _key, typ, topic, cb in subs:
-            self.create_subscription(typ, topic, self.guarded(topic, cb), STEP_QOS)
+            label = topic if topic.startswith('/') else '/' + topic  # as ARRAY_LIMITS' keys
+            self.create_subscription(typ, topic, self.guarded(label, cb), STEP_SUB_QOS)
         if self.values['hazards_topic']:
             self.create_subscription(PoseArray, self.values['hazards_topic'],
-                                     self.guarded(self.values['hazards_topic'], self.on_hazards), VIZ_QOS)
+                                     self.guarded(self.values['hazards_topic'], self.on_hazards),
+                                     STEP_SUB_QOS)
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:

@@ -1,4 +1,9 @@
-"""The launcher's recorder: every topic of the rover graph into one rosbag2-compatible MCAP."""
+"""The launcher's recorder: every topic of the rover graph into one rosbag2-compatible MCAP.
+
+GRAPH_TOPICS are the topic-table names, i.e. the nodes' relative names resolved in the
+default namespace '/'. A rover launched in a namespace (``--namespace /rover1``) is recorded
+under its fully qualified names (``/rover1/slam/pose``...): :func:`namespaced`.
+"""
 from __future__ import annotations
 
 from pathlib import Path
@@ -24,14 +29,23 @@ GRAPH_TOPICS = {
 }
 
 
+def namespaced(topics: dict[str, str], namespace: str = '/') -> dict[str, str]:
+    """Topic-table names (default namespace) -> the names the rover uses in ``namespace``."""
+    from rover_common.ros import resolve_topic
+    return {resolve_topic(namespace, t.lstrip('/')): typ for t, typ in topics.items()}
+
+
 class GraphRecorder:
     """Wraps the bag layer's Recorder for the launcher (node spun by the launcher's executor)."""
 
-    def __init__(self, *, context: Context, path: str) -> None:
+    def __init__(self, *, context: Context, path: str, namespace: str = '/') -> None:
         self.path = str(path)
+        self.namespace = namespace
+        self.topics = namespaced(GRAPH_TOPICS, namespace)
         Path(self.path).parent.mkdir(parents=True, exist_ok=True)
         from rover_bringup.markers import VIZ_TOPICS  # the marker scenes go into the bag too
-        self.recorder = Recorder.create(self.path, {**GRAPH_TOPICS, **VIZ_TOPICS}, context=context,
+        wanted = {**self.topics, **namespaced(VIZ_TOPICS, namespace)}
+        self.recorder = Recorder.create(self.path, wanted, context=context,
                                         options=RecorderOptions(qos_depth=1000, wait_for_publishers=True,
                                                                 discovery_period_s=0.05,
                                                                 writer=WriterOptions(overwrite=True)))
@@ -60,7 +74,7 @@ class GraphRecorder:
         expected once per simulated step (``published_steps``), marked ``published_inferred``.
         """
         counts = self.counts()
-        per_topic: dict[str, dict[str, Any]] = {t: {'recorded': counts.get(t, 0)} for t in GRAPH_TOPICS}
+        per_topic: dict[str, dict[str, Any]] = {t: {'recorded': counts.get(t, 0)} for t in self.topics}
         for t in per_topic:
             if published is not None and t in published:
                 per_topic[t]['published'] = published[t]
@@ -72,5 +86,5 @@ class GraphRecorder:
                 'lost': sum(max(0, v['published'] - v['recorded']) for v in known) if known else None}
 
 
-def start_recorder(*, context: Context, path: str) -> GraphRecorder:
-    return GraphRecorder(context=context, path=path)
+def start_recorder(*, context: Context, path: str, namespace: str = '/') -> GraphRecorder:
+    return GraphRecorder(context=context, path=path, namespace=namespace)

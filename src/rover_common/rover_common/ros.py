@@ -28,20 +28,46 @@ from std_msgs.msg import String
 from rover_common.codec import quaternion_to_yaw, stamp_to_ns
 from rover_common.params import ParamError, ParamSpec, resolve
 
-# Every per-step topic: reliable, transient-local so that a subscriber that matches late
-# (multi-process discovery) still receives the step it is waiting for, and keep-last 1000
-# (90 s of simulated steps) so that a reader outside the lockstep chain (monitor, recorder)
-# can fall far behind without losing messages, with bounded memory.
-STEP_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+# QoS (issue 10): what a publisher offers and what a subscription requests differ on purpose.
+#
+# Offered by every per-step publisher: reliable, transient-local, keep-last 1000 (90 s of
+# simulated steps). Transient-local lets a late-joining transient-local reader (a recorder
+# started mid-run, `ros2 bag record` adapting to the offer) get the recent history; a
+# volatile subscriber matches it too (offered durability >= requested).
+STEP_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL,
                       history=HistoryPolicy.KEEP_LAST, depth=1000)
-# /clock offers transient-local too (volatile subscribers still match), so a recorder that
-# matches late gets the ticks it missed.
-CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+STEP_PUB_QOS = STEP_QOS
+# Requested by every subscription: reliable, *volatile*, keep-last 1000 -- it accepts any
+# reliable publisher: `ros2 topic pub` with its defaults (reliable, volatile, depth 10), a
+# robot driver, `ros2 bag play`. The depth lets a reader outside the lockstep chain (monitor,
+# recorder) fall far behind without losing messages. Lockstep determinism does not rely on
+# history: the simulator takes step 0 only after the start barrier (ReadyAnnouncer,
+# StartBarrier), when every input of every node is matched on both sides.
+STEP_SUB_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.VOLATILE,
+                          history=HistoryPolicy.KEEP_LAST, depth=1000)
+# The clock topic: offered as the step topics, requested volatile.
+CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.TRANSIENT_LOCAL,
                        history=HistoryPolicy.KEEP_LAST, depth=1000)
+CLOCK_PUB_QOS = CLOCK_QOS
+CLOCK_SUB_QOS = STEP_SUB_QOS
+
+# Topic names are relative (issue 10): in the default namespace '/' they resolve to the
+# names of the topic table ('rover/odometry' -> '/rover/odometry'); `-r __ns:=/rover1` moves
+# a whole rover ('/rover1/rover/odometry'), `-r rover/odometry:=/wheel/odom` remaps one input.
+# The clock is relative too ('clock' -> '/clock' in '/', '/rover1/clock' in '/rover1'): each
+# lockstep simulator drives its own rover's clock. rclpy's use_sim_time time source listens
+# on the absolute '/clock'; in a namespace add `-r /clock:=clock` (CLOCK_REMAP_ARGS).
+CLOCK_TOPIC = 'clock'
+CLOCK_REMAP_ARGS = ('-r', '/clock:=clock')
 
 # Start barrier (see StartBarrier): every node that must not miss step 0 publishes its
-# name here, latched, once each of its subscriptions is matched to a publisher.
-READY_TOPIC = '/rover/ready'
+# name here, latched, once each of its subscriptions is matched to a publisher. Relative:
+# each namespace (rover) has its own barrier. This internal topic alone keeps
+# transient-local on both sides (an announcement must reach a simulator that starts later).
+READY_TOPIC = 'rover/ready'
 READY_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL,
                        history=HistoryPolicy.KEEP_LAST, depth=1)
@@ -49,6 +75,7 @@ READY_SUB_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
                            durability=DurabilityPolicy.TRANSIENT_LOCAL,
                            history=HistoryPolicy.KEEP_LAST, depth=100)
 # Array inputs longer than a node parameter are dropped (ours): topic -> (parameter, default).
+# Keys are the guarded() labels: the default-namespace names of the topic table.
 ARRAY_LIMITS: dict[str, tuple[str, int]] = {
     '/rover/landmark_detections': ('max_detections_per_scan', 64),
     '/slam/landmarks': ('max_map_landmarks', 1000),
@@ -106,9 +133,38 @@ def stamp_of(msg: Any) -> int | None:
     return None if stamp is None else stamp_to_ns(stamp.sec, stamp.nanosec)
 
 
+def _is_ready_topic(resolved: str) -> bool:
+    return resolved == '/' + READY_TOPIC or resolved.endswith('/' + READY_TOPIC)
+
+
+def resolve_topic(namespace: str, name: str) -> str:
+    """Fully qualified name of a relative topic ``name`` in ``namespace`` (no remapping):
+    ('/', 'slam/pose') -> '/slam/pose', ('/rover1', 'slam/pose') -> '/rover1/slam/pose';
+    an absolute ``name`` is returned as it is."""
+    if name.startswith('/'):
+        return name
+    ns = normalize_namespace(namespace)
+    return ('' if ns == '/' else ns) + '/' + name
+
+
+def normalize_namespace(namespace: str | None) -> str:
+    """'' / None / '/' -> '/'; 'rover1' or '/rover1/' -> '/rover1'. Raises ValueError when
+    it is not a valid ROS namespace (alphanumerics and '_' in '/'-separated tokens, a token
+    not starting with a digit)."""
+    text = (namespace or '').strip()
+    tokens = [t for t in text.strip('/').split('/') if t] if text.strip('/') else []
+    for t in tokens:
+        if not (t.replace('_', 'a').isalnum() and t.isascii()) or t[0].isdigit():
+            raise ValueError(f'namespace {namespace!r} is not a valid ROS namespace '
+                             f'(token {t!r})')
+    if text.strip('/') and '//' in text.strip('/'):
+        raise ValueError(f'namespace {namespace!r} has an empty token')
+    return '/' + '/'.join(tokens)
+
+
 def all_matched(subscriptions: Iterable[Any]) -> bool:
     """True when every subscription has at least one matched publisher."""
-    subs = [s for s in subscriptions if s.topic_name != READY_TOPIC]
+    subs = [s for s in subscriptions if not _is_ready_topic(s.topic_name)]
     return bool(subs) and all(s.get_publisher_count() > 0 for s in subs)
 
 
@@ -117,7 +173,7 @@ def writers_matched(node: Node) -> bool:
     of on its topic (the writer side of the match, which volatile delivery needs)."""
     for pub in node.publishers:
         topic = pub.topic_name
-        if topic in (READY_TOPIC, '/rosout', '/parameter_events'):
+        if _is_ready_topic(topic) or topic in ('/rosout', '/parameter_events'):
             continue
         if pub.get_subscription_count() < node.count_subscribers(topic):
             return False
@@ -216,7 +272,7 @@ class RoverNode(Node):
         self.clock_ns: int | None = None
         self._array_limits: dict[str, tuple[str, int]] = {}
         if self.STAMP_HORIZON:
-            self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS)
+            self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS)
         if self.ANNOUNCE_READY:
             self.ready = ReadyAnnouncer(self, name, lambda: self.running
                                         and all_matched(self.subscriptions)

@@ -24,7 +24,7 @@ from rclpy.clock import Clock as RosClock, ClockType
 from geometry_msgs.msg import AccelStamped, PoseStamped, PoseWithCovarianceStamped, TwistStamped, WrenchStamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values,
                               header_ns, planar_pose, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_control.settings import CONTROLLER_SPECS, build_controller
@@ -40,13 +40,13 @@ class ControllerNode(RoverNode):
         super().__init__('di_controller', **kwargs)
         self.controller = build_controller(self.values)
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(TOPICS)
-        self.pub = self.create_publisher(WrenchStamped, '/control/thrust', STEP_QOS)
+        self.pub = self.create_publisher(WrenchStamped, 'control/thrust', STEP_QOS)
         for topic, typ, cb in (('/slam/pose', PoseWithCovarianceStamped, self.on_pose),
                                ('/guidance/setpoint', PoseStamped, self.on_setpoint),
                                ('/guidance/velocity', TwistStamped, self.on_velocity),
                                ('/observer/disturbance', AccelStamped, self.on_disturbance),
                                ('/rover/odometry', TwistStamped, self.on_odometry)):
-            self.create_subscription(typ, topic, self.guarded(topic, cb), STEP_QOS)
+            self.create_subscription(typ, topic[1:], self.guarded(topic, cb), STEP_SUB_QOS)
         self.declare_parameter('watchdog_periods', 0)
         self.last_fresh: float | None = None  # wall time of the last complete input set
         self.last_command_ns: int | None = None

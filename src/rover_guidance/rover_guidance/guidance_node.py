@@ -17,7 +17,7 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped, Vector3Stamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values,
                               header_ns, planar_pose, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario, build_guidance
@@ -33,13 +33,13 @@ class GuidanceNode(RoverNode):
         super().__init__('potential_guidance', **kwargs)
         self.guidance = build_guidance(apply_scenario(self.values))
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(TOPICS)
-        self.pub_sp = self.create_publisher(PoseStamped, '/guidance/setpoint', STEP_QOS)
-        self.pub_v = self.create_publisher(TwistStamped, '/guidance/velocity', STEP_QOS)
+        self.pub_sp = self.create_publisher(PoseStamped, 'guidance/setpoint', STEP_QOS)
+        self.pub_v = self.create_publisher(TwistStamped, 'guidance/velocity', STEP_QOS)
         for topic, typ, cb in (('/slam/pose', PoseWithCovarianceStamped, self.on_pose),
                                ('/slam/landmarks', PoseArray, self.on_landmarks),
                                ('/observer/disturbance', AccelStamped, self.on_disturbance),
                                ('/observer/rough_terrain', Vector3Stamped, self.on_detection)):
-            self.create_subscription(typ, topic, self.guarded(topic, cb), STEP_QOS)
+            self.create_subscription(typ, topic[1:], self.guarded(topic, cb), STEP_SUB_QOS)
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:

@@ -16,7 +16,7 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped
 
 from rover_common import codec
-from rover_common.ros import BASE_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values, header_ns, run_node
+from rover_common.ros import BASE_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values, header_ns, run_node
 from rover_observer.dac import DetectorConfig
 from rover_observer.settings import OBSERVER_SPECS, build_observer
 from rover_observer.stepper import ObserverOutput, ObserverSequencer, ObserverStepper
@@ -32,12 +32,12 @@ class ObserverNode(RoverNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__('dac_observer', **kwargs)
         self.sequencer = ObserverSequencer(ObserverStepper(build_observer(self.values)))
-        self.pub_z = self.create_publisher(AccelStamped, '/observer/disturbance', STEP_QOS)
-        self.pub_det = self.create_publisher(Vector3Stamped, '/observer/rough_terrain', STEP_QOS)
-        self.create_subscription(TwistStamped, '/rover/odometry',
-                                 self.guarded('/rover/odometry', self.on_odometry), STEP_QOS)
-        self.create_subscription(WrenchStamped, '/control/thrust',
-                                 self.guarded('/control/thrust', self.on_thrust), STEP_QOS)
+        self.pub_z = self.create_publisher(AccelStamped, 'observer/disturbance', STEP_QOS)
+        self.pub_det = self.create_publisher(Vector3Stamped, 'observer/rough_terrain', STEP_QOS)
+        self.create_subscription(TwistStamped, 'rover/odometry',
+                                 self.guarded('/rover/odometry', self.on_odometry), STEP_SUB_QOS)
+        self.create_subscription(WrenchStamped, 'control/thrust',
+                                 self.guarded('/control/thrust', self.on_thrust), STEP_SUB_QOS)
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:

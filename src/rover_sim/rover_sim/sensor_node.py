@@ -13,7 +13,7 @@ from typing import Any, Mapping
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, header_ns,
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, header_ns,
                               planar_pose, run_node)
 from rover_sim.sensor import in_dropout
 from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
@@ -32,9 +32,9 @@ class SensorNode(RoverNode):
         self.dropouts = scenario.landmark_dropouts if scenario is not None else ()
         self.rng = rng_stream(values['seed'], SENSOR_STREAM)
         self.last_ns: int | None = None
-        self.pub = self.create_publisher(PoseArray, '/rover/landmark_detections', STEP_QOS)
-        self.create_subscription(PoseStamped, '/rover/ground_truth',
-                                 self.guarded('/rover/ground_truth', self.on_pose), STEP_QOS)
+        self.pub = self.create_publisher(PoseArray, 'rover/landmark_detections', STEP_QOS)
+        self.create_subscription(PoseStamped, 'rover/ground_truth',
+                                 self.guarded('/rover/ground_truth', self.on_pose), STEP_SUB_QOS)
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:

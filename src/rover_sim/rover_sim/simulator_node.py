@@ -1,6 +1,7 @@
 """Terrain-and-dynamics simulator node: eqs. (1)-(6), (44)-(45) behind ROS topics.
 
-Publishes, for every control step k (stamp t_k = k dT):
+Publishes, for every control step k (stamp t_k = k dT) -- names relative to the node's
+namespace, shown here in the default namespace '/':
   /clock                     rosgraph_msgs/Clock         sim time t_k
   /rover/ground_truth        geometry_msgs/PoseStamped   map        true pose
   /rover/ground_truth_twist  geometry_msgs/TwistStamped  base_link  true (v, omega)
@@ -29,9 +30,9 @@ from rclpy.clock import Clock as RosClock, ClockType
 from rosgraph_msgs.msg import Clock
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, CLOCK_QOS, MAP_FRAME, STEP_QOS, BadMessage, RoverNode,
-                              StartBarrier, finite_values, header_ns, parse_names, run_node,
-                              writers_matched)
+from rover_common.ros import (BASE_FRAME, CLOCK_QOS, CLOCK_TOPIC, MAP_FRAME, STEP_QOS,
+                              STEP_SUB_QOS, BadMessage, RoverNode, StartBarrier, finite_values,
+                              header_ns, parse_names, run_node, writers_matched)
 from rover_sim.dynamics import RoverState, TrackInputs, measure_odometry, thrusts_from_force_moment
 from rover_sim.settings import ODOMETRY_STREAM, SIM_SPECS, SimCore, apply_scenario, build_sim, rng_stream
 
@@ -67,12 +68,12 @@ class SimulatorNode(RoverNode):
         self.finished = False
         self.stats: dict[str, Any] = {'clock_mode': values['clock_mode'], 'steps': 0, 'published_steps': 0, 'late_commands': 0, 'timeouts': 0,
                                       'latencies_s': []}
-        self.pub_clock = self.create_publisher(Clock, '/clock', CLOCK_QOS)
-        self.pub_truth = self.create_publisher(PoseStamped, '/rover/ground_truth', STEP_QOS)
-        self.pub_truth_twist = self.create_publisher(TwistStamped, '/rover/ground_truth_twist', STEP_QOS)
-        self.pub_odom = self.create_publisher(TwistStamped, '/rover/odometry', STEP_QOS)
-        self.create_subscription(WrenchStamped, '/control/thrust',
-                                 self.guarded('/control/thrust', self.on_thrust), STEP_QOS)
+        self.pub_clock = self.create_publisher(Clock, CLOCK_TOPIC, CLOCK_QOS)
+        self.pub_truth = self.create_publisher(PoseStamped, 'rover/ground_truth', STEP_QOS)
+        self.pub_truth_twist = self.create_publisher(TwistStamped, 'rover/ground_truth_twist', STEP_QOS)
+        self.pub_odom = self.create_publisher(TwistStamped, 'rover/odometry', STEP_QOS)
+        self.thrust_sub = self.create_subscription(WrenchStamped, 'control/thrust',
+                                 self.guarded('/control/thrust', self.on_thrust), STEP_SUB_QOS)
         self.declare_parameter('stats_file', '')
         self.declare_parameter('startup_timeout_s', 30.0)
         # Start barrier (ours): step 0 waits until these nodes announce that all their
@@ -162,7 +163,10 @@ class SimulatorNode(RoverNode):
             self.advance(inputs)
 
     def _graph_ready(self) -> bool:
-        return (self.count_publishers('/control/thrust') > 0 and not self.barrier.missing()
+        # volatile inputs (issue 10): the command subscription itself must be matched (the
+        # reader side), every barrier node ready, and each of our publishers matched to every
+        # subscriber the graph knows of (the writer side)
+        return (self.thrust_sub.get_publisher_count() > 0 and not self.barrier.missing()
                 and writers_matched(self))
 
     def _start(self) -> None:
@@ -171,7 +175,7 @@ class SimulatorNode(RoverNode):
         missing = self.barrier.missing()
         self.stats['barrier_wait_s'] = time.monotonic() - self.start_wall
         self.stats['barrier_missing'] = missing
-        if missing or self.count_publishers('/control/thrust') == 0:
+        if missing or self.thrust_sub.get_publisher_count() == 0:
             self.get_logger().warning(
                 f'start barrier incomplete after {self.stats["barrier_wait_s"]:.1f} s '
                 f'(not ready: {", ".join(missing) or "no /control/thrust publisher"}); '
@@ -187,8 +191,8 @@ class SimulatorNode(RoverNode):
             if self._graph_ready() or now - self.start_wall > timeout:
                 self._start()
             return
-        # The command of step 0 may take as long as discovery of a multi-process graph
-        # (transient-local delivers it once matched), so it gets the start-up timeout.
+        # The command of step 0 may take as long as a multi-process graph's first step, so it
+        # gets the start-up timeout.
         limit = self.values['command_timeout_s']
         if self.k == 0:
             limit = max(limit, self.get_parameter('startup_timeout_s').value)

@@ -15,7 +15,7 @@ from typing import Any, Mapping
 from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped, TwistStamped
 
 from rover_common import codec
-from rover_common.ros import BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values, header_ns, run_node
+from rover_common.ros import BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values, header_ns, run_node
 from rover_common.sync import ExactTimeSynchronizer
 from rover_slam.settings import SLAM_SPECS, apply_scenario, build_slam
 from rover_slam.stepper import slam_step
@@ -32,12 +32,12 @@ class SlamNode(RoverNode):
         self.slam = build_slam(apply_scenario(self.values))
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(('odometry', 'detections'))
         self.prev: tuple[int, tuple[float, float]] | None = None
-        self.pub_pose = self.create_publisher(PoseWithCovarianceStamped, '/slam/pose', STEP_QOS)
-        self.pub_map = self.create_publisher(PoseArray, '/slam/landmarks', STEP_QOS)
-        self.create_subscription(TwistStamped, '/rover/odometry',
-                                 self.guarded('/rover/odometry', self.on_odometry), STEP_QOS)
-        self.create_subscription(PoseArray, '/rover/landmark_detections',
-                                 self.guarded('/rover/landmark_detections', self.on_detections), STEP_QOS)
+        self.pub_pose = self.create_publisher(PoseWithCovarianceStamped, 'slam/pose', STEP_QOS)
+        self.pub_map = self.create_publisher(PoseArray, 'slam/landmarks', STEP_QOS)
+        self.create_subscription(TwistStamped, 'rover/odometry',
+                                 self.guarded('/rover/odometry', self.on_odometry), STEP_SUB_QOS)
+        self.create_subscription(PoseArray, 'rover/landmark_detections',
+                                 self.guarded('/rover/landmark_detections', self.on_detections), STEP_SUB_QOS)
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
