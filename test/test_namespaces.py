@@ -79,6 +79,9 @@ def test_namespace_helpers() -> None:
     assert parse_rover('rover2=s.yaml') == ('/rover2', 's.yaml')
     assert per_rover_path('bags/run.mcap', '/rover1') == 'bags/run_rover1.mcap'
     assert per_rover_path('bags/run', '/a/b') == 'bags/run_a_b' and per_rover_path(None, '/x') is None
+    from rover_bringup.figures import bag_namespace
+    assert bag_namespace(['/clock', '/rover/ground_truth', '/slam/pose']) == ''
+    assert bag_namespace(['/r1/clock', '/r1/slam/pose']) == '/r1'
 
 
 def test_nodes_use_relative_names() -> None:
@@ -195,6 +198,10 @@ def test_two_namespaced_rovers_in_one_process(tmp_path: Path) -> None:
     from rover_bringup.bag import open_bag
     topics = {t.name for t in open_bag(str(tmp_path / 'bag_rover2')).info.topics}
     assert '/rover2/slam/pose' in topics and not any(t.startswith('/rover1') for t in topics)
+    from rover_bringup.figures import RunData  # figures read a namespaced bag
+    data = RunData.from_bag(open_bag(str(tmp_path / 'bag_rover2')))
+    assert len(data.series['/slam/pose']) == len(results[1][1])
+    assert list(data.series['/slam/pose']['x']) == [r['x_est_m'] for r in results[1][1]]
 
 
 # -- item 5: the autonomy nodes driven by an external source -----------------------------------

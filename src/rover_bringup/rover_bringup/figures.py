@@ -224,6 +224,19 @@ def _series(rows: list[tuple[float, ...]], names: Sequence[str]) -> Series:
     return Series(arr[:, 0], {n: arr[:, i + 1] for i, n in enumerate(names)})
 
 
+def bag_namespace(topics: Any) -> str:
+    """'' for a bag of the default namespace, '/rover1' when its rover topics are all
+    under /rover1 (where its /rover/ground_truth or /slam/pose is)."""
+    names = list(topics)
+    if any(n in ('/rover/ground_truth', '/slam/pose') for n in names):
+        return ''
+    for n in names:
+        for suffix in ('/rover/ground_truth', '/slam/pose'):
+            if n.endswith(suffix) and len(n) > len(suffix):
+                return n[:-len(suffix)]
+    return ''
+
+
 @dataclass
 class RunData:
     """The recorded series the figures need (stamps = sim time of the header, s)."""
@@ -238,7 +251,10 @@ class RunData:
     @classmethod
     def from_bag(cls, reader: BagReader) -> RunData:
         info = reader.info
-        present = {t.name: t for t in info.topics}
+        # a rover recorded in a namespace (launcher --namespace/--rover): its topics are
+        # /NS/slam/pose..., read here under their default-namespace names
+        prefix = bag_namespace(t.name for t in info.topics)
+        present = {t.name[len(prefix):]: t for t in info.topics if t.name.startswith(prefix + '/')}
         wanted = []
         for topic, typ in TOPIC_TYPES.items():
             summary = present.get(topic)
@@ -250,27 +266,28 @@ class RunData:
             wanted.append(topic)
         rows: dict[str, list[tuple[float, ...]]] = {t: [] for t in wanted}
         last_landmarks: tuple[float, Any] | None = None
-        for m in reader.messages(wanted):
+        for m in reader.messages([prefix + t for t in wanted]):
             msg = decode(m)
             t = _t(msg)
-            if m.topic == '/rover/ground_truth':
+            topic = m.topic[len(prefix):]
+            if topic == '/rover/ground_truth':
                 p = msg.pose.position
-                rows[m.topic].append((t, p.x, p.y, _yaw(msg.pose.orientation)))
-            elif m.topic in ('/rover/ground_truth_twist', '/rover/odometry'):
-                rows[m.topic].append((t, msg.twist.linear.x, msg.twist.angular.z))
-            elif m.topic == '/slam/pose':
+                rows[topic].append((t, p.x, p.y, _yaw(msg.pose.orientation)))
+            elif topic in ('/rover/ground_truth_twist', '/rover/odometry'):
+                rows[topic].append((t, msg.twist.linear.x, msg.twist.angular.z))
+            elif topic == '/slam/pose':
                 p = msg.pose.pose.position
-                rows[m.topic].append((t, p.x, p.y, _yaw(msg.pose.pose.orientation)))
-            elif m.topic == '/slam/landmarks':
-                rows[m.topic].append((t, float(len(msg.poses))))
+                rows[topic].append((t, p.x, p.y, _yaw(msg.pose.pose.orientation)))
+            elif topic == '/slam/landmarks':
+                rows[topic].append((t, float(len(msg.poses))))
                 if last_landmarks is None or t >= last_landmarks[0]:
                     last_landmarks = (t, [(p.position.x, p.position.y) for p in msg.poses])
-            elif m.topic == '/observer/disturbance':
-                rows[m.topic].append((t, msg.accel.linear.x, msg.accel.angular.z))
-            elif m.topic == '/observer/rough_terrain':
-                rows[m.topic].append((t, msg.vector.x, msg.vector.y, msg.vector.z))
-            elif m.topic == '/control/thrust':
-                rows[m.topic].append((t, msg.wrench.force.x, -msg.wrench.torque.z))
+            elif topic == '/observer/disturbance':
+                rows[topic].append((t, msg.accel.linear.x, msg.accel.angular.z))
+            elif topic == '/observer/rough_terrain':
+                rows[topic].append((t, msg.vector.x, msg.vector.y, msg.vector.z))
+            elif topic == '/control/thrust':
+                rows[topic].append((t, msg.wrench.force.x, -msg.wrench.torque.z))
         names = {
             '/rover/ground_truth': ('x', 'y', 'psi'),
             '/rover/ground_truth_twist': ('v', 'omega'),
