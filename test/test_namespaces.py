@@ -78,7 +78,8 @@ def test_namespace_helpers() -> None:
     assert resolve_topic('/rover1', '/wheel/odom') == '/wheel/odom'
     assert parse_rover('rover2=s.yaml') == ('/rover2', 's.yaml')
     assert per_rover_path('bags/run.mcap', '/rover1') == 'bags/run_rover1.mcap'
-    assert per_rover_path('bags/run', '/a/b') == 'bags/run_a_b' and per_rover_path(None, '/x') is None
+    assert per_rover_path('bags/run', '/a/b') == 'bags/run_a_b'
+    assert per_rover_path(None, '/x') is None
     from rover_bringup.figures import bag_namespace
     assert bag_namespace(['/clock', '/rover/ground_truth', '/slam/pose']) == ''
     assert bag_namespace(['/r1/clock', '/r1/slam/pose']) == '/r1'
@@ -204,6 +205,33 @@ def test_two_namespaced_rovers_in_one_process(tmp_path: Path) -> None:
     assert list(data.series['/slam/pose']['x']) == [r['x_est_m'] for r in results[1][1]]
 
 
+def test_namespaced_rover_many_processes_cli(tmp_path: Path) -> None:
+    """`launcher --namespace /rover3 --processes many`: the children get `-r __ns:=/rover3`,
+    the use_sim_time clock remap and a namespaced params file (with the launcher's values),
+    and the trajectory still equals the headless run's."""
+    import json
+    import subprocess
+    import sys
+    sc = _scenario(tmp_path / 'm.yaml', 'm', 9, 1.3, 2.7)
+    out = tmp_path / 'm.json'
+    traj = tmp_path / 'm.csv'
+    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.launcher', '--quiet',
+                           '--processes', 'many', '--namespace', 'rover3', '--scenario', str(sc),
+                           '--json', str(out), '--trajectory', str(traj), '--wall-timeout', '120'],
+                          capture_output=True, text=True, timeout=180)
+    assert proc.returncode == 1, proc.stderr[-2000:]  # duration reached (short scenario)
+    summary = json.loads(out.read_text())
+    assert summary['graph']['namespace'] == '/rover3'
+    assert all(t.startswith('/rover3/') for t in summary['graph']['topic_counts_seen_by_monitor'])
+    ref = run(resolve_all(PARAMS, sc)).rows
+    import csv
+    with traj.open() as fh:
+        got = list(csv.DictReader(fh))
+    assert len(got) == len(ref) > 20
+    for a, b in zip(got, ref):  # the CSV holds repr() floats: exact
+        assert {k: float(v) for k, v in a.items()} == {k: float(b[k]) for k in a}
+
+
 # -- item 5: the autonomy nodes driven by an external source -----------------------------------
 @pytest.fixture(scope='module')
 def external_world(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[Any, Any]]:
@@ -281,7 +309,8 @@ def test_autonomy_nodes_driven_by_external_source(external_world: tuple[Any, Any
                 assert _spin(ex, lambda: all(n.clock_ns == t_ns for n in nodes[:4]), 10.0)
             odo = measure_odometry(state, sim.odometry_noise, odom_rng)
             om = TwistStamped()
-            om.header.stamp.sec, om.header.stamp.nanosec, om.header.frame_id = sec, nsec, 'base_link'
+            om.header.stamp.sec, om.header.stamp.nanosec = sec, nsec
+            om.header.frame_id = 'base_link'
             om.twist.linear.x, om.twist.angular.z = odo.speed_mps, odo.yaw_rate_radps
             psi = codec.yaw_through_quaternion(state.psi_rad)
             dm = PoseArray()
@@ -303,7 +332,8 @@ def test_autonomy_nodes_driven_by_external_source(external_world: tuple[Any, Any
                 u_c_n=u_c, m_c_nm=m_c, half_gauge_b_m=sim.dynamics.rover.half_gauge_b_m), sim.dt_s)
         assert not any(v for n in nodes[:4] for v in n.dropped.values())
         if with_clock:
-            assert nodes[0].get_clock().now().nanoseconds == codec.step_time_ns(steps - 1, sim.dt_s)
+            last_ns = codec.step_time_ns(steps - 1, sim.dt_s)
+            assert nodes[0].get_clock().now().nanoseconds == last_ns
         assert not math.isnan(u_c)
     finally:
         for n in nodes:

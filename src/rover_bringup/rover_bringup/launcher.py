@@ -774,7 +774,8 @@ def launch(cfg: LaunchConfig) -> tuple[dict[str, Any], list[dict[str, float]]]:
     return run.summary(wall), run.monitor.rows
 
 
-def launch_rovers(cfgs: Sequence[LaunchConfig]) -> list[tuple[dict[str, Any], list[dict[str, float]]]]:
+def launch_rovers(cfgs: Sequence[LaunchConfig]
+                  ) -> list[tuple[dict[str, Any], list[dict[str, float]]]]:
     """Several rovers at once on one domain, one namespace each, in this process: each is a
     GraphRun of its own (context, monitor, recorder, summary), spun in its own thread.
     SIGINT/SIGTERM end every run. Returns (summary, rows) per rover, in ``cfgs`` order."""

@@ -33,8 +33,8 @@ from visualization_msgs.msg import Marker as MarkerMsg, MarkerArray
 from rover_bringup.markers import SCENES, VIZ_TOPICS, Marker, MarkerConfig, MarkerScene  # noqa: F401
 from rover_common import codec
 from rover_common.params import ParamSpec, resolve
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_SUB_QOS, BadMessage, RoverNode, finite_values, header_ns,
-                              planar_pose, run_node)
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_SUB_QOS, BadMessage, RoverNode,
+                              finite_values, header_ns, planar_pose, run_node)
 from rover_common.scenario import load_scenario
 from rover_common.sync import ExactTimeSynchronizer
 from rover_slam.settings import SLAM_SPECS, apply_scenario as slam_apply_scenario, build_slam
@@ -108,7 +108,8 @@ class MarkersNode(RoverNode):
         truth_topic = self.values['ground_truth_topic']
         keys = ('odometry', 'detections', 'pose', 'landmarks', 'rough') + (('truth',) if truth_topic else ())
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(keys, queue_size=200)
-        self.pubs = {scene: self.create_publisher(MarkerArray, f'viz/{scene}', VIZ_QOS) for scene in SCENES}
+        self.pubs = {scene: self.create_publisher(MarkerArray, f'viz/{scene}', VIZ_QOS)
+                     for scene in SCENES}
         self.published = 0
         self.slam_disagrees = 0
         subs = [('odometry', TwistStamped, 'rover/odometry', self.on_odometry),

@@ -74,7 +74,8 @@ class GraphRecorder:
         expected once per simulated step (``published_steps``), marked ``published_inferred``.
         """
         counts = self.counts()
-        per_topic: dict[str, dict[str, Any]] = {t: {'recorded': counts.get(t, 0)} for t in self.topics}
+        per_topic: dict[str, dict[str, Any]] = {t: {'recorded': counts.get(t, 0)}
+                                                for t in self.topics}
         for t in per_topic:
             if published is not None and t in published:
                 per_topic[t]['published'] = published[t]

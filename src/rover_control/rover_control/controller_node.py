@@ -24,7 +24,8 @@ from rclpy.clock import Clock as RosClock, ClockType
 from geometry_msgs.msg import AccelStamped, PoseStamped, PoseWithCovarianceStamped, TwistStamped, WrenchStamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values,
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
+                              finite_values,
                               header_ns, planar_pose, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_control.settings import CONTROLLER_SPECS, build_controller

@@ -17,7 +17,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped, Vector3Stamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values,
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
+                              finite_values,
                               header_ns, planar_pose, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario, build_guidance

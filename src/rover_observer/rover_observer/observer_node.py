@@ -16,7 +16,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped
 
 from rover_common import codec
-from rover_common.ros import BASE_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values, header_ns, run_node
+from rover_common.ros import (BASE_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
+                              finite_values, header_ns, run_node)
 from rover_observer.dac import DetectorConfig
 from rover_observer.settings import OBSERVER_SPECS, build_observer
 from rover_observer.stepper import ObserverOutput, ObserverSequencer, ObserverStepper

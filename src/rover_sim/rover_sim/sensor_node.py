@@ -13,8 +13,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, header_ns,
-                              planar_pose, run_node)
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
+                              header_ns, planar_pose, run_node)
 from rover_sim.sensor import in_dropout
 from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
 

@@ -70,7 +70,8 @@ class SimulatorNode(RoverNode):
                                       'latencies_s': []}
         self.pub_clock = self.create_publisher(Clock, CLOCK_TOPIC, CLOCK_QOS)
         self.pub_truth = self.create_publisher(PoseStamped, 'rover/ground_truth', STEP_QOS)
-        self.pub_truth_twist = self.create_publisher(TwistStamped, 'rover/ground_truth_twist', STEP_QOS)
+        self.pub_truth_twist = self.create_publisher(TwistStamped, 'rover/ground_truth_twist',
+                                                     STEP_QOS)
         self.pub_odom = self.create_publisher(TwistStamped, 'rover/odometry', STEP_QOS)
         self.thrust_sub = self.create_subscription(WrenchStamped, 'control/thrust',
                                  self.guarded('/control/thrust', self.on_thrust), STEP_SUB_QOS)

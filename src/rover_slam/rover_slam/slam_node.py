@@ -15,7 +15,8 @@ from typing import Any, Mapping
 from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped, TwistStamped
 
 from rover_common import codec
-from rover_common.ros import BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode, finite_values, header_ns, run_node
+from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
+                              finite_values, header_ns, run_node)
 from rover_common.sync import ExactTimeSynchronizer
 from rover_slam.settings import SLAM_SPECS, apply_scenario, build_slam
 from rover_slam.stepper import slam_step
@@ -37,7 +38,8 @@ class SlamNode(RoverNode):
         self.create_subscription(TwistStamped, 'rover/odometry',
                                  self.guarded('/rover/odometry', self.on_odometry), STEP_SUB_QOS)
         self.create_subscription(PoseArray, 'rover/landmark_detections',
-                                 self.guarded('/rover/landmark_detections', self.on_detections), STEP_SUB_QOS)
+                                 self.guarded('/rover/landmark_detections', self.on_detections),
+                                 STEP_SUB_QOS)
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
