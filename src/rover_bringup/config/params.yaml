@@ -78,12 +78,19 @@ potential_guidance:
     sigmoid_z_bar: 0.4               # paper Table V
     hazard_initial: [100.0, 100.0]   # paper Table V
     hazard_distance_r_m: 0.3         # ours
-    avoidance_mode: origin_free      # ours (paper = eqs. 32-33 as printed)
+    avoidance_mode: region           # ours (origin_free = ours, one point; paper = eqs. 32-33 as printed)
     circulation_gain: 1.0            # ours
+    circulation: goal_directed       # ours (fixed = side chosen at the onset)
     default_side: 1                  # ours
     lookahead_norm: euclidean        # ours (per_axis = printed)
-    goal_tolerance_m: 0.3            # ours
+    goal_tolerance_m: 0.3            # ours: success radius (truth)
+    goal_stop_radius_m: 0.15         # ours: hold when the estimate is this close (0.3 = earlier)
+    goal_hazard_clearance_m: 0.6     # ours (0 = off)
+    approach_speed_floor_mps: 0.03   # ours (0 = eqs. 27-28 as printed)
     hazard_merge_radius_m: 0.8       # ours
+    hazard_point_spacing_m: 0.05     # ours
+    hazard_inflation_m: 0.0          # ours
+    hazard_max_points: 2000          # ours
     max_speed_mps: 0.0               # ours (0 = no cap)
     reverse_while_detected: true     # ours
 

@@ -15,6 +15,28 @@ Two forms of the moving repulsive potential after detection, chosen by ``Avoidan
   the episode ends (a remembered rough spot). A circulation term (ours) rotates part of the
   repulsive gradient by 90 degrees, toward the side away from the goal line, so that a
   hazard straight ahead of the goal does not create a stall (local minimum).
+* ``REGION`` (ours, default) -- hazards are regions, not points. While the detection holds,
+  the origin-free centre of eqs. (32)-(33), ``P_k = X_k + (R / f_k) u_psi_k``, is remembered at
+  every step (thinned to ``hazard_point_spacing_m``), each with its own ``f_k`` of eq. (34).
+  A region is the union of discs of radius ``hazard_inflation_m`` around its points; its
+  potential is eq. (35) measured from the region, i.e. from the nearest point:
+  ``U_H = max_k C_r exp(-(|X - P_k| - r_infl) / (L_r f_k))``. The region grows with every
+  re-entry, so a large rough disc is skirted point by point instead of crossed.
+
+Goal capture (ours, each switchable back to the paper's form):
+
+* goal-directed circulation: the tangential part turns toward the side on which the goal
+  lies (with hysteresis) and fades out behind the hazard, ``(1 + cos phi) / 2``, where phi is
+  the angle between the push and the direction away from the goal; with it the field has
+  no zero next to a hazard (see :func:`circulation_weight`).
+* hazard clearance at the goal: the hazard field is scaled by a smoothstep that is 0 within
+  ``goal_stop_radius_m`` of the goal and 1 beyond ``goal_hazard_clearance_m``.
+* approach-speed floor: the look-ahead ``|v| exp(-1/d)`` of eqs. (27)-(28) (a velocity with
+  (27)'s implicit 1 s) is raised to at least ``approach_speed_floor_mps``, so the asymptotic
+  approach of the printed form becomes a bounded one.
+* stop radius: the rover holds once the estimate is within ``goal_stop_radius_m`` of the goal
+  (smaller than ``goal_tolerance_m``, which is what success is judged by), so that a few cm of
+  SLAM error do not leave the true pose outside the tolerance.
 """
 from __future__ import annotations
 
@@ -29,8 +51,14 @@ class GuidanceError(ValueError):
 
 
 class AvoidanceMode(enum.Enum):
-    PAPER = 'paper'
-    ORIGIN_FREE = 'origin_free'
+    PAPER = 'paper'               # eqs. (32)-(33) as printed
+    ORIGIN_FREE = 'origin_free'   # ours: one remembered point per detection episode
+    REGION = 'region'             # ours (default): remembered points along the detected track
+
+
+class Circulation(enum.Enum):
+    FIXED = 'fixed'                   # ours (earlier): side fixed at the onset, full strength
+    GOAL_DIRECTED = 'goal_directed'   # ours (default): toward the goal's side, fading behind
 
 
 class LookaheadNorm(enum.Enum):
@@ -106,6 +134,101 @@ def speed_command(v_x: float, v_y: float) -> float:
     return math.hypot(v_x, v_y)
 
 
+class HazardPoint(NamedTuple):
+    """One remembered centre of eqs. (32)-(33) (origin-free form) with its f of eq. (34)."""
+    x_m: float
+    y_m: float
+    f: float
+
+
+def region_nearest(x_m: float, y_m: float, points: Sequence[HazardPoint], *,
+                   l_r: float, inflation_m: float) -> int:
+    """Index of the point whose potential (35) dominates at X (the nearest, for equal f)."""
+    best, best_e = -1, -math.inf
+    for i, p in enumerate(points):
+        e = -(math.hypot(x_m - p.x_m, y_m - p.y_m) - inflation_m) / (l_r * p.f)
+        if e > best_e:
+            best, best_e = i, e
+    return best
+
+
+def region_potential(x_m: float, y_m: float, points: Sequence[HazardPoint], *, c_r: float,
+                     l_r: float, inflation_m: float) -> float:
+    """Ours: eq. (35) from the region, ``max_k C_r exp(-(|X - P_k| - r_infl) / (L_r f_k))``."""
+    if not points:
+        return 0.0
+    p = points[region_nearest(x_m, y_m, points, l_r=l_r, inflation_m=inflation_m)]
+    return c_r * math.exp(-(math.hypot(x_m - p.x_m, y_m - p.y_m) - inflation_m) / (l_r * p.f))
+
+
+def region_gradient(x_m: float, y_m: float, points: Sequence[HazardPoint], *, c_r: float,
+                    l_r: float, inflation_m: float) -> tuple[float, float]:
+    """Gradient of :func:`region_potential` (that of the dominating point; zero on a point)."""
+    if not points:
+        return 0.0, 0.0
+    p = points[region_nearest(x_m, y_m, points, l_r=l_r, inflation_m=inflation_m)]
+    return repulsive_gradient(x_m, y_m, p.x_m, p.y_m, c_r=c_r * math.exp(inflation_m / (l_r * p.f)),
+                              l_r=l_r * p.f)
+
+
+def circulation_weight(push_x: float, push_y: float, goal_x: float, goal_y: float) -> float:
+    """Ours: ``(1 + cos phi) / 2``, phi = angle between the push and the direction away from
+    the goal. 1 where the hazard pushes straight away from the goal (the stall of a pure
+    gradient field), 0 where it already pushes toward the goal (behind the hazard, where a
+    side switch must not make the heading chatter). 0.5 for zero-length input."""
+    n_p, n_g = math.hypot(push_x, push_y), math.hypot(goal_x, goal_y)
+    if n_p == 0.0 or n_g == 0.0:
+        return 0.5
+    cos_phi = -(push_x * goal_x + push_y * goal_y) / (n_p * n_g)
+    return 0.5 * (1.0 + cos_phi)
+
+
+SIDE_SWITCH_SIN = 0.5   # ours: the goal-directed side flips only when |sin phi| >= 0.5 (30 deg)
+
+
+def goal_side(push_x: float, push_y: float, goal_x: float, goal_y: float,
+              current: int) -> int:
+    """Ours: the side (+1 = CCW rotation of the push) whose tangent has a positive component
+    toward the goal; keeps ``current`` unless the other side wins by |sin phi| >= 0.5."""
+    n_p, n_g = math.hypot(push_x, push_y), math.hypot(goal_x, goal_y)
+    if n_p == 0.0 or n_g == 0.0:
+        return current
+    # CCW tangent (-p_y, p_x) dotted with the goal direction, normalised: sin phi up to sign
+    s = (-push_y * goal_x + push_x * goal_y) / (n_p * n_g)
+    if abs(s) >= SIDE_SWITCH_SIN:
+        return 1 if s > 0.0 else -1
+    return current
+
+
+def smoothstep(t: float) -> float:
+    """``3t^2 - 2t^3`` on [0, 1], clamped outside."""
+    t = min(1.0, max(0.0, t))
+    return t * t * (3.0 - 2.0 * t)
+
+
+def goal_clearance_weight(distance_m: float, *, inner_m: float, outer_m: float) -> float:
+    """Ours: factor on the hazard field, 0 within ``inner_m`` of the goal, 1 beyond ``outer_m``
+    (smoothstep between); always 1 when ``outer_m <= inner_m`` (feature off)."""
+    if outer_m <= inner_m:
+        return 1.0
+    return smoothstep((distance_m - inner_m) / (outer_m - inner_m))
+
+
+def lookahead_offset(v_x: float, v_y: float, factor_x: float, factor_y: float, *,
+                     floor_mps: float) -> tuple[float, float]:
+    """Position-command offset of eqs. (27)-(28), ``(v_x f_x, v_y f_y)``, raised along the
+    same direction to a length of at least ``floor_mps`` (ours; 0 = as printed)."""
+    ox, oy = v_x * factor_x, v_y * factor_y
+    n = math.hypot(ox, oy)
+    if floor_mps > 0.0 and n < floor_mps:
+        if n > 0.0:
+            return ox * floor_mps / n, oy * floor_mps / n
+        nv = math.hypot(v_x, v_y)
+        if nv > 0.0:
+            return v_x * floor_mps / nv, v_y * floor_mps / nv
+    return ox, oy
+
+
 @dataclass(frozen=True, kw_only=True)
 class GuidanceConfig:
     goal_x_m: float = 7.0                 # paper Table II
@@ -121,12 +244,19 @@ class GuidanceConfig:
     hazard_initial_x_m: float = 100.0     # paper Table V
     hazard_initial_y_m: float = 100.0     # paper Table V
     hazard_distance_r_m: float = 0.3      # ours: R of eqs. (32)-(33)
-    mode: AvoidanceMode = AvoidanceMode.ORIGIN_FREE    # ours (PAPER selectable)
+    mode: AvoidanceMode = AvoidanceMode.REGION     # ours (ORIGIN_FREE, PAPER selectable)
     circulation_gain: float = 1.0         # ours: tangential / radial ratio of the hazard field
+    circulation: Circulation = Circulation.GOAL_DIRECTED  # ours (FIXED = side fixed at onset)
     default_side: int = 1                 # ours: +1 deviate to the right (hazard passes on the left)
     lookahead_norm: LookaheadNorm = LookaheadNorm.EUCLIDEAN  # ours (PER_AXIS = printed)
-    goal_tolerance_m: float = 0.3         # ours: "goal reached" radius
+    goal_tolerance_m: float = 0.3         # ours: success radius (judged on the truth)
+    goal_stop_radius_m: float = 0.15      # ours: hold once the estimate is this close (<= tolerance)
+    goal_hazard_clearance_m: float = 0.6  # ours: hazard field fades to 0 toward the stop radius
+    approach_speed_floor_mps: float = 0.03  # ours: floor on |v| exp(-1/d) of (27)-(28); 0 = printed
     hazard_merge_radius_m: float = 0.8    # ours: an onset this close to a known hazard re-arms it
+    hazard_point_spacing_m: float = 0.05  # ours: REGION: a new point at least this far from the others
+    hazard_inflation_m: float = 0.0       # ours: REGION: radius of the disc around each point
+    hazard_max_points: int = 2000         # ours: REGION: bound on remembered points (oldest kept)
     max_speed_mps: float = 0.0            # ours: cap on |v| of eqs. (23)-(24) (0 = no cap)
     reverse_while_detected: bool = True   # ours: back out of rough terrain instead of turning in it
 
@@ -136,26 +266,38 @@ class GuidanceConfig:
             if not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise GuidanceError(f'{name} must be finite, got {v!r}')
         for name in ('c_s', 'l_s', 'obstacle_l_r', 'hazard_l_r', 'sigmoid_gamma',
-                     'hazard_distance_r_m', 'goal_tolerance_m'):
+                     'hazard_distance_r_m', 'goal_tolerance_m', 'goal_stop_radius_m',
+                     'hazard_point_spacing_m'):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0.0:
                 raise GuidanceError(f'{name} must be a finite number > 0, got {v!r}')
         for name in ('obstacle_c_r', 'hazard_c_r', 'sigmoid_z_bar', 'circulation_gain',
-                     'hazard_merge_radius_m', 'max_speed_mps'):
+                     'hazard_merge_radius_m', 'max_speed_mps', 'goal_hazard_clearance_m',
+                     'approach_speed_floor_mps', 'hazard_inflation_m'):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0.0:
                 raise GuidanceError(f'{name} must be a finite number >= 0, got {v!r}')
+        if self.goal_stop_radius_m > self.goal_tolerance_m:
+            raise GuidanceError(f'goal_stop_radius_m ({self.goal_stop_radius_m}) must not exceed '
+                                f'goal_tolerance_m ({self.goal_tolerance_m})')
+        if (not isinstance(self.hazard_max_points, int) or isinstance(self.hazard_max_points, bool)
+                or self.hazard_max_points < 1):
+            raise GuidanceError(f'hazard_max_points must be an integer >= 1, '
+                                f'got {self.hazard_max_points!r}')
         if self.default_side not in (-1, 1):
             raise GuidanceError('default_side must be +1 or -1')
         if not isinstance(self.mode, AvoidanceMode):
             raise GuidanceError(f'mode must be an AvoidanceMode, got {self.mode!r}')
+        if not isinstance(self.circulation, Circulation):
+            raise GuidanceError(f'circulation must be a Circulation, got {self.circulation!r}')
         if not isinstance(self.lookahead_norm, LookaheadNorm):
             raise GuidanceError(f'lookahead_norm must be a LookaheadNorm, got {self.lookahead_norm!r}')
 
 
 @dataclass
 class Hazard:
-    """A moving repulsive potential (eqs. 32-36) anchored at a detection onset."""
+    """A remembered hazard. ORIGIN_FREE: one moving repulsive potential (eqs. 32-36) anchored
+    at a detection onset (``centre``). REGION: ``points`` remembered along the detected track."""
 
     anchor_x_m: float
     anchor_y_m: float
@@ -163,6 +305,7 @@ class Hazard:
     f: float
     side: int
     centre: tuple[float, float] = field(default=(0.0, 0.0))
+    points: list[HazardPoint] = field(default_factory=list)
 
 
 class GuidanceCommand(NamedTuple):
@@ -188,14 +331,32 @@ class PotentialGuidance:
         self.paper_centre: tuple[float, float] = (config.hazard_initial_x_m, config.hazard_initial_y_m)
         self.paper_f = 0.0
         self._active: Hazard | None = None
+        self._episode_psi = 0.0
+        self._prev_xy: tuple[float, float] | None = None
+
+    def hazard_points(self) -> list[tuple[float, float]]:
+        """Every remembered hazard point in the map [m] (what /guidance/hazards publishes):
+        REGION: all region points; ORIGIN_FREE: one centre per hazard; PAPER: the moving
+        centre once detection has occurred (none before)."""
+        mode = self.config.mode
+        if mode is AvoidanceMode.PAPER:
+            return [self.paper_centre] if self._ever_detected else []
+        if mode is AvoidanceMode.ORIGIN_FREE:
+            return [h.centre for h in self.hazards]
+        return [(p.x_m, p.y_m) for h in self.hazards for p in h.points]
+
+    def _point_count(self) -> int:
+        return sum(len(h.points) for h in self.hazards)
 
     def _nearest_hazard(self, x: float, y: float) -> Hazard | None:
-        """A known hazard whose centre lies within the merge radius of (x, y), if any."""
+        """A known hazard within the merge radius of (x, y) (by centre, or REGION: any point)."""
         best, best_d = None, self.config.hazard_merge_radius_m
         for h in self.hazards:
-            d = math.hypot(x - h.centre[0], y - h.centre[1])
-            if d <= best_d:
-                best, best_d = h, d
+            pts = [(p.x_m, p.y_m) for p in h.points] if h.points else [h.centre]
+            for px, py in pts:
+                d = math.hypot(x - px, y - py)
+                if d <= best_d:
+                    best, best_d = h, d
         return best
 
     # -- the moving repulsive potential -------------------------------------------------
@@ -211,6 +372,16 @@ class PotentialGuidance:
             return
         if detected and not self._was_detected:
             self._active = self._nearest_hazard(x, y)
+            # REGION: the region is assumed to extend in the direction of travel at the onset:
+            # the heading, or, when the last step moved backwards, its reverse for a new hazard
+            # and the previous episode's direction for a known one (a detection that flickers
+            # while the rover backs out of a region must not put the region behind it)
+            backwards = self._prev_xy is not None and (
+                (x - self._prev_xy[0]) * math.cos(psi) + (y - self._prev_xy[1]) * math.sin(psi) < 0.0)
+            if not backwards:
+                self._episode_psi = psi
+            elif self._active is None:
+                self._episode_psi = math.remainder(psi + math.pi, 2.0 * math.pi)
         if detected and not self._was_detected and self._active is None:
             gx, gy = cfg.goal_x_m - x, cfg.goal_y_m - y
             hx, hy = math.cos(psi), math.sin(psi)
@@ -223,10 +394,26 @@ class PotentialGuidance:
             self._active = self.hazards[-1]
         if detected and self._active is not None:
             self._active.f = max(self._active.f, f)
+            if cfg.mode is AvoidanceMode.REGION:
+                self._add_region_point(self._active, x, y, self._episode_psi, f)
         for h in self.hazards:
             h.centre = moving_centre_origin_free(h.anchor_x_m, h.anchor_y_m, h.anchor_psi_rad,
                                                  r_m=cfg.hazard_distance_r_m, f=h.f)
         self._was_detected = detected
+        self._prev_xy = (x, y)
+
+    def _add_region_point(self, h: Hazard, x: float, y: float, psi: float, f: float) -> None:
+        """REGION: remember the origin-free centre (32)-(33) of this step's position, with the
+        episode's direction ``psi`` (not the current heading: a rover turning in place would
+        otherwise ring itself in), unless a point of the region is nearer than the spacing."""
+        cfg = self.config
+        px, py = moving_centre_origin_free(x, y, psi, r_m=cfg.hazard_distance_r_m, f=f)
+        for q in h.points:
+            if math.hypot(px - q.x_m, py - q.y_m) < cfg.hazard_point_spacing_m:
+                return
+        if self._point_count() >= cfg.hazard_max_points:
+            return
+        h.points.append(HazardPoint(px, py, f))
 
     def _hazard_field(self, x: float, y: float) -> tuple[float, float]:
         """Minus the gradient of the hazard potentials (35), plus our circulation term."""
@@ -238,11 +425,22 @@ class PotentialGuidance:
                                             l_r=cfg.hazard_l_r * self.paper_f)
                 vx, vy = -gx, -gy
             return vx, vy
+        to_goal = cfg.goal_x_m - x, cfg.goal_y_m - y
         for h in self.hazards:
-            gx, gy = repulsive_gradient(x, y, *h.centre, c_r=cfg.hazard_c_r,
-                                        l_r=cfg.hazard_l_r * h.f)
+            if cfg.mode is AvoidanceMode.REGION:
+                if not h.points:
+                    continue
+                gx, gy = region_gradient(x, y, h.points, c_r=cfg.hazard_c_r, l_r=cfg.hazard_l_r,
+                                         inflation_m=cfg.hazard_inflation_m)
+            else:
+                gx, gy = repulsive_gradient(x, y, *h.centre, c_r=cfg.hazard_c_r,
+                                            l_r=cfg.hazard_l_r * h.f)
+            weight = 1.0
+            if cfg.circulation is Circulation.GOAL_DIRECTED:
+                h.side = goal_side(-gx, -gy, *to_goal, h.side)
+                weight = circulation_weight(-gx, -gy, *to_goal)
             # radial push (-grad) and a tangential part rotated by +90 deg * side
-            k = cfg.circulation_gain * h.side
+            k = cfg.circulation_gain * h.side * weight
             vx += -gx + k * gy
             vy += -gy - k * gx
         return vx, vy
@@ -255,22 +453,25 @@ class PotentialGuidance:
         vals = (x_m, y_m, psi_rad, z_t1_hat)
         if not all(math.isfinite(v) for v in vals):
             raise GuidanceError(f'guidance inputs must be finite, got {vals!r}')
+        for lx, ly in landmarks_xy:
+            if not (math.isfinite(lx) and math.isfinite(ly)):
+                raise GuidanceError('landmark coordinates must be finite')
         cfg = self.config
         self._update_hazards(x_m, y_m, psi_rad, z_t1_hat, detected)
         dist = math.hypot(x_m - cfg.goal_x_m, y_m - cfg.goal_y_m)
-        if dist <= cfg.goal_tolerance_m:
+        if dist <= cfg.goal_stop_radius_m:
             self.goal_reached = True
         gx, gy = steering_gradient(x_m, y_m, cfg.goal_x_m, cfg.goal_y_m, c_s=cfg.c_s, l_s=cfg.l_s)
         v_x, v_y = -gx, -gy
         for lx, ly in landmarks_xy:
-            if not (math.isfinite(lx) and math.isfinite(ly)):
-                raise GuidanceError('landmark coordinates must be finite')
             ox, oy = repulsive_gradient(x_m, y_m, lx, ly, c_r=cfg.obstacle_c_r, l_r=cfg.obstacle_l_r)
             v_x -= ox
             v_y -= oy
         hx, hy = self._hazard_field(x_m, y_m)
-        v_x += hx
-        v_y += hy
+        w = goal_clearance_weight(dist, inner_m=cfg.goal_stop_radius_m,
+                                  outer_m=cfg.goal_hazard_clearance_m)
+        v_x += w * hx
+        v_y += w * hy
         speed = math.hypot(v_x, v_y)
         if cfg.max_speed_mps > 0.0 and speed > cfg.max_speed_mps:
             v_x, v_y = v_x * cfg.max_speed_mps / speed, v_y * cfg.max_speed_mps / speed
@@ -281,11 +482,12 @@ class PotentialGuidance:
         else:
             fx = lookahead_factor(abs(x_m - cfg.goal_x_m))
             fy = lookahead_factor(abs(y_m - cfg.goal_y_m))
+        ox, oy = lookahead_offset(v_x, v_y, fx, fy, floor_mps=cfg.approach_speed_floor_mps)
         psi_c = heading_command(v_x, v_y)
         if (cfg.reverse_while_detected and detected
                 and abs(math.remainder(psi_c - psi_rad, 2.0 * math.pi)) > 0.5 * math.pi):
             # A crawler can back up: keep the rear toward the field direction, so the
             # position command (27)-(28) lies behind and the DI controller reverses.
             psi_c = math.remainder(psi_c + math.pi, 2.0 * math.pi)
-        return GuidanceCommand(x_m + v_x * fx, y_m + v_y * fy, psi_c,
+        return GuidanceCommand(x_m + ox, y_m + oy, psi_c,
                                speed_command(v_x, v_y), v_x, v_y, False, len(self.hazards))

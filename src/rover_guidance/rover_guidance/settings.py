@@ -5,8 +5,8 @@ from typing import Any, Mapping
 
 from rover_common.params import ParamSpec
 from rover_common.scenario import load_scenario
-from rover_guidance.potentials import (AvoidanceMode, GuidanceConfig, GuidanceError, LookaheadNorm,
-                                       PotentialGuidance)
+from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
+                                       LookaheadNorm, PotentialGuidance)
 
 GUIDANCE_SPECS = (
     ParamSpec(name='dt_s', default=0.09, source='paper', description='guidance period [s] (Table II)'),
@@ -22,12 +22,19 @@ GUIDANCE_SPECS = (
     ParamSpec(name='sigmoid_z_bar', default=0.4, source='paper', description='sigmoid threshold z_bar_t1 [m/s^2] (Table V)'),
     ParamSpec(name='hazard_initial', default=[100.0, 100.0], source='paper', description='initial position of the moving potential [m] (Table V)'),
     ParamSpec(name='hazard_distance_r_m', default=0.3, description='R of eqs. (32)-(33) [m]'),
-    ParamSpec(name='avoidance_mode', default='origin_free', description="'origin_free' (ours, default) or 'paper' (eqs. 32-33 as printed)"),
+    ParamSpec(name='avoidance_mode', default='region', description="'region' (ours, default: points remembered along the detected track), 'origin_free' (ours: one point per detection) or 'paper' (eqs. 32-33 as printed)"),
     ParamSpec(name='circulation_gain', default=1.0, description='tangential/radial ratio of the hazard field (ours; 0 = pure gradient)'),
+    ParamSpec(name='circulation', default='goal_directed', description="side of the circulation: 'goal_directed' (ours: toward the goal's side, fading behind the hazard) or 'fixed' (side chosen at the detection onset)"),
     ParamSpec(name='default_side', default=1, description='+1: deviate right of a hazard dead ahead, -1: left'),
     ParamSpec(name='lookahead_norm', default='euclidean', description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' (printed)"),
-    ParamSpec(name='goal_tolerance_m', default=0.3, description="'goal reached' radius [m]"),
-    ParamSpec(name='hazard_merge_radius_m', default=0.8, description='a detection onset this close to a known hazard centre re-arms it instead of adding one [m]'),
+    ParamSpec(name='goal_tolerance_m', default=0.3, description='success radius around the goal [m] (judged on the true pose)'),
+    ParamSpec(name='goal_stop_radius_m', default=0.15, description="'goal reached': the rover holds once the SLAM estimate is this close to the goal [m]; <= goal_tolerance_m (= it: the earlier behaviour)"),
+    ParamSpec(name='goal_hazard_clearance_m', default=0.6, description='the hazard field fades (smoothstep) from full strength at this distance from the goal to 0 at goal_stop_radius_m [m]; 0 = off'),
+    ParamSpec(name='approach_speed_floor_mps', default=0.03, description='floor on the look-ahead |v| exp(-1/d) of eqs. (27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed'),
+    ParamSpec(name='hazard_merge_radius_m', default=0.8, description='a detection onset this close to a known hazard (centre, or any region point) re-arms it instead of adding one [m]'),
+    ParamSpec(name='hazard_point_spacing_m', default=0.05, description="avoidance_mode 'region': a detected step adds its centre (32)-(33) if no point of the region is this close [m]"),
+    ParamSpec(name='hazard_inflation_m', default=0.0, description="avoidance_mode 'region': radius of the disc around each hazard point; eq. (35) is measured from the disc [m]"),
+    ParamSpec(name='hazard_max_points', default=2000, description="avoidance_mode 'region': bound on the remembered hazard points (later ones are dropped)"),
     ParamSpec(name='reverse_while_detected', default=True, description='while rough terrain is detected, back out (psi_c = field direction + pi) instead of turning in place'),
     ParamSpec(name='max_speed_mps', default=0.0, description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no cap'),
 )
@@ -44,6 +51,7 @@ def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
     try:
         mode = AvoidanceMode(v['avoidance_mode'])
         norm = LookaheadNorm(v['lookahead_norm'])
+        circulation = Circulation(v['circulation'])
     except ValueError as exc:
         raise GuidanceError(str(exc)) from exc
     if len(v['goal']) != 2 or len(v['hazard_initial']) != 2:
@@ -54,7 +62,13 @@ def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
         hazard_c_r=v['hazard_c_r'], hazard_l_r=v['hazard_l_r'], sigmoid_gamma=v['sigmoid_gamma'],
         sigmoid_z_bar=v['sigmoid_z_bar'], hazard_initial_x_m=v['hazard_initial'][0],
         hazard_initial_y_m=v['hazard_initial'][1], hazard_distance_r_m=v['hazard_distance_r_m'],
-        mode=mode, circulation_gain=v['circulation_gain'], default_side=v['default_side'],
-        lookahead_norm=norm, goal_tolerance_m=v['goal_tolerance_m'],
-        hazard_merge_radius_m=v['hazard_merge_radius_m'], max_speed_mps=v['max_speed_mps'],
+        mode=mode, circulation_gain=v['circulation_gain'], circulation=circulation,
+        default_side=v['default_side'], lookahead_norm=norm, goal_tolerance_m=v['goal_tolerance_m'],
+        goal_stop_radius_m=v['goal_stop_radius_m'],
+        goal_hazard_clearance_m=v['goal_hazard_clearance_m'],
+        approach_speed_floor_mps=v['approach_speed_floor_mps'],
+        hazard_merge_radius_m=v['hazard_merge_radius_m'],
+        hazard_point_spacing_m=v['hazard_point_spacing_m'],
+        hazard_inflation_m=v['hazard_inflation_m'], hazard_max_points=v['hazard_max_points'],
+        max_speed_mps=v['max_speed_mps'],
         reverse_while_detected=v['reverse_while_detected']))
