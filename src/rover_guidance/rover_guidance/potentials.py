@@ -332,7 +332,8 @@ class PotentialGuidance:
         self.paper_f = 0.0
         self._active: Hazard | None = None
         self._episode_psi = 0.0
-        self._prev_xy: tuple[float, float] | None = None
+        self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
+        self._backwards = False   # the last position command lay behind the rover
 
     def hazard_points(self) -> list[tuple[float, float]]:
         """Every remembered hazard point in the map [m] (what /guidance/hazards publishes):
@@ -373,14 +374,11 @@ class PotentialGuidance:
         if detected and not self._was_detected:
             self._active = self._nearest_hazard(x, y)
             # REGION: the region is assumed to extend in the direction of travel at the onset:
-            # the heading, or, when the last step moved backwards, its reverse for a new hazard
-            # and the previous episode's direction for a known one (a detection that flickers
-            # while the rover backs out of a region must not put the region behind it)
-            backwards = self._prev_xy is not None and (
-                (x - self._prev_xy[0]) * math.cos(psi) + (y - self._prev_xy[1]) * math.sin(psi) < 0.0)
-            if not backwards:
-                self._episode_psi = psi
-            elif self._active is None:
+            # the heading (also when backing out of a known region: the rover faces it), or its
+            # reverse for a new hazard met while the last command drove backwards
+            self._episode_points = []
+            self._episode_psi = psi
+            if self._active is None and self._backwards:
                 self._episode_psi = math.remainder(psi + math.pi, 2.0 * math.pi)
         if detected and not self._was_detected and self._active is None:
             gx, gy = cfg.goal_x_m - x, cfg.goal_y_m - y
@@ -400,23 +398,24 @@ class PotentialGuidance:
             h.centre = moving_centre_origin_free(h.anchor_x_m, h.anchor_y_m, h.anchor_psi_rad,
                                                  r_m=cfg.hazard_distance_r_m, f=h.f)
         self._was_detected = detected
-        self._prev_xy = (x, y)
 
     def _add_region_point(self, h: Hazard, x: float, y: float, psi: float, f: float) -> None:
         """REGION: remember the origin-free centre (32)-(33) of this step's position, with the
         episode's direction ``psi`` (not the current heading: a rover turning in place would
-        otherwise ring itself in), unless a point of the region is nearer than the spacing."""
+        otherwise ring itself in), unless a point is nearer than the spacing (checked against
+        the region, and separately against this episode's points)."""
         cfg = self.config
-        px, py = moving_centre_origin_free(x, y, psi, r_m=cfg.hazard_distance_r_m, f=f)
-        for q in h.points:
-            if math.hypot(px - q.x_m, py - q.y_m) < cfg.hazard_point_spacing_m:
-                return
-        if self._point_count() >= cfg.hazard_max_points:
-            return
-        h.points.append(HazardPoint(px, py, f))
+        p = HazardPoint(*moving_centre_origin_free(x, y, psi, r_m=cfg.hazard_distance_r_m, f=f), f)
+        for points in (self._episode_points, h.points):
+            if all(math.hypot(p.x_m - q.x_m, p.y_m - q.y_m) >= cfg.hazard_point_spacing_m
+                   for q in points) and self._point_count() < cfg.hazard_max_points:
+                points.append(p)
 
-    def _hazard_field(self, x: float, y: float) -> tuple[float, float]:
-        """Minus the gradient of the hazard potentials (35), plus our circulation term."""
+    def _hazard_field(self, x: float, y: float, detected: bool) -> tuple[float, float]:
+        """Minus the gradient of the hazard potentials (35), plus our circulation term.
+
+        REGION: while the detection holds only the current episode's points act, so the rover
+        backs out the way it came in instead of being pushed between two parts of a region."""
         cfg = self.config
         vx = vy = 0.0
         if cfg.mode is AvoidanceMode.PAPER:
@@ -428,9 +427,14 @@ class PotentialGuidance:
         to_goal = cfg.goal_x_m - x, cfg.goal_y_m - y
         for h in self.hazards:
             if cfg.mode is AvoidanceMode.REGION:
-                if not h.points:
+                points = h.points
+                if detected and self._episode_points:
+                    if h is not self._active:
+                        continue
+                    points = self._episode_points
+                if not points:
                     continue
-                gx, gy = region_gradient(x, y, h.points, c_r=cfg.hazard_c_r, l_r=cfg.hazard_l_r,
+                gx, gy = region_gradient(x, y, points, c_r=cfg.hazard_c_r, l_r=cfg.hazard_l_r,
                                          inflation_m=cfg.hazard_inflation_m)
             else:
                 gx, gy = repulsive_gradient(x, y, *h.centre, c_r=cfg.hazard_c_r,
@@ -467,7 +471,7 @@ class PotentialGuidance:
             ox, oy = repulsive_gradient(x_m, y_m, lx, ly, c_r=cfg.obstacle_c_r, l_r=cfg.obstacle_l_r)
             v_x -= ox
             v_y -= oy
-        hx, hy = self._hazard_field(x_m, y_m)
+        hx, hy = self._hazard_field(x_m, y_m, detected)
         w = goal_clearance_weight(dist, inner_m=cfg.goal_stop_radius_m,
                                   outer_m=cfg.goal_hazard_clearance_m)
         v_x += w * hx
@@ -476,6 +480,7 @@ class PotentialGuidance:
         if cfg.max_speed_mps > 0.0 and speed > cfg.max_speed_mps:
             v_x, v_y = v_x * cfg.max_speed_mps / speed, v_y * cfg.max_speed_mps / speed
         if self.goal_reached:
+            self._backwards = False
             return GuidanceCommand(x_m, y_m, psi_rad, 0.0, 0.0, 0.0, True, len(self.hazards))
         if cfg.lookahead_norm is LookaheadNorm.EUCLIDEAN:
             fx = fy = lookahead_factor(dist)
@@ -489,5 +494,6 @@ class PotentialGuidance:
             # A crawler can back up: keep the rear toward the field direction, so the
             # position command (27)-(28) lies behind and the DI controller reverses.
             psi_c = math.remainder(psi_c + math.pi, 2.0 * math.pi)
+        self._backwards = ox * math.cos(psi_rad) + oy * math.sin(psi_rad) < 0.0
         return GuidanceCommand(x_m + ox, y_m + oy, psi_c,
                                speed_command(v_x, v_y), v_x, v_y, False, len(self.hazards))
