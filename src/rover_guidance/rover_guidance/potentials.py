@@ -257,6 +257,8 @@ class GuidanceConfig:
     hazard_point_spacing_m: float = 0.05  # ours: REGION: a new point at least this far from the others
     hazard_inflation_m: float = 0.0       # ours: REGION: radius of the disc around each point
     hazard_max_points: int = 2000         # ours: REGION: bound on remembered points (oldest kept)
+    hazard_episode_gap_s: float = 1.0     # ours: REGION: a shorter detection gap continues the episode
+    dt_s: float = 0.09                    # paper Table II: guidance period (for the episode gap)
     max_speed_mps: float = 0.0            # ours: cap on |v| of eqs. (23)-(24) (0 = no cap)
     reverse_while_detected: bool = True   # ours: back out of rough terrain instead of turning in it
 
@@ -267,13 +269,13 @@ class GuidanceConfig:
                 raise GuidanceError(f'{name} must be finite, got {v!r}')
         for name in ('c_s', 'l_s', 'obstacle_l_r', 'hazard_l_r', 'sigmoid_gamma',
                      'hazard_distance_r_m', 'goal_tolerance_m', 'goal_stop_radius_m',
-                     'hazard_point_spacing_m'):
+                     'hazard_point_spacing_m', 'dt_s'):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0.0:
                 raise GuidanceError(f'{name} must be a finite number > 0, got {v!r}')
         for name in ('obstacle_c_r', 'hazard_c_r', 'sigmoid_z_bar', 'circulation_gain',
                      'hazard_merge_radius_m', 'max_speed_mps', 'goal_hazard_clearance_m',
-                     'approach_speed_floor_mps', 'hazard_inflation_m'):
+                     'approach_speed_floor_mps', 'hazard_inflation_m', 'hazard_episode_gap_s'):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0.0:
                 raise GuidanceError(f'{name} must be a finite number >= 0, got {v!r}')
@@ -334,6 +336,8 @@ class PotentialGuidance:
         self._episode_psi = 0.0
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
         self._backwards = False   # the last position command lay behind the rover
+        self._quiet_steps = 0     # steps since the detection last held
+        self._gap_steps = round(config.hazard_episode_gap_s / config.dt_s)
 
     def hazard_points(self) -> list[tuple[float, float]]:
         """Every remembered hazard point in the map [m] (what /guidance/hazards publishes):
@@ -371,16 +375,19 @@ class PotentialGuidance:
                 self.paper_centre = moving_centre_paper(x, y, psi, r_m=cfg.hazard_distance_r_m, f=f)
                 self.paper_f = f
             return
-        if detected and not self._was_detected:
+        onset = detected and not self._was_detected
+        if (onset and cfg.mode is AvoidanceMode.REGION and self._active is not None
+                and self._quiet_steps < self._gap_steps):
+            onset = False   # REGION: a flicker shorter than the episode gap continues the episode
+        if onset:
             self._active = self._nearest_hazard(x, y)
             # REGION: the region is assumed to extend in the direction of travel at the onset:
-            # the heading (also when backing out of a known region: the rover faces it), or its
-            # reverse for a new hazard met while the last command drove backwards
+            # the heading, or its reverse when the last position command lay behind the rover
             self._episode_points = []
             self._episode_psi = psi
-            if self._active is None and self._backwards:
+            if self._backwards:
                 self._episode_psi = math.remainder(psi + math.pi, 2.0 * math.pi)
-        if detected and not self._was_detected and self._active is None:
+        if onset and self._active is None:
             gx, gy = cfg.goal_x_m - x, cfg.goal_y_m - y
             hx, hy = math.cos(psi), math.sin(psi)
             cross = gx * hy - gy * hx  # > 0: hazard lies left of the goal direction -> deviate right
@@ -398,6 +405,7 @@ class PotentialGuidance:
             h.centre = moving_centre_origin_free(h.anchor_x_m, h.anchor_y_m, h.anchor_psi_rad,
                                                  r_m=cfg.hazard_distance_r_m, f=h.f)
         self._was_detected = detected
+        self._quiet_steps = 0 if detected else self._quiet_steps + 1
 
     def _add_region_point(self, h: Hazard, x: float, y: float, psi: float, f: float) -> None:
         """REGION: remember the origin-free centre (32)-(33) of this step's position, with the

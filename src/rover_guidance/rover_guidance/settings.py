@@ -34,6 +34,7 @@ GUIDANCE_SPECS = (
     ParamSpec(name='hazard_merge_radius_m', default=0.8, description='a detection onset this close to a known hazard (centre, or any region point) re-arms it instead of adding one [m]'),
     ParamSpec(name='hazard_point_spacing_m', default=0.05, description="avoidance_mode 'region': a detected step adds its centre (32)-(33) if no point of the region is this close [m]"),
     ParamSpec(name='hazard_inflation_m', default=0.0, description="avoidance_mode 'region': radius of the disc around each hazard point; eq. (35) is measured from the disc [m]"),
+    ParamSpec(name='hazard_episode_gap_s', default=1.0, description="avoidance_mode 'region': a detection that drops for less than this and comes back continues its episode (same direction) [s]"),
     ParamSpec(name='hazard_max_points', default=2000, description="avoidance_mode 'region': bound on the remembered hazard points (later ones are dropped)"),
     ParamSpec(name='reverse_while_detected', default=True, description='while rough terrain is detected, back out (psi_c = field direction + pi) instead of turning in place'),
     ParamSpec(name='max_speed_mps', default=0.0, description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no cap'),
@@ -70,5 +71,6 @@ def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
         hazard_merge_radius_m=v['hazard_merge_radius_m'],
         hazard_point_spacing_m=v['hazard_point_spacing_m'],
         hazard_inflation_m=v['hazard_inflation_m'], hazard_max_points=v['hazard_max_points'],
+        hazard_episode_gap_s=v['hazard_episode_gap_s'], dt_s=v['dt_s'],
         max_speed_mps=v['max_speed_mps'],
         reverse_while_detected=v['reverse_while_detected']))
