@@ -5,7 +5,8 @@ import math
 
 import pytest
 
-from rover_guidance.potentials import (AvoidanceMode, GuidanceConfig, GuidanceError, LookaheadNorm,
+from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
+                                       LookaheadNorm,
                                        PotentialGuidance, heading_command, lookahead_factor,
                                        moving_centre_origin_free, moving_centre_paper, repulsive_gradient,
                                        repulsive_potential, sigmoid_gain, speed_command, steering_gradient,
@@ -95,9 +96,17 @@ def test_heading_and_speed_commands_four_quadrant():
     assert speed_command(3.0, -4.0) == pytest.approx(5.0)
 
 
+# The tests in this file check the point forms (eqs. 21-36, printed and origin-free) with the
+# earlier goal handling; test_guidance_region.py covers the region hazards and goal capture.
+EARLIER = dict(mode=AvoidanceMode.ORIGIN_FREE, circulation=Circulation.FIXED,
+               goal_stop_radius_m=0.3, goal_hazard_clearance_m=0.0, approach_speed_floor_mps=0.0)
+
+
 def _cfg(**kw):
-    base = dict(goal_x_m=7.0, goal_y_m=4.0)
+    base = dict(goal_x_m=7.0, goal_y_m=4.0, **EARLIER)
     base.update(kw)
+    if 'goal_tolerance_m' in kw and 'goal_stop_radius_m' not in kw:
+        base['goal_stop_radius_m'] = kw['goal_tolerance_m']
     return GuidanceConfig(**base)
 
 

@@ -20,6 +20,7 @@ GRAPH_TOPICS = {
     '/slam/landmarks': 'geometry_msgs/msg/PoseArray',
     '/guidance/setpoint': 'geometry_msgs/msg/PoseStamped',
     '/guidance/velocity': 'geometry_msgs/msg/TwistStamped',
+    '/guidance/hazards': 'geometry_msgs/msg/PoseArray',
     '/control/thrust': 'geometry_msgs/msg/WrenchStamped',
 }
 

@@ -77,7 +77,7 @@ NODES: dict[str, NodeIO] = {
     'potential_guidance': NodeIO('rover_guidance.guidance_node', 'GuidanceNode',
                                  ('/slam/pose', '/slam/landmarks', '/observer/disturbance',
                                   '/observer/rough_terrain'),
-                                 ('/guidance/setpoint', '/guidance/velocity')),
+                                 ('/guidance/setpoint', '/guidance/velocity', '/guidance/hazards')),
     'di_controller': NodeIO('rover_control.controller_node', 'ControllerNode',
                             ('/slam/pose', '/guidance/setpoint', '/guidance/velocity',
                              '/observer/disturbance', '/rover/odometry'),

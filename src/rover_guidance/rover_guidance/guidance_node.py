@@ -7,6 +7,12 @@ Subscribes  /slam/pose             geometry_msgs/PoseWithCovarianceStamped (map)
 Publishes   /guidance/setpoint     geometry_msgs/PoseStamped (map): x_c, y_c (27-28), yaw psi_c (26)
             /guidance/velocity     geometry_msgs/TwistStamped (map): linear = (v_x, v_y) of (23)-(24);
                                    exactly zero once the goal is reached (the controller then holds)
+            /guidance/hazards      geometry_msgs/PoseArray (map): every remembered hazard point [m]
+                                   (position x, y; z = 0; identity orientation), one message per
+                                   step, empty before the first detection. avoidance_mode
+                                   'region': the region points, each the centre of a disc of radius
+                                   hazard_inflation_m; 'origin_free': one centre per hazard;
+                                   'paper': the moving centre (32)-(33).
 All four inputs are matched by exact stamp t_k; outputs carry t_k.
 """
 from __future__ import annotations
@@ -14,7 +20,8 @@ from __future__ import annotations
 import dataclasses
 from typing import Any, Mapping
 
-from geometry_msgs.msg import AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped, Vector3Stamped
+from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped, PoseWithCovarianceStamped,
+                               TwistStamped, Vector3Stamped)
 
 from rover_common import codec
 from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,
@@ -35,6 +42,7 @@ class GuidanceNode(RoverNode):
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(TOPICS)
         self.pub_sp = self.create_publisher(PoseStamped, '/guidance/setpoint', STEP_QOS)
         self.pub_v = self.create_publisher(TwistStamped, '/guidance/velocity', STEP_QOS)
+        self.pub_h = self.create_publisher(PoseArray, '/guidance/hazards', STEP_QOS)
         for topic, typ, cb in (('/slam/pose', PoseWithCovarianceStamped, self.on_pose),
                                ('/slam/landmarks', PoseArray, self.on_landmarks),
                                ('/observer/disturbance', AccelStamped, self.on_disturbance),
@@ -91,8 +99,15 @@ class GuidanceNode(RoverNode):
             v = TwistStamped()
             v.header = sp.header
             v.twist.linear.x, v.twist.linear.y = cmd.v_x_mps, cmd.v_y_mps
+            hz = PoseArray()
+            hz.header = sp.header
+            for hx, hy in self.guidance.hazard_points():
+                pose = Pose()
+                pose.position.x, pose.position.y = hx, hy
+                hz.poses.append(pose)
             self.pub_sp.publish(sp)
             self.pub_v.publish(v)
+            self.pub_h.publish(hz)
 
 
 def main(args: list[str] | None = None) -> int:
