@@ -99,7 +99,7 @@ def test_heading_and_speed_commands_four_quadrant():
 # The tests in this file check the point forms (eqs. 21-36, printed and origin-free) with the
 # earlier goal handling; test_guidance_region.py covers the region hazards and goal capture.
 EARLIER = dict(mode=AvoidanceMode.ORIGIN_FREE, circulation=Circulation.FIXED,
-               goal_stop_radius_m=0.3, goal_hazard_clearance_m=0.0, approach_speed_floor_mps=0.0)
+               goal_stop_radius_m=0.3, goal_capture_radius_m=0.0, approach_speed_floor_mps=0.0)
 
 
 def _cfg(**kw):

@@ -85,7 +85,7 @@ potential_guidance:
     lookahead_norm: euclidean        # ours (per_axis = printed)
     goal_tolerance_m: 0.3            # ours: success radius (truth)
     goal_stop_radius_m: 0.15         # ours: hold when the estimate is this close (0.3 = earlier)
-    goal_hazard_clearance_m: 0.6     # ours (0 = off)
+    goal_capture_radius_m: 1.0       # ours (0 = off)
     approach_speed_floor_mps: 0.03   # ours (0 = eqs. 27-28 as printed)
     hazard_merge_radius_m: 0.8       # ours
     hazard_point_spacing_m: 0.05     # ours

@@ -29,8 +29,11 @@ Goal capture (ours, each switchable back to the paper's form):
   lies (with hysteresis) and fades out behind the hazard, ``(1 + cos phi) / 2``, where phi is
   the angle between the push and the direction away from the goal; with it the field has
   no zero next to a hazard (see :func:`circulation_weight`).
-* hazard clearance at the goal: the hazard field is scaled by a smoothstep that is 0 within
-  ``goal_stop_radius_m`` of the goal and 1 beyond ``goal_hazard_clearance_m``.
+* goal capture: within ``goal_capture_radius_m`` of the goal the hazard field is limited to
+  twice the steering field and may oppose the goal direction by at most half of it, so the
+  distance to the goal strictly decreases there (no local minimum, no orbit) while the hazard
+  still deflects sideways; the limit is relaxed smoothly between one and two capture radii
+  (see :func:`goal_capture`).
 * approach-speed floor: the look-ahead ``|v| exp(-1/d)`` of eqs. (27)-(28) (a velocity with
   (27)'s implicit 1 s) is raised to at least ``approach_speed_floor_mps``, so the asymptotic
   approach of the printed form becomes a bounded one.
@@ -206,12 +209,38 @@ def smoothstep(t: float) -> float:
     return t * t * (3.0 - 2.0 * t)
 
 
-def goal_clearance_weight(distance_m: float, *, inner_m: float, outer_m: float) -> float:
-    """Ours: factor on the hazard field, 0 within ``inner_m`` of the goal, 1 beyond ``outer_m``
-    (smoothstep between); always 1 when ``outer_m <= inner_m`` (feature off)."""
-    if outer_m <= inner_m:
-        return 1.0
-    return smoothstep((distance_m - inner_m) / (outer_m - inner_m))
+GOAL_DOMINANCE = 0.5   # ours: inside the capture radius the hazard field opposes <= 0.5 |U_s'|
+GOAL_HAZARD_RATIO = 2.0  # ours: ... and its size is <= 2 |U_s'| (the rover stays within 76 deg
+#                          of the goal direction: atan(2 / (1 - 0.5)))
+
+
+def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_mps: float, *,
+                 radius_m: float, dominance: float = GOAL_DOMINANCE,
+                 ratio: float = GOAL_HAZARD_RATIO) -> tuple[float, float]:
+    """Ours: near the goal, the goal attraction dominates the hazard field.
+
+    ``(goal_dx, goal_dy)`` is the vector to the goal (length d) and ``steer_mps`` the size of
+    the steering field there. For ``d <= radius_m`` the hazard field is first scaled down to a
+    size of at most ``ratio * steer_mps``, then its component along the goal direction is
+    raised to at least ``-dominance * steer_mps``. So the distance to the goal decreases at
+    every point inside the radius (no local minimum, no orbit), while the hazard still
+    deflects the path sideways. Between ``radius_m`` and ``2 radius_m`` the limited field
+    blends into the full one (smoothstep); beyond, and for ``radius_m == 0``, it is unchanged."""
+    d = math.hypot(goal_dx, goal_dy)
+    if radius_m <= 0.0 or d == 0.0 or d >= 2.0 * radius_m:
+        return h_x, h_y
+    cx, cy = h_x, h_y
+    size = math.hypot(cx, cy)
+    if size > ratio * steer_mps:
+        k = ratio * steer_mps / size
+        cx, cy = cx * k, cy * k
+    ux, uy = goal_dx / d, goal_dy / d
+    along = cx * ux + cy * uy
+    floor = -dominance * steer_mps
+    if along < floor:
+        cx, cy = cx + (floor - along) * ux, cy + (floor - along) * uy
+    t = smoothstep((d - radius_m) / radius_m)
+    return (1.0 - t) * cx + t * h_x, (1.0 - t) * cy + t * h_y
 
 
 def lookahead_offset(v_x: float, v_y: float, factor_x: float, factor_y: float, *,
@@ -251,7 +280,7 @@ class GuidanceConfig:
     lookahead_norm: LookaheadNorm = LookaheadNorm.EUCLIDEAN  # ours (PER_AXIS = printed)
     goal_tolerance_m: float = 0.3         # ours: success radius (judged on the truth)
     goal_stop_radius_m: float = 0.15      # ours: hold once the estimate is this close (<= tolerance)
-    goal_hazard_clearance_m: float = 0.6  # ours: hazard field fades to 0 toward the stop radius
+    goal_capture_radius_m: float = 1.0    # ours: hazard field cannot stop progress this close
     approach_speed_floor_mps: float = 0.03  # ours: floor on |v| exp(-1/d) of (27)-(28); 0 = printed
     hazard_merge_radius_m: float = 0.8    # ours: an onset this close to a known hazard re-arms it
     hazard_point_spacing_m: float = 0.05  # ours: REGION: a new point at least this far from the others
@@ -274,7 +303,7 @@ class GuidanceConfig:
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0.0:
                 raise GuidanceError(f'{name} must be a finite number > 0, got {v!r}')
         for name in ('obstacle_c_r', 'hazard_c_r', 'sigmoid_z_bar', 'circulation_gain',
-                     'hazard_merge_radius_m', 'max_speed_mps', 'goal_hazard_clearance_m',
+                     'hazard_merge_radius_m', 'max_speed_mps', 'goal_capture_radius_m',
                      'approach_speed_floor_mps', 'hazard_inflation_m', 'hazard_episode_gap_s'):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0.0:
@@ -377,7 +406,7 @@ class PotentialGuidance:
             return
         onset = detected and not self._was_detected
         if (onset and cfg.mode is AvoidanceMode.REGION and self._active is not None
-                and self._quiet_steps < self._gap_steps):
+                and self._quiet_steps < self._gap_steps and self._nearest_hazard(x, y) is self._active):
             onset = False   # REGION: a flicker shorter than the episode gap continues the episode
         if onset:
             self._active = self._nearest_hazard(x, y)
@@ -480,10 +509,10 @@ class PotentialGuidance:
             v_x -= ox
             v_y -= oy
         hx, hy = self._hazard_field(x_m, y_m, detected)
-        w = goal_clearance_weight(dist, inner_m=cfg.goal_stop_radius_m,
-                                  outer_m=cfg.goal_hazard_clearance_m)
-        v_x += w * hx
-        v_y += w * hy
+        hx, hy = goal_capture(hx, hy, cfg.goal_x_m - x_m, cfg.goal_y_m - y_m, math.hypot(gx, gy),
+                              radius_m=cfg.goal_capture_radius_m)
+        v_x += hx
+        v_y += hy
         speed = math.hypot(v_x, v_y)
         if cfg.max_speed_mps > 0.0 and speed > cfg.max_speed_mps:
             v_x, v_y = v_x * cfg.max_speed_mps / speed, v_y * cfg.max_speed_mps / speed

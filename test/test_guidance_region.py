@@ -1,0 +1,327 @@
+"""Region hazards and goal capture (ours): hand values, finite differences, field geometry."""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
+                                       Hazard, HazardPoint, PotentialGuidance, circulation_weight,
+                                       goal_capture, goal_side, lookahead_factor,
+                                       lookahead_offset, region_gradient, region_nearest,
+                                       region_potential, sigmoid_gain, smoothstep)
+
+H = 1e-6
+R = 0.3                                        # hazard_distance_r_m
+F05 = sigmoid_gain(0.5, gamma=2.5, z_bar=0.4)  # 1 / (1 + e^-0.25) = 0.562177
+
+
+def _fd(fun, x, y, h=H):
+    return (fun(x + h, y) - fun(x - h, y)) / (2 * h), (fun(x, y + h) - fun(x, y - h)) / (2 * h)
+
+
+def _cfg(**kw):
+    base = dict(goal_x_m=10.0, goal_y_m=0.0)
+    base.update(kw)
+    return GuidanceConfig(**base)
+
+
+def _quiet(g, x, y, psi=0.0):
+    return g.step(x_m=x, y_m=y, psi_rad=psi, landmarks_xy=[], z_t1_hat=0.0, detected=False)
+
+
+def _detect(g, x, y, psi=0.0, z=0.5):
+    return g.step(x_m=x, y_m=y, psi_rad=psi, landmarks_xy=[], z_t1_hat=z, detected=True)
+
+
+# -- the region potential -----------------------------------------------------------------
+POINTS = [HazardPoint(0.0, 0.0, 0.6), HazardPoint(0.4, 0.1, 0.8), HazardPoint(0.2, -0.5, 0.7)]
+
+
+def test_region_potential_hand_value_is_the_dominating_point():
+    # at (1, 0): distances 1, hypot(0.6, 0.1), hypot(0.8, 0.5); exponents -(d - r)/(0.6 f)
+    d = [1.0, math.hypot(0.6, 0.1), math.hypot(0.8, 0.5)]
+    e = [-(d[0] - 0.1) / 0.36, -(d[1] - 0.1) / 0.48, -(d[2] - 0.1) / 0.42]
+    assert region_nearest(1.0, 0.0, POINTS, l_r=0.6, inflation_m=0.1) == 1
+    assert region_potential(1.0, 0.0, POINTS, c_r=0.3, l_r=0.6, inflation_m=0.1) == pytest.approx(
+        0.3 * math.exp(max(e)), rel=1e-12)
+    # equal f: the nearest point dominates, whatever the inflation
+    same = [p._replace(f=0.7) for p in POINTS]
+    for infl in (0.0, 0.25):
+        assert region_nearest(0.3, -0.9, same, l_r=0.6, inflation_m=infl) == 2
+    # a point with a larger f reaches further: it can dominate though it is further away
+    pts = [HazardPoint(0.0, 0.0, 0.3), HazardPoint(1.2, 0.0, 1.0)]
+    assert region_nearest(-0.5, 0.0, pts, l_r=0.6, inflation_m=0.0) == 0   # 0.5/0.18 < 1.7/0.6
+    assert region_nearest(0.55, 0.0, pts, l_r=0.6, inflation_m=0.0) == 1   # 0.55/0.18 > 0.65/0.6
+    assert region_potential(0.0, 0.0, [], c_r=0.3, l_r=0.6, inflation_m=0.0) == 0.0
+    assert region_gradient(0.0, 0.0, [], c_r=0.3, l_r=0.6, inflation_m=0.0) == (0.0, 0.0)
+
+
+@pytest.mark.parametrize('p', [(1.0, 0.0), (-0.7, 0.4), (0.3, -1.2), (1.5, 1.1), (0.05, 0.6)])
+@pytest.mark.parametrize('inflation', [0.0, 0.2])
+def test_region_gradient_matches_finite_differences(p, inflation):
+    kw = dict(c_r=0.3, l_r=0.6, inflation_m=inflation)
+    fx, fy = _fd(lambda x, y: region_potential(x, y, POINTS, **kw), *p)
+    gx, gy = region_gradient(*p, POINTS, **kw)
+    assert (gx, gy) == pytest.approx((fx, fy), abs=1e-8)
+    # repulsive: the gradient points toward the dominating point (minus it pushes away)
+    q = POINTS[region_nearest(*p, POINTS, l_r=0.6, inflation_m=inflation)]
+    assert gx * (p[0] - q.x_m) + gy * (p[1] - q.y_m) < 0.0
+
+
+# -- region growth --------------------------------------------------------------------------
+def test_region_grows_along_the_detected_track_by_hand():
+    g = PotentialGuidance(config=_cfg())
+    _quiet(g, -0.1, 0.0)
+    # 9 detected steps 0.02 m apart along +x: candidates x_k + R/f, spacing 0.05 m keeps
+    # x = 0, 0.06, 0.12, 0.16 ... -> every third one (0.06 >= 0.05 > 0.04)
+    for k in range(9):
+        _detect(g, 0.02 * k, 0.0)
+    (h,) = g.hazards
+    xs = [round(p.x_m - R / F05, 12) for p in h.points]
+    assert xs == pytest.approx([0.0, 0.06, 0.12])
+    assert all(p.y_m == 0.0 and p.f == pytest.approx(F05) for p in h.points)
+    assert g.hazard_points() == [(p.x_m, p.y_m) for p in h.points]
+    assert _quiet(g, 0.0, 0.0).hazard_count == 1
+
+
+def test_turning_in_place_while_detected_keeps_the_episode_direction():
+    """The region lies ahead of where the rover entered: a rover turning on the spot must not
+    surround itself with points (that would trap it)."""
+    g = PotentialGuidance(config=_cfg())
+    for k in range(12):
+        _detect(g, 1.0, 2.0, psi=0.3 * k)
+    (h,) = g.hazards
+    assert len(h.points) == 1
+    assert (h.points[0].x_m, h.points[0].y_m) == pytest.approx((1.0 + R / F05, 2.0))
+
+
+def test_flicker_continues_the_episode_a_gap_starts_a_new_one():
+    g = PotentialGuidance(config=_cfg(hazard_episode_gap_s=0.9, dt_s=0.09))   # 10 steps
+    _detect(g, 0.0, 0.0, psi=0.0)
+    for _ in range(9):                       # 9 quiet steps: shorter than the gap
+        _quiet(g, 0.0, 0.0)
+    _detect(g, 0.0, 0.3, psi=math.pi / 2)    # heading changed: still the first episode's +x
+    (h,) = g.hazards
+    assert [c for p in h.points for c in p[:2]] == pytest.approx([R / F05, 0.0, R / F05, 0.3])
+    for _ in range(10):                      # a gap of 10 steps ends the episode
+        _quiet(g, -3.0, 0.6)                 # (driving forward, away from the points)
+    _detect(g, 0.0, 0.6, psi=math.pi / 2)    # new episode, same hazard (merge radius 0.8 m)
+    assert len(g.hazards) == 1
+    assert (h.points[-1].x_m, h.points[-1].y_m) == pytest.approx((0.0, 0.6 + R / F05))
+    _quiet(g, 5.0, 5.0)
+    _detect(g, 5.0, 5.0)                     # far from every point: a new hazard
+    assert len(g.hazards) == 2 and len(g.hazard_points()) == 4
+
+
+def test_onset_while_backing_puts_the_region_behind():
+    g = PotentialGuidance(config=_cfg(goal_x_m=-10.0))
+    out = _quiet(g, 0.0, 0.0, psi=0.0)       # goal behind: field along -x, ahead of nothing
+    assert out.x_c_m < 0.0                   # position command behind the rover: it backs up
+    _detect(g, 0.0, 0.0, psi=0.0)
+    (p,) = g.hazards[0].points
+    assert (p.x_m, p.y_m) == pytest.approx((-R / F05, 0.0), abs=1e-12)
+
+
+def test_spacing_and_point_bound():
+    g = PotentialGuidance(config=_cfg(hazard_max_points=3))
+    for k in range(20):
+        _detect(g, 0.1 * k, 0.0)
+    assert len(g.hazard_points()) == 3
+
+
+def test_only_the_episode_points_act_while_detected():
+    cfg = _cfg(circulation_gain=0.0, goal_capture_radius_m=0.0)
+    g = PotentialGuidance(config=cfg)
+    g.hazards.append(Hazard(0.0, 0.0, 0.0, F05, 1, points=[HazardPoint(0.0, -0.45, F05)]))
+    g._active = g.hazards[0]
+    out = _detect(g, 0.0, 0.0, psi=0.0)      # merges (0.45 m < 0.8 m); episode point ahead
+    q = HazardPoint(R / F05, 0.0, F05)
+    assert g.hazards[0].points[-1] == pytest.approx(q)
+    gx, gy = region_gradient(0.0, 0.0, [q], c_r=0.3, l_r=0.6, inflation_m=0.0)
+    sx = 0.06 * 10.0 / math.sqrt(100.0 + 0.3)
+    assert (out.v_x_mps, out.v_y_mps) == pytest.approx((sx - gx, -gy), abs=1e-12)
+    # detection over: the whole region acts (the nearest point is now the old one below)
+    out = _quiet(g, 0.0, -0.2)
+    gx, gy = region_gradient(0.0, -0.2, g.hazards[0].points, c_r=0.3, l_r=0.6, inflation_m=0.0)
+    assert region_nearest(0.0, -0.2, g.hazards[0].points, l_r=0.6, inflation_m=0.0) == 0
+    sx, sy = 0.06 * 10.0 / math.sqrt(100.04 + 0.3), 0.06 * 0.2 / math.sqrt(100.04 + 0.3)
+    assert (out.v_x_mps, out.v_y_mps) == pytest.approx((sx - gx, sy - gy), abs=1e-12)
+
+
+# -- circulation ----------------------------------------------------------------------------
+def test_circulation_weight_hand_values():
+    assert circulation_weight(-1.0, 0.0, 1.0, 0.0) == pytest.approx(1.0)    # push away from goal
+    assert circulation_weight(1.0, 0.0, 1.0, 0.0) == pytest.approx(0.0)     # push toward goal
+    assert circulation_weight(0.0, 2.0, 3.0, 0.0) == pytest.approx(0.5)     # across
+    assert circulation_weight(-1.0, 1.0, 1.0, 0.0) == pytest.approx(0.5 * (1 + math.sqrt(0.5)))
+    assert circulation_weight(0.0, 0.0, 1.0, 0.0) == 0.5
+
+
+def test_goal_side_hysteresis():
+    # push along -x, goal along +x plus a little +y: CCW tangent of the push is (0, -1)
+    assert goal_side(-1.0, 0.0, 1.0, 0.2, current=1) == 1      # |sin| 0.196 < 0.5: keep
+    assert goal_side(-1.0, 0.0, 1.0, 0.2, current=-1) == -1
+    assert goal_side(-1.0, 0.0, 1.0, 1.0, current=1) == -1     # goal at 45 deg left: CW wins
+    assert goal_side(-1.0, 0.0, 1.0, -1.0, current=-1) == 1
+    assert goal_side(0.0, 0.0, 1.0, 1.0, current=-1) == -1
+
+
+def _region_by_the_goal(**kw):
+    """Goal at (10, 0); a region of radius ~0.6 m around (9, 0) (points on its disc)."""
+    g = PotentialGuidance(config=_cfg(**kw))
+    pts = [HazardPoint(9.0 + 0.45 * math.cos(a), 0.45 * math.sin(a), 0.7)
+           for a in [2 * math.pi * i / 12 for i in range(12)]] + [HazardPoint(9.0, 0.0, 0.7)]
+    g.hazards.append(Hazard(8.4, 0.0, 0.0, 0.7, 1, points=pts))
+    return g
+
+
+def _streamline(g, x, y, steps=6000, dt=1.0):
+    """Follow the commanded position (27)-(28) like an ideal tracker; returns the end point."""
+    for _ in range(steps):
+        out = _quiet(g, x, y)
+        if out.goal_reached:
+            return x, y, True
+        x, y = out.x_c_m + (out.x_c_m - x) * (dt - 1.0), out.y_c_m + (out.y_c_m - y) * (dt - 1.0)
+    return x, y, False
+
+
+@pytest.mark.parametrize('start', [(7.0, 0.0), (7.5, 0.3), (7.5, -0.3), (8.0, 1.2), (9.0, -1.3),
+                                   (6.0, 0.05), (8.3, 0.0), (11.0, 0.5)])
+@pytest.mark.parametrize('axis_region', [False, True])
+def test_no_local_minimum_next_to_a_hazard_by_the_goal(start, axis_region):
+    g = _region_by_the_goal()
+    if axis_region:   # the region of the control test below
+        g.hazards[0].points = [HazardPoint(8.55, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7),
+                               HazardPoint(9.45, 0.0, 0.7)]
+    x, y, reached = _streamline(g, *start)
+    assert reached, f'stalled at ({x:.3f}, {y:.3f}) from {start}'
+    assert math.hypot(x - 10.0, y) <= g.config.goal_stop_radius_m
+
+
+def test_pure_gradient_has_the_local_minimum():
+    """Control: without circulation the same region traps a rover coming head-on."""
+    g = PotentialGuidance(config=_cfg(circulation_gain=0.0, goal_capture_radius_m=0.0,
+                                      approach_speed_floor_mps=0.0))
+    pts = [HazardPoint(8.55, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7), HazardPoint(9.45, 0.0, 0.7)]
+    g.hazards.append(Hazard(8.4, 0.0, 0.0, 0.7, 1, points=pts))
+    x, y, reached = _streamline(g, 7.0, 0.0)
+    assert not reached and 7.0 < x < 8.0 and abs(y) < 1e-9
+    out = _quiet(g, x, y)
+    assert math.hypot(out.v_x_mps, out.v_y_mps) < 1e-3     # a zero of the field: stalled
+
+
+def test_field_points_toward_the_goal_near_the_goal():
+    g = _region_by_the_goal()
+    for i in range(24):
+        a = 2 * math.pi * i / 24
+        for r in (0.2, 0.35, 0.5, 0.6):
+            x, y = 10.0 + r * math.cos(a), r * math.sin(a)
+            if min(math.hypot(x - p.x_m, y - p.y_m) for p in g.hazards[0].points) < 0.1:
+                continue
+            out = _quiet(g, x, y)
+            assert out.v_x_mps * (10.0 - x) + out.v_y_mps * (0.0 - y) > 0.0, (x, y)
+            g.goal_reached = False
+
+
+def test_field_has_no_zero_around_the_region():
+    g = _region_by_the_goal()
+    for i in range(36):
+        a = 2 * math.pi * i / 36
+        for r in (0.7, 0.9, 1.2, 1.6, 2.0):
+            x, y = 9.0 + r * math.cos(a), r * math.sin(a)
+            if math.hypot(x - 10.0, y) <= g.config.goal_stop_radius_m:
+                continue
+            out = _quiet(g, x, y)
+            assert math.hypot(out.v_x_mps, out.v_y_mps) > 0.01, (x, y)
+
+
+# -- goal capture -----------------------------------------------------------------------------
+def test_smoothstep_hand_values():
+    assert smoothstep(-1.0) == 0.0 and smoothstep(2.0) == 1.0 and smoothstep(0.5) == 0.5
+    assert smoothstep(0.25) == pytest.approx(3 / 16 - 2 / 64)
+
+
+def test_goal_capture_hand_values():
+    # goal along +x at d = 0.5 (inside radius 1): steering 0.05
+    # hazard (-0.06, 0.08), size 0.1 = 2 x 0.05: not scaled; along -0.06 -> raised to -0.025
+    assert goal_capture(-0.06, 0.08, 0.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.025, 0.08))
+    # size 0.5 -> scaled by 0.2 to (-0.06, 0.08), then as above
+    assert goal_capture(-0.3, 0.4, 0.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.025, 0.08))
+    # small and not opposing by more than half the steering: unchanged
+    assert goal_capture(-0.01, 0.07, 0.5, 0.0, 0.05, radius_m=1.0) == (-0.01, 0.07)
+    # half-way through the blend (d = 1.5): 0.5 (-0.025, 0.08) + 0.5 (-0.3, 0.4)
+    assert goal_capture(-0.3, 0.4, 1.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.1625, 0.24))
+    # beyond twice the radius, or off: unchanged
+    assert goal_capture(-0.3, 0.4, 2.0, 0.0, 0.05, radius_m=1.0) == (-0.3, 0.4)
+    assert goal_capture(-0.3, 0.4, 0.5, 0.0, 0.05, radius_m=0.0) == (-0.3, 0.4)
+    # any direction: goal along (0.6, 0.8); hazard straight against it, size 0.04 <= 0.1
+    hx, hy = goal_capture(-0.024, -0.032, 0.3, 0.4, 0.05, radius_m=1.0)
+    assert hx * 0.6 + hy * 0.8 == pytest.approx(-0.025) and hx * 0.8 - hy * 0.6 == pytest.approx(0.0)
+
+
+def test_lookahead_offset_floor_hand_values():
+    # printed: (v_x f, v_y f); floor raises the length along the same direction
+    assert lookahead_offset(0.03, 0.04, 0.5, 0.5, floor_mps=0.0) == pytest.approx((0.015, 0.02))
+    assert lookahead_offset(0.03, 0.04, 0.5, 0.5, floor_mps=0.05) == pytest.approx((0.03, 0.04))
+    assert lookahead_offset(0.3, 0.4, 0.5, 0.5, floor_mps=0.05) == pytest.approx((0.15, 0.2))
+    assert lookahead_offset(0.03, 0.04, 0.0, 0.0, floor_mps=0.05) == pytest.approx((0.03, 0.04))
+    assert lookahead_offset(0.0, 0.0, 0.5, 0.5, floor_mps=0.05) == (0.0, 0.0)
+
+
+@pytest.mark.parametrize('d', [0.2, 0.5, 0.9, 1.5])
+def test_approach_speed_floor_in_the_last_metre(d):
+    g = PotentialGuidance(config=_cfg(approach_speed_floor_mps=0.03))
+    out = _quiet(g, 10.0 - d, 0.0)
+    printed = 0.06 * d / math.sqrt(d * d + 0.3) * lookahead_factor(d)
+    assert out.v_x_mps == pytest.approx(0.06 * d / math.sqrt(d * d + 0.3))
+    assert out.x_c_m - (10.0 - d) == pytest.approx(max(printed, 0.03))
+    assert out.y_c_m == 0.0
+    if d <= 0.9:
+        assert printed < 0.03        # the printed approach: 2.4 mm/s at 0.2 m from the goal
+
+
+def test_stop_radius_holds_inside_the_tolerance():
+    g = PotentialGuidance(config=_cfg(goal_tolerance_m=0.3, goal_stop_radius_m=0.15))
+    assert not _quiet(g, 9.75, 0.0).goal_reached      # inside the tolerance, outside the stop
+    out = _quiet(g, 9.86, 0.0)
+    assert out.goal_reached and (out.v_x_mps, out.v_y_mps, out.v_c_mps) == (0.0, 0.0, 0.0)
+    assert _quiet(g, 9.5, 0.0).goal_reached           # holds from then on
+    with pytest.raises(GuidanceError, match='goal_stop_radius_m'):
+        _cfg(goal_tolerance_m=0.3, goal_stop_radius_m=0.31)
+
+
+def test_new_options_validation():
+    for kw, match in ((dict(hazard_point_spacing_m=0.0), 'spacing'),
+                      (dict(hazard_inflation_m=-0.1), 'inflation'),
+                      (dict(approach_speed_floor_mps=float('nan')), 'floor'),
+                      (dict(hazard_max_points=0), 'max_points'),
+                      (dict(hazard_episode_gap_s=-1.0), 'gap'),
+                      (dict(circulation='fixed'), 'circulation')):
+        with pytest.raises(GuidanceError, match=match):
+            _cfg(**kw)
+
+
+def test_hazard_points_in_every_mode():
+    for mode in AvoidanceMode:
+        g = PotentialGuidance(config=_cfg(mode=mode, goal_x_m=7.0, goal_y_m=4.0))
+        assert g.hazard_points() == []
+        _detect(g, 2.0, 3.0)
+        _detect(g, 2.1, 3.0)
+        pts = g.hazard_points()
+        if mode is AvoidanceMode.PAPER:
+            assert pts == [g.paper_centre]
+        elif mode is AvoidanceMode.ORIGIN_FREE:
+            assert pts == [g.hazards[0].centre]
+        else:
+            assert [c for p in pts for c in p] == pytest.approx([2.0 + R / F05, 3.0, 2.1 + R / F05, 3.0])
+
+
+def test_fixed_circulation_keeps_the_onset_side():
+    g = PotentialGuidance(config=_cfg(circulation=Circulation.FIXED))
+    _detect(g, 0.0, 0.0, psi=0.3)              # hazard left of the goal line: side +1
+    side = g.hazards[0].side
+    for _ in range(15):
+        _quiet(g, 0.0, 0.0)
+    _quiet(g, 0.5, 2.0)                        # far round the other side
+    assert g.hazards[0].side == side == 1
