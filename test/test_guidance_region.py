@@ -168,9 +168,11 @@ def test_goal_side_hysteresis():
 
 
 def _region_by_the_goal(**kw):
-    """Goal at (10, 0); a region of radius ~0.6 m around (9, 0) (points on its disc)."""
+    """Goal at (10, 0); points on a disc of radius 0.25 m around (9, 0). The points lie
+    R/f ~ 0.45 m inside where the rover felt the region, so this stands for a rough disc of
+    radius ~0.7 m whose edge is 0.3 m from the goal (the worlds' smallest clearance)."""
     g = PotentialGuidance(config=_cfg(**kw))
-    pts = [HazardPoint(9.0 + 0.45 * math.cos(a), 0.45 * math.sin(a), 0.7)
+    pts = [HazardPoint(9.0 + 0.25 * math.cos(a), 0.25 * math.sin(a), 0.7)
            for a in [2 * math.pi * i / 12 for i in range(12)]] + [HazardPoint(9.0, 0.0, 0.7)]
     g.hazards.append(Hazard(8.4, 0.0, 0.0, 0.7, 1, points=pts))
     return g
@@ -192,8 +194,8 @@ def _streamline(g, x, y, steps=6000, dt=1.0):
 def test_no_local_minimum_next_to_a_hazard_by_the_goal(start, axis_region):
     g = _region_by_the_goal()
     if axis_region:   # the region of the control test below
-        g.hazards[0].points = [HazardPoint(8.55, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7),
-                               HazardPoint(9.45, 0.0, 0.7)]
+        g.hazards[0].points = [HazardPoint(8.75, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7),
+                               HazardPoint(9.25, 0.0, 0.7)]
     x, y, reached = _streamline(g, *start)
     assert reached, f'stalled at ({x:.3f}, {y:.3f}) from {start}'
     assert math.hypot(x - 10.0, y) <= g.config.goal_stop_radius_m
@@ -203,7 +205,7 @@ def test_pure_gradient_has_the_local_minimum():
     """Control: without circulation the same region traps a rover coming head-on."""
     g = PotentialGuidance(config=_cfg(circulation_gain=0.0, goal_capture_radius_m=0.0,
                                       approach_speed_floor_mps=0.0))
-    pts = [HazardPoint(8.55, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7), HazardPoint(9.45, 0.0, 0.7)]
+    pts = [HazardPoint(8.75, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7), HazardPoint(9.25, 0.0, 0.7)]
     g.hazards.append(Hazard(8.4, 0.0, 0.0, 0.7, 1, points=pts))
     x, y, reached = _streamline(g, 7.0, 0.0)
     assert not reached and 7.0 < x < 8.0 and abs(y) < 1e-9

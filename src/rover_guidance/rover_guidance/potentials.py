@@ -29,11 +29,12 @@ Goal capture (ours, each switchable back to the paper's form):
   lies (with hysteresis) and fades out behind the hazard, ``(1 + cos phi) / 2``, where phi is
   the angle between the push and the direction away from the goal; with it the field has
   no zero next to a hazard (see :func:`circulation_weight`).
-* goal capture: within ``goal_capture_radius_m`` of the goal the hazard field is limited to
-  twice the steering field and may oppose the goal direction by at most half of it, so the
-  distance to the goal strictly decreases there (no local minimum, no orbit) while the hazard
+* goal capture: within ``goal_capture_radius_m`` of the goal, when the straight path to the
+  goal is clear of every hazard point, the hazard field is limited to twice the steering
+  field and may oppose the goal direction by at most half of it, so the distance to the goal
+  strictly decreases there (no local minimum, no orbit behind the goal) while the hazard
   still deflects sideways; the limit is relaxed smoothly between one and two capture radii
-  (see :func:`goal_capture`).
+  and as the path to the goal nears a hazard point (see :func:`goal_capture`).
 * approach-speed floor: the look-ahead ``|v| exp(-1/d)`` of eqs. (27)-(28) (a velocity with
   (27)'s implicit 1 s) is raised to at least ``approach_speed_floor_mps``, so the asymptotic
   approach of the printed form becomes a bounded one.
@@ -214,9 +215,32 @@ GOAL_HAZARD_RATIO = 2.0  # ours: ... and its size is <= 2 |U_s'| (the rover stay
 #                          of the goal direction: atan(2 / (1 - 0.5)))
 
 
+CAPTURE_CLEAR_M = (0.45, 0.7)  # ours: the goal capture acts fully once the straight path to the
+#                                goal passes >= 0.7 m from every hazard point, not at all < 0.45 m
+
+
+def segment_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
+    """Distance from P to the segment AB."""
+    dx, dy = bx - ax, by - ay
+    n2 = dx * dx + dy * dy
+    t = 0.0 if n2 == 0.0 else min(1.0, max(0.0, ((px - ax) * dx + (py - ay) * dy) / n2))
+    return math.hypot(px - ax - t * dx, py - ay - t * dy)
+
+
+def line_of_sight_weight(x_m: float, y_m: float, goal_x_m: float, goal_y_m: float,
+                         points: Sequence[tuple[float, float]], *,
+                         clear_m: tuple[float, float] = CAPTURE_CLEAR_M) -> float:
+    """Ours: 1 when the straight path to the goal keeps ``clear_m[1]`` from every hazard point,
+    0 when it passes within ``clear_m[0]`` of one (smoothstep between; 1 with no points)."""
+    if not points:
+        return 1.0
+    d = min(segment_distance(px, py, x_m, y_m, goal_x_m, goal_y_m) for px, py in points)
+    return smoothstep((d - clear_m[0]) / (clear_m[1] - clear_m[0]))
+
+
 def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_mps: float, *,
                  radius_m: float, dominance: float = GOAL_DOMINANCE,
-                 ratio: float = GOAL_HAZARD_RATIO) -> tuple[float, float]:
+                 ratio: float = GOAL_HAZARD_RATIO, weight: float = 1.0) -> tuple[float, float]:
     """Ours: near the goal, the goal attraction dominates the hazard field.
 
     ``(goal_dx, goal_dy)`` is the vector to the goal (length d) and ``steer_mps`` the size of
@@ -225,9 +249,12 @@ def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_m
     raised to at least ``-dominance * steer_mps``. So the distance to the goal decreases at
     every point inside the radius (no local minimum, no orbit), while the hazard still
     deflects the path sideways. Between ``radius_m`` and ``2 radius_m`` the limited field
-    blends into the full one (smoothstep); beyond, and for ``radius_m == 0``, it is unchanged."""
+    blends into the full one (smoothstep); beyond, and for ``radius_m == 0``, it is unchanged.
+    ``weight`` in [0, 1] (the line of sight to the goal, :func:`line_of_sight_weight`) scales
+    the limiting: 0 leaves the full field, so a region between the rover and the goal is
+    still skirted."""
     d = math.hypot(goal_dx, goal_dy)
-    if radius_m <= 0.0 or d == 0.0 or d >= 2.0 * radius_m:
+    if radius_m <= 0.0 or d == 0.0 or d >= 2.0 * radius_m or weight <= 0.0:
         return h_x, h_y
     cx, cy = h_x, h_y
     size = math.hypot(cx, cy)
@@ -239,8 +266,8 @@ def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_m
     floor = -dominance * steer_mps
     if along < floor:
         cx, cy = cx + (floor - along) * ux, cy + (floor - along) * uy
-    t = smoothstep((d - radius_m) / radius_m)
-    return (1.0 - t) * cx + t * h_x, (1.0 - t) * cy + t * h_y
+    w = (1.0 - smoothstep((d - radius_m) / radius_m)) * min(1.0, weight)
+    return w * cx + (1.0 - w) * h_x, w * cy + (1.0 - w) * h_y
 
 
 def lookahead_offset(v_x: float, v_y: float, factor_x: float, factor_y: float, *,
@@ -509,8 +536,11 @@ class PotentialGuidance:
             v_x -= ox
             v_y -= oy
         hx, hy = self._hazard_field(x_m, y_m, detected)
-        hx, hy = goal_capture(hx, hy, cfg.goal_x_m - x_m, cfg.goal_y_m - y_m, math.hypot(gx, gy),
-                              radius_m=cfg.goal_capture_radius_m)
+        if cfg.goal_capture_radius_m > 0.0 and dist < 2.0 * cfg.goal_capture_radius_m:
+            sight = line_of_sight_weight(x_m, y_m, cfg.goal_x_m, cfg.goal_y_m, self.hazard_points())
+            hx, hy = goal_capture(hx, hy, cfg.goal_x_m - x_m, cfg.goal_y_m - y_m,
+                                  math.hypot(gx, gy), radius_m=cfg.goal_capture_radius_m,
+                                  weight=sight)
         v_x += hx
         v_y += hy
         speed = math.hypot(v_x, v_y)
