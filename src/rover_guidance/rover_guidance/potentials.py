@@ -17,7 +17,8 @@ Two forms of the moving repulsive potential after detection, chosen by ``Avoidan
   hazard straight ahead of the goal does not create a stall (local minimum).
 * ``REGION`` (ours, default) -- hazards are regions, not points. While the detection holds,
   the origin-free centre of eqs. (32)-(33), ``P_k = X_k + (R / f_k) u_psi_k``, is remembered at
-  every step (thinned to ``hazard_point_spacing_m``), each with its own ``f_k`` of eq. (34).
+  every step (thinned to ``hazard_point_spacing_m``), each with its own ``f_k`` of eq. (34)
+  (floored at 0.5, its value at the threshold z_bar, while the hysteretic detection holds).
   A region is the union of discs of radius ``hazard_inflation_m`` around its points; its
   potential is eq. (35) measured from the region, i.e. from the nearest point:
   ``U_H = max_k C_r exp(-(|X - P_k| - r_infl) / (L_r f_k))``. The region grows with every
@@ -469,6 +470,9 @@ class PotentialGuidance:
         otherwise ring itself in), unless a point is nearer than the spacing (checked against
         the region, and separately against this episode's points)."""
         cfg = self.config
+        # f of eq. (34) is 0.5 at the threshold |z| = z_bar; while the (hysteretic) detection
+        # holds with |z| below it, f would put the centre up to R / f ~ 4 R ahead: floor it
+        f = max(f, 0.5)
         p = HazardPoint(*moving_centre_origin_free(x, y, psi, r_m=cfg.hazard_distance_r_m, f=f), f)
         for points in (self._episode_points, h.points):
             if all(math.hypot(p.x_m - q.x_m, p.y_m - q.y_m) >= cfg.hazard_point_spacing_m
