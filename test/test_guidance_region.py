@@ -30,7 +30,7 @@ def _quiet(g, x, y, psi=0.0):
     return g.step(x_m=x, y_m=y, psi_rad=psi, landmarks_xy=[], z_t1_hat=0.0, detected=False)
 
 
-def _detect(g, x, y, psi=0.0, z=0.5):
+def _detect(g, x, y, psi=0.0, z=-0.5):   # z < 0: resisting forward motion
     return g.step(x_m=x, y_m=y, psi_rad=psi, landmarks_xy=[], z_t1_hat=z, detected=True)
 
 
@@ -106,21 +106,35 @@ def test_flicker_continues_the_episode_a_gap_starts_a_new_one():
     assert [c for p in h.points for c in p[:2]] == pytest.approx([R / F05, 0.0, R / F05, 0.3])
     for _ in range(10):                      # a gap of 10 steps ends the episode
         _quiet(g, -3.0, 0.6)                 # (driving forward, away from the points)
-    _detect(g, 0.0, 0.6, psi=math.pi / 2)    # new episode, same hazard (merge radius 0.8 m)
-    assert len(g.hazards) == 1
-    assert (h.points[-1].x_m, h.points[-1].y_m) == pytest.approx((0.0, 0.6 + R / F05))
+    _detect(g, 0.0, 0.6, psi=math.pi / 2)    # new episode, same hazard (merge radius 0.8 m):
+    assert len(g.hazards) == 1               # toward the nearest point (R/f, 0.3)
+    a = math.atan2(0.3 - 0.6, R / F05)
+    assert [h.points[-1].x_m, h.points[-1].y_m] == pytest.approx(
+        [R / F05 * math.cos(a), 0.6 + R / F05 * math.sin(a)])
     _quiet(g, 5.0, 5.0)
     _detect(g, 5.0, 5.0)                     # far from every point: a new hazard
     assert len(g.hazards) == 2 and len(g.hazard_points()) == 4
 
 
-def test_onset_while_backing_puts_the_region_behind():
-    g = PotentialGuidance(config=_cfg(goal_x_m=-10.0))
-    out = _quiet(g, 0.0, 0.0, psi=0.0)       # goal behind: field along -x, ahead of nothing
-    assert out.x_c_m < 0.0                   # position command behind the rover: it backs up
-    _detect(g, 0.0, 0.0, psi=0.0)
+@pytest.mark.parametrize('z, expect_x', [(-0.5, R / F05), (0.5, -R / F05)])
+def test_new_hazard_direction_from_the_sign_of_the_resistance(z, expect_x):
+    """Eq. (12): z_t1 < 0 resists forward motion (region ahead), z_t1 > 0 backward (behind)."""
+    g = PotentialGuidance(config=_cfg())
+    _detect(g, 0.0, 0.0, psi=0.0, z=z)
     (p,) = g.hazards[0].points
-    assert (p.x_m, p.y_m) == pytest.approx((-R / F05, 0.0), abs=1e-12)
+    assert (p.x_m, p.y_m) == pytest.approx((expect_x, 0.0), abs=1e-12)
+
+
+def test_known_hazard_direction_toward_its_nearest_point():
+    g = PotentialGuidance(config=_cfg())
+    _detect(g, 0.0, 0.0, psi=0.0)                         # point at (R/f, 0)
+    for _ in range(20):
+        _quiet(g, -3.0, 0.0)
+    _detect(g, 0.1, -0.5, psi=math.pi / 2, z=0.5)         # heading and z say otherwise
+    a = math.atan2(0.5, R / F05 - 0.1)
+    p = g.hazards[0].points[-1]
+    assert len(g.hazards) == 1
+    assert (p.x_m, p.y_m) == pytest.approx((0.1 + R / F05 * math.cos(a), -0.5 + R / F05 * math.sin(a)))
 
 
 def test_spacing_and_point_bound():

@@ -392,7 +392,6 @@ class PotentialGuidance:
         self._active: Hazard | None = None
         self._episode_psi = 0.0
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
-        self._backwards = False   # the last position command lay behind the rover
         self._quiet_steps = 0     # steps since the detection last held
         self._gap_steps = round(config.hazard_episode_gap_s / config.dt_s)
 
@@ -438,12 +437,8 @@ class PotentialGuidance:
             onset = False   # REGION: a flicker shorter than the episode gap continues the episode
         if onset:
             self._active = self._nearest_hazard(x, y)
-            # REGION: the region is assumed to extend in the direction of travel at the onset:
-            # the heading, or its reverse when the last position command lay behind the rover
             self._episode_points = []
-            self._episode_psi = psi
-            if self._backwards:
-                self._episode_psi = math.remainder(psi + math.pi, 2.0 * math.pi)
+            self._episode_psi = self._interior_direction(x, y, psi, z_t1_hat)
         if onset and self._active is None:
             gx, gy = cfg.goal_x_m - x, cfg.goal_y_m - y
             hx, hy = math.cos(psi), math.sin(psi)
@@ -463,6 +458,22 @@ class PotentialGuidance:
                                                  r_m=cfg.hazard_distance_r_m, f=h.f)
         self._was_detected = detected
         self._quiet_steps = 0 if detected else self._quiet_steps + 1
+
+    def _interior_direction(self, x: float, y: float, psi: float, z_t1_hat: float) -> float:
+        """REGION: direction in which the region is assumed to extend from an onset at X.
+
+        Known hazard: toward its nearest remembered point (the points lie inside the region).
+        New hazard: the direction of travel, told by the sign of the resistance estimate of
+        eq. (12), ``z_t1 = (-R_x sgn(v) - ...) / m``: the heading when z_t1 <= 0 (resisting
+        forward motion), its reverse when z_t1 > 0 (the rover backed into the region)."""
+        h = self._active
+        if h is not None and h.points:
+            q = min(h.points, key=lambda p: math.hypot(p.x_m - x, p.y_m - y))
+            if (q.x_m, q.y_m) != (x, y):
+                return math.atan2(q.y_m - y, q.x_m - x)
+        if z_t1_hat > 0.0:
+            return math.remainder(psi + math.pi, 2.0 * math.pi)
+        return psi
 
     def _add_region_point(self, h: Hazard, x: float, y: float, psi: float, f: float) -> None:
         """REGION: remember the origin-free centre (32)-(33) of this step's position, with the
@@ -551,7 +562,6 @@ class PotentialGuidance:
         if cfg.max_speed_mps > 0.0 and speed > cfg.max_speed_mps:
             v_x, v_y = v_x * cfg.max_speed_mps / speed, v_y * cfg.max_speed_mps / speed
         if self.goal_reached:
-            self._backwards = False
             return GuidanceCommand(x_m, y_m, psi_rad, 0.0, 0.0, 0.0, True, len(self.hazards))
         if cfg.lookahead_norm is LookaheadNorm.EUCLIDEAN:
             fx = fy = lookahead_factor(dist)
@@ -565,6 +575,5 @@ class PotentialGuidance:
             # A crawler can back up: keep the rear toward the field direction, so the
             # position command (27)-(28) lies behind and the DI controller reverses.
             psi_c = math.remainder(psi_c + math.pi, 2.0 * math.pi)
-        self._backwards = ox * math.cos(psi_rad) + oy * math.sin(psi_rad) < 0.0
         return GuidanceCommand(x_m + ox, y_m + oy, psi_c,
                                speed_command(v_x, v_y), v_x, v_y, False, len(self.hazards))
