@@ -106,11 +106,9 @@ def test_flicker_continues_the_episode_a_gap_starts_a_new_one():
     assert [c for p in h.points for c in p[:2]] == pytest.approx([R / F05, 0.0, R / F05, 0.3])
     for _ in range(10):                      # a gap of 10 steps ends the episode
         _quiet(g, -3.0, 0.6)                 # (driving forward, away from the points)
-    _detect(g, 0.0, 0.6, psi=math.pi / 2)    # new episode, same hazard (merge radius 0.8 m):
-    assert len(g.hazards) == 1               # toward the nearest point (R/f, 0.3)
-    a = math.atan2(0.3 - 0.6, R / F05)
-    assert [h.points[-1].x_m, h.points[-1].y_m] == pytest.approx(
-        [R / F05 * math.cos(a), 0.6 + R / F05 * math.sin(a)])
+    _detect(g, 0.0, 0.6, psi=math.pi / 2)    # new episode, same hazard (merge radius 0.8 m),
+    assert len(g.hazards) == 1               # entered along +x (from (-3, 0.6) 1 s before)
+    assert [h.points[-1].x_m, h.points[-1].y_m] == pytest.approx([R / F05, 0.6])
     _quiet(g, 5.0, 5.0)
     _detect(g, 5.0, 5.0)                     # far from every point: a new hazard
     assert len(g.hazards) == 2 and len(g.hazard_points()) == 4
@@ -129,12 +127,30 @@ def test_known_hazard_direction_toward_its_nearest_point():
     g = PotentialGuidance(config=_cfg())
     _detect(g, 0.0, 0.0, psi=0.0)                         # point at (R/f, 0)
     for _ in range(20):
-        _quiet(g, -3.0, 0.0)
+        _quiet(g, 0.1, -0.5, psi=math.pi)                 # standing (turning) before the onset
     _detect(g, 0.1, -0.5, psi=math.pi / 2, z=0.5)         # heading and z say otherwise
     a = math.atan2(0.5, R / F05 - 0.1)
     p = g.hazards[0].points[-1]
     assert len(g.hazards) == 1
     assert (p.x_m, p.y_m) == pytest.approx((0.1 + R / F05 * math.cos(a), -0.5 + R / F05 * math.sin(a)))
+
+
+def test_entry_direction_from_the_track_and_backing_out_while_detected():
+    g = PotentialGuidance(config=_cfg(goal_x_m=0.0, goal_y_m=10.0, dt_s=0.1,
+                                      hazard_episode_gap_s=1.0))
+    for k in range(10):                       # 10 steps from (1, 1) to (1.18, 1.24)
+        _quiet(g, 1.0 + 0.02 * k, 1.0 + 0.0267 * k, psi=-2.0)   # heading says nothing
+    out = _detect(g, 1.2, 1.267, psi=-2.0)
+    a = math.atan2(0.267, 0.2)                # from the position 1 s (10 steps) before
+    (p,) = g.hazards[0].points
+    assert (p.x_m, p.y_m) == pytest.approx((1.2 + R / F05 * math.cos(a), 1.267 + R / F05 * math.sin(a)))
+    # while detected: steering + the push of the episode's points along -(entry direction)
+    gx, gy = region_gradient(1.2, 1.267, [p], c_r=0.3, l_r=0.6, inflation_m=0.0)
+    push = math.hypot(gx, gy)
+    d = math.hypot(1.2, 10.0 - 1.267)
+    sx, sy = 0.06 * -1.2 / math.sqrt(d * d + 0.3), 0.06 * (10.0 - 1.267) / math.sqrt(d * d + 0.3)
+    assert (out.v_x_mps, out.v_y_mps) == pytest.approx(
+        (sx - push * math.cos(a), sy - push * math.sin(a)), abs=1e-12)
 
 
 def test_spacing_and_point_bound():
@@ -144,21 +160,18 @@ def test_spacing_and_point_bound():
     assert len(g.hazard_points()) == 3
 
 
-def test_only_the_episode_points_act_while_detected():
+def test_after_the_episode_the_whole_region_acts():
     cfg = _cfg(circulation_gain=0.0, goal_capture_radius_m=0.0)
     g = PotentialGuidance(config=cfg)
     g.hazards.append(Hazard(0.0, 0.0, 0.0, F05, 1, points=[HazardPoint(0.0, -0.45, F05)]))
-    g._active = g.hazards[0]
-    out = _detect(g, 0.0, 0.0, psi=0.0)      # merges (0.45 m < 0.8 m); episode point ahead
-    q = HazardPoint(R / F05, 0.0, F05)
-    assert g.hazards[0].points[-1] == pytest.approx(q)
-    gx, gy = region_gradient(0.0, 0.0, [q], c_r=0.3, l_r=0.6, inflation_m=0.0)
-    sx = 0.06 * 10.0 / math.sqrt(100.0 + 0.3)
-    assert (out.v_x_mps, out.v_y_mps) == pytest.approx((sx - gx, -gy), abs=1e-12)
-    # detection over: the whole region acts (the nearest point is now the old one below)
-    out = _quiet(g, 0.0, -0.2)
-    gx, gy = region_gradient(0.0, -0.2, g.hazards[0].points, c_r=0.3, l_r=0.6, inflation_m=0.0)
-    assert region_nearest(0.0, -0.2, g.hazards[0].points, l_r=0.6, inflation_m=0.0) == 0
+    for k in range(12):
+        _quiet(g, -0.24 + 0.02 * k, 0.0)
+    _detect(g, 0.0, 0.0, psi=0.0)            # merges (0.45 m < 0.8 m); entered along +x
+    assert g.hazards[0].points[-1] == pytest.approx(HazardPoint(R / F05, 0.0, F05))
+    out = _quiet(g, 0.0, -0.2)               # the nearest point is now the old one below
+    pts = g.hazards[0].points
+    gx, gy = region_gradient(0.0, -0.2, pts, c_r=0.3, l_r=0.6, inflation_m=0.0)
+    assert region_nearest(0.0, -0.2, pts, l_r=0.6, inflation_m=0.0) == 0
     sx, sy = 0.06 * 10.0 / math.sqrt(100.04 + 0.3), 0.06 * 0.2 / math.sqrt(100.04 + 0.3)
     assert (out.v_x_mps, out.v_y_mps) == pytest.approx((sx - gx, sy - gy), abs=1e-12)
 

@@ -47,6 +47,7 @@ from __future__ import annotations
 
 import enum
 import math
+from collections import deque
 from dataclasses import dataclass, field
 from typing import NamedTuple, Sequence
 
@@ -378,6 +379,9 @@ class GuidanceCommand(NamedTuple):
     hazard_count: int
 
 
+ENTRY_MIN_M = 0.03   # ours: REGION: shorter moves before an onset do not tell the entry direction
+
+
 class PotentialGuidance:
     """Steering + obstacle + moving repulsive potentials -> position/heading command."""
 
@@ -390,10 +394,11 @@ class PotentialGuidance:
         self.paper_centre: tuple[float, float] = (config.hazard_initial_x_m, config.hazard_initial_y_m)
         self.paper_f = 0.0
         self._active: Hazard | None = None
+        self._gap_steps = round(config.hazard_episode_gap_s / config.dt_s)
         self._episode_psi = 0.0
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
+        self._track: deque[tuple[float, float]] = deque(maxlen=max(1, self._gap_steps))
         self._quiet_steps = 0     # steps since the detection last held
-        self._gap_steps = round(config.hazard_episode_gap_s / config.dt_s)
 
     def hazard_points(self) -> list[tuple[float, float]]:
         """Every remembered hazard point in the map [m] (what /guidance/hazards publishes):
@@ -458,14 +463,21 @@ class PotentialGuidance:
                                                  r_m=cfg.hazard_distance_r_m, f=h.f)
         self._was_detected = detected
         self._quiet_steps = 0 if detected else self._quiet_steps + 1
+        self._track.append((x, y))
 
     def _interior_direction(self, x: float, y: float, psi: float, z_t1_hat: float) -> float:
         """REGION: direction in which the region is assumed to extend from an onset at X.
 
-        Known hazard: toward its nearest remembered point (the points lie inside the region).
-        New hazard: the direction of travel, told by the sign of the resistance estimate of
-        eq. (12), ``z_t1 = (-R_x sgn(v) - ...) / m``: the heading when z_t1 <= 0 (resisting
-        forward motion), its reverse when z_t1 > 0 (the rover backed into the region)."""
+        The direction of entry, from the estimated position one episode gap (~1 s) before the
+        onset, where the ground was normal, to X, when the rover moved >= ENTRY_MIN_M. Else
+        (turning on the spot): toward the known hazard's nearest remembered point (the points
+        lie inside the region), or, for a new hazard, the direction of travel told by the
+        sign of the resistance estimate of eq. (12), ``z_t1 = (-R_x sgn(v) - ...) / m``: the
+        heading when z_t1 <= 0 (resisting forward motion), its reverse when z_t1 > 0."""
+        if self._track:
+            ex, ey = self._track[0]
+            if math.hypot(x - ex, y - ey) >= ENTRY_MIN_M:
+                return math.atan2(y - ey, x - ex)
         h = self._active
         if h is not None and h.points:
             q = min(h.points, key=lambda p: math.hypot(p.x_m - x, p.y_m - y))
@@ -493,8 +505,9 @@ class PotentialGuidance:
     def _hazard_field(self, x: float, y: float, detected: bool) -> tuple[float, float]:
         """Minus the gradient of the hazard potentials (35), plus our circulation term.
 
-        REGION: while the detection holds only the current episode's points act, so the rover
-        backs out the way it came in instead of being pushed between two parts of a region."""
+        REGION: while the detection holds, the field backs the rover out the way it came in
+        (reverse of the episode's entry direction, with the size of the push of the episode's
+        points) instead of pushing it between parts of a region or across it."""
         cfg = self.config
         vx = vy = 0.0
         if cfg.mode is AvoidanceMode.PAPER:
@@ -506,14 +519,20 @@ class PotentialGuidance:
         to_goal = cfg.goal_x_m - x, cfg.goal_y_m - y
         for h in self.hazards:
             if cfg.mode is AvoidanceMode.REGION:
-                points = h.points
                 if detected and self._episode_points:
                     if h is not self._active:
                         continue
-                    points = self._episode_points
-                if not points:
+                    # back out the way the rover came in: the size of the episode's push,
+                    # along the reverse of the entry direction, no circulation
+                    gx, gy = region_gradient(x, y, self._episode_points, c_r=cfg.hazard_c_r,
+                                             l_r=cfg.hazard_l_r, inflation_m=cfg.hazard_inflation_m)
+                    push = math.hypot(gx, gy)
+                    vx -= push * math.cos(self._episode_psi)
+                    vy -= push * math.sin(self._episode_psi)
                     continue
-                gx, gy = region_gradient(x, y, points, c_r=cfg.hazard_c_r, l_r=cfg.hazard_l_r,
+                if not h.points:
+                    continue
+                gx, gy = region_gradient(x, y, h.points, c_r=cfg.hazard_c_r, l_r=cfg.hazard_l_r,
                                          inflation_m=cfg.hazard_inflation_m)
             else:
                 gx, gy = repulsive_gradient(x, y, *h.centre, c_r=cfg.hazard_c_r,
