@@ -387,7 +387,8 @@ class GuidanceReference:
                                  z_t1_hat=p['/observer/disturbance'][0],
                                  detected=p['/observer/rough_terrain'][0] == 1.0)
         return {'/guidance/setpoint': (cmd.x_c_m, cmd.y_c_m, *_yq(cmd.psi_c_rad)),
-                '/guidance/velocity': (cmd.v_x_mps, cmd.v_y_mps)}
+                '/guidance/velocity': (cmd.v_x_mps, cmd.v_y_mps),
+                '/guidance/hazards': tuple(self.guidance.hazard_points())}
 
 
 class ControllerReference:
@@ -467,7 +468,8 @@ def node_cases() -> dict[str, NodeCase]:
              '/observer/rough_terrain': TopicIn(Vector3Stamped, 'base_link', rough_payload, rough_msg,
                                                 _fields('vector.x', 'vector.y', 'vector.z'))},
             {'/guidance/setpoint': (PoseStamped, _truth_out),
-             '/guidance/velocity': (TwistStamped, lambda m: (m.twist.linear.x, m.twist.linear.y))},
+             '/guidance/velocity': (TwistStamped, lambda m: (m.twist.linear.x, m.twist.linear.y)),
+             '/guidance/hazards': (PoseArray, _points_out)},
             GuidanceReference),
         'di_controller': NodeCase(
             'di_controller', ControllerNode,

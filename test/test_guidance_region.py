@@ -7,9 +7,10 @@ import pytest
 
 from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                        Hazard, HazardPoint, PotentialGuidance, circulation_weight,
-                                       goal_capture, goal_side, lookahead_factor,
-                                       lookahead_offset, region_gradient, region_nearest,
-                                       region_potential, sigmoid_gain, smoothstep)
+                                       goal_capture, goal_side, line_of_sight_weight,
+                                       lookahead_factor, lookahead_offset, region_gradient,
+                                       region_nearest, region_potential, segment_distance,
+                                       sigmoid_gain, smoothstep)
 
 H = 1e-6
 R = 0.3                                        # hazard_distance_r_m
@@ -287,6 +288,29 @@ def test_goal_capture_hand_values():
     # any direction: goal along (0.6, 0.8); hazard straight against it, size 0.04 <= 0.1
     hx, hy = goal_capture(-0.024, -0.032, 0.3, 0.4, 0.05, radius_m=1.0)
     assert hx * 0.6 + hy * 0.8 == pytest.approx(-0.025) and hx * 0.8 - hy * 0.6 == pytest.approx(0.0)
+
+
+def test_segment_distance_and_line_of_sight_hand_values():
+    assert segment_distance(1.0, 1.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(1.0)     # beside
+    assert segment_distance(3.0, 1.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(math.sqrt(2.0))
+    assert segment_distance(-3.0, 4.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(5.0)    # behind A
+    assert segment_distance(1.0, 1.0, 0.5, 0.5, 0.5, 0.5) == pytest.approx(math.sqrt(0.5))
+    # path (0, 0) -> (2, 0): the nearest point at 0.575 m, half-way in (0.45, 0.7)
+    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, [(1.0, 0.575), (1.0, -0.9)]) == pytest.approx(0.5)
+    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, [(1.0, 0.8)]) == 1.0
+    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, [(1.0, 0.4)]) == 0.0
+    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, []) == 1.0
+
+
+def test_goal_capture_needs_a_clear_path_to_the_goal():
+    """A region between the rover and a near goal keeps its full field (it is skirted)."""
+    g = PotentialGuidance(config=_cfg(circulation_gain=0.0))
+    g.hazards.append(Hazard(9.0, 0.0, 0.0, 0.7, 1, points=[HazardPoint(9.4, 0.05, 0.7)]))
+    out = _quiet(g, 9.0, 0.0)                 # goal 1 m ahead, the point on the way
+    gx, gy = region_gradient(9.0, 0.0, g.hazards[0].points, c_r=0.3, l_r=0.6, inflation_m=0.0)
+    s = 0.06 / math.sqrt(1.3)
+    assert (out.v_x_mps, out.v_y_mps) == pytest.approx((s - gx, -gy), abs=1e-12)
+    assert out.v_x_mps < 0.0                  # pushed back: no capture
 
 
 def test_lookahead_offset_floor_hand_values():

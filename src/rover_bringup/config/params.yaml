@@ -90,7 +90,7 @@ potential_guidance:
     hazard_merge_radius_m: 0.8       # ours
     hazard_point_spacing_m: 0.05     # ours
     hazard_inflation_m: 0.0          # ours
-    hazard_max_points: 2000          # ours
+    hazard_max_points: 500           # ours
     hazard_episode_gap_s: 1.0        # ours
     max_speed_mps: 0.0               # ours (0 = no cap)
     reverse_while_detected: true     # ours

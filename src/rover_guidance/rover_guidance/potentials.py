@@ -314,7 +314,7 @@ class GuidanceConfig:
     hazard_merge_radius_m: float = 0.8    # ours: an onset this close to a known hazard re-arms it
     hazard_point_spacing_m: float = 0.05  # ours: REGION: a new point at least this far from the others
     hazard_inflation_m: float = 0.0       # ours: REGION: radius of the disc around each point
-    hazard_max_points: int = 2000         # ours: REGION: bound on remembered points (oldest kept)
+    hazard_max_points: int = 500          # ours: REGION: bound on remembered points (oldest kept)
     hazard_episode_gap_s: float = 1.0     # ours: REGION: a shorter detection gap continues the episode
     dt_s: float = 0.09                    # paper Table II: guidance period (for the episode gap)
     max_speed_mps: float = 0.0            # ours: cap on |v| of eqs. (23)-(24) (0 = no cap)
