@@ -378,3 +378,18 @@ def test_fixed_circulation_keeps_the_onset_side():
         _quiet(g, 0.0, 0.0)
     _quiet(g, 0.5, 2.0)                        # far round the other side
     assert g.hazards[0].side == side == 1
+
+
+def _two_hazards_astride(**kw):
+    """Two hazards (parts of one region met in two episodes) either side of the goal line,
+    with opposite onset sides: per-hazard circulations would cancel on the line."""
+    g = PotentialGuidance(config=_cfg(**kw))
+    g.hazards.append(Hazard(5.0, 0.5, 0.0, 0.6, 1, points=[HazardPoint(5.0, 0.5, 0.6)]))
+    g.hazards.append(Hazard(5.0, -0.5, 0.0, 0.6, -1, points=[HazardPoint(5.0, -0.5, 0.6)]))
+    return g
+
+
+def test_one_circulation_for_hazards_astride_the_path():
+    x, y, reached = _streamline(_two_hazards_astride(), 3.0, 0.0)
+    assert reached, (x, y)
+

@@ -395,6 +395,7 @@ class PotentialGuidance:
         self.paper_f = 0.0
         self._active: Hazard | None = None
         self._gap_steps = round(config.hazard_episode_gap_s / config.dt_s)
+        self._side: int | None = None   # GOAL_DIRECTED: side of the one circulation
         self._episode_psi = 0.0
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
         self._track: deque[tuple[float, float]] = deque(maxlen=max(1, self._gap_steps))
@@ -517,6 +518,7 @@ class PotentialGuidance:
                 vx, vy = -gx, -gy
             return vx, vy
         to_goal = cfg.goal_x_m - x, cfg.goal_y_m - y
+        px = py = 0.0          # GOAL_DIRECTED: the summed radial push of every hazard
         for h in self.hazards:
             if cfg.mode is AvoidanceMode.REGION:
                 if detected and self._episode_points:
@@ -537,14 +539,23 @@ class PotentialGuidance:
             else:
                 gx, gy = repulsive_gradient(x, y, *h.centre, c_r=cfg.hazard_c_r,
                                             l_r=cfg.hazard_l_r * h.f)
-            weight = 1.0
             if cfg.circulation is Circulation.GOAL_DIRECTED:
-                h.side = goal_side(-gx, -gy, *to_goal, h.side)
-                weight = circulation_weight(-gx, -gy, *to_goal)
-            # radial push (-grad) and a tangential part rotated by +90 deg * side
-            k = cfg.circulation_gain * h.side * weight
+                px -= gx
+                py -= gy
+                if self._side is None:
+                    self._side = h.side
+                continue
+            # FIXED: radial push (-grad) and a tangential part rotated by +90 deg * side
+            k = cfg.circulation_gain * h.side
             vx += -gx + k * gy
             vy += -gy - k * gx
+        if self._side is not None and (px or py):
+            # one circulation for the summed push: two parts of a region seen as two hazards
+            # must not turn the rover opposite ways (their tangents would cancel: a stall)
+            self._side = goal_side(px, py, *to_goal, self._side)
+            k = cfg.circulation_gain * self._side * circulation_weight(px, py, *to_goal)
+            vx += px - k * py
+            vy += py + k * px
         return vx, vy
 
     # -- eqs. (23)-(28) ------------------------------------------------------------------
