@@ -105,7 +105,7 @@ def test_flicker_continues_the_episode_a_gap_starts_a_new_one():
     _detect(g, 0.0, 0.3, psi=math.pi / 2)    # heading changed: still the first episode's +x
     (h,) = g.hazards
     assert [c for p in h.points for c in p[:2]] == pytest.approx([R / F05, 0.0, R / F05, 0.3])
-    for _ in range(10):                      # a gap of 10 steps ends the episode
+    for _ in range(25):                      # a gap of 10 steps ends the episode
         _quiet(g, -3.0, 0.6)                 # (driving forward, away from the points)
     _detect(g, 0.0, 0.6, psi=math.pi / 2)    # new episode, same hazard (merge radius 0.8 m),
     assert len(g.hazards) == 1               # entered along +x (from (-3, 0.6) 1 s before)
@@ -127,7 +127,7 @@ def test_new_hazard_direction_from_the_sign_of_the_resistance(z, expect_x):
 def test_known_hazard_direction_toward_its_nearest_point():
     g = PotentialGuidance(config=_cfg())
     _detect(g, 0.0, 0.0, psi=0.0)                         # point at (R/f, 0)
-    for _ in range(20):
+    for _ in range(30):
         _quiet(g, 0.1, -0.5, psi=math.pi)                 # standing (turning) before the onset
     _detect(g, 0.1, -0.5, psi=math.pi / 2, z=0.5)         # heading and z say otherwise
     a = math.atan2(0.5, R / F05 - 0.1)
@@ -142,7 +142,11 @@ def test_entry_direction_from_the_track_and_backing_out_while_detected():
     for k in range(10):                       # 10 steps from (1, 1) to (1.18, 1.24)
         _quiet(g, 1.0 + 0.02 * k, 1.0 + 0.0267 * k, psi=-2.0)   # heading says nothing
     out = _detect(g, 1.2, 1.267, psi=-2.0)
-    a = math.atan2(0.267, 0.2)                # from the position 1 s (10 steps) before
+    # track of 10 positions: oldest third k = 0..2 (mean k = 1), newest third k = 7..9 and
+    # the onset (mean k = 8.5, y: (7 + 8 + 9) 0.0267 / 4 + 1.267 / 4 - 1): 7.5 steps apart
+    ex, ey = 1.02, 1.0267
+    nx, ny = (1.14 + 1.16 + 1.18 + 1.2) / 4, (1.1869 + 1.2136 + 1.2403 + 1.267) / 4
+    a = math.atan2(ny - ey, nx - ex)
     (p,) = g.hazards[0].points
     assert (p.x_m, p.y_m) == pytest.approx((1.2 + R / F05 * math.cos(a), 1.267 + R / F05 * math.sin(a)))
     # while detected: steering + the push of the episode's points along -(entry direction)

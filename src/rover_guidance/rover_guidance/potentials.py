@@ -379,7 +379,7 @@ class GuidanceCommand(NamedTuple):
     hazard_count: int
 
 
-ENTRY_MIN_M = 0.03   # ours: REGION: shorter moves before an onset do not tell the entry direction
+ENTRY_MIN_M = 0.06   # ours: REGION: shorter moves before an onset do not tell the entry direction
 
 
 class PotentialGuidance:
@@ -398,7 +398,7 @@ class PotentialGuidance:
         self._side: int | None = None   # GOAL_DIRECTED: side of the one circulation
         self._episode_psi = 0.0
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
-        self._track: deque[tuple[float, float]] = deque(maxlen=max(1, self._gap_steps))
+        self._track: deque[tuple[float, float]] = deque(maxlen=max(3, 2 * self._gap_steps))
         self._quiet_steps = 0     # steps since the detection last held
 
     def hazard_points(self) -> list[tuple[float, float]]:
@@ -469,16 +469,22 @@ class PotentialGuidance:
     def _interior_direction(self, x: float, y: float, psi: float, z_t1_hat: float) -> float:
         """REGION: direction in which the region is assumed to extend from an onset at X.
 
-        The direction of entry, from the estimated position one episode gap (~1 s) before the
-        onset, where the ground was normal, to X, when the rover moved >= ENTRY_MIN_M. Else
+        The direction of entry: over the last two episode gaps (~2 s) of estimated positions,
+        from the mean of the oldest third (normal ground) to the mean of the newest third and
+        X, when that moved >= ENTRY_MIN_M. Else
         (turning on the spot): toward the known hazard's nearest remembered point (the points
         lie inside the region), or, for a new hazard, the direction of travel told by the
         sign of the resistance estimate of eq. (12), ``z_t1 = (-R_x sgn(v) - ...) / m``: the
         heading when z_t1 <= 0 (resisting forward motion), its reverse when z_t1 > 0."""
-        if self._track:
-            ex, ey = self._track[0]
-            if math.hypot(x - ex, y - ey) >= ENTRY_MIN_M:
-                return math.atan2(y - ey, x - ex)
+        if len(self._track) >= 3:
+            # averaged ends: one SLAM update can move the estimate by a few cm
+            n = len(self._track) // 3
+            old = list(self._track)[:n]
+            new = list(self._track)[-n:] + [(x, y)]
+            ex, ey = sum(p[0] for p in old) / len(old), sum(p[1] for p in old) / len(old)
+            nx, ny = sum(p[0] for p in new) / len(new), sum(p[1] for p in new) / len(new)
+            if math.hypot(nx - ex, ny - ey) >= ENTRY_MIN_M:
+                return math.atan2(ny - ey, nx - ex)
         h = self._active
         if h is not None and h.points:
             q = min(h.points, key=lambda p: math.hypot(p.x_m - x, p.y_m - y))
