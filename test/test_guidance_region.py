@@ -277,19 +277,21 @@ def test_smoothstep_hand_values():
 
 
 def test_goal_capture_hand_values():
-    # goal along +x at d = 0.5 (inside radius 1): steering 0.05
-    # hazard (-0.06, 0.08), size 0.1 = 2 x 0.05: not scaled; along -0.06 -> raised to -0.025
-    assert goal_capture(-0.06, 0.08, 0.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.025, 0.08))
-    # size 0.5 -> scaled by 0.2 to (-0.06, 0.08), then as above
-    assert goal_capture(-0.3, 0.4, 0.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.025, 0.08))
+    # goal along +x at d = 0.5 (inside radius 1): steering 0.05, size cap 2 (0.5 / 1) 0.05
+    # hazard (-0.06, 0.08), size 0.1: halved to (-0.03, 0.04); along -0.03 -> raised to -0.025
+    assert goal_capture(-0.06, 0.08, 0.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.025, 0.04))
+    # size 0.5 -> scaled by 0.1 to (-0.03, 0.04), then as above
+    assert goal_capture(-0.3, 0.4, 0.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.025, 0.04))
     # small and not opposing by more than half the steering: unchanged
-    assert goal_capture(-0.01, 0.07, 0.5, 0.0, 0.05, radius_m=1.0) == (-0.01, 0.07)
-    # half-way through the blend (d = 1.5): 0.5 (-0.025, 0.08) + 0.5 (-0.3, 0.4)
+    assert goal_capture(-0.01, 0.03, 0.5, 0.0, 0.05, radius_m=1.0) == (-0.01, 0.03)
+    assert goal_capture(0.03, -0.02, 0.5, 0.0, 0.05, radius_m=1.0) == (0.03, -0.02)
+    # half-way through the blend (d = 1.5, cap 2 x 0.05): 0.5 (-0.025, 0.08) + 0.5 (-0.3, 0.4)
     assert goal_capture(-0.3, 0.4, 1.5, 0.0, 0.05, radius_m=1.0) == pytest.approx((-0.1625, 0.24))
-    # beyond twice the radius, or off: unchanged
+    # beyond twice the radius, or off, or no line of sight: unchanged
     assert goal_capture(-0.3, 0.4, 2.0, 0.0, 0.05, radius_m=1.0) == (-0.3, 0.4)
     assert goal_capture(-0.3, 0.4, 0.5, 0.0, 0.05, radius_m=0.0) == (-0.3, 0.4)
-    # any direction: goal along (0.6, 0.8); hazard straight against it, size 0.04 <= 0.1
+    assert goal_capture(-0.3, 0.4, 0.5, 0.0, 0.05, radius_m=1.0, weight=0.0) == (-0.3, 0.4)
+    # any direction: goal along (0.6, 0.8); hazard straight against it, size 0.04 <= 0.05
     hx, hy = goal_capture(-0.024, -0.032, 0.3, 0.4, 0.05, radius_m=1.0)
     assert hx * 0.6 + hy * 0.8 == pytest.approx(-0.025) and hx * 0.8 - hy * 0.6 == pytest.approx(0.0)
 

@@ -31,8 +31,8 @@ Goal capture (ours, each switchable back to the paper's form):
   the angle between the push and the direction away from the goal; with it the field has
   no zero next to a hazard (see :func:`circulation_weight`).
 * goal capture: within ``goal_capture_radius_m`` of the goal, when the straight path to the
-  goal is clear of every hazard point, the hazard field is limited to twice the steering
-  field and may oppose the goal direction by at most half of it, so the distance to the goal
+  goal is clear of every hazard point, the hazard field is limited to 2 d / radius times the
+  steering field and may oppose the goal direction by at most half of it, so the distance to the goal
   strictly decreases there (no local minimum, no orbit behind the goal) while the hazard
   still deflects sideways; the limit is relaxed smoothly between one and two capture radii
   and as the path to the goal nears a hazard point (see :func:`goal_capture`).
@@ -213,8 +213,8 @@ def smoothstep(t: float) -> float:
 
 
 GOAL_DOMINANCE = 0.5   # ours: inside the capture radius the hazard field opposes <= 0.5 |U_s'|
-GOAL_HAZARD_RATIO = 2.0  # ours: ... and its size is <= 2 |U_s'| (the rover stays within 76 deg
-#                          of the goal direction: atan(2 / (1 - 0.5)))
+GOAL_HAZARD_RATIO = 2.0  # ours: ... and its size is <= 2 (d / radius) |U_s'| (the rover stays
+#                          within atan(2 / (1 - 0.5)) = 76 deg of the goal direction, less nearer)
 
 
 CAPTURE_CLEAR_M = (0.45, 0.7)  # ours: the goal capture acts fully once the straight path to the
@@ -247,7 +247,7 @@ def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_m
 
     ``(goal_dx, goal_dy)`` is the vector to the goal (length d) and ``steer_mps`` the size of
     the steering field there. For ``d <= radius_m`` the hazard field is first scaled down to a
-    size of at most ``ratio * steer_mps``, then its component along the goal direction is
+    size of at most ``ratio * (d / radius_m) * steer_mps``, then its component along the goal direction is
     raised to at least ``-dominance * steer_mps``. So the distance to the goal decreases at
     every point inside the radius (no local minimum, no orbit), while the hazard still
     deflects the path sideways. Between ``radius_m`` and ``2 radius_m`` the limited field
@@ -260,8 +260,9 @@ def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_m
         return h_x, h_y
     cx, cy = h_x, h_y
     size = math.hypot(cx, cy)
-    if size > ratio * steer_mps:
-        k = ratio * steer_mps / size
+    cap = ratio * min(1.0, d / radius_m) * steer_mps   # tighter toward the goal: no orbiting
+    if size > cap:
+        k = cap / size
         cx, cy = cx * k, cy * k
     ux, uy = goal_dx / d, goal_dy / d
     along = cx * ux + cy * uy

@@ -29,7 +29,7 @@ GUIDANCE_SPECS = (
     ParamSpec(name='lookahead_norm', default='euclidean', description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' (printed)"),
     ParamSpec(name='goal_tolerance_m', default=0.3, description='success radius around the goal [m] (judged on the true pose)'),
     ParamSpec(name='goal_stop_radius_m', default=0.15, description="'goal reached': the rover holds once the SLAM estimate is this close to the goal [m]; <= goal_tolerance_m (= it: the earlier behaviour)"),
-    ParamSpec(name='goal_capture_radius_m', default=1.0, description='within this distance of the goal, where the straight path to the goal is clear of hazard points, the hazard field is limited to 2x the steering field and may oppose the goal direction by at most half of it (relaxed smoothly up to twice the distance) [m]; 0 = off'),
+    ParamSpec(name='goal_capture_radius_m', default=1.0, description='within this distance of the goal, where the straight path to the goal is clear of hazard points, the hazard field is limited to 2 (d / radius) times the steering field and may oppose the goal direction by at most half of it (relaxed smoothly up to twice the distance) [m]; 0 = off'),
     ParamSpec(name='approach_speed_floor_mps', default=0.03, description='floor on the look-ahead length (size of v) exp(-1/d) of eqs. (27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed'),
     ParamSpec(name='hazard_merge_radius_m', default=0.8, description='a detection onset this close to a known hazard (centre, or any region point) re-arms it instead of adding one [m]'),
     ParamSpec(name='hazard_point_spacing_m', default=0.05, description="avoidance_mode 'region': a detected step adds its centre (32)-(33) if no point of the region is this close [m]"),
