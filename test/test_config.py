@@ -103,7 +103,7 @@ def test_params_file_builds_every_core():
     assert obs.translational.input_gain == pytest.approx(1 / 0.48)
     assert obs.rotational.input_gain == pytest.approx(-1 / 0.00594)
     assert ctl.config.max_track_thrust_n == 0.6
-    assert g.config.mode is AvoidanceMode.ORIGIN_FREE and (g.config.goal_x_m, g.config.goal_y_m) == (7.0, 4.0)
+    assert g.config.mode is AvoidanceMode.REGION and (g.config.goal_x_m, g.config.goal_y_m) == (7.0, 4.0)
 
 
 # --------------------------------------------------------------- scenario file --------
