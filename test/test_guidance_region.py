@@ -133,7 +133,8 @@ def test_known_hazard_direction_toward_its_nearest_point():
     a = math.atan2(0.5, R / F05 - 0.1)
     p = g.hazards[0].points[-1]
     assert len(g.hazards) == 1
-    assert (p.x_m, p.y_m) == pytest.approx((0.1 + R / F05 * math.cos(a), -0.5 + R / F05 * math.sin(a)))
+    assert (p.x_m, p.y_m) == pytest.approx((0.1 + R / F05 * math.cos(a),
+                                            -0.5 + R / F05 * math.sin(a)))
 
 
 def test_entry_direction_from_the_track_and_backing_out_while_detected():
@@ -148,7 +149,8 @@ def test_entry_direction_from_the_track_and_backing_out_while_detected():
     nx, ny = (1.14 + 1.16 + 1.18 + 1.2) / 4, (1.1869 + 1.2136 + 1.2403 + 1.267) / 4
     a = math.atan2(ny - ey, nx - ex)
     (p,) = g.hazards[0].points
-    assert (p.x_m, p.y_m) == pytest.approx((1.2 + R / F05 * math.cos(a), 1.267 + R / F05 * math.sin(a)))
+    assert (p.x_m, p.y_m) == pytest.approx((1.2 + R / F05 * math.cos(a),
+                                            1.267 + R / F05 * math.sin(a)))
     # while detected: steering + the push of the episode's points along -(entry direction)
     gx, gy = region_gradient(1.2, 1.267, [p], c_r=0.3, l_r=0.6, inflation_m=0.0)
     push = math.hypot(gx, gy)
@@ -293,7 +295,8 @@ def test_goal_capture_hand_values():
     assert goal_capture(-0.3, 0.4, 0.5, 0.0, 0.05, radius_m=1.0, weight=0.0) == (-0.3, 0.4)
     # any direction: goal along (0.6, 0.8); hazard straight against it, size 0.04 <= 0.05
     hx, hy = goal_capture(-0.024, -0.032, 0.3, 0.4, 0.05, radius_m=1.0)
-    assert hx * 0.6 + hy * 0.8 == pytest.approx(-0.025) and hx * 0.8 - hy * 0.6 == pytest.approx(0.0)
+    assert hx * 0.6 + hy * 0.8 == pytest.approx(-0.025)
+    assert hx * 0.8 - hy * 0.6 == pytest.approx(0.0)
 
 
 def test_segment_distance_and_line_of_sight_hand_values():
@@ -302,7 +305,8 @@ def test_segment_distance_and_line_of_sight_hand_values():
     assert segment_distance(-3.0, 4.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(5.0)    # behind A
     assert segment_distance(1.0, 1.0, 0.5, 0.5, 0.5, 0.5) == pytest.approx(math.sqrt(0.5))
     # path (0, 0) -> (2, 0): the nearest point at 0.575 m, half-way in (0.45, 0.7)
-    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, [(1.0, 0.575), (1.0, -0.9)]) == pytest.approx(0.5)
+    pts = [(1.0, 0.575), (1.0, -0.9)]
+    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, pts) == pytest.approx(0.5)
     assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, [(1.0, 0.8)]) == 1.0
     assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, [(1.0, 0.4)]) == 0.0
     assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, []) == 1.0
@@ -373,7 +377,8 @@ def test_hazard_points_in_every_mode():
         elif mode is AvoidanceMode.ORIGIN_FREE:
             assert pts == [g.hazards[0].centre]
         else:
-            assert [c for p in pts for c in p] == pytest.approx([2.0 + R / F05, 3.0, 2.1 + R / F05, 3.0])
+            assert [c for p in pts for c in p] == pytest.approx(
+                [2.0 + R / F05, 3.0, 2.1 + R / F05, 3.0])
 
 
 def test_fixed_circulation_keeps_the_onset_side():

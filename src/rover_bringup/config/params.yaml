@@ -78,7 +78,7 @@ potential_guidance:
     sigmoid_z_bar: 0.4               # paper Table V
     hazard_initial: [100.0, 100.0]   # paper Table V
     hazard_distance_r_m: 0.3         # ours
-    avoidance_mode: region           # ours (origin_free = ours, one point; paper = eqs. 32-33 as printed)
+    avoidance_mode: region           # ours (origin_free: ours, one point; paper: eqs. 32-33)
     circulation_gain: 1.0            # ours
     circulation: goal_directed       # ours (fixed = side chosen at the onset)
     default_side: 1                  # ours

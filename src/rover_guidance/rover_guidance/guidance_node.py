@@ -20,8 +20,8 @@ from __future__ import annotations
 import dataclasses
 from typing import Any, Mapping
 
-from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped, PoseWithCovarianceStamped,
-                               TwistStamped, Vector3Stamped)
+from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped,
+                               PoseWithCovarianceStamped, TwistStamped, Vector3Stamped)
 
 from rover_common import codec
 from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, BadMessage, RoverNode, finite_values,

@@ -32,7 +32,8 @@ Goal capture (ours, each switchable back to the paper's form):
   no zero next to a hazard (see :func:`circulation_weight`).
 * goal capture: within ``goal_capture_radius_m`` of the goal, when the straight path to the
   goal is clear of every hazard point, the hazard field is limited to 2 d / radius times the
-  steering field and may oppose the goal direction by at most half of it, so the distance to the goal
+  steering field and may oppose the goal direction by at most half of it, so the distance to
+  the goal
   strictly decreases there (no local minimum, no orbit behind the goal) while the hazard
   still deflects sideways; the limit is relaxed smoothly between one and two capture radii
   and as the path to the goal nears a hazard point (see :func:`goal_capture`).
@@ -173,7 +174,8 @@ def region_gradient(x_m: float, y_m: float, points: Sequence[HazardPoint], *, c_
     if not points:
         return 0.0, 0.0
     p = points[region_nearest(x_m, y_m, points, l_r=l_r, inflation_m=inflation_m)]
-    return repulsive_gradient(x_m, y_m, p.x_m, p.y_m, c_r=c_r * math.exp(inflation_m / (l_r * p.f)),
+    c_infl = c_r * math.exp(inflation_m / (l_r * p.f))
+    return repulsive_gradient(x_m, y_m, p.x_m, p.y_m, c_r=c_infl,
                               l_r=l_r * p.f)
 
 
@@ -247,7 +249,8 @@ def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_m
 
     ``(goal_dx, goal_dy)`` is the vector to the goal (length d) and ``steer_mps`` the size of
     the steering field there. For ``d <= radius_m`` the hazard field is first scaled down to a
-    size of at most ``ratio * (d / radius_m) * steer_mps``, then its component along the goal direction is
+    size of at most ``ratio * (d / radius_m) * steer_mps``, then its component along the goal
+    direction is
     raised to at least ``-dominance * steer_mps``. So the distance to the goal decreases at
     every point inside the radius (no local minimum, no orbit), while the hazard still
     deflects the path sideways. Between ``radius_m`` and ``2 radius_m`` the limited field
@@ -309,14 +312,14 @@ class GuidanceConfig:
     default_side: int = 1                 # ours: +1 deviate to the right (hazard passes on the left)
     lookahead_norm: LookaheadNorm = LookaheadNorm.EUCLIDEAN  # ours (PER_AXIS = printed)
     goal_tolerance_m: float = 0.3         # ours: success radius (judged on the truth)
-    goal_stop_radius_m: float = 0.15      # ours: hold once the estimate is this close (<= tolerance)
+    goal_stop_radius_m: float = 0.15      # ours: hold once the estimate is this close (<= tol.)
     goal_capture_radius_m: float = 1.0    # ours: hazard field cannot stop progress this close
-    approach_speed_floor_mps: float = 0.03  # ours: floor on |v| exp(-1/d) of (27)-(28); 0 = printed
+    approach_speed_floor_mps: float = 0.03  # ours: floor on |v| exp(-1/d) of (27)-(28); 0: printed
     hazard_merge_radius_m: float = 0.8    # ours: an onset this close to a known hazard re-arms it
-    hazard_point_spacing_m: float = 0.05  # ours: REGION: a new point at least this far from the others
+    hazard_point_spacing_m: float = 0.05  # ours: REGION: a new point this far from the others
     hazard_inflation_m: float = 0.0       # ours: REGION: radius of the disc around each point
     hazard_max_points: int = 500          # ours: REGION: bound on remembered points (oldest kept)
-    hazard_episode_gap_s: float = 1.0     # ours: REGION: a shorter detection gap continues the episode
+    hazard_episode_gap_s: float = 1.0     # ours: REGION: a shorter detection gap: same episode
     dt_s: float = 0.09                    # paper Table II: guidance period (for the episode gap)
     max_speed_mps: float = 0.0            # ours: cap on |v| of eqs. (23)-(24) (0 = no cap)
     reverse_while_detected: bool = True   # ours: back out of rough terrain instead of turning in it
@@ -440,7 +443,8 @@ class PotentialGuidance:
             return
         onset = detected and not self._was_detected
         if (onset and cfg.mode is AvoidanceMode.REGION and self._active is not None
-                and self._quiet_steps < self._gap_steps and self._nearest_hazard(x, y) is self._active):
+                and self._quiet_steps < self._gap_steps
+                and self._nearest_hazard(x, y) is self._active):
             onset = False   # REGION: a flicker shorter than the episode gap continues the episode
         if onset:
             self._active = self._nearest_hazard(x, y)
@@ -534,7 +538,8 @@ class PotentialGuidance:
                     # back out the way the rover came in: the size of the episode's push,
                     # along the reverse of the entry direction, no circulation
                     gx, gy = region_gradient(x, y, self._episode_points, c_r=cfg.hazard_c_r,
-                                             l_r=cfg.hazard_l_r, inflation_m=cfg.hazard_inflation_m)
+                                             l_r=cfg.hazard_l_r,
+                                             inflation_m=cfg.hazard_inflation_m)
                     push = math.hypot(gx, gy)
                     vx -= push * math.cos(self._episode_psi)
                     vy -= push * math.sin(self._episode_psi)
@@ -589,7 +594,8 @@ class PotentialGuidance:
             v_y -= oy
         hx, hy = self._hazard_field(x_m, y_m, detected)
         if cfg.goal_capture_radius_m > 0.0 and dist < 2.0 * cfg.goal_capture_radius_m:
-            sight = line_of_sight_weight(x_m, y_m, cfg.goal_x_m, cfg.goal_y_m, self.hazard_points())
+            sight = line_of_sight_weight(x_m, y_m, cfg.goal_x_m, cfg.goal_y_m,
+                                         self.hazard_points())
             hx, hy = goal_capture(hx, hy, cfg.goal_x_m - x_m, cfg.goal_y_m - y_m,
                                   math.hypot(gx, gy), radius_m=cfg.goal_capture_radius_m,
                                   weight=sight)

@@ -22,20 +22,47 @@ GUIDANCE_SPECS = (
     ParamSpec(name='sigmoid_z_bar', default=0.4, source='paper', description='sigmoid threshold z_bar_t1 [m/s^2] (Table V)'),
     ParamSpec(name='hazard_initial', default=[100.0, 100.0], source='paper', description='initial position of the moving potential [m] (Table V)'),
     ParamSpec(name='hazard_distance_r_m', default=0.3, description='R of eqs. (32)-(33) [m]'),
-    ParamSpec(name='avoidance_mode', default='region', description="'region' (ours, default: points remembered along the detected track), 'origin_free' (ours: one point per detection) or 'paper' (eqs. 32-33 as printed)"),
+    ParamSpec(name='avoidance_mode', default='region',
+              description="'region' (ours, default: points remembered along the detected "
+                          "track), 'origin_free' (ours: one point per detection) or 'paper' "
+                          '(eqs. 32-33 as printed)'),
     ParamSpec(name='circulation_gain', default=1.0, description='tangential/radial ratio of the hazard field (ours; 0 = pure gradient)'),
-    ParamSpec(name='circulation', default='goal_directed', description="side of the circulation: 'goal_directed' (ours: toward the goal's side, fading behind the hazard) or 'fixed' (side chosen at the detection onset)"),
+    ParamSpec(name='circulation', default='goal_directed',
+              description="side of the circulation: 'goal_directed' (ours: toward the goal's "
+                          "side, fading behind the hazard) or 'fixed' (side chosen at the "
+                          'detection onset)'),
     ParamSpec(name='default_side', default=1, description='+1: deviate right of a hazard dead ahead, -1: left'),
     ParamSpec(name='lookahead_norm', default='euclidean', description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' (printed)"),
-    ParamSpec(name='goal_tolerance_m', default=0.3, description='success radius around the goal [m] (judged on the true pose)'),
-    ParamSpec(name='goal_stop_radius_m', default=0.15, description="'goal reached': the rover holds once the SLAM estimate is this close to the goal [m]; <= goal_tolerance_m (= it: the earlier behaviour)"),
-    ParamSpec(name='goal_capture_radius_m', default=1.0, description='within this distance of the goal, where the straight path to the goal is clear of hazard points, the hazard field is limited to 2 (d / radius) times the steering field and may oppose the goal direction by at most half of it (relaxed smoothly up to twice the distance) [m]; 0 = off'),
-    ParamSpec(name='approach_speed_floor_mps', default=0.03, description='floor on the look-ahead length (size of v) exp(-1/d) of eqs. (27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed'),
-    ParamSpec(name='hazard_merge_radius_m', default=0.8, description='a detection onset this close to a known hazard (centre, or any region point) re-arms it instead of adding one [m]'),
-    ParamSpec(name='hazard_point_spacing_m', default=0.05, description="avoidance_mode 'region': a detected step adds its centre (32)-(33) if no point of the region is this close [m]"),
-    ParamSpec(name='hazard_inflation_m', default=0.0, description="avoidance_mode 'region': radius of the disc around each hazard point; eq. (35) is measured from the disc [m]"),
-    ParamSpec(name='hazard_episode_gap_s', default=1.0, description="avoidance_mode 'region': a detection that drops for less than this and comes back continues its episode (same direction) [s]"),
-    ParamSpec(name='hazard_max_points', default=500, description="avoidance_mode 'region': bound on the remembered hazard points (later ones are dropped)"),
+    ParamSpec(name='goal_tolerance_m', default=0.3,
+              description='success radius around the goal [m] (judged on the true pose)'),
+    ParamSpec(name='goal_stop_radius_m', default=0.15,
+              description="'goal reached': the rover holds once the SLAM estimate is this "
+                          'close to the goal [m]; <= goal_tolerance_m (= it: the earlier '
+                          'behaviour)'),
+    ParamSpec(name='goal_capture_radius_m', default=1.0,
+              description='within this distance of the goal, where the straight path to the '
+                          'goal is clear of hazard points, the hazard field is limited to 2 '
+                          '(d / radius) times the steering field and may oppose the goal '
+                          'direction by at most half of it (relaxed smoothly up to twice the '
+                          'distance) [m]; 0 = off'),
+    ParamSpec(name='approach_speed_floor_mps', default=0.03,
+              description='floor on the look-ahead length (size of v) exp(-1/d) of eqs. '
+                          '(27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed'),
+    ParamSpec(name='hazard_merge_radius_m', default=0.8,
+              description='a detection onset this close to a known hazard (centre, or any '
+                          'region point) re-arms it instead of adding one [m]'),
+    ParamSpec(name='hazard_point_spacing_m', default=0.05,
+              description="avoidance_mode 'region': a detected step adds its centre (32)-(33)"
+                          ' if no point of the region is this close [m]'),
+    ParamSpec(name='hazard_inflation_m', default=0.0,
+              description="avoidance_mode 'region': radius of the disc around each hazard "
+                          'point; eq. (35) is measured from the disc [m]'),
+    ParamSpec(name='hazard_episode_gap_s', default=1.0,
+              description="avoidance_mode 'region': a detection that drops for less than this"
+                          ' and comes back continues its episode (same direction) [s]'),
+    ParamSpec(name='hazard_max_points', default=500,
+              description="avoidance_mode 'region': bound on the remembered hazard points "
+                          '(later ones are dropped)'),
     ParamSpec(name='reverse_while_detected', default=True, description='while rough terrain is detected, back out (psi_c = field direction + pi) instead of turning in place'),
     ParamSpec(name='max_speed_mps', default=0.0, description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no cap'),
 )
@@ -64,7 +91,8 @@ def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
         sigmoid_z_bar=v['sigmoid_z_bar'], hazard_initial_x_m=v['hazard_initial'][0],
         hazard_initial_y_m=v['hazard_initial'][1], hazard_distance_r_m=v['hazard_distance_r_m'],
         mode=mode, circulation_gain=v['circulation_gain'], circulation=circulation,
-        default_side=v['default_side'], lookahead_norm=norm, goal_tolerance_m=v['goal_tolerance_m'],
+        default_side=v['default_side'], lookahead_norm=norm,
+        goal_tolerance_m=v['goal_tolerance_m'],
         goal_stop_radius_m=v['goal_stop_radius_m'],
         goal_capture_radius_m=v['goal_capture_radius_m'],
         approach_speed_floor_mps=v['approach_speed_floor_mps'],
