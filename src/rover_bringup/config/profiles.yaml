@@ -1,6 +1,22 @@
 # Named parameter profiles: each is a set of node.param overrides on top of params.yaml,
-# selected with `--profile NAME` (campaign, headless runner). Our choices are the default
-# (params.yaml); these profiles bring back the paper's printed choices, one at a time or all.
-paper_avoidance:          # eqs. (32)-(33) as printed (the moving potential divided by f)
+# selected with `--profile NAME` (campaign, headless runner, launcher). Our choices are the
+# defaults (params.yaml); these profiles bring back the paper's printed choices, one part at a
+# time or all together. Later profiles and --set win over earlier ones.
+paper_avoidance:          # eqs. (32)-(33) as printed: one moving potential divided by f
   potential_guidance:
     avoidance_mode: paper
+paper_guidance:           # the whole guidance as printed (eqs. 21-28, 32-36), no capture aids
+  potential_guidance:
+    avoidance_mode: paper
+    lookahead_norm: per_axis
+    circulation: fixed
+    goal_stop_radius_m: 0.3
+    goal_capture_radius_m: 0.0
+    approach_speed_floor_mps: 0.0
+point_hazards:            # landed main before issue 8: one origin-free point per detection
+  potential_guidance:
+    avoidance_mode: origin_free
+    circulation: fixed
+    goal_stop_radius_m: 0.3
+    goal_capture_radius_m: 0.0
+    approach_speed_floor_mps: 0.0
