@@ -35,11 +35,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
-import yaml
-
-from rover_bringup.headless import (RunError, default_config_path, parse_overrides, resolve_all,
-                                    run)
+from rover_bringup.headless import RunError, default_config_path, resolve_all, run
 from rover_bringup.metrics import nees_band
+from rover_bringup.profiles import overrides_from_args
 from rover_bringup.worlds import WorldError, generate_world, profile_for, write_scenario
 from rover_common.params import ParamError
 from rover_common.scenario import ScenarioError, load_scenario
@@ -62,29 +60,6 @@ class Task:
     worlds: str
     params: str
     overrides: Mapping[str, Mapping[str, Any]]
-
-
-def load_profiles(path: str | Path | None = None) -> dict[str, dict[str, dict[str, Any]]]:
-    """Named parameter profiles (``config/profiles.yaml``): {name: {node: {param: value}}}."""
-    p = Path(path) if path else default_config_path('profiles.yaml')
-    try:
-        doc = yaml.safe_load(p.read_text()) or {}
-    except OSError as exc:
-        raise CampaignError(f'cannot read profiles file {p}: {exc.strerror}') from exc
-    except yaml.YAMLError as exc:
-        raise CampaignError(f'profiles file {p} is not valid YAML: {exc}') from exc
-    if not isinstance(doc, Mapping) or not all(isinstance(v, Mapping) for v in doc.values()):
-        raise CampaignError(f'profiles file {p} must map names to {{node: {{param: value}}}}')
-    return {str(k): {str(n): dict(v) for n, v in (body or {}).items()} for k, body in doc.items()}
-
-
-def merge_overrides(*layers: Mapping[str, Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
-    """Later layers win, parameter by parameter."""
-    out: dict[str, dict[str, Any]] = {}
-    for layer in layers:
-        for node, params in layer.items():
-            out.setdefault(node, {}).update(params)
-    return out
 
 
 def run_task(task: Task) -> dict[str, Any]:
@@ -392,13 +367,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.scheduler and args.engine != 'dask':
             raise CampaignError('--scheduler needs --engine dask')
-        profiles = load_profiles() if args.profile else {}
-        layers = []
-        for name in args.profile:
-            if name not in profiles:
-                raise CampaignError(f'unknown profile {name!r}; known: {sorted(profiles)}')
-            layers.append(profiles[name])
-        overrides = merge_overrides(*layers, parse_overrides(args.set))
+        overrides = overrides_from_args(args.profile, args.set)
         out.mkdir(parents=True, exist_ok=True)
         tasks = build_tasks(n=args.n, seed=args.seed, worlds=args.worlds, out=out,
                             scenarios=args.scenarios, params=args.params, overrides=overrides)

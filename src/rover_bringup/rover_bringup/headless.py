@@ -302,6 +302,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--params', default=str(default_config_path('params.yaml')))
     ap.add_argument('--scenario', default=str(default_config_path('scenario_paper.yaml')),
                     help="scenario YAML ('' to use the params file's values)")
+    ap.add_argument('--profile', action='append', default=[],
+                    help='named parameter profile from config/profiles.yaml (e.g. paper_guidance)')
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE',
                     help='override a parameter, e.g. potential_guidance.avoidance_mode=paper')
     ap.add_argument('--json', help='write the summary as JSON here')
@@ -312,7 +314,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     if hasattr(signal, 'SIGPIPE'):
         signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `| head` ends quietly
     try:
-        values = resolve_all(args.params, args.scenario or None, parse_overrides(args.set))
+        from rover_bringup.profiles import overrides_from_args
+        values = resolve_all(args.params, args.scenario or None,
+                             overrides_from_args(args.profile, args.set))
         result = run(values, progress=args.progress)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'headless_run: error: {exc}', file=sys.stderr)
