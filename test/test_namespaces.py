@@ -144,7 +144,7 @@ def test_default_qos_publishers_match_markers_monitor_recorder(tmp_path: Path) -
     probe = rclpy.create_node('probe_qos', context=ctx)
     pubs = {t: probe.create_publisher(get_message_class(typ), t, DEFAULT_QOS)
             for t, typ in GRAPH_TOPICS.items()}
-    pubs['/guidance/hazards'] = probe.create_publisher(PoseArray, '/guidance/hazards', DEFAULT_QOS)
+    assert '/guidance/hazards' in pubs  # read by the marker node
     markers = MarkersNode(context=ctx)
     monitor = MonitorNode(context=ctx, last_step_ns=10**9, step_ns=90_000_000, goal=(7.0, 4.0),
                           quiet=True)
