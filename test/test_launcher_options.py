@@ -42,7 +42,6 @@ def test_scenario_controlled_parameter_cannot_be_overridden_silently(capsys) -> 
 
 @pytest.mark.parametrize('processes', ['one', 'many'])
 def test_clock_mode_and_overrides_reach_the_nodes(tmp_path: Path, processes: str) -> None:
-    before = set(glob.glob(os.path.join(tempfile.gettempdir(), 'rover_launch_*')))
     summary, rows = launch(LaunchConfig(params=str(PARAMS), scenario=str(short_scenario(tmp_path, 1.8)),
                                         processes=processes, clock='realtime', quiet=True,
                                         wall_timeout_s=60.0,
@@ -50,8 +49,9 @@ def test_clock_mode_and_overrides_reach_the_nodes(tmp_path: Path, processes: str
     assert summary['graph']['simulator']['clock_mode'] == 'realtime'
     assert summary['graph']['end_reason'] == 'duration'
     assert len(rows) == 21  # steps 0..20 of a 1.8 s run
-    after = set(glob.glob(os.path.join(tempfile.gettempdir(), 'rover_launch_*')))
-    assert after <= before, 'the launcher left its temporary directory behind'
+    # the launcher names its directory by its pid: other runs on the machine do not count
+    left = glob.glob(os.path.join(tempfile.gettempdir(), f'rover_launch_{os.getpid()}_*'))
+    assert not left, 'the launcher left its temporary directory behind'
 
 
 def test_invalid_override_fails_before_any_process_starts(capsys) -> None:
