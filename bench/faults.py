@@ -221,11 +221,13 @@ def fault_kill_launcher(tmp: Path) -> Row:
     bag = tmp / 'run.mcap'
     witness_bag = tmp / 'witness.mcap'
     witness = subprocess.Popen([sys.executable, '-m', 'rover_bringup.recorder_node',
-                                '-o', str(witness_bag), '--all', '--discovery-period', '0.05'],
+                                '-o', str(witness_bag), '--all', '--discovery-period', '0.05',
+                                '--ros-args', '-r', '__node:=witness_recorder'],
                                cwd=str(ROOT),
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    lp = LaunchProcess(['--processes', 'many', '--record', str(bag), '--scenario',
-                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    lp = LaunchProcess(['--processes', 'many', '--record', str(bag),
+                        '--wait-for', 'witness_recorder',
+                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
     pids: list[int] = []
     try:
         if not lp.wait_progress():
@@ -355,7 +357,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
     from rclpy.executors import SingleThreadedExecutor
     from rosgraph_msgs.msg import Clock
     from rover_common import codec
-    from rover_common.ros import CLOCK_QOS, STEP_QOS
+    from rover_common.ros import CLOCK_QOS, STEP_QOS, ReadyAnnouncer, all_matched, writers_matched
     ctx = Context()
     rclpy.init(context=ctx)
     node = rclpy.create_node('fault_injector', context=ctx)
@@ -375,6 +377,8 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
             pub.publish(msg)
             sent.append(1)
     node.create_subscription(Clock, '/clock', on_clock, CLOCK_QOS)
+    ReadyAnnouncer(node, 'fault_injector', lambda: all_matched(node.subscriptions)
+                   and pub.get_subscription_count() >= 2 and writers_matched(node))
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     while not stop.is_set():
@@ -392,7 +396,8 @@ def fault_future_detections(tmp: Path) -> Row:
     th.start()
     time.sleep(1.0)
     lp = LaunchProcess(['--quiet', '--record', str(tmp / 'run.mcap'), '--scenario', scen,
-                        '--trajectory', str(tmp / 'faked.csv')], tmp)
+                        '--trajectory', str(tmp / 'faked.csv'), '--wait-for', 'fault_injector'],
+                       tmp)
     rc, out, s = lp.finish(300.0)
     stop.set()
     th.join(timeout=10)

@@ -19,7 +19,7 @@ from rosgraph_msgs.msg import Clock
 from rover_bringup.headless import default_config_path
 from rover_bringup.launcher import LaunchConfig, launch
 from rover_common import codec
-from rover_common.ros import CLOCK_QOS, STEP_QOS
+from rover_common.ros import CLOCK_QOS, STEP_QOS, ReadyAnnouncer, all_matched, writers_matched
 
 DT_NS = 90_000_000
 INJECT_AT = 10  # clock step at which the fake is published
@@ -123,6 +123,10 @@ class Injector:
         self.pub = self.node.create_publisher(typ, topic, STEP_QOS)
         self.sent = 0
         self.node.create_subscription(Clock, '/clock', self.on_clock, CLOCK_QOS)
+        # joins the start barrier (LaunchConfig.wait_for): step 0 waits until it is matched
+        # (its fakes reach at least one consumer and the recorder)
+        ReadyAnnouncer(self.node, 'fault_injector', lambda: all_matched(self.node.subscriptions)
+                       and self.pub.get_subscription_count() >= 2 and writers_matched(self.node))
         self.ex = SingleThreadedExecutor(context=self.ctx)
         self.ex.add_node(self.node)
         self.stop = threading.Event()
@@ -147,7 +151,8 @@ class Injector:
         rclpy.try_shutdown(context=self.ctx)
 
 
-def _run(tmp_path: Path, name: str) -> tuple[dict[str, Any], list[dict[str, float]]]:
+def _run(tmp_path: Path, name: str,
+         wait_for: tuple[str, ...] = ()) -> tuple[dict[str, Any], list[dict[str, float]]]:
     import yaml
     doc = yaml.safe_load(default_config_path('scenario_paper.yaml').read_text())
     doc['scenario']['duration_s'] = 2.7  # steps 0..30
@@ -155,7 +160,7 @@ def _run(tmp_path: Path, name: str) -> tuple[dict[str, Any], list[dict[str, floa
     scen.write_text(yaml.safe_dump(doc))
     return launch(LaunchConfig(params=str(default_config_path('params.yaml')), scenario=str(scen),
                                record=str(tmp_path / f'{name}.mcap'), quiet=True,
-                               wall_timeout_s=120.0))
+                               wall_timeout_s=120.0, wait_for=wait_for))
 
 
 @pytest.fixture(scope='module')
@@ -171,7 +176,7 @@ def test_a_fake_input_changes_nothing(tmp_path: Path, reference: list[dict[str, 
                                       topic: str, when: str) -> None:
     inj = Injector(topic, past=when == 'past')
     try:
-        summary, rows = _run(tmp_path, 'faked')
+        summary, rows = _run(tmp_path, 'faked', wait_for=('fault_injector',))
     finally:
         inj.close()
     assert inj.sent == len(FAKES[topic][1])

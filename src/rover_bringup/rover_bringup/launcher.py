@@ -300,6 +300,7 @@ class LaunchConfig:
     quiet: bool = False
     executor: str = 'events'
     stall_timeout_s: float = STALL_TIMEOUT_S
+    wait_for: tuple[str, ...] = ()  # more nodes step 0 waits for (e.g. a stand-alone recorder)
 
 
 # Node parameters outside the ParamSpecs (declared by the node itself, not in params.yaml):
@@ -353,6 +354,7 @@ def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
     barrier = [n for n in NODE_SPECS if n != 'simulator'] + ['graph_monitor']
     if cfg.record:
         barrier.append('rover_recorder')
+    barrier += [n for n in cfg.wait_for if n not in barrier]
     out['simulator']['start_barrier_nodes'] = ','.join(barrier)
     if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)
         out['di_controller'].setdefault('watchdog_periods', WATCHDOG_PERIODS)
@@ -716,6 +718,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--stall-timeout', type=float, default=STALL_TIMEOUT_S,
                     help='wall time a step may take before the run ends as stalled [s] '
                          '(default %(default)s)')
+    ap.add_argument('--wait-for', action='append', default=[], metavar='NODE',
+                    help='step 0 also waits until this node announces that its subscriptions are '
+                         'matched (rover_common.ros.ReadyAnnouncer; e.g. a recorder_node)')
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
@@ -729,7 +734,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
                            wall_timeout_s=args.wall_timeout, quiet=args.quiet,
-                           executor=args.executor, stall_timeout_s=args.stall_timeout)
+                           executor=args.executor, stall_timeout_s=args.stall_timeout,
+                           wait_for=tuple(args.wait_for))
         summary, rows = launch(cfg)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'launch_graph: error: {exc}', file=sys.stderr)
