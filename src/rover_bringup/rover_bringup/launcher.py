@@ -573,17 +573,23 @@ class GraphRun:
             pass
         rclpy.try_shutdown(context=self.context)
 
-    def _drain(self, quiet_s: float = 0.3, limit_s: float = 3.0) -> None:
-        """Spin until nothing new has arrived for ``quiet_s`` (bounded by ``limit_s``)."""
+    def _drain(self, quiet_s: float = 0.3, limit_s: float = 3.0, sim_wait_s: float = 1.5) -> None:
+        """Spin until the simulator process has exited (it publishes nothing more; waited for
+        at most ``sim_wait_s``) and nothing new has arrived for ``quiet_s``; at most
+        ``limit_s`` in all."""
         if not hasattr(self, 'executor'):
             return
+        sim = self.children[0] if self.children else None
         def seen() -> int:
             n = sum(self.monitor.counts.values())
             return n + (sum(self.recorder.counts().values()) if self.recorder is not None else 0)
         end = time.monotonic() + limit_s
         last, last_change = seen(), time.monotonic()
         try:
-            while time.monotonic() < end and time.monotonic() - last_change < quiet_s:
+            sim_end = time.monotonic() + sim_wait_s
+            while time.monotonic() < end and (
+                    time.monotonic() - last_change < quiet_s
+                    or (sim is not None and sim.poll() is None and time.monotonic() < sim_end)):
                 self.executor.spin_once(timeout_sec=0.05)
                 now = seen()
                 if now != last:
