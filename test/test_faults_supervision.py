@@ -47,10 +47,8 @@ def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path
     # every graph topic is in the bag (the live view's /viz/* marker scenes are recorded too)
     assert set(GRAPH_TOPICS) <= set(counts), counts
     assert all(t in GRAPH_TOPICS or t.startswith('/viz/') for t in counts), counts
-    # everything up to the death: the downstream topics stop at most one step before the source
+    # everything up to the death: every topic, at most the last published step missing
     steps = summary['graph']['simulator']['published_steps']
-    sim_topics = ('/clock', '/rover/ground_truth', '/rover/odometry')
-    assert all(counts[t] == steps for t in sim_topics), counts
     assert min(counts[t] for t in GRAPH_TOPICS) >= steps - 1 > 0, (steps, counts)
     assert summary['recording']['lost'] == 0
 

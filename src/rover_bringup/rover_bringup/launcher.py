@@ -302,6 +302,7 @@ class LaunchConfig:
     executor: str = 'events'
     foxglove_port: int | None = None  # live view (rover_bringup.live_view); 0 = any free port
     stall_timeout_s: float = STALL_TIMEOUT_S
+    wait_for: tuple[str, ...] = ()  # more nodes step 0 waits for (e.g. a stand-alone recorder)
 
 
 # Node parameters outside the ParamSpecs (declared by the node itself, not in params.yaml):
@@ -355,6 +356,7 @@ def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
     barrier = [n for n in NODE_SPECS if n != 'simulator'] + ['graph_monitor']
     if cfg.record:
         barrier.append('rover_recorder')
+    barrier += [n for n in cfg.wait_for if n not in barrier]
     out['simulator']['start_barrier_nodes'] = ','.join(barrier)
     if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)
         out['di_controller'].setdefault('watchdog_periods', WATCHDOG_PERIODS)
@@ -579,17 +581,23 @@ class GraphRun:
             pass
         rclpy.try_shutdown(context=self.context)
 
-    def _drain(self, quiet_s: float = 0.3, limit_s: float = 3.0) -> None:
-        """Spin until nothing new has arrived for ``quiet_s`` (bounded by ``limit_s``)."""
+    def _drain(self, quiet_s: float = 0.3, limit_s: float = 3.0, sim_wait_s: float = 1.5) -> None:
+        """Spin until the simulator process has exited (it publishes nothing more; waited for
+        at most ``sim_wait_s``) and nothing new has arrived for ``quiet_s``; at most
+        ``limit_s`` in all."""
         if not hasattr(self, 'executor'):
             return
+        sim = self.children[0] if self.children else None
         def seen() -> int:
             n = sum(self.monitor.counts.values())
             return n + (sum(self.recorder.counts().values()) if self.recorder is not None else 0)
         end = time.monotonic() + limit_s
         last, last_change = seen(), time.monotonic()
         try:
-            while time.monotonic() < end and time.monotonic() - last_change < quiet_s:
+            sim_end = time.monotonic() + sim_wait_s
+            while time.monotonic() < end and (
+                    time.monotonic() - last_change < quiet_s
+                    or (sim is not None and sim.poll() is None and time.monotonic() < sim_end)):
                 self.executor.spin_once(timeout_sec=0.05)
                 now = seen()
                 if now != last:
@@ -734,6 +742,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--stall-timeout', type=float, default=STALL_TIMEOUT_S,
                     help='wall time a step may take before the run ends as stalled [s] '
                          '(default %(default)s)')
+    ap.add_argument('--wait-for', action='append', default=[], metavar='NODE',
+                    help='step 0 also waits until this node announces that its subscriptions are '
+                         'matched (rover_common.ros.ReadyAnnouncer; e.g. a recorder_node)')
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
@@ -748,7 +759,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                            clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
                            wall_timeout_s=args.wall_timeout, quiet=args.quiet,
                            executor=args.executor, stall_timeout_s=args.stall_timeout,
-                           foxglove_port=args.foxglove)
+                           foxglove_port=args.foxglove, wait_for=tuple(args.wait_for))
         summary, rows = launch(cfg)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'launch_graph: error: {exc}', file=sys.stderr)
