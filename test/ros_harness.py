@@ -366,7 +366,8 @@ class SlamReference:
     def expected(self, k: int, p: Mapping[str, Any]) -> dict[str, Any]:
         from rover_slam.stepper import slam_step
         obs = [codec.point_to_range_bearing(x, y) for x, y in p['/rover/landmark_detections']]
-        slam_step(self.slam, previous_odometry=self.prev, dt_s=DT_S, observations=obs)
+        slam_step(self.slam, previous_odometry=self.prev, dt_s=DT_S, observations=obs,
+                  odometry=p['/rover/odometry'])
         self.prev = p['/rover/odometry']
         x, c = self.slam.pose, self.slam.pose_cov
         idx = (0, 1, 2)

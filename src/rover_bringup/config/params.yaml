@@ -59,7 +59,11 @@ ekf_slam:
   ros__parameters:
     initial_pose: [1.0, 3.0, 0.0]    # paper (x, y); ours (psi)
     initial_pose_std: [0.001, 0.001, 0.001]   # ours
-    system_noise_var: [0.0001, 0.0001, 0.00030461741978670857]   # paper Table III
+    process_noise_model: odometry    # ours (table3 = paper: system_noise_var per step)
+    motion_discretization: midpoint  # ours (euler = eq. 38 as printed)
+    system_noise_var: [0.0001, 0.0001, 0.00030461741978670857]   # paper Table III (table3)
+    odometry_noise_std: [0.002, 0.005]        # ours (= simulator odom_speed/yaw_rate_std)
+    model_error_std: [0.0001, 0.00003, 0.00003]  # ours (floor, per sqrt(s): along, cross, yaw)
     observation_noise_var: [0.0001, 0.00030461741978670857]      # paper Table III (read as 2 entries)
     association_gate: 9.21           # ours (chi2 2 dof, 99 %)
     new_landmark_gate: 13.82         # ours (chi2 2 dof, 99.9 %)

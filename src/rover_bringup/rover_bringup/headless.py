@@ -278,7 +278,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         # the SLAM node predicts over the stamp difference in integer ns: do exactly the same
         slam_step(slam, previous_odometry=prev_odom,
                   dt_s=(codec.step_time_ns(k, dt) - codec.step_time_ns(k - 1, dt)) / 1e9,
-                  observations=obs)
+                  observations=obs, odometry=(odom.speed_mps, odom.yaw_rate_radps))
         est = slam.pose
         est_psi = codec.yaw_through_quaternion(float(est[2]))
         lms = [(float(a), float(b)) for a, b in slam.landmarks]

@@ -60,6 +60,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from enum import Enum
 from typing import Final
 
 import numpy as np
@@ -77,6 +78,20 @@ _MIN_PREDICTED_RANGE_M: Final[float] = 1e-6
 
 class EkfSlamError(ValueError):
     """Bad input to the EKF-SLAM core (configuration, controls or observations)."""
+
+
+class ProcessNoiseModel(str, Enum):
+    """How the per-step pose noise Q_k of the prediction (eq. 37) is formed."""
+
+    ODOMETRY = "odometry"  # ours (default): G_u diag(sigma_V^2, sigma_omega^2) G_u^T + floor dt
+    TABLE3 = "table3"  # paper: fixed Q_sys = Table III's diag, added once per step
+
+
+class MotionDiscretization(str, Enum):
+    """How eq. 38 integrates the odometry over one sampling interval [t_k-1, t_k]."""
+
+    MIDPOINT = "midpoint"  # ours (default): mean of the odometry at t_k-1 and t_k, mid heading
+    EULER = "euler"  # paper, eq. 38 as printed: odometry at t_k-1, heading at t_k-1
 
 
 # --------------------------------------------------------------------------- helpers
@@ -127,6 +142,16 @@ def _positive_diag(name: str, value: object, size: int) -> tuple[float, ...]:
     return entries
 
 
+def _nonnegative_stds(name: str, value: object, size: int) -> tuple[float, ...]:
+    if not isinstance(value, (tuple, list)) or len(value) != size:
+        raise EkfSlamError(f"{name} must be a tuple of {size} standard deviations, got {value!r}")
+    entries = tuple(_finite_float(f"{name}[{i}]", v) for i, v in enumerate(value))
+    for i, std in enumerate(entries):
+        if std < 0.0:
+            raise EkfSlamError(f"{name}[{i}] must be a standard deviation >= 0, got {std!r}")
+    return entries
+
+
 def _inv_sym2(s00: float, s01: float, s11: float) -> tuple[float, float, float]:
     """Inverse of the symmetric 2x2 innovation covariance [[s00, s01], [s01, s11]]."""
     det = s00 * s11 - s01 * s01
@@ -163,8 +188,19 @@ class RangeBearing:
 class EkfSlamConfig:
     """EKF-SLAM parameters (Table III noise, gates, map size); validated on construction."""
 
-    # Per-step pose noise Q_sys diag (m^2, m^2, rad^2), added to the pose (eq. 37), Table III.
+    # Which Q_k the prediction adds (eq. 37): ODOMETRY (ours) or TABLE3 (the paper's fixed Q_sys).
+    process_noise_model: ProcessNoiseModel = ProcessNoiseModel.ODOMETRY
+    # How eq. 38 integrates the odometry over an interval: MIDPOINT (ours) or EULER (paper).
+    motion_discretization: MotionDiscretization = MotionDiscretization.MIDPOINT
+    # TABLE3 profile: per-step pose noise Q_sys diag (m^2, m^2, rad^2), paper Table III.
     system_noise_cov_diag: tuple[float, float, float] = (0.01**2, 0.01**2, (math.pi / 180) ** 2)
+    # ODOMETRY profile (ours): the filter's model of the odometry noise, sigma_V (m/s) and
+    # sigma_omega (rad/s); the defaults equal the simulator's odom_*_std.
+    odometry_noise_std: tuple[float, float] = (0.002, 0.005)
+    # ODOMETRY profile (ours): model-error floor, white in continuous time, in the body frame:
+    # along-track m/sqrt(s), cross-track m/sqrt(s), heading rad/sqrt(s); Q_floor = diag^2 * dt
+    # rotated into the map frame.  Sized from the measured error of eq. 38 (see the module doc).
+    model_error_std: tuple[float, float, float] = (1e-4, 3e-5, 3e-5)
     # Observation noise R_obs diag: range m^2, bearing rad^2 (Table III, read per NOTES.md).
     observation_noise_cov_diag: tuple[float, float] = (0.01**2, (math.pi / 180) ** 2)
     initial_pose: tuple[float, float, float] = (1.0, 3.0, 0.0)  # x m, y m, psi rad
@@ -175,6 +211,30 @@ class EkfSlamConfig:
 
     def __post_init__(self) -> None:
         set_field = object.__setattr__
+        try:
+            set_field(self, "process_noise_model", ProcessNoiseModel(self.process_noise_model))
+        except ValueError as exc:
+            known = ", ".join(repr(m.value) for m in ProcessNoiseModel)
+            raise EkfSlamError(
+                f"process_noise_model must be one of {known}, got {self.process_noise_model!r}"
+            ) from exc
+        try:
+            set_field(
+                self, "motion_discretization", MotionDiscretization(self.motion_discretization)
+            )
+        except ValueError as exc:
+            known = ", ".join(repr(m.value) for m in MotionDiscretization)
+            raise EkfSlamError(
+                f"motion_discretization must be one of {known}, got {self.motion_discretization!r}"
+            ) from exc
+        set_field(
+            self,
+            "odometry_noise_std",
+            _nonnegative_stds("odometry_noise_std", self.odometry_noise_std, 2),
+        )
+        set_field(
+            self, "model_error_std", _nonnegative_stds("model_error_std", self.model_error_std, 3)
+        )
         set_field(
             self,
             "system_noise_cov_diag",
@@ -240,20 +300,87 @@ def _motion_increments(speed_mps: float, yaw_rate_radps: float, dt_s: float) -> 
     return dt * speed, dt * yaw_rate
 
 
-def motion_model(pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> FloatArray:
-    """Eq. 38: ``[x + T V cos psi, y + T V sin psi, psi + T omega]`` (psi wrapped)."""
+def _travel_heading(psi_rad: float, turn_rad: float, midpoint: bool) -> float:
+    """Heading along which the step is taken: psi (eq. 38) or psi + T omega / 2 (midpoint)."""
+    return psi_rad + 0.5 * turn_rad if midpoint else psi_rad
+
+
+def motion_model(
+    pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float, midpoint: bool = False
+) -> FloatArray:
+    """Eq. 38: ``[x + T V cos h, y + T V sin h, psi + T omega]`` (psi wrapped).
+
+    ``h = psi`` as printed (``midpoint=False``); ``h = psi + T omega / 2`` with the midpoint
+    discretisation (ours, :class:`MotionDiscretization`).
+    """
     x, y, psi = _finite_vector("pose", pose, POSE_DIM)
     step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
-    return np.array(
-        [x + step_m * math.cos(psi), y + step_m * math.sin(psi), wrap_angle(psi + turn_rad)]
-    )
+    h = _travel_heading(float(psi), turn_rad, midpoint)
+    return np.array([x + step_m * math.cos(h), y + step_m * math.sin(h), wrap_angle(psi + turn_rad)])
 
 
-def motion_jacobian(pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> FloatArray:
-    """Jacobian F = d f / d X of eq. 38, (3, 3). ``yaw_rate_radps`` does not enter it."""
+def motion_jacobian(
+    pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float, midpoint: bool = False
+) -> FloatArray:
+    """Jacobian F = d f / d X of :func:`motion_model`, (3, 3)."""
     psi = float(_finite_vector("pose", pose, POSE_DIM)[2])
-    step_m, _ = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
-    return np.array([[1.0, 0.0, -step_m * math.sin(psi)], [0.0, 1.0, step_m * math.cos(psi)], [0.0, 0.0, 1.0]])
+    step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    h = _travel_heading(psi, turn_rad, midpoint)
+    return np.array([[1.0, 0.0, -step_m * math.sin(h)], [0.0, 1.0, step_m * math.cos(h)], [0.0, 0.0, 1.0]])
+
+
+def motion_input_jacobian(
+    pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float, midpoint: bool = False
+) -> FloatArray:
+    """Jacobian G_u = d f / d (V, omega) of :func:`motion_model`, (3, 2).
+
+    Eq. 38 as printed: ``[[T cos psi, 0], [T sin psi, 0], [0, T]]``; midpoint: the first two
+    rows gain ``-T^2 V sin h / 2`` and ``T^2 V cos h / 2`` in the omega column.
+    """
+    psi = float(_finite_vector("pose", pose, POSE_DIM)[2])
+    step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    dt = float(dt_s)
+    h = _travel_heading(psi, turn_rad, midpoint)
+    c, s = math.cos(h), math.sin(h)
+    lever = 0.5 * dt * step_m if midpoint else 0.0  # d h / d omega = T / 2, times T V
+    return np.array([[dt * c, -lever * s], [dt * s, lever * c], [0.0, dt]])
+
+
+def odometry_process_noise(
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    odometry_noise_std: tuple[float, float],
+    model_error_std: tuple[float, float, float],
+    midpoint: bool = False,
+) -> FloatArray:
+    """Per-step pose noise Q_k (3, 3) of the ODOMETRY profile (ours).
+
+    ``Q_k = G_u diag(sigma_V^2, sigma_omega^2) G_u^T + Q_floor``: the odometry's white noise
+    pushed through the motion model (G_u of :func:`motion_input_jacobian`), plus the
+    model-error floor ``Q_floor = blockdiag(Rot(h) diag(s_a^2, s_c^2) Rot(h)^T, s_psi^2) T``
+    (``model_error_std = (s_a, s_c, s_psi)``: along-track, cross-track, heading, per sqrt(s);
+    ``h`` the travel heading), white in continuous time as in robot_localization.
+    """
+    g_u = motion_input_jacobian(
+        pose, speed_mps=speed_mps, yaw_rate_radps=yaw_rate_radps, dt_s=dt_s, midpoint=midpoint
+    )
+    sd_v, sd_w = odometry_noise_std
+    sd_a, sd_c, sd_psi = model_error_std
+    dt = float(dt_s)
+    q = (g_u * np.array([sd_v * sd_v, sd_w * sd_w])) @ g_u.T
+    # Rot(h) diag(a, c) Rot(h)^T with cos h = g_u[0, 0] / T, sin h = g_u[1, 0] / T
+    c, s = g_u[0, 0] / dt, g_u[1, 0] / dt
+    q_a, q_c = dt * sd_a * sd_a, dt * sd_c * sd_c
+    q[0, 0] += q_a * c * c + q_c * s * s
+    q[1, 1] += q_a * s * s + q_c * c * c
+    q[0, 1] += (q_a - q_c) * c * s
+    q[1, 0] = q[0, 1]
+    q[2, 2] += dt * sd_psi * sd_psi
+    result: FloatArray = q
+    return result
 
 
 def observation_model(pose: ArrayLike, landmark: ArrayLike) -> FloatArray:
@@ -314,6 +441,7 @@ class EkfSlam:
         self._r_obs: FloatArray = np.diag(np.array(config.observation_noise_cov_diag, dtype=np.float64))
         self._r_range_m2, self._r_bearing_rad2 = config.observation_noise_cov_diag
         self._index_of_id: dict[int, int] = {}
+        self._midpoint = config.motion_discretization is MotionDiscretization.MIDPOINT
 
     # ------------------------------------------------------------------ accessors
 
@@ -370,30 +498,95 @@ class EkfSlam:
 
     # ------------------------------------------------------------------ prediction
 
-    def predict(self, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> None:
-        """Eqs. 37-38 and 43: propagate the pose; landmarks static. O(n)."""
-        step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    def predict(
+        self,
+        *,
+        speed_mps: float,
+        yaw_rate_radps: float,
+        dt_s: float,
+        end_speed_mps: float | None = None,
+        end_yaw_rate_radps: float | None = None,
+    ) -> None:
+        """Eqs. 37-38 and 43: propagate the pose over one interval; landmarks static. O(n).
+
+        ``speed_mps``/``yaw_rate_radps``: odometry at the start of the interval.  With
+        ``MotionDiscretization.EULER`` (eq. 38 as printed) only they are used.  With ``MIDPOINT``
+        (ours) the model uses the interval means of the start and end odometry
+        (``end_*``, the odometry at the end of the interval; omitted = held constant) and
+        the mid-interval heading.  Q_k: see :meth:`process_noise`.
+        """
+        speed, yaw_rate = self._interval_input(speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps)
+        step_m, turn_rad = _motion_increments(speed, yaw_rate, dt_s)
         x, P = self._x, self._P
         psi = float(x[2])
-        cos_psi, sin_psi = math.cos(psi), math.sin(psi)
-        x[0] += step_m * cos_psi
-        x[1] += step_m * sin_psi
+        q = self._process_noise(psi, speed, yaw_rate, float(dt_s))
+        h = _travel_heading(psi, turn_rad, self._midpoint)
+        cos_h, sin_h = math.cos(h), math.sin(h)
+        x[0] += step_m * cos_h
+        x[1] += step_m * sin_h
         x[2] = wrap_angle(psi + turn_rad)
         # F = I + f02 e0 e2^T + f12 e1 e2^T (motion_jacobian).  F P: two row operations on the
         # pose rows; (F P) F^T: two column operations on the pose columns.  Landmark-landmark
         # blocks are untouched, so this is O(n); P_rm <- F P_rm comes out of the row operations.
-        f02, f12 = -step_m * sin_psi, step_m * cos_psi
+        f02, f12 = -step_m * sin_h, step_m * cos_h
         P[0] += f02 * P[2]
         P[1] += f12 * P[2]
         P[:, 0] += f02 * P[:, 2]
         P[:, 1] += f12 * P[:, 2]
-        q_x, q_y, q_psi = self._config.system_noise_cov_diag
-        P[0, 0] += q_x
-        P[1, 1] += q_y
-        P[2, 2] += q_psi
-        p01 = 0.5 * (float(P[0, 1]) + float(P[1, 0]))  # the only entry not bitwise symmetric
-        P[0, 1] = p01
+        P[0, 0] += q[0, 0]
+        P[1, 1] += q[1, 1]
+        P[2, 2] += q[2, 2]
+        p01 = 0.5 * (float(P[0, 1]) + float(P[1, 0])) + q[0, 1]  # the only entry not bitwise
+        P[0, 1] = p01  # symmetric after the row/column operations
         P[1, 0] = p01
+
+    def process_noise(
+        self,
+        *,
+        speed_mps: float,
+        yaw_rate_radps: float,
+        dt_s: float,
+        end_speed_mps: float | None = None,
+        end_yaw_rate_radps: float | None = None,
+    ) -> FloatArray:
+        """The Q_k (3, 3) that :meth:`predict` with these arguments would add now.
+
+        ``ProcessNoiseModel.TABLE3``: Table III's fixed diag.  ``ODOMETRY`` (ours):
+        :func:`odometry_process_noise` at the current heading with the interval's input.
+        """
+        speed, yaw_rate = self._interval_input(speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps)
+        _motion_increments(speed, yaw_rate, dt_s)
+        return self._process_noise(float(self._x[2]), speed, yaw_rate, float(dt_s))
+
+    def _interval_input(
+        self, speed: float, yaw_rate: float, end_speed: float | None, end_yaw_rate: float | None
+    ) -> tuple[float, float]:
+        """Validated (V, omega) the motion model applies over the interval."""
+        speed = _finite_float("speed_mps", speed)
+        yaw_rate = _finite_float("yaw_rate_radps", yaw_rate)
+        if (end_speed is None) != (end_yaw_rate is None):
+            raise EkfSlamError("end_speed_mps and end_yaw_rate_radps must be given together")
+        if end_speed is None or end_yaw_rate is None:
+            return speed, yaw_rate
+        end_speed = _finite_float("end_speed_mps", end_speed)
+        end_yaw_rate = _finite_float("end_yaw_rate_radps", end_yaw_rate)
+        if not self._midpoint:
+            return speed, yaw_rate
+        return 0.5 * (speed + end_speed), 0.5 * (yaw_rate + end_yaw_rate)
+
+    def _process_noise(self, psi_rad: float, speed: float, yaw_rate: float, dt_s: float) -> FloatArray:
+        config = self._config
+        if config.process_noise_model is ProcessNoiseModel.TABLE3:
+            return np.diag(np.array(config.system_noise_cov_diag))
+        return odometry_process_noise(
+            (0.0, 0.0, psi_rad),
+            speed_mps=speed,
+            yaw_rate_radps=yaw_rate,
+            dt_s=dt_s,
+            odometry_noise_std=config.odometry_noise_std,
+            model_error_std=config.model_error_std,
+            midpoint=self._midpoint,
+        )
 
     # ------------------------------------------------------------------ update
 

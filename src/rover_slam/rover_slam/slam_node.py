@@ -4,8 +4,8 @@ Subscribes  /rover/odometry            geometry_msgs/TwistStamped (base_link) V,
             /rover/landmark_detections geometry_msgs/PoseArray   (base_link) points (r cos phi, r sin phi)
 Publishes   /slam/pose                 geometry_msgs/PoseWithCovarianceStamped (map)
             /slam/landmarks            geometry_msgs/PoseArray (map) mapped landmark positions
-Step k (both inputs stamped t_k, matched exactly): predict with step k-1's odometry, update
-with z(k), publish with stamp t_k.
+Step k (both inputs stamped t_k, matched exactly): predict over [t_k-1, t_k] with step k-1's
+(and, midpoint discretisation, step k's) odometry, update with z(k), publish with stamp t_k.
 """
 from __future__ import annotations
 
@@ -71,7 +71,8 @@ class SlamNode(RoverNode):
         prev_odom, dt = None, 0.0
         if self.prev is not None:
             prev_odom, dt = self.prev[1], (t_ns - self.prev[0]) / 1e9
-        slam_step(self.slam, previous_odometry=prev_odom, dt_s=dt if prev_odom else 1.0, observations=obs)
+        slam_step(self.slam, previous_odometry=prev_odom, dt_s=dt if prev_odom else 1.0,
+                  observations=obs, odometry=odom)
         self.prev = (t_ns, odom)
         x = self.slam.pose
         cov = self.slam.pose_cov
