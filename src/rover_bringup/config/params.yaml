@@ -66,8 +66,11 @@ ekf_slam:
     model_error_std: [0.0001, 0.00003, 0.00003]  # ours (floor, per sqrt(s): along, cross, yaw)
     observation_noise_var: [0.0001, 0.00030461741978670857]      # paper Table III (read as 2 entries)
     association_gate: 9.21           # ours (chi2 2 dof, 99 %)
-    new_landmark_gate: 13.82         # ours (chi2 2 dof, 99.9 %)
+    new_landmark_gate: 40.0          # ours (~chi2 2 dof, 1 - 2e-9)
     max_landmarks: 200               # ours
+    confirm_sightings: 3             # ours (tentative until sighted 3 times)
+    tentative_timeout_scans: 20      # ours (unconfirmed and unseen this long: removed)
+    merge_gate: 9.21                 # ours (chi2 2 dof, 99 %: two landmarks are one)
 
 potential_guidance:
   ros__parameters:

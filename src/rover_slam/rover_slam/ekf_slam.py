@@ -206,8 +206,16 @@ class EkfSlamConfig:
     initial_pose: tuple[float, float, float] = (1.0, 3.0, 0.0)  # x m, y m, psi rad
     initial_pose_cov_diag: tuple[float, float, float] = (1e-6, 1e-6, 1e-6)  # m^2, m^2, rad^2
     association_gate: float = 9.21  # chi2(2 dof, 0.99): match if Mahalanobis d^2 <= this
-    new_landmark_gate: float = 13.82  # chi2(2 dof, 0.999): new landmark only if min d^2 > this
+    new_landmark_gate: float = 40.0  # ~chi2(2 dof, 1 - 2e-9): new landmark only if min d^2 > this
     max_landmarks: int = 200
+    # Map management (ours): a landmark is tentative until it has been sighted this many times
+    # (its creation counts); only confirmed landmarks are in `landmarks`.  1 = confirm at once.
+    confirm_sightings: int = 3
+    # A tentative landmark not sighted for more than this many scans is removed from the state.
+    tentative_timeout_scans: int = 20
+    # Two landmarks whose difference has Mahalanobis d^2 <= this (joint covariance) are one: they
+    # are fused (constraint l_i = l_j) and the newer is removed.  chi2(2 dof, 0.99); 0 = never.
+    merge_gate: float = 9.21
 
     def __post_init__(self) -> None:
         set_field = object.__setattr__
@@ -272,6 +280,15 @@ class EkfSlamConfig:
         ):
             raise EkfSlamError(f"max_landmarks must be a positive integer, got {self.max_landmarks!r}")
         set_field(self, "max_landmarks", int(self.max_landmarks))
+        for name, minimum in (("confirm_sightings", 1), ("tentative_timeout_scans", 1)):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+                raise EkfSlamError(f"{name} must be an integer >= {minimum}, got {value!r}")
+            set_field(self, name, int(value))
+        merge_gate = _finite_float("merge_gate", self.merge_gate)
+        if merge_gate < 0.0:
+            raise EkfSlamError(f"merge_gate must be >= 0 (0 = never merge), got {merge_gate!r}")
+        set_field(self, "merge_gate", merge_gate)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -285,6 +302,11 @@ class UpdateReport:
     # nearer observation, a second sighting of a landmark created in this scan, or range ~ 0
     rejected: int
     discarded_map_full: int = 0  # would-be new landmarks dropped because max_landmarks is reached
+    # Map management after the update (indices above are those before it): pairs (kept, removed)
+    # fused as one landmark, in order, each pair in the indices of that moment; then the
+    # tentative landmarks removed for want of sightings (indices after the merges).
+    merged: tuple[tuple[int, int], ...] = ()
+    pruned: tuple[int, ...] = ()
 
 
 # --------------------------------------------------------------------------- models
@@ -442,6 +464,9 @@ class EkfSlam:
         self._r_range_m2, self._r_bearing_rad2 = config.observation_noise_cov_diag
         self._index_of_id: dict[int, int] = {}
         self._midpoint = config.motion_discretization is MotionDiscretization.MIDPOINT
+        self._scan = 0  # update() calls so far
+        self._sightings: list[int] = []  # per landmark (internal index): sightings so far
+        self._last_seen: list[int] = []  # per landmark: scan of the last sighting
 
     # ------------------------------------------------------------------ accessors
 
@@ -465,12 +490,35 @@ class EkfSlam:
 
     @property
     def landmarks(self) -> FloatArray:
-        """(n, 2) copy of landmark positions (m, map frame), row = internal index."""
-        return self._x[POSE_DIM:].reshape(-1, LANDMARK_DIM).copy()
+        """(m, 2) copy of the *confirmed* landmark positions (m, map frame), in index order.
+
+        This is the published map.  Tentative landmarks are in :attr:`state_landmarks` only.
+        """
+        return self.state_landmarks[self.confirmed]
 
     @property
     def landmark_covs(self) -> FloatArray:
-        """(n, 2, 2) marginal covariance of each landmark (m^2)."""
+        """(m, 2, 2) marginal covariance of each confirmed landmark (m^2), as :attr:`landmarks`."""
+        return self.state_landmark_covs[self.confirmed]
+
+    @property
+    def confirmed(self) -> NDArray[np.bool_]:
+        """(n,) mask over the internal indices: landmark sighted >= confirm_sightings times."""
+        return np.array(self._sightings, dtype=np.int64) >= self._config.confirm_sightings
+
+    @property
+    def sightings(self) -> tuple[int, ...]:
+        """Sightings (associated observations, creation included) per internal index."""
+        return tuple(self._sightings)
+
+    @property
+    def state_landmarks(self) -> FloatArray:
+        """(n, 2) copy of every landmark in the state (tentative too), row = internal index."""
+        return self._x[POSE_DIM:].reshape(-1, LANDMARK_DIM).copy()
+
+    @property
+    def state_landmark_covs(self) -> FloatArray:
+        """(n, 2, 2) marginal covariance of every landmark in the state (m^2)."""
         rows = POSE_DIM + LANDMARK_DIM * np.arange(self.num_landmarks)[:, None] + np.arange(LANDMARK_DIM)
         covs: FloatArray = self._P[rows[:, :, None], rows[:, None, :]]
         return covs
@@ -603,8 +651,10 @@ class EkfSlam:
         z = self._validate_observations(observations)
         ids = None if landmark_ids is None else self._validate_ids(landmark_ids, len(z))
         num_obs = len(z)
+        self._scan += 1
         if num_obs == 0:
-            return UpdateReport(associations=(), new_landmarks=(), nis=(), rejected=0)
+            pruned = self._prune_tentative()
+            return UpdateReport(associations=(), new_landmarks=(), nis=(), rejected=0, pruned=pruned)
 
         if ids is None:
             matches, new_candidates, rejected = self._associate(z)
@@ -626,6 +676,8 @@ class EkfSlam:
                 continue
             associations[i] = matches[i]
             nis.append(value)
+            self._sightings[matches[i]] += 1
+            self._last_seen[matches[i]] = self._scan
 
         new_landmarks: list[int] = []
         map_full = 0
@@ -641,20 +693,123 @@ class EkfSlam:
                 map_full += 1
                 continue
             index = self._add_landmark(z_r, z_b)
-            if ids is not None:
+            if ids is not None:  # a known identity: no doubt to confirm
                 self._index_of_id[ids[i]] = index
+                self._sightings[index] = max(1, self._config.confirm_sightings)
             associations[i] = index
             new_landmarks.append(index)
 
         if matches:
             self._P = 0.5 * (self._P + self._P.T)
+        touched = [j for j in associations if j is not None]
+        merged = self._merge_duplicates(touched) if ids is None else ()
+        pruned = self._prune_tentative()
         return UpdateReport(
             associations=tuple(associations),
             new_landmarks=tuple(new_landmarks),
             nis=tuple(nis),
             rejected=rejected,
             discarded_map_full=map_full,
+            merged=merged,
+            pruned=pruned,
         )
+
+    # ------------------------------------------------------------------ map management
+
+    def merge_distances_sq(self, j: int) -> FloatArray:
+        """(n,) Mahalanobis d^2 of ``l_i - l_j`` for every landmark i (inf at i = j). O(n).
+
+        ``S_ij = P_ii + P_jj - P_ij - P_ji`` is the joint covariance of the difference, so the
+        shared pose error cancels; d^2 ~ chi2(2) if i and j are one landmark.
+        """
+        n = self.num_landmarks
+        if not 0 <= j < n:
+            raise EkfSlamError(f"landmark index {j!r} out of range 0..{n - 1}")
+        x, P = self._x, self._P
+        cj = POSE_DIM + LANDMARK_DIM * j
+        lm = x[POSE_DIM:].reshape(n, LANDMARK_DIM)
+        d = lm - lm[j]
+        diag = np.diagonal(P)
+        cross = P[POSE_DIM:, cj : cj + LANDMARK_DIM].reshape(n, LANDMARK_DIM, LANDMARK_DIM)
+        (pj00, pj01), (_, pj11) = P[cj : cj + LANDMARK_DIM, cj : cj + LANDMARK_DIM].tolist()
+        s00 = diag[POSE_DIM::2] + pj00 - 2.0 * cross[:, 0, 0]
+        s11 = diag[POSE_DIM + 1 :: 2] + pj11 - 2.0 * cross[:, 1, 1]
+        s01 = np.diagonal(P, 1)[POSE_DIM::2] + pj01 - cross[:, 0, 1] - cross[:, 1, 0]
+        det = s00 * s11 - s01 * s01
+        with np.errstate(divide="ignore", invalid="ignore"):
+            d2 = (d[:, 0] ** 2 * s11 - 2.0 * d[:, 0] * d[:, 1] * s01 + d[:, 1] ** 2 * s00) / det
+        d2 = np.where(det > 0.0, d2, np.inf)
+        d2[j] = np.inf
+        result: FloatArray = d2
+        return result
+
+    def _merge_duplicates(self, touched: Sequence[int]) -> tuple[tuple[int, int], ...]:
+        """Fuse every landmark updated or created this scan with one that is statistically it."""
+        gate = self._config.merge_gate
+        if gate <= 0.0:
+            return ()
+        candidates = set(touched)
+        done: list[tuple[int, int]] = []
+        while candidates:
+            best: tuple[float, int, int] | None = None
+            for j in sorted(candidates):
+                d2 = self.merge_distances_sq(j)
+                i = int(np.argmin(d2))
+                if d2[i] <= gate and (best is None or d2[i] < best[0]):
+                    best = (float(d2[i]), i, j)
+            if best is None:
+                break
+            _, i, j = best
+            keep, drop = min(i, j), max(i, j)
+            self._fuse(keep, drop)
+            done.append((keep, drop))
+            candidates = {c - (c > drop) for c in candidates if c != drop} | {keep}
+        return tuple(done)
+
+    def _fuse(self, keep: int, drop: int) -> None:
+        """Condition on l_keep = l_drop (a noise-free EKF update, H = [.. I .. -I ..]), then
+        marginalise l_drop out of the state.  O(n^2): one rank-2 downdate."""
+        ck, cd = POSE_DIM + LANDMARK_DIM * keep, POSE_DIM + LANDMARK_DIM * drop
+        hp = self._P[ck : ck + LANDMARK_DIM, :] - self._P[cd : cd + LANDMARK_DIM, :]  # H P
+        s = hp[:, ck : ck + LANDMARK_DIM] - hp[:, cd : cd + LANDMARK_DIM]  # H P H^T
+        s_inv = np.array(_inv_sym2(float(s[0, 0]), 0.5 * float(s[0, 1] + s[1, 0]), float(s[1, 1])))
+        s_inv = np.array(((s_inv[0], s_inv[1]), (s_inv[1], s_inv[2])))
+        nu = self._x[cd : cd + LANDMARK_DIM] - self._x[ck : ck + LANDMARK_DIM]  # 0 - H x
+        gain_t = s_inv @ hp
+        self._x += nu @ gain_t
+        self._x[2] = wrap_angle(float(self._x[2]))
+        self._P -= gain_t.T @ hp
+        self._P = 0.5 * (self._P + self._P.T)
+        self._sightings[keep] += self._sightings[drop]
+        self._last_seen[keep] = max(self._last_seen[keep], self._last_seen[drop])
+        self._remove_landmark(drop)
+
+    def _prune_tentative(self) -> tuple[int, ...]:
+        """Remove tentative landmarks not sighted for more than tentative_timeout_scans."""
+        config = self._config
+        with_id = set(self._index_of_id.values())
+        stale = [
+            j
+            for j in range(self.num_landmarks)
+            if self._sightings[j] < config.confirm_sightings
+            and self._scan - self._last_seen[j] > config.tentative_timeout_scans
+            and j not in with_id
+        ]
+        for j in reversed(stale):
+            self._remove_landmark(j)
+        return tuple(stale)
+
+    def _remove_landmark(self, j: int) -> None:
+        """Marginalise landmark j out of the state (drop its rows and columns); re-index."""
+        col = POSE_DIM + LANDMARK_DIM * j
+        keep = np.r_[0:col, col + LANDMARK_DIM : self._x.shape[0]]
+        self._x = self._x[keep]
+        self._P = self._P[np.ix_(keep, keep)]
+        del self._sightings[j]
+        del self._last_seen[j]
+        self._index_of_id = {
+            ext: idx - (idx > j) for ext, idx in self._index_of_id.items() if idx != j
+        }
 
     # ------------------------------------------------------------------ internals
 
@@ -835,4 +990,6 @@ class EkfSlam:
         new_p[dim:, dim:] = 0.5 * (p_ll + p_ll.T)
         self._P = new_p
         self._x = np.concatenate([x, [px + z_r * c, py + z_r * s]])
+        self._sightings.append(1)
+        self._last_seen.append(self._scan)
         return self.num_landmarks - 1

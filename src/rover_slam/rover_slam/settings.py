@@ -20,7 +20,10 @@ SLAM_SPECS = (
     ParamSpec(name='model_error_std', default=[1e-4, 3e-5, 3e-5], description="model-error floor of eq. 38, white: along-track, cross-track [m/sqrt(s)], heading [rad/sqrt(s)] ('odometry' profile)"),
     ParamSpec(name='observation_noise_var', default=[0.01 ** 2, (math.pi / 180.0) ** 2], source='paper', description='observation noise variances [m^2, rad^2] (Table III, two entries)'),
     ParamSpec(name='association_gate', default=9.21, description='Mahalanobis d^2 gate to accept a match (chi2 2 dof 99%)'),
-    ParamSpec(name='new_landmark_gate', default=13.82, description='min d^2 above which an observation starts a new landmark (chi2 2 dof 99.9%)'),
+    ParamSpec(name='new_landmark_gate', default=40.0, description='min d^2 above which an observation starts a new landmark (~chi2 2 dof, 1 - 2e-9; between the gates it is discarded)'),
+    ParamSpec(name='confirm_sightings', default=3, description='sightings (creation included) after which a tentative landmark is confirmed and published'),
+    ParamSpec(name='tentative_timeout_scans', default=20, description='a tentative landmark not sighted for more scans than this is removed'),
+    ParamSpec(name='merge_gate', default=9.21, description='two landmarks whose difference has Mahalanobis d^2 <= this are fused into one (chi2 2 dof 99%; 0 = never)'),
     ParamSpec(name='max_landmarks', default=200, description='map size limit'),
 )
 
@@ -47,4 +50,5 @@ def build_slam(v: Mapping[str, Any]) -> EkfSlam:
         initial_pose=tuple(v['initial_pose']),
         initial_pose_cov_diag=tuple(s * s for s in v['initial_pose_std']),
         association_gate=v['association_gate'], new_landmark_gate=v['new_landmark_gate'],
-        max_landmarks=v['max_landmarks']))
+        max_landmarks=v['max_landmarks'], confirm_sightings=v['confirm_sightings'],
+        tentative_timeout_scans=v['tentative_timeout_scans'], merge_gate=v['merge_gate']))
