@@ -28,14 +28,19 @@ from rover_slam.ekf_slam import (
     UpdateReport,
     inverse_observation,
     inverse_observation_jacobians,
+    motion_input_jacobian,
     motion_jacobian,
     motion_model,
     observation_jacobian,
     observation_model,
+    odometry_process_noise,
     wrap_angle,
 )
 
 CFG = EkfSlamConfig()
+# The paper's filter: Table III's fixed Q, eq. 38 as printed, no map management, gate 13.82.
+CFG_T3 = EkfSlamConfig(process_noise_model="table3", motion_discretization="euler",
+                       new_landmark_gate=13.82, confirm_sightings=1, merge_gate=0.0)
 R_OBS = np.diag(CFG.observation_noise_cov_diag)
 Q_SYS = np.diag(CFG.system_noise_cov_diag)
 LANDMARKS = np.array([[2.0, 4.0], [3.0, 1.5], [0.0, 2.0], [2.5, 3.0], [-0.5, 4.5]])
@@ -220,19 +225,34 @@ def test_sparse_sequential_update_equals_filterpy_dense_update() -> None:
     assert np.abs(slam.state - mapped_slam().state).max() > 1e-4  # the update did move the state
 
 
-def test_sparse_predict_equals_filterpy_dense_predict_and_touches_only_pose() -> None:
-    slam = mapped_slam()
+@pytest.mark.parametrize("config", [CFG, CFG_T3], ids=["odometry_midpoint", "table3_euler"])
+def test_sparse_predict_equals_filterpy_dense_predict_and_touches_only_pose(config: EkfSlamConfig) -> None:
+    slam = mapped_slam(config)
     dim = slam.state.size
-    kwargs = {"speed_mps": 0.25, "yaw_rate_radps": -0.4, "dt_s": 0.09}
+    start = {"speed_mps": 0.25, "yaw_rate_radps": -0.4}
+    end = {"end_speed_mps": 0.21, "end_yaw_rate_radps": -0.6}
+    midpoint = config.motion_discretization.value == "midpoint"
+    # the interval's input: the mean of both ends (midpoint) or the start (eq. 38 as printed)
+    kwargs = {"speed_mps": 0.23 if midpoint else 0.25, "yaw_rate_radps": -0.5 if midpoint else -0.4,
+              "dt_s": 0.09, "midpoint": midpoint}
     before_x, before_p = snapshot(slam)
+    if config.process_noise_model.value == "table3":
+        q = Q_SYS
+    else:  # G_u diag(sigma^2) G_u^T + floor, written out densely here
+        g_u = motion_input_jacobian(before_x[:3], **kwargs)
+        h = before_x[2] + (0.5 * 0.09 * kwargs["yaw_rate_radps"] if midpoint else 0.0)
+        rot = np.array([[math.cos(h), -math.sin(h)], [math.sin(h), math.cos(h)]])
+        floor = block_diag(rot @ np.diag(np.square(config.model_error_std[:2])) @ rot.T,
+                           config.model_error_std[2] ** 2) * 0.09
+        q = g_u @ np.diag(np.square(config.odometry_noise_std)) @ g_u.T + floor
 
     ekf = ExtendedKalmanFilter(dim_x=dim, dim_z=2)
     ekf.x, ekf.P = before_x.copy(), before_p.copy()
     ekf.F = block_diag(motion_jacobian(before_x[:3], **kwargs), np.eye(dim - 3))  # eq. 43: landmarks static
-    ekf.Q = block_diag(Q_SYS, np.zeros((dim - 3, dim - 3)))
+    ekf.Q = block_diag(q, np.zeros((dim - 3, dim - 3)))
     ekf.predict()
 
-    slam.predict(**kwargs)
+    slam.predict(**start, **end, dt_s=0.09)
     np.testing.assert_allclose(slam.covariance, ekf.P, rtol=0, atol=1e-15)
     np.testing.assert_allclose(slam.pose, motion_model(before_x[:3], **kwargs), atol=1e-15)
     np.testing.assert_array_equal(slam.state[3:], before_x[3:])
@@ -256,8 +276,8 @@ def test_new_landmark_has_full_cross_covariance_of_dense_augmentation() -> None:
     jac[dim:, dim:] = g_obs
     expected = jac @ block_diag(p, R_OBS) @ jac.T
     np.testing.assert_allclose(slam.covariance, expected, rtol=0, atol=1e-15)
-    np.testing.assert_allclose(slam.landmarks[-1], inverse_observation(x[:3], z), atol=1e-15)
-    np.testing.assert_allclose(slam.landmark_covs[-1], expected[dim:, dim:], atol=1e-15)
+    np.testing.assert_allclose(slam.state_landmarks[-1], inverse_observation(x[:3], z), atol=1e-15)
+    np.testing.assert_allclose(slam.state_landmark_covs[-1], expected[dim:, dim:], atol=1e-15)
 
 
 # --------------------------------------------------------------------------- 3. data association
@@ -281,7 +301,8 @@ def test_unknown_ids_map_a_shuffled_noisy_scan_to_the_right_landmarks() -> None:
     slam = EkfSlam(config=CFG)
     first = slam.update(scan(slam.pose, LANDMARKS))
     assert first.new_landmarks == tuple(range(5)) and first.associations == tuple(range(5))
-    np.testing.assert_allclose(slam.landmarks, LANDMARKS, atol=1e-12)  # noise-free first scan
+    np.testing.assert_allclose(slam.state_landmarks, LANDMARKS, atol=1e-12)  # noise-free first scan
+    assert slam.landmarks.shape == (0, 2) and slam.sightings == (1,) * 5  # tentative: 1 sighting
     rng = np.random.default_rng(11)
     for step in range(20):
         slam.predict(speed_mps=0.2, yaw_rate_radps=0.2, dt_s=0.09)
@@ -290,6 +311,7 @@ def test_unknown_ids_map_a_shuffled_noisy_scan_to_the_right_landmarks() -> None:
         report = slam.update(scan(truth, LANDMARKS[order], rng))
         assert report.associations == tuple(order.tolist()), f"step {step}"
         assert report.new_landmarks == () and report.rejected == 0
+        assert len(slam.landmarks) == (5 if step >= 1 else 0)  # confirmed at the 3rd sighting
     assert slam.num_landmarks == 5
 
 
@@ -297,7 +319,7 @@ def test_far_observation_creates_a_new_landmark() -> None:
     slam = mapped_slam()
     report = slam.update(scan(slam.pose, np.array([[6.0, 6.0]])))
     assert report.new_landmarks == (5,) and report.associations == (5,) and report.nis == ()
-    np.testing.assert_allclose(slam.landmarks[5], [6.0, 6.0], atol=1e-9)
+    np.testing.assert_allclose(slam.state_landmarks[5], [6.0, 6.0], atol=1e-9)
 
 
 @pytest.mark.parametrize(
@@ -347,7 +369,8 @@ def test_full_map_discards_new_landmarks() -> None:
 
 
 def test_monte_carlo_pose_nees_is_consistent() -> None:
-    """Seeded Monte Carlo, unknown correspondences; truth from the filter's own model.
+    """Seeded Monte Carlo of the paper's filter (CFG_T3), unknown correspondences; truth from
+    the filter's own model.
 
     Truth: x0 ~ N(initial_pose, P0), eq. 38 plus N(0, Q_sys) per step, eqs. 39-40 plus N(0, R_obs).
     Checks (N runs, T steps):
@@ -371,10 +394,10 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
     rng = np.random.default_rng(20240611)
     nees = np.empty((runs, steps))
     spurious = 0
-    sd_sys = np.sqrt(CFG.system_noise_cov_diag)
+    sd_sys = np.sqrt(CFG_T3.system_noise_cov_diag)
     for run in range(runs):
-        slam = EkfSlam(config=CFG)
-        truth = np.array(CFG.initial_pose) + rng.normal(0.0, np.sqrt(CFG.initial_pose_cov_diag))
+        slam = EkfSlam(config=CFG_T3)
+        truth = np.array(CFG_T3.initial_pose) + rng.normal(0.0, np.sqrt(CFG_T3.initial_pose_cov_diag))
         slam.update(scan(truth, landmarks, rng))
         for k in range(steps):
             speed, yaw_rate = 0.3, 0.6 * math.sin(0.05 * k)
@@ -389,7 +412,7 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
     inside = float(np.mean((mean_nees >= lo) & (mean_nees <= hi)))
     per_run = nees.mean(axis=1)
     t_stat = (per_run.mean() - 3.0) / (per_run.std(ddof=1) / math.sqrt(runs))
-    expected_spurious = math.exp(-CFG.new_landmark_gate / 2.0) * runs * steps * len(landmarks)
+    expected_spurious = math.exp(-CFG_T3.new_landmark_gate / 2.0) * runs * steps * len(landmarks)
     spurious_lo, spurious_hi = poisson.ppf([0.0005, 0.9995], expected_spurious)
     summary = (
         f"inside={inside:.3f} of [{lo:.2f}, {hi:.2f}], time-avg={mean_nees.mean():.3f}, t={t_stat:.2f}, "
@@ -413,7 +436,15 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
         ({"initial_pose_cov_diag": (1e-6, math.nan, 1e-6)}, "must be finite"),
         ({"initial_pose": (1.0, math.inf, 0.0)}, "initial_pose\\[1\\] must be finite"),
         ({"initial_pose": (1.0, 3.0)}, "initial_pose must be a tuple"),
-        ({"association_gate": 20.0}, "new_landmark_gate .* must be >= association_gate"),
+        ({"association_gate": 50.0}, "new_landmark_gate .* must be >= association_gate"),
+        ({"process_noise_model": "fixed"}, "process_noise_model must be one of 'odometry', 'table3'"),
+        ({"motion_discretization": "rk4"}, "motion_discretization must be one of 'midpoint', 'euler'"),
+        ({"odometry_noise_std": (0.002, -0.005)}, "odometry_noise_std\\[1\\] must be a standard deviation >= 0"),
+        ({"odometry_noise_std": (0.002,)}, "odometry_noise_std must be a tuple of 2"),
+        ({"model_error_std": (0.0, math.inf, 0.0)}, "model_error_std\\[1\\] must be finite"),
+        ({"confirm_sightings": 0}, "confirm_sightings must be an integer >= 1"),
+        ({"tentative_timeout_scans": 2.5}, "tentative_timeout_scans must be an integer >= 1"),
+        ({"merge_gate": -1.0}, "merge_gate must be >= 0"),
         ({"association_gate": -1.0}, "association_gate must be > 0"),
         ({"max_landmarks": 0}, "max_landmarks must be a positive integer"),
         ({"max_landmarks": True}, "max_landmarks must be a positive integer"),

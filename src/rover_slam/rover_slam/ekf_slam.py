@@ -584,6 +584,11 @@ class EkfSlam:
         P[0, 0] += q[0, 0]
         P[1, 1] += q[1, 1]
         P[2, 2] += q[2, 2]
+        if self._midpoint:  # the heading noise moves the travel direction: position-heading terms
+            P[0, 2] += q[0, 2]
+            P[2, 0] += q[0, 2]
+            P[1, 2] += q[1, 2]
+            P[2, 1] += q[1, 2]
         p01 = 0.5 * (float(P[0, 1]) + float(P[1, 0])) + q[0, 1]  # the only entry not bitwise
         P[0, 1] = p01  # symmetric after the row/column operations
         P[1, 0] = p01
