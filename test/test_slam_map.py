@@ -1,0 +1,143 @@
+"""Map management of the EKF-SLAM core: tentative landmarks, confirmation after k sightings,
+removal of stale tentative ones, and the fusion of two landmarks that are statistically one.
+Checked against hand values and dense formulas written out here."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, RangeBearing, observation_model
+
+
+def see(slam: EkfSlam, *points: tuple[float, float]) -> list[RangeBearing]:
+    """Noise-free observations of `points` from the filter's own pose."""
+    out = []
+    for p in points:
+        r, b = observation_model(slam.pose, np.array(p))
+        out.append(RangeBearing(range_m=float(r), bearing_rad=float(b)))
+    return out
+
+
+def test_landmark_is_published_after_k_sightings() -> None:
+    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=3))
+    for scan in range(1, 5):
+        report = slam.update(see(slam, (2.0, 4.0)))
+        assert slam.sightings == (scan,)
+        assert len(slam.landmarks) == (1 if scan >= 3 else 0), scan
+    assert report.associations == (0,) and report.merged == () and report.pruned == ()
+    np.testing.assert_allclose(slam.landmarks, [[2.0, 4.0]], atol=1e-12)
+    assert slam.landmark_covs.shape == (1, 2, 2)
+    once = EkfSlam(config=EkfSlamConfig(confirm_sightings=1))
+    once.update(see(once, (2.0, 4.0)))
+    assert len(once.landmarks) == 1  # k = 1: the paper's behaviour, mapped at first sight
+
+
+def test_published_map_keeps_only_confirmed_landmarks_in_index_order() -> None:
+    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=2))
+    slam.update(see(slam, (2.0, 4.0), (3.0, 1.5)))
+    slam.update(see(slam, (2.0, 4.0), (0.0, 2.0)))  # (3.0, 1.5) not seen again, (0.0, 2.0) new
+    assert slam.sightings == (2, 1, 1)
+    np.testing.assert_allclose(slam.landmarks, [[2.0, 4.0]], atol=1e-12)
+    slam.update(see(slam, (2.0, 4.0), (0.0, 2.0), (3.0, 1.5)))
+    np.testing.assert_allclose(slam.landmarks, [[2.0, 4.0], [3.0, 1.5], [0.0, 2.0]], atol=1e-12)
+
+
+def test_stale_tentative_landmark_is_removed_and_the_rest_reindexed() -> None:
+    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=3, tentative_timeout_scans=4))
+    slam.update(see(slam, (2.0, 4.0), (3.0, 1.5)))  # scan 1: both tentative, last seen 1
+    keep_x, keep_p = slam.state[[0, 1, 2, 5, 6]], slam.covariance[np.ix_([0, 1, 2, 5, 6], [0, 1, 2, 5, 6])]
+    for scan in range(2, 6):  # scans 2..5: only (3.0, 1.5) seen, (2.0, 4.0) unseen 4 scans: kept
+        report = slam.update(see(slam, (3.0, 1.5)))
+        assert report.pruned == () and slam.num_landmarks == 2, scan
+    report = slam.update([])  # scan 6: an empty scan counts; unseen for 5 > 4 scans -> removed
+    assert report.pruned == (0,) and slam.num_landmarks == 1 and slam.sightings == (5,)
+    np.testing.assert_allclose(slam.state_landmarks, [[3.0, 1.5]], atol=1e-12)
+    # marginalising a landmark out = dropping its rows and columns (nothing else changes)
+    fresh = EkfSlam(config=EkfSlamConfig(confirm_sightings=3, tentative_timeout_scans=4))
+    fresh.update(see(fresh, (2.0, 4.0), (3.0, 1.5)))
+    fresh._remove_landmark(0)
+    np.testing.assert_array_equal(fresh.state, keep_x)
+    np.testing.assert_array_equal(fresh.covariance, keep_p)
+
+
+def test_confirmed_and_known_id_landmarks_are_never_pruned() -> None:
+    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=2, tentative_timeout_scans=1))
+    slam.update(see(slam, (2.0, 4.0)))
+    slam.update(see(slam, (2.0, 4.0)))
+    slam.update(see(slam, (3.0, 1.5)), landmark_ids=[7])
+    assert slam.sightings == (2, 2)  # an external id is a known identity: confirmed at once
+    for _ in range(5):
+        assert slam.update([]).pruned == ()
+    assert len(slam.landmarks) == 2 and slam.external_id_map == {7: 1}
+
+
+def _two_estimates_of_one_point() -> EkfSlam:
+    """A filter holding the point (2, 4) twice: gates so tight that its second sighting is new."""
+    config = EkfSlamConfig(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=0.0,
+                           initial_pose_cov_diag=(1e-4, 1e-4, 1e-4))
+    slam = EkfSlam(config=config)
+    slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
+    slam.predict(speed_mps=0.1, yaw_rate_radps=0.2, dt_s=0.09)
+    slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004, bearing_rad=math.pi / 4 - 0.01)])
+    assert slam.num_landmarks == 2
+    return slam
+
+
+def test_merge_distance_is_the_mahalanobis_distance_of_the_difference() -> None:
+    slam = _two_estimates_of_one_point()
+    x, p = slam.state, slam.covariance
+    h = np.zeros((2, x.size))
+    h[:, 3:5], h[:, 5:7] = np.eye(2), -np.eye(2)
+    delta = h @ x
+    expected = float(delta @ np.linalg.solve(h @ p @ h.T, delta))
+    d2 = slam.merge_distances_sq(1)
+    assert d2[0] == pytest.approx(expected, rel=1e-9) and d2[1] == math.inf
+    assert slam.merge_distances_sq(0)[1] == pytest.approx(expected, rel=1e-9)
+    assert 0.0 < expected < 9.21  # the same point: inside chi2(2, 0.99)
+
+
+def test_fusion_is_the_noise_free_constraint_update_then_marginalisation() -> None:
+    slam = _two_estimates_of_one_point()
+    x, p = slam.state, slam.covariance
+    sightings = slam.sightings
+    h = np.zeros((2, x.size))
+    h[:, 3:5], h[:, 5:7] = np.eye(2), -np.eye(2)
+    gain = p @ h.T @ np.linalg.inv(h @ p @ h.T)
+    x_fused = x + gain @ (0.0 - h @ x)
+    p_fused = p - gain @ h @ p
+    keep = [0, 1, 2, 3, 4]
+    slam._fuse(0, 1)
+    np.testing.assert_allclose(slam.state, x_fused[keep], atol=1e-12)
+    np.testing.assert_allclose(slam.covariance, p_fused[np.ix_(keep, keep)], atol=1e-15)
+    np.testing.assert_allclose(x_fused[3:5], x_fused[5:7], atol=1e-12)  # the constraint holds
+    assert slam.sightings == (sightings[0] + sightings[1],)
+    # fused: at least as certain as either estimate
+    assert np.all(np.linalg.eigvalsh(p[3:5, 3:5] - slam.covariance[3:5, 3:5]) >= -1e-18)
+
+
+def test_a_duplicate_born_in_an_update_is_merged_in_the_same_update() -> None:
+    config = EkfSlamConfig(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=9.21,
+                           initial_pose_cov_diag=(1e-4, 1e-4, 1e-4))
+    slam = EkfSlam(config=config)
+    slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
+    report = slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004, bearing_rad=math.pi / 4 - 0.01)])
+    assert report.new_landmarks == (1,) and report.merged == ((0, 1),)
+    assert slam.num_landmarks == 1 and slam.sightings == (2,)
+
+
+def test_distinct_landmarks_close_together_are_not_merged() -> None:
+    """0.15 m apart at 2 m range: with 1 cm / 1 deg noise their difference is >> 3 sigma."""
+    slam = EkfSlam(config=EkfSlamConfig())
+    rng = np.random.default_rng(4)
+    pair = ((2.0, 4.0), (2.15, 4.0))
+    for _ in range(30):
+        obs = [RangeBearing(range_m=o.range_m + 0.01 * rng.standard_normal(),
+                            bearing_rad=o.bearing_rad + math.radians(1.0) * rng.standard_normal())
+               for o in see(slam, *pair)]
+        report = slam.update(obs)
+        assert report.merged == ()
+        slam.predict(speed_mps=0.1, yaw_rate_radps=0.0, dt_s=0.09)
+    assert len(slam.landmarks) == 2
+    assert slam.merge_distances_sq(0)[1] > 100.0
