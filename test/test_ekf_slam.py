@@ -226,15 +226,17 @@ def test_sparse_sequential_update_equals_filterpy_dense_update() -> None:
 
 
 @pytest.mark.parametrize("config", [CFG, CFG_T3], ids=["odometry_midpoint", "table3_euler"])
-def test_sparse_predict_equals_filterpy_dense_predict_and_touches_only_pose(config: EkfSlamConfig) -> None:
+def test_sparse_predict_equals_filterpy_dense_predict_and_touches_only_pose(
+    config: EkfSlamConfig,
+) -> None:
     slam = mapped_slam(config)
     dim = slam.state.size
     start = {"speed_mps": 0.25, "yaw_rate_radps": -0.4}
     end = {"end_speed_mps": 0.21, "end_yaw_rate_radps": -0.6}
     midpoint = config.motion_discretization.value == "midpoint"
     # the interval's input: the mean of both ends (midpoint) or the start (eq. 38 as printed)
-    kwargs = {"speed_mps": 0.23 if midpoint else 0.25, "yaw_rate_radps": -0.5 if midpoint else -0.4,
-              "dt_s": 0.09, "midpoint": midpoint}
+    kwargs = {"speed_mps": 0.23 if midpoint else 0.25,
+              "yaw_rate_radps": -0.5 if midpoint else -0.4, "dt_s": 0.09, "midpoint": midpoint}
     before_x, before_p = snapshot(slam)
     if config.process_noise_model.value == "table3":
         q = Q_SYS
@@ -301,7 +303,7 @@ def test_unknown_ids_map_a_shuffled_noisy_scan_to_the_right_landmarks() -> None:
     slam = EkfSlam(config=CFG)
     first = slam.update(scan(slam.pose, LANDMARKS))
     assert first.new_landmarks == tuple(range(5)) and first.associations == tuple(range(5))
-    np.testing.assert_allclose(slam.state_landmarks, LANDMARKS, atol=1e-12)  # noise-free first scan
+    np.testing.assert_allclose(slam.state_landmarks, LANDMARKS, atol=1e-12)  # noise-free scan
     assert slam.landmarks.shape == (0, 2) and slam.sightings == (1,) * 5  # tentative: 1 sighting
     rng = np.random.default_rng(11)
     for step in range(20):
@@ -397,7 +399,8 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
     sd_sys = np.sqrt(CFG_T3.system_noise_cov_diag)
     for run in range(runs):
         slam = EkfSlam(config=CFG_T3)
-        truth = np.array(CFG_T3.initial_pose) + rng.normal(0.0, np.sqrt(CFG_T3.initial_pose_cov_diag))
+        truth = np.array(CFG_T3.initial_pose) + rng.normal(
+            0.0, np.sqrt(CFG_T3.initial_pose_cov_diag))
         slam.update(scan(truth, landmarks, rng))
         for k in range(steps):
             speed, yaw_rate = 0.3, 0.6 * math.sin(0.05 * k)
@@ -437,9 +440,10 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
         ({"initial_pose": (1.0, math.inf, 0.0)}, "initial_pose\\[1\\] must be finite"),
         ({"initial_pose": (1.0, 3.0)}, "initial_pose must be a tuple"),
         ({"association_gate": 50.0}, "new_landmark_gate .* must be >= association_gate"),
-        ({"process_noise_model": "fixed"}, "process_noise_model must be one of 'odometry', 'table3'"),
-        ({"motion_discretization": "rk4"}, "motion_discretization must be one of 'midpoint', 'euler'"),
-        ({"odometry_noise_std": (0.002, -0.005)}, "odometry_noise_std\\[1\\] must be a standard deviation >= 0"),
+        ({"process_noise_model": "fixed"}, "process_noise_model must be one of 'odometry'"),
+        ({"motion_discretization": "rk4"}, "motion_discretization must be one of 'midpoint'"),
+        ({"odometry_noise_std": (0.002, -0.005)},
+         "odometry_noise_std\\[1\\] must be a standard deviation >= 0"),
         ({"odometry_noise_std": (0.002,)}, "odometry_noise_std must be a tuple of 2"),
         ({"model_error_std": (0.0, math.inf, 0.0)}, "model_error_std\\[1\\] must be finite"),
         ({"confirm_sightings": 0}, "confirm_sightings must be an integer >= 1"),

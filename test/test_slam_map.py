@@ -47,7 +47,8 @@ def test_published_map_keeps_only_confirmed_landmarks_in_index_order() -> None:
 def test_stale_tentative_landmark_is_removed_and_the_rest_reindexed() -> None:
     slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=3, tentative_timeout_scans=4))
     slam.update(see(slam, (2.0, 4.0), (3.0, 1.5)))  # scan 1: both tentative, last seen 1
-    keep_x, keep_p = slam.state[[0, 1, 2, 5, 6]], slam.covariance[np.ix_([0, 1, 2, 5, 6], [0, 1, 2, 5, 6])]
+    rows = [0, 1, 2, 5, 6]
+    keep_x, keep_p = slam.state[rows], slam.covariance[np.ix_(rows, rows)]
     for scan in range(2, 6):  # scans 2..5: only (3.0, 1.5) seen, (2.0, 4.0) unseen 4 scans: kept
         report = slam.update(see(slam, (3.0, 1.5)))
         assert report.pruned == () and slam.num_landmarks == 2, scan
@@ -80,7 +81,8 @@ def _two_estimates_of_one_point() -> EkfSlam:
     slam = EkfSlam(config=config)
     slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
     slam.predict(speed_mps=0.1, yaw_rate_radps=0.2, dt_s=0.09)
-    slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004, bearing_rad=math.pi / 4 - 0.01)])
+    slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004,
+                              bearing_rad=math.pi / 4 - 0.01)])
     assert slam.num_landmarks == 2
     return slam
 
@@ -122,7 +124,8 @@ def test_a_duplicate_born_in_an_update_is_merged_in_the_same_update() -> None:
                            initial_pose_cov_diag=(1e-4, 1e-4, 1e-4))
     slam = EkfSlam(config=config)
     slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
-    report = slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004, bearing_rad=math.pi / 4 - 0.01)])
+    report = slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004,
+                                       bearing_rad=math.pi / 4 - 0.01)])
     assert report.new_landmarks == (1,) and report.merged == ((0, 1),)
     assert slam.num_landmarks == 1 and slam.sightings == (2,)
 

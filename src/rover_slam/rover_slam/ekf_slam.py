@@ -7,10 +7,39 @@ Full state ``x = [x, y, psi, x_1, y_1, ..., x_n, y_n]`` in the map frame
 ``P`` is ``(3+2n, 3+2n)``.  Heading and bearings are wrapped to (-pi, pi].
 
 * Prediction, eqs. 37-38 and 43: the pose follows the track-odometry motion
-  model ``f`` (eq. 38) plus white system noise of covariance ``Q_sys``
-  (``EkfSlamConfig.system_noise_cov_diag``, added once per step, Table III);
-  landmarks are static (eq. 43).  Only the pose rows/columns of ``P`` change:
-  ``P_rr <- F P_rr F^T + Q_sys`` and ``P_rm <- F P_rm``, which is O(n).
+  model ``f`` (eq. 38) plus white noise of covariance ``Q_k``; landmarks are
+  static (eq. 43).  Only the pose rows/columns of ``P`` change:
+  ``P_rr <- F P_rr F^T + Q_k`` and ``P_rm <- F P_rm``, which is O(n).
+* Discretisation of eq. 38 over [t_k-1, t_k] (``motion_discretization``):
+  ``euler`` (paper, as printed) applies the odometry sampled at t_k-1 along the
+  heading at t_k-1; ``midpoint`` (ours, default) applies the mean of the
+  odometry at t_k-1 and t_k along the mid-interval heading ``psi + T omega / 2``.
+  The printed form lags the truth by half a step: measured on the simulator
+  (paper scenario and random worlds, true V and omega fed to the model), its
+  per-step error was 1.3-2.1 mrad RMS in heading (up to 43 mrad when the yaw rate
+  jumps, e.g. at a reversal) against the odometry's own sigma_omega T = 0.45 mrad,
+  and 0.1 mm along / 0.03 mm across the track.  The midpoint form cuts these to
+  0.001 mrad, 0.01 mm and 0.002 mm, far below the odometry noise.
+* Process noise ``Q_k`` (``process_noise_model``):
+  ``table3`` (paper): Table III's fixed ``Q_sys`` once per step, 1 cm / 1 deg,
+  i.e. 40-55x the odometry's real error per step.
+  ``odometry`` (ours, default), as in Probabilistic Robotics (ch. 5, 7) and
+  robot_localization: ``Q_k = G_u diag(sigma_V^2, sigma_omega^2) G_u^T + Q_floor``
+  with ``G_u = d f / d (V, omega)`` (:func:`motion_input_jacobian`; the sampling
+  period T enters it) and the filter's model of the odometry noise
+  (``odometry_noise_std``; default = the simulator's).  With the midpoint form
+  the same odometry sample enters two successive intervals with weight 1/2; Q_k
+  treats the noise as white with the same long-run variance.
+  ``Q_floor`` (``model_error_std``, ours) is white in continuous time (times T),
+  along-track / cross-track / heading in the body frame.  The simulator's
+  odometry (``rover_sim.dynamics.measure_odometry``) measures the *body* speed and
+  yaw rate (plus white noise), not the track speed, so track slip in rough
+  terrain does not bias it; what remains is the discretisation error above.  The
+  default (1e-4 m, 3e-5 m, 3e-5 rad per sqrt(s), i.e. 0.03 mm, 0.01 mm, 0.01 mrad
+  per 0.09 s step) is about 3x that error, and keeps ``P`` positive definite
+  across the track (the odometry alone gives no cross-track noise).  An odometry
+  that measures track speed would need a floor of the order of the slip ratio
+  times V (5-25 % of it here): raise ``model_error_std[0]`` accordingly.
 * Update, eqs. 39-40: range and bearing of landmark j seen from the pose,
   with observation noise ``R_obs`` (``observation_noise_cov_diag``:
   range m^2, bearing rad^2; the paper's eq. 41 swaps the letters Q/R, the
@@ -27,7 +56,23 @@ Full state ``x = [x, y, psi, x_1, y_1, ..., x_n, y_n]`` in the map frame
   Mahalanobis gating, greedy nearest-first, at most one observation per
   landmark per scan.  ``d^2 <= association_gate`` -> match;
   no match and min ``d^2 > new_landmark_gate`` -> new landmark; otherwise the
-  observation is ambiguous and discarded.
+  observation is ambiguous and discarded.  For a consistent filter an
+  observation of a mapped landmark exceeds a gate g with probability exp(-g/2):
+  with ~10^4 observations per run, 13.82 (chi2 99.9 %) spawns ~10 duplicates per
+  run; the default 40 (~1 - 2e-9) none, while a landmark not yet mapped is
+  typically at d^2 ~ 10^3-10^4 from every mapped one.
+* Map management (ours): a new landmark is *tentative* until it has been
+  sighted ``confirm_sightings`` times (creation included); :attr:`EkfSlam.landmarks`
+  (the published map) holds only confirmed ones, :attr:`EkfSlam.state_landmarks`
+  all.  A tentative landmark unseen for more than ``tentative_timeout_scans``
+  update calls is marginalised out (rows/columns dropped).  After each update
+  every landmark that was sighted or created is tested against all others:
+  ``d^2 = (l_i - l_j)^T (P_ii + P_jj - P_ij - P_ji)^-1 (l_i - l_j) <= merge_gate``
+  means the two are one landmark; they are fused by the noise-free constraint
+  update ``l_i - l_j = 0`` (an O(n^2) rank-2 update) and the newer is
+  marginalised out.  Landmarks with external ids are confirmed at once and never
+  merged or pruned.  Indices in an :class:`UpdateReport` are those before the
+  merges/removals it reports.
 
 Use of filterpy
 ---------------
@@ -282,7 +327,11 @@ class EkfSlamConfig:
         set_field(self, "max_landmarks", int(self.max_landmarks))
         for name, minimum in (("confirm_sightings", 1), ("tentative_timeout_scans", 1)):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, np.integer))
+                or value < minimum
+            ):
                 raise EkfSlamError(f"{name} must be an integer >= {minimum}, got {value!r}")
             set_field(self, name, int(value))
         merge_gate = _finite_float("merge_gate", self.merge_gate)
@@ -328,7 +377,12 @@ def _travel_heading(psi_rad: float, turn_rad: float, midpoint: bool) -> float:
 
 
 def motion_model(
-    pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float, midpoint: bool = False
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    midpoint: bool = False,
 ) -> FloatArray:
     """Eq. 38: ``[x + T V cos h, y + T V sin h, psi + T omega]`` (psi wrapped).
 
@@ -338,21 +392,35 @@ def motion_model(
     x, y, psi = _finite_vector("pose", pose, POSE_DIM)
     step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
     h = _travel_heading(float(psi), turn_rad, midpoint)
-    return np.array([x + step_m * math.cos(h), y + step_m * math.sin(h), wrap_angle(psi + turn_rad)])
+    return np.array(
+        [x + step_m * math.cos(h), y + step_m * math.sin(h), wrap_angle(psi + turn_rad)]
+    )
 
 
 def motion_jacobian(
-    pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float, midpoint: bool = False
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    midpoint: bool = False,
 ) -> FloatArray:
     """Jacobian F = d f / d X of :func:`motion_model`, (3, 3)."""
     psi = float(_finite_vector("pose", pose, POSE_DIM)[2])
     step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
     h = _travel_heading(psi, turn_rad, midpoint)
-    return np.array([[1.0, 0.0, -step_m * math.sin(h)], [0.0, 1.0, step_m * math.cos(h)], [0.0, 0.0, 1.0]])
+    return np.array(
+        [[1.0, 0.0, -step_m * math.sin(h)], [0.0, 1.0, step_m * math.cos(h)], [0.0, 0.0, 1.0]]
+    )
 
 
 def motion_input_jacobian(
-    pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float, midpoint: bool = False
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    midpoint: bool = False,
 ) -> FloatArray:
     """Jacobian G_u = d f / d (V, omega) of :func:`motion_model`, (3, 2).
 
@@ -563,7 +631,9 @@ class EkfSlam:
         (``end_*``, the odometry at the end of the interval; omitted = held constant) and
         the mid-interval heading.  Q_k: see :meth:`process_noise`.
         """
-        speed, yaw_rate = self._interval_input(speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps)
+        speed, yaw_rate = self._interval_input(
+            speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps
+        )
         step_m, turn_rad = _motion_increments(speed, yaw_rate, dt_s)
         x, P = self._x, self._P
         psi = float(x[2])
@@ -607,7 +677,9 @@ class EkfSlam:
         ``ProcessNoiseModel.TABLE3``: Table III's fixed diag.  ``ODOMETRY`` (ours):
         :func:`odometry_process_noise` at the current heading with the interval's input.
         """
-        speed, yaw_rate = self._interval_input(speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps)
+        speed, yaw_rate = self._interval_input(
+            speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps
+        )
         _motion_increments(speed, yaw_rate, dt_s)
         return self._process_noise(float(self._x[2]), speed, yaw_rate, float(dt_s))
 
@@ -627,7 +699,9 @@ class EkfSlam:
             return speed, yaw_rate
         return 0.5 * (speed + end_speed), 0.5 * (yaw_rate + end_yaw_rate)
 
-    def _process_noise(self, psi_rad: float, speed: float, yaw_rate: float, dt_s: float) -> FloatArray:
+    def _process_noise(
+        self, psi_rad: float, speed: float, yaw_rate: float, dt_s: float
+    ) -> FloatArray:
         config = self._config
         if config.process_noise_model is ProcessNoiseModel.TABLE3:
             return np.diag(np.array(config.system_noise_cov_diag))
@@ -659,7 +733,9 @@ class EkfSlam:
         self._scan += 1
         if num_obs == 0:
             pruned = self._prune_tentative()
-            return UpdateReport(associations=(), new_landmarks=(), nis=(), rejected=0, pruned=pruned)
+            return UpdateReport(
+                associations=(), new_landmarks=(), nis=(), rejected=0, pruned=pruned
+            )
 
         if ids is None:
             matches, new_candidates, rejected = self._associate(z)

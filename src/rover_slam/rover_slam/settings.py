@@ -13,17 +13,37 @@ SLAM_SPECS = (
     ParamSpec(name='scenario_file', default='', description='scenario YAML; its start overrides initial_pose'),
     ParamSpec(name='initial_pose', default=[1.0, 3.0, 0.0], description='initial pose estimate x [m], y [m] (Table II), psi [rad]'),
     ParamSpec(name='initial_pose_std', default=[0.001, 0.001, 0.001], description='initial pose std [m, m, rad]'),
-    ParamSpec(name='process_noise_model', default='odometry', description="prediction noise Q_k: 'odometry' (ours: odometry noise through the Jacobian of eq. 38 in (V, omega), plus model_error_std) or 'table3' (paper: system_noise_var per step)"),
-    ParamSpec(name='motion_discretization', default='midpoint', description="eq. 38 over [t_k-1, t_k]: 'midpoint' (ours: mean of the odometry at t_k-1 and t_k, mid-interval heading) or 'euler' (paper: odometry and heading at t_k-1)"),
-    ParamSpec(name='system_noise_var', default=[0.01 ** 2, 0.01 ** 2, (math.pi / 180.0) ** 2], source='paper', description="system noise variances per step [m^2, m^2, rad^2] (Table III); used by process_noise_model 'table3'"),
-    ParamSpec(name='odometry_noise_std', default=[0.002, 0.005], description="SLAM's model of the odometry noise sigma_V [m/s], sigma_omega [rad/s] ('odometry' profile; = the simulator's odom_*_std)"),
-    ParamSpec(name='model_error_std', default=[1e-4, 3e-5, 3e-5], description="model-error floor of eq. 38, white: along-track, cross-track [m/sqrt(s)], heading [rad/sqrt(s)] ('odometry' profile)"),
+    ParamSpec(name='process_noise_model', default='odometry',
+              description="prediction noise Q_k: 'odometry' (ours: odometry noise through the "
+                          "Jacobian of eq. 38 in (V, omega), plus model_error_std) or 'table3' "
+                          "(paper: system_noise_var per step)"),
+    ParamSpec(name='motion_discretization', default='midpoint',
+              description="eq. 38 over [t_k-1, t_k]: 'midpoint' (ours: mean of the odometry at "
+                          "t_k-1 and t_k, mid-interval heading) or 'euler' (paper: odometry and "
+                          "heading at t_k-1)"),
+    ParamSpec(name='system_noise_var', default=[0.01 ** 2, 0.01 ** 2, (math.pi / 180.0) ** 2],
+              source='paper',
+              description="system noise variances per step [m^2, m^2, rad^2] (Table III); used "
+                          "by process_noise_model 'table3'"),
+    ParamSpec(name='odometry_noise_std', default=[0.002, 0.005],
+              description="SLAM's model of the odometry noise sigma_V [m/s], sigma_omega [rad/s] "
+                          "('odometry' profile; = the simulator's odom_*_std)"),
+    ParamSpec(name='model_error_std', default=[1e-4, 3e-5, 3e-5],
+              description="model-error floor of eq. 38, white: along-track, cross-track "
+                          "[m/sqrt(s)], heading [rad/sqrt(s)] ('odometry' profile)"),
     ParamSpec(name='observation_noise_var', default=[0.01 ** 2, (math.pi / 180.0) ** 2], source='paper', description='observation noise variances [m^2, rad^2] (Table III, two entries)'),
     ParamSpec(name='association_gate', default=9.21, description='Mahalanobis d^2 gate to accept a match (chi2 2 dof 99%)'),
-    ParamSpec(name='new_landmark_gate', default=40.0, description='min d^2 above which an observation starts a new landmark (~chi2 2 dof, 1 - 2e-9; between the gates it is discarded)'),
-    ParamSpec(name='confirm_sightings', default=3, description='sightings (creation included) after which a tentative landmark is confirmed and published'),
-    ParamSpec(name='tentative_timeout_scans', default=20, description='a tentative landmark not sighted for more scans than this is removed'),
-    ParamSpec(name='merge_gate', default=9.21, description='two landmarks whose difference has Mahalanobis d^2 <= this are fused into one (chi2 2 dof 99%; 0 = never)'),
+    ParamSpec(name='new_landmark_gate', default=40.0,
+              description='min d^2 above which an observation starts a new landmark (~chi2 2 '
+                          'dof, 1 - 2e-9; between the gates it is discarded)'),
+    ParamSpec(name='confirm_sightings', default=3,
+              description='sightings (creation included) after which a tentative landmark is '
+                          'confirmed and published'),
+    ParamSpec(name='tentative_timeout_scans', default=20,
+              description='a tentative landmark not sighted for more scans than this is removed'),
+    ParamSpec(name='merge_gate', default=9.21,
+              description='two landmarks whose difference has Mahalanobis d^2 <= this are fused '
+                          'into one (chi2 2 dof 99%; 0 = never)'),
     ParamSpec(name='max_landmarks', default=200, description='map size limit'),
 )
 
@@ -37,7 +57,8 @@ def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
 
 def build_slam(v: Mapping[str, Any]) -> EkfSlam:
     for name, n in (('initial_pose', 3), ('initial_pose_std', 3), ('system_noise_var', 3),
-                    ('observation_noise_var', 2), ('odometry_noise_std', 2), ('model_error_std', 3)):
+                    ('observation_noise_var', 2), ('odometry_noise_std', 2),
+                    ('model_error_std', 3)):
         if len(v[name]) != n:
             raise EkfSlamError(f'{name} needs {n} numbers, got {len(v[name])}')
     return EkfSlam(config=EkfSlamConfig(

@@ -3,7 +3,7 @@
 Subscribes  /rover/odometry            geometry_msgs/TwistStamped (base_link) V, omega
             /rover/landmark_detections geometry_msgs/PoseArray   (base_link) points (r cos phi, r sin phi)
 Publishes   /slam/pose                 geometry_msgs/PoseWithCovarianceStamped (map)
-            /slam/landmarks            geometry_msgs/PoseArray (map) mapped landmark positions
+            /slam/landmarks            geometry_msgs/PoseArray (map) confirmed landmark positions
 Step k (both inputs stamped t_k, matched exactly): predict over [t_k-1, t_k] with step k-1's
 (and, midpoint discretisation, step k's) odometry, update with z(k), publish with stamp t_k.
 """

@@ -17,6 +17,6 @@ def slam_step(slam: EkfSlam, *, previous_odometry: tuple[float, float] | None, d
     """
     if previous_odometry is not None:
         end = (None, None) if odometry is None else odometry
-        slam.predict(speed_mps=previous_odometry[0], yaw_rate_radps=previous_odometry[1], dt_s=dt_s,
-                     end_speed_mps=end[0], end_yaw_rate_radps=end[1])
+        slam.predict(speed_mps=previous_odometry[0], yaw_rate_radps=previous_odometry[1],
+                     dt_s=dt_s, end_speed_mps=end[0], end_yaw_rate_radps=end[1])
     return slam.update([RangeBearing(range_m=r, bearing_rad=b) for r, b in observations])
