@@ -74,7 +74,7 @@ def test_changed_parameter_is_reported(run_bag: Path, capsys: pytest.CaptureFixt
 
 def test_changed_params_file_is_reported(run_bag: Path, tmp_path: Path) -> None:
     doc = yaml.safe_load(default_config_path('params.yaml').read_text())
-    doc['ekf_slam']['ros__parameters']['system_noise_var'] = [0.0004, 0.0004, 0.0012]
+    doc['ekf_slam']['ros__parameters']['odometry_noise_std'] = [0.004, 0.01]
     params = tmp_path / 'tampered.yaml'
     params.write_text(yaml.safe_dump(doc))
     report = replay(run_bag, 'ekf_slam', params=params)

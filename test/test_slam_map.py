@@ -144,3 +144,20 @@ def test_distinct_landmarks_close_together_are_not_merged() -> None:
         slam.predict(speed_mps=0.1, yaw_rate_radps=0.0, dt_s=0.09)
     assert len(slam.landmarks) == 2
     assert slam.merge_distances_sq(0)[1] > 100.0
+
+
+def test_bad_index_and_bad_settings_raise_clear_errors() -> None:
+    from rover_common.params import resolve
+    from rover_slam.ekf_slam import EkfSlamError
+    from rover_slam.settings import SLAM_SPECS, build_slam
+    slam = EkfSlam(config=EkfSlamConfig())
+    with pytest.raises(EkfSlamError, match="landmark index 0 out of range"):
+        slam.merge_distances_sq(0)
+    with pytest.raises(EkfSlamError, match="process_noise_model must be one of"):
+        build_slam(resolve(SLAM_SPECS, {'process_noise_model': 'tabel3'}))
+    with pytest.raises(EkfSlamError, match="model_error_std needs 3 numbers"):
+        build_slam(resolve(SLAM_SPECS, {'model_error_std': [1e-4]}))
+    built = build_slam(resolve(SLAM_SPECS, {'process_noise_model': 'table3',
+                                            'motion_discretization': 'euler'}))
+    assert built.config.process_noise_model.value == 'table3'
+    assert built.config.motion_discretization.value == 'euler'
