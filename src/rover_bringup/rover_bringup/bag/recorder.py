@@ -43,7 +43,7 @@ from rclpy.topic_endpoint_info import TopicEndpointInfo
 from .qos import QosProfile
 from .reader import BagError, get_message_class
 from .schema import SchemaError, normalize_type_name
-from .writer import BagWriter, TopicInfo, WriterError, WriterOptions
+from .writer import BagWriter, TopicInfo, WriterError, WriterOptions, open_writer
 
 __all__ = [
     'Recorder',
@@ -155,7 +155,7 @@ class Recorder:
         self._executor: SingleThreadedExecutor | None = None
         self._stop = threading.Event()
         try:
-            self._writer = BagWriter(path, options=options.writer)
+            self._writer = open_writer(path, options=options.writer)  # x.mcap or a bag dir
         except WriterError as exc:
             raise RecorderError(str(exc)) from exc
         self.path = self._writer.path
@@ -192,6 +192,22 @@ class Recorder:
         """Messages written per subscribed topic."""
         with self._lock:
             return dict(self._counts)
+
+    def unmatched(self) -> list[str]:
+        """Wanted topics not yet subscribed, or subscribed without a matched publisher.
+
+        With ``all_topics`` (nothing named), the discovered topics. Empty = nothing
+        published from now on can be missed (the start barrier waits for this)."""
+        names = set(self._wanted) | set(self._subs)
+        out = []
+        for name in sorted(names):
+            sub = self._subs.get(name)
+            try:
+                if sub is None or sub.get_publisher_count() == 0:
+                    out.append(name)
+            except Exception:  # noqa: BLE001 - context going down
+                out.append(name)
+        return out if names else ['(no topic discovered yet)']
 
     def topics(self) -> dict[str, str]:
         """Subscribed topic -> type."""
@@ -232,12 +248,16 @@ class Recorder:
         self._stop.set()
         if self._thread is not None:
             self._thread.join(timeout=5.0)
-        try:
-            for name, type_name in self.topics().items():
+        # Every topic asked for is in the file, even one whose publisher died (or never
+        # came) before the recorder subscribed: its type is known, its count is 0.
+        known = {n: t for n, t in self._wanted.items() if t is not None}
+        known.update(self.topics())
+        for name, type_name in known.items():
+            try:
                 if not self._writer.has_topic(name):
                     self._register(name, type_name)
-        except (RecorderError, WriterError):
-            pass
+            except (RecorderError, WriterError, SchemaError):
+                pass
         try:
             self._writer.close()
         finally:
