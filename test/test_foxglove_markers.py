@@ -133,7 +133,8 @@ def test_marker_node_draws_ellipses_only_while_its_ekf_copy_agrees() -> None:
     from rover_slam.stepper import slam_step
     ctx = Context()
     rclpy.init(context=ctx)
-    node = MarkersNode(context=ctx, parameter_overrides=[Parameter('publish_period_s', value=0.09)])
+    node = MarkersNode(context=ctx, parameter_overrides=[Parameter('publish_period_s', value=0.09),
+                                                     Parameter('slam.confirm_sightings', value=1)])
     sent: dict[str, list] = {}
     for scene, pub in node.pubs.items():
         pub.publish = lambda msg, _s=scene: sent.setdefault(_s, []).append(msg)  # type: ignore[method-assign]

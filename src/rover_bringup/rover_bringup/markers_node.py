@@ -186,13 +186,13 @@ class MarkersNode(RoverNode):
         if self.prev is not None:
             prev_odom, dt = self.prev[1], (t_ns - self.prev[0]) / 1e9
         slam_step(self.slam, previous_odometry=prev_odom, dt_s=dt if prev_odom else 1.0,
-                  observations=g['detections'])
+                  observations=g['detections'], odometry=g['odometry'])
         self.prev = (t_ns, g['odometry'])
         own = self.slam.pose
         x, y, psi = g['pose']
         err = math.hypot(float(own[0]) - x, float(own[1]) - y)
         covs = None
-        if err <= self.values['slam_check_tolerance_m'] and self.slam.num_landmarks == len(g['landmarks']):
+        if err <= self.values['slam_check_tolerance_m'] and len(self.slam.landmarks) == len(g['landmarks']):
             covs = [c.tolist() for c in self.slam.landmark_covs]
         else:
             self.slam_disagrees += 1
