@@ -261,9 +261,9 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     hazards = [m for m in last['/viz/hazards'].markers if m.ns == 'hazards/detected']
     assert len(hazards) == 1  # one detection episode in this scenario
     path = next(m for m in last['/viz/path'].markers if m.ns == 'path/slam')
-    final = max(rows)
+    last_scene = min(t for t in rows if t >= 39.0)  # the path as drawn at the last scene
     assert abs(path.points[0].x - 1.0) < 0.05 and abs(path.points[0].y - 3.0) < 0.05  # the start
-    assert abs(path.points[-1].x - float(rows[final]['x_est_m'])) < 0.06
+    assert abs(path.points[-1].x - float(rows[last_scene]['x_est_m'])) < 0.06
 
 
 def test_standalone_bridge_node_across_processes() -> None:
