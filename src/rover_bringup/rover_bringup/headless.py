@@ -222,7 +222,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         # the SLAM node predicts over the stamp difference in integer ns: do exactly the same
         slam_step(slam, previous_odometry=prev_odom,
                   dt_s=(codec.step_time_ns(k, dt) - codec.step_time_ns(k - 1, dt)) / 1e9,
-                  observations=obs)
+                  observations=obs, odometry=(odom.speed_mps, odom.yaw_rate_radps))
         est = slam.pose
         pc = slam.pose_cov
         est_cov = (pc[0, 0], pc[0, 1], pc[0, 2], pc[1, 1], pc[1, 2], pc[2, 2])
