@@ -20,3 +20,27 @@ point_hazards:            # landed main before issue 8: one origin-free point pe
     goal_stop_radius_m: 0.3
     goal_capture_radius_m: 0.0
     approach_speed_floor_mps: 0.0
+table3_noise:             # Table III's fixed system noise per step instead of ours (rest ours)
+  ekf_slam:
+    process_noise_model: table3
+paper_slam:               # the EKF-SLAM as printed (eq. 38 Euler, Table III noise) and our
+  ekf_slam:               # earlier association (gate 13.82, no confirmation, no merge)
+    process_noise_model: table3
+    motion_discretization: euler
+    new_landmark_gate: 13.82
+    confirm_sightings: 1
+    merge_gate: 0.0
+paper:                    # every printed choice of the paper at once
+  potential_guidance:
+    avoidance_mode: paper
+    lookahead_norm: per_axis
+    circulation: fixed
+    goal_stop_radius_m: 0.3
+    goal_capture_radius_m: 0.0
+    approach_speed_floor_mps: 0.0
+  ekf_slam:
+    process_noise_model: table3
+    motion_discretization: euler
+    new_landmark_gate: 13.82
+    confirm_sightings: 1
+    merge_gate: 0.0
