@@ -4,7 +4,8 @@
 
 Translates the whole paper scenario (start, goal, rough disc, landmarks) by a vector and runs
 both forms of the moving potential. The printed form (32)-(33) divides a map position by f,
-so its behaviour changes with the translation; the origin-free form does not (what little
+so its behaviour changes with the translation; the origin-free forms (one point, and the
+region of points that is the default) do not (what little
 changes comes from the sin^2(0.5 x) ripple of eq. 44, which itself depends on x).
 """
 from __future__ import annotations
@@ -37,7 +38,7 @@ def main() -> int:
     for dx, dy in SHIFTS:
         path = tmp / f'sc_{dx}_{dy}.yaml'
         path.write_text(yaml.safe_dump(shifted(doc, dx, dy)))
-        for mode in ('paper', 'origin_free'):
+        for mode in ('paper', 'origin_free', 'region'):
             s = run(resolve_all(params, path, {'potential_guidance': {'avoidance_mode': mode}}),
                     keep_rows=False).summary
             tg = s['goal_reached_time_s']

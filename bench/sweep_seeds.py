@@ -2,8 +2,9 @@
 
     python bench/sweep_seeds.py [--seeds 20] [--set node.param=value ...]
 
-Prints, per configuration, how many seeded runs detected the rough region, reached the
-goal, raised false detections, and the mean/max time and depth inside the region.
+Prints, per configuration (a list of profiles from config/profiles.yaml), how many seeded runs
+of the paper scenario detected the rough region, succeeded by truth, reached the goal by the
+estimate, raised false detections, and the mean/max time and depth inside the region.
 """
 from __future__ import annotations
 
@@ -12,12 +13,13 @@ import statistics
 import sys
 
 from rover_bringup.headless import default_config_path, parse_overrides, resolve_all, run
+from rover_bringup.profiles import load_profiles, merge_overrides
 
-CONFIGS = {
-    'origin_free (default)': {},
-    'origin_free, no circulation': {'potential_guidance': {'circulation_gain': 0.0}},
-    'origin_free, no reversing': {'potential_guidance': {'reverse_while_detected': False}},
-    'paper (eqs. 32-33 as printed)': {'potential_guidance': {'avoidance_mode': 'paper'}},
+CONFIGS = {  # name -> profiles of config/profiles.yaml applied on top of params.yaml
+    'ours (default)': (),
+    'point hazards (landed main)': ('point_hazards',),
+    'paper avoidance (32)-(33)': ('paper_avoidance',),
+    'paper (every printed choice)': ('paper',),
 }
 
 
@@ -29,14 +31,13 @@ def main() -> int:
     extra = parse_overrides(args.set)
     scenario = default_config_path('scenario_paper.yaml')
     params = default_config_path('params.yaml')
-    print(f'{"configuration":32s} {"detected":>8s} {"goal":>5s} {"false":>5s} {"t_det s":>8s} '
+    print(f'{"configuration":32s} {"detected":>8s} {"success":>7s} {"goal":>5s} {"false":>5s} {"t_det s":>8s} '
           f'{"in-rough s":>10s} {"max depth m":>11s} {"t_goal s":>8s} {"RMSE m":>7s}')
-    for name, over in CONFIGS.items():
+    profiles = load_profiles()
+    for name, names in CONFIGS.items():
         res = []
         for seed in range(1, args.seeds + 1):
-            merged = {n: dict(v) for n, v in over.items()}
-            for n, v in extra.items():
-                merged.setdefault(n, {}).update(v)
+            merged = merge_overrides(*(profiles[p] for p in names), extra)
             values = resolve_all(params, None, merged)
             # scenario file gives the geometry; the seed is swept here
             for node in values:
@@ -52,13 +53,14 @@ def main() -> int:
             res.append(run(vals, keep_rows=False).summary)
         det = sum(r['first_detection_time_s'] is not None for r in res)
         goal = sum(r['goal_reached'] for r in res)
+        ok = sum(r['success'] for r in res)
         false = sum(r['false_detections_on_normal_ground'] for r in res)
         tdet = [r['first_detection_time_s'] for r in res if r['first_detection_time_s'] is not None]
         tin = [r['time_in_rough_s'] for r in res]
         depth = [r['max_depth_in_rough_m'] for r in res]
         tgoal = [r['goal_reached_time_s'] for r in res if r['goal_reached_time_s'] is not None]
         rmse = [r['slam_position_rmse_m'] for r in res]
-        print(f'{name:32s} {det:>4d}/{len(res):<3d} {goal:>2d}/{len(res):<2d} {false:>5d} '
+        print(f'{name:32s} {det:>4d}/{len(res):<3d} {ok:>4d}/{len(res):<2d} {goal:>2d}/{len(res):<2d} {false:>5d} '
               f'{statistics.mean(tdet) if tdet else float("nan"):8.2f} '
               f'{statistics.mean(tin):5.2f}/{max(tin):4.1f} {statistics.mean(depth):5.3f}/{max(depth):5.3f} '
               f'{statistics.mean(tgoal) if tgoal else float("nan"):8.1f} {statistics.mean(rmse):7.4f}')
