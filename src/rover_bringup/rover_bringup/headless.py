@@ -42,6 +42,7 @@ from rover_observer.settings import OBSERVER_SPECS, build_observer
 from rover_observer.stepper import ObserverStepper
 from rover_sim import settings as sim_settings
 from rover_sim.dynamics import measure_odometry, thrusts_from_force_moment
+from rover_sim.sensor import in_dropout
 from rover_sim.settings import (ODOMETRY_STREAM, SENSOR_SPECS, SENSOR_STREAM, SIM_SPECS, build_sensor,
                                 build_sim, rng_stream)
 from rover_slam import settings as slam_settings
@@ -181,7 +182,8 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         keep_rows: bool = True, progress: bool = False) -> RunResult:
     """Run one scenario headless; ``values`` from :func:`resolve_all`."""
     sim_v, sim_scenario = sim_settings.apply_scenario(values['simulator'])
-    sensor_v, _ = sim_settings.apply_scenario(values['range_bearing_sensor'])
+    sensor_v, sensor_scenario = sim_settings.apply_scenario(values['range_bearing_sensor'])
+    dropouts = sensor_scenario.landmark_dropouts if sensor_scenario is not None else ()
     guidance_v = guidance_settings.apply_scenario(values['potential_guidance'])
     slam_v = slam_settings.apply_scenario(values['ekf_slam'])
     sim = build_sim(sim_v)
@@ -211,7 +213,8 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         odom = measure_odometry(state, sim.odometry_noise, odom_rng)
         truth_psi = codec.yaw_through_quaternion(state.psi_rad)
         # 2. sensor
-        dets = sensor.observe(state.x_m, state.y_m, truth_psi, sensor_rng)
+        dets = ([] if in_dropout(t, dropouts)
+                else sensor.observe(state.x_m, state.y_m, truth_psi, sensor_rng))
         obs = [codec.range_bearing_through_point(d.range_m, d.bearing_rad) for d in dets]
         # 3. observer
         o = observer.step(prev_obs_input)
@@ -219,7 +222,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         # the SLAM node predicts over the stamp difference in integer ns: do exactly the same
         slam_step(slam, previous_odometry=prev_odom,
                   dt_s=(codec.step_time_ns(k, dt) - codec.step_time_ns(k - 1, dt)) / 1e9,
-                  observations=obs)
+                  observations=obs, odometry=(odom.speed_mps, odom.yaw_rate_radps))
         est = slam.pose
         pc = slam.pose_cov
         est_cov = (pc[0, 0], pc[0, 1], pc[0, 2], pc[1, 1], pc[1, 2], pc[2, 2])

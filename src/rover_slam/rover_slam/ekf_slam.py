@@ -7,10 +7,39 @@ Full state ``x = [x, y, psi, x_1, y_1, ..., x_n, y_n]`` in the map frame
 ``P`` is ``(3+2n, 3+2n)``.  Heading and bearings are wrapped to (-pi, pi].
 
 * Prediction, eqs. 37-38 and 43: the pose follows the track-odometry motion
-  model ``f`` (eq. 38) plus white system noise of covariance ``Q_sys``
-  (``EkfSlamConfig.system_noise_cov_diag``, added once per step, Table III);
-  landmarks are static (eq. 43).  Only the pose rows/columns of ``P`` change:
-  ``P_rr <- F P_rr F^T + Q_sys`` and ``P_rm <- F P_rm``, which is O(n).
+  model ``f`` (eq. 38) plus white noise of covariance ``Q_k``; landmarks are
+  static (eq. 43).  Only the pose rows/columns of ``P`` change:
+  ``P_rr <- F P_rr F^T + Q_k`` and ``P_rm <- F P_rm``, which is O(n).
+* Discretisation of eq. 38 over [t_k-1, t_k] (``motion_discretization``):
+  ``euler`` (paper, as printed) applies the odometry sampled at t_k-1 along the
+  heading at t_k-1; ``midpoint`` (ours, default) applies the mean of the
+  odometry at t_k-1 and t_k along the mid-interval heading ``psi + T omega / 2``.
+  The printed form lags the truth by half a step: measured on the simulator
+  (paper scenario and random worlds, true V and omega fed to the model), its
+  per-step error was 1.3-2.1 mrad RMS in heading (up to 43 mrad when the yaw rate
+  jumps, e.g. at a reversal) against the odometry's own sigma_omega T = 0.45 mrad,
+  and 0.1 mm along / 0.03 mm across the track.  The midpoint form cuts these to
+  0.001 mrad, 0.01 mm and 0.002 mm, far below the odometry noise.
+* Process noise ``Q_k`` (``process_noise_model``):
+  ``table3`` (paper): Table III's fixed ``Q_sys`` once per step, 1 cm / 1 deg,
+  i.e. 40-55x the odometry's real error per step.
+  ``odometry`` (ours, default), as in Probabilistic Robotics (ch. 5, 7) and
+  robot_localization: ``Q_k = G_u diag(sigma_V^2, sigma_omega^2) G_u^T + Q_floor``
+  with ``G_u = d f / d (V, omega)`` (:func:`motion_input_jacobian`; the sampling
+  period T enters it) and the filter's model of the odometry noise
+  (``odometry_noise_std``; default = the simulator's).  With the midpoint form
+  the same odometry sample enters two successive intervals with weight 1/2; Q_k
+  treats the noise as white with the same long-run variance.
+  ``Q_floor`` (``model_error_std``, ours) is white in continuous time (times T),
+  along-track / cross-track / heading in the body frame.  The simulator's
+  odometry (``rover_sim.dynamics.measure_odometry``) measures the *body* speed and
+  yaw rate (plus white noise), not the track speed, so track slip in rough
+  terrain does not bias it; what remains is the discretisation error above.  The
+  default (1e-4 m, 3e-5 m, 3e-5 rad per sqrt(s), i.e. 0.03 mm, 0.01 mm, 0.01 mrad
+  per 0.09 s step) is about 3x that error, and keeps ``P`` positive definite
+  across the track (the odometry alone gives no cross-track noise).  An odometry
+  that measures track speed would need a floor of the order of the slip ratio
+  times V (5-25 % of it here): raise ``model_error_std[0]`` accordingly.
 * Update, eqs. 39-40: range and bearing of landmark j seen from the pose,
   with observation noise ``R_obs`` (``observation_noise_cov_diag``:
   range m^2, bearing rad^2; the paper's eq. 41 swaps the letters Q/R, the
@@ -27,7 +56,23 @@ Full state ``x = [x, y, psi, x_1, y_1, ..., x_n, y_n]`` in the map frame
   Mahalanobis gating, greedy nearest-first, at most one observation per
   landmark per scan.  ``d^2 <= association_gate`` -> match;
   no match and min ``d^2 > new_landmark_gate`` -> new landmark; otherwise the
-  observation is ambiguous and discarded.
+  observation is ambiguous and discarded.  For a consistent filter an
+  observation of a mapped landmark exceeds a gate g with probability exp(-g/2):
+  with ~10^4 observations per run, 13.82 (chi2 99.9 %) spawns ~10 duplicates per
+  run; the default 40 (~1 - 2e-9) none, while a landmark not yet mapped is
+  typically at d^2 ~ 10^3-10^4 from every mapped one.
+* Map management (ours): a new landmark is *tentative* until it has been
+  sighted ``confirm_sightings`` times (creation included); :attr:`EkfSlam.landmarks`
+  (the published map) holds only confirmed ones, :attr:`EkfSlam.state_landmarks`
+  all.  A tentative landmark unseen for more than ``tentative_timeout_scans``
+  update calls is marginalised out (rows/columns dropped).  After each update
+  every landmark that was sighted or created is tested against all others:
+  ``d^2 = (l_i - l_j)^T (P_ii + P_jj - P_ij - P_ji)^-1 (l_i - l_j) <= merge_gate``
+  means the two are one landmark; they are fused by the noise-free constraint
+  update ``l_i - l_j = 0`` (an O(n^2) rank-2 update) and the newer is
+  marginalised out.  Landmarks with external ids are confirmed at once and never
+  merged or pruned.  Indices in an :class:`UpdateReport` are those before the
+  merges/removals it reports.
 
 Use of filterpy
 ---------------
@@ -60,6 +105,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from enum import Enum
 from typing import Final
 
 import numpy as np
@@ -77,6 +123,20 @@ _MIN_PREDICTED_RANGE_M: Final[float] = 1e-6
 
 class EkfSlamError(ValueError):
     """Bad input to the EKF-SLAM core (configuration, controls or observations)."""
+
+
+class ProcessNoiseModel(str, Enum):
+    """How the per-step pose noise Q_k of the prediction (eq. 37) is formed."""
+
+    ODOMETRY = "odometry"  # ours (default): G_u diag(sigma_V^2, sigma_omega^2) G_u^T + floor dt
+    TABLE3 = "table3"  # paper: fixed Q_sys = Table III's diag, added once per step
+
+
+class MotionDiscretization(str, Enum):
+    """How eq. 38 integrates the odometry over one sampling interval [t_k-1, t_k]."""
+
+    MIDPOINT = "midpoint"  # ours (default): mean of the odometry at t_k-1 and t_k, mid heading
+    EULER = "euler"  # paper, eq. 38 as printed: odometry at t_k-1, heading at t_k-1
 
 
 # --------------------------------------------------------------------------- helpers
@@ -127,6 +187,16 @@ def _positive_diag(name: str, value: object, size: int) -> tuple[float, ...]:
     return entries
 
 
+def _nonnegative_stds(name: str, value: object, size: int) -> tuple[float, ...]:
+    if not isinstance(value, (tuple, list)) or len(value) != size:
+        raise EkfSlamError(f"{name} must be a tuple of {size} standard deviations, got {value!r}")
+    entries = tuple(_finite_float(f"{name}[{i}]", v) for i, v in enumerate(value))
+    for i, std in enumerate(entries):
+        if std < 0.0:
+            raise EkfSlamError(f"{name}[{i}] must be a standard deviation >= 0, got {std!r}")
+    return entries
+
+
 def _inv_sym2(s00: float, s01: float, s11: float) -> tuple[float, float, float]:
     """Inverse of the symmetric 2x2 innovation covariance [[s00, s01], [s01, s11]]."""
     det = s00 * s11 - s01 * s01
@@ -163,18 +233,61 @@ class RangeBearing:
 class EkfSlamConfig:
     """EKF-SLAM parameters (Table III noise, gates, map size); validated on construction."""
 
-    # Per-step pose noise Q_sys diag (m^2, m^2, rad^2), added to the pose (eq. 37), Table III.
+    # Which Q_k the prediction adds (eq. 37): ODOMETRY (ours) or TABLE3 (the paper's fixed Q_sys).
+    process_noise_model: ProcessNoiseModel = ProcessNoiseModel.ODOMETRY
+    # How eq. 38 integrates the odometry over an interval: MIDPOINT (ours) or EULER (paper).
+    motion_discretization: MotionDiscretization = MotionDiscretization.MIDPOINT
+    # TABLE3 profile: per-step pose noise Q_sys diag (m^2, m^2, rad^2), paper Table III.
     system_noise_cov_diag: tuple[float, float, float] = (0.01**2, 0.01**2, (math.pi / 180) ** 2)
+    # ODOMETRY profile (ours): the filter's model of the odometry noise, sigma_V (m/s) and
+    # sigma_omega (rad/s); the defaults equal the simulator's odom_*_std.
+    odometry_noise_std: tuple[float, float] = (0.002, 0.005)
+    # ODOMETRY profile (ours): model-error floor, white in continuous time, in the body frame:
+    # along-track m/sqrt(s), cross-track m/sqrt(s), heading rad/sqrt(s); Q_floor = diag^2 * dt
+    # rotated into the map frame.  Sized from the measured error of eq. 38 (see the module doc).
+    model_error_std: tuple[float, float, float] = (1e-4, 3e-5, 3e-5)
     # Observation noise R_obs diag: range m^2, bearing rad^2 (Table III, read per NOTES.md).
     observation_noise_cov_diag: tuple[float, float] = (0.01**2, (math.pi / 180) ** 2)
     initial_pose: tuple[float, float, float] = (1.0, 3.0, 0.0)  # x m, y m, psi rad
     initial_pose_cov_diag: tuple[float, float, float] = (1e-6, 1e-6, 1e-6)  # m^2, m^2, rad^2
     association_gate: float = 9.21  # chi2(2 dof, 0.99): match if Mahalanobis d^2 <= this
-    new_landmark_gate: float = 13.82  # chi2(2 dof, 0.999): new landmark only if min d^2 > this
+    new_landmark_gate: float = 40.0  # ~chi2(2 dof, 1 - 2e-9): new landmark only if min d^2 > this
     max_landmarks: int = 200
+    # Map management (ours): a landmark is tentative until it has been sighted this many times
+    # (its creation counts); only confirmed landmarks are in `landmarks`.  1 = confirm at once.
+    confirm_sightings: int = 3
+    # A tentative landmark not sighted for more than this many scans is removed from the state.
+    tentative_timeout_scans: int = 20
+    # Two landmarks whose difference has Mahalanobis d^2 <= this (joint covariance) are one: they
+    # are fused (constraint l_i = l_j) and the newer is removed.  chi2(2 dof, 0.99); 0 = never.
+    merge_gate: float = 9.21
 
     def __post_init__(self) -> None:
         set_field = object.__setattr__
+        try:
+            set_field(self, "process_noise_model", ProcessNoiseModel(self.process_noise_model))
+        except ValueError as exc:
+            known = ", ".join(repr(m.value) for m in ProcessNoiseModel)
+            raise EkfSlamError(
+                f"process_noise_model must be one of {known}, got {self.process_noise_model!r}"
+            ) from exc
+        try:
+            set_field(
+                self, "motion_discretization", MotionDiscretization(self.motion_discretization)
+            )
+        except ValueError as exc:
+            known = ", ".join(repr(m.value) for m in MotionDiscretization)
+            raise EkfSlamError(
+                f"motion_discretization must be one of {known}, got {self.motion_discretization!r}"
+            ) from exc
+        set_field(
+            self,
+            "odometry_noise_std",
+            _nonnegative_stds("odometry_noise_std", self.odometry_noise_std, 2),
+        )
+        set_field(
+            self, "model_error_std", _nonnegative_stds("model_error_std", self.model_error_std, 3)
+        )
         set_field(
             self,
             "system_noise_cov_diag",
@@ -212,6 +325,19 @@ class EkfSlamConfig:
         ):
             raise EkfSlamError(f"max_landmarks must be a positive integer, got {self.max_landmarks!r}")
         set_field(self, "max_landmarks", int(self.max_landmarks))
+        for name, minimum in (("confirm_sightings", 1), ("tentative_timeout_scans", 1)):
+            value = getattr(self, name)
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, np.integer))
+                or value < minimum
+            ):
+                raise EkfSlamError(f"{name} must be an integer >= {minimum}, got {value!r}")
+            set_field(self, name, int(value))
+        merge_gate = _finite_float("merge_gate", self.merge_gate)
+        if merge_gate < 0.0:
+            raise EkfSlamError(f"merge_gate must be >= 0 (0 = never merge), got {merge_gate!r}")
+        set_field(self, "merge_gate", merge_gate)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -225,6 +351,11 @@ class UpdateReport:
     # nearer observation, a second sighting of a landmark created in this scan, or range ~ 0
     rejected: int
     discarded_map_full: int = 0  # would-be new landmarks dropped because max_landmarks is reached
+    # Map management after the update (indices above are those before it): pairs (kept, removed)
+    # fused as one landmark, in order, each pair in the indices of that moment; then the
+    # tentative landmarks removed for want of sightings (indices after the merges).
+    merged: tuple[tuple[int, int], ...] = ()
+    pruned: tuple[int, ...] = ()
 
 
 # --------------------------------------------------------------------------- models
@@ -240,20 +371,106 @@ def _motion_increments(speed_mps: float, yaw_rate_radps: float, dt_s: float) -> 
     return dt * speed, dt * yaw_rate
 
 
-def motion_model(pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> FloatArray:
-    """Eq. 38: ``[x + T V cos psi, y + T V sin psi, psi + T omega]`` (psi wrapped)."""
+def _travel_heading(psi_rad: float, turn_rad: float, midpoint: bool) -> float:
+    """Heading along which the step is taken: psi (eq. 38) or psi + T omega / 2 (midpoint)."""
+    return psi_rad + 0.5 * turn_rad if midpoint else psi_rad
+
+
+def motion_model(
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    midpoint: bool = False,
+) -> FloatArray:
+    """Eq. 38: ``[x + T V cos h, y + T V sin h, psi + T omega]`` (psi wrapped).
+
+    ``h = psi`` as printed (``midpoint=False``); ``h = psi + T omega / 2`` with the midpoint
+    discretisation (ours, :class:`MotionDiscretization`).
+    """
     x, y, psi = _finite_vector("pose", pose, POSE_DIM)
     step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    h = _travel_heading(float(psi), turn_rad, midpoint)
     return np.array(
-        [x + step_m * math.cos(psi), y + step_m * math.sin(psi), wrap_angle(psi + turn_rad)]
+        [x + step_m * math.cos(h), y + step_m * math.sin(h), wrap_angle(psi + turn_rad)]
     )
 
 
-def motion_jacobian(pose: ArrayLike, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> FloatArray:
-    """Jacobian F = d f / d X of eq. 38, (3, 3). ``yaw_rate_radps`` does not enter it."""
+def motion_jacobian(
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    midpoint: bool = False,
+) -> FloatArray:
+    """Jacobian F = d f / d X of :func:`motion_model`, (3, 3)."""
     psi = float(_finite_vector("pose", pose, POSE_DIM)[2])
-    step_m, _ = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
-    return np.array([[1.0, 0.0, -step_m * math.sin(psi)], [0.0, 1.0, step_m * math.cos(psi)], [0.0, 0.0, 1.0]])
+    step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    h = _travel_heading(psi, turn_rad, midpoint)
+    return np.array(
+        [[1.0, 0.0, -step_m * math.sin(h)], [0.0, 1.0, step_m * math.cos(h)], [0.0, 0.0, 1.0]]
+    )
+
+
+def motion_input_jacobian(
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    midpoint: bool = False,
+) -> FloatArray:
+    """Jacobian G_u = d f / d (V, omega) of :func:`motion_model`, (3, 2).
+
+    Eq. 38 as printed: ``[[T cos psi, 0], [T sin psi, 0], [0, T]]``; midpoint: the first two
+    rows gain ``-T^2 V sin h / 2`` and ``T^2 V cos h / 2`` in the omega column.
+    """
+    psi = float(_finite_vector("pose", pose, POSE_DIM)[2])
+    step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    dt = float(dt_s)
+    h = _travel_heading(psi, turn_rad, midpoint)
+    c, s = math.cos(h), math.sin(h)
+    lever = 0.5 * dt * step_m if midpoint else 0.0  # d h / d omega = T / 2, times T V
+    return np.array([[dt * c, -lever * s], [dt * s, lever * c], [0.0, dt]])
+
+
+def odometry_process_noise(
+    pose: ArrayLike,
+    *,
+    speed_mps: float,
+    yaw_rate_radps: float,
+    dt_s: float,
+    odometry_noise_std: tuple[float, float],
+    model_error_std: tuple[float, float, float],
+    midpoint: bool = False,
+) -> FloatArray:
+    """Per-step pose noise Q_k (3, 3) of the ODOMETRY profile (ours).
+
+    ``Q_k = G_u diag(sigma_V^2, sigma_omega^2) G_u^T + Q_floor``: the odometry's white noise
+    pushed through the motion model (G_u of :func:`motion_input_jacobian`), plus the
+    model-error floor ``Q_floor = blockdiag(Rot(h) diag(s_a^2, s_c^2) Rot(h)^T, s_psi^2) T``
+    (``model_error_std = (s_a, s_c, s_psi)``: along-track, cross-track, heading, per sqrt(s);
+    ``h`` the travel heading), white in continuous time as in robot_localization.
+    """
+    g_u = motion_input_jacobian(
+        pose, speed_mps=speed_mps, yaw_rate_radps=yaw_rate_radps, dt_s=dt_s, midpoint=midpoint
+    )
+    sd_v, sd_w = odometry_noise_std
+    sd_a, sd_c, sd_psi = model_error_std
+    dt = float(dt_s)
+    q = (g_u * np.array([sd_v * sd_v, sd_w * sd_w])) @ g_u.T
+    # Rot(h) diag(a, c) Rot(h)^T with cos h = g_u[0, 0] / T, sin h = g_u[1, 0] / T
+    c, s = g_u[0, 0] / dt, g_u[1, 0] / dt
+    q_a, q_c = dt * sd_a * sd_a, dt * sd_c * sd_c
+    q[0, 0] += q_a * c * c + q_c * s * s
+    q[1, 1] += q_a * s * s + q_c * c * c
+    q[0, 1] += (q_a - q_c) * c * s
+    q[1, 0] = q[0, 1]
+    q[2, 2] += dt * sd_psi * sd_psi
+    result: FloatArray = q
+    return result
 
 
 def observation_model(pose: ArrayLike, landmark: ArrayLike) -> FloatArray:
@@ -314,6 +531,10 @@ class EkfSlam:
         self._r_obs: FloatArray = np.diag(np.array(config.observation_noise_cov_diag, dtype=np.float64))
         self._r_range_m2, self._r_bearing_rad2 = config.observation_noise_cov_diag
         self._index_of_id: dict[int, int] = {}
+        self._midpoint = config.motion_discretization is MotionDiscretization.MIDPOINT
+        self._scan = 0  # update() calls so far
+        self._sightings: list[int] = []  # per landmark (internal index): sightings so far
+        self._last_seen: list[int] = []  # per landmark: scan of the last sighting
 
     # ------------------------------------------------------------------ accessors
 
@@ -337,12 +558,35 @@ class EkfSlam:
 
     @property
     def landmarks(self) -> FloatArray:
-        """(n, 2) copy of landmark positions (m, map frame), row = internal index."""
-        return self._x[POSE_DIM:].reshape(-1, LANDMARK_DIM).copy()
+        """(m, 2) copy of the *confirmed* landmark positions (m, map frame), in index order.
+
+        This is the published map.  Tentative landmarks are in :attr:`state_landmarks` only.
+        """
+        return self.state_landmarks[self.confirmed]
 
     @property
     def landmark_covs(self) -> FloatArray:
-        """(n, 2, 2) marginal covariance of each landmark (m^2)."""
+        """(m, 2, 2) marginal covariance of each confirmed landmark (m^2), as :attr:`landmarks`."""
+        return self.state_landmark_covs[self.confirmed]
+
+    @property
+    def confirmed(self) -> NDArray[np.bool_]:
+        """(n,) mask over the internal indices: landmark sighted >= confirm_sightings times."""
+        return np.array(self._sightings, dtype=np.int64) >= self._config.confirm_sightings
+
+    @property
+    def sightings(self) -> tuple[int, ...]:
+        """Sightings (associated observations, creation included) per internal index."""
+        return tuple(self._sightings)
+
+    @property
+    def state_landmarks(self) -> FloatArray:
+        """(n, 2) copy of every landmark in the state (tentative too), row = internal index."""
+        return self._x[POSE_DIM:].reshape(-1, LANDMARK_DIM).copy()
+
+    @property
+    def state_landmark_covs(self) -> FloatArray:
+        """(n, 2, 2) marginal covariance of every landmark in the state (m^2)."""
         rows = POSE_DIM + LANDMARK_DIM * np.arange(self.num_landmarks)[:, None] + np.arange(LANDMARK_DIM)
         covs: FloatArray = self._P[rows[:, :, None], rows[:, None, :]]
         return covs
@@ -370,30 +614,106 @@ class EkfSlam:
 
     # ------------------------------------------------------------------ prediction
 
-    def predict(self, *, speed_mps: float, yaw_rate_radps: float, dt_s: float) -> None:
-        """Eqs. 37-38 and 43: propagate the pose; landmarks static. O(n)."""
-        step_m, turn_rad = _motion_increments(speed_mps, yaw_rate_radps, dt_s)
+    def predict(
+        self,
+        *,
+        speed_mps: float,
+        yaw_rate_radps: float,
+        dt_s: float,
+        end_speed_mps: float | None = None,
+        end_yaw_rate_radps: float | None = None,
+    ) -> None:
+        """Eqs. 37-38 and 43: propagate the pose over one interval; landmarks static. O(n).
+
+        ``speed_mps``/``yaw_rate_radps``: odometry at the start of the interval.  With
+        ``MotionDiscretization.EULER`` (eq. 38 as printed) only they are used.  With ``MIDPOINT``
+        (ours) the model uses the interval means of the start and end odometry
+        (``end_*``, the odometry at the end of the interval; omitted = held constant) and
+        the mid-interval heading.  Q_k: see :meth:`process_noise`.
+        """
+        speed, yaw_rate = self._interval_input(
+            speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps
+        )
+        step_m, turn_rad = _motion_increments(speed, yaw_rate, dt_s)
         x, P = self._x, self._P
         psi = float(x[2])
-        cos_psi, sin_psi = math.cos(psi), math.sin(psi)
-        x[0] += step_m * cos_psi
-        x[1] += step_m * sin_psi
+        q = self._process_noise(psi, speed, yaw_rate, float(dt_s))
+        h = _travel_heading(psi, turn_rad, self._midpoint)
+        cos_h, sin_h = math.cos(h), math.sin(h)
+        x[0] += step_m * cos_h
+        x[1] += step_m * sin_h
         x[2] = wrap_angle(psi + turn_rad)
         # F = I + f02 e0 e2^T + f12 e1 e2^T (motion_jacobian).  F P: two row operations on the
         # pose rows; (F P) F^T: two column operations on the pose columns.  Landmark-landmark
         # blocks are untouched, so this is O(n); P_rm <- F P_rm comes out of the row operations.
-        f02, f12 = -step_m * sin_psi, step_m * cos_psi
+        f02, f12 = -step_m * sin_h, step_m * cos_h
         P[0] += f02 * P[2]
         P[1] += f12 * P[2]
         P[:, 0] += f02 * P[:, 2]
         P[:, 1] += f12 * P[:, 2]
-        q_x, q_y, q_psi = self._config.system_noise_cov_diag
-        P[0, 0] += q_x
-        P[1, 1] += q_y
-        P[2, 2] += q_psi
-        p01 = 0.5 * (float(P[0, 1]) + float(P[1, 0]))  # the only entry not bitwise symmetric
-        P[0, 1] = p01
+        P[0, 0] += q[0, 0]
+        P[1, 1] += q[1, 1]
+        P[2, 2] += q[2, 2]
+        if self._midpoint:  # the heading noise moves the travel direction: position-heading terms
+            P[0, 2] += q[0, 2]
+            P[2, 0] += q[0, 2]
+            P[1, 2] += q[1, 2]
+            P[2, 1] += q[1, 2]
+        p01 = 0.5 * (float(P[0, 1]) + float(P[1, 0])) + q[0, 1]  # the only entry not bitwise
+        P[0, 1] = p01  # symmetric after the row/column operations
         P[1, 0] = p01
+
+    def process_noise(
+        self,
+        *,
+        speed_mps: float,
+        yaw_rate_radps: float,
+        dt_s: float,
+        end_speed_mps: float | None = None,
+        end_yaw_rate_radps: float | None = None,
+    ) -> FloatArray:
+        """The Q_k (3, 3) that :meth:`predict` with these arguments would add now.
+
+        ``ProcessNoiseModel.TABLE3``: Table III's fixed diag.  ``ODOMETRY`` (ours):
+        :func:`odometry_process_noise` at the current heading with the interval's input.
+        """
+        speed, yaw_rate = self._interval_input(
+            speed_mps, yaw_rate_radps, end_speed_mps, end_yaw_rate_radps
+        )
+        _motion_increments(speed, yaw_rate, dt_s)
+        return self._process_noise(float(self._x[2]), speed, yaw_rate, float(dt_s))
+
+    def _interval_input(
+        self, speed: float, yaw_rate: float, end_speed: float | None, end_yaw_rate: float | None
+    ) -> tuple[float, float]:
+        """Validated (V, omega) the motion model applies over the interval."""
+        speed = _finite_float("speed_mps", speed)
+        yaw_rate = _finite_float("yaw_rate_radps", yaw_rate)
+        if (end_speed is None) != (end_yaw_rate is None):
+            raise EkfSlamError("end_speed_mps and end_yaw_rate_radps must be given together")
+        if end_speed is None or end_yaw_rate is None:
+            return speed, yaw_rate
+        end_speed = _finite_float("end_speed_mps", end_speed)
+        end_yaw_rate = _finite_float("end_yaw_rate_radps", end_yaw_rate)
+        if not self._midpoint:
+            return speed, yaw_rate
+        return 0.5 * (speed + end_speed), 0.5 * (yaw_rate + end_yaw_rate)
+
+    def _process_noise(
+        self, psi_rad: float, speed: float, yaw_rate: float, dt_s: float
+    ) -> FloatArray:
+        config = self._config
+        if config.process_noise_model is ProcessNoiseModel.TABLE3:
+            return np.diag(np.array(config.system_noise_cov_diag))
+        return odometry_process_noise(
+            (0.0, 0.0, psi_rad),
+            speed_mps=speed,
+            yaw_rate_radps=yaw_rate,
+            dt_s=dt_s,
+            odometry_noise_std=config.odometry_noise_std,
+            model_error_std=config.model_error_std,
+            midpoint=self._midpoint,
+        )
 
     # ------------------------------------------------------------------ update
 
@@ -410,8 +730,12 @@ class EkfSlam:
         z = self._validate_observations(observations)
         ids = None if landmark_ids is None else self._validate_ids(landmark_ids, len(z))
         num_obs = len(z)
+        self._scan += 1
         if num_obs == 0:
-            return UpdateReport(associations=(), new_landmarks=(), nis=(), rejected=0)
+            pruned = self._prune_tentative()
+            return UpdateReport(
+                associations=(), new_landmarks=(), nis=(), rejected=0, pruned=pruned
+            )
 
         if ids is None:
             matches, new_candidates, rejected = self._associate(z)
@@ -433,6 +757,8 @@ class EkfSlam:
                 continue
             associations[i] = matches[i]
             nis.append(value)
+            self._sightings[matches[i]] += 1
+            self._last_seen[matches[i]] = self._scan
 
         new_landmarks: list[int] = []
         map_full = 0
@@ -448,20 +774,123 @@ class EkfSlam:
                 map_full += 1
                 continue
             index = self._add_landmark(z_r, z_b)
-            if ids is not None:
+            if ids is not None:  # a known identity: no doubt to confirm
                 self._index_of_id[ids[i]] = index
+                self._sightings[index] = max(1, self._config.confirm_sightings)
             associations[i] = index
             new_landmarks.append(index)
 
         if matches:
             self._P = 0.5 * (self._P + self._P.T)
+        touched = [j for j in associations if j is not None]
+        merged = self._merge_duplicates(touched) if ids is None else ()
+        pruned = self._prune_tentative()
         return UpdateReport(
             associations=tuple(associations),
             new_landmarks=tuple(new_landmarks),
             nis=tuple(nis),
             rejected=rejected,
             discarded_map_full=map_full,
+            merged=merged,
+            pruned=pruned,
         )
+
+    # ------------------------------------------------------------------ map management
+
+    def merge_distances_sq(self, j: int) -> FloatArray:
+        """(n,) Mahalanobis d^2 of ``l_i - l_j`` for every landmark i (inf at i = j). O(n).
+
+        ``S_ij = P_ii + P_jj - P_ij - P_ji`` is the joint covariance of the difference, so the
+        shared pose error cancels; d^2 ~ chi2(2) if i and j are one landmark.
+        """
+        n = self.num_landmarks
+        if not 0 <= j < n:
+            raise EkfSlamError(f"landmark index {j!r} out of range 0..{n - 1}")
+        x, P = self._x, self._P
+        cj = POSE_DIM + LANDMARK_DIM * j
+        lm = x[POSE_DIM:].reshape(n, LANDMARK_DIM)
+        d = lm - lm[j]
+        diag = np.diagonal(P)
+        cross = P[POSE_DIM:, cj : cj + LANDMARK_DIM].reshape(n, LANDMARK_DIM, LANDMARK_DIM)
+        (pj00, pj01), (_, pj11) = P[cj : cj + LANDMARK_DIM, cj : cj + LANDMARK_DIM].tolist()
+        s00 = diag[POSE_DIM::2] + pj00 - 2.0 * cross[:, 0, 0]
+        s11 = diag[POSE_DIM + 1 :: 2] + pj11 - 2.0 * cross[:, 1, 1]
+        s01 = np.diagonal(P, 1)[POSE_DIM::2] + pj01 - cross[:, 0, 1] - cross[:, 1, 0]
+        det = s00 * s11 - s01 * s01
+        with np.errstate(divide="ignore", invalid="ignore"):
+            d2 = (d[:, 0] ** 2 * s11 - 2.0 * d[:, 0] * d[:, 1] * s01 + d[:, 1] ** 2 * s00) / det
+        d2 = np.where(det > 0.0, d2, np.inf)
+        d2[j] = np.inf
+        result: FloatArray = d2
+        return result
+
+    def _merge_duplicates(self, touched: Sequence[int]) -> tuple[tuple[int, int], ...]:
+        """Fuse every landmark updated or created this scan with one that is statistically it."""
+        gate = self._config.merge_gate
+        if gate <= 0.0:
+            return ()
+        candidates = set(touched)
+        done: list[tuple[int, int]] = []
+        while candidates:
+            best: tuple[float, int, int] | None = None
+            for j in sorted(candidates):
+                d2 = self.merge_distances_sq(j)
+                i = int(np.argmin(d2))
+                if d2[i] <= gate and (best is None or d2[i] < best[0]):
+                    best = (float(d2[i]), i, j)
+            if best is None:
+                break
+            _, i, j = best
+            keep, drop = min(i, j), max(i, j)
+            self._fuse(keep, drop)
+            done.append((keep, drop))
+            candidates = {c - (c > drop) for c in candidates if c != drop} | {keep}
+        return tuple(done)
+
+    def _fuse(self, keep: int, drop: int) -> None:
+        """Condition on l_keep = l_drop (a noise-free EKF update, H = [.. I .. -I ..]), then
+        marginalise l_drop out of the state.  O(n^2): one rank-2 downdate."""
+        ck, cd = POSE_DIM + LANDMARK_DIM * keep, POSE_DIM + LANDMARK_DIM * drop
+        hp = self._P[ck : ck + LANDMARK_DIM, :] - self._P[cd : cd + LANDMARK_DIM, :]  # H P
+        s = hp[:, ck : ck + LANDMARK_DIM] - hp[:, cd : cd + LANDMARK_DIM]  # H P H^T
+        s_inv = np.array(_inv_sym2(float(s[0, 0]), 0.5 * float(s[0, 1] + s[1, 0]), float(s[1, 1])))
+        s_inv = np.array(((s_inv[0], s_inv[1]), (s_inv[1], s_inv[2])))
+        nu = self._x[cd : cd + LANDMARK_DIM] - self._x[ck : ck + LANDMARK_DIM]  # 0 - H x
+        gain_t = s_inv @ hp
+        self._x += nu @ gain_t
+        self._x[2] = wrap_angle(float(self._x[2]))
+        self._P -= gain_t.T @ hp
+        self._P = 0.5 * (self._P + self._P.T)
+        self._sightings[keep] += self._sightings[drop]
+        self._last_seen[keep] = max(self._last_seen[keep], self._last_seen[drop])
+        self._remove_landmark(drop)
+
+    def _prune_tentative(self) -> tuple[int, ...]:
+        """Remove tentative landmarks not sighted for more than tentative_timeout_scans."""
+        config = self._config
+        with_id = set(self._index_of_id.values())
+        stale = [
+            j
+            for j in range(self.num_landmarks)
+            if self._sightings[j] < config.confirm_sightings
+            and self._scan - self._last_seen[j] > config.tentative_timeout_scans
+            and j not in with_id
+        ]
+        for j in reversed(stale):
+            self._remove_landmark(j)
+        return tuple(stale)
+
+    def _remove_landmark(self, j: int) -> None:
+        """Marginalise landmark j out of the state (drop its rows and columns); re-index."""
+        col = POSE_DIM + LANDMARK_DIM * j
+        keep = np.r_[0:col, col + LANDMARK_DIM : self._x.shape[0]]
+        self._x = self._x[keep]
+        self._P = self._P[np.ix_(keep, keep)]
+        del self._sightings[j]
+        del self._last_seen[j]
+        self._index_of_id = {
+            ext: idx - (idx > j) for ext, idx in self._index_of_id.items() if idx != j
+        }
 
     # ------------------------------------------------------------------ internals
 
@@ -642,4 +1071,6 @@ class EkfSlam:
         new_p[dim:, dim:] = 0.5 * (p_ll + p_ll.T)
         self._P = new_p
         self._x = np.concatenate([x, [px + z_r * c, py + z_r * s]])
+        self._sightings.append(1)
+        self._last_seen.append(self._scan)
         return self.num_landmarks - 1
