@@ -59,6 +59,7 @@ from rclpy.task import Future
 from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default_config_path, format_summary,
                                     make_row, parse_overrides, resolve_all, summarize, validate_all,
                                     write_trajectory)
+from rover_bringup.profiles import overrides_from_args
 from rover_common import codec
 from rover_common.params import ParamError, defaults_used, load_params_file, resolve
 from rosgraph_msgs.msg import Clock
@@ -849,6 +850,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--scenario', default=str(default_config_path('scenario_paper.yaml')))
     ap.add_argument('--processes', choices=('one', 'many'), default='one')
     ap.add_argument('--clock', choices=('lockstep', 'realtime'), default='lockstep')
+    ap.add_argument('--profile', action='append', default=[],
+                    help='named parameter profile from config/profiles.yaml (e.g. paper_guidance)')
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE')
     ap.add_argument('--record', help='record every topic: x.mcap (one file) or DIR (a rosbag2 bag directory)')
     ap.add_argument('--foxglove', nargs='?', const=8765, type=int, metavar='PORT',
@@ -879,7 +882,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 2
     try:
         cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
-                           clock=args.clock, overrides=parse_overrides(args.set), record=args.record,
+                           clock=args.clock, overrides=overrides_from_args(args.profile, args.set),
+                           record=args.record,
                            wall_timeout_s=args.wall_timeout, quiet=args.quiet,
                            executor=args.executor, stall_timeout_s=args.stall_timeout,
                            foxglove_port=args.foxglove, wait_for=tuple(args.wait_for),
