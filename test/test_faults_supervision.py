@@ -47,9 +47,13 @@ def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path
     # every graph topic is in the bag (the live view's /viz/* marker scenes are recorded too)
     assert set(GRAPH_TOPICS) <= set(counts), counts
     assert all(t in GRAPH_TOPICS or t.startswith('/viz/') for t in counts), counts
-    # everything up to the death: every topic, at most the last published step missing
+    # everything up to the death: every topic, at most its last step missing. The simulator
+    # runs one step ahead of the chain; the killed node's own last message can also be lost in
+    # flight (a SIGKILLed writer may deliver it to the next node and not to the recorder).
     steps = summary['graph']['simulator']['published_steps']
-    assert min(counts[t] for t in GRAPH_TOPICS) >= steps - 1 > 0, (steps, counts)
+    killed = ('/slam/pose', '/slam/landmarks')
+    assert min(counts[t] for t in GRAPH_TOPICS if t not in killed) >= steps - 1 > 0, (steps, counts)
+    assert min(counts[t] for t in killed) >= steps - 2, (steps, counts)
     assert summary['recording']['lost'] == 0
 
 
