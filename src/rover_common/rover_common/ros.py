@@ -80,6 +80,11 @@ ARRAY_LIMITS: dict[str, tuple[str, int]] = {
     '/rover/landmark_detections': ('max_detections_per_scan', 64),
     '/slam/landmarks': ('max_map_landmarks', 1000),
 }
+# The barrier's conditions must hold this long without a break (ours): the graph cache that
+# writers_matched() reads learns of a new reader endpoint a little after the reader's node
+# has been discovered, so a condition met at one poll can still miss a reader; a full
+# fresh-clone suite once stalled at step 0 that way (a volatile reader never got step 0).
+BARRIER_SETTLE_S = 0.5
 MAX_CLOCK_JUMP_NS = 60 * 1_000_000_000  # a /clock tick this far past the last one is ignored
 PARENT_PID_ENV = 'ROVER_PARENT_PID'
 
@@ -189,9 +194,11 @@ class ReadyAnnouncer:
     """
 
     def __init__(self, node: Node, name: str, ready: Callable[[], bool],
-                 period_s: float = 0.05) -> None:
+                 period_s: float = 0.05, settle_s: float | None = None) -> None:
         self.node, self.name, self._ready = node, name, ready
         self.announced = False
+        self.settle_s = BARRIER_SETTLE_S if settle_s is None else settle_s
+        self._since: float | None = None
         self._pub = node.create_publisher(String, READY_TOPIC, READY_QOS)
         self._timer = node.create_timer(period_s, self._poll,
                                         clock=RosClock(clock_type=ClockType.STEADY_TIME))
@@ -203,7 +210,13 @@ class ReadyAnnouncer:
             ok = self._ready()
         except Exception:  # noqa: BLE001 - context going down
             return
-        if ok:
+        if not ok:
+            self._since = None  # must hold for settle_s without a break
+            return
+        now = time.monotonic()
+        if self._since is None:
+            self._since = now
+        if now - self._since >= self.settle_s:
             self.announced = True
             self._pub.publish(String(data=self.name))
             self._timer.cancel()

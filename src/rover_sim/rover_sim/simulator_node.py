@@ -30,7 +30,7 @@ from rclpy.clock import Clock as RosClock, ClockType
 from rosgraph_msgs.msg import Clock
 
 from rover_common import codec
-from rover_common.ros import (BASE_FRAME, CLOCK_QOS, CLOCK_TOPIC, MAP_FRAME, STEP_QOS,
+from rover_common.ros import (BARRIER_SETTLE_S, BASE_FRAME, CLOCK_QOS, CLOCK_TOPIC, MAP_FRAME, STEP_QOS,
                               STEP_SUB_QOS, BadMessage, RoverNode, StartBarrier, finite_values,
                               header_ns, parse_names, run_node, writers_matched)
 from rover_sim.dynamics import RoverState, TrackInputs, measure_odometry, thrusts_from_force_moment
@@ -80,6 +80,7 @@ class SimulatorNode(RoverNode):
         # Start barrier (ours): step 0 waits until these nodes announce that all their
         # subscriptions are matched (rover_common.ros.ReadyAnnouncer), or startup_timeout_s.
         self.declare_parameter('start_barrier_nodes', '')
+        self._ready_since: float | None = None
         self.barrier = StartBarrier(
             self, parse_names(self.get_parameter('start_barrier_nodes').value))
         self.started = False
@@ -166,9 +167,17 @@ class SimulatorNode(RoverNode):
     def _graph_ready(self) -> bool:
         # volatile inputs (issue 10): the command subscription itself must be matched (the
         # reader side), every barrier node ready, and each of our publishers matched to every
-        # subscriber the graph knows of (the writer side)
-        return (self.thrust_sub.get_publisher_count() > 0 and not self.barrier.missing()
-                and writers_matched(self))
+        # subscriber the graph knows of (the writer side) -- without a break for
+        # BARRIER_SETTLE_S, so that reader endpoints discovered a little late are counted
+        ok = (self.thrust_sub.get_publisher_count() > 0 and not self.barrier.missing()
+              and writers_matched(self))
+        now = time.monotonic()
+        if not ok:
+            self._ready_since = None
+            return False
+        if self._ready_since is None:
+            self._ready_since = now
+        return now - self._ready_since >= BARRIER_SETTLE_S
 
     def _start(self) -> None:
         """Publish step 0: the barrier is complete, or the start-up timeout has passed."""
