@@ -28,14 +28,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / 'src' / 'rover_bringup' / 'config'
-MODULE_OF = {
-    'simulator': 'rover_sim.simulator_node',
-    'range_bearing_sensor': 'rover_sim.sensor_node',
-    'dac_observer': 'rover_observer.observer_node',
-    'ekf_slam': 'rover_slam.slam_node',
-    'potential_guidance': 'rover_guidance.guidance_node',
-    'di_controller': 'rover_control.controller_node',
-}
+from rover_bringup.launcher import NODE_MODULES as MODULE_OF  # noqa: E402 - one node registry
 
 
 def children_of(pid: int) -> list[int]:

@@ -11,7 +11,7 @@ from rover_bringup import headless
 from rover_bringup.headless import NODE_SPECS, ROS_BUILTINS, RunError, parse_overrides, resolve_all
 from rover_common import codec
 from rover_common.params import ParamError, ParamSpec, load_params_file, node_params, resolve
-from rover_common.scenario import Scenario, ScenarioError, load_scenario, scenario_from_mapping
+from rover_common.scenario import ScenarioError, load_scenario, scenario_from_mapping
 from rover_control.di import ControlError
 from rover_control.settings import CONTROLLER_SPECS, build_controller
 from rover_guidance.potentials import AvoidanceMode, GuidanceError

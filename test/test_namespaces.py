@@ -22,7 +22,7 @@ from geometry_msgs.msg import Pose, PoseArray, PoseStamped, TwistStamped, Wrench
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, QoSProfile
 from rosgraph_msgs.msg import Clock
 
 from ros_harness import Driver, Harness, node_cases

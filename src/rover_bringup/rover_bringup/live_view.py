@@ -10,12 +10,14 @@ is recorded or viewed (``--record``, ``--foxglove``). It adds
   the graph (:class:`rover_bringup.foxglove_bridge.FoxgloveBridge`).
 
 Neither publishes anything the six graph nodes read: the lockstep trajectory is unchanged.
+
+Not a core: like the launcher, this module wires rclpy nodes together (it imports rclpy);
+the marker logic itself is the pure core :mod:`rover_bringup.markers`.
 """
 from __future__ import annotations
 
 import os
 import subprocess
-import sys
 from pathlib import Path
 from typing import Any
 

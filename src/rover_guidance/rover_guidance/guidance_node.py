@@ -17,7 +17,6 @@ All four inputs are matched by exact stamp t_k; outputs carry t_k.
 """
 from __future__ import annotations
 
-import dataclasses
 from typing import Any, Mapping
 
 from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped,

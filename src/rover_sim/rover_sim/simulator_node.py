@@ -20,7 +20,6 @@ Clock modes (parameter ``clock_mode``):
 from __future__ import annotations
 
 import json
-import math
 import time
 from typing import Any, Mapping
 

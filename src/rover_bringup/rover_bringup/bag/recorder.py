@@ -43,7 +43,7 @@ from rclpy.topic_endpoint_info import TopicEndpointInfo
 from .qos import QosProfile
 from .reader import BagError, get_message_class
 from .schema import SchemaError, normalize_type_name
-from .writer import BagWriter, TopicInfo, WriterError, WriterOptions, open_writer
+from .writer import TopicInfo, WriterError, WriterOptions, open_writer
 
 __all__ = [
     'Recorder',
