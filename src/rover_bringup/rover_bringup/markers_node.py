@@ -110,7 +110,7 @@ class MarkersNode(RoverNode):
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(keys, queue_size=200)
         self.pubs = {scene: self.create_publisher(MarkerArray, f'viz/{scene}', VIZ_QOS)
                      for scene in SCENES}
-        self.published = 0
+        self.scenes_published = 0
         self.slam_disagrees = 0
         subs = [('odometry', TwistStamped, 'rover/odometry', self.on_odometry),
                 ('detections', PoseArray, 'rover/landmark_detections', self.on_detections),
@@ -210,7 +210,7 @@ class MarkersNode(RoverNode):
         sec, nsec = codec.ns_to_stamp(t_ns)
         for scene, markers in scenes.items():
             self.pubs[scene].publish(MarkerArray(markers=[to_msg(m, sec, nsec) for m in markers]))
-        self.published += 1
+        self.scenes_published += 1
 
 
 def main(args: list[str] | None = None) -> int:

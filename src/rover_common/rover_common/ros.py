@@ -5,6 +5,7 @@ This is the only module of rover_common that imports rclpy; the cores never do.
 from __future__ import annotations
 
 import ctypes
+import importlib
 import math
 import os
 import signal
@@ -25,7 +26,9 @@ from rclpy.clock import Clock as RosClock, ClockType
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
+from rover_common import graph, messages
 from rover_common.codec import quaternion_to_yaw, stamp_to_ns
+from rover_common.messages import ABSURD, BadMessage, finite_values
 from rover_common.params import ParamError, ParamSpec, resolve
 
 # QoS (issue 10): what a publisher offers and what a subscription requests differ on purpose.
@@ -54,32 +57,34 @@ CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
 CLOCK_PUB_QOS = CLOCK_QOS
 CLOCK_SUB_QOS = STEP_SUB_QOS
 
+# The offered/requested pair of each QoS kind of the graph table (rover_common.graph).
+QOS: dict[str, tuple[QoSProfile, QoSProfile]] = {
+    'step': (STEP_PUB_QOS, STEP_SUB_QOS),
+    'clock': (CLOCK_PUB_QOS, CLOCK_SUB_QOS),
+}
+
 # Topic names are relative (issue 10): in the default namespace '/' they resolve to the
 # names of the topic table ('rover/odometry' -> '/rover/odometry'); `-r __ns:=/rover1` moves
 # a whole rover ('/rover1/rover/odometry'), `-r rover/odometry:=/wheel/odom` remaps one input.
 # The clock is relative too ('clock' -> '/clock' in '/', '/rover1/clock' in '/rover1'): each
 # lockstep simulator drives its own rover's clock. rclpy's use_sim_time time source listens
 # on the absolute '/clock'; in a namespace add `-r /clock:=clock` (CLOCK_REMAP_ARGS).
-CLOCK_TOPIC = 'clock'
-CLOCK_REMAP_ARGS = ('-r', '/clock:=clock')
+CLOCK_TOPIC = graph.topic('clock').name
+CLOCK_NAME = graph.default_name('clock')
+CLOCK_REMAP_ARGS = ('-r', f'{CLOCK_NAME}:={CLOCK_TOPIC}')
 
 # Start barrier (see StartBarrier): every node that must not miss step 0 publishes its
 # name here, latched, once each of its subscriptions is matched to a publisher. Relative:
 # each namespace (rover) has its own barrier. This internal topic alone keeps
 # transient-local on both sides (an announcement must reach a simulator that starts later).
-READY_TOPIC = 'rover/ready'
+READY_TOPIC = graph.topic('ready').name
 READY_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL,
                        history=HistoryPolicy.KEEP_LAST, depth=1)
 READY_SUB_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
                            durability=DurabilityPolicy.TRANSIENT_LOCAL,
                            history=HistoryPolicy.KEEP_LAST, depth=100)
-# Array inputs longer than a node parameter are dropped (ours): topic -> (parameter, default).
-# Keys are the guarded() labels: the default-namespace names of the topic table.
-ARRAY_LIMITS: dict[str, tuple[str, int]] = {
-    '/rover/landmark_detections': ('max_detections_per_scan', 64),
-    '/slam/landmarks': ('max_map_landmarks', 1000),
-}
+QOS['ready'] = (READY_QOS, READY_SUB_QOS)
 # The barrier's conditions must hold this long without a break (ours): the graph cache that
 # writers_matched() reads learns of a new reader endpoint a little after the reader's node
 # has been discovered, so a condition met at one poll can still miss a reader; a full
@@ -88,21 +93,15 @@ BARRIER_SETTLE_S = 0.5
 MAX_CLOCK_JUMP_NS = 60 * 1_000_000_000  # a /clock tick this far past the last one is ignored
 PARENT_PID_ENV = 'ROVER_PARENT_PID'
 
-MAP_FRAME = 'map'
-BASE_FRAME = 'base_link'
-ABSURD = 1e6  # any |value| above this in a pose/twist/force is rejected as absurd
+MAP_FRAME = graph.MAP
+BASE_FRAME = graph.BASE
+__all__ = ['ABSURD', 'BadMessage', 'finite_values']  # re-exported from rover_common.messages
 
 
-class BadMessage(ValueError):
-    """An incoming message that must be dropped (with a reason)."""
-
-
-def finite_values(label: str, values: Iterable[float], *, limit: float = ABSURD) -> None:
-    for v in values:
-        if not math.isfinite(v):
-            raise BadMessage(f'{label} has a non-finite value ({v!r})')
-        if abs(v) > limit:
-            raise BadMessage(f'{label} has an absurd magnitude ({v!r} > {limit:g})')
+def message_class(type_name: str) -> Any:
+    """``'geometry_msgs/msg/PoseStamped'`` -> the rclpy message class."""
+    package, _, name = type_name.partition('/msg/')
+    return getattr(importlib.import_module(f'{package}.msg'), name)
 
 
 def checked_yaw(q: Any, label: str) -> float:
@@ -259,38 +258,53 @@ def die_with_parent() -> None:
 
 
 class RoverNode(Node):
-    """A Node that declares ParamSpecs, validates every set, and rate-limits warnings.
+    """A graph node (rover_common.graph entry ``NODE``): ParamSpecs, counted topics, stats.
 
-    Subclasses set ``SPECS`` and ``LIVE`` (names that may change while running), and
-    implement ``validate(values)`` (build a candidate core, raise on invalid values) and
-    ``apply_live(values)``.
+    Subclasses set ``NODE`` (their graph-table name) and ``LIVE`` (the parameters that may
+    change while running), and implement ``validate(values)`` (build a candidate core, raise
+    on invalid values) and ``apply_live(values)``. A parameter change is validated in the
+    on-set callback and applied in the post-set callback, once accepted.
 
-    Every input through :meth:`guarded` is also checked against the step clock: once a
-    /clock tick has been seen, a message stamped after the newest tick is not the step
-    being computed and is dropped (counted in ``dropped``), so it cannot take the place of
-    the real message of a later step; array inputs in ARRAY_LIMITS longer than their
-    parameter are dropped. ``ANNOUNCE_READY`` nodes join the start barrier (ReadyAnnouncer).
+    Topics come from the graph table by key: :meth:`advertise` and :meth:`publish` send
+    serialized CDR (``rover_common.messages``) and count ``published``; :meth:`subscribe`
+    takes raw CDR, decodes it with the topic's codec, checks it, calls the handler with
+    ``(stamp_ns, value)`` and counts ``handled``; a message that fails is dropped and counted
+    in ``dropped`` (keyed by the topic's default-namespace name), never killing the node.
+
+    Every input is also checked against the step clock: once a /clock tick has been seen, a
+    message stamped after the newest tick is not the step being computed and is dropped, so
+    it cannot take the place of the real message of a later step; array inputs with an
+    ``array_limit`` in the table longer than that parameter are dropped.
+    ``ANNOUNCE_READY`` nodes join the start barrier (ReadyAnnouncer).
     """
 
-    SPECS: Sequence[ParamSpec] = ()
+    NODE: str = ''
     LIVE: frozenset[str] = frozenset()
     STAMP_HORIZON = True
     ANNOUNCE_READY = True
 
-    def __init__(self, name: str, **kwargs: Any) -> None:
-        super().__init__(name, **kwargs)
-        self._warn_last: dict[str, float] = {}
-        self.dropped: dict[str, int] = {}
-        self.running = False
-        self.clock_ns: int | None = None
+    SPECS: Sequence[ParamSpec] = ()  # legacy (before the graph table): no NODE, own SPECS
+
+    def __init__(self, name: str | None = None, **kwargs: Any) -> None:
+        self.entry = graph.node(self.NODE or str(name))
+        super().__init__(self.entry.name, **kwargs)
+        self.specs: Sequence[ParamSpec] = self.SPECS or self.entry.param_specs()
         self._array_limits: dict[str, tuple[str, int]] = {}
+        self._warn_last: dict[str, float] = {}
+        self.published: dict[str, int] = {}
+        self.handled: dict[str, int] = {}
+        self.dropped: dict[str, int] = {}
+        self._pubs: dict[str, Any] = {}
+        self.running = False
+        self.stopped = False
+        self.clock_ns: int | None = None
         if self.STAMP_HORIZON:
             self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS)
         if self.ANNOUNCE_READY:
-            self.ready = ReadyAnnouncer(self, name, lambda: self.running
+            self.ready = ReadyAnnouncer(self, self.entry.name, lambda: self.running
                                         and all_matched(self.subscriptions)
                                         and writers_matched(self))
-        for spec in self.SPECS:
+        for spec in self.specs:
             try:
                 self.declare_parameter(spec.name, _ros_value(spec.default), ParameterDescriptor(
                     description=f'{spec.description} [{spec.source}]'))
@@ -298,42 +312,105 @@ class RoverNode(Node):
                 raise ParamError(f'{spec.name}: {exc}') from exc
         self.values = self._read_values()
         self.validate(self.values)  # raises at start-up: the node refuses to start
+        self._pending: dict[str, Any] | None = None
         self.add_on_set_parameters_callback(self._on_set)
+        self.add_post_set_parameters_callback(self._post_set)
 
     # -- parameters -------------------------------------------------------------------
     def _read_values(self, changes: Mapping[str, Any] | None = None) -> dict[str, Any]:
-        raw = {s.name: self.get_parameter(s.name).value for s in self.SPECS}
+        raw = {s.name: self.get_parameter(s.name).value for s in self.specs}
         raw.update(changes or {})
-        return resolve(self.SPECS, raw)
+        return resolve(self.specs, raw)
 
     def _on_set(self, params: list[Parameter]) -> SetParametersResult:
-        changes = {p.name: p.value for p in params if p.name in {s.name for s in self.SPECS}}
+        """Validate a change (nothing is applied here)."""
+        names = {s.name for s in self.specs}
+        changes = {p.name: p.value for p in params if p.name in names}
+        self._pending = None
         if not changes:
             return SetParametersResult(successful=True)
         if self.running:
             frozen = sorted(set(changes) - self.LIVE)
             if frozen:
+                live = ', '.join(sorted(self.LIVE)) or 'none'
                 return SetParametersResult(successful=False, reason=(
                     f'{", ".join(frozen)} cannot change while the node is running '
-                    f'(live parameters: {", ".join(sorted(self.LIVE)) or "none"}); restart the node'))
+                    f'(live parameters: {live}); restart the node'))
         try:
             candidate = self._read_values(changes)
             self.validate(candidate)
         except (ParamError, ValueError) as exc:
             self.get_logger().warning(f'rejected parameter change {changes}: {exc}')
             return SetParametersResult(successful=False, reason=str(exc))
-        self.values = candidate
-        self.apply_live(candidate)
+        self._pending = candidate
         return SetParametersResult(successful=True)
 
+    def _post_set(self, params: list[Parameter]) -> None:
+        """Apply a change that ``_on_set`` accepted."""
+        candidate, self._pending = self._pending, None
+        if candidate is not None:
+            self.values = candidate
+            self.apply_live(candidate)
+
     def validate(self, values: Mapping[str, Any]) -> None:  # pragma: no cover - overridden
+        """Build a candidate core from ``values``; raise ParamError/ValueError if invalid."""
         raise NotImplementedError
 
     def apply_live(self, values: Mapping[str, Any]) -> None:
         """Apply accepted live changes (default: nothing is live)."""
 
+    # -- topics -----------------------------------------------------------------------
+    def advertise(self, key: str) -> None:
+        """Create the publisher of graph topic ``key`` (its type and offered QoS)."""
+        t = graph.topic(key)
+        self._pubs[key] = self.create_publisher(message_class(t.type), t.name, QOS[t.qos][0])
+        self.published.setdefault(t.default_name, 0)
+
+    def publish(self, key: str, data: bytes) -> None:
+        """Publish serialized CDR ``data`` on topic ``key`` and count it."""
+        self._pubs[key].publish(data)
+        name = graph.TOPICS[key].default_name
+        self.published[name] = self.published.get(name, 0) + 1
+
+    def subscribe(self, key: str, handler: Callable[[int, Any], None]) -> Any:
+        """Subscribe to topic ``key`` (raw CDR); ``handler(stamp_ns, value)`` gets it decoded."""
+        t = graph.topic(key)
+        decode = messages.CODECS[key].decode
+        name = t.default_name
+        limit = t.array_limit
+
+        def callback(data: bytes) -> None:
+            try:
+                stamp_ns, value = decode(data)
+                self.admit(stamp_ns)
+                if limit is not None:
+                    n = self.values[limit]
+                    if len(value) > n:
+                        raise BadMessage(f'{len(value)} entries, more than {limit} = {n}')
+                handler(stamp_ns, value)
+            except BadMessage as exc:
+                self.drop(name, str(exc))
+                return
+            except ValueError as exc:  # a core rejected the values
+                self.drop(name, f'rejected by the core: {exc}')
+                return
+            self.handled[name] = self.handled.get(name, 0) + 1
+        return self.create_subscription(message_class(t.type), t.name, callback, QOS[t.qos][1],
+                                        raw=True)
+
+    # -- run state --------------------------------------------------------------------
+    def stats(self) -> dict[str, Any]:
+        """Counters: messages published, handled and dropped per topic (default names)."""
+        return {'node': self.entry.name, 'published': dict(self.published),
+                'handled': dict(self.handled), 'dropped': dict(self.dropped)}
+
+    def stop(self) -> None:
+        """Stop stepping: inputs are still received, nothing more is computed or published."""
+        self.stopped = True
+
     # -- bad input --------------------------------------------------------------------
     def warn_limited(self, key: str, text: str, period_s: float = 2.0) -> None:
+        """Log a warning at most once per ``period_s`` for ``key``."""
         now = time.monotonic()
         if now - self._warn_last.get(key, -math.inf) >= period_s:
             self._warn_last[key] = now
@@ -341,50 +418,55 @@ class RoverNode(Node):
             self.get_logger().warning(f'{text} (dropped {n} so far on {key})')
 
     def drop(self, key: str, reason: str) -> None:
+        """Count a dropped message on ``key`` and warn (rate-limited)."""
         self.dropped[key] = self.dropped.get(key, 0) + 1
         self.warn_limited(key, f'dropping message on {key}: {reason}')
 
     def _on_clock(self, msg: Any) -> None:
         t = stamp_to_ns(msg.clock.sec, msg.clock.nanosec)
         if self.clock_ns is not None and t > self.clock_ns + MAX_CLOCK_JUMP_NS:
-            self.drop('/clock', f'tick {t * 1e-9:.3f} s jumps more than '
-                                f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past '
-                                f'{self.clock_ns * 1e-9:.3f} s')
+            self.drop(CLOCK_NAME, f'tick {t * 1e-9:.3f} s jumps more than '
+                                  f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past '
+                                  f'{self.clock_ns * 1e-9:.3f} s')
             return
         self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
 
-    def admit(self, key: str, msg: Any) -> None:
-        """Raise BadMessage for a message of a step after the clock's, or an oversize array."""
-        if self.STAMP_HORIZON and self.clock_ns is not None:
-            t = stamp_of(msg)
-            if t is not None and t > self.clock_ns:
-                raise BadMessage(f'stamp {t * 1e-9:.3f} s is ahead of the clock '
-                                 f'({self.clock_ns * 1e-9:.3f} s): not the current step')
-        limit = self._array_limits.get(key)
-        if limit is not None:
-            poses = getattr(msg, 'poses', None)
-            n = self.get_parameter(limit[0]).value
-            if poses is not None and len(poses) > n:
-                raise BadMessage(f'{len(poses)} entries, more than {limit[0]} = {n}')
+    def admit(self, stamp_ns: int | None) -> None:
+        """Raise BadMessage for a message of a step after the clock's."""
+        if self.STAMP_HORIZON and self.clock_ns is not None and stamp_ns is not None \
+                and stamp_ns > self.clock_ns:
+            raise BadMessage(f'stamp {stamp_ns * 1e-9:.3f} s is ahead of the clock '
+                             f'({self.clock_ns * 1e-9:.3f} s): not the current step')
 
     def guarded(self, key: str, handler: Callable[[Any], None]) -> Callable[[Any], None]:
-        """Wrap a subscription callback: BadMessage/ValueError drop the message, never kill the node."""
+        """Legacy: wrap a message-object callback (until every node uses subscribe())."""
         if key in ARRAY_LIMITS and key not in self._array_limits:
             pname, default = ARRAY_LIMITS[key]
             if not self.has_parameter(pname):
-                self.declare_parameter(pname, default, ParameterDescriptor(
-                    description=f'longest {key} array accepted; longer ones are dropped [ours]'))
+                self.declare_parameter(pname, default)
             self._array_limits[key] = ARRAY_LIMITS[key]
 
         def callback(msg: Any) -> None:
             try:
-                self.admit(key, msg)
+                self.admit(stamp_of(msg))
+                limit = self._array_limits.get(key)
+                poses = getattr(msg, 'poses', None)
+                if limit is not None and poses is not None:
+                    n = self.get_parameter(limit[0]).value
+                    if len(poses) > n:
+                        raise BadMessage(f'{len(poses)} entries, more than {limit[0]} = {n}')
                 handler(msg)
             except BadMessage as exc:
                 self.drop(key, str(exc))
             except ValueError as exc:  # a core rejected the values
                 self.drop(key, f'rejected by the core: {exc}')
         return callback
+
+
+ARRAY_LIMITS: dict[str, tuple[str, int]] = {  # legacy, for guarded()
+    '/rover/landmark_detections': ('max_detections_per_scan', 64),
+    '/slam/landmarks': ('max_map_landmarks', 1000),
+}
 
 
 def make_executor(context: Any = None) -> Any:
