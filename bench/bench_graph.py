@@ -22,7 +22,8 @@ import yaml
 os.environ.setdefault('ROS_DOMAIN_ID', str(150 + os.getpid() % 50))
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
-from rover_bringup.headless import default_config_path, resolve_all, run  # noqa: E402
+from rover_bringup.config import default_config_path, resolve_all  # noqa: E402
+from rover_bringup.runner import run  # noqa: E402
 from rover_bringup.launcher import LaunchConfig, launch  # noqa: E402
 
 

@@ -16,7 +16,8 @@ from pathlib import Path
 
 import yaml
 
-from rover_bringup.headless import default_config_path, resolve_all, run
+from rover_bringup.config import default_config_path, resolve_all
+from rover_bringup.runner import run
 
 SHIFTS = ((0.0, 0.0), (-1.0, -3.0), (-2.15, -3.19), (10.0, 10.0))
 

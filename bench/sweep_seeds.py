@@ -12,7 +12,8 @@ import argparse
 import statistics
 import sys
 
-from rover_bringup.headless import default_config_path, parse_overrides, resolve_all, run
+from rover_bringup.config import default_config_path, parse_overrides, resolve_all
+from rover_bringup.runner import run
 from rover_bringup.profiles import load_profiles, merge_overrides
 
 CONFIGS = {  # name -> profiles of config/profiles.yaml applied on top of params.yaml

@@ -22,7 +22,7 @@ scenario:
 
 def record_short_run(directory: Path) -> Path:
     """Record the short scenario with the graph in one process; returns the bag path."""
-    from rover_bringup.headless import default_config_path
+    from rover_bringup.config import default_config_path
     from rover_bringup.replay_offline import record_graph_run
     scenario = directory / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO)

@@ -193,7 +193,7 @@ def test_recorded_graph_directory(tmp_path: Path) -> None:
     from short_run import SHORT_SCENARIO
 
     from rover_bringup.figures import make_figures
-    from rover_bringup.headless import default_config_path
+    from rover_bringup.config import default_config_path
     from rover_bringup.replay_offline import record_graph_run, replay
     scenario = tmp_path / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO)

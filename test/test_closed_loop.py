@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 import yaml
 
-from rover_bringup.headless import resolve_all, run
+from rover_bringup.config import resolve_all
+from rover_bringup.runner import run
 
 CONFIG = Path(__file__).resolve().parent.parent / 'src' / 'rover_bringup' / 'config'
 PARAMS = CONFIG / 'params.yaml'

@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from rover_bringup import headless
-from rover_bringup.headless import NODE_SPECS, ROS_BUILTINS, RunError, parse_overrides, resolve_all
+from rover_bringup.config import NODE_SPECS, ROS_BUILTINS, RunError, parse_overrides, resolve_all
 from rover_common import codec
 from rover_common.params import ParamError, ParamSpec, load_params_file, node_params, resolve
 from rover_common.scenario import ScenarioError, load_scenario, scenario_from_mapping

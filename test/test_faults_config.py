@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from rover_bringup import launcher
-from rover_bringup.headless import default_config_path
+from rover_bringup.config import default_config_path
 from rover_common.params import ParamError, load_params_file
 from rover_common.scenario import ScenarioError, load_scenario
 
@@ -69,7 +69,7 @@ def test_undecodable_files_are_named(tmp_path: Path, capsys: pytest.CaptureFixtu
 
 def test_params_left_to_their_defaults_are_printed(tmp_path: Path,
                                                    capsys: pytest.CaptureFixture[str]) -> None:
-    from rover_bringup.headless import NODE_SPECS
+    from rover_bringup.config import NODE_SPECS
     from rover_common.params import defaults_used
     params = default_config_path('params.yaml')
     # the shipped file sets everything

@@ -14,7 +14,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
 from faults import scenario_file  # noqa: E402
 
 from rover_bringup.bag import open_bag  # noqa: E402
-from rover_bringup.headless import default_config_path  # noqa: E402
+from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.launcher import LaunchConfig, launch  # noqa: E402
 from rover_observer.settings import build_observer  # noqa: E402
 from rover_observer.stepper import ObserverSequencer, ObserverStepper  # noqa: E402
@@ -51,7 +51,7 @@ def test_landmark_dropout_slam_coasts_and_the_run_goes_on(tmp_path: Path) -> Non
 
 
 def test_an_odometry_gap_does_not_make_the_observer_diverge() -> None:
-    from rover_bringup.headless import resolve_all
+    from rover_bringup.config import resolve_all
     values = resolve_all(default_config_path('params.yaml'), None)['dac_observer']
     seq = ObserverSequencer(ObserverStepper(build_observer(values)))
     dt = 90_000_000

@@ -16,7 +16,7 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rosgraph_msgs.msg import Clock
 
-from rover_bringup.headless import default_config_path
+from rover_bringup.config import default_config_path
 from rover_bringup.launcher import LaunchConfig, launch
 from rover_common import codec
 from rover_common.ros import CLOCK_QOS, STEP_QOS, ReadyAnnouncer, all_matched, writers_matched

@@ -94,7 +94,7 @@ def test_children_die_with_a_sigkilled_launcher(tmp_path: Path) -> None:
 
 def test_a_crashing_callback_in_one_process_ends_the_run_as_a_dead_node(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from rover_bringup.headless import default_config_path
+    from rover_bringup.config import default_config_path
     from rover_bringup.launcher import LaunchConfig, launch
     import rover_guidance.guidance_node as guidance
     original = guidance.GuidanceNode.offer

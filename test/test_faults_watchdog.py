@@ -86,7 +86,7 @@ def test_watchdog_is_off_by_default() -> None:
 
 
 def test_the_launcher_turns_the_watchdog_on_in_real_time_only() -> None:
-    from rover_bringup.headless import RunError, default_config_path
+    from rover_bringup.config import RunError, default_config_path
     from rover_bringup.launcher import LaunchConfig, node_overrides
     params = str(default_config_path('params.yaml'))
     rt = node_overrides(LaunchConfig(params=params, scenario=None, clock='realtime'))

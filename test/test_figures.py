@@ -16,7 +16,7 @@ import pytest  # noqa: E402
 
 from rover_bringup import figures  # noqa: E402
 from rover_bringup.bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
-from rover_bringup.headless import default_config_path  # noqa: E402
+from rover_bringup.config import default_config_path  # noqa: E402
 
 PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
 SUFFIXES = ('fig5_trajectory', 'fig6_states', 'fig7_disturbance', 'fig8_control')

@@ -234,7 +234,8 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     assert stamps == sorted(stamps) and len(set(stamps)) == len(stamps)
     # the side outputs (markers, bridge, recorder) leave the lockstep graph bit-identical to
     # the headless runner, as test_graph checks without them
-    from rover_bringup.headless import default_config_path, resolve_all, run
+    from rover_bringup.config import default_config_path, resolve_all
+    from rover_bringup.runner import run
     ref = run(resolve_all(default_config_path('params.yaml'), scenario)).rows
     assert len(ref) == len(rows) == 445
     for r in ref:

@@ -17,7 +17,8 @@ from typing import Any, Iterator
 
 import pytest
 
-from rover_bringup.headless import RunResult, resolve_all, run
+from rover_bringup.runner import RunResult, run
+from rover_bringup.config import resolve_all
 from rover_bringup.launcher import LaunchConfig, launch
 from rover_common import codec
 

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from rover_bringup import headless
-from rover_bringup.headless import RunError, default_config_path, parse_overrides, resolve_all
+from rover_bringup.config import RunError, default_config_path, parse_overrides, resolve_all
 from rover_bringup.launcher import LaunchConfig, launch
 
 PARAMS = default_config_path('params.yaml')

@@ -26,7 +26,8 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 from rosgraph_msgs.msg import Clock
 
 from ros_harness import Driver, Harness, node_cases
-from rover_bringup.headless import resolve_all, run
+from rover_bringup.config import resolve_all
+from rover_bringup.runner import run
 from rover_bringup.launcher import LaunchConfig, launch_rovers, parse_rover, per_rover_path
 from rover_common import codec
 from rover_common.ros import normalize_namespace, resolve_topic

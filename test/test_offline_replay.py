@@ -18,7 +18,7 @@ from rclpy.serialization import deserialize_message, serialize_message  # noqa: 
 
 from rover_bringup import replay_offline  # noqa: E402
 from rover_bringup.bag import BagMessage, BagReader, BagWriter, TopicInfo, get_message_class  # noqa: E402
-from rover_bringup.headless import default_config_path  # noqa: E402
+from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.replay_offline import NODES, replay  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rover_bringup.headless import NODE_SPECS, default_config_path
+from rover_bringup.config import NODE_SPECS, default_config_path
 from rover_bringup.param_table import table
 
 README = Path(__file__).resolve().parent.parent / 'README.md'

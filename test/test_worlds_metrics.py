@@ -9,7 +9,8 @@ import pytest
 from scipy.stats import chi2
 
 from rover_bringup import metrics, worlds
-from rover_bringup.headless import make_row, resolve_all
+from rover_bringup.runner import make_row
+from rover_bringup.config import resolve_all
 from rover_common.scenario import load_scenario
 from rover_sim import settings as sim_settings
 from rover_sim.settings import build_sensor, build_sim

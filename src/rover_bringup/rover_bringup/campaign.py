@@ -35,7 +35,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
-from rover_bringup.headless import RunError, default_config_path, resolve_all, run
+from rover_bringup.config import RunError, default_config_path, resolve_all
+from rover_bringup.runner import run
 from rover_bringup.metrics import nees_band
 from rover_bringup.profiles import overrides_from_args
 from rover_bringup.worlds import WorldError, generate_world, profile_for, write_scenario

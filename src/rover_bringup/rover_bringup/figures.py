@@ -101,7 +101,7 @@ class RunContext:
 
     def values(self) -> dict[str, dict[str, Any]]:
         """Every node's resolved parameter values with the scenario applied per node."""
-        from rover_bringup.headless import resolve_all
+        from rover_bringup.config import resolve_all
         from rover_guidance.settings import apply_scenario as guidance_scenario
         from rover_sim.settings import apply_scenario as sim_scenario
         from rover_slam.settings import apply_scenario as slam_scenario
@@ -126,7 +126,7 @@ class RunContext:
 
 
 def _default_path(name: str) -> Path:
-    from rover_bringup.headless import default_config_path
+    from rover_bringup.config import default_config_path
     return default_config_path(name)
 
 
@@ -564,7 +564,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--dpi', type=int, default=120)
     args = ap.parse_args(argv)
     try:
-        from rover_bringup.headless import parse_overrides
+        from rover_bringup.config import parse_overrides
         written, notes = make_figures(args.bag, out_dir=args.out_dir, params=args.params,
                                       scenario=args.scenario, overrides=parse_overrides(args.set),
                                       recover=args.recover, partial=args.partial, dpi=args.dpi)

@@ -56,9 +56,11 @@ from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
 from rclpy.task import Future
 
-from rover_bringup.headless import (GOAL_SETTLE_S, NODE_SPECS, RunError, default_config_path, format_summary,
-                                    make_row, parse_overrides, resolve_all, summarize, validate_all,
-                                    write_trajectory)
+from rover_common.run_end import GOAL_SETTLE_S
+from rover_bringup.config import (NODE_SPECS, RunError, default_config_path, parse_overrides,
+                                  resolve_all, validate_all)
+from rover_bringup.runner import format_summary, make_row, write_trajectory
+from rover_bringup.metrics import summarize
 from rover_bringup.profiles import overrides_from_args
 from rover_common import codec
 from rover_common.params import ParamError, defaults_used, load_params_file, resolve

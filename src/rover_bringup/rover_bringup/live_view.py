@@ -61,7 +61,7 @@ class LiveView:
         port = getattr(run.cfg, 'foxglove_port', None)
         if port is not None:
             from rover_bringup.foxglove_bridge import BridgeError, FoxgloveBridge
-            from rover_bringup.headless import RunError
+            from rover_bringup.config import RunError
             self.bridge_node = rclpy.create_node('foxglove_bridge', context=run.context)
             run.nodes.append(self.bridge_node)
             try:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from rover_bringup.headless import NODE_SPECS, ROS_BUILTINS, default_config_path
+from rover_bringup.config import NODE_SPECS, ROS_BUILTINS, default_config_path
 from rover_common.params import load_params_file, node_params
 
 

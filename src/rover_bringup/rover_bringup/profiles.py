@@ -10,7 +10,7 @@ from typing import Any, Mapping, Sequence
 
 import yaml
 
-from rover_bringup.headless import RunError, default_config_path, parse_overrides
+from rover_bringup.config import RunError, default_config_path, parse_overrides
 
 
 def load_profiles(path: str | Path | None = None) -> dict[str, dict[str, dict[str, Any]]]:

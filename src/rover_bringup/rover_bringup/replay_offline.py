@@ -238,7 +238,7 @@ def _node_class(io: NodeIO) -> type:
 def _typed_params(node: str, over: Mapping[str, Any]) -> list[Any]:
     from rclpy.parameter import Parameter
 
-    from rover_bringup.headless import NODE_SPECS
+    from rover_bringup.config import NODE_SPECS
     from rover_common.params import resolve
     typed = resolve(NODE_SPECS[node], dict(over))
     return [Parameter(k, value=typed[k]) for k in over]
@@ -538,7 +538,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--timeout', type=float, default=300.0, help='wall-clock limit of the replay [s]')
     args = ap.parse_args(argv)
     try:
-        from rover_bringup.headless import parse_overrides
+        from rover_bringup.config import parse_overrides
         report = replay(args.bag, args.node, params=args.params, scenario=args.scenario,
                         overrides=parse_overrides(args.set), tolerance=args.tolerance,
                         recover=args.recover, timeout_s=args.timeout)
