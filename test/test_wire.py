@@ -159,7 +159,7 @@ def _fields_from_rclpy(typename: str, m) -> tuple:
 
 
 def _args(typename: str, stamp_ns: int, frame_id: str, seed: int, n_poses: int = 2) -> tuple:
-    """Encoder arguments for one case."""
+    """Return the encoder arguments for one case."""
     if typename == 'rosgraph_msgs/msg/Clock':
         return (stamp_ns,)
     if typename == 'geometry_msgs/msg/PoseArray':
@@ -205,6 +205,7 @@ CASES = [(t, s, f, k) for t in TYPES for k, (s, f) in enumerate(
 
 @pytest.mark.parametrize(('typename', 'stamp_ns', 'frame_id', 'seed'), CASES)
 def test_encode_matches_rclpy_and_decode_reads_rclpy(typename, stamp_ns, frame_id, seed):
+    """Ours == rclpy's bytes off padding; decoding rclpy's bytes gives its fields."""
     encode, decode = wire.CODECS[typename]
     args = _args(typename, stamp_ns, frame_id, seed)
     msg = _rclpy_message(typename, args)
@@ -225,6 +226,7 @@ def test_encode_matches_rclpy_and_decode_reads_rclpy(typename, stamp_ns, frame_i
 @pytest.mark.parametrize('n_poses', [0, 1, 2, 7])
 @pytest.mark.parametrize('frame_id', FRAMES)
 def test_pose_array_sizes(n_poses, frame_id):
+    """PoseArray of 0, 1, 2, 7 poses over every string alignment."""
     typename = 'geometry_msgs/msg/PoseArray'
     args = _args(typename, 42 * NS + 7, frame_id, n_poses, n_poses)
     msg = _rclpy_message(typename, args)
@@ -240,6 +242,7 @@ def test_pose_array_sizes(n_poses, frame_id):
 @pytest.mark.parametrize('n_points', [0, 1, 2, 7, 40])
 @pytest.mark.parametrize('frame_id', ['', 'ab', 'map', 'base_link'])
 def test_point_array_is_planar_pose_array(n_points, frame_id):
+    """The planar fast path is a PoseArray with z = 0 and identity orientation."""
     pts = [(0.5 * i - 3.0, -1.25 * i) for i in range(n_points)]
     ours = wire.encode_point_array(7, frame_id, pts)
     assert ours == wire.encode_pose_array(7, frame_id,
@@ -268,6 +271,7 @@ def test_layout_by_hand():
 
 @pytest.fixture(scope='module')
 def typestore():
+    """Return the rosbags Jazzy type store."""
     return get_typestore(Stores.ROS2_JAZZY)
 
 
@@ -311,6 +315,7 @@ def _rosbags_message(ts, typename: str, args: tuple):
 @pytest.mark.parametrize('typename', TYPES)
 @pytest.mark.parametrize('frame_id', ['', 'abc', 'map', 'abcdef', 'base_link'])
 def test_encode_equals_rosbags_exactly(typestore, typename, frame_id):
+    """Rosbags zeroes padding as we do, so the bytes are identical."""
     args = _args(typename, 1_700_000_000 * NS + 123, frame_id, 3)
     theirs = bytes(typestore.serialize_cdr(_rosbags_message(typestore, typename, args),
                                            typename))
@@ -325,11 +330,12 @@ DECODERS = [wire.decode_stamp, wire.decode_clock, wire.decode_pose_stamped,
             wire.decode_pose_with_covariance_stamped]
 
 
-def _valid_samples() -> list[bytes]:
+def _valid_samples() -> list[tuple[str, bytes]]:
     out = []
     for k, typename in enumerate(TYPES):
         for frame_id in ('', 'map', 'base_link', 'abcdefg'):
-            out.append(wire.CODECS[typename][0](*_args(typename, 5 * NS + k, frame_id, k)))
+            out.append((typename,
+                        wire.CODECS[typename][0](*_args(typename, 5 * NS + k, frame_id, k))))
     return out
 
 
@@ -342,12 +348,13 @@ def _decode_all(data) -> None:
 
 
 def test_fuzz_decoders_raise_only_wire_error():
+    """Random bytes, truncations, bit flips, trailing junk: only WireError."""
     rng = random.Random(20261214)
     samples = _valid_samples()
     for _ in range(1500):
         _decode_all(rng.randbytes(rng.randrange(0, 120)))
         _decode_all(b'\x00\x01\x00\x00' + rng.randbytes(rng.randrange(0, 120)))
-    for data in samples:
+    for _, data in samples:
         for cut in range(len(data)):
             _decode_all(data[:cut])
             _decode_all(memoryview(data)[:cut])
@@ -359,24 +366,31 @@ def test_fuzz_decoders_raise_only_wire_error():
         _decode_all(data + rng.randbytes(rng.randrange(1, 9)))
 
 
-def test_every_truncation_of_a_valid_message_is_rejected():
-    for data in _valid_samples():
-        typename = next(t for t in TYPES if _decodes(t, data))
+def test_every_truncation_and_extension_of_a_valid_message_is_rejected():
+    """No prefix of a message decodes, nor the message plus 1..8 bytes."""
+    for typename, data in _valid_samples():
         decode = wire.CODECS[typename][1]
+        decode(data)
         for cut in range(len(data)):
             with pytest.raises(wire.WireError):
                 decode(data[:cut])
+        for extra in range(1, 9):
+            with pytest.raises(wire.WireError, match='trailing bytes'):
+                decode(data + bytes(extra))
 
 
-def _decodes(typename: str, data: bytes) -> bool:
-    try:
-        wire.CODECS[typename][0](*wire.CODECS[typename][1](data))
-    except wire.WireError:
-        return False
-    return wire.CODECS[typename][0](*wire.CODECS[typename][1](data)) == data
+def test_padding_content_is_ignored():
+    """Padding bytes may hold garbage (rclpy leaves them uninitialised)."""
+    for typename, data in _valid_samples():
+        dirty = bytearray(data)
+        for i in _padding(data, typename):
+            dirty[i] = 0xA5
+        decode = wire.CODECS[typename][1]
+        _assert_same_fields(decode(bytes(dirty)), decode(data))
 
 
 def test_error_messages_are_clear():
+    """Each malformation names what is wrong."""
     good = wire.encode_pose_stamped(0, 'map', 0, 0, 0, 0, 0, 0, 1)
     with pytest.raises(wire.WireError, match=r'00 00 \(CDR_BE\) is not supported'):
         wire.decode_pose_stamped(b'\x00\x00' + good[2:])
@@ -394,8 +408,11 @@ def test_error_messages_are_clear():
         wire.decode_pose_stamped(good[:12] + struct.pack('<I', 0) + good[16:])
     with pytest.raises(wire.WireError, match='not UTF-8'):
         wire.decode_pose_stamped(good[:16] + b'\xff\xfe\x00\x00' + good[20:])
+    bad_ns = good[:8] + struct.pack('<I', NS) + good[12:]
     with pytest.raises(wire.WireError, match=r'nanosec 1000000000 is out of range'):
-        wire.decode_stamp(good[:8] + struct.pack('<I', NS) + good[12:])
+        wire.decode_stamp(bad_ns)
+    with pytest.raises(wire.WireError, match=r'nanosec 1000000000 is out of range'):
+        wire.decode_pose_stamped(bad_ns)
     arr = wire.encode_point_array(0, 'map', [])
     with pytest.raises(wire.WireError, match='count 5 does not fit'):
         wire.decode_pose_array(arr[:-4] + struct.pack('<I', 5))
@@ -404,6 +421,7 @@ def test_error_messages_are_clear():
 
 
 def test_encoders_reject_bad_values_with_wire_error():
+    """Unencodable values raise WireError, not struct.error."""
     with pytest.raises(wire.WireError, match='outside the int32-seconds range'):
         wire.encode_clock(2**31 * NS)
     with pytest.raises(wire.WireError, match='outside the int32-seconds range'):
@@ -425,6 +443,7 @@ def test_encoders_reject_bad_values_with_wire_error():
 
 
 def test_no_ros_imports():
+    """The codec imports no ROS package (nor numpy)."""
     import subprocess
     import sys
     code = ('import sys, rover_common.wire\n'

@@ -194,10 +194,12 @@ _CLOCK = struct.Struct('<4siI')                      # encapsulation, sec, nanos
 _PREFIX = struct.Struct('<2s2xiII')                  # encapsulation id, sec, nanosec, L
 _STAMP = struct.Struct('<2s2xiI')
 _U32 = struct.Struct('<I')
-_frame_bytes: dict[str, bytes] = {}
+_frame_bytes: dict[str, bytes] = {}                  # frame_id -> UTF-8 + NUL
+_frame_names: dict[bytes, str] = {}                  # UTF-8 + NUL -> frame_id (validated)
 _stamped_structs: dict[tuple[int, int], struct.Struct] = {}
 _array_heads: dict[int, struct.Struct] = {}
 _double_structs: dict[int, struct.Struct] = {}
+_whole_structs: dict[tuple[int, int], struct.Struct] = {}   # decode: (L, n doubles) -> all
 
 
 def _pad8(body_offset: int) -> int:
@@ -219,6 +221,7 @@ def _frame(frame_id: str) -> bytes:
             raise WireError(f'frame_id {frame_id!r} is not encodable as UTF-8') from exc
         if len(_frame_bytes) < _CACHE_MAX:
             _frame_bytes[frame_id] = data
+            _frame_names.setdefault(data, frame_id)
     return data
 
 
@@ -296,19 +299,32 @@ def _header(data) -> tuple[int, str, int]:
     if nanosec >= _NS:
         raise WireError(f'stamp nanosec {nanosec} is out of range [0, 1e9)')
     end = 16 + length
-    if length == 0:
-        raise WireError('frame_id string length 0: the length must count the NUL')
     if end > size:
         raise WireError(f'frame_id length {length} exceeds the {size - 16} bytes left')
-    if data[end - 1] != 0:
+    raw = data[16:end]
+    if raw.__class__ is not bytes:                   # memoryview / bytearray input
+        raw = bytes(raw)
+    frame_id = _frame_names.get(raw)                 # a frame id seen before: valid
+    if frame_id is None:
+        frame_id = _frame_name(raw)
+    return sec * _NS + nanosec, frame_id, end - 4
+
+
+def _frame_name(raw: bytes) -> str:
+    """Validate a CDR string payload (UTF-8 plus NUL) and return it as str."""
+    if not raw:
+        raise WireError('frame_id string length 0: the length must count the NUL')
+    if raw[-1] != 0:
         raise WireError('frame_id is not NUL-terminated')
     try:
-        frame_id = str(data[16:end - 1], 'utf-8')
+        frame_id = str(raw[:-1], 'utf-8')
     except UnicodeDecodeError as exc:
         raise WireError(f'frame_id is not UTF-8: {exc}') from exc
     if '\x00' in frame_id:
         raise WireError(f'frame_id {frame_id!r} contains NUL')
-    return sec * _NS + nanosec, frame_id, end - 4
+    if len(_frame_names) < _CACHE_MAX:
+        _frame_names[raw] = frame_id
+    return frame_id
 
 
 def _check_end(size: int, body_end: int, typename: str) -> None:
@@ -319,17 +335,32 @@ def _check_end(size: int, body_end: int, typename: str) -> None:
 
 
 def _stamped_doubles(data, n: int, typename: str) -> tuple[int, str, tuple[float, ...]]:
-    """Decode a Header followed by n float64; return (stamp_ns, frame_id, doubles)."""
+    """Decode a Header followed by n float64; return (stamp_ns, frame_id, doubles).
+
+    Fast path: one cached Struct for the whole message of this frame_id length, used when
+    the size matches exactly and the frame_id bytes are a validated one; anything else
+    takes the checked path, which raises the precise error (or succeeds and fills caches).
+    """
+    if len(data) >= 16:
+        st = _whole_structs.get((_U32.unpack_from(data, 12)[0], n))
+        if st is not None and st.size == len(data):
+            v = st.unpack_from(data)                 # rep, sec, nanosec, raw frame, doubles
+            frame_id = _frame_names.get(v[3])
+            if v[0] == b'\x00\x01' and v[2] < _NS and frame_id is not None:
+                return v[1] * _NS + v[2], frame_id, v[4:]
     stamp_ns, frame_id, body = _header(data)
+    length = body - 12
     body += -body % 8
-    st = _doubles(n)
     end = body + 8 * n
     size = len(data)
     if size - 4 < end:
         raise WireError(f'{typename} truncated: {size} bytes, need {end + 4}')
     if size - 4 != end:
         _check_end(size, end, typename)
-    return stamp_ns, frame_id, st.unpack_from(data, body + 4)
+    if len(_whole_structs) < _CACHE_MAX:
+        _whole_structs[(length, n)] = struct.Struct(f'<2s2xiI4x{length}s{body - 12 - length}x'
+                                                    f'{n}d')
+    return stamp_ns, frame_id, _doubles(n).unpack_from(data, body + 4)
 
 
 # ----------------------------------------------------------------------------- encoders
