@@ -40,6 +40,15 @@ Conventions (ours)
   encoder, so ``encode(*decode(data)) == data`` up to padding bytes; :data:`CODECS` maps each
   ROS type name to that ``(encode, decode)`` pair.
 * Sign conventions (yaw, thrust, torque) are not applied here: see ``rover_common.codec``.
+
+Speed
+-----
+Formats are precompiled ``struct.Struct`` objects cached per frame_id length (and pose
+count); frame ids are cached both ways (str -> UTF-8 + NUL, and validated bytes -> str), so a
+stamped message is one ``pack`` to encode and, once its frame_id was seen, one
+``unpack_from`` to decode. Caches are bounded (256 entries each); beyond that nothing is
+cached and the result is the same. The checked decode path is the specification; the fast
+path only short-cuts inputs that path already accepted (same length, same frame bytes).
 """
 from __future__ import annotations
 
