@@ -341,20 +341,20 @@ class SensorReference:
 
 class ObserverReference:
     def __init__(self, params: Mapping[str, Any]) -> None:
-        from rover_observer.settings import OBSERVER_SPECS, build_observer
+        from rover_observer.settings import OBSERVER_SPECS
         from rover_observer.stepper import ObserverStepper
         self.values = resolve(OBSERVER_SPECS, params)
-        self.stepper = ObserverStepper(build_observer(self.values))
-        self.prev: tuple[float, float, float, float] | None = None
+        self.stepper = ObserverStepper(self.values)
+        self.prev_thrust: Any = None
 
     def expected(self, k: int, p: Mapping[str, Any]) -> dict[str, Any]:
-        o = self.stepper.step(self.prev)
-        v, w = p['/rover/odometry']
-        u, m = codec.wrench_to_thrust(*codec.thrust_to_wrench(*p['/control/thrust']))
-        self.prev = (v, w, u, m)
+        from rover_common.messages import Odometry, Thrust
+        o = self.stepper.step(t_ns(k), Odometry(*p['/rover/odometry']), self.prev_thrust)
+        self.prev_thrust = Thrust(*codec.wrench_to_thrust(
+            *codec.thrust_to_wrench(*p['/control/thrust'])))
         return {'/observer/disturbance': (o.z_t1_hat, o.z_r1_hat),
                 '/observer/rough_terrain': (1.0 if o.detected else 0.0, abs(o.z_t1_hat),
-                                            self.values['threshold_on_mps2'])}
+                                            o.rough_terrain.threshold_mps2)}
 
 
 class SlamReference:

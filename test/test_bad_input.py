@@ -139,14 +139,14 @@ def test_bad_input_dropped_node_keeps_working(pool: Pool, name: str, topic: str,
 # -- a far-future stamp must not poison the nodes that keep a "last stamp" ---------------
 
 def test_far_future_stamp_does_not_poison_the_observer_sequencer():
-    from rover_observer.settings import OBSERVER_SPECS, build_observer
+    from rover_common.messages import Odometry, Thrust
+    from rover_observer.settings import default_values
     from rover_observer.stepper import ObserverSequencer, ObserverStepper
-    from rover_common.params import resolve
-    seq = ObserverSequencer(ObserverStepper(build_observer(resolve(OBSERVER_SPECS, {}))))
+    seq = ObserverSequencer(ObserverStepper(default_values()))
     step = 90_000_000
-    assert len(seq.add_odometry(0, 0.0, 0.0)) == 1
+    assert len(seq.add_odometry(0, Odometry(0.0, 0.0))) == 1
     with pytest.raises(ValueError, match='absurd'):
-        seq.add_odometry(10**15, 0.0, 0.0)
-    seq.add_thrust(0, 0.1, 0.0)
-    out = seq.add_odometry(step, 0.01, 0.0)
+        seq.add_odometry(10**15, Odometry(0.0, 0.0))
+    seq.add_thrust(0, Thrust(0.1, 0.0))
+    out = seq.add_odometry(step, Odometry(0.01, 0.0))
     assert [t for t, _ in out] == [step] and seq.late_steps == 0

@@ -16,7 +16,7 @@ from faults import scenario_file  # noqa: E402
 from rover_bringup.bag import open_bag  # noqa: E402
 from rover_bringup.headless import default_config_path  # noqa: E402
 from rover_bringup.launcher import LaunchConfig, launch  # noqa: E402
-from rover_observer.settings import build_observer  # noqa: E402
+from rover_common.messages import Odometry, Thrust  # noqa: E402
 from rover_observer.stepper import ObserverSequencer, ObserverStepper  # noqa: E402
 from rover_sim.sensor import in_dropout  # noqa: E402
 
@@ -53,15 +53,15 @@ def test_landmark_dropout_slam_coasts_and_the_run_goes_on(tmp_path: Path) -> Non
 def test_an_odometry_gap_does_not_make_the_observer_diverge() -> None:
     from rover_bringup.headless import resolve_all
     values = resolve_all(default_config_path('params.yaml'), None)['dac_observer']
-    seq = ObserverSequencer(ObserverStepper(build_observer(values)))
+    seq = ObserverSequencer(ObserverStepper(values))
     dt = 90_000_000
     out = []
     for k in range(200):
         if 50 <= k < 80:  # 30 steps (2.7 s) of odometry lost; thrust keeps coming
-            seq.add_thrust(k * dt, 0.1, 0.0)
+            seq.add_thrust(k * dt, Thrust(0.1, 0.0))
             continue
-        out += seq.add_thrust(k * dt, 0.1, 0.0)
-        out += seq.add_odometry(k * dt, 0.05, 0.0)
+        out += seq.add_thrust(k * dt, Thrust(0.1, 0.0))
+        out += seq.add_odometry(k * dt, Odometry(0.05, 0.0))
     stamps = [t for t, _ in out]
     assert stamps == sorted(stamps) and len(stamps) == 170
     z = [abs(o.z_t1_hat) for _, o in out]

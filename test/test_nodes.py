@@ -200,11 +200,8 @@ def test_observer_live_threshold_is_applied(drivers: list[Driver]) -> None:
     d.step(0)
     results = set_params(d.h, 'dac_observer', {'threshold_on_mps2': 0.6, 'threshold_off_mps2': 0.5})
     assert all(r.successful for r in results), [r.reason for r in results]
-    from rover_observer.dac import DetectorConfig
     d.ref.values.update(threshold_on_mps2=0.6, threshold_off_mps2=0.5)
-    cfg = d.ref.stepper.core.detector.config
-    d.ref.stepper.core.detector.config = DetectorConfig(threshold_on_mps2=0.6, threshold_off_mps2=0.5,
-                                                        samples_on=cfg.samples_on, samples_off=cfg.samples_off)
+    d.ref.stepper.reconfigure(d.ref.values)
     d.step(1)
     assert d.outputs_at(1)['/observer/rough_terrain'][0].vector.z == 0.6
 

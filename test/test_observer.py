@@ -1,14 +1,16 @@
 """DAC observers (eqs. 29-31) and the rough-terrain detector with hysteresis."""
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
 import pytest
 
-from rover_observer.dac import (DacObserver, DetectorConfig, ObserverError, RoughTerrainDetector,
-                                dac_matrices, observer_gain_dual_lqr, rotational_observer,
+from rover_observer.dac import (DacObserver, ObserverError, RoughTerrainDetector, dac_matrices,
+                                observer_gain_dual_lqr, rotational_observer,
                                 translational_observer)
+from rover_observer.settings import default_values, detector_config
 
 DT = 0.09
 Q = (1.0, 100.0, 1.0)   # Table IV
@@ -74,9 +76,9 @@ def test_observer_gain_rejects_bad_weights():
     with pytest.raises(ObserverError, match='R'):
         observer_gain_dual_lqr(a, c, Q, 0.0)
     with pytest.raises(ObserverError, match='mass_kg'):
-        translational_observer(dt_s=DT, mass_kg=0.0)
+        translational_observer(dt_s=DT, mass_kg=0.0, q_diag=Q, r=R)
     with pytest.raises(ObserverError, match='inertia_kgm2'):
-        rotational_observer(dt_s=DT, inertia_kgm2=-1.0)
+        rotational_observer(dt_s=DT, inertia_kgm2=-1.0, q_diag=Q, r=R)
 
 
 def _simulate_plant(*, n, gain_in, c1, c2, u_of_k, v0=0.02):
@@ -115,7 +117,7 @@ def test_translational_observer_tracks_ramp_disturbance(c1, c2):
 def test_observer_error_decays_at_spectral_radius():
     a, _, c = dac_matrices(DT)
     rho = max(abs(np.linalg.eigvals(a - np.outer(observer_gain_dual_lqr(a, c, Q, R), c))))
-    obs = translational_observer(dt_s=DT, mass_kg=0.48)
+    obs = translational_observer(dt_s=DT, mass_kg=0.48, q_diag=Q, r=R)
     _, v, t = _simulate_plant(n=1200, gain_in=1 / 0.48, c1=0.0, c2=-0.2, u_of_k=lambda k: 0.0)
     e = []
     for k in range(1200):
@@ -130,7 +132,7 @@ def test_observer_error_decays_at_spectral_radius():
 def test_rotational_observer_input_sign():
     """Eq. (31) with (17): psi'' = z_r - M_c / J. With the -1/J sign the observer sees z_r only."""
     j = 0.00594
-    obs = rotational_observer(dt_s=DT, inertia_kgm2=j)
+    obs = rotational_observer(dt_s=DT, inertia_kgm2=j, q_diag=Q, r=R)
     assert obs.input_gain == pytest.approx(-1.0 / j)
     m_c, z_r = 0.002, 0.15                    # M_c/J = 0.3367 rad/s^2, clearly != z_r
     _, w, _ = _simulate_plant(n=3000, gain_in=-1.0 / j, c1=0.0, c2=z_r, u_of_k=lambda k: m_c, v0=0.0)
@@ -138,7 +140,7 @@ def test_rotational_observer_input_sign():
         est = obs.step(u=m_c, y=float(w[k]))
     assert est.z1 == pytest.approx(z_r, abs=1e-6)
     # the wrong sign (+1/J) would converge to z_r - 2 M_c/J instead
-    wrong = DacObserver(dt_s=DT, input_gain=+1.0 / j)
+    wrong = DacObserver(dt_s=DT, input_gain=+1.0 / j, q_diag=Q, r=R)
     for k in range(3000):
         bad = wrong.step(u=m_c, y=float(w[k]))
     assert bad.z1 == pytest.approx(z_r - 2 * m_c / j, abs=1e-5)
@@ -148,7 +150,7 @@ def test_translational_observer_recovers_plant_disturbance_from_eq_12():
     """z_t1 of eq. (12) with the 1/m: constant R_x, slip a -> z = (-R_x - a U)/m."""
     m, r_x, a, u_c = 0.48, 0.0833, 0.05, 0.12
     z = (-r_x - a * u_c) / m                  # = -0.18604 m/s^2
-    obs = translational_observer(dt_s=DT, mass_kg=m)
+    obs = translational_observer(dt_s=DT, mass_kg=m, q_diag=Q, r=R)
     _, v, _ = _simulate_plant(n=3000, gain_in=1 / m, c1=0.0, c2=z, u_of_k=lambda k: u_c, v0=0.01)
     for k in range(3000):
         est = obs.step(u=u_c, y=float(v[k]))
@@ -156,19 +158,24 @@ def test_translational_observer_recovers_plant_disturbance_from_eq_12():
 
 
 def test_observer_rejects_nonfinite_and_bad_init():
-    obs = translational_observer(dt_s=DT, mass_kg=0.48)
+    obs = translational_observer(dt_s=DT, mass_kg=0.48, q_diag=Q, r=R)
     with pytest.raises(ObserverError):
         obs.step(u=float('nan'), y=0.0)
     with pytest.raises(ObserverError, match='initial_state'):
-        DacObserver(dt_s=DT, input_gain=1.0, initial_state=(0.0, 0.0))
+        DacObserver(dt_s=DT, input_gain=1.0, initial_state=(0.0, 0.0), q_diag=Q, r=R)
     with pytest.raises(ObserverError, match='input_gain'):
-        DacObserver(dt_s=DT, input_gain=0.0)
+        DacObserver(dt_s=DT, input_gain=0.0, q_diag=Q, r=R)
 
 
 # ============================== detector ==============================================
 
+def _detector_config(**changes):
+    """The default detector (OBSERVER_SPECS) with ``changes``."""
+    return dataclasses.replace(detector_config(default_values()), **changes)
+
+
 def _det(**kw):
-    return RoughTerrainDetector(config=DetectorConfig(**kw))
+    return RoughTerrainDetector(config=_detector_config(**kw))
 
 
 def test_detector_needs_samples_on_consecutive_samples():
@@ -232,10 +239,10 @@ def test_detector_onsets_bounded_for_noise_across_both_thresholds():
 
 def test_detector_config_validation():
     with pytest.raises(ObserverError, match='threshold_off_mps2'):
-        DetectorConfig(threshold_on_mps2=0.3, threshold_off_mps2=0.35)
+        _detector_config(threshold_on_mps2=0.3, threshold_off_mps2=0.35)
     with pytest.raises(ObserverError, match='samples_on'):
-        DetectorConfig(samples_on=0)
+        _detector_config(samples_on=0)
     with pytest.raises(ObserverError, match='threshold_on_mps2'):
-        DetectorConfig(threshold_on_mps2=float('nan'))
+        _detector_config(threshold_on_mps2=float('nan'))
     with pytest.raises(ObserverError, match='z_t1_hat'):
         _det().update(float('inf'))

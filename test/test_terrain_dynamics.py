@@ -5,6 +5,7 @@ closed form, or by a statistical bound -- never by re-running the code under tes
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -19,9 +20,11 @@ from rover_sim.sensor import RangeBearingSensor, SensorConfig, SensorError, rang
 from rover_sim.terrain import (ResistanceField, RoughRegion, SoilParameters, TerrainError,
                                bulldozing_resistance, compaction_resistance, friction_resistance,
                                nominal_resistance, rough_indicator)
+from rover_sim.settings import (SENSOR_SPECS, SIM_SPECS, default_values, regions_from_flat,
+                                sensor_config, soil_parameters)
 
 # ---------------------------------------------------------------------------------------
-# Hand computation of R_x0 for the default soil (SoilParameters()) and Table I rover:
+# Hand computation of R_x0 for the default soil (SIM_SPECS) and Table I rover:
 #   m = 0.480 kg, g = 1.62 m/s^2, mu_x = 0.2, 2l = 0.150 m, n = 1,
 #   k_c = 1400, k_phi = 820000, b_w = 0.03, u = 1, Q_a = 0.005 N
 # friction   (4): R_f = 0.5 * 0.2 * 0.48 * 1.62                       = 0.07776 N
@@ -39,6 +42,26 @@ R_C = 26.873856 / 52000.0
 R_H = 0.005
 R_X0 = R_F + R_C + R_H  # 0.0832768049...
 CENTRE = (2.15, 3.1917)
+PAPER_DISC = {'radius_m': 0.5, 'strength_c_c': 1.5, 'sharpness_l_c': 40.0}  # Table II, NOTES
+
+
+def _disc(x_m, y_m):
+    return RoughRegion(x_m=x_m, y_m=y_m, **PAPER_DISC)
+
+
+def _soil(**changes):
+    """The default soil (SIM_SPECS) with ``changes``."""
+    return dataclasses.replace(soil_parameters(default_values(SIM_SPECS)), **changes)
+
+
+def _sensor_config(**changes):
+    """The default sensor (SENSOR_SPECS) with ``changes``."""
+    return dataclasses.replace(sensor_config(default_values(SENSOR_SPECS)), **changes)
+
+
+def test_default_region_is_the_papers_disc():
+    (region,) = regions_from_flat(default_values(SIM_SPECS)['rough_regions'])
+    assert region == _disc(*CENTRE)
 
 
 def _field(regions=()):
@@ -46,13 +69,13 @@ def _field(regions=()):
 
 
 def _paper_field():
-    return _field([RoughRegion(x_m=CENTRE[0], y_m=CENTRE[1])])
+    return _field([_disc(*CENTRE)])
 
 
 # ================================= terrain ============================================
 
 def test_resistance_pieces_against_hand_values():
-    soil = SoilParameters()
+    soil = _soil()
     assert friction_resistance(mu_x=0.2, mass_kg=M, gravity_mps2=1.62) == pytest.approx(0.07776, rel=1e-12)
     assert compaction_resistance(mass_kg=M, gravity_mps2=1.62, half_length_l_m=HALF_L, exponent_n=1.0,
                                  k_c=1400.0, k_phi=820000.0, b_w_m=0.03) == pytest.approx(5.1680492307692e-4,
@@ -110,7 +133,7 @@ def _fd_grad(fun, x, y, h=1e-6):
     (2.15, 3.1917 + 0.55),                        # just outside
 ])
 def test_gradient_matches_central_differences(point):
-    f = _field([RoughRegion(x_m=2.15, y_m=3.1917), RoughRegion(x_m=2.9, y_m=3.3, radius_m=0.3,
+    f = _field([_disc(2.15, 3.1917), RoughRegion(x_m=2.9, y_m=3.3, radius_m=0.3,
                                                                 strength_c_c=0.7, sharpness_l_c=25.0)])
     gx, gy = f.gradient(*point)
     nx, ny = _fd_grad(f.resistance, *point)
@@ -129,7 +152,7 @@ def test_gradient_at_edge_hand_value():
 
 
 def test_multiple_regions_add():
-    a = RoughRegion(x_m=2.0, y_m=3.0)
+    a = _disc(2.0, 3.0)
     b = RoughRegion(x_m=2.4, y_m=3.1, radius_m=0.4, strength_c_c=0.8, sharpness_l_c=30.0)
     both, only_a, only_b, none = _field([a, b]), _field([a]), _field([b]), _field([])
     for x, y in [(2.0, 3.0), (2.2, 3.05), (2.4, 3.1), (2.9, 2.6), (1.6, 3.3)]:
@@ -150,12 +173,12 @@ def test_multiple_regions_add():
 ])
 def test_soil_rejects_bad_values(kwargs, name):
     with pytest.raises(TerrainError, match=name):
-        SoilParameters(**kwargs)
+        _soil(**kwargs)
 
 
 def test_region_and_field_reject_bad_values():
     with pytest.raises(TerrainError, match='radius_m'):
-        RoughRegion(x_m=0.0, y_m=0.0, radius_m=0.0)
+        RoughRegion(x_m=0.0, y_m=0.0, radius_m=0.0, strength_c_c=1.5, sharpness_l_c=40.0)
     with pytest.raises(TerrainError, match='nominal_resistance_n'):
         ResistanceField(nominal_resistance_n=-1.0, regions=[])
 
@@ -180,7 +203,7 @@ def test_threshold_separates_normal_ground_from_disc():
 
     # The same from the cores: true z_t1 of CrawlerDynamics at the steady thrust.
     field = _paper_field()
-    dyn = CrawlerDynamics(rover=rover, field=field)
+    dyn = CrawlerDynamics(rover=rover, field=field, substeps=9)
     worst_normal, worst_rough = 0.0, float('inf')
     for x in np.linspace(-1.0, 12.0, 131):           # covers full ripple periods (period 2 pi)
         for y in (0.0, 1.5, 6.0):                    # far from the disc (> 1.2 m)
@@ -391,13 +414,15 @@ def test_sensor_visibility_range_min_range_fov():
     dets = sensor.observe(0.0, 0.0, math.pi, np.random.default_rng(0))
     assert 3 in [d.landmark_index for d in dets] and 0 not in [d.landmark_index for d in dets]
     # a narrow 40 deg FOV keeps only bearings within +-20 deg
-    narrow = RangeBearingSensor(config=SensorConfig(field_of_view_rad=math.radians(40.0), range_noise_std_m=0.0,
-                                                    bearing_noise_std_rad=0.0), landmarks_xy=landmarks)
+    narrow = RangeBearingSensor(config=_sensor_config(field_of_view_rad=math.radians(40.0),
+                                                      range_noise_std_m=0.0,
+                                                      bearing_noise_std_rad=0.0),
+                                landmarks_xy=landmarks)
     assert narrow.visible(0.0, 0.0, 0.0) == [0, 7]
 
 
 def test_sensor_noise_statistics():
-    cfg = SensorConfig(range_noise_std_m=0.01, bearing_noise_std_rad=math.pi / 180.0)
+    cfg = _sensor_config(range_noise_std_m=0.01, bearing_noise_std_rad=math.pi / 180.0)
     sensor = RangeBearingSensor(config=cfg, landmarks_xy=[(2.0, 1.0)])
     rng = np.random.default_rng(2024)
     r_true, phi_true = math.hypot(1.5, 1.2), math.atan2(1.2, 1.5) - 0.2
@@ -415,21 +440,21 @@ def test_sensor_noise_statistics():
 
 def test_sensor_errors():
     with pytest.raises(SensorError, match='empty'):
-        RangeBearingSensor(config=SensorConfig(), landmarks_xy=[])
+        RangeBearingSensor(config=_sensor_config(), landmarks_xy=[])
     with pytest.raises(SensorError, match='pairs'):
-        RangeBearingSensor(config=SensorConfig(), landmarks_xy=[1.0, 2.0, 3.0])
+        RangeBearingSensor(config=_sensor_config(), landmarks_xy=[1.0, 2.0, 3.0])
     with pytest.raises(SensorError, match='min_range_m'):
-        SensorConfig(min_range_m=5.0, max_range_m=3.0)
+        _sensor_config(min_range_m=5.0, max_range_m=3.0)
     with pytest.raises(SensorError, match='max_range_m'):
-        SensorConfig(max_range_m=float('nan'))
-    sensor = RangeBearingSensor(config=SensorConfig(), landmarks_xy=[(1.0, 1.0)])
+        _sensor_config(max_range_m=float('nan'))
+    sensor = RangeBearingSensor(config=_sensor_config(), landmarks_xy=[(1.0, 1.0)])
     with pytest.raises(SensorError, match='x_m'):
         sensor.observe(float('nan'), 0.0, 0.0, np.random.default_rng(0))
 
 
 def test_ragged_landmark_list_raises_sensor_error():
     try:
-        RangeBearingSensor(config=SensorConfig(), landmarks_xy=[[1.0, 2.0], [3.0]])
+        RangeBearingSensor(config=_sensor_config(), landmarks_xy=[[1.0, 2.0], [3.0]])
     except SensorError as exc:
         assert 'landmark' in str(exc)
         return

@@ -1,4 +1,4 @@
-"""DAC (disturbance accommodating) observers, paper eqs. (29)-(31), and the rough-terrain detector.
+"""DAC (disturbance accommodating) observers, eqs. (29)-(31), and the rough-terrain detector.
 
 Pure core: no rclpy.
 
@@ -66,8 +66,8 @@ class DacEstimate(NamedTuple):
 class DacObserver:
     """One DAC observer (eq. 30 or 31)."""
 
-    def __init__(self, *, dt_s: float, input_gain: float, q_diag: Sequence[float] = (1.0, 100.0, 1.0),
-                 r: float = 1.0, initial_state: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
+    def __init__(self, *, dt_s: float, input_gain: float, q_diag: Sequence[float], r: float,
+                 initial_state: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
         if not math.isfinite(input_gain) or input_gain == 0.0:
             raise ObserverError(f'input_gain must be finite and non-zero, got {input_gain!r}')
         self.a, self.b, self.c = dac_matrices(dt_s)
@@ -80,6 +80,7 @@ class DacObserver:
 
     @property
     def estimate(self) -> DacEstimate:
+        """The current estimate x_hat(k)."""
         return DacEstimate(float(self._x[0]), float(self._x[1]), float(self._x[2]))
 
     def step(self, *, u: float, y: float) -> DacEstimate:
@@ -91,16 +92,16 @@ class DacObserver:
         return self.estimate
 
 
-def translational_observer(*, dt_s: float, mass_kg: float, q_diag: Sequence[float] = (1.0, 100.0, 1.0),
-                           r: float = 1.0) -> DacObserver:
+def translational_observer(*, dt_s: float, mass_kg: float, q_diag: Sequence[float],
+                           r: float) -> DacObserver:
     """Eq. (30): input ``U_c = F1 + F2`` enters with ``1/m``."""
     if not math.isfinite(mass_kg) or mass_kg <= 0.0:
         raise ObserverError(f'mass_kg must be > 0, got {mass_kg!r}')
     return DacObserver(dt_s=dt_s, input_gain=1.0 / mass_kg, q_diag=q_diag, r=r)
 
 
-def rotational_observer(*, dt_s: float, inertia_kgm2: float,
-                        q_diag: Sequence[float] = (1.0, 100.0, 1.0), r: float = 1.0) -> DacObserver:
+def rotational_observer(*, dt_s: float, inertia_kgm2: float, q_diag: Sequence[float],
+                        r: float) -> DacObserver:
     """Eq. (31) with the sign of eq. (17): input ``M_c = b(F1 - F2)`` enters with ``-1/J``."""
     if not math.isfinite(inertia_kgm2) or inertia_kgm2 <= 0.0:
         raise ObserverError(f'inertia_kgm2 must be > 0, got {inertia_kgm2!r}')
@@ -109,12 +110,16 @@ def rotational_observer(*, dt_s: float, inertia_kgm2: float,
 
 @dataclass(frozen=True, kw_only=True)
 class DetectorConfig:
-    """Rough-terrain detection from |z_t1_hat| with hysteresis (the thresholds' split is ours)."""
+    """Rough-terrain detection from |z_t1_hat| with hysteresis (the thresholds' split is ours).
 
-    threshold_on_mps2: float = 0.4    # paper Table V: z_bar_t1 = 0.4
-    threshold_off_mps2: float = 0.35  # ours: hysteresis band
-    samples_on: int = 2               # ours: consecutive samples above to raise
-    samples_off: int = 5              # ours: consecutive samples below to clear
+    Built from resolved values (``rover_observer.settings.detector_config``); the defaults
+    (paper Table V: z_bar_t1 = 0.4) live in ``OBSERVER_SPECS`` only.
+    """
+
+    threshold_on_mps2: float   # raise at |z_t1_hat| >= this [m/s^2]
+    threshold_off_mps2: float  # release below this (hysteresis band) [m/s^2]
+    samples_on: int            # consecutive samples above to raise
+    samples_off: int           # consecutive samples below to clear
 
     def __post_init__(self) -> None:
         for name in ('threshold_on_mps2', 'threshold_off_mps2'):

@@ -18,7 +18,7 @@ from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, Wrench
 from rover_common import codec
 from rover_common.ros import (BASE_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
                               finite_values, header_ns, run_node)
-from rover_observer.dac import DetectorConfig
+from rover_common.messages import Odometry, Thrust
 from rover_observer.settings import OBSERVER_SPECS, build_observer
 from rover_observer.stepper import ObserverOutput, ObserverSequencer, ObserverStepper
 
@@ -32,7 +32,7 @@ class ObserverNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__('dac_observer', **kwargs)
-        self.sequencer = ObserverSequencer(ObserverStepper(build_observer(self.values)))
+        self.sequencer = ObserverSequencer(ObserverStepper(self.values))
         self.pub_z = self.create_publisher(AccelStamped, 'observer/disturbance', STEP_QOS)
         self.pub_det = self.create_publisher(Vector3Stamped, 'observer/rough_terrain', STEP_QOS)
         self.create_subscription(TwistStamped, 'rover/odometry',
@@ -45,16 +45,14 @@ class ObserverNode(RoverNode):
         build_observer(values)
 
     def apply_live(self, values: Mapping[str, Any]) -> None:
-        self.sequencer.stepper.core.detector.config = DetectorConfig(
-            threshold_on_mps2=values['threshold_on_mps2'], threshold_off_mps2=values['threshold_off_mps2'],
-            samples_on=values['samples_on'], samples_off=values['samples_off'])
+        self.sequencer.stepper.reconfigure(values)
 
     def on_odometry(self, msg: TwistStamped) -> None:
         t_ns = header_ns(msg, frame_id=BASE_FRAME, label='odometry')
         v, w = msg.twist.linear.x, msg.twist.angular.z
         finite_values('odometry', (v, w), limit=MAX_SPEED)
         try:
-            self.publish(self.sequencer.add_odometry(t_ns, v, w))
+            self.publish(self.sequencer.add_odometry(t_ns, Odometry(v, w)))
         except ValueError as exc:
             raise BadMessage(str(exc)) from exc
 
@@ -63,7 +61,7 @@ class ObserverNode(RoverNode):
         u_c, m_c = codec.wrench_to_thrust(msg.wrench.force.x, msg.wrench.torque.z)
         finite_values('thrust', (u_c, m_c), limit=MAX_THRUST)
         try:
-            self.publish(self.sequencer.add_thrust(t_ns, u_c, m_c))
+            self.publish(self.sequencer.add_thrust(t_ns, Thrust(u_c, m_c)))
         except ValueError as exc:
             raise BadMessage(str(exc)) from exc
 

@@ -1,40 +1,81 @@
-"""Parameters of the DAC observer node and the cores they build (no rclpy)."""
+"""Parameters of the DAC observer node and the cores they build (no rclpy).
+
+Every default is defined once, in ``OBSERVER_SPECS``; the core configurations are built
+from resolved values (:func:`default_values` gives tests the defaults).
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
-from rover_common.params import ParamSpec
-from rover_observer.dac import (DacObserver, DetectorConfig, RoughTerrainDetector, ObserverError,
+from rover_common.params import ParamSpec, resolve
+from rover_observer.dac import (DacObserver, DetectorConfig, ObserverError, RoughTerrainDetector,
                                 rotational_observer, translational_observer)
 
+if TYPE_CHECKING:
+    from rover_observer.stepper import ObserverStepper
+
+
+
+def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamSpec:
+    """One ParamSpec (positional shorthand for the tables below)."""
+    return ParamSpec(name=name, default=default, description=description, source=source)
+
+
 OBSERVER_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper', description='sampling time dT [s] (Table II)'),
-    ParamSpec(name='scenario_file', default='', description='scenario YAML (unused by this node; accepted for a uniform launch)'),
-    ParamSpec(name='mass_kg', default=0.480, source='paper', description='rover mass m [kg] (Table I)'),
-    ParamSpec(name='inertia_kgm2', default=0.00594, source='paper', description='yaw inertia J [kg m^2] (Table I)'),
-    ParamSpec(name='observer_q', default=[1.0, 100.0, 1.0], source='paper', description='dual-LQR state weights Q (Table IV)'),
-    ParamSpec(name='observer_r', default=1.0, source='paper', description='dual-LQR output weight R (Table IV)'),
-    ParamSpec(name='threshold_on_mps2', default=0.4, source='paper', description='detection threshold on |z_t1_hat| [m/s^2] (Table V z_bar)'),
-    ParamSpec(name='threshold_off_mps2', default=0.35, description='release threshold on |z_t1_hat| (hysteresis) [m/s^2]'),
-    ParamSpec(name='samples_on', default=2, description='consecutive samples above threshold to raise detection'),
-    ParamSpec(name='samples_off', default=5, description='consecutive samples below release threshold to clear'),
+    P('dt_s', 0.09, 'sampling time dT [s] (Table II)', 'paper'),
+    P('scenario_file', '',
+      'scenario YAML (unused by this node; accepted for a uniform launch)'),
+    P('mass_kg', 0.480, 'rover mass m [kg] (Table I)', 'paper'),
+    P('inertia_kgm2', 0.00594, 'yaw inertia J [kg m^2] (Table I)', 'paper'),
+    P('observer_q', [1.0, 100.0, 1.0], 'dual-LQR state weights Q (Table IV)', 'paper'),
+    P('observer_r', 1.0, 'dual-LQR output weight R (Table IV)', 'paper'),
+    P('threshold_on_mps2', 0.4, 'detection threshold on |z_t1_hat| [m/s^2] (Table V z_bar)',
+      'paper'),
+    P('threshold_off_mps2', 0.35, 'release threshold on |z_t1_hat| (hysteresis) [m/s^2]'),
+    P('samples_on', 2, 'consecutive samples above threshold to raise detection'),
+    P('samples_off', 5, 'consecutive samples below release threshold to clear'),
 )
+del P
+
+# The parameters that may change while the node runs (the detector's).
+LIVE_PARAMS = frozenset({'threshold_on_mps2', 'threshold_off_mps2', 'samples_on',
+                         'samples_off'})
+
+
+def default_values() -> dict[str, Any]:
+    """The resolved defaults of ``OBSERVER_SPECS``, for tests."""
+    return resolve(OBSERVER_SPECS, {})
 
 
 @dataclass
 class ObserverCore:
+    """The two DAC observers (eqs. 30, 31) and the rough-terrain detector."""
+
     translational: DacObserver
     rotational: DacObserver
     detector: RoughTerrainDetector
 
 
+def detector_config(v: Mapping[str, Any]) -> DetectorConfig:
+    """The detector's thresholds and dwell counts from resolved values."""
+    return DetectorConfig(threshold_on_mps2=v['threshold_on_mps2'],
+                          threshold_off_mps2=v['threshold_off_mps2'],
+                          samples_on=v['samples_on'], samples_off=v['samples_off'])
+
+
 def build_observer(v: Mapping[str, Any]) -> ObserverCore:
+    """Observer cores from resolved values (raises ObserverError)."""
     if len(v['observer_q']) != 3:
         raise ObserverError('observer_q needs 3 weights')
+    q, r = v['observer_q'], v['observer_r']
     return ObserverCore(
-        translational_observer(dt_s=v['dt_s'], mass_kg=v['mass_kg'], q_diag=v['observer_q'], r=v['observer_r']),
-        rotational_observer(dt_s=v['dt_s'], inertia_kgm2=v['inertia_kgm2'], q_diag=v['observer_q'], r=v['observer_r']),
-        RoughTerrainDetector(config=DetectorConfig(threshold_on_mps2=v['threshold_on_mps2'],
-                                                   threshold_off_mps2=v['threshold_off_mps2'],
-                                                   samples_on=v['samples_on'], samples_off=v['samples_off'])))
+        translational_observer(dt_s=v['dt_s'], mass_kg=v['mass_kg'], q_diag=q, r=r),
+        rotational_observer(dt_s=v['dt_s'], inertia_kgm2=v['inertia_kgm2'], q_diag=q, r=r),
+        RoughTerrainDetector(config=detector_config(v)))
+
+
+def build_observer_core(values: Mapping[str, Any]) -> ObserverStepper:
+    """The graph entry's core: resolved observer values -> stepper (no scenario keys)."""
+    from rover_observer.stepper import ObserverStepper
+    return ObserverStepper(values)

@@ -10,8 +10,9 @@ body-forward speed ``x_b_dot`` [m/s], yaw rate [rad/s]. Kinematics without later
 from __future__ import annotations
 
 import math
+import dataclasses
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -42,16 +43,29 @@ def _positive(name: str, value: float) -> float:
     return float(value)
 
 
+def _sim_default(name: str) -> float:
+    """The default of simulator parameter ``name`` (defined once, in ``SIM_SPECS``)."""
+    from rover_sim.settings import SIM_SPECS  # late: settings imports this module
+    return next(s.default for s in SIM_SPECS if s.name == name)
+
+
+def _derived(name: str) -> Any:
+    return dataclasses.field(default_factory=lambda: _sim_default(name))
+
+
 @dataclass(frozen=True, kw_only=True)
 class RoverParameters:
-    """Table I of the paper, plus our slip model."""
+    """Table I of the paper (m, J, l, b), plus our slip model (a on normal/rough ground).
 
-    mass_kg: float = 0.480              # paper Table I
-    inertia_kgm2: float = 0.00594       # paper Table I
-    half_length_l_m: float = 0.075      # paper Table I: 2l = 0.150 m
-    half_gauge_b_m: float = 0.055       # paper Table I: 2b = 0.110 m ("rad/s" is an OCR slip)
-    slip_nominal: float = 0.05          # ours: track slip ratio a on normal ground
-    slip_rough: float = 0.25            # ours: track slip ratio a deep inside a rough region
+    The defaults are those of ``rover_sim.settings.SIM_SPECS`` (derived, not restated).
+    """
+
+    mass_kg: float = _derived('mass_kg')
+    inertia_kgm2: float = _derived('inertia_kgm2')
+    half_length_l_m: float = _derived('half_length_l_m')
+    half_gauge_b_m: float = _derived('half_gauge_b_m')
+    slip_nominal: float = _derived('slip_nominal')
+    slip_rough: float = _derived('slip_rough')
 
     def __post_init__(self) -> None:
         _positive('mass_kg', self.mass_kg)
@@ -81,7 +95,8 @@ class TrackInputs(NamedTuple):
     f2_n: float
 
 
-def thrusts_from_force_moment(*, u_c_n: float, m_c_nm: float, half_gauge_b_m: float) -> TrackInputs:
+def thrusts_from_force_moment(*, u_c_n: float, m_c_nm: float,
+                              half_gauge_b_m: float) -> TrackInputs:
     """Invert eqs. (13) and (19): ``F1 = (U_c + M_c/b)/2``, ``F2 = (U_c - M_c/b)/2``."""
     return TrackInputs(0.5 * (u_c_n + m_c_nm / half_gauge_b_m),
                        0.5 * (u_c_n - m_c_nm / half_gauge_b_m))
@@ -123,7 +138,7 @@ class CrawlerDynamics:
     """Integrates eqs. (1)-(2) over one control period at a finer internal step."""
 
     def __init__(self, *, rover: RoverParameters, field: ResistanceField,
-                 substeps: int = 9) -> None:
+                 substeps: int) -> None:
         if not isinstance(substeps, int) or substeps < 1:
             raise DynamicsError(f'substeps must be an integer >= 1, got {substeps!r}')
         self.rover = rover
@@ -166,7 +181,10 @@ class CrawlerDynamics:
         return RoverState(x, y, wrap_angle(psi), v, w)
 
     def true_disturbance(self, state: RoverState, inputs: TrackInputs) -> float:
-        """The true ``z_t1`` of eq. (12) with the 1/m of NOTES: ``(-R_x sgn(v) - (a1F1+a2F2))/m``."""
+        """The true ``z_t1`` of eq. (12) with the 1/m of NOTES.
+
+        ``z_t1 = (-R_x sgn(v) - (a1 F1 + a2 F2)) / m``.
+        """
         a1, a2 = self.track_slips(state)
         drive = drive_force(inputs.f1_n, inputs.f2_n, a1, a2)
         acc = forward_acceleration(v_mps=state.v_mps, drive_n=drive,
@@ -177,10 +195,10 @@ class CrawlerDynamics:
 
 @dataclass(frozen=True, kw_only=True)
 class OdometryNoise:
-    """Noise of the track odometry (ours; the paper gives none)."""
+    """Noise of the track odometry (ours; the paper gives none), std of white noise."""
 
-    speed_std_mps: float = 0.002
-    yaw_rate_std_radps: float = 0.005
+    speed_std_mps: float
+    yaw_rate_std_radps: float
 
     def __post_init__(self) -> None:
         for name in ('speed_std_mps', 'yaw_rate_std_radps'):

@@ -20,13 +20,17 @@ class SensorError(ValueError):
 
 @dataclass(frozen=True, kw_only=True)
 class SensorConfig:
-    """Range/bearing sensor; only the noise follows the paper (Table III, as NOTES reads it)."""
+    """Range/bearing sensor; only the noise follows the paper (Table III, as NOTES reads it).
 
-    max_range_m: float = 3.0                       # ours
-    min_range_m: float = 0.05                      # ours: blind zone (a landmark under the rover)
-    field_of_view_rad: float = math.pi             # ours: full angle, centred on the heading
-    range_noise_std_m: float = 0.01                # paper Table III: variance 0.01^2 m^2
-    bearing_noise_std_rad: float = math.pi / 180.0  # paper Table III: variance (pi/180)^2
+    Built from resolved values (``rover_sim.settings.sensor_config``); the defaults live in
+    ``SENSOR_SPECS`` only.
+    """
+
+    max_range_m: float            # ours
+    min_range_m: float            # ours: blind zone (a landmark under the rover)
+    field_of_view_rad: float      # ours: full angle, centred on the heading
+    range_noise_std_m: float      # paper Table III: variance 0.01^2 m^2
+    bearing_noise_std_rad: float  # paper Table III: variance (pi/180)^2
 
     def __post_init__(self) -> None:
         for name in ('max_range_m', 'field_of_view_rad'):
@@ -104,16 +108,18 @@ class RangeBearingSensor:
             r, phi = range_bearing(x_m, y_m, psi_rad, float(self.landmarks[j, 0]),
                                    float(self.landmarks[j, 1]))
             n_r, n_phi = rng.standard_normal(2)
-            r_meas = max(0.5 * self.config.min_range_m, r + self.config.range_noise_std_m * float(n_r))
+            r_meas = max(0.5 * self.config.min_range_m,
+                         r + self.config.range_noise_std_m * float(n_r))
             if r_meas <= 0.0:
                 continue
-            out.append(Detection(r_meas,
-                                 wrap_angle(phi + self.config.bearing_noise_std_rad * float(n_phi)),
-                                 j))
+            phi_meas = wrap_angle(phi + self.config.bearing_noise_std_rad * float(n_phi))
+            out.append(Detection(r_meas, phi_meas, j))
         return out
 
 
 def in_dropout(t_s: float, windows: Sequence[Sequence[float]]) -> bool:
-    """True inside a landmark dropout window [t_start_s, t_end_s) of the scenario (ours):
-    the sensor sees nothing then and draws no noise (the SLAM coasts on odometry)."""
+    """True inside a landmark dropout window [t_start_s, t_end_s) of the scenario (ours).
+
+    The sensor sees nothing then and draws no noise (the SLAM coasts on odometry).
+    """
     return any(w[0] <= t_s < w[1] for w in windows)

@@ -1,17 +1,25 @@
-"""Parameters of the simulator and sensor nodes, and the cores they build (no rclpy)."""
+"""Parameters of the simulator and sensor nodes, and the cores they build (no rclpy).
+
+Every default is defined once, in the ParamSpecs below: the core dataclasses
+(``RoverParameters`` excepted, whose defaults are derived from ``SIM_SPECS``) have required
+fields and are built from resolved values. :func:`default_values` gives tests the defaults.
+"""
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import numpy as np
 
-from rover_common.params import ParamSpec
+from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import Scenario, load_scenario
 from rover_sim.dynamics import CrawlerDynamics, OdometryNoise, RoverParameters, RoverState
 from rover_sim.sensor import RangeBearingSensor, SensorConfig
 from rover_sim.terrain import ResistanceField, RoughRegion, SoilParameters, nominal_resistance
+
+if TYPE_CHECKING:
+    from rover_sim.stepper import SensorStepper, SimulatorStepper
 
 # Independent random streams spawned from the scenario seed (fixed index per consumer).
 ODOMETRY_STREAM = 0
@@ -23,49 +31,77 @@ def rng_stream(seed: int, index: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence(seed).spawn(index + 1)[index])
 
 
+
+
+def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamSpec:
+    """One ParamSpec (positional shorthand for the tables below)."""
+    return ParamSpec(name=name, default=default, description=description, source=source)
+
+
 COMMON_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper', description='control/sampling period [s] (Table II)'),
-    ParamSpec(name='scenario_file', default='', description='scenario YAML; its start/goal/regions/landmarks/seed override the parameters'),
-    ParamSpec(name='seed', default=1, description='random seed of the run'),
+    P('dt_s', 0.09, 'control/sampling period [s] (Table II)', 'paper'),
+    P('scenario_file', '',
+      'scenario YAML; its start/goal/regions/landmarks/seed override the parameters'),
+    P('seed', 1, 'random seed of the run'),
 )
 
 SIM_SPECS = COMMON_SPECS + (
-    ParamSpec(name='clock_mode', default='lockstep', description="'lockstep' (step when the command for the current step arrives) or 'realtime' (step on the wall clock)"),
-    ParamSpec(name='command_timeout_s', default=2.0, description='lockstep: wall time to wait for a command before holding the last one and warning [s]'),
-    ParamSpec(name='duration_s', default=400.0, description='simulated time after which the simulator stops stepping [s]'),
-    ParamSpec(name='substeps', default=9, description='internal integration steps per control period'),
-    ParamSpec(name='start_pose', default=[1.0, 3.0, 0.0], description='start x [m], y [m] (Table II), psi [rad] (ours)'),
-    ParamSpec(name='rough_regions', default=[2.15, 3.1917, 0.5, 1.5, 40.0], description='rough discs, flat [x, y, radius, C_c, L_c] per region (eq. 44)'),
-    ParamSpec(name='mass_kg', default=0.480, source='paper', description='rover mass m [kg] (Table I)'),
-    ParamSpec(name='inertia_kgm2', default=0.00594, source='paper', description='yaw inertia J [kg m^2] (Table I)'),
-    ParamSpec(name='half_length_l_m', default=0.075, source='paper', description='half track length l [m] (Table I: 2l = 0.150)'),
-    ParamSpec(name='half_gauge_b_m', default=0.055, source='paper', description='half track gauge b [m] (Table I: 2b = 0.110)'),
-    ParamSpec(name='slip_nominal', default=0.05, description='track slip ratio a on normal ground'),
-    ParamSpec(name='slip_rough', default=0.25, description='track slip ratio a inside a rough region'),
-    ParamSpec(name='gravity_mps2', default=1.62, description='planet gravity g [m/s^2] (Moon)'),
-    ParamSpec(name='friction_coeff_mu_x', default=0.2, description='mu_x of eq. (4)'),
-    ParamSpec(name='soil_exponent_n', default=1.0, description='soil exponent n of eq. (5)'),
-    ParamSpec(name='soil_k_c', default=1400.0, description='k_c of eq. (5) [N/m^(n+1)]'),
-    ParamSpec(name='soil_k_phi', default=820000.0, description='k_phi of eq. (5) [N/m^(n+2)]'),
-    ParamSpec(name='track_width_b_w_m', default=0.03, description='track width b_w of eq. (5) [m]'),
-    ParamSpec(name='bulldozing_u', default=1.0, description='u of eq. (6) [-]'),
-    ParamSpec(name='bulldozing_q_a_n', default=0.005, description='Q_a of eq. (6) [N]'),
-    ParamSpec(name='odom_speed_std_mps', default=0.002, description='odometry speed noise std [m/s]'),
-    ParamSpec(name='odom_yaw_rate_std_radps', default=0.005, description='odometry yaw-rate noise std [rad/s]'),
+    P('clock_mode', 'lockstep', "'lockstep' (step when the command for the current step "
+      "arrives) or 'realtime' (step on the wall clock)"),
+    P('command_timeout_s', 2.0, 'lockstep: wall time to wait for a command before holding '
+      'the last one and warning [s]'),
+    P('startup_timeout_s', 30.0, 'wall time to wait for the start barrier before step 0, '
+      'and for the command of step 0 [s]'),
+    P('start_barrier_nodes', '', 'comma-separated node names that must announce ready '
+      '(inputs matched) before step 0; empty: wait only for a command publisher'),
+    P('stats_file', '', 'JSON file the step/latency statistics are written to on shutdown '
+      '(empty: none)'),
+    P('duration_s', 400.0, 'simulated time after which the simulator stops stepping [s]'),
+    P('substeps', 9, 'internal integration steps per control period'),
+    P('start_pose', [1.0, 3.0, 0.0], 'start x [m], y [m] (Table II), psi [rad] (ours)'),
+    P('rough_regions', [2.15, 3.1917, 0.5, 1.5, 40.0],
+      'rough discs, flat [x, y, radius, C_c, L_c] per region (eq. 44)'),
+    P('mass_kg', 0.480, 'rover mass m [kg] (Table I)', 'paper'),
+    P('inertia_kgm2', 0.00594, 'yaw inertia J [kg m^2] (Table I)', 'paper'),
+    P('half_length_l_m', 0.075, 'half track length l [m] (Table I: 2l = 0.150)', 'paper'),
+    P('half_gauge_b_m', 0.055, 'half track gauge b [m] (Table I: 2b = 0.110)', 'paper'),
+    P('slip_nominal', 0.05, 'track slip ratio a on normal ground'),
+    P('slip_rough', 0.25, 'track slip ratio a inside a rough region'),
+    P('gravity_mps2', 1.62, 'planet gravity g [m/s^2] (Moon)'),
+    P('friction_coeff_mu_x', 0.2, 'mu_x of eq. (4)'),
+    P('soil_exponent_n', 1.0, 'soil exponent n of eq. (5)'),
+    P('soil_k_c', 1400.0, 'k_c of eq. (5) [N/m^(n+1)]'),
+    P('soil_k_phi', 820000.0, 'k_phi of eq. (5) [N/m^(n+2)]'),
+    P('track_width_b_w_m', 0.03, 'track width b_w of eq. (5) [m]'),
+    P('bulldozing_u', 1.0, 'u of eq. (6) [-]'),
+    P('bulldozing_q_a_n', 0.005, 'Q_a of eq. (6) [N]'),
+    P('odom_speed_std_mps', 0.002, 'odometry speed noise std [m/s]'),
+    P('odom_yaw_rate_std_radps', 0.005, 'odometry yaw-rate noise std [rad/s]'),
 )
 
 SENSOR_SPECS = COMMON_SPECS + (
-    ParamSpec(name='landmarks', default=[2.0, 2.2, 3.0, 4.4], description='landmark map, flat [x, y] pairs [m]'),
-    ParamSpec(name='max_range_m', default=3.0, description='sensor range limit [m]'),
-    ParamSpec(name='min_range_m', default=0.05, description='sensor blind zone: nothing is reported closer than this [m]'),
-    ParamSpec(name='field_of_view_rad', default=math.pi, description='sensor field of view, full angle [rad]'),
-    ParamSpec(name='range_noise_std_m', default=0.01, source='paper', description='range noise std [m] (Table III)'),
-    ParamSpec(name='bearing_noise_std_rad', default=math.pi / 180.0, source='paper', description='bearing noise std [rad] (Table III)'),
+    P('landmarks', [2.0, 2.2, 3.0, 4.4], 'landmark map, flat [x, y] pairs [m]'),
+    P('max_range_m', 3.0, 'sensor range limit [m]'),
+    P('min_range_m', 0.05, 'sensor blind zone: nothing is reported closer than this [m]'),
+    P('field_of_view_rad', math.pi, 'sensor field of view, full angle [rad]'),
+    P('range_noise_std_m', 0.01, 'range noise std [m] (Table III)', 'paper'),
+    P('bearing_noise_std_rad', math.pi / 180.0, 'bearing noise std [rad] (Table III)',
+      'paper'),
 )
+del P
+
+
+def default_values(specs: Sequence[ParamSpec] = SIM_SPECS) -> dict[str, Any]:
+    """The resolved defaults of ``specs`` (``SIM_SPECS`` or ``SENSOR_SPECS``), for tests."""
+    return resolve(specs, {})
 
 
 def apply_scenario(values: Mapping[str, Any]) -> tuple[dict[str, Any], Scenario | None]:
-    """Overlay the scenario file (if any) on resolved values."""
+    """Overlay the scenario file (if any) on resolved values.
+
+    Sensor values (those with ``landmarks``) also get the scenario's ``landmark_dropouts``
+    windows (not a parameter: only a scenario file sets them).
+    """
     out = dict(values)
     path = out.get('scenario_file', '')
     if not path:
@@ -78,6 +114,7 @@ def apply_scenario(values: Mapping[str, Any]) -> tuple[dict[str, Any], Scenario 
         out['rough_regions'] = sc.regions_flat
     if 'landmarks' in out:
         out['landmarks'] = sc.landmarks_flat
+        out['landmark_dropouts'] = tuple(tuple(w) for w in sc.landmark_dropouts)
     if 'duration_s' in out:
         out['duration_s'] = sc.duration_s
     return out, sc
@@ -89,13 +126,16 @@ class SettingsError(ValueError):
 
 @dataclass(frozen=True)
 class SimCore:
+    """The simulator's cores: dynamics (eqs. 1-6, 44), odometry noise, start state, dT."""
+
     dynamics: CrawlerDynamics
     odometry_noise: OdometryNoise
     start: RoverState
     dt_s: float
 
 
-def regions_from_flat(flat: list[float]) -> list[RoughRegion]:
+def regions_from_flat(flat: Sequence[float]) -> list[RoughRegion]:
+    """``[x, y, radius, C_c, L_c, ...]`` -> rough regions of eq. (44)."""
     if len(flat) % 5:
         raise SettingsError(f'rough_regions needs 5 numbers per region, got {len(flat)}')
     return [RoughRegion(x_m=flat[i], y_m=flat[i + 1], radius_m=flat[i + 2],
@@ -103,37 +143,82 @@ def regions_from_flat(flat: list[float]) -> list[RoughRegion]:
             for i in range(0, len(flat), 5)]
 
 
+def rover_parameters(v: Mapping[str, Any]) -> RoverParameters:
+    """Table I rover and our slip model from resolved simulator values."""
+    return RoverParameters(mass_kg=v['mass_kg'], inertia_kgm2=v['inertia_kgm2'],
+                           half_length_l_m=v['half_length_l_m'],
+                           half_gauge_b_m=v['half_gauge_b_m'],
+                           slip_nominal=v['slip_nominal'], slip_rough=v['slip_rough'])
+
+
+def soil_parameters(v: Mapping[str, Any]) -> SoilParameters:
+    """Soil constants of eqs. (4)-(6) from resolved simulator values."""
+    return SoilParameters(gravity_mps2=v['gravity_mps2'],
+                          friction_coeff_mu_x=v['friction_coeff_mu_x'],
+                          exponent_n=v['soil_exponent_n'], cohesion_k_c=v['soil_k_c'],
+                          friction_k_phi=v['soil_k_phi'],
+                          track_width_b_w_m=v['track_width_b_w_m'],
+                          bulldozing_u=v['bulldozing_u'], bulldozing_q_a_n=v['bulldozing_q_a_n'])
+
+
+def odometry_noise(v: Mapping[str, Any]) -> OdometryNoise:
+    """Track odometry noise from resolved simulator values."""
+    return OdometryNoise(speed_std_mps=v['odom_speed_std_mps'],
+                         yaw_rate_std_radps=v['odom_yaw_rate_std_radps'])
+
+
+def sensor_config(v: Mapping[str, Any]) -> SensorConfig:
+    """Range/bearing sensor configuration from resolved sensor values."""
+    return SensorConfig(max_range_m=v['max_range_m'], min_range_m=v['min_range_m'],
+                        field_of_view_rad=v['field_of_view_rad'],
+                        range_noise_std_m=v['range_noise_std_m'],
+                        bearing_noise_std_rad=v['bearing_noise_std_rad'])
+
+
+def _check_node_values(v: Mapping[str, Any]) -> None:
+    if v['clock_mode'] not in ('lockstep', 'realtime'):
+        raise SettingsError("clock_mode must be 'lockstep' or 'realtime', "
+                            f"got {v['clock_mode']!r}")
+    if v['command_timeout_s'] <= 0.0 or v['duration_s'] <= 0.0:
+        raise SettingsError('command_timeout_s and duration_s must be > 0')
+    if v['startup_timeout_s'] <= 0.0:
+        raise SettingsError('startup_timeout_s must be > 0')
+
+
 def build_sim(v: Mapping[str, Any]) -> SimCore:
     """Simulator cores from resolved parameter values (raises ValueError subclasses)."""
     if v['dt_s'] <= 0.0:
         raise SettingsError('dt_s must be > 0')
-    if v['clock_mode'] not in ('lockstep', 'realtime'):
-        raise SettingsError(f"clock_mode must be 'lockstep' or 'realtime', got {v['clock_mode']!r}")
-    if v['command_timeout_s'] <= 0.0 or v['duration_s'] <= 0.0:
-        raise SettingsError('command_timeout_s and duration_s must be > 0')
+    _check_node_values(v)
     if len(v['start_pose']) != 3:
         raise SettingsError('start_pose needs [x, y, psi]')
-    rover = RoverParameters(mass_kg=v['mass_kg'], inertia_kgm2=v['inertia_kgm2'],
-                            half_length_l_m=v['half_length_l_m'], half_gauge_b_m=v['half_gauge_b_m'],
-                            slip_nominal=v['slip_nominal'], slip_rough=v['slip_rough'])
-    soil = SoilParameters(gravity_mps2=v['gravity_mps2'], friction_coeff_mu_x=v['friction_coeff_mu_x'],
-                          exponent_n=v['soil_exponent_n'], cohesion_k_c=v['soil_k_c'],
-                          friction_k_phi=v['soil_k_phi'], track_width_b_w_m=v['track_width_b_w_m'],
-                          bulldozing_u=v['bulldozing_u'], bulldozing_q_a_n=v['bulldozing_q_a_n'])
-    r0 = nominal_resistance(mass_kg=rover.mass_kg, half_length_l_m=rover.half_length_l_m, soil=soil)
-    field = ResistanceField(nominal_resistance_n=r0, regions=regions_from_flat(v['rough_regions']))
+    rover = rover_parameters(v)
+    soil = soil_parameters(v)
+    r0 = nominal_resistance(mass_kg=rover.mass_kg, half_length_l_m=rover.half_length_l_m,
+                            soil=soil)
+    field = ResistanceField(nominal_resistance_n=r0,
+                            regions=regions_from_flat(v['rough_regions']))
     x, y, psi = v['start_pose']
     return SimCore(CrawlerDynamics(rover=rover, field=field, substeps=v['substeps']),
-                   OdometryNoise(speed_std_mps=v['odom_speed_std_mps'],
-                                 yaw_rate_std_radps=v['odom_yaw_rate_std_radps']),
-                   RoverState(x, y, psi, 0.0, 0.0), v['dt_s'])
+                   odometry_noise(v), RoverState(x, y, psi, 0.0, 0.0), v['dt_s'])
 
 
 def build_sensor(v: Mapping[str, Any]) -> RangeBearingSensor:
+    """The range/bearing sensor (eqs. 39-40) from resolved values (raises ValueError)."""
     flat = v['landmarks']
     if len(flat) % 2:
         raise SettingsError(f'landmarks needs [x, y] pairs, got {len(flat)} numbers')
-    cfg = SensorConfig(max_range_m=v['max_range_m'], min_range_m=v['min_range_m'], field_of_view_rad=v['field_of_view_rad'],
-                       range_noise_std_m=v['range_noise_std_m'],
-                       bearing_noise_std_rad=v['bearing_noise_std_rad'])
-    return RangeBearingSensor(config=cfg, landmarks_xy=[flat[i:i + 2] for i in range(0, len(flat), 2)])
+    return RangeBearingSensor(config=sensor_config(v),
+                              landmarks_xy=[flat[i:i + 2] for i in range(0, len(flat), 2)])
+
+
+def build_sim_core(values: Mapping[str, Any]) -> SimulatorStepper:
+    """The graph entry's core: resolved simulator values (before the scenario) -> stepper."""
+    from rover_sim.stepper import SimulatorStepper
+    return SimulatorStepper(apply_scenario(values)[0])
+
+
+def build_sensor_core(values: Mapping[str, Any]) -> SensorStepper:
+    """The graph entry's core: resolved sensor values (before the scenario) -> stepper."""
+    from rover_sim.stepper import SensorStepper
+    return SensorStepper(apply_scenario(values)[0])

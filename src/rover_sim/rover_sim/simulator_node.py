@@ -74,14 +74,10 @@ class SimulatorNode(RoverNode):
         self.pub_odom = self.create_publisher(TwistStamped, 'rover/odometry', STEP_QOS)
         self.thrust_sub = self.create_subscription(WrenchStamped, 'control/thrust',
                                  self.guarded('/control/thrust', self.on_thrust), STEP_SUB_QOS)
-        self.declare_parameter('stats_file', '')
-        self.declare_parameter('startup_timeout_s', 30.0)
         # Start barrier (ours): step 0 waits until these nodes announce that all their
         # subscriptions are matched (rover_common.ros.ReadyAnnouncer), or startup_timeout_s.
-        self.declare_parameter('start_barrier_nodes', '')
         self._ready_since: float | None = None
-        self.barrier = StartBarrier(
-            self, parse_names(self.get_parameter('start_barrier_nodes').value))
+        self.barrier = StartBarrier(self, parse_names(self.values['start_barrier_nodes']))
         self.started = False
         self.start_wall = time.monotonic()
         # Timers run on the steady wall clock: with use_sim_time the node clock would
@@ -196,7 +192,7 @@ class SimulatorNode(RoverNode):
             return
         now = time.monotonic()
         if not self.started:
-            timeout = self.get_parameter('startup_timeout_s').value
+            timeout = self.values['startup_timeout_s']
             if self._graph_ready() or now - self.start_wall > timeout:
                 self._start()
             return
@@ -204,7 +200,7 @@ class SimulatorNode(RoverNode):
         # gets the start-up timeout.
         limit = self.values['command_timeout_s']
         if self.k == 0:
-            limit = max(limit, self.get_parameter('startup_timeout_s').value)
+            limit = max(limit, self.values['startup_timeout_s'])
         if self.waiting_since is not None and now - self.waiting_since > limit:
             self.stats['timeouts'] += 1
             self.get_logger().warning(
@@ -216,11 +212,11 @@ class SimulatorNode(RoverNode):
         if self.finished:
             return
         if not self.started:
-            if self._graph_ready() or time.monotonic() - self.start_wall > self.get_parameter('startup_timeout_s').value:
+            if self._graph_ready() or time.monotonic() - self.start_wall > self.values['startup_timeout_s']:
                 self._start()
             return
         if self.k == 0 and self.received_for_k is None and \
-                time.monotonic() - self.start_wall <= self.get_parameter('startup_timeout_s').value:
+                time.monotonic() - self.start_wall <= self.values['startup_timeout_s']:
             # The wall clock starts with the first command: before it, the graph is still
             # discovering itself (multi-process), which is not a late command.
             return
@@ -233,7 +229,7 @@ class SimulatorNode(RoverNode):
             self.advance(self.received_for_k)
 
     def write_stats(self) -> None:
-        path = self.get_parameter('stats_file').value
+        path = self.values['stats_file']
         if path:
             with open(path, 'w') as fh:
                 json.dump(self.stats, fh)

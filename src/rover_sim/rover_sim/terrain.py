@@ -36,16 +36,20 @@ def _require_non_negative(name: str, value: float) -> None:
 
 @dataclass(frozen=True, kw_only=True)
 class SoilParameters:
-    """Soil and planet constants of eqs. (4)-(6). None of them is given by the paper."""
+    """Soil and planet constants of eqs. (4)-(6). None of them is given by the paper.
 
-    gravity_mps2: float = 1.62        # ours: lunar gravity
-    friction_coeff_mu_x: float = 0.2  # ours: friction coefficient of eq. (4)
-    exponent_n: float = 1.0           # ours: soil deformation exponent n of eq. (5)
-    cohesion_k_c: float = 1400.0      # ours: k_c [N/m^(n+1)] (lunar regolith, Bekker)
-    friction_k_phi: float = 820000.0  # ours: k_phi [N/m^(n+2)] (lunar regolith, Bekker)
-    track_width_b_w_m: float = 0.03   # ours: track (belt) width b_w [m]
-    bulldozing_u: float = 1.0         # ours: coefficient u of eq. (6) [-]
-    bulldozing_q_a_n: float = 0.005   # ours: bulldozing resistance Q_a [N]
+    Built from resolved values (``rover_sim.settings.soil_parameters``); the defaults (ours:
+    lunar gravity and regolith) live in ``SIM_SPECS`` only.
+    """
+
+    gravity_mps2: float         # g [m/s^2]
+    friction_coeff_mu_x: float  # friction coefficient of eq. (4)
+    exponent_n: float           # soil deformation exponent n of eq. (5)
+    cohesion_k_c: float         # k_c [N/m^(n+1)] (Bekker)
+    friction_k_phi: float       # k_phi [N/m^(n+2)] (Bekker)
+    track_width_b_w_m: float    # track (belt) width b_w [m]
+    bulldozing_u: float         # coefficient u of eq. (6) [-]
+    bulldozing_q_a_n: float     # bulldozing resistance Q_a [N]
 
     def __post_init__(self) -> None:
         _require_positive('gravity_mps2', self.gravity_mps2)
@@ -96,13 +100,17 @@ def nominal_resistance(*, mass_kg: float, half_length_l_m: float, soil: SoilPara
 
 @dataclass(frozen=True, kw_only=True)
 class RoughRegion:
-    """One rough (high-resistance) disc of eq. (44)-(45)."""
+    """One rough (high-resistance) disc of eq. (44)-(45).
+
+    The paper's disc (radius 0.5 m as NOTES reads "sqrt(rho - 0.5)", C_c = 1.5, L_c = 40 /m
+    of Table II) is the default of the ``rough_regions`` parameter (``SIM_SPECS``).
+    """
 
     x_m: float
     y_m: float
-    radius_m: float = 0.5        # NOTES reading of "sqrt(rho - 0.5)": disc radius 0.5 m
-    strength_c_c: float = 1.5    # paper Table II
-    sharpness_l_c: float = 40.0  # paper Table II [1/m]
+    radius_m: float
+    strength_c_c: float
+    sharpness_l_c: float  # [1/m]
 
     def __post_init__(self) -> None:
         _require_finite('rough region x_m', self.x_m)
@@ -151,7 +159,10 @@ class ResistanceField:
         return sum(rough_indicator(x_m, y_m, r) for r in self.regions)
 
     def factor(self, x_m: float, y_m: float) -> float:
-        """Bracket of eq. (44): ``1 + sin^2(0.5x)/2 + sum_j C_c,j / (1 + exp(L_c,j (rho_j - r_j)))``."""
+        """Bracket of eq. (44).
+
+        ``1 + sin^2(0.5x)/2 + sum_j C_c,j / (1 + exp(L_c,j (rho_j - r_j)))``.
+        """
         total = 1.0 + ripple_factor(x_m)
         for r in self.regions:
             total += r.strength_c_c * rough_indicator(x_m, y_m, r)
