@@ -8,6 +8,7 @@ import sys
 
 CORE_MODULES = (
     'rover_sim.terrain', 'rover_sim.dynamics', 'rover_sim.sensor', 'rover_sim.settings',
+    'rover_sim.stepper',
     'rover_observer.dac', 'rover_observer.settings', 'rover_observer.stepper',
     'rover_guidance.potentials', 'rover_guidance.settings',
     'rover_slam.ekf_slam', 'rover_slam.settings', 'rover_slam.stepper',

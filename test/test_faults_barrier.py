@@ -45,13 +45,13 @@ def test_simulator_waits_for_every_named_node() -> None:
         ex.add_node(n)
     try:
         assert not _spin(ex, lambda: sim.started, 1.0)
-        assert sim.barrier.missing() == ['late_one', 'other'] and sim.stats['published_steps'] == 0
+        assert sim.barrier.missing() == ['late_one', 'other'] and sim.stats()['published_steps'] == 0
         gate['other'] = True
         assert _spin(ex, lambda: sim.barrier.missing() == ['late_one'], 5.0)
         assert not sim.started
         gate['late_one'] = True
         assert _spin(ex, lambda: sim.started, 5.0)
-        assert sim.stats['published_steps'] == 1 and sim.stats['barrier_missing'] == []
+        assert sim.stats()['published_steps'] == 1 and sim.stats()['barrier_missing'] == []
     finally:
         for n in (sim, helper):
             n.destroy_node()

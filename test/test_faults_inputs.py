@@ -202,11 +202,15 @@ def _clock(step: int) -> Clock:
 
 
 def test_a_stamp_ahead_of_the_clock_is_dropped_and_counted(ctx: Context) -> None:
+    from rclpy.serialization import serialize_message
     from rover_sim.sensor_node import SensorNode
     node = SensorNode(context=ctx)
     published: list[Any] = []
-    node.pub.publish = published.append  # type: ignore[method-assign]
-    cb = node.guarded('/rover/ground_truth', node.on_pose)
+    node.publish = lambda key, data: published.append((key, data))  # type: ignore[method-assign]
+    (sub,) = [s for s in node.subscriptions if s.topic_name == '/rover/ground_truth']
+
+    def cb(msg: PoseStamped) -> None:
+        sub.callback(serialize_message(msg))  # the raw CDR the node's subscription gets
     try:
         cb(_pose(0))  # before any /clock tick: no step is known, accepted
         node._on_clock(_clock(10))

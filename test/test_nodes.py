@@ -103,7 +103,7 @@ def test_simulator_lockstep_command_timeout_holds_last_command(drivers: list[Dri
     d = _driver(drivers, 'simulator', params={'command_timeout_s': 0.3})
     d.step(0)  # step 1
     got = d.wait_outputs(1)  # no thrust for step 1: after the timeout, step 2 with the held command
-    assert d.node.stats['timeouts'] >= 1
+    assert d.node.stats()['timeouts'] >= 1
     expected = d.ref.expected(1, {'/control/thrust': thrust_payload(0)})
     assert CASES['simulator'].outputs['/rover/ground_truth'][1](got['/rover/ground_truth'][0]) == \
         expected['/rover/ground_truth']
@@ -113,7 +113,7 @@ def test_simulator_realtime_steps_on_wall_clock(drivers: list[Driver]) -> None:
     # The wall clock starts with the first command, or after startup_timeout_s without one.
     d = _driver(drivers, 'simulator', params={'clock_mode': 'realtime', 'startup_timeout_s': 0.3})
     d.wait_outputs(2, timeout_s=10.0)  # steps 1..3 without any command
-    assert d.node.stats['late_commands'] >= 2
+    assert d.node.stats()['late_commands'] >= 2
 
 
 # -- use_sim_time ------------------------------------------------------------------------

@@ -1,67 +1,50 @@
-"""Range/bearing sensor node (eqs. 39-40): sees the world only through the true pose and the map.
+"""Range/bearing sensor node (eqs. 39-40): sees the world only through the true pose and map.
 
 Subscribes  /rover/ground_truth        geometry_msgs/PoseStamped (map)
 Publishes   /rover/landmark_detections geometry_msgs/PoseArray   (base_link), one point per
-            detection at (r cos(phi), r sin(phi)); orientation identity. Same stamp as the pose.
-            An empty array means "nothing in view" and is published too (the SLAM waits for it);
-            inside a scenario's landmark_dropouts window every array is empty.
+            detection at (r cos(phi), r sin(phi)); orientation identity. Same stamp as the
+            pose. An empty array means "nothing in view" and is published too (the SLAM
+            waits for it); inside a scenario's landmark_dropouts window every array is empty.
+
+Thin node: the step is ``rover_sim.stepper.SensorStepper``; the values cross the wire with
+``rover_common.messages.CODECS``.
 """
 from __future__ import annotations
 
 from typing import Any, Mapping
 
-from geometry_msgs.msg import Pose, PoseArray, PoseStamped
-
-from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
-                              header_ns, planar_pose, run_node)
-from rover_sim.sensor import in_dropout
-from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
-
-
-MAX_STAMP_JUMP_NS = 60 * 1_000_000_000  # a stamp this far past the last one is absurd
+from rover_common.messages import CODECS, Pose2D
+from rover_common.ros import RoverNode, run_node
+from rover_sim.settings import build_sensor_core
 
 
 class SensorNode(RoverNode):
-    SPECS = SENSOR_SPECS
+    """The range/bearing sensor behind the graph's topics."""
+
+    NODE = 'range_bearing_sensor'
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__('range_bearing_sensor', **kwargs)
-        values, scenario = apply_scenario(self.values)
-        self.sensor = build_sensor(values)
-        self.dropouts = scenario.landmark_dropouts if scenario is not None else ()
-        self.rng = rng_stream(values['seed'], SENSOR_STREAM)
-        self.last_ns: int | None = None
-        self.pub = self.create_publisher(PoseArray, 'rover/landmark_detections', STEP_QOS)
-        self.create_subscription(PoseStamped, 'rover/ground_truth',
-                                 self.guarded('/rover/ground_truth', self.on_pose), STEP_SUB_QOS)
+        super().__init__(**kwargs)
+        self.stepper = build_sensor_core(self.values)
+        self._encode = CODECS['landmark_detections'].encode
+        self.advertise('landmark_detections')
+        self.subscribe('ground_truth', self.on_pose)
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
-        build_sensor(apply_scenario(values)[0])
+        """Build a candidate sensor (raises on invalid values)."""
+        build_sensor_core(values)
 
-    def on_pose(self, msg: PoseStamped) -> None:
-        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='ground truth')
-        x, y, psi = planar_pose(msg.pose, 'ground truth')
-        if self.last_ns is not None and t_ns <= self.last_ns:
-            raise BadMessage(f'ground truth stamp {t_ns} ns is not newer than {self.last_ns} ns')
-        if self.last_ns is not None and t_ns > self.last_ns + MAX_STAMP_JUMP_NS:
-            raise BadMessage(f'ground truth stamp jumps {(t_ns - self.last_ns) * 1e-9:.1f} s ahead '
-                             f'(more than {MAX_STAMP_JUMP_NS * 1e-9:.0f} s): absurd')
-        self.last_ns = t_ns
-        out = PoseArray()
-        out.header.stamp, out.header.frame_id = msg.header.stamp, BASE_FRAME
-        dropout = in_dropout(t_ns * 1e-9, self.dropouts)
-        dets = [] if dropout else self.sensor.observe(x, y, psi, self.rng)
-        for d in dets:
-            pose = Pose()
-            pose.position.x, pose.position.y = codec.range_bearing_to_point(d.range_m, d.bearing_rad)
-            pose.orientation.w = 1.0
-            out.poses.append(pose)
-        self.pub.publish(out)
+    def on_pose(self, stamp_ns: int, truth: Pose2D) -> None:
+        """Step ``stamp_ns``: publish the detections from the true pose."""
+        if self.stopped:
+            return
+        detections = self.stepper.step(stamp_ns, truth)
+        self.publish('landmark_detections', self._encode(stamp_ns, detections))
 
 
 def main(args: list[str] | None = None) -> int:
+    """Run the sensor node (``ros2 run rover_sim range_bearing_sensor``)."""
     return run_node(SensorNode, args)
 
 

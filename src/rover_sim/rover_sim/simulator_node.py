@@ -5,17 +5,21 @@ namespace, shown here in the default namespace '/':
   /clock                     rosgraph_msgs/Clock         sim time t_k
   /rover/ground_truth        geometry_msgs/PoseStamped   map        true pose
   /rover/ground_truth_twist  geometry_msgs/TwistStamped  base_link  true (v, omega)
-  /rover/odometry            geometry_msgs/TwistStamped  base_link  track odometry (noisy V, omega)
+  /rover/odometry            geometry_msgs/TwistStamped  base_link  track odometry (noisy)
 Subscribes:
-  /control/thrust            geometry_msgs/WrenchStamped base_link  force.x = U_c, torque.z = -M_c
+  /control/thrust            geometry_msgs/WrenchStamped base_link  U_c, -M_c
 
 Clock modes (parameter ``clock_mode``):
   lockstep -- step k+1 is computed only when the command stamped t_k has arrived (or after
-              ``command_timeout_s`` of wall time: the last command is held and a warning logged;
-              for step 0, ``startup_timeout_s``, since discovery may take longer).
+              ``command_timeout_s`` of wall time: the last command is held and a warning
+              logged; for step 0, ``startup_timeout_s``, since discovery may take longer).
   realtime -- a wall timer steps every dT once the first command has arrived (or after
               ``startup_timeout_s``); a command that has not arrived by the next tick is
               late: the last one is held and counted.
+
+Thin node: the step is ``rover_sim.stepper.SimulatorStepper``; the values cross the wire
+with ``rover_common.messages.CODECS``. This node keeps only the clock logic, the start
+barrier and the step statistics (``stats()``).
 """
 from __future__ import annotations
 
@@ -23,57 +27,52 @@ import json
 import time
 from typing import Any, Mapping
 
-from builtin_interfaces.msg import Time
-from geometry_msgs.msg import PoseStamped, TwistStamped, WrenchStamped
 from rclpy.clock import Clock as RosClock, ClockType
-from rosgraph_msgs.msg import Clock
 
-from rover_common import codec
-from rover_common.ros import (BARRIER_SETTLE_S, BASE_FRAME, CLOCK_QOS, CLOCK_TOPIC, MAP_FRAME, STEP_QOS,
-                              STEP_SUB_QOS, BadMessage, RoverNode, StartBarrier, finite_values,
-                              header_ns, parse_names, run_node, writers_matched)
-from rover_sim.dynamics import RoverState, TrackInputs, measure_odometry, thrusts_from_force_moment
-from rover_sim.settings import ODOMETRY_STREAM, SIM_SPECS, SimCore, apply_scenario, build_sim, rng_stream
+from rover_common.messages import CODECS, BadMessage, Thrust
+from rover_common.ros import (BARRIER_SETTLE_S, RoverNode, StartBarrier, parse_names, run_node,
+                              writers_matched)
+from rover_sim.settings import build_sim_core
 
-MAX_THRUST_N = 100.0  # a command above this is absurd for a 0.48 kg rover
+MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
 
 
-def to_time(t_ns: int) -> Time:
-    sec, nsec = codec.ns_to_stamp(t_ns)
-    return Time(sec=sec, nanosec=nsec)
+class _CallableStats(dict):
+    """Legacy view of ``stats()``: a dict that is also callable (``node.stats()``).
+
+    Until ``rover_bringup.launcher`` calls ``sim_node.stats()``, it reads
+    ``dict(sim_node.stats)``; both work with this view.
+    """
+
+    def __call__(self) -> dict[str, Any]:
+        """The statistics as a plain dict."""
+        return dict(self)
 
 
 class SimulatorNode(RoverNode):
-    SPECS = SIM_SPECS
+    """The simulated rover: clock source, lockstep/realtime stepping, start barrier."""
+
+    NODE = 'simulator'
     LIVE = frozenset({'command_timeout_s'})
     STAMP_HORIZON = False  # on_thrust accepts only the current step's stamp
     ANNOUNCE_READY = False  # the simulator is the start barrier
 
     def __init__(self, **kwargs: Any) -> None:
-        self.core: SimCore | None = None
-        super().__init__('simulator', **kwargs)
-        values, scenario = apply_scenario(self.values)
-        self.core = build_sim(values)
-        self.mode = values['clock_mode']
-        self.duration_s = values['duration_s']
-        self.state: RoverState = self.core.start
-        self.rng = rng_stream(values['seed'], ODOMETRY_STREAM)
-        self.step_ns = round(self.core.dt_s * 1e9)
-        self.k = 0
-        self.command = TrackInputs(0.0, 0.0)
+        super().__init__(**kwargs)
+        self.stepper = build_sim_core(self.values)
+        self.mode = self.values['clock_mode']
+        self.command = Thrust(0.0, 0.0)
         self.waiting_since: float | None = None
         self.published_at: float | None = None
-        self.received_for_k: TrackInputs | None = None
-        self.finished = False
-        self.stats: dict[str, Any] = {'clock_mode': values['clock_mode'], 'steps': 0, 'published_steps': 0, 'late_commands': 0, 'timeouts': 0,
-                                      'latencies_s': []}
-        self.pub_clock = self.create_publisher(Clock, CLOCK_TOPIC, CLOCK_QOS)
-        self.pub_truth = self.create_publisher(PoseStamped, 'rover/ground_truth', STEP_QOS)
-        self.pub_truth_twist = self.create_publisher(TwistStamped, 'rover/ground_truth_twist',
-                                                     STEP_QOS)
-        self.pub_odom = self.create_publisher(TwistStamped, 'rover/odometry', STEP_QOS)
-        self.thrust_sub = self.create_subscription(WrenchStamped, 'control/thrust',
-                                 self.guarded('/control/thrust', self.on_thrust), STEP_SUB_QOS)
+        self.received_for_k: Thrust | None = None
+        self._finished = False
+        self.step_stats: dict[str, Any] = {
+            'clock_mode': self.mode, 'steps': 0, 'published_steps': 0, 'late_commands': 0,
+            'timeouts': 0, 'latencies_s': []}
+        self._encode = {key: CODECS[key].encode for key in self.entry.outputs}
+        for key in self.entry.outputs:
+            self.advertise(key)
+        self.thrust_sub = self.subscribe('thrust', self.on_thrust)
         # Start barrier (ours): step 0 waits until these nodes announce that all their
         # subscriptions are matched (rover_common.ros.ReadyAnnouncer), or startup_timeout_s.
         self._ready_since: float | None = None
@@ -86,78 +85,97 @@ class SimulatorNode(RoverNode):
         if self.mode == 'lockstep':
             self.timer = self.create_timer(0.02, self.on_lockstep_timer, clock=steady)
         else:
-            self.timer = self.create_timer(self.core.dt_s, self.on_realtime_tick, clock=steady)
+            self.timer = self.create_timer(self.stepper.dt_s, self.on_realtime_tick,
+                                           clock=steady)
         self.running = True
+        scenario = self.values['scenario_file'] or 'params'
         self.get_logger().info(
-            f'simulator: {self.mode} mode, dT={self.core.dt_s} s, '
-            f'scenario={scenario.name if scenario else "params"}, seed={values["seed"]}')
+            f'simulator: {self.mode} mode, dT={self.stepper.dt_s} s, scenario={scenario}, '
+            f'seed={self.stepper.seed}')
 
     # -- parameters -------------------------------------------------------------------
     def validate(self, values: Mapping[str, Any]) -> None:
-        build_sim(apply_scenario(values)[0])
+        """Build a candidate stepper (raises on invalid values)."""
+        build_sim_core(values)
 
-    # -- stepping ---------------------------------------------------------------------
+    # -- run state --------------------------------------------------------------------
+    @property
+    def k(self) -> int:
+        """The current step index."""
+        return self.stepper.k
+
     @property
     def t_ns(self) -> int:
-        return self.k * self.step_ns
+        """The stamp of the current step [ns]."""
+        return self.stepper.t_ns
 
+    @property
+    def finished(self) -> bool:
+        """True once the duration is reached or the node was stopped."""
+        return self._finished or self.stopped
+
+    @finished.setter
+    def finished(self, value: bool) -> None:
+        # Legacy: rover_bringup.launcher sets ``finished = True``; that is ``stop()``.
+        if value:
+            self.stop()
+
+    def stop(self) -> None:
+        """Stop stepping: nothing more is integrated or published."""
+        super().stop()
+        self._finished = True
+
+    @property  # type: ignore[override]
+    def stats(self) -> _CallableStats:
+        """Counters plus the step statistics; call it (``stats()``) or read it as a dict."""
+        return _CallableStats({**RoverNode.stats(self), **self.step_stats})
+
+    # -- stepping ---------------------------------------------------------------------
     def publish_step(self) -> None:
         """Publish the state of step k (clock first)."""
-        stamp = to_time(self.t_ns)
-        s = self.state
-        self.pub_clock.publish(Clock(clock=stamp))
-        pose = PoseStamped()
-        pose.header.stamp, pose.header.frame_id = stamp, MAP_FRAME
-        pose.pose.position.x, pose.pose.position.y = s.x_m, s.y_m
-        q = codec.yaw_to_quaternion(s.psi_rad)
-        o = pose.pose.orientation
-        o.x, o.y, o.z, o.w = q
-        truth_twist = TwistStamped()
-        truth_twist.header.stamp, truth_twist.header.frame_id = stamp, BASE_FRAME
-        truth_twist.twist.linear.x, truth_twist.twist.angular.z = s.v_mps, s.omega_radps
-        odo = measure_odometry(s, self.core.odometry_noise, self.rng)
-        odom = TwistStamped()
-        odom.header.stamp, odom.header.frame_id = stamp, BASE_FRAME
-        odom.twist.linear.x, odom.twist.angular.z = odo.speed_mps, odo.yaw_rate_radps
+        o = self.stepper.outputs()
+        enc = self._encode
+        clock = enc['clock'](o.t_ns, None)
+        truth = enc['ground_truth'](o.t_ns, o.truth)
+        twist = enc['ground_truth_twist'](o.t_ns, o.truth_twist)
+        odometry = enc['odometry'](o.t_ns, o.odometry)
         self.received_for_k = None
+        self.publish('clock', clock)
         self.published_at = time.monotonic()
-        self.pub_truth.publish(pose)
-        self.pub_truth_twist.publish(truth_twist)
-        self.pub_odom.publish(odom)
-        self.stats['published_steps'] += 1
+        self.publish('ground_truth', truth)
+        self.publish('ground_truth_twist', twist)
+        self.publish('odometry', odometry)
+        self.step_stats['published_steps'] += 1
         self.waiting_since = self.published_at
 
-    def advance(self, inputs: TrackInputs) -> None:
-        """Integrate [t_k, t_k+1] holding ``inputs`` and publish step k+1."""
-        self.command = inputs
-        self.state = self.core.dynamics.step(self.state, inputs, self.core.dt_s)
-        self.k += 1
-        self.stats['steps'] = self.k
-        if (self.k * self.step_ns) * 1e-9 > self.duration_s + 1e-9:
-            if not self.finished:
-                self.get_logger().info(f'simulator: duration {self.duration_s} s reached; stopping')
-            self.finished = True
+    def advance(self, thrust: Thrust) -> None:
+        """Integrate [t_k, t_k+1] holding ``thrust`` and publish step k+1."""
+        self.command = thrust
+        more = self.stepper.advance(thrust)
+        self.step_stats['steps'] = self.stepper.k
+        if not more:
+            if not self._finished:
+                self.get_logger().info(
+                    f'simulator: duration {self.stepper.duration_s} s reached; stopping')
+            self._finished = True
             return
         self.publish_step()
 
-    def on_thrust(self, msg: WrenchStamped) -> None:
-        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='thrust')
-        u_c, m_c = codec.wrench_to_thrust(msg.wrench.force.x, msg.wrench.torque.z)
-        finite_values('thrust', (u_c, m_c), limit=MAX_THRUST_N)
-        if t_ns != self.t_ns:
-            raise BadMessage(f'thrust stamped {t_ns * 1e-9:.3f} s, current step is {self.t_ns * 1e-9:.3f} s'
-                             + (' (stale)' if t_ns < self.t_ns else ' (from the future)'))
+    def on_thrust(self, stamp_ns: int, thrust: Thrust) -> None:
+        """The command for the current step (any other stamp is dropped)."""
+        if stamp_ns != self.t_ns:
+            late = ' (stale)' if stamp_ns < self.t_ns else ' (from the future)'
+            raise BadMessage(f'thrust stamped {stamp_ns * 1e-9:.3f} s, current step is '
+                             f'{self.t_ns * 1e-9:.3f} s{late}')
         if self.received_for_k is not None:
             raise BadMessage('second thrust command for the same step')
-        inputs = thrusts_from_force_moment(u_c_n=u_c, m_c_nm=m_c,
-                                           half_gauge_b_m=self.core.dynamics.rover.half_gauge_b_m)
-        self.received_for_k = inputs
+        self.received_for_k = thrust
         if self.published_at is not None:
-            lat = time.monotonic() - self.published_at
-            if len(self.stats['latencies_s']) < 200_000:
-                self.stats['latencies_s'].append(lat)
+            latencies = self.step_stats['latencies_s']
+            if len(latencies) < MAX_LATENCIES:
+                latencies.append(time.monotonic() - self.published_at)
         if self.mode == 'lockstep' and not self.finished:
-            self.advance(inputs)
+            self.advance(thrust)
 
     def _graph_ready(self) -> bool:
         # volatile inputs (issue 10): the command subscription itself must be matched (the
@@ -178,22 +196,26 @@ class SimulatorNode(RoverNode):
         """Publish step 0: the barrier is complete, or the start-up timeout has passed."""
         self.started = True
         missing = self.barrier.missing()
-        self.stats['barrier_wait_s'] = time.monotonic() - self.start_wall
-        self.stats['barrier_missing'] = missing
+        wait_s = time.monotonic() - self.start_wall
+        self.step_stats['barrier_wait_s'] = wait_s
+        self.step_stats['barrier_missing'] = missing
         if missing or self.thrust_sub.get_publisher_count() == 0:
             self.get_logger().warning(
-                f'start barrier incomplete after {self.stats["barrier_wait_s"]:.1f} s '
-                f'(not ready: {", ".join(missing) or "no /control/thrust publisher"}); '
+                f'start barrier incomplete after {wait_s:.1f} s '
+                f'(not ready: {", ".join(missing) or "no command (thrust) publisher"}); '
                 f'starting anyway')
         self.publish_step()
 
+    def _startup_over(self, now: float) -> bool:
+        return now - self.start_wall > self.values['startup_timeout_s']
+
     def on_lockstep_timer(self) -> None:
+        """Lockstep: start when ready; hold the last command after a timeout."""
         if self.finished:
             return
         now = time.monotonic()
         if not self.started:
-            timeout = self.values['startup_timeout_s']
-            if self._graph_ready() or now - self.start_wall > timeout:
+            if self._graph_ready() or self._startup_over(now):
                 self._start()
             return
         # The command of step 0 may take as long as a multi-process graph's first step, so it
@@ -202,39 +224,43 @@ class SimulatorNode(RoverNode):
         if self.k == 0:
             limit = max(limit, self.values['startup_timeout_s'])
         if self.waiting_since is not None and now - self.waiting_since > limit:
-            self.stats['timeouts'] += 1
+            self.step_stats['timeouts'] += 1
             self.get_logger().warning(
                 f'no command for t={self.t_ns * 1e-9:.2f} s after {limit} s; '
-                f'holding the last command ({self.stats["timeouts"]} timeouts)')
+                f'holding the last command ({self.step_stats["timeouts"]} timeouts)')
             self.advance(self.command)
 
     def on_realtime_tick(self) -> None:
+        """Realtime: one step per wall tick; a command not there in time is late (held)."""
         if self.finished:
             return
+        now = time.monotonic()
         if not self.started:
-            if self._graph_ready() or time.monotonic() - self.start_wall > self.values['startup_timeout_s']:
+            if self._graph_ready() or self._startup_over(now):
                 self._start()
             return
-        if self.k == 0 and self.received_for_k is None and \
-                time.monotonic() - self.start_wall <= self.values['startup_timeout_s']:
+        if self.k == 0 and self.received_for_k is None and not self._startup_over(now):
             # The wall clock starts with the first command: before it, the graph is still
             # discovering itself (multi-process), which is not a late command.
             return
         if self.received_for_k is None:
-            self.stats['late_commands'] += 1
-            self.warn_limited('late', f'command for t={self.t_ns * 1e-9:.2f} s is late; holding the last one '
-                                      f'({self.stats["late_commands"]} late)')
+            self.step_stats['late_commands'] += 1
+            self.warn_limited('late', f'command for t={self.t_ns * 1e-9:.2f} s is late; '
+                                      f'holding the last one '
+                                      f'({self.step_stats["late_commands"]} late)')
             self.advance(self.command)
         else:
             self.advance(self.received_for_k)
 
     def write_stats(self) -> None:
+        """Write ``stats()`` to ``stats_file`` (if set), as JSON."""
         path = self.values['stats_file']
         if path:
             with open(path, 'w') as fh:
-                json.dump(self.stats, fh)
+                json.dump(self.stats(), fh)
 
     def destroy_node(self) -> None:
+        """Write the statistics, then destroy the node."""
         try:
             self.write_stats()
         finally:
@@ -242,6 +268,7 @@ class SimulatorNode(RoverNode):
 
 
 def main(args: list[str] | None = None) -> int:
+    """Run the simulator node (``ros2 run rover_sim simulator``)."""
     return run_node(SimulatorNode, args)
 
 
