@@ -1,6 +1,9 @@
-"""Issue 9, the start barrier: the simulator takes step 0 only once every node named in its
-start_barrier_nodes has announced (rover_common.ros.ReadyAnnouncer) that its subscriptions
-are matched; a recorder announces once every topic it records is matched."""
+"""Issue 9, the start barrier: step 0 waits for every node named in start_barrier_nodes.
+
+The simulator takes step 0 only once every node named in its start_barrier_nodes has
+announced (rover_common.ros.ReadyAnnouncer) that its subscriptions are matched; a recorder
+announces once every topic it records is matched.
+"""
 from __future__ import annotations
 
 import time
@@ -45,7 +48,8 @@ def test_simulator_waits_for_every_named_node() -> None:
         ex.add_node(n)
     try:
         assert not _spin(ex, lambda: sim.started, 1.0)
-        assert sim.barrier.missing() == ['late_one', 'other'] and sim.stats()['published_steps'] == 0
+        assert sim.barrier.missing() == ['late_one', 'other']
+        assert sim.stats()['published_steps'] == 0
         gate['other'] = True
         assert _spin(ex, lambda: sim.barrier.missing() == ['late_one'], 5.0)
         assert not sim.started

@@ -1,6 +1,8 @@
-"""Issue 9, dropouts: landmarks invisible for a scenario window -> the SLAM coasts on odometry
-with a growing covariance and the run goes on; an odometry gap makes the observer skip, not
-diverge."""
+"""Issue 9, dropouts: the SLAM coasts through a landmark dropout, the observer through a gap.
+
+Landmarks invisible for a scenario window -> the SLAM coasts on odometry with a growing
+covariance and the run goes on; an odometry gap makes the observer skip, not diverge.
+"""
 from __future__ import annotations
 
 import math

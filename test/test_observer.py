@@ -135,7 +135,8 @@ def test_rotational_observer_input_sign():
     obs = rotational_observer(dt_s=DT, inertia_kgm2=j, q_diag=Q, r=R)
     assert obs.input_gain == pytest.approx(-1.0 / j)
     m_c, z_r = 0.002, 0.15                    # M_c/J = 0.3367 rad/s^2, clearly != z_r
-    _, w, _ = _simulate_plant(n=3000, gain_in=-1.0 / j, c1=0.0, c2=z_r, u_of_k=lambda k: m_c, v0=0.0)
+    _, w, _ = _simulate_plant(n=3000, gain_in=-1.0 / j, c1=0.0, c2=z_r, u_of_k=lambda k: m_c,
+                              v0=0.0)
     for k in range(3000):
         est = obs.step(u=m_c, y=float(w[k]))
     assert est.z1 == pytest.approx(z_r, abs=1e-6)
@@ -170,7 +171,7 @@ def test_observer_rejects_nonfinite_and_bad_init():
 # ============================== detector ==============================================
 
 def _detector_config(**changes):
-    """The default detector (OBSERVER_SPECS) with ``changes``."""
+    """Return the default detector (OBSERVER_SPECS) with ``changes``."""
     return dataclasses.replace(detector_config(default_values()), **changes)
 
 
@@ -211,7 +212,7 @@ def test_detector_samples_off_and_band_without_chatter():
 
 
 def test_detector_onsets_bounded_for_noise_across_both_thresholds():
-    """Each onset needs >= samples_on consecutive >= on, each release >= samples_off consecutive < off."""
+    """Each onset needs samples_on samples >= on, each release samples_off samples < off."""
     rng = np.random.default_rng(11)
     sig = 0.375 + 0.05 * rng.standard_normal(5000)
     d = _det(threshold_on_mps2=0.4, threshold_off_mps2=0.35, samples_on=2, samples_off=5)

@@ -17,7 +17,7 @@ from rover_sim.dynamics import (CrawlerDynamics, DynamicsError, OdometryNoise, R
                                 measure_odometry, slip_ratio, thrusts_from_force_moment,
                                 wrap_angle, yaw_acceleration)
 from rover_sim.sensor import RangeBearingSensor, SensorConfig, SensorError, range_bearing
-from rover_sim.terrain import (ResistanceField, RoughRegion, SoilParameters, TerrainError,
+from rover_sim.terrain import (ResistanceField, RoughRegion, TerrainError,
                                bulldozing_resistance, compaction_resistance, friction_resistance,
                                nominal_resistance, rough_indicator)
 from rover_sim.settings import (SENSOR_SPECS, SIM_SPECS, default_values, regions_from_flat,
@@ -50,12 +50,12 @@ def _disc(x_m, y_m):
 
 
 def _soil(**changes):
-    """The default soil (SIM_SPECS) with ``changes``."""
+    """Return the default soil (SIM_SPECS) with ``changes``."""
     return dataclasses.replace(soil_parameters(default_values(SIM_SPECS)), **changes)
 
 
 def _sensor_config(**changes):
-    """The default sensor (SENSOR_SPECS) with ``changes``."""
+    """Return the default sensor (SENSOR_SPECS) with ``changes``."""
     return dataclasses.replace(sensor_config(default_values(SENSOR_SPECS)), **changes)
 
 
@@ -76,10 +76,11 @@ def _paper_field():
 
 def test_resistance_pieces_against_hand_values():
     soil = _soil()
-    assert friction_resistance(mu_x=0.2, mass_kg=M, gravity_mps2=1.62) == pytest.approx(0.07776, rel=1e-12)
-    assert compaction_resistance(mass_kg=M, gravity_mps2=1.62, half_length_l_m=HALF_L, exponent_n=1.0,
-                                 k_c=1400.0, k_phi=820000.0, b_w_m=0.03) == pytest.approx(5.1680492307692e-4,
-                                                                                          rel=1e-10)
+    assert friction_resistance(mu_x=0.2, mass_kg=M, gravity_mps2=1.62) == pytest.approx(
+        0.07776, rel=1e-12)
+    assert compaction_resistance(mass_kg=M, gravity_mps2=1.62, half_length_l_m=HALF_L,
+                                 exponent_n=1.0, k_c=1400.0, k_phi=820000.0,
+                                 b_w_m=0.03) == pytest.approx(5.1680492307692e-4, rel=1e-10)
     assert bulldozing_resistance(u=1.0, q_a_n=0.005) == pytest.approx(0.005, rel=1e-12)
     assert nominal_resistance(mass_kg=M, half_length_l_m=HALF_L, soil=soil) == pytest.approx(
         0.0832768049230769, rel=1e-10)
@@ -88,7 +89,8 @@ def test_resistance_pieces_against_hand_values():
 def test_compaction_with_exponent_two_hand_value():
     # n = 2: (5.184)^(3/2) / (3 * sqrt(26000)) = 11.80314 / (3 * 161.2452) = 0.0244000
     expected = 5.184 ** 1.5 / (3.0 * math.sqrt(26000.0))
-    got = compaction_resistance(mass_kg=M, gravity_mps2=1.62, half_length_l_m=HALF_L, exponent_n=2.0,
+    got = compaction_resistance(mass_kg=M, gravity_mps2=1.62, half_length_l_m=HALF_L,
+                                exponent_n=2.0,
                                 k_c=1400.0, k_phi=820000.0, b_w_m=0.03)
     assert got == pytest.approx(expected, rel=1e-12)
     assert got == pytest.approx(0.0244000, rel=1e-5)
@@ -134,7 +136,7 @@ def _fd_grad(fun, x, y, h=1e-6):
 ])
 def test_gradient_matches_central_differences(point):
     f = _field([_disc(2.15, 3.1917), RoughRegion(x_m=2.9, y_m=3.3, radius_m=0.3,
-                                                                strength_c_c=0.7, sharpness_l_c=25.0)])
+                                                 strength_c_c=0.7, sharpness_l_c=25.0)])
     gx, gy = f.gradient(*point)
     nx, ny = _fd_grad(f.resistance, *point)
     scale = max(1e-6, abs(nx), abs(ny))
@@ -196,7 +198,8 @@ def test_threshold_separates_normal_ground_from_disc():
     z_normal_max = _steady_disturbance_magnitude(1.5 * R_X0, rover.slip_nominal)
     assert z_normal_max == pytest.approx(0.273937, rel=1e-5)
     assert z_normal_max < 0.8 * 0.4           # at least 20 % margin below the threshold
-    # Deep in the disc (factor >= 1 + C_c = 2.5, slip 0.25): 2.5 * 0.0832768 / (0.48 * 0.75) = 0.578311
+    # Deep in the disc (factor >= 1 + C_c = 2.5, slip 0.25):
+    #   2.5 * 0.0832768 / (0.48 * 0.75) = 0.578311
     z_rough_min = _steady_disturbance_magnitude(2.5 * R_X0, rover.slip_rough)
     assert z_rough_min == pytest.approx(0.578311, rel=1e-5)
     assert z_rough_min > 1.2 * 0.4
@@ -215,12 +218,14 @@ def test_threshold_separates_normal_ground_from_disc():
     for rho in np.linspace(0.0, 0.4, 9):
         for th in np.linspace(0.0, 2 * math.pi, 12, endpoint=False):
             for psi in (-2.0, 0.0, 1.2, 3.0):
-                st = RoverState(CENTRE[0] + rho * math.cos(th), CENTRE[1] + rho * math.sin(th), psi, 0.05, 0.0)
+                st = RoverState(CENTRE[0] + rho * math.cos(th), CENTRE[1] + rho * math.sin(th),
+                                psi, 0.05, 0.0)
                 a1, a2 = dyn.track_slips(st)
                 f = field.resistance(st.x_m, st.y_m) / (2.0 - a1 - a2)
                 worst_rough = min(worst_rough, abs(dyn.true_disturbance(st, TrackInputs(f, f))))
     assert worst_normal <= z_normal_max * (1 + 1e-9)
-    assert worst_normal == pytest.approx(z_normal_max, rel=1e-3)  # the grid does hit the ripple maximum
+    # the grid does hit the ripple maximum
+    assert worst_normal == pytest.approx(z_normal_max, rel=1e-3)
     assert worst_normal < 0.32
     assert worst_rough > 0.48
 
@@ -259,7 +264,8 @@ def test_drive_above_resistance_accelerates_with_closed_form():
     # v = 0.02001 m/s, x = acc dt^2 / 2 = 9.0048e-4 m (R_x changes only to 2nd order in x).
     acc = (0.19 - R_X0) / M
     assert acc == pytest.approx(0.222340, rel=1e-5)
-    assert forward_acceleration(v_mps=0.0, drive_n=0.19, resistance_n=R_X0, mass_kg=M) == pytest.approx(acc)
+    assert forward_acceleration(v_mps=0.0, drive_n=0.19, resistance_n=R_X0,
+                                mass_kg=M) == pytest.approx(acc)
     dyn = _flat_dynamics()
     s = dyn.step(RoverState(0.0, 0.0, 0.0, 0.0, 0.0), TrackInputs(0.1, 0.1), 0.09)
     assert s.v_mps == pytest.approx(acc * 0.09, rel=1e-6)
@@ -293,11 +299,13 @@ def test_coasting_stops_exactly_and_never_reverses(v0):
 
 def test_yaw_acceleration_sign_and_hand_value():
     rover = RoverParameters()
-    # F1 = 0.2, F2 = 0.1, a = 0.05: (b/J)((0.01 - 0.005) - 0.1) = (0.055/0.00594)(-0.095) = -0.879630
+    # F1 = 0.2, F2 = 0.1, a = 0.05:
+    #   (b/J)((0.01 - 0.005) - 0.1) = (0.055/0.00594)(-0.095) = -0.879630
     acc = yaw_acceleration(f1_n=0.2, f2_n=0.1, a1=0.05, a2=0.05, rover=rover)
     assert acc == pytest.approx(-0.055 / 0.00594 * 0.095, rel=1e-12)
     assert acc == pytest.approx(-0.879630, rel=1e-5)
-    assert yaw_acceleration(f1_n=0.1, f2_n=0.2, a1=0.05, a2=0.05, rover=rover) == pytest.approx(-acc)
+    swapped = yaw_acceleration(f1_n=0.1, f2_n=0.2, a1=0.05, a2=0.05, rover=rover)
+    assert swapped == pytest.approx(-acc)
     dyn = _flat_dynamics()
     s = dyn.step(RoverState(0.0, 0.0, 0.0, 0.0, 0.0), TrackInputs(0.2, 0.1), 0.09)
     assert s.omega_radps == pytest.approx(acc * 0.09, rel=1e-9)
@@ -409,7 +417,8 @@ def test_sensor_visibility_range_min_range_fov():
     dets = sensor.observe(0.0, 0.0, 0.0, np.random.default_rng(0))
     assert [d.landmark_index for d in dets] == [0, 4, 5, 7]
     d0 = dets[0]
-    assert d0.range_m == pytest.approx(math.hypot(2.0, 0.5)) and d0.bearing_rad == pytest.approx(math.atan2(0.5, 2.0))
+    assert d0.range_m == pytest.approx(math.hypot(2.0, 0.5))
+    assert d0.bearing_rad == pytest.approx(math.atan2(0.5, 2.0))
     # turning the rover to face -x makes landmark 3 visible and 0 invisible
     dets = sensor.observe(0.0, 0.0, math.pi, np.random.default_rng(0))
     assert 3 in [d.landmark_index for d in dets] and 0 not in [d.landmark_index for d in dets]

@@ -1,5 +1,3 @@
-from glob import glob
-
 from setuptools import find_packages, setup
 
 package_name = 'rover_sim'
@@ -16,7 +14,8 @@ setup(
     zip_safe=True,
     maintainer='Rover team',
     maintainer_email='rover-team@example.com',
-    description='Terrain-and-dynamics simulator (eqs. 1-6, 44-45) and range/bearing sensor (39-40) of the rough-terrain rover.',
+    description=('Terrain-and-dynamics simulator (eqs. 1-6, 44-45) and range/bearing sensor '
+                 '(39-40) of the rough-terrain rover.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -28,7 +28,7 @@ class ObserverError(ValueError):
 
 
 def dac_matrices(dt_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A, B, C of eq. (30) for sampling time ``dt_s``."""
+    """Return A, B, C of eq. (30) for sampling time ``dt_s``."""
     if not math.isfinite(dt_s) or dt_s <= 0.0:
         raise ObserverError(f'dt_s must be a finite number > 0, got {dt_s!r}')
     a = np.array([[1.0, dt_s, 0.5 * dt_s * dt_s], [0.0, 1.0, dt_s], [0.0, 0.0, 1.0]])

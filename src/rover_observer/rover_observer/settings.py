@@ -44,7 +44,7 @@ LIVE_PARAMS = frozenset({'threshold_on_mps2', 'threshold_off_mps2', 'samples_on'
 
 
 def default_values() -> dict[str, Any]:
-    """The resolved defaults of ``OBSERVER_SPECS``, for tests."""
+    """Return the resolved defaults of ``OBSERVER_SPECS`` (for tests)."""
     return resolve(OBSERVER_SPECS, {})
 
 
@@ -58,14 +58,14 @@ class ObserverCore:
 
 
 def detector_config(v: Mapping[str, Any]) -> DetectorConfig:
-    """The detector's thresholds and dwell counts from resolved values."""
+    """Build the detector's thresholds and dwell counts from resolved values."""
     return DetectorConfig(threshold_on_mps2=v['threshold_on_mps2'],
                           threshold_off_mps2=v['threshold_off_mps2'],
                           samples_on=v['samples_on'], samples_off=v['samples_off'])
 
 
 def build_observer(v: Mapping[str, Any]) -> ObserverCore:
-    """Observer cores from resolved values (raises ObserverError)."""
+    """Build the observer cores from resolved values (raises ObserverError)."""
     if len(v['observer_q']) != 3:
         raise ObserverError('observer_q needs 3 weights')
     q, r = v['observer_q'], v['observer_r']
@@ -76,6 +76,6 @@ def build_observer(v: Mapping[str, Any]) -> ObserverCore:
 
 
 def build_observer_core(values: Mapping[str, Any]) -> ObserverStepper:
-    """The graph entry's core: resolved observer values -> stepper (no scenario keys)."""
+    """Build the graph entry's core: resolved observer values -> stepper (no scenario)."""
     from rover_observer.stepper import ObserverStepper
     return ObserverStepper(values)

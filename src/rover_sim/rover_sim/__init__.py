@@ -1,1 +1,1 @@
-"""Terrain-and-dynamics simulator (eqs. 1-6, 44-45) and range/bearing sensor (39-40) of the rough-terrain rover."""
+"""Terrain-and-dynamics simulator (eqs. 1-6, 44-45) and range/bearing sensor (39-40)."""

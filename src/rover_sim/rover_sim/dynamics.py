@@ -44,7 +44,7 @@ def _positive(name: str, value: float) -> float:
 
 
 def _sim_default(name: str) -> float:
-    """The default of simulator parameter ``name`` (defined once, in ``SIM_SPECS``)."""
+    """Return the default of simulator parameter ``name`` (defined once, in ``SIM_SPECS``)."""
     from rover_sim.settings import SIM_SPECS  # late: settings imports this module
     return next(s.default for s in SIM_SPECS if s.name == name)
 
@@ -181,7 +181,7 @@ class CrawlerDynamics:
         return RoverState(x, y, wrap_angle(psi), v, w)
 
     def true_disturbance(self, state: RoverState, inputs: TrackInputs) -> float:
-        """The true ``z_t1`` of eq. (12) with the 1/m of NOTES.
+        """Return the true ``z_t1`` of eq. (12) with the 1/m of NOTES.
 
         ``z_t1 = (-R_x sgn(v) - (a1 F1 + a2 F2)) / m``.
         """

@@ -85,7 +85,7 @@ class RangeBearingSensor:
         self.landmarks = validate_landmarks(landmarks_xy)
 
     def visible(self, x_m: float, y_m: float, psi_rad: float) -> list[int]:
-        """Indices of landmarks inside the range limit and field of view (noise-free test)."""
+        """Return the landmarks inside the range limit and field of view (noise-free test)."""
         half_fov = 0.5 * self.config.field_of_view_rad
         out = []
         for j, (lx, ly) in enumerate(self.landmarks):
@@ -118,7 +118,7 @@ class RangeBearingSensor:
 
 
 def in_dropout(t_s: float, windows: Sequence[Sequence[float]]) -> bool:
-    """True inside a landmark dropout window [t_start_s, t_end_s) of the scenario (ours).
+    """Tell whether ``t_s`` is inside a landmark dropout window [t_start_s, t_end_s) (ours).
 
     The sensor sees nothing then and draws no noise (the SLAM coasts on odometry).
     """

@@ -92,7 +92,7 @@ del P
 
 
 def default_values(specs: Sequence[ParamSpec] = SIM_SPECS) -> dict[str, Any]:
-    """The resolved defaults of ``specs`` (``SIM_SPECS`` or ``SENSOR_SPECS``), for tests."""
+    """Return the resolved defaults of ``specs`` (``SIM_SPECS`` or ``SENSOR_SPECS``)."""
     return resolve(specs, {})
 
 
@@ -186,7 +186,7 @@ def _check_node_values(v: Mapping[str, Any]) -> None:
 
 
 def build_sim(v: Mapping[str, Any]) -> SimCore:
-    """Simulator cores from resolved parameter values (raises ValueError subclasses)."""
+    """Build the simulator cores from resolved values (raises ValueError subclasses)."""
     if v['dt_s'] <= 0.0:
         raise SettingsError('dt_s must be > 0')
     _check_node_values(v)
@@ -204,7 +204,7 @@ def build_sim(v: Mapping[str, Any]) -> SimCore:
 
 
 def build_sensor(v: Mapping[str, Any]) -> RangeBearingSensor:
-    """The range/bearing sensor (eqs. 39-40) from resolved values (raises ValueError)."""
+    """Build the range/bearing sensor (eqs. 39-40) from resolved values (raises ValueError)."""
     flat = v['landmarks']
     if len(flat) % 2:
         raise SettingsError(f'landmarks needs [x, y] pairs, got {len(flat)} numbers')
@@ -213,12 +213,12 @@ def build_sensor(v: Mapping[str, Any]) -> RangeBearingSensor:
 
 
 def build_sim_core(values: Mapping[str, Any]) -> SimulatorStepper:
-    """The graph entry's core: resolved simulator values (before the scenario) -> stepper."""
+    """Build the graph entry's core: resolved simulator values (before the scenario) -> stepper."""
     from rover_sim.stepper import SimulatorStepper
     return SimulatorStepper(apply_scenario(values)[0])
 
 
 def build_sensor_core(values: Mapping[str, Any]) -> SensorStepper:
-    """The graph entry's core: resolved sensor values (before the scenario) -> stepper."""
+    """Build the graph entry's core: resolved sensor values (before the scenario) -> stepper."""
     from rover_sim.stepper import SensorStepper
     return SensorStepper(apply_scenario(values)[0])

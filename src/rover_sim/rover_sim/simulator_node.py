@@ -45,7 +45,7 @@ class _CallableStats(dict):
     """
 
     def __call__(self) -> dict[str, Any]:
-        """The statistics as a plain dict."""
+        """Return the statistics as a plain dict."""
         return dict(self)
 
 
@@ -162,7 +162,7 @@ class SimulatorNode(RoverNode):
         self.publish_step()
 
     def on_thrust(self, stamp_ns: int, thrust: Thrust) -> None:
-        """The command for the current step (any other stamp is dropped)."""
+        """Take the command for the current step (any other stamp is dropped)."""
         if stamp_ns != self.t_ns:
             late = ' (stale)' if stamp_ns < self.t_ns else ' (from the future)'
             raise BadMessage(f'thrust stamped {stamp_ns * 1e-9:.3f} s, current step is '

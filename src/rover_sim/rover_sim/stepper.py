@@ -101,7 +101,7 @@ class SensorStepper:
         self.last_ns: int | None = None
 
     def step(self, t_ns: int, truth: Pose2D) -> Detections:
-        """Detections of step ``t_ns`` from the true pose: ``((range_m, bearing_rad), ...)``.
+        """Detect from the true pose of step ``t_ns``: ``((range_m, bearing_rad), ...)``.
 
         Empty inside a dropout window [t_start_s, t_end_s) or when nothing is in view.
         """
