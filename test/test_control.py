@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from rover_control.di import (ControlError, ControllerConfig, DiController, body_frame_error,
+from rover_control.di import (ControlError, DiController, body_frame_error,
                               double_integrator_zoh, heading_error, lqr_gain_continuous_double_integrator,
                               lqr_gain_discrete, rotational_moment, saturate_tracks, translational_force,
                               wrap_angle)
+from rover_control.settings import default_config
 from rover_sim.dynamics import RoverParameters, drive_force, forward_acceleration, yaw_acceleration
 
 A_C = np.array([[0.0, 1.0], [0.0, 0.0]])
@@ -81,7 +82,7 @@ def test_discrete_gain_tends_to_continuous_gain():
 
 
 def test_controller_uses_the_discrete_gain_at_0_09s():
-    ctl = DiController(config=ControllerConfig())
+    ctl = DiController(config=default_config())
     a, b = double_integrator_zoh(0.09)
     _, k_ref = _discrete_riccati_by_iteration(a, b, np.diag([100.0, 100.0]), 1.0)
     assert ctl.gain == pytest.approx(tuple(k_ref), rel=1e-7)
@@ -138,7 +139,7 @@ def _fixed_point_thrusts(*, r_x, a1, a2, v_t, v_r, rover):
 @pytest.mark.parametrize('pose', [(1.2, 3.0, 0.1, 0.03, 0.02), (2.0, 3.3, -0.4, 0.05, -0.05)])
 def test_dynamic_inversion_with_exact_disturbance_gives_double_integrators(a1, a2, pose):
     rover = RoverParameters()
-    cfg = ControllerConfig(max_track_thrust_n=10.0)
+    cfg = default_config(max_track_thrust_n=10.0)
     ctl = DiController(config=cfg)
     x, y, psi, v, w = pose
     target = dict(x_c_m=x + 0.08, y_c_m=y + 0.01, psi_c_rad=psi + 0.05)
@@ -167,7 +168,7 @@ def test_dynamic_inversion_with_exact_disturbance_gives_double_integrators(a1, a
 
 
 def test_controller_drives_toward_command():
-    ctl = DiController(config=ControllerConfig())
+    ctl = DiController(config=default_config())
     # command 0.1 m ahead, heading command to the left of psi: forward push, CCW turn
     cmd = ctl.compute(x_m=0.0, y_m=0.0, psi_rad=0.0, speed_mps=0.0, yaw_rate_radps=0.0, x_c_m=0.1,
                       y_c_m=0.0, psi_c_rad=0.2, z_t1_hat=0.0, z_r1_hat=0.0)
@@ -205,10 +206,10 @@ def test_saturation_limits_and_preserves_moment():
 
 def test_controller_config_validation():
     with pytest.raises(ControlError, match='mass_kg'):
-        ControllerConfig(mass_kg=-1.0)
+        default_config(mass_kg=-1.0)
     with pytest.raises(ControlError, match='lqr_q'):
-        ControllerConfig(lqr_q=(1.0, float('nan')))
+        default_config(lqr_q=(1.0, float('nan')))
     with pytest.raises(ControlError):
-        DiController(config=ControllerConfig()).compute(
+        DiController(config=default_config()).compute(
             x_m=float('nan'), y_m=0.0, psi_rad=0.0, speed_mps=0.0, yaw_rate_radps=0.0, x_c_m=0.0,
             y_c_m=0.0, psi_c_rad=0.0, z_t1_hat=0.0, z_r1_hat=0.0)

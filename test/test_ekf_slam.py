@@ -36,10 +36,11 @@ from rover_slam.ekf_slam import (
     odometry_process_noise,
     wrap_angle,
 )
+from rover_slam.settings import default_config
 
-CFG = EkfSlamConfig()
+CFG = default_config()
 # The paper's filter: Table III's fixed Q, eq. 38 as printed, no map management, gate 13.82.
-CFG_T3 = EkfSlamConfig(process_noise_model="table3", motion_discretization="euler",
+CFG_T3 = default_config(process_noise_model="table3", motion_discretization="euler",
                        new_landmark_gate=13.82, confirm_sightings=1, merge_gate=0.0)
 R_OBS = np.diag(CFG.observation_noise_cov_diag)
 Q_SYS = np.diag(CFG.system_noise_cov_diag)
@@ -361,7 +362,7 @@ def test_one_new_landmark_seen_twice_in_one_scan_is_created_once() -> None:
 
 
 def test_full_map_discards_new_landmarks() -> None:
-    slam = EkfSlam(config=EkfSlamConfig(max_landmarks=3))
+    slam = EkfSlam(config=default_config(max_landmarks=3))
     report = slam.update(scan(slam.pose, LANDMARKS))
     assert report.new_landmarks == (0, 1, 2) and report.associations == (0, 1, 2, None, None)
     assert report.discarded_map_full == 2 and slam.num_landmarks == 3
@@ -456,7 +457,7 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
 )
 def test_bad_config_raises(kwargs: dict[str, object], match: str) -> None:
     with pytest.raises(EkfSlamError, match=match):
-        EkfSlamConfig(**kwargs)  # type: ignore[arg-type]
+        default_config(**kwargs)  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize(
@@ -529,7 +530,7 @@ def test_empty_observation_list_is_a_no_op() -> None:
 
 
 def test_accessors_return_copies_and_pose_nees_wraps_heading() -> None:
-    config = EkfSlamConfig(initial_pose=(0.0, 0.0, math.pi - 0.01), initial_pose_cov_diag=(1e-2, 1e-2, 1e-2))
+    config = default_config(initial_pose=(0.0, 0.0, math.pi - 0.01), initial_pose_cov_diag=(1e-2, 1e-2, 1e-2))
     slam = EkfSlam(config=config)
     slam.pose[0] = 99.0
     slam.covariance[0, 0] = 99.0

@@ -5,12 +5,13 @@ import math
 
 import pytest
 
-from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
+from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceError,
                                        LookaheadNorm,
                                        PotentialGuidance, heading_command, lookahead_factor,
                                        moving_centre_origin_free, moving_centre_paper, repulsive_gradient,
                                        repulsive_potential, sigmoid_gain, speed_command, steering_gradient,
                                        steering_potential)
+from rover_guidance.settings import default_config
 
 H = 1e-6
 
@@ -107,7 +108,7 @@ def _cfg(**kw):
     base.update(kw)
     if 'goal_tolerance_m' in kw and 'goal_stop_radius_m' not in kw:
         base['goal_stop_radius_m'] = kw['goal_tolerance_m']
-    return GuidanceConfig(**base)
+    return default_config(**base)
 
 
 def _total_potential(cfg, landmarks, hazards):
@@ -281,13 +282,13 @@ def test_max_speed_cap():
 
 def test_guidance_config_validation():
     with pytest.raises(GuidanceError, match='c_s'):
-        GuidanceConfig(c_s=0.0)
+        default_config(c_s=0.0)
     with pytest.raises(GuidanceError, match='goal_x_m'):
-        GuidanceConfig(goal_x_m=float('nan'))
+        default_config(goal_x_m=float('nan'))
     with pytest.raises(GuidanceError, match='default_side'):
-        GuidanceConfig(default_side=0)
+        default_config(default_side=0)
     with pytest.raises(GuidanceError):
-        PotentialGuidance(config=GuidanceConfig()).step(x_m=float('inf'), y_m=0.0, psi_rad=0.0,
+        PotentialGuidance(config=default_config()).step(x_m=float('inf'), y_m=0.0, psi_rad=0.0,
                                                         landmarks_xy=[], z_t1_hat=0.0, detected=False)
 
 

@@ -5,12 +5,13 @@ import math
 
 import pytest
 
-from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
+from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceError,
                                        Hazard, HazardPoint, PotentialGuidance, circulation_weight,
                                        goal_capture, goal_side, line_of_sight_weight,
                                        lookahead_factor, lookahead_offset, region_gradient,
                                        region_nearest, region_potential, segment_distance,
                                        sigmoid_gain, smoothstep)
+from rover_guidance.settings import default_config
 
 H = 1e-6
 R = 0.3                                        # hazard_distance_r_m
@@ -24,7 +25,7 @@ def _fd(fun, x, y, h=H):
 def _cfg(**kw):
     base = dict(goal_x_m=10.0, goal_y_m=0.0)
     base.update(kw)
-    return GuidanceConfig(**base)
+    return default_config(**base)
 
 
 def _quiet(g, x, y, psi=0.0):

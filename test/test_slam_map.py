@@ -8,7 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, RangeBearing, observation_model
+from rover_slam.ekf_slam import EkfSlam, RangeBearing, observation_model
+from rover_slam.settings import default_config
 
 
 def see(slam: EkfSlam, *points: tuple[float, float]) -> list[RangeBearing]:
@@ -21,7 +22,7 @@ def see(slam: EkfSlam, *points: tuple[float, float]) -> list[RangeBearing]:
 
 
 def test_landmark_is_published_after_k_sightings() -> None:
-    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=3))
+    slam = EkfSlam(config=default_config(confirm_sightings=3))
     for scan in range(1, 5):
         report = slam.update(see(slam, (2.0, 4.0)))
         assert slam.sightings == (scan,)
@@ -29,13 +30,13 @@ def test_landmark_is_published_after_k_sightings() -> None:
     assert report.associations == (0,) and report.merged == () and report.pruned == ()
     np.testing.assert_allclose(slam.landmarks, [[2.0, 4.0]], atol=1e-12)
     assert slam.landmark_covs.shape == (1, 2, 2)
-    once = EkfSlam(config=EkfSlamConfig(confirm_sightings=1))
+    once = EkfSlam(config=default_config(confirm_sightings=1))
     once.update(see(once, (2.0, 4.0)))
     assert len(once.landmarks) == 1  # k = 1: the paper's behaviour, mapped at first sight
 
 
 def test_published_map_keeps_only_confirmed_landmarks_in_index_order() -> None:
-    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=2))
+    slam = EkfSlam(config=default_config(confirm_sightings=2))
     slam.update(see(slam, (2.0, 4.0), (3.0, 1.5)))
     slam.update(see(slam, (2.0, 4.0), (0.0, 2.0)))  # (3.0, 1.5) not seen again, (0.0, 2.0) new
     assert slam.sightings == (2, 1, 1)
@@ -45,7 +46,7 @@ def test_published_map_keeps_only_confirmed_landmarks_in_index_order() -> None:
 
 
 def test_stale_tentative_landmark_is_removed_and_the_rest_reindexed() -> None:
-    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=3, tentative_timeout_scans=4))
+    slam = EkfSlam(config=default_config(confirm_sightings=3, tentative_timeout_scans=4))
     slam.update(see(slam, (2.0, 4.0), (3.0, 1.5)))  # scan 1: both tentative, last seen 1
     rows = [0, 1, 2, 5, 6]
     keep_x, keep_p = slam.state[rows], slam.covariance[np.ix_(rows, rows)]
@@ -56,7 +57,7 @@ def test_stale_tentative_landmark_is_removed_and_the_rest_reindexed() -> None:
     assert report.pruned == (0,) and slam.num_landmarks == 1 and slam.sightings == (5,)
     np.testing.assert_allclose(slam.state_landmarks, [[3.0, 1.5]], atol=1e-12)
     # marginalising a landmark out = dropping its rows and columns (nothing else changes)
-    fresh = EkfSlam(config=EkfSlamConfig(confirm_sightings=3, tentative_timeout_scans=4))
+    fresh = EkfSlam(config=default_config(confirm_sightings=3, tentative_timeout_scans=4))
     fresh.update(see(fresh, (2.0, 4.0), (3.0, 1.5)))
     fresh._remove_landmark(0)
     np.testing.assert_array_equal(fresh.state, keep_x)
@@ -64,7 +65,7 @@ def test_stale_tentative_landmark_is_removed_and_the_rest_reindexed() -> None:
 
 
 def test_confirmed_and_known_id_landmarks_are_never_pruned() -> None:
-    slam = EkfSlam(config=EkfSlamConfig(confirm_sightings=2, tentative_timeout_scans=1))
+    slam = EkfSlam(config=default_config(confirm_sightings=2, tentative_timeout_scans=1))
     slam.update(see(slam, (2.0, 4.0)))
     slam.update(see(slam, (2.0, 4.0)))
     slam.update(see(slam, (3.0, 1.5)), landmark_ids=[7])
@@ -76,7 +77,7 @@ def test_confirmed_and_known_id_landmarks_are_never_pruned() -> None:
 
 def _two_estimates_of_one_point() -> EkfSlam:
     """A filter holding the point (2, 4) twice: gates so tight that its second sighting is new."""
-    config = EkfSlamConfig(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=0.0,
+    config = default_config(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=0.0,
                            initial_pose_cov_diag=(1e-4, 1e-4, 1e-4))
     slam = EkfSlam(config=config)
     slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
@@ -120,7 +121,7 @@ def test_fusion_is_the_noise_free_constraint_update_then_marginalisation() -> No
 
 
 def test_a_duplicate_born_in_an_update_is_merged_in_the_same_update() -> None:
-    config = EkfSlamConfig(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=9.21,
+    config = default_config(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=9.21,
                            initial_pose_cov_diag=(1e-4, 1e-4, 1e-4))
     slam = EkfSlam(config=config)
     slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
@@ -132,7 +133,7 @@ def test_a_duplicate_born_in_an_update_is_merged_in_the_same_update() -> None:
 
 def test_distinct_landmarks_close_together_are_not_merged() -> None:
     """0.15 m apart at 2 m range: with 1 cm / 1 deg noise their difference is >> 3 sigma."""
-    slam = EkfSlam(config=EkfSlamConfig())
+    slam = EkfSlam(config=default_config())
     rng = np.random.default_rng(4)
     pair = ((2.0, 4.0), (2.15, 4.0))
     for _ in range(30):
@@ -150,7 +151,7 @@ def test_bad_index_and_bad_settings_raise_clear_errors() -> None:
     from rover_common.params import resolve
     from rover_slam.ekf_slam import EkfSlamError
     from rover_slam.settings import SLAM_SPECS, build_slam
-    slam = EkfSlam(config=EkfSlamConfig())
+    slam = EkfSlam(config=default_config())
     with pytest.raises(EkfSlamError, match="landmark index 0 out of range"):
         slam.merge_distances_sq(0)
     with pytest.raises(EkfSlamError, match="process_noise_model must be one of"):

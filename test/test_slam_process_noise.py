@@ -10,7 +10,6 @@ from scipy.stats import chi2
 
 from rover_slam.ekf_slam import (
     EkfSlam,
-    EkfSlamConfig,
     EkfSlamError,
     RangeBearing,
     motion_input_jacobian,
@@ -19,6 +18,7 @@ from rover_slam.ekf_slam import (
     odometry_process_noise,
     wrap_angle,
 )
+from rover_slam.settings import default_config
 
 DT = 0.09
 ODOM = (0.002, 0.005)  # sigma_V m/s, sigma_omega rad/s
@@ -87,7 +87,7 @@ def test_q_is_g_u_sigma_g_u_t_of_finite_differences(pose: np.ndarray, speed: flo
     sigma = np.diag(np.square(ODOM))
     np.testing.assert_allclose(q, g_num @ sigma @ g_num.T, rtol=1e-6, atol=1e-16)
     # the filter adds the same Q_k at its current heading (the interval's mean input, midpoint)
-    config = EkfSlamConfig(initial_pose=tuple(pose), model_error_std=(0.0, 0.0, 0.0),
+    config = default_config(initial_pose=tuple(pose), model_error_std=(0.0, 0.0, 0.0),
                            motion_discretization="midpoint" if midpoint else "euler")
     slam = EkfSlam(config=config)
     end = {"end_speed_mps": speed + 0.04, "end_yaw_rate_radps": yaw_rate - 0.2}
@@ -111,7 +111,7 @@ def test_q_scales_with_dt_squared_and_the_floor_with_dt() -> None:
 
 
 def test_table3_profile_adds_table_iii_per_step() -> None:
-    config = EkfSlamConfig(process_noise_model="table3")
+    config = default_config(process_noise_model="table3")
     slam = EkfSlam(config=config)
     for dt, v in ((0.09, 0.2), (0.5, -1.0)):
         np.testing.assert_array_equal(slam.process_noise(speed_mps=v, yaw_rate_radps=0.3, dt_s=dt),
@@ -121,13 +121,13 @@ def test_table3_profile_adds_table_iii_per_step() -> None:
 def test_predict_uses_mean_input_and_mid_heading_or_the_printed_eq_38() -> None:
     start = {"speed_mps": 0.2, "yaw_rate_radps": 0.4, "dt_s": DT}
     end = {"end_speed_mps": 0.1, "end_yaw_rate_radps": 0.8}
-    mid = EkfSlam(config=EkfSlamConfig(initial_pose=(1.0, 3.0, 0.5)))
+    mid = EkfSlam(config=default_config(initial_pose=(1.0, 3.0, 0.5)))
     mid.predict(**start, **end)
     h = 0.5 + 0.5 * DT * 0.6  # mean omega 0.6, mean V 0.15
     np.testing.assert_allclose(
         mid.pose, [1.0 + DT * 0.15 * math.cos(h), 3.0 + DT * 0.15 * math.sin(h), 0.5 + DT * 0.6],
         atol=1e-15)
-    euler = EkfSlam(config=EkfSlamConfig(initial_pose=(1.0, 3.0, 0.5),
+    euler = EkfSlam(config=default_config(initial_pose=(1.0, 3.0, 0.5),
                                          motion_discretization="euler"))
     euler.predict(**start, **end)  # the end odometry is validated, then not used
     np.testing.assert_allclose(
@@ -142,7 +142,7 @@ def test_predict_uses_mean_input_and_mid_heading_or_the_printed_eq_38() -> None:
     ({"end_speed_mps": 0.1, "end_yaw_rate_radps": "0"},
      "end_yaw_rate_radps must be a real number")])
 def test_bad_end_odometry_raises_and_leaves_state_untouched(end: dict, match: str) -> None:
-    slam = EkfSlam(config=EkfSlamConfig())
+    slam = EkfSlam(config=default_config())
     x, p = slam.state, slam.covariance
     with pytest.raises(EkfSlamError, match=match):
         slam.predict(speed_mps=0.1, yaw_rate_radps=0.0, dt_s=DT, **end)
@@ -161,7 +161,7 @@ def test_monte_carlo_default_filter_is_consistent_on_its_own_model() -> None:
     """
     runs, steps = 30, 150
     landmarks = np.array([[3.0, 3.0], [0.2, 4.0], [2.8, 4.5], [0.5, 2.2], [1.0, 5.8], [3.0, 5.8]])
-    config = EkfSlamConfig()
+    config = default_config()
     rng = np.random.default_rng(20261214)
     nees = np.empty((runs, steps))
     mapped_ok = 0

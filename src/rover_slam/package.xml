@@ -3,7 +3,7 @@
 <package format="3">
   <name>rover_slam</name>
   <version>0.1.0</version>
-  <description>EKF-SLAM (eqs. 37-43) with unknown data association, on filterpy.</description>
+  <description>EKF-SLAM (eqs. 37-43) with unknown data association: a sparse O(n^2) EKF in numpy (tested against filterpy).</description>
   <maintainer email="rover-team@example.com">Rover team</maintainer>
   <license>Apache-2.0</license>
 
@@ -11,10 +11,10 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-scipy</exec_depend>
-  <exec_depend>python3-filterpy</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-scipy</test_depend>
+  <test_depend>python3-filterpy</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

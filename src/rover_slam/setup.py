@@ -16,7 +16,8 @@ setup(
     zip_safe=True,
     maintainer='Rover team',
     maintainer_email='rover-team@example.com',
-    description='EKF-SLAM (eqs. 37-43) with unknown data association, on filterpy.',
+    description=('EKF-SLAM (eqs. 37-43) with unknown data association: a sparse O(n^2) EKF '
+                 'in numpy (tested against filterpy).'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -74,13 +74,19 @@ def rotational_moment(*, inertia_kgm2: float, z_r1_hat: float, v_r: float) -> fl
 
 @dataclass(frozen=True, kw_only=True)
 class ControllerConfig:
-    mass_kg: float = 0.480               # paper Table I
-    inertia_kgm2: float = 0.00594        # paper Table I
-    half_gauge_b_m: float = 0.055        # paper Table I (2b = 0.110 m)
-    dt_s: float = 0.09                   # paper Table II
-    lqr_q: tuple[float, float] = (100.0, 100.0)  # paper Table II
-    lqr_r: float = 1.0                   # paper Table II
-    max_track_thrust_n: float = 0.6      # ours: per-track thrust limit |F_i|
+    """Controller parameters; every field is required.
+
+    The defaults are those of ``rover_control.settings.CONTROLLER_SPECS``, defined there once
+    (``default_config()`` builds them).
+    """
+
+    mass_kg: float                   # paper Table I: m
+    inertia_kgm2: float              # paper Table I: J
+    half_gauge_b_m: float            # paper Table I: b (2b = track gauge)
+    dt_s: float                      # paper Table II: control period
+    lqr_q: tuple[float, float]       # paper Table II: LQR state weights
+    lqr_r: float                     # paper Table II: LQR input weight
+    max_track_thrust_n: float        # ours: per-track thrust limit |F_i|
 
     def __post_init__(self) -> None:
         for name in ('mass_kg', 'inertia_kgm2', 'half_gauge_b_m', 'dt_s', 'lqr_r',

@@ -293,36 +293,42 @@ def lookahead_offset(v_x: float, v_y: float, factor_x: float, factor_y: float, *
 
 @dataclass(frozen=True, kw_only=True)
 class GuidanceConfig:
-    goal_x_m: float = 7.0                 # paper Table II
-    goal_y_m: float = 4.0                 # paper Table II
-    c_s: float = 0.06                     # paper Table II
-    l_s: float = 0.3                      # paper Table II
-    obstacle_c_r: float = 0.0001          # paper Table II (obstacle = mapped landmark)
-    obstacle_l_r: float = 0.5             # paper Table II
-    hazard_c_r: float = 0.3               # paper Table V
-    hazard_l_r: float = 0.6               # paper Table V
-    sigmoid_gamma: float = 2.5            # paper Table V (printed alpha)
-    sigmoid_z_bar: float = 0.4            # paper Table V
-    hazard_initial_x_m: float = 100.0     # paper Table V
-    hazard_initial_y_m: float = 100.0     # paper Table V
-    hazard_distance_r_m: float = 0.3      # ours: R of eqs. (32)-(33)
-    mode: AvoidanceMode = AvoidanceMode.REGION     # ours (ORIGIN_FREE, PAPER selectable)
-    circulation_gain: float = 1.0         # ours: tangential / radial ratio of the hazard field
-    circulation: Circulation = Circulation.GOAL_DIRECTED  # ours (FIXED = side fixed at onset)
-    default_side: int = 1                 # ours: +1 deviate to the right (hazard passes on the left)
-    lookahead_norm: LookaheadNorm = LookaheadNorm.EUCLIDEAN  # ours (PER_AXIS = printed)
-    goal_tolerance_m: float = 0.3         # ours: success radius (judged on the truth)
-    goal_stop_radius_m: float = 0.15      # ours: hold once the estimate is this close (<= tol.)
-    goal_capture_radius_m: float = 1.0    # ours: hazard field cannot stop progress this close
-    approach_speed_floor_mps: float = 0.03  # ours: floor on |v| exp(-1/d) of (27)-(28); 0: printed
-    hazard_merge_radius_m: float = 0.8    # ours: an onset this close to a known hazard re-arms it
-    hazard_point_spacing_m: float = 0.05  # ours: REGION: a new point this far from the others
-    hazard_inflation_m: float = 0.0       # ours: REGION: radius of the disc around each point
-    hazard_max_points: int = 500          # ours: REGION: bound on remembered points (oldest kept)
-    hazard_episode_gap_s: float = 1.0     # ours: REGION: a shorter detection gap: same episode
-    dt_s: float = 0.09                    # paper Table II: guidance period (for the episode gap)
-    max_speed_mps: float = 0.0            # ours: cap on |v| of eqs. (23)-(24) (0 = no cap)
-    reverse_while_detected: bool = True   # ours: back out of rough terrain instead of turning in it
+    """Guidance parameters; every field is required.
+
+    The defaults are those of ``rover_guidance.settings.GUIDANCE_SPECS``, defined there once
+    (``default_config()`` builds them).
+    """
+
+    goal_x_m: float                 # paper Table II: destination x_d
+    goal_y_m: float                 # paper Table II
+    c_s: float                      # paper Table II
+    l_s: float                      # paper Table II
+    obstacle_c_r: float             # paper Table II (obstacle = mapped landmark)
+    obstacle_l_r: float             # paper Table II
+    hazard_c_r: float               # paper Table V
+    hazard_l_r: float               # paper Table V
+    sigmoid_gamma: float            # paper Table V (printed alpha)
+    sigmoid_z_bar: float            # paper Table V
+    hazard_initial_x_m: float       # paper Table V
+    hazard_initial_y_m: float       # paper Table V
+    hazard_distance_r_m: float      # ours: R of eqs. (32)-(33)
+    mode: AvoidanceMode             # ours: REGION (ORIGIN_FREE, PAPER selectable)
+    circulation_gain: float         # ours: tangential / radial ratio of the hazard field
+    circulation: Circulation        # ours: GOAL_DIRECTED (FIXED = side fixed at onset)
+    default_side: int               # ours: +1 deviate to the right (hazard passes on the left)
+    lookahead_norm: LookaheadNorm   # ours: EUCLIDEAN (PER_AXIS = printed)
+    goal_tolerance_m: float         # ours: success radius (judged on the truth)
+    goal_stop_radius_m: float       # ours: hold once the estimate is this close (<= tol.)
+    goal_capture_radius_m: float    # ours: hazard field cannot stop progress this close
+    approach_speed_floor_mps: float  # ours: floor on |v| exp(-1/d) of (27)-(28); 0: printed
+    hazard_merge_radius_m: float    # ours: an onset this close to a known hazard re-arms it
+    hazard_point_spacing_m: float   # ours: REGION: a new point this far from the others
+    hazard_inflation_m: float       # ours: REGION: radius of the disc around each point
+    hazard_max_points: int          # ours: REGION: bound on remembered points (oldest kept)
+    hazard_episode_gap_s: float     # ours: REGION: a shorter detection gap: same episode
+    dt_s: float                     # paper Table II: guidance period (for the episode gap)
+    max_speed_mps: float            # ours: cap on |v| of eqs. (23)-(24) (0 = no cap)
+    reverse_while_detected: bool    # ours: back out of rough terrain instead of turning in it
 
     def __post_init__(self) -> None:
         for name in ('goal_x_m', 'goal_y_m', 'hazard_initial_x_m', 'hazard_initial_y_m'):

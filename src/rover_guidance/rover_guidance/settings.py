@@ -1,12 +1,21 @@
-"""Parameters of the guidance node and the core they build (no rclpy)."""
+"""Parameters of the guidance node and the core they build (no rclpy).
+
+Each default is defined once, in :data:`GUIDANCE_SPECS`; the core's :class:`GuidanceConfig`
+has none and is built from resolved values (:func:`guidance_config`, :func:`default_config`).
+"""
 from __future__ import annotations
 
-from typing import Any, Mapping
+import dataclasses
+import enum
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
-from rover_common.params import ParamSpec
+from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                        LookaheadNorm, PotentialGuidance)
+
+if TYPE_CHECKING:
+    from rover_guidance.stepper import GuidanceStepper
 
 GUIDANCE_SPECS = (
     ParamSpec(name='dt_s', default=0.09, source='paper', description='guidance period [s] (Table II)'),
@@ -65,40 +74,78 @@ GUIDANCE_SPECS = (
                           '(later ones are dropped)'),
     ParamSpec(name='reverse_while_detected', default=True, description='while rough terrain is detected, back out (psi_c = field direction + pi) instead of turning in place'),
     ParamSpec(name='max_speed_mps', default=0.0, description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no cap'),
+    ParamSpec(name='max_map_landmarks', default=1000,
+              description='a slam_landmarks message with more landmarks than this is dropped '
+                          'as bad input (the node; not used by the core)'),
 )
 
 
+def check_values(specs: Sequence[ParamSpec], values: Mapping[str, Any],
+                 error: type[ValueError], *, nonnegative_ints: tuple[str, ...] = ()) -> None:
+    """Raise ``error`` for a list parameter whose length is not its default's, or a negative
+    integer among ``nonnegative_ints`` (as ``rover_slam.settings.check_values``)."""
+    for s in specs:
+        if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
+            raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
+    for name in nonnegative_ints:
+        if values[name] < 0:
+            raise error(f'{name} must be an integer >= 0, got {values[name]!r}')
+
+
+def _choice(kind: type[enum.Enum], name: str, value: Any) -> Any:
+    """The ``kind`` member of value ``value``; GuidanceError names the parameter and choices."""
+    try:
+        return kind(value)
+    except ValueError:
+        known = ', '.join(repr(m.value) for m in kind)
+        raise GuidanceError(f'{name} must be one of {known}, got {value!r}') from None
+
+
 def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
+    """``values`` with the scenario file's goal as ``goal`` (when one is given)."""
     out = dict(values)
     if out.get('scenario_file'):
         out['goal'] = list(load_scenario(out['scenario_file']).goal)
     return out
 
 
+def default_values() -> dict[str, Any]:
+    """The resolved defaults of :data:`GUIDANCE_SPECS` (no scenario)."""
+    return resolve(GUIDANCE_SPECS, {})
+
+
+# Core field -> parameter, where the spec's value goes into the config as it is.
+_SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r',
+         'sigmoid_gamma', 'sigmoid_z_bar', 'hazard_distance_r_m', 'circulation_gain',
+         'default_side', 'goal_tolerance_m', 'goal_stop_radius_m', 'goal_capture_radius_m',
+         'approach_speed_floor_mps', 'hazard_merge_radius_m', 'hazard_point_spacing_m',
+         'hazard_inflation_m', 'hazard_max_points', 'hazard_episode_gap_s', 'dt_s',
+         'max_speed_mps', 'reverse_while_detected')
+
+
+def guidance_config(v: Mapping[str, Any]) -> GuidanceConfig:
+    """The core configuration from resolved values (scenario applied); raises GuidanceError."""
+    check_values(GUIDANCE_SPECS, v, GuidanceError, nonnegative_ints=('max_map_landmarks',))
+    return GuidanceConfig(
+        goal_x_m=v['goal'][0], goal_y_m=v['goal'][1],
+        hazard_initial_x_m=v['hazard_initial'][0], hazard_initial_y_m=v['hazard_initial'][1],
+        mode=_choice(AvoidanceMode, 'avoidance_mode', v['avoidance_mode']),
+        circulation=_choice(Circulation, 'circulation', v['circulation']),
+        lookahead_norm=_choice(LookaheadNorm, 'lookahead_norm', v['lookahead_norm']),
+        **{name: v[name] for name in _SAME})
+
+
+def default_config(**changes: Any) -> GuidanceConfig:
+    """The default configuration (:func:`default_values`), with ``changes`` to its fields."""
+    return dataclasses.replace(guidance_config(default_values()), **changes)
+
+
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
-    try:
-        mode = AvoidanceMode(v['avoidance_mode'])
-        norm = LookaheadNorm(v['lookahead_norm'])
-        circulation = Circulation(v['circulation'])
-    except ValueError as exc:
-        raise GuidanceError(str(exc)) from exc
-    if len(v['goal']) != 2 or len(v['hazard_initial']) != 2:
-        raise GuidanceError('goal and hazard_initial need [x, y]')
-    return PotentialGuidance(config=GuidanceConfig(
-        goal_x_m=v['goal'][0], goal_y_m=v['goal'][1], c_s=v['c_s'], l_s=v['l_s'],
-        obstacle_c_r=v['obstacle_c_r'], obstacle_l_r=v['obstacle_l_r'],
-        hazard_c_r=v['hazard_c_r'], hazard_l_r=v['hazard_l_r'], sigmoid_gamma=v['sigmoid_gamma'],
-        sigmoid_z_bar=v['sigmoid_z_bar'], hazard_initial_x_m=v['hazard_initial'][0],
-        hazard_initial_y_m=v['hazard_initial'][1], hazard_distance_r_m=v['hazard_distance_r_m'],
-        mode=mode, circulation_gain=v['circulation_gain'], circulation=circulation,
-        default_side=v['default_side'], lookahead_norm=norm,
-        goal_tolerance_m=v['goal_tolerance_m'],
-        goal_stop_radius_m=v['goal_stop_radius_m'],
-        goal_capture_radius_m=v['goal_capture_radius_m'],
-        approach_speed_floor_mps=v['approach_speed_floor_mps'],
-        hazard_merge_radius_m=v['hazard_merge_radius_m'],
-        hazard_point_spacing_m=v['hazard_point_spacing_m'],
-        hazard_inflation_m=v['hazard_inflation_m'], hazard_max_points=v['hazard_max_points'],
-        hazard_episode_gap_s=v['hazard_episode_gap_s'], dt_s=v['dt_s'],
-        max_speed_mps=v['max_speed_mps'],
-        reverse_while_detected=v['reverse_while_detected']))
+    """The guidance core from resolved values (scenario applied)."""
+    return PotentialGuidance(config=guidance_config(v))
+
+
+def build_guidance_core(values: Mapping[str, Any]) -> GuidanceStepper:
+    """The graph entry's core: resolved values (before the scenario) -> the guidance stepper."""
+    from rover_guidance.stepper import GuidanceStepper
+    return GuidanceStepper(apply_scenario(values))

@@ -231,36 +231,40 @@ class RangeBearing:
 
 @dataclass(frozen=True, kw_only=True)
 class EkfSlamConfig:
-    """EKF-SLAM parameters (Table III noise, gates, map size); validated on construction."""
+    """EKF-SLAM parameters (Table III noise, gates, map size); validated on construction.
 
-    # Which Q_k the prediction adds (eq. 37): ODOMETRY (ours) or TABLE3 (the paper's fixed Q_sys).
-    process_noise_model: ProcessNoiseModel = ProcessNoiseModel.ODOMETRY
+    Every field is required: the defaults are those of ``rover_slam.settings.SLAM_SPECS``
+    (``default_config()`` builds them), defined there once.
+    """
+
+    # Which Q_k the prediction adds (eq. 37): ODOMETRY (ours) or TABLE3 (the paper's Q_sys).
+    process_noise_model: ProcessNoiseModel
     # How eq. 38 integrates the odometry over an interval: MIDPOINT (ours) or EULER (paper).
-    motion_discretization: MotionDiscretization = MotionDiscretization.MIDPOINT
+    motion_discretization: MotionDiscretization
     # TABLE3 profile: per-step pose noise Q_sys diag (m^2, m^2, rad^2), paper Table III.
-    system_noise_cov_diag: tuple[float, float, float] = (0.01**2, 0.01**2, (math.pi / 180) ** 2)
+    system_noise_cov_diag: tuple[float, float, float]
     # ODOMETRY profile (ours): the filter's model of the odometry noise, sigma_V (m/s) and
-    # sigma_omega (rad/s); the defaults equal the simulator's odom_*_std.
-    odometry_noise_std: tuple[float, float] = (0.002, 0.005)
+    # sigma_omega (rad/s); by default equal to the simulator's odom_*_std.
+    odometry_noise_std: tuple[float, float]
     # ODOMETRY profile (ours): model-error floor, white in continuous time, in the body frame:
     # along-track m/sqrt(s), cross-track m/sqrt(s), heading rad/sqrt(s); Q_floor = diag^2 * dt
     # rotated into the map frame.  Sized from the measured error of eq. 38 (see the module doc).
-    model_error_std: tuple[float, float, float] = (1e-4, 3e-5, 3e-5)
+    model_error_std: tuple[float, float, float]
     # Observation noise R_obs diag: range m^2, bearing rad^2 (Table III, read per NOTES.md).
-    observation_noise_cov_diag: tuple[float, float] = (0.01**2, (math.pi / 180) ** 2)
-    initial_pose: tuple[float, float, float] = (1.0, 3.0, 0.0)  # x m, y m, psi rad
-    initial_pose_cov_diag: tuple[float, float, float] = (1e-6, 1e-6, 1e-6)  # m^2, m^2, rad^2
-    association_gate: float = 9.21  # chi2(2 dof, 0.99): match if Mahalanobis d^2 <= this
-    new_landmark_gate: float = 40.0  # ~chi2(2 dof, 1 - 2e-9): new landmark only if min d^2 > this
-    max_landmarks: int = 200
+    observation_noise_cov_diag: tuple[float, float]
+    initial_pose: tuple[float, float, float]  # x m, y m, psi rad
+    initial_pose_cov_diag: tuple[float, float, float]  # m^2, m^2, rad^2
+    association_gate: float  # match if Mahalanobis d^2 <= this
+    new_landmark_gate: float  # new landmark only if min d^2 > this
+    max_landmarks: int
     # Map management (ours): a landmark is tentative until it has been sighted this many times
     # (its creation counts); only confirmed landmarks are in `landmarks`.  1 = confirm at once.
-    confirm_sightings: int = 3
+    confirm_sightings: int
     # A tentative landmark not sighted for more than this many scans is removed from the state.
-    tentative_timeout_scans: int = 20
-    # Two landmarks whose difference has Mahalanobis d^2 <= this (joint covariance) are one: they
-    # are fused (constraint l_i = l_j) and the newer is removed.  chi2(2 dof, 0.99); 0 = never.
-    merge_gate: float = 9.21
+    tentative_timeout_scans: int
+    # Two landmarks whose difference has Mahalanobis d^2 <= this (joint covariance) are one:
+    # they are fused (constraint l_i = l_j) and the newer is removed.  0 = never.
+    merge_gate: float
 
     def __post_init__(self) -> None:
         set_field = object.__setattr__
@@ -853,13 +857,9 @@ class EkfSlam:
         ck, cd = POSE_DIM + LANDMARK_DIM * keep, POSE_DIM + LANDMARK_DIM * drop
         hp = self._P[ck : ck + LANDMARK_DIM, :] - self._P[cd : cd + LANDMARK_DIM, :]  # H P
         s = hp[:, ck : ck + LANDMARK_DIM] - hp[:, cd : cd + LANDMARK_DIM]  # H P H^T
-        s_inv = np.array(_inv_sym2(float(s[0, 0]), 0.5 * float(s[0, 1] + s[1, 0]), float(s[1, 1])))
-        s_inv = np.array(((s_inv[0], s_inv[1]), (s_inv[1], s_inv[2])))
+        s_inv = _inv_sym2(float(s[0, 0]), 0.5 * float(s[0, 1] + s[1, 0]), float(s[1, 1]))
         nu = self._x[cd : cd + LANDMARK_DIM] - self._x[ck : ck + LANDMARK_DIM]  # 0 - H x
-        gain_t = s_inv @ hp
-        self._x += nu @ gain_t
-        self._x[2] = wrap_angle(float(self._x[2]))
-        self._P -= gain_t.T @ hp
+        self._apply_gain(nu, hp, s_inv)
         self._P = 0.5 * (self._P + self._P.T)
         self._sightings[keep] += self._sightings[drop]
         self._last_seen[keep] = max(self._last_seen[keep], self._last_seen[drop])
@@ -1047,12 +1047,21 @@ class EkfSlam:
         if terms is None:
             return None
         nu, hp, s_inv = terms
+        self._apply_gain(nu, hp, s_inv)
+        return self._nis(nu, s_inv)
+
+    def _apply_gain(self, nu: FloatArray, hp: FloatArray,
+                    s_inv: tuple[float, float, float]) -> None:
+        """The EKF correction with innovation ``nu``, ``H P`` (2, dim) and S^-1 (i00, i01, i11).
+
+        ``x += K nu`` (heading wrapped) and ``P -= K S K^T = (H P)^T S^-1 (H P)``, with
+        ``K^T = S^-1 H P``: one rank-2 downdate, O(n^2).
+        """
         i00, i01, i11 = s_inv
         gain_t = np.array(((i00, i01), (i01, i11))) @ hp  # K^T = S^-1 H P, (2, dim)
         self._x += nu @ gain_t
         self._x[2] = wrap_angle(float(self._x[2]))
         self._P -= gain_t.T @ hp  # K S K^T = (H P)^T S^-1 (H P)
-        return self._nis(nu, s_inv)
 
     def _add_landmark(self, z_r: float, z_b: float) -> int:
         """Append landmark g(pose, z) with full cross-covariance (Gx, Gz Jacobians of g)."""

@@ -1,18 +1,30 @@
-"""Parameters of the EKF-SLAM node and the core they build (no rclpy)."""
+"""Parameters of the EKF-SLAM node and the core they build (no rclpy).
+
+Each default is defined once, in :data:`SLAM_SPECS`; the core's :class:`EkfSlamConfig` has
+none and is built from resolved values (:func:`slam_config`, :func:`default_config`).
+"""
 from __future__ import annotations
 
+import dataclasses
 import math
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
-from rover_common.params import ParamSpec
+from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import load_scenario
 from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, EkfSlamError
 
+if TYPE_CHECKING:
+    from rover_slam.stepper import SlamStepper
+
 SLAM_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper', description='sampling period T [s] (Table II)'),
-    ParamSpec(name='scenario_file', default='', description='scenario YAML; its start overrides initial_pose'),
-    ParamSpec(name='initial_pose', default=[1.0, 3.0, 0.0], description='initial pose estimate x [m], y [m] (Table II), psi [rad]'),
-    ParamSpec(name='initial_pose_std', default=[0.001, 0.001, 0.001], description='initial pose std [m, m, rad]'),
+    ParamSpec(name='dt_s', default=0.09, source='paper',
+              description='sampling period T [s] (Table II)'),
+    ParamSpec(name='scenario_file', default='',
+              description='scenario YAML; its start overrides initial_pose'),
+    ParamSpec(name='initial_pose', default=[1.0, 3.0, 0.0],
+              description='initial pose estimate x [m], y [m] (Table II), psi [rad]'),
+    ParamSpec(name='initial_pose_std', default=[0.001, 0.001, 0.001],
+              description='initial pose std [m, m, rad]'),
     ParamSpec(name='process_noise_model', default='odometry',
               description="prediction noise Q_k: 'odometry' (ours: odometry noise through the "
                           "Jacobian of eq. 38 in (V, omega), plus model_error_std) or 'table3' "
@@ -31,8 +43,11 @@ SLAM_SPECS = (
     ParamSpec(name='model_error_std', default=[1e-4, 3e-5, 3e-5],
               description="model-error floor of eq. 38, white: along-track, cross-track "
                           "[m/sqrt(s)], heading [rad/sqrt(s)] ('odometry' profile)"),
-    ParamSpec(name='observation_noise_var', default=[0.01 ** 2, (math.pi / 180.0) ** 2], source='paper', description='observation noise variances [m^2, rad^2] (Table III, two entries)'),
-    ParamSpec(name='association_gate', default=9.21, description='Mahalanobis d^2 gate to accept a match (chi2 2 dof 99%)'),
+    ParamSpec(name='observation_noise_var', default=[0.01 ** 2, (math.pi / 180.0) ** 2],
+              source='paper',
+              description='observation noise variances [m^2, rad^2] (Table III, two entries)'),
+    ParamSpec(name='association_gate', default=9.21,
+              description='Mahalanobis d^2 gate to accept a match (chi2 2 dof 99%)'),
     ParamSpec(name='new_landmark_gate', default=40.0,
               description='min d^2 above which an observation starts a new landmark (~chi2 2 '
                           'dof, 1 - 2e-9; between the gates it is discarded)'),
@@ -45,23 +60,41 @@ SLAM_SPECS = (
               description='two landmarks whose difference has Mahalanobis d^2 <= this are fused '
                           'into one (chi2 2 dof 99%; 0 = never)'),
     ParamSpec(name='max_landmarks', default=200, description='map size limit'),
+    ParamSpec(name='max_detections_per_scan', default=64,
+              description='a landmark_detections message with more detections than this is '
+                          'dropped as bad input (the node; not used by the core)'),
 )
 
 
+def check_values(specs: Any, values: Mapping[str, Any], error: type[ValueError], *,
+                 nonnegative_ints: tuple[str, ...] = ()) -> None:
+    """Raise ``error`` for a list parameter whose length is not its default's, or a negative
+    integer among ``nonnegative_ints``: the checks the core config cannot make by name."""
+    for s in specs:
+        if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
+            raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
+    for name in nonnegative_ints:
+        if values[name] < 0:
+            raise error(f'{name} must be an integer >= 0, got {values[name]!r}')
+
+
 def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
+    """``values`` with the scenario file's start as ``initial_pose`` (when one is given)."""
     out = dict(values)
     if out.get('scenario_file'):
         out['initial_pose'] = list(load_scenario(out['scenario_file']).start)
     return out
 
 
-def build_slam(v: Mapping[str, Any]) -> EkfSlam:
-    for name, n in (('initial_pose', 3), ('initial_pose_std', 3), ('system_noise_var', 3),
-                    ('observation_noise_var', 2), ('odometry_noise_std', 2),
-                    ('model_error_std', 3)):
-        if len(v[name]) != n:
-            raise EkfSlamError(f'{name} needs {n} numbers, got {len(v[name])}')
-    return EkfSlam(config=EkfSlamConfig(
+def default_values() -> dict[str, Any]:
+    """The resolved defaults of :data:`SLAM_SPECS` (no scenario)."""
+    return resolve(SLAM_SPECS, {})
+
+
+def slam_config(v: Mapping[str, Any]) -> EkfSlamConfig:
+    """The core configuration from resolved values (scenario applied); raises EkfSlamError."""
+    check_values(SLAM_SPECS, v, EkfSlamError, nonnegative_ints=('max_detections_per_scan',))
+    return EkfSlamConfig(
         process_noise_model=v['process_noise_model'],
         motion_discretization=v['motion_discretization'],
         system_noise_cov_diag=tuple(v['system_noise_var']),
@@ -72,4 +105,20 @@ def build_slam(v: Mapping[str, Any]) -> EkfSlam:
         initial_pose_cov_diag=tuple(s * s for s in v['initial_pose_std']),
         association_gate=v['association_gate'], new_landmark_gate=v['new_landmark_gate'],
         max_landmarks=v['max_landmarks'], confirm_sightings=v['confirm_sightings'],
-        tentative_timeout_scans=v['tentative_timeout_scans'], merge_gate=v['merge_gate']))
+        tentative_timeout_scans=v['tentative_timeout_scans'], merge_gate=v['merge_gate'])
+
+
+def default_config(**changes: Any) -> EkfSlamConfig:
+    """The default configuration (:func:`default_values`), with ``changes`` to its fields."""
+    return dataclasses.replace(slam_config(default_values()), **changes)
+
+
+def build_slam(v: Mapping[str, Any]) -> EkfSlam:
+    """The EKF-SLAM filter from resolved values (scenario applied)."""
+    return EkfSlam(config=slam_config(v))
+
+
+def build_slam_core(values: Mapping[str, Any]) -> SlamStepper:
+    """The graph entry's core: resolved values (before the scenario) -> the SLAM stepper."""
+    from rover_slam.stepper import SlamStepper
+    return SlamStepper(apply_scenario(values))

@@ -1,15 +1,35 @@
-"""Per-step use of the EKF-SLAM core, shared by the node and the headless runner (no rclpy)."""
+"""One EKF-SLAM step, shared by the node, the headless runner and the marker node (no rclpy).
+
+:class:`SlamStepper` holds all per-step state: the filter and step k-1's (stamp, odometry).
+Step k (odometry and detections stamped t_k): predict over [t_k-1, t_k] with
+T = (t_k - t_k-1) / 1e9 from the integer-ns stamps (eq. 38), update with z(k) (eqs. 39-40).
+"""
 from __future__ import annotations
 
-from typing import Sequence
+import math
+from typing import Any, Mapping, NamedTuple, Sequence
 
-from rover_slam.ekf_slam import EkfSlam, RangeBearing, UpdateReport
+from rover_common.messages import Odometry, Pose2D, SlamPose
+from rover_slam.ekf_slam import EkfSlam, EkfSlamError, RangeBearing, UpdateReport
+from rover_slam.settings import build_slam, slam_config
+
+
+class SlamOutput(NamedTuple):
+    """What step k publishes: the pose with its covariance and the confirmed map.
+
+    ``finite`` is False when the filter's pose or covariance is no longer finite (a diverged
+    filter): the node then publishes nothing for the step.
+    """
+
+    pose: SlamPose
+    landmarks: tuple[tuple[float, float], ...]
+    finite: bool
 
 
 def slam_step(slam: EkfSlam, *, previous_odometry: tuple[float, float] | None, dt_s: float,
               observations: Sequence[tuple[float, float]],
               odometry: tuple[float, float] | None = None) -> UpdateReport:
-    """Step k: predict over [t_k-1, t_k] (eq. 38), then update with z(k).
+    """Step k on a bare filter: predict over [t_k-1, t_k] (eq. 38), then update with z(k).
 
     ``previous_odometry`` is step k-1's (V, omega), ``odometry`` step k's (same stamp as z(k)).
     Eq. 38 as printed (``motion_discretization: euler``) uses only step k-1's; the midpoint
@@ -20,3 +40,46 @@ def slam_step(slam: EkfSlam, *, previous_odometry: tuple[float, float] | None, d
         slam.predict(speed_mps=previous_odometry[0], yaw_rate_radps=previous_odometry[1],
                      dt_s=dt_s, end_speed_mps=end[0], end_yaw_rate_radps=end[1])
     return slam.update([RangeBearing(range_m=r, bearing_rad=b) for r, b in observations])
+
+
+class SlamStepper:
+    """The EKF-SLAM of the graph, step by step (values resolved, scenario applied)."""
+
+    def __init__(self, values: Mapping[str, Any]) -> None:
+        self.slam = build_slam(values)
+        self.previous: tuple[int, Odometry] | None = None  # step k-1's (stamp [ns], odometry)
+        self.report: UpdateReport | None = None  # the last update's outcome
+
+    def step(self, t_ns: int, odometry: Odometry,
+             observations: Sequence[tuple[float, float]]) -> SlamOutput:
+        """Step k at stamp ``t_ns``: step k's odometry and its (range_m, bearing_rad) list."""
+        previous, dt_s = None, 1.0
+        if self.previous is not None:
+            t_prev, previous = self.previous
+            if t_ns <= t_prev:
+                raise EkfSlamError(f'step stamp {t_ns} ns is not after the previous {t_prev} ns')
+            dt_s = (t_ns - t_prev) / 1e9
+        self.report = slam_step(self.slam, previous_odometry=previous, dt_s=dt_s,
+                                observations=observations, odometry=odometry)
+        self.previous = (t_ns, odometry)
+        return self.output()
+
+    def output(self) -> SlamOutput:
+        """The current estimate as step outputs."""
+        x, c = self.slam.pose, self.slam.pose_cov
+        cov = (float(c[0, 0]), float(c[0, 1]), float(c[0, 2]), float(c[1, 1]), float(c[1, 2]),
+               float(c[2, 2]))
+        pose = Pose2D(float(x[0]), float(x[1]), float(x[2]))
+        landmarks = tuple((float(a), float(b)) for a, b in self.slam.landmarks)
+        finite = all(math.isfinite(v) for v in (*pose, *cov))
+        return SlamOutput(SlamPose(pose, cov), landmarks, finite)
+
+    def reconfigure(self, values: Mapping[str, Any]) -> None:
+        """Apply parameter changes: the filter has no live parameters, so a change of its
+        configuration after the first step raises EkfSlamError (before it, it rebuilds)."""
+        config = slam_config(values)
+        if config == self.slam.config:
+            return
+        if self.previous is not None:
+            raise EkfSlamError('the EKF-SLAM configuration cannot change after the first step')
+        self.slam = EkfSlam(config=config)
