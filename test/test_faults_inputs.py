@@ -14,6 +14,7 @@ from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped,
                                WrenchStamped)
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
+from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 
 from rover_bringup.config import default_config_path
@@ -230,7 +231,9 @@ def test_more_detections_than_the_limit_are_dropped(ctx: Context, n: int, droppe
         offered: list[Any] = []
         node.offer = lambda topic, t, value: offered.append(value)  # type: ignore[method-assign]
         node._on_clock(_clock(3))
-        node.guarded('/rover/landmark_detections', node.on_detections)(_array(3, 'base_link', n))
+        sub = next(s for s in node.subscriptions
+                   if s.topic_name == '/rover/landmark_detections')
+        sub.callback(serialize_message(_array(3, 'base_link', n)))  # raw CDR, as received
         assert node.dropped.get('/rover/landmark_detections', 0) == dropped
         assert len(offered) == 1 - dropped
     finally:

@@ -1,13 +1,19 @@
 """DI controller node (eqs. 13, 19) with LQR gains and observer feed-forward.
 
-Subscribes  /slam/pose            geometry_msgs/PoseWithCovarianceStamped (map)
-            /guidance/setpoint    geometry_msgs/PoseStamped (map): x_c, y_c, psi_c
-            /guidance/velocity    geometry_msgs/TwistStamped (map): zero = goal reached -> hold
-            /observer/disturbance geometry_msgs/AccelStamped (base_link): z_t1_hat, z_r1_hat
-            /rover/odometry       geometry_msgs/TwistStamped (base_link): error rates
-Publishes   /control/thrust       geometry_msgs/WrenchStamped (base_link):
-                                  force.x = U_c = F1 + F2 [N], torque.z = -M_c = b (F2 - F1) [N m]
-All five inputs are matched by exact stamp t_k; the command carries t_k.
+Graph node ``di_controller``:
+
+Subscribes  /slam/pose            PoseWithCovarianceStamped (map)
+            /guidance/setpoint    PoseStamped (map): x_c, y_c, psi_c
+            /guidance/velocity    TwistStamped (map): zero = goal reached -> hold
+            /observer/disturbance AccelStamped (base_link): z_t1_hat, z_r1_hat
+            /rover/odometry       TwistStamped (base_link): error rates
+Publishes   /control/thrust       WrenchStamped (base_link):
+                                  force.x = U_c = F1 + F2 [N], torque.z = -M_c = b (F2 - F1)
+                                  [N m]
+
+All five inputs are matched by exact stamp t_k;
+:class:`rover_control.stepper.ControllerStepper` steps; the command carries t_k. Values are
+decoded and encoded with ``rover_common.messages.CODECS`` (the torque sign lives there).
 
 Safety watchdog (real time; parameter ``watchdog_periods`` N, 0 = off, the launcher sets it
 in real-time mode): when no complete input set has arrived for N control periods of wall
@@ -17,38 +23,34 @@ command is what the simulator would do otherwise.)
 """
 from __future__ import annotations
 
+import dataclasses
 import time
 from typing import Any, Mapping
 
 from rclpy.clock import Clock as RosClock, ClockType
-from geometry_msgs.msg import AccelStamped, PoseStamped, PoseWithCovarianceStamped, TwistStamped, WrenchStamped
 
-from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
-                              finite_values,
-                              header_ns, planar_pose, run_node)
+from rover_common.messages import CODECS, Thrust
+from rover_common.ros import BadMessage, RoverNode, run_node
 from rover_common.sync import ExactTimeSynchronizer
-from rover_control.settings import CONTROLLER_SPECS, build_controller
+from rover_control.settings import build_controller_core
 
-TOPICS = ('pose', 'setpoint', 'velocity', 'disturbance', 'odometry')
+INPUTS = ('slam_pose', 'setpoint', 'velocity', 'disturbance', 'odometry')
+ZERO_THRUST = Thrust(0.0, 0.0)
 
 
 class ControllerNode(RoverNode):
-    SPECS = CONTROLLER_SPECS
-    LIVE = frozenset({'lqr_q', 'lqr_r', 'max_track_thrust_n'})
+    """Decode, sync by stamp, step the controller, encode; plus the real-time watchdog."""
+
+    NODE = 'di_controller'
+    LIVE = frozenset({'lqr_q', 'lqr_r', 'max_track_thrust_n', 'watchdog_periods'})
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__('di_controller', **kwargs)
-        self.controller = build_controller(self.values)
-        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(TOPICS)
-        self.pub = self.create_publisher(WrenchStamped, 'control/thrust', STEP_QOS)
-        for topic, typ, cb in (('/slam/pose', PoseWithCovarianceStamped, self.on_pose),
-                               ('/guidance/setpoint', PoseStamped, self.on_setpoint),
-                               ('/guidance/velocity', TwistStamped, self.on_velocity),
-                               ('/observer/disturbance', AccelStamped, self.on_disturbance),
-                               ('/rover/odometry', TwistStamped, self.on_odometry)):
-            self.create_subscription(typ, topic[1:], self.guarded(topic, cb), STEP_SUB_QOS)
-        self.declare_parameter('watchdog_periods', 0)
+        super().__init__(**kwargs)
+        self.stepper = build_controller_core(self.values)
+        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(INPUTS)
+        self.advertise('thrust')
+        for key in INPUTS:
+            self.subscribe(key, lambda t_ns, value, key=key: self.offer(key, t_ns, value))
         self.last_fresh: float | None = None  # wall time of the last complete input set
         self.last_command_ns: int | None = None
         self.watchdog_tripped = False
@@ -57,9 +59,18 @@ class ControllerNode(RoverNode):
                           clock=RosClock(clock_type=ClockType.STEADY_TIME))
         self.running = True
 
+    def validate(self, values: Mapping[str, Any]) -> None:
+        """Build a candidate stepper (raises on invalid values)."""
+        build_controller_core(values)
+
+    def apply_live(self, values: Mapping[str, Any]) -> None:
+        """Rebuild the controller with the accepted gains and limit."""
+        self.stepper.reconfigure(values)
+
     def on_watchdog(self) -> None:
-        n = self.get_parameter('watchdog_periods').value
-        if n <= 0 or self.last_fresh is None or self.clock_ns is None:
+        """Zero thrust once per /clock step while the inputs are older than N periods."""
+        n = self.values['watchdog_periods']
+        if n <= 0 or self.last_fresh is None or self.clock_ns is None or self.stopped:
             return
         age = time.monotonic() - self.last_fresh
         if age <= n * self.values['dt_s']:
@@ -71,70 +82,44 @@ class ControllerNode(RoverNode):
                 f'commanding zero thrust')
         if self.last_command_ns is None or self.clock_ns > self.last_command_ns:
             self.watchdog_commands += 1
-            self.send(self.clock_ns, 0.0, 0.0)
+            self.send(self.clock_ns, ZERO_THRUST)
 
-    def send(self, stamp: int, u_c: float, m_c: float) -> None:
-        out = WrenchStamped()
-        sec, nsec = codec.ns_to_stamp(stamp)
-        out.header.stamp.sec, out.header.stamp.nanosec, out.header.frame_id = sec, nsec, BASE_FRAME
-        out.wrench.force.x, out.wrench.torque.z = codec.thrust_to_wrench(u_c, m_c)
-        self.last_command_ns = stamp
-        self.pub.publish(out)
+    def send(self, t_ns: int, thrust: Thrust) -> None:
+        """Publish the command of step ``t_ns``."""
+        self.last_command_ns = t_ns
+        self.publish('thrust', CODECS['thrust'].encode(t_ns, thrust))
 
-    def validate(self, values: Mapping[str, Any]) -> None:
-        build_controller(values)
-
-    def apply_live(self, values: Mapping[str, Any]) -> None:
-        self.controller = build_controller(values)
-
-    def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
-        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='pose')
-        self.offer('pose', t_ns, planar_pose(msg.pose.pose, 'pose'))
-
-    def on_setpoint(self, msg: PoseStamped) -> None:
-        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='setpoint')
-        self.offer('setpoint', t_ns, planar_pose(msg.pose, 'setpoint'))
-
-    def on_velocity(self, msg: TwistStamped) -> None:
-        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='velocity')
-        finite_values('velocity', (msg.twist.linear.x, msg.twist.linear.y))
-        self.offer('velocity', t_ns, (msg.twist.linear.x, msg.twist.linear.y))
-
-    def on_disturbance(self, msg: AccelStamped) -> None:
-        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='disturbance')
-        finite_values('disturbance', (msg.accel.linear.x, msg.accel.angular.z))
-        self.offer('disturbance', t_ns, (msg.accel.linear.x, msg.accel.angular.z))
-
-    def on_odometry(self, msg: TwistStamped) -> None:
-        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='odometry')
-        finite_values('odometry', (msg.twist.linear.x, msg.twist.angular.z), limit=100.0)
-        self.offer('odometry', t_ns, (msg.twist.linear.x, msg.twist.angular.z))
-
-    def offer(self, topic: str, t_ns: int, value: Any) -> None:
-        status, groups = self.sync.add(topic, t_ns, value)
+    def offer(self, key: str, t_ns: int, value: Any) -> None:
+        """Add one decoded input; step every group of inputs it completes."""
+        status, groups = self.sync.add(key, t_ns, value)
         if status != 'ok':
-            raise BadMessage(f'{topic} stamp {t_ns * 1e-9:.3f} s is {status}')
-        for stamp, g in groups:
-            x, y, psi = g['pose']
-            x_c, y_c, psi_c = g['setpoint']
-            v_x, v_y = g['velocity']
-            z_t1, z_r1 = g['disturbance']
-            speed, yaw_rate = g['odometry']
-            cmd = self.controller.compute(x_m=x, y_m=y, psi_rad=psi, speed_mps=speed,
-                                          yaw_rate_radps=yaw_rate, x_c_m=x_c, y_c_m=y_c,
-                                          psi_c_rad=psi_c, z_t1_hat=z_t1, z_r1_hat=z_r1,
-                                          hold=(v_x == 0.0 and v_y == 0.0))
-            finite_values('thrust command', (cmd.u_c_n, cmd.m_c_nm))
-            self.last_fresh = time.monotonic()
-            if self.watchdog_tripped:
-                self.watchdog_tripped = False
-                self.get_logger().info('watchdog: fresh inputs again; resuming control')
-            if self.last_command_ns is not None and stamp <= self.last_command_ns:
-                continue  # the watchdog already commanded this step
-            self.send(stamp, cmd.u_c_n, cmd.m_c_nm)
+            raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
+        for stamp, group in groups:
+            self.step(stamp, group)
+
+    def step(self, t_ns: int, group: Mapping[str, Any]) -> None:
+        """Step k with its matched inputs; publish the command unless the watchdog has."""
+        if self.stopped:
+            return
+        thrust = self.stepper.step(t_ns, group['slam_pose'].pose, group['setpoint'],
+                                   group['velocity'], group['disturbance'], group['odometry'])
+        self.last_fresh = time.monotonic()
+        if self.watchdog_tripped:
+            self.watchdog_tripped = False
+            self.get_logger().info('watchdog: fresh inputs again; resuming control')
+        if self.last_command_ns is not None and t_ns <= self.last_command_ns:
+            return  # the watchdog already commanded this step
+        self.send(t_ns, thrust)
+
+    def stats(self) -> dict[str, Any]:
+        """Counters, with the synchroniser's and the watchdog's."""
+        return {**super().stats(), 'sync': dataclasses.asdict(self.sync.stats),
+                'watchdog_commands': self.watchdog_commands,
+                'watchdog_tripped': self.watchdog_tripped}
 
 
 def main(args: list[str] | None = None) -> int:
+    """Run the node (``ros2 run rover_control di_controller``)."""
     return run_node(ControllerNode, args)
 
 

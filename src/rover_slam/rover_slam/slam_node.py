@@ -1,110 +1,83 @@
-"""EKF-SLAM node (eqs. 37-43), unknown data association.
+"""EKF-SLAM node (eqs. 37-43), unknown data association (graph node ``ekf_slam``).
 
-Subscribes  /rover/odometry            geometry_msgs/TwistStamped (base_link) V, omega
-            /rover/landmark_detections geometry_msgs/PoseArray   (base_link) points (r cos phi, r sin phi)
-Publishes   /slam/pose                 geometry_msgs/PoseWithCovarianceStamped (map)
-            /slam/landmarks            geometry_msgs/PoseArray (map) confirmed landmark positions
-Step k (both inputs stamped t_k, matched exactly): predict over [t_k-1, t_k] with step k-1's
-(and, midpoint discretisation, step k's) odometry, update with z(k), publish with stamp t_k.
+Subscribes  /rover/odometry            TwistStamped (base_link): V, omega
+            /rover/landmark_detections PoseArray (base_link): points (r cos phi, r sin phi)
+Publishes   /slam/pose                 PoseWithCovarianceStamped (map)
+            /slam/landmarks            PoseArray (map): confirmed landmark positions
+
+Step k (both inputs stamped t_k, matched exactly): :class:`rover_slam.stepper.SlamStepper`
+predicts over [t_k-1, t_k] with step k-1's (and, midpoint discretisation, step k's)
+odometry, updates with z(k); both outputs carry t_k. A step whose covariance is no longer
+finite publishes nothing (warned). Values are decoded and encoded with
+``rover_common.messages.CODECS``.
 """
 from __future__ import annotations
 
-import math
+import dataclasses
 from typing import Any, Mapping
 
-from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped, TwistStamped
-
-from rover_common import codec
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_QOS, STEP_SUB_QOS, BadMessage, RoverNode,
-                              finite_values, header_ns, run_node)
+from rover_common.messages import CODECS
+from rover_common.ros import BadMessage, RoverNode, run_node
 from rover_common.sync import ExactTimeSynchronizer
-from rover_slam.settings import SLAM_SPECS, apply_scenario, build_slam
-from rover_slam.stepper import slam_step
+from rover_slam.settings import apply_scenario, build_slam_core
 
-MAX_RANGE_M = 1000.0
-MAX_SPEED = 100.0
+INPUTS = ('odometry', 'landmark_detections')
+OUTPUTS = ('slam_pose', 'slam_landmarks')
 
 
 class SlamNode(RoverNode):
-    SPECS = SLAM_SPECS
+    """Decode, sync by stamp, step the EKF-SLAM, encode."""
+
+    NODE = 'ekf_slam'
+    LIVE = frozenset({'max_detections_per_scan'})
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__('ekf_slam', **kwargs)
-        self.slam = build_slam(apply_scenario(self.values))
-        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(('odometry', 'detections'))
-        self.prev: tuple[int, tuple[float, float]] | None = None
-        self.pub_pose = self.create_publisher(PoseWithCovarianceStamped, 'slam/pose', STEP_QOS)
-        self.pub_map = self.create_publisher(PoseArray, 'slam/landmarks', STEP_QOS)
-        self.create_subscription(TwistStamped, 'rover/odometry',
-                                 self.guarded('/rover/odometry', self.on_odometry), STEP_SUB_QOS)
-        self.create_subscription(PoseArray, 'rover/landmark_detections',
-                                 self.guarded('/rover/landmark_detections', self.on_detections),
-                                 STEP_SUB_QOS)
+        super().__init__(**kwargs)
+        self.stepper = build_slam_core(self.values)
+        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(INPUTS)
+        self.nonfinite_steps = 0
+        for key in OUTPUTS:
+            self.advertise(key)
+        for key in INPUTS:
+            self.subscribe(key, lambda t_ns, value, key=key: self.offer(key, t_ns, value))
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
-        build_slam(apply_scenario(values))
+        """Build a candidate stepper (raises on invalid values)."""
+        build_slam_core(values)
 
-    def on_odometry(self, msg: TwistStamped) -> None:
-        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='odometry')
-        v, w = msg.twist.linear.x, msg.twist.angular.z
-        finite_values('odometry', (v, w), limit=MAX_SPEED)
-        self.offer('odometry', t_ns, (v, w))
+    def apply_live(self, values: Mapping[str, Any]) -> None:
+        """Pass accepted changes to the stepper (the filter has no live parameters)."""
+        self.stepper.reconfigure(apply_scenario(values))
 
-    def on_detections(self, msg: PoseArray) -> None:
-        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='detections')
-        obs = []
-        for p in msg.poses:
-            finite_values('detection', (p.position.x, p.position.y), limit=MAX_RANGE_M)
-            r, b = codec.point_to_range_bearing(p.position.x, p.position.y)
-            if r <= 0.0:
-                raise BadMessage('detection at zero range')
-            obs.append((r, b))
-        self.offer('detections', t_ns, obs)
-
-    def offer(self, topic: str, t_ns: int, value: Any) -> None:
-        status, groups = self.sync.add(topic, t_ns, value)
+    def offer(self, key: str, t_ns: int, value: Any) -> None:
+        """Add one decoded input; step every group of inputs it completes."""
+        status, groups = self.sync.add(key, t_ns, value)
         if status != 'ok':
-            raise BadMessage(f'{topic} stamp {t_ns * 1e-9:.3f} s is {status}')
+            raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
         for stamp, group in groups:
-            self.step(stamp, group['odometry'], group['detections'])
+            self.step(stamp, group)
 
-    def step(self, t_ns: int, odom: tuple[float, float], obs: list[tuple[float, float]]) -> None:
-        prev_odom, dt = None, 0.0
-        if self.prev is not None:
-            prev_odom, dt = self.prev[1], (t_ns - self.prev[0]) / 1e9
-        slam_step(self.slam, previous_odometry=prev_odom, dt_s=dt if prev_odom else 1.0,
-                  observations=obs, odometry=odom)
-        self.prev = (t_ns, odom)
-        x = self.slam.pose
-        cov = self.slam.pose_cov
-        sec, nsec = codec.ns_to_stamp(t_ns)
-        pose = PoseWithCovarianceStamped()
-        pose.header.stamp.sec, pose.header.stamp.nanosec, pose.header.frame_id = sec, nsec, MAP_FRAME
-        pose.pose.pose.position.x, pose.pose.pose.position.y = float(x[0]), float(x[1])
-        o = pose.pose.pose.orientation
-        o.x, o.y, o.z, o.w = codec.yaw_to_quaternion(float(x[2]))
-        c = [0.0] * 36  # row-major (x, y, z, rot_x, rot_y, rot_z)
-        idx = {0: 0, 1: 1, 2: 5}
-        for i, a in idx.items():
-            for j, b in idx.items():
-                c[a * 6 + b] = float(cov[i, j])
-        pose.pose.covariance = c
-        lm = PoseArray()
-        lm.header = pose.header
-        for lx, ly in self.slam.landmarks:
-            p = Pose()
-            p.position.x, p.position.y = float(lx), float(ly)
-            p.orientation.w = 1.0
-            lm.poses.append(p)
-        if not all(math.isfinite(v) for v in c):
+    def step(self, t_ns: int, group: Mapping[str, Any]) -> None:
+        """Step k with its matched inputs; publish its outputs."""
+        if self.stopped:
+            return
+        out = self.stepper.step(t_ns, group['odometry'], group['landmark_detections'])
+        if not out.finite:
+            self.nonfinite_steps += 1
             self.warn_limited('nonfinite', 'SLAM covariance became non-finite; not publishing')
             return
-        self.pub_pose.publish(pose)
-        self.pub_map.publish(lm)
+        self.publish('slam_pose', CODECS['slam_pose'].encode(t_ns, out.pose))
+        self.publish('slam_landmarks', CODECS['slam_landmarks'].encode(t_ns, out.landmarks))
+
+    def stats(self) -> dict[str, Any]:
+        """Counters, with the synchroniser's and the non-finite steps."""
+        return {**super().stats(), 'sync': dataclasses.asdict(self.sync.stats),
+                'nonfinite_steps': self.nonfinite_steps}
 
 
 def main(args: list[str] | None = None) -> int:
+    """Run the node (``ros2 run rover_slam ekf_slam``)."""
     return run_node(SlamNode, args)
 
 
