@@ -1,5 +1,3 @@
-from glob import glob
-
 from setuptools import find_packages, setup
 
 package_name = 'rover_guidance'
@@ -16,7 +14,8 @@ setup(
     zip_safe=True,
     maintainer='Rover team',
     maintainer_email='rover-team@example.com',
-    description='Potential-field guidance (eqs. 21-28) with the moving sigmoid repulsive potential (32-36).',
+    description=('Potential-field guidance (eqs. 21-28) with the moving sigmoid repulsive '
+                 'potential (32-36).'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -29,8 +29,12 @@ def wrap_angle(angle_rad: float) -> float:
     return a - math.pi
 
 
-def lqr_gain_continuous_double_integrator(q_pos: float, q_vel: float, r: float) -> tuple[float, float]:
-    """Closed-form continuous LQR gain for ``e_ddot = v``: ``K = [sqrt(q1/r), sqrt(q2/r + 2 sqrt(q1/r))]``."""
+def lqr_gain_continuous_double_integrator(q_pos: float, q_vel: float,
+                                          r: float) -> tuple[float, float]:
+    """Closed-form continuous LQR gain for ``e_ddot = v``.
+
+    ``K = [sqrt(q1/r), sqrt(q2/r + 2 sqrt(q1/r))]``.
+    """
     k1 = math.sqrt(q_pos / r)
     return k1, math.sqrt(q_vel / r + 2.0 * k1)
 
@@ -40,7 +44,8 @@ def double_integrator_zoh(dt_s: float) -> tuple[np.ndarray, np.ndarray]:
     return np.array([[1.0, dt_s], [0.0, 1.0]]), np.array([[0.5 * dt_s * dt_s], [dt_s]])
 
 
-def lqr_gain_discrete(a: np.ndarray, b: np.ndarray, q_diag: Sequence[float], r: float) -> tuple[float, float]:
+def lqr_gain_discrete(a: np.ndarray, b: np.ndarray, q_diag: Sequence[float],
+                      r: float) -> tuple[float, float]:
     """Discrete LQR: ``K = (R + B^T P B)^-1 B^T P A`` with P from the DARE."""
     q = np.diag(np.asarray(q_diag, dtype=float))
     rr = np.array([[float(r)]])
@@ -112,7 +117,7 @@ class ThrustCommand(NamedTuple):
 
 def saturate_tracks(*, u_c_n: float, m_c_nm: float, half_gauge_b_m: float,
                     max_thrust_n: float) -> tuple[float, float, bool]:
-    """Limit ``|F_i| <= F_max`` giving the turning moment priority; returns (U_c, M_c, saturated)."""
+    """Limit ``|F_i| <= F_max``, the turning moment first; returns (U_c, M_c, saturated)."""
     b = half_gauge_b_m
     diff = m_c_nm / b                       # F1 - F2
     diff_lim = max(-2.0 * max_thrust_n, min(2.0 * max_thrust_n, diff))
@@ -147,7 +152,8 @@ class DiController:
             m_c = -cfg.inertia_kgm2 * v_r
         else:
             # (8): x_c is treated as constant, so the error rate is the body speed.
-            e_fwd, _ = body_frame_error(x_m=x_m, y_m=y_m, psi_rad=psi_rad, x_c_m=x_c_m, y_c_m=y_c_m)
+            e_fwd, _ = body_frame_error(x_m=x_m, y_m=y_m, psi_rad=psi_rad, x_c_m=x_c_m,
+                                        y_c_m=y_c_m)
             v_t = -(k1 * e_fwd + k2 * speed_mps)                   # LQR on (14)
             psi_e = heading_error(psi_rad, psi_c_rad)
             v_r = -(k1 * psi_e + k2 * yaw_rate_radps)              # LQR on (20)

@@ -40,12 +40,12 @@ CONTROLLER_SPECS = (
 
 
 def default_values() -> dict[str, Any]:
-    """The resolved defaults of :data:`CONTROLLER_SPECS`."""
+    """Return the resolved defaults of :data:`CONTROLLER_SPECS`."""
     return resolve(CONTROLLER_SPECS, {})
 
 
 def controller_config(v: Mapping[str, Any]) -> ControllerConfig:
-    """The core configuration from resolved values; raises ControlError."""
+    """Build the core configuration from resolved values; raises ControlError."""
     if len(v['lqr_q']) != 2:
         raise ControlError(f'lqr_q needs 2 numbers, got {len(v["lqr_q"])}')
     if v['watchdog_periods'] < 0:
@@ -58,16 +58,16 @@ def controller_config(v: Mapping[str, Any]) -> ControllerConfig:
 
 
 def default_config(**changes: Any) -> ControllerConfig:
-    """The default configuration (:func:`default_values`), with ``changes`` to its fields."""
+    """Return the default configuration (:func:`default_values`) with ``changes``."""
     return dataclasses.replace(controller_config(default_values()), **changes)
 
 
 def build_controller(v: Mapping[str, Any]) -> DiController:
-    """The DI controller from resolved values."""
+    """Build the DI controller from resolved values."""
     return DiController(config=controller_config(v))
 
 
 def build_controller_core(values: Mapping[str, Any]) -> ControllerStepper:
-    """The graph entry's core: resolved values -> the controller stepper (no scenario keys)."""
+    """Build the graph entry's core: resolved values -> ControllerStepper (no scenario)."""
     from rover_control.stepper import ControllerStepper
     return ControllerStepper(values)

@@ -120,7 +120,7 @@ def moving_centre_paper(x_m: float, y_m: float, psi_rad: float, *, r_m: float,
 
 def moving_centre_origin_free(x_m: float, y_m: float, psi_rad: float, *, r_m: float,
                               f: float) -> tuple[float, float]:
-    """Ours: ``X_i = X + (R / f) [cos psi, sin psi]`` (same as (32)-(33) when the origin is at X)."""
+    """Ours: ``X_i = X + (R / f) [cos psi, sin psi]`` ((32)-(33) when the origin is at X)."""
     return x_m + r_m / f * math.cos(psi_rad), y_m + r_m / f * math.sin(psi_rad)
 
 
@@ -143,6 +143,7 @@ def speed_command(v_x: float, v_y: float) -> float:
 
 class HazardPoint(NamedTuple):
     """One remembered centre of eqs. (32)-(33) (origin-free form) with its f of eq. (34)."""
+
     x_m: float
     y_m: float
     f: float
@@ -180,10 +181,13 @@ def region_gradient(x_m: float, y_m: float, points: Sequence[HazardPoint], *, c_
 
 
 def circulation_weight(push_x: float, push_y: float, goal_x: float, goal_y: float) -> float:
-    """Ours: ``(1 + cos phi) / 2``, phi = angle between the push and the direction away from
-    the goal. 1 where the hazard pushes straight away from the goal (the stall of a pure
-    gradient field), 0 where it already pushes toward the goal (behind the hazard, where a
-    side switch must not make the heading chatter). 0.5 for zero-length input."""
+    """Ours: the weight ``(1 + cos phi) / 2`` of the circulation term.
+
+    phi is the angle between the push and the direction away from the goal: 1 where the
+    hazard pushes straight away from the goal (the stall of a pure gradient field), 0 where
+    it already pushes toward the goal (behind the hazard, where a side switch must not make
+    the heading chatter). 0.5 for zero-length input.
+    """
     n_p, n_g = math.hypot(push_x, push_y), math.hypot(goal_x, goal_y)
     if n_p == 0.0 or n_g == 0.0:
         return 0.5
@@ -196,8 +200,11 @@ SIDE_SWITCH_SIN = 0.5   # ours: the goal-directed side flips only when |sin phi|
 
 def goal_side(push_x: float, push_y: float, goal_x: float, goal_y: float,
               current: int) -> int:
-    """Ours: the side (+1 = CCW rotation of the push) whose tangent has a positive component
-    toward the goal; keeps ``current`` unless the other side wins by |sin phi| >= 0.5."""
+    """Ours: the side of the circulation (+1 = CCW rotation of the push).
+
+    The side whose tangent has a positive component toward the goal; keeps ``current``
+    unless the other side wins by |sin phi| >= 0.5.
+    """
     n_p, n_g = math.hypot(push_x, push_y), math.hypot(goal_x, goal_y)
     if n_p == 0.0 or n_g == 0.0:
         return current
@@ -234,8 +241,11 @@ def segment_distance(px: float, py: float, ax: float, ay: float, bx: float, by: 
 def line_of_sight_weight(x_m: float, y_m: float, goal_x_m: float, goal_y_m: float,
                          points: Sequence[tuple[float, float]], *,
                          clear_m: tuple[float, float] = CAPTURE_CLEAR_M) -> float:
-    """Ours: 1 when the straight path to the goal keeps ``clear_m[1]`` from every hazard point,
-    0 when it passes within ``clear_m[0]`` of one (smoothstep between; 1 with no points)."""
+    """Ours: the line-of-sight weight of the goal capture.
+
+    1 when the straight path to the goal keeps ``clear_m[1]`` from every hazard point,
+    0 when it passes within ``clear_m[0]`` of one (smoothstep between; 1 with no points).
+    """
     if not points:
         return 1.0
     d = min(segment_distance(px, py, x_m, y_m, goal_x_m, goal_y_m) for px, py in points)
@@ -257,7 +267,8 @@ def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_m
     blends into the full one (smoothstep); beyond, and for ``radius_m == 0``, it is unchanged.
     ``weight`` in [0, 1] (the line of sight to the goal, :func:`line_of_sight_weight`) scales
     the limiting: 0 leaves the full field, so a region between the rover and the goal is
-    still skirted."""
+    still skirted.
+    """
     d = math.hypot(goal_dx, goal_dy)
     if radius_m <= 0.0 or d == 0.0 or d >= 2.0 * radius_m or weight <= 0.0:
         return h_x, h_y
@@ -278,8 +289,10 @@ def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_m
 
 def lookahead_offset(v_x: float, v_y: float, factor_x: float, factor_y: float, *,
                      floor_mps: float) -> tuple[float, float]:
-    """Position-command offset of eqs. (27)-(28), ``(v_x f_x, v_y f_y)``, raised along the
-    same direction to a length of at least ``floor_mps`` (ours; 0 = as printed)."""
+    """Position-command offset of eqs. (27)-(28), ``(v_x f_x, v_y f_y)``, floored.
+
+    Raised along the same direction to a length of at least ``floor_mps`` (ours; 0 = as printed).
+    """
     ox, oy = v_x * factor_x, v_y * factor_y
     n = math.hypot(ox, oy)
     if floor_mps > 0.0 and n < floor_mps:
@@ -361,13 +374,17 @@ class GuidanceConfig:
         if not isinstance(self.circulation, Circulation):
             raise GuidanceError(f'circulation must be a Circulation, got {self.circulation!r}')
         if not isinstance(self.lookahead_norm, LookaheadNorm):
-            raise GuidanceError(f'lookahead_norm must be a LookaheadNorm, got {self.lookahead_norm!r}')
+            raise GuidanceError(f'lookahead_norm must be a LookaheadNorm, '
+                                f'got {self.lookahead_norm!r}')
 
 
 @dataclass
 class Hazard:
-    """A remembered hazard. ORIGIN_FREE: one moving repulsive potential (eqs. 32-36) anchored
-    at a detection onset (``centre``). REGION: ``points`` remembered along the detected track."""
+    """A remembered hazard.
+
+    ORIGIN_FREE: one moving repulsive potential (eqs. 32-36) anchored
+    at a detection onset (``centre``). REGION: ``points`` remembered along the detected track.
+    """
 
     anchor_x_m: float
     anchor_y_m: float
@@ -401,7 +418,8 @@ class PotentialGuidance:
         self._was_detected = False
         self._ever_detected = False
         self.goal_reached = False
-        self.paper_centre: tuple[float, float] = (config.hazard_initial_x_m, config.hazard_initial_y_m)
+        self.paper_centre: tuple[float, float] = (config.hazard_initial_x_m,
+                                                  config.hazard_initial_y_m)
         self.paper_f = 0.0
         self._active: Hazard | None = None
         self._gap_steps = round(config.hazard_episode_gap_s / config.dt_s)
@@ -412,9 +430,11 @@ class PotentialGuidance:
         self._quiet_steps = 0     # steps since the detection last held
 
     def hazard_points(self) -> list[tuple[float, float]]:
-        """Every remembered hazard point in the map [m] (what /guidance/hazards publishes):
+        """Return every remembered hazard point in the map [m] (the hazards topic).
+
         REGION: all region points; ORIGIN_FREE: one centre per hazard; PAPER: the moving
-        centre once detection has occurred (none before)."""
+        centre once detection has occurred (none before).
+        """
         mode = self.config.mode
         if mode is AvoidanceMode.PAPER:
             return [self.paper_centre] if self._ever_detected else []
@@ -426,7 +446,7 @@ class PotentialGuidance:
         return sum(len(h.points) for h in self.hazards)
 
     def _nearest_hazard(self, x: float, y: float) -> Hazard | None:
-        """A known hazard within the merge radius of (x, y) (by centre, or REGION: any point)."""
+        """Return a known hazard within the merge radius of (x, y) (centre or region point)."""
         best, best_d = None, self.config.hazard_merge_radius_m
         for h in self.hazards:
             pts = [(p.x_m, p.y_m) for p in h.points] if h.points else [h.centre]
@@ -444,7 +464,8 @@ class PotentialGuidance:
         if cfg.mode is AvoidanceMode.PAPER:
             self._ever_detected = self._ever_detected or detected
             if self._ever_detected:
-                self.paper_centre = moving_centre_paper(x, y, psi, r_m=cfg.hazard_distance_r_m, f=f)
+                self.paper_centre = moving_centre_paper(x, y, psi, r_m=cfg.hazard_distance_r_m,
+                                                        f=f)
                 self.paper_f = f
             return
         onset = detected and not self._was_detected
@@ -459,7 +480,7 @@ class PotentialGuidance:
         if onset and self._active is None:
             gx, gy = cfg.goal_x_m - x, cfg.goal_y_m - y
             hx, hy = math.cos(psi), math.sin(psi)
-            cross = gx * hy - gy * hx  # > 0: hazard lies left of the goal direction -> deviate right
+            cross = gx * hy - gy * hx  # > 0: hazard left of the goal direction -> deviate right
             if abs(cross) < 1e-3 * max(1e-9, math.hypot(gx, gy)):
                 side = cfg.default_side
             else:
@@ -486,7 +507,8 @@ class PotentialGuidance:
         (turning on the spot): toward the known hazard's nearest remembered point (the points
         lie inside the region), or, for a new hazard, the direction of travel told by the
         sign of the resistance estimate of eq. (12), ``z_t1 = (-R_x sgn(v) - ...) / m``: the
-        heading when z_t1 <= 0 (resisting forward motion), its reverse when z_t1 > 0."""
+        heading when z_t1 <= 0 (resisting forward motion), its reverse when z_t1 > 0.
+        """
         if len(self._track) >= 3:
             # averaged ends: one SLAM update can move the estimate by a few cm
             n = len(self._track) // 3
@@ -506,10 +528,12 @@ class PotentialGuidance:
         return psi
 
     def _add_region_point(self, h: Hazard, x: float, y: float, psi: float, f: float) -> None:
-        """REGION: remember the origin-free centre (32)-(33) of this step's position, with the
-        episode's direction ``psi`` (not the current heading: a rover turning in place would
-        otherwise ring itself in), unless a point is nearer than the spacing (checked against
-        the region, and separately against this episode's points)."""
+        """REGION: remember the origin-free centre (32)-(33) of this step's position.
+
+        It gets the episode's direction ``psi`` (not the current heading: a rover turning in
+        place would otherwise ring itself in), unless a point is nearer than the spacing
+        (checked against the region, and separately against this episode's points).
+        """
         cfg = self.config
         # f of eq. (34) is 0.5 at the threshold |z| = z_bar; while the (hysteretic) detection
         # holds with |z| below it, f would put the centre up to R / f ~ 4 R ahead: floor it
@@ -525,7 +549,8 @@ class PotentialGuidance:
 
         REGION: while the detection holds, the field backs the rover out the way it came in
         (reverse of the episode's entry direction, with the size of the push of the episode's
-        points) instead of pushing it between parts of a region or across it."""
+        points) instead of pushing it between parts of a region or across it.
+        """
         cfg = self.config
         vx = vy = 0.0
         if cfg.mode is AvoidanceMode.PAPER:
@@ -595,7 +620,8 @@ class PotentialGuidance:
         gx, gy = steering_gradient(x_m, y_m, cfg.goal_x_m, cfg.goal_y_m, c_s=cfg.c_s, l_s=cfg.l_s)
         v_x, v_y = -gx, -gy
         for lx, ly in landmarks_xy:
-            ox, oy = repulsive_gradient(x_m, y_m, lx, ly, c_r=cfg.obstacle_c_r, l_r=cfg.obstacle_l_r)
+            ox, oy = repulsive_gradient(x_m, y_m, lx, ly, c_r=cfg.obstacle_c_r,
+                                        l_r=cfg.obstacle_l_r)
             v_x -= ox
             v_y -= oy
         hx, hy = self._hazard_field(x_m, y_m, detected)

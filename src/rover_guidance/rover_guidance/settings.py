@@ -18,30 +18,46 @@ if TYPE_CHECKING:
     from rover_guidance.stepper import GuidanceStepper
 
 GUIDANCE_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper', description='guidance period [s] (Table II)'),
-    ParamSpec(name='scenario_file', default='', description='scenario YAML; its goal overrides the goal parameter'),
-    ParamSpec(name='goal', default=[7.0, 4.0], source='paper', description='destination x_d [m] (Table II)'),
-    ParamSpec(name='c_s', default=0.06, source='paper', description='steering potential C_s (Table II)'),
-    ParamSpec(name='l_s', default=0.3, source='paper', description='steering potential L_s (Table II)'),
-    ParamSpec(name='obstacle_c_r', default=0.0001, source='paper', description='obstacle potential C_r (Table II)'),
-    ParamSpec(name='obstacle_l_r', default=0.5, source='paper', description='obstacle potential L_r [m] (Table II)'),
-    ParamSpec(name='hazard_c_r', default=0.3, source='paper', description='sigmoid potential C_r (Table V)'),
-    ParamSpec(name='hazard_l_r', default=0.6, source='paper', description='sigmoid potential L_r [m] (Table V)'),
-    ParamSpec(name='sigmoid_gamma', default=2.5, source='paper', description='sigmoid gradient gamma (Table V, printed alpha)'),
-    ParamSpec(name='sigmoid_z_bar', default=0.4, source='paper', description='sigmoid threshold z_bar_t1 [m/s^2] (Table V)'),
-    ParamSpec(name='hazard_initial', default=[100.0, 100.0], source='paper', description='initial position of the moving potential [m] (Table V)'),
+    ParamSpec(name='dt_s', default=0.09, source='paper',
+              description='guidance period [s] (Table II)'),
+    ParamSpec(name='scenario_file', default='',
+              description='scenario YAML; its goal overrides the goal parameter'),
+    ParamSpec(name='goal', default=[7.0, 4.0], source='paper',
+              description='destination x_d [m] (Table II)'),
+    ParamSpec(name='c_s', default=0.06, source='paper',
+              description='steering potential C_s (Table II)'),
+    ParamSpec(name='l_s', default=0.3, source='paper',
+              description='steering potential L_s (Table II)'),
+    ParamSpec(name='obstacle_c_r', default=0.0001, source='paper',
+              description='obstacle potential C_r (Table II)'),
+    ParamSpec(name='obstacle_l_r', default=0.5, source='paper',
+              description='obstacle potential L_r [m] (Table II)'),
+    ParamSpec(name='hazard_c_r', default=0.3, source='paper',
+              description='sigmoid potential C_r (Table V)'),
+    ParamSpec(name='hazard_l_r', default=0.6, source='paper',
+              description='sigmoid potential L_r [m] (Table V)'),
+    ParamSpec(name='sigmoid_gamma', default=2.5, source='paper',
+              description='sigmoid gradient gamma (Table V, printed alpha)'),
+    ParamSpec(name='sigmoid_z_bar', default=0.4, source='paper',
+              description='sigmoid threshold z_bar_t1 [m/s^2] (Table V)'),
+    ParamSpec(name='hazard_initial', default=[100.0, 100.0], source='paper',
+              description='initial position of the moving potential [m] (Table V)'),
     ParamSpec(name='hazard_distance_r_m', default=0.3, description='R of eqs. (32)-(33) [m]'),
     ParamSpec(name='avoidance_mode', default='region',
               description="'region' (ours, default: points remembered along the detected "
                           "track), 'origin_free' (ours: one point per detection) or 'paper' "
                           '(eqs. 32-33 as printed)'),
-    ParamSpec(name='circulation_gain', default=1.0, description='tangential/radial ratio of the hazard field (ours; 0 = pure gradient)'),
+    ParamSpec(name='circulation_gain', default=1.0,
+              description='tangential/radial ratio of the hazard field (ours; 0 = pure gradient)'),
     ParamSpec(name='circulation', default='goal_directed',
               description="side of the circulation: 'goal_directed' (ours: toward the goal's "
                           "side, fading behind the hazard) or 'fixed' (side chosen at the "
                           'detection onset)'),
-    ParamSpec(name='default_side', default=1, description='+1: deviate right of a hazard dead ahead, -1: left'),
-    ParamSpec(name='lookahead_norm', default='euclidean', description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' (printed)"),
+    ParamSpec(name='default_side', default=1,
+              description='+1: deviate right of a hazard dead ahead, -1: left'),
+    ParamSpec(name='lookahead_norm', default='euclidean',
+              description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' "
+                          '(printed)'),
     ParamSpec(name='goal_tolerance_m', default=0.3,
               description='success radius around the goal [m] (judged on the true pose)'),
     ParamSpec(name='goal_stop_radius_m', default=0.15,
@@ -72,8 +88,12 @@ GUIDANCE_SPECS = (
     ParamSpec(name='hazard_max_points', default=500,
               description="avoidance_mode 'region': bound on the remembered hazard points "
                           '(later ones are dropped)'),
-    ParamSpec(name='reverse_while_detected', default=True, description='while rough terrain is detected, back out (psi_c = field direction + pi) instead of turning in place'),
-    ParamSpec(name='max_speed_mps', default=0.0, description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no cap'),
+    ParamSpec(name='reverse_while_detected', default=True,
+              description='while rough terrain is detected, back out (psi_c = field direction + '
+                          'pi) instead of turning in place'),
+    ParamSpec(name='max_speed_mps', default=0.0,
+              description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no '
+                          'cap'),
     ParamSpec(name='max_map_landmarks', default=1000,
               description='a slam_landmarks message with more landmarks than this is dropped '
                           'as bad input (the node; not used by the core)'),
@@ -82,8 +102,10 @@ GUIDANCE_SPECS = (
 
 def check_values(specs: Sequence[ParamSpec], values: Mapping[str, Any],
                  error: type[ValueError], *, nonnegative_ints: tuple[str, ...] = ()) -> None:
-    """Raise ``error`` for a list parameter whose length is not its default's, or a negative
-    integer among ``nonnegative_ints`` (as ``rover_slam.settings.check_values``)."""
+    """Raise ``error`` for a list of the wrong length or a negative integer.
+
+    The same rule as ``rover_slam.settings.check_values`` (a candidate for rover_common).
+    """
     for s in specs:
         if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
             raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
@@ -93,7 +115,7 @@ def check_values(specs: Sequence[ParamSpec], values: Mapping[str, Any],
 
 
 def _choice(kind: type[enum.Enum], name: str, value: Any) -> Any:
-    """The ``kind`` member of value ``value``; GuidanceError names the parameter and choices."""
+    """Return the ``kind`` member of ``value``; GuidanceError names parameter and choices."""
     try:
         return kind(value)
     except ValueError:
@@ -110,7 +132,7 @@ def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def default_values() -> dict[str, Any]:
-    """The resolved defaults of :data:`GUIDANCE_SPECS` (no scenario)."""
+    """Return the resolved defaults of :data:`GUIDANCE_SPECS` (no scenario)."""
     return resolve(GUIDANCE_SPECS, {})
 
 
@@ -124,7 +146,10 @@ _SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r
 
 
 def guidance_config(v: Mapping[str, Any]) -> GuidanceConfig:
-    """The core configuration from resolved values (scenario applied); raises GuidanceError."""
+    """Build the core configuration from resolved values (scenario applied).
+
+    Raises GuidanceError naming the bad parameter.
+    """
     check_values(GUIDANCE_SPECS, v, GuidanceError, nonnegative_ints=('max_map_landmarks',))
     return GuidanceConfig(
         goal_x_m=v['goal'][0], goal_y_m=v['goal'][1],
@@ -136,16 +161,16 @@ def guidance_config(v: Mapping[str, Any]) -> GuidanceConfig:
 
 
 def default_config(**changes: Any) -> GuidanceConfig:
-    """The default configuration (:func:`default_values`), with ``changes`` to its fields."""
+    """Return the default configuration (:func:`default_values`) with ``changes``."""
     return dataclasses.replace(guidance_config(default_values()), **changes)
 
 
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
-    """The guidance core from resolved values (scenario applied)."""
+    """Build the guidance core from resolved values (scenario applied)."""
     return PotentialGuidance(config=guidance_config(v))
 
 
 def build_guidance_core(values: Mapping[str, Any]) -> GuidanceStepper:
-    """The graph entry's core: resolved values (before the scenario) -> the guidance stepper."""
+    """Build the graph entry's core: values (before the scenario) -> GuidanceStepper."""
     from rover_guidance.stepper import GuidanceStepper
     return GuidanceStepper(apply_scenario(values))

@@ -308,8 +308,12 @@ class EkfSlamConfig:
             _positive_diag("initial_pose_cov_diag", self.initial_pose_cov_diag, POSE_DIM),
         )
         if not isinstance(self.initial_pose, (tuple, list)) or len(self.initial_pose) != POSE_DIM:
-            raise EkfSlamError(f"initial_pose must be a tuple (x m, y m, psi rad), got {self.initial_pose!r}")
-        x0, y0, psi0 = (_finite_float(f"initial_pose[{i}]", v) for i, v in enumerate(self.initial_pose))
+            raise EkfSlamError(
+                f"initial_pose must be a tuple (x m, y m, psi rad), got {self.initial_pose!r}"
+            )
+        x0, y0, psi0 = (
+            _finite_float(f"initial_pose[{i}]", v) for i, v in enumerate(self.initial_pose)
+        )
         set_field(self, "initial_pose", (x0, y0, wrap_angle(psi0)))
         association_gate = _finite_float("association_gate", self.association_gate)
         new_landmark_gate = _finite_float("new_landmark_gate", self.new_landmark_gate)
@@ -327,7 +331,9 @@ class EkfSlamConfig:
             or not isinstance(self.max_landmarks, (int, np.integer))
             or self.max_landmarks < 1
         ):
-            raise EkfSlamError(f"max_landmarks must be a positive integer, got {self.max_landmarks!r}")
+            raise EkfSlamError(
+                f"max_landmarks must be a positive integer, got {self.max_landmarks!r}"
+            )
         set_field(self, "max_landmarks", int(self.max_landmarks))
         for name, minimum in (("confirm_sightings", 1), ("tentative_timeout_scans", 1)):
             value = getattr(self, name)
@@ -365,8 +371,10 @@ class UpdateReport:
 # --------------------------------------------------------------------------- models
 
 
-def _motion_increments(speed_mps: float, yaw_rate_radps: float, dt_s: float) -> tuple[float, float]:
-    """Validated (T V in m, T omega in rad) of eq. 38."""
+def _motion_increments(
+    speed_mps: float, yaw_rate_radps: float, dt_s: float
+) -> tuple[float, float]:
+    """Validate the inputs; return (T V in m, T omega in rad) of eq. 38."""
     speed = _finite_float("speed_mps", speed_mps)
     yaw_rate = _finite_float("yaw_rate_radps", yaw_rate_radps)
     dt = _finite_float("dt_s", dt_s)
@@ -510,7 +518,9 @@ def inverse_observation(pose: ArrayLike, observation: ArrayLike) -> FloatArray:
     return np.array([x + r * math.cos(angle), y + r * math.sin(angle)])
 
 
-def inverse_observation_jacobians(pose: ArrayLike, observation: ArrayLike) -> tuple[FloatArray, FloatArray]:
+def inverse_observation_jacobians(
+    pose: ArrayLike, observation: ArrayLike
+) -> tuple[FloatArray, FloatArray]:
     """Jacobians of :func:`inverse_observation`: (Gx = dg/dpose (2, 3), Gz = dg/dz (2, 2))."""
     _, _, psi = _finite_vector("pose", pose, POSE_DIM)
     r, b = _finite_vector("observation", observation, OBS_DIM)
@@ -532,7 +542,9 @@ class EkfSlam:
         self._config = config
         self._x: FloatArray = np.array(config.initial_pose, dtype=np.float64)
         self._P: FloatArray = np.diag(np.array(config.initial_pose_cov_diag, dtype=np.float64))
-        self._r_obs: FloatArray = np.diag(np.array(config.observation_noise_cov_diag, dtype=np.float64))
+        self._r_obs: FloatArray = np.diag(
+            np.array(config.observation_noise_cov_diag, dtype=np.float64)
+        )
         self._r_range_m2, self._r_bearing_rad2 = config.observation_noise_cov_diag
         self._index_of_id: dict[int, int] = {}
         self._midpoint = config.motion_discretization is MotionDiscretization.MIDPOINT
@@ -591,7 +603,8 @@ class EkfSlam:
     @property
     def state_landmark_covs(self) -> FloatArray:
         """(n, 2, 2) marginal covariance of every landmark in the state (m^2)."""
-        rows = POSE_DIM + LANDMARK_DIM * np.arange(self.num_landmarks)[:, None] + np.arange(LANDMARK_DIM)
+        index = np.arange(self.num_landmarks)[:, None]
+        rows = POSE_DIM + LANDMARK_DIM * index + np.arange(LANDMARK_DIM)
         covs: FloatArray = self._P[rows[:, :, None], rows[:, None, :]]
         return covs
 
@@ -676,7 +689,7 @@ class EkfSlam:
         end_speed_mps: float | None = None,
         end_yaw_rate_radps: float | None = None,
     ) -> FloatArray:
-        """The Q_k (3, 3) that :meth:`predict` with these arguments would add now.
+        """Return the Q_k (3, 3) that :meth:`predict` with these arguments would add now.
 
         ``ProcessNoiseModel.TABLE3``: Table III's fixed diag.  ``ODOMETRY`` (ours):
         :func:`odometry_process_noise` at the current heading with the interval's input.
@@ -690,7 +703,7 @@ class EkfSlam:
     def _interval_input(
         self, speed: float, yaw_rate: float, end_speed: float | None, end_yaw_rate: float | None
     ) -> tuple[float, float]:
-        """Validated (V, omega) the motion model applies over the interval."""
+        """Validate and return the (V, omega) the motion model applies over the interval."""
         speed = _finite_float("speed_mps", speed)
         yaw_rate = _finite_float("yaw_rate_radps", yaw_rate)
         if (end_speed is None) != (end_yaw_rate is None):
@@ -769,7 +782,8 @@ class EkfSlam:
         for i in new_candidates:
             z_r, z_b = float(z[i, 0]), float(z[i, 1])
             if ids is None and any(
-                (d2 := self._mahalanobis_sq(z_r, z_b, j)) is not None and d2 <= self._config.new_landmark_gate
+                (d2 := self._mahalanobis_sq(z_r, z_b, j)) is not None
+                and d2 <= self._config.new_landmark_gate
                 for j in new_landmarks
             ):
                 rejected += 1  # second sighting of a landmark created in this very scan
@@ -852,8 +866,11 @@ class EkfSlam:
         return tuple(done)
 
     def _fuse(self, keep: int, drop: int) -> None:
-        """Condition on l_keep = l_drop (a noise-free EKF update, H = [.. I .. -I ..]), then
-        marginalise l_drop out of the state.  O(n^2): one rank-2 downdate."""
+        """Fuse landmark ``drop`` into ``keep``.
+
+        Condition on l_keep = l_drop (a noise-free EKF update, H = [.. I .. -I ..]), then
+        marginalise l_drop out of the state.  O(n^2): one rank-2 downdate.
+        """
         ck, cd = POSE_DIM + LANDMARK_DIM * keep, POSE_DIM + LANDMARK_DIM * drop
         hp = self._P[ck : ck + LANDMARK_DIM, :] - self._P[cd : cd + LANDMARK_DIM, :]  # H P
         s = hp[:, ck : ck + LANDMARK_DIM] - hp[:, cd : cd + LANDMARK_DIM]  # H P H^T
@@ -897,11 +914,16 @@ class EkfSlam:
     @staticmethod
     def _validate_observations(observations: Sequence[RangeBearing]) -> FloatArray:
         if isinstance(observations, (str, bytes)) or not isinstance(observations, Sequence):
-            raise EkfSlamError(f"observations must be a sequence of RangeBearing, got {type(observations).__name__}")
+            raise EkfSlamError(
+                "observations must be a sequence of RangeBearing, "
+                f"got {type(observations).__name__}"
+            )
         z = np.empty((len(observations), OBS_DIM))
         for i, obs in enumerate(observations):
             if not isinstance(obs, RangeBearing):
-                raise EkfSlamError(f"observations[{i}] must be a RangeBearing, got {type(obs).__name__}")
+                raise EkfSlamError(
+                    f"observations[{i}] must be a RangeBearing, got {type(obs).__name__}"
+                )
             range_m, bearing_rad = obs.range_m, obs.bearing_rad
             # Fast path for the normal case; the slow path produces the error message.
             if not (
@@ -919,9 +941,13 @@ class EkfSlam:
     @staticmethod
     def _validate_ids(landmark_ids: Sequence[int], num_obs: int) -> list[int]:
         if isinstance(landmark_ids, (str, bytes)) or not isinstance(landmark_ids, Sequence):
-            raise EkfSlamError(f"landmark_ids must be a sequence of int, got {type(landmark_ids).__name__}")
+            raise EkfSlamError(
+                f"landmark_ids must be a sequence of int, got {type(landmark_ids).__name__}"
+            )
         if len(landmark_ids) != num_obs:
-            raise EkfSlamError(f"landmark_ids has {len(landmark_ids)} entries for {num_obs} observations")
+            raise EkfSlamError(
+                f"landmark_ids has {len(landmark_ids)} entries for {num_obs} observations"
+            )
         ids: list[int] = []
         for i, ext_id in enumerate(landmark_ids):
             if isinstance(ext_id, bool) or not isinstance(ext_id, (int, np.integer)):
@@ -1042,7 +1068,7 @@ class EkfSlam:
         return None if terms is None else self._nis(terms[0], terms[2])
 
     def _update_one(self, z_r: float, z_b: float, j: int) -> float | None:
-        """One sequential EKF update with landmark j; returns its NIS. O(n^2) (one rank-2 downdate)."""
+        """Make one sequential EKF update with landmark j; return its NIS. O(n^2)."""
         terms = self._sparse_innovation(z_r, z_b, j)
         if terms is None:
             return None
@@ -1052,7 +1078,7 @@ class EkfSlam:
 
     def _apply_gain(self, nu: FloatArray, hp: FloatArray,
                     s_inv: tuple[float, float, float]) -> None:
-        """The EKF correction with innovation ``nu``, ``H P`` (2, dim) and S^-1 (i00, i01, i11).
+        """Correct with innovation ``nu``, ``H P`` (2, dim) and S^-1 (i00, i01, i11).
 
         ``x += K nu`` (heading wrapped) and ``P -= K S K^T = (H P)^T S^-1 (H P)``, with
         ``K^T = S^-1 H P``: one rank-2 downdate, O(n^2).

@@ -68,8 +68,11 @@ SLAM_SPECS = (
 
 def check_values(specs: Any, values: Mapping[str, Any], error: type[ValueError], *,
                  nonnegative_ints: tuple[str, ...] = ()) -> None:
-    """Raise ``error`` for a list parameter whose length is not its default's, or a negative
-    integer among ``nonnegative_ints``: the checks the core config cannot make by name."""
+    """Raise ``error`` for a list of the wrong length or a negative integer.
+
+    A list parameter must have its default's length; the parameters ``nonnegative_ints``
+    must be >= 0. These are the checks the core config cannot make by parameter name.
+    """
     for s in specs:
         if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
             raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
@@ -87,12 +90,15 @@ def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def default_values() -> dict[str, Any]:
-    """The resolved defaults of :data:`SLAM_SPECS` (no scenario)."""
+    """Return the resolved defaults of :data:`SLAM_SPECS` (no scenario)."""
     return resolve(SLAM_SPECS, {})
 
 
 def slam_config(v: Mapping[str, Any]) -> EkfSlamConfig:
-    """The core configuration from resolved values (scenario applied); raises EkfSlamError."""
+    """Build the core configuration from resolved values (scenario applied).
+
+    Raises EkfSlamError naming the bad parameter.
+    """
     check_values(SLAM_SPECS, v, EkfSlamError, nonnegative_ints=('max_detections_per_scan',))
     return EkfSlamConfig(
         process_noise_model=v['process_noise_model'],
@@ -109,16 +115,16 @@ def slam_config(v: Mapping[str, Any]) -> EkfSlamConfig:
 
 
 def default_config(**changes: Any) -> EkfSlamConfig:
-    """The default configuration (:func:`default_values`), with ``changes`` to its fields."""
+    """Return the default configuration (:func:`default_values`) with ``changes``."""
     return dataclasses.replace(slam_config(default_values()), **changes)
 
 
 def build_slam(v: Mapping[str, Any]) -> EkfSlam:
-    """The EKF-SLAM filter from resolved values (scenario applied)."""
+    """Build the EKF-SLAM filter from resolved values (scenario applied)."""
     return EkfSlam(config=slam_config(v))
 
 
 def build_slam_core(values: Mapping[str, Any]) -> SlamStepper:
-    """The graph entry's core: resolved values (before the scenario) -> the SLAM stepper."""
+    """Build the graph entry's core: resolved values (before the scenario) -> SlamStepper."""
     from rover_slam.stepper import SlamStepper
     return SlamStepper(apply_scenario(values))

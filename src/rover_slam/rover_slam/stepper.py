@@ -65,7 +65,7 @@ class SlamStepper:
         return self.output()
 
     def output(self) -> SlamOutput:
-        """The current estimate as step outputs."""
+        """Return the current estimate as step outputs."""
         x, c = self.slam.pose, self.slam.pose_cov
         cov = (float(c[0, 0]), float(c[0, 1]), float(c[0, 2]), float(c[1, 1]), float(c[1, 2]),
                float(c[2, 2]))
@@ -75,8 +75,11 @@ class SlamStepper:
         return SlamOutput(SlamPose(pose, cov), landmarks, finite)
 
     def reconfigure(self, values: Mapping[str, Any]) -> None:
-        """Apply parameter changes: the filter has no live parameters, so a change of its
-        configuration after the first step raises EkfSlamError (before it, it rebuilds)."""
+        """Apply parameter changes.
+
+        The filter has no live parameters: a change of its configuration after the first
+        step raises EkfSlamError (before it, the filter is rebuilt).
+        """
         config = slam_config(values)
         if config == self.slam.config:
             return
