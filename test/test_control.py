@@ -1,4 +1,5 @@
-"""DI controller (eqs. 7-20) with LQR gains: closed forms, Riccati equations and plant inversion."""
+"""DI controller (eqs. 7-20) with LQR gains: closed forms, Riccati equations, plant inversion."""
+
 from __future__ import annotations
 
 import math
@@ -7,10 +8,19 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from rover_control.di import (ControlError, DiController, body_frame_error,
-                              double_integrator_zoh, heading_error, lqr_gain_continuous_double_integrator,
-                              lqr_gain_discrete, rotational_moment, saturate_tracks, translational_force,
-                              wrap_angle)
+from rover_control.di import (
+    ControlError,
+    DiController,
+    body_frame_error,
+    double_integrator_zoh,
+    heading_error,
+    lqr_gain_continuous_double_integrator,
+    lqr_gain_discrete,
+    rotational_moment,
+    saturate_tracks,
+    translational_force,
+    wrap_angle,
+)
 from rover_control.settings import default_config
 from rover_sim.dynamics import RoverParameters, drive_force, forward_acceleration, yaw_acceleration
 
@@ -18,7 +28,9 @@ A_C = np.array([[0.0, 1.0], [0.0, 0.0]])
 B_C = np.array([[0.0], [1.0]])
 
 
-@pytest.mark.parametrize('q1, q2, r', [(100.0, 100.0, 1.0), (1.0, 0.0, 1.0), (4.0, 9.0, 0.5), (0.3, 2.0, 7.0)])
+@pytest.mark.parametrize(
+    'q1, q2, r', [(100.0, 100.0, 1.0), (1.0, 0.0, 1.0), (4.0, 9.0, 0.5), (0.3, 2.0, 7.0)]
+)
 def test_continuous_closed_form_matches_care(q1, q2, r):
     k1, k2 = lqr_gain_continuous_double_integrator(q1, q2, r)
     p = scipy.linalg.solve_continuous_are(A_C, B_C, np.diag([q1, q2]), np.array([[r]]))
@@ -76,7 +88,7 @@ def test_discrete_gain_tends_to_continuous_gain():
         a, b = double_integrator_zoh(dt)
         kd = np.array(lqr_gain_discrete(a, b, (100.0, 100.0), 1.0))
         errs.append(np.max(np.abs(kd - kc) / kc))
-    assert errs == sorted(errs, reverse=True)      # monotone convergence
+    assert errs == sorted(errs, reverse=True)  # monotone convergence
     assert errs[-1] < 1e-3
     assert errs[0] > 10 * errs[-1]
 
@@ -90,7 +102,9 @@ def test_controller_uses_the_discrete_gain_at_0_09s():
 
 def test_body_frame_error_rotation_hand_values():
     # psi = 0: identity
-    assert body_frame_error(x_m=2.0, y_m=1.0, psi_rad=0.0, x_c_m=1.0, y_c_m=3.0) == pytest.approx((1.0, -2.0))
+    assert body_frame_error(x_m=2.0, y_m=1.0, psi_rad=0.0, x_c_m=1.0, y_c_m=3.0) == pytest.approx(
+        (1.0, -2.0)
+    )
     # psi = pi/2: body x = world y, body y = world -x -> world (1, 0) is (0, -1) in the body
     fwd, lat = body_frame_error(x_m=1.0, y_m=0.0, psi_rad=math.pi / 2, x_c_m=0.0, y_c_m=0.0)
     assert fwd == pytest.approx(0.0, abs=1e-15) and lat == pytest.approx(-1.0)
@@ -110,10 +124,10 @@ def test_body_frame_error_rotation_hand_values():
 
 
 def test_heading_error_wraps():
-    assert heading_error(3.1, -3.1) == pytest.approx(6.2 - 2 * math.pi)      # -0.0832
-    assert heading_error(-3.1, 3.1) == pytest.approx(2 * math.pi - 6.2)      # +0.0832
+    assert heading_error(3.1, -3.1) == pytest.approx(6.2 - 2 * math.pi)  # -0.0832
+    assert heading_error(-3.1, 3.1) == pytest.approx(2 * math.pi - 6.2)  # +0.0832
     assert heading_error(0.5, 0.2) == pytest.approx(0.3)
-    assert heading_error(math.pi, 0.0) == pytest.approx(math.pi)             # (-pi, pi]
+    assert heading_error(math.pi, 0.0) == pytest.approx(math.pi)  # (-pi, pi]
     assert heading_error(0.0, math.pi) == pytest.approx(math.pi)
     assert wrap_angle(-math.pi) == pytest.approx(math.pi)
 
@@ -121,11 +135,15 @@ def test_heading_error_wraps():
 def test_force_and_moment_hand_values():
     # eq. (13): U_c = 0.48 (0.2 + 0.5) = 0.336 ; eq. (19): M_c = -0.00594 (-0.1 + 2) = -0.011286
     assert translational_force(mass_kg=0.48, z_t1_hat=-0.2, v_t=0.5) == pytest.approx(0.336)
-    assert rotational_moment(inertia_kgm2=0.00594, z_r1_hat=0.1, v_r=2.0) == pytest.approx(-0.011286)
+    assert rotational_moment(inertia_kgm2=0.00594, z_r1_hat=0.1, v_r=2.0) == pytest.approx(
+        -0.011286
+    )
 
 
 def _fixed_point_thrusts(*, r_x, a1, a2, v_t, v_r, rover):
-    """Thrusts that realise x_b'' = v_t, psi'' = v_r in plant (1)-(2), solved by hand:
+    """Thrusts realise x_b'' = v_t, psi'' = v_r in plant (1)-(2).
+
+    Solved by hand:
 
     (1 - a1) F1 + (1 - a2) F2 = R_x + m v_t
     b (1 - a1) F1 - b (1 - a2) F2 = -J v_r
@@ -144,19 +162,39 @@ def test_dynamic_inversion_with_exact_disturbance_gives_double_integrators(a1, a
     x, y, psi, v, w = pose
     target = dict(x_c_m=x + 0.08, y_c_m=y + 0.01, psi_c_rad=psi + 0.05)
     r_x = 0.1
-    probe = ctl.compute(x_m=x, y_m=y, psi_rad=psi, speed_mps=v, yaw_rate_radps=w, z_t1_hat=0.0,
-                        z_r1_hat=0.0, **target)
+    probe = ctl.compute(
+        x_m=x,
+        y_m=y,
+        psi_rad=psi,
+        speed_mps=v,
+        yaw_rate_radps=w,
+        z_t1_hat=0.0,
+        z_r1_hat=0.0,
+        **target,
+    )
     f1, f2 = _fixed_point_thrusts(r_x=r_x, a1=a1, a2=a2, v_t=probe.v_t, v_r=probe.v_r, rover=rover)
     # exact disturbances of eqs. (12), (18) at those thrusts (v > 0: sgn = +1)
     z_t1 = (-r_x - (a1 * f1 + a2 * f2)) / rover.mass_kg
     z_r1 = rover.half_gauge_b_m / rover.inertia_kgm2 * (a1 * f1 - a2 * f2)
-    cmd = ctl.compute(x_m=x, y_m=y, psi_rad=psi, speed_mps=v, yaw_rate_radps=w, z_t1_hat=z_t1,
-                      z_r1_hat=z_r1, **target)
+    cmd = ctl.compute(
+        x_m=x,
+        y_m=y,
+        psi_rad=psi,
+        speed_mps=v,
+        yaw_rate_radps=w,
+        z_t1_hat=z_t1,
+        z_r1_hat=z_r1,
+        **target,
+    )
     assert not cmd.saturated
     assert (cmd.f1_n, cmd.f2_n) == pytest.approx((f1, f2), rel=1e-9)
     # plug the commanded thrusts into the plant cores (1)-(2)
-    xdd = forward_acceleration(v_mps=v, drive_n=drive_force(cmd.f1_n, cmd.f2_n, a1, a2), resistance_n=r_x,
-                               mass_kg=rover.mass_kg)
+    xdd = forward_acceleration(
+        v_mps=v,
+        drive_n=drive_force(cmd.f1_n, cmd.f2_n, a1, a2),
+        resistance_n=r_x,
+        mass_kg=rover.mass_kg,
+    )
     psidd = yaw_acceleration(f1_n=cmd.f1_n, f2_n=cmd.f2_n, a1=a1, a2=a2, rover=rover)
     assert xdd == pytest.approx(cmd.v_t, rel=1e-9, abs=1e-12)
     assert psidd == pytest.approx(cmd.v_r, rel=1e-9, abs=1e-12)
@@ -170,15 +208,36 @@ def test_dynamic_inversion_with_exact_disturbance_gives_double_integrators(a1, a
 def test_controller_drives_toward_command():
     ctl = DiController(config=default_config())
     # command 0.1 m ahead, heading command to the left of psi: forward push, CCW turn
-    cmd = ctl.compute(x_m=0.0, y_m=0.0, psi_rad=0.0, speed_mps=0.0, yaw_rate_radps=0.0, x_c_m=0.1,
-                      y_c_m=0.0, psi_c_rad=0.2, z_t1_hat=0.0, z_r1_hat=0.0)
+    cmd = ctl.compute(
+        x_m=0.0,
+        y_m=0.0,
+        psi_rad=0.0,
+        speed_mps=0.0,
+        yaw_rate_radps=0.0,
+        x_c_m=0.1,
+        y_c_m=0.0,
+        psi_c_rad=0.2,
+        z_t1_hat=0.0,
+        z_r1_hat=0.0,
+    )
     assert cmd.v_t > 0.0 and cmd.u_c_n > 0.0
     assert cmd.v_r > 0.0
     # positive psi'' needs F1 < F2 (eq. 2: positive F1 - F2 turns toward negative psi)
     assert cmd.f1_n < cmd.f2_n and cmd.m_c_nm < 0.0
     # hold: only rate damping, no feed-forward
-    hold = ctl.compute(x_m=0.0, y_m=0.0, psi_rad=0.0, speed_mps=0.01, yaw_rate_radps=0.0, x_c_m=5.0,
-                       y_c_m=5.0, psi_c_rad=2.0, z_t1_hat=-0.3, z_r1_hat=0.2, hold=True)
+    hold = ctl.compute(
+        x_m=0.0,
+        y_m=0.0,
+        psi_rad=0.0,
+        speed_mps=0.01,
+        yaw_rate_radps=0.0,
+        x_c_m=5.0,
+        y_c_m=5.0,
+        psi_c_rad=2.0,
+        z_t1_hat=-0.3,
+        z_r1_hat=0.2,
+        hold=True,
+    )
     assert hold.v_t == pytest.approx(-ctl.gain[1] * 0.01) and hold.v_r == 0.0
     assert hold.u_c_n == pytest.approx(0.48 * hold.v_t)
 
@@ -192,7 +251,7 @@ def test_saturation_limits_and_preserves_moment():
         assert abs(f1) <= fmax + 1e-12 and abs(f2) <= fmax + 1e-12
         assert abs(u2) <= abs(u) + 1e-15 and u2 * u >= 0.0
         if abs(m / b) <= 2 * fmax:
-            assert m2 == pytest.approx(m, abs=1e-15)    # the moment has priority
+            assert m2 == pytest.approx(m, abs=1e-15)  # the moment has priority
         else:
             assert abs(m2) == pytest.approx(2 * fmax * b) and u2 == pytest.approx(0.0, abs=1e-15)
         within = abs(0.5 * (u + m / b)) <= fmax and abs(0.5 * (u - m / b)) <= fmax
@@ -211,5 +270,14 @@ def test_controller_config_validation():
         default_config(lqr_q=(1.0, float('nan')))
     with pytest.raises(ControlError):
         DiController(config=default_config()).compute(
-            x_m=float('nan'), y_m=0.0, psi_rad=0.0, speed_mps=0.0, yaw_rate_radps=0.0, x_c_m=0.0,
-            y_c_m=0.0, psi_c_rad=0.0, z_t1_hat=0.0, z_r1_hat=0.0)
+            x_m=float('nan'),
+            y_m=0.0,
+            psi_rad=0.0,
+            speed_mps=0.0,
+            yaw_rate_radps=0.0,
+            x_c_m=0.0,
+            y_c_m=0.0,
+            psi_c_rad=0.0,
+            z_t1_hat=0.0,
+            z_r1_hat=0.0,
+        )

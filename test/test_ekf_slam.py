@@ -33,15 +33,19 @@ from rover_slam.ekf_slam import (
     motion_model,
     observation_jacobian,
     observation_model,
-    odometry_process_noise,
     wrap_angle,
 )
 from rover_slam.settings import default_config
 
 CFG = default_config()
 # The paper's filter: Table III's fixed Q, eq. 38 as printed, no map management, gate 13.82.
-CFG_T3 = default_config(process_noise_model="table3", motion_discretization="euler",
-                       new_landmark_gate=13.82, confirm_sightings=1, merge_gate=0.0)
+CFG_T3 = default_config(
+    process_noise_model="table3",
+    motion_discretization="euler",
+    new_landmark_gate=13.82,
+    confirm_sightings=1,
+    merge_gate=0.0,
+)
 R_OBS = np.diag(CFG.observation_noise_cov_diag)
 Q_SYS = np.diag(CFG.system_noise_cov_diag)
 LANDMARKS = np.array([[2.0, 4.0], [3.0, 1.5], [0.0, 2.0], [2.5, 3.0], [-0.5, 4.5]])
@@ -51,7 +55,10 @@ LANDMARKS = np.array([[2.0, 4.0], [3.0, 1.5], [0.0, 2.0], [2.5, 3.0], [-0.5, 4.5
 
 
 def numeric_jacobian(
-    fun: Callable[[np.ndarray], np.ndarray], at: np.ndarray, angle_rows: tuple[int, ...], eps: float = 1e-6
+    fun: Callable[[np.ndarray], np.ndarray],
+    at: np.ndarray,
+    angle_rows: tuple[int, ...],
+    eps: float = 1e-6,
 ) -> np.ndarray:
     """Central finite differences; output rows in angle_rows are differenced with wrapping."""
     at = np.asarray(at, dtype=float)
@@ -66,7 +73,9 @@ def numeric_jacobian(
     return np.column_stack(columns)
 
 
-def scan(pose: np.ndarray, landmarks: np.ndarray, rng: np.random.Generator | None = None) -> list[RangeBearing]:
+def scan(
+    pose: np.ndarray, landmarks: np.ndarray, rng: np.random.Generator | None = None
+) -> list[RangeBearing]:
     """Range-bearing observations of every landmark, optionally with the configured noise."""
     out = []
     for lm in landmarks:
@@ -104,10 +113,12 @@ def dense_mahalanobis_sq(slam: EkfSlam, z: np.ndarray, index: int) -> float:
 
 
 def observation_at_distance(slam: EkfSlam, index: int, d2: float) -> RangeBearing:
-    """An observation of landmark `index` whose Mahalanobis d^2 is exactly d2."""
+    """Return an observation of landmark `index` whose Mahalanobis d^2 is exactly d2."""
     h = dense_h(slam, index)
     chol = np.linalg.cholesky(h @ slam.covariance @ h.T + R_OBS)
-    z = observation_model(slam.pose, slam.landmarks[index]) + chol @ (math.sqrt(d2) * np.array([0.6, 0.8]))
+    z = observation_model(slam.pose, slam.landmarks[index]) + chol @ (
+        math.sqrt(d2) * np.array([0.6, 0.8])
+    )
     return RangeBearing(range_m=float(z[0]), bearing_rad=float(z[1]))
 
 
@@ -120,13 +131,20 @@ def assert_unchanged(slam: EkfSlam, before: tuple[np.ndarray, np.ndarray]) -> No
     np.testing.assert_array_equal(slam.covariance, before[1])
 
 
-# --------------------------------------------------------------------------- 1. models and Jacobians
+# ------------------------------------------------------------------- 1. models and Jacobians
 
 
 @pytest.mark.parametrize(
     ("angle", "expected"),
-    [(0.0, 0.0), (math.pi, math.pi), (-math.pi, math.pi), (3 * math.pi, math.pi), (-1e-17, -1e-17),
-     (2 * math.pi + 0.1, 0.1), (-math.pi - 0.1, math.pi - 0.1)],
+    [
+        (0.0, 0.0),
+        (math.pi, math.pi),
+        (-math.pi, math.pi),
+        (3 * math.pi, math.pi),
+        (-1e-17, -1e-17),
+        (2 * math.pi + 0.1, 0.1),
+        (-math.pi - 0.1, math.pi - 0.1),
+    ],
 )
 def test_wrap_angle_range_is_half_open(angle: float, expected: float) -> None:
     wrapped = wrap_angle(angle)
@@ -134,17 +152,25 @@ def test_wrap_angle_range_is_half_open(angle: float, expected: float) -> None:
     assert wrapped == pytest.approx(expected, abs=1e-12)
 
 
-POSES = [np.array([1.0, 3.0, 0.3]), np.array([-2.0, 0.5, math.pi - 1e-4]), np.array([0.2, -1.0, -math.pi + 1e-4])]
+POSES = [
+    np.array([1.0, 3.0, 0.3]),
+    np.array([-2.0, 0.5, math.pi - 1e-4]),
+    np.array([0.2, -1.0, -math.pi + 1e-4]),
+]
 
 
 @pytest.mark.parametrize("pose", POSES)
 @pytest.mark.parametrize(("speed", "yaw_rate"), [(0.3, 0.5), (-0.2, -1.0)])
-def test_motion_jacobian_matches_finite_differences(pose: np.ndarray, speed: float, yaw_rate: float) -> None:
+def test_motion_jacobian_matches_finite_differences(
+    pose: np.ndarray, speed: float, yaw_rate: float
+) -> None:
     kwargs = {"speed_mps": speed, "yaw_rate_radps": yaw_rate, "dt_s": 0.09}
     numeric = numeric_jacobian(lambda p: motion_model(p, **kwargs), pose, angle_rows=(2,))
     np.testing.assert_allclose(motion_jacobian(pose, **kwargs), numeric, atol=1e-8)
     # eq. 38 itself, written out by hand
-    expected = pose + 0.09 * np.array([speed * math.cos(pose[2]), speed * math.sin(pose[2]), yaw_rate])
+    expected = pose + 0.09 * np.array(
+        [speed * math.cos(pose[2]), speed * math.sin(pose[2]), yaw_rate]
+    )
     expected[2] = wrap_angle(float(expected[2]))
     np.testing.assert_allclose(motion_model(pose, **kwargs), expected, atol=1e-15)
 
@@ -159,13 +185,19 @@ OBS_CASES = [
 
 
 @pytest.mark.parametrize(("pose", "landmark"), OBS_CASES)
-def test_observation_jacobians_match_finite_differences(pose: np.ndarray, landmark: np.ndarray) -> None:
+def test_observation_jacobians_match_finite_differences(
+    pose: np.ndarray, landmark: np.ndarray
+) -> None:
     h_pose, h_lm = observation_jacobian(pose, landmark)
     np.testing.assert_allclose(
-        h_pose, numeric_jacobian(lambda p: observation_model(p, landmark), pose, angle_rows=(1,)), atol=1e-6
+        h_pose,
+        numeric_jacobian(lambda p: observation_model(p, landmark), pose, angle_rows=(1,)),
+        atol=1e-6,
     )
     np.testing.assert_allclose(
-        h_lm, numeric_jacobian(lambda lm: observation_model(pose, lm), landmark, angle_rows=(1,)), atol=1e-6
+        h_lm,
+        numeric_jacobian(lambda lm: observation_model(pose, lm), landmark, angle_rows=(1,)),
+        atol=1e-6,
     )
     z = observation_model(pose, landmark)
     assert -math.pi < z[1] <= math.pi
@@ -173,21 +205,27 @@ def test_observation_jacobians_match_finite_differences(pose: np.ndarray, landma
 
 
 @pytest.mark.parametrize("pose", POSES)
-@pytest.mark.parametrize("z", [np.array([1.5, 0.4]), np.array([0.7, math.pi - 1e-6]), np.array([2.0, -math.pi + 1e-6])])
+@pytest.mark.parametrize(
+    "z", [np.array([1.5, 0.4]), np.array([0.7, math.pi - 1e-6]), np.array([2.0, -math.pi + 1e-6])]
+)
 def test_inverse_observation_jacobians_and_round_trip(pose: np.ndarray, z: np.ndarray) -> None:
     g_pose, g_obs = inverse_observation_jacobians(pose, z)
     np.testing.assert_allclose(
-        g_pose, numeric_jacobian(lambda p: inverse_observation(p, z), pose, angle_rows=()), atol=1e-8
+        g_pose,
+        numeric_jacobian(lambda p: inverse_observation(p, z), pose, angle_rows=()),
+        atol=1e-8,
     )
     np.testing.assert_allclose(
-        g_obs, numeric_jacobian(lambda zz: inverse_observation(pose, zz), z, angle_rows=()), atol=1e-8
+        g_obs,
+        numeric_jacobian(lambda zz: inverse_observation(pose, zz), z, angle_rows=()),
+        atol=1e-8,
     )
     back = observation_model(pose, inverse_observation(pose, z))
     assert back[0] == pytest.approx(z[0], abs=1e-12)
     assert wrap_angle(float(back[1] - z[1])) == pytest.approx(0.0, abs=1e-12)
 
 
-# --------------------------------------------------------------------------- 2. against filterpy (dense)
+# ------------------------------------------------------------------- 2. against filterpy (dense)
 
 
 def test_sparse_sequential_update_equals_filterpy_dense_update() -> None:
@@ -209,6 +247,7 @@ def test_sparse_sequential_update_equals_filterpy_dense_update() -> None:
     assert report.associations == tuple(observed)
 
     for index, obs in zip(observed, z_list):
+
         def h_dense(x: np.ndarray, index: int = index) -> np.ndarray:
             h = np.zeros((2, dim))
             h_pose, h_lm = observation_jacobian(x[:3], x[3 + 2 * index : 5 + 2 * index])
@@ -236,8 +275,12 @@ def test_sparse_predict_equals_filterpy_dense_predict_and_touches_only_pose(
     end = {"end_speed_mps": 0.21, "end_yaw_rate_radps": -0.6}
     midpoint = config.motion_discretization.value == "midpoint"
     # the interval's input: the mean of both ends (midpoint) or the start (eq. 38 as printed)
-    kwargs = {"speed_mps": 0.23 if midpoint else 0.25,
-              "yaw_rate_radps": -0.5 if midpoint else -0.4, "dt_s": 0.09, "midpoint": midpoint}
+    kwargs = {
+        "speed_mps": 0.23 if midpoint else 0.25,
+        "yaw_rate_radps": -0.5 if midpoint else -0.4,
+        "dt_s": 0.09,
+        "midpoint": midpoint,
+    }
     before_x, before_p = snapshot(slam)
     if config.process_noise_model.value == "table3":
         q = Q_SYS
@@ -245,13 +288,20 @@ def test_sparse_predict_equals_filterpy_dense_predict_and_touches_only_pose(
         g_u = motion_input_jacobian(before_x[:3], **kwargs)
         h = before_x[2] + (0.5 * 0.09 * kwargs["yaw_rate_radps"] if midpoint else 0.0)
         rot = np.array([[math.cos(h), -math.sin(h)], [math.sin(h), math.cos(h)]])
-        floor = block_diag(rot @ np.diag(np.square(config.model_error_std[:2])) @ rot.T,
-                           config.model_error_std[2] ** 2) * 0.09
+        floor = (
+            block_diag(
+                rot @ np.diag(np.square(config.model_error_std[:2])) @ rot.T,
+                config.model_error_std[2] ** 2,
+            )
+            * 0.09
+        )
         q = g_u @ np.diag(np.square(config.odometry_noise_std)) @ g_u.T + floor
 
     ekf = ExtendedKalmanFilter(dim_x=dim, dim_z=2)
     ekf.x, ekf.P = before_x.copy(), before_p.copy()
-    ekf.F = block_diag(motion_jacobian(before_x[:3], **kwargs), np.eye(dim - 3))  # eq. 43: landmarks static
+    ekf.F = block_diag(
+        motion_jacobian(before_x[:3], **kwargs), np.eye(dim - 3)
+    )  # eq. 43: landmarks static
     ekf.Q = block_diag(q, np.zeros((dim - 3, dim - 3)))
     ekf.predict()
 
@@ -326,12 +376,19 @@ def test_far_observation_creates_a_new_landmark() -> None:
 
 
 @pytest.mark.parametrize(
-    ("d2", "outcome"), [(CFG.association_gate - 0.5, "match"), (11.0, "reject"), (CFG.new_landmark_gate + 1.0, "new")]
+    ("d2", "outcome"),
+    [
+        (CFG.association_gate - 0.5, "match"),
+        (11.0, "reject"),
+        (CFG.new_landmark_gate + 1.0, "new"),
+    ],
 )
 def test_gates_classify_by_mahalanobis_distance(d2: float, outcome: str) -> None:
     slam = mapped_slam()
     obs = observation_at_distance(slam, 3, d2)
-    assert dense_mahalanobis_sq(slam, np.array([obs.range_m, obs.bearing_rad]), 3) == pytest.approx(d2)
+    assert dense_mahalanobis_sq(
+        slam, np.array([obs.range_m, obs.bearing_rad]), 3
+    ) == pytest.approx(d2)
     before = snapshot(slam)
     report = slam.update([obs])
     if outcome == "match":
@@ -358,7 +415,9 @@ def test_one_new_landmark_seen_twice_in_one_scan_is_created_once() -> None:
     slam = mapped_slam()
     twice = scan(slam.pose, np.array([[6.0, 6.0], [6.0, 6.0 + 1e-4]]))
     report = slam.update(twice)
-    assert report.new_landmarks == (5,) and report.associations == (5, None) and report.rejected == 1
+    assert (
+        report.new_landmarks == (5,) and report.associations == (5, None) and report.rejected == 1
+    )
 
 
 def test_full_map_discards_new_landmarks() -> None:
@@ -372,8 +431,9 @@ def test_full_map_discards_new_landmarks() -> None:
 
 
 def test_monte_carlo_pose_nees_is_consistent() -> None:
-    """Seeded Monte Carlo of the paper's filter (CFG_T3), unknown correspondences; truth from
-    the filter's own model.
+    """Seeded Monte Carlo of the paper's filter (CFG_T3), unknown correspondences.
+
+    Truth from the filter's own model.
 
     Truth: x0 ~ N(initial_pose, P0), eq. 38 plus N(0, Q_sys) per step, eqs. 39-40 plus N(0, R_obs).
     Checks (N runs, T steps):
@@ -401,11 +461,14 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
     for run in range(runs):
         slam = EkfSlam(config=CFG_T3)
         truth = np.array(CFG_T3.initial_pose) + rng.normal(
-            0.0, np.sqrt(CFG_T3.initial_pose_cov_diag))
+            0.0, np.sqrt(CFG_T3.initial_pose_cov_diag)
+        )
         slam.update(scan(truth, landmarks, rng))
         for k in range(steps):
             speed, yaw_rate = 0.3, 0.6 * math.sin(0.05 * k)
-            truth = motion_model(truth, speed_mps=speed, yaw_rate_radps=yaw_rate, dt_s=dt_s) + rng.normal(0, sd_sys)
+            truth = motion_model(
+                truth, speed_mps=speed, yaw_rate_radps=yaw_rate, dt_s=dt_s
+            ) + rng.normal(0, sd_sys)
             truth[2] = wrap_angle(float(truth[2]))
             slam.predict(speed_mps=speed, yaw_rate_radps=yaw_rate, dt_s=dt_s)
             slam.update(scan(truth, landmarks, rng))
@@ -419,7 +482,8 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
     expected_spurious = math.exp(-CFG_T3.new_landmark_gate / 2.0) * runs * steps * len(landmarks)
     spurious_lo, spurious_hi = poisson.ppf([0.0005, 0.9995], expected_spurious)
     summary = (
-        f"inside={inside:.3f} of [{lo:.2f}, {hi:.2f}], time-avg={mean_nees.mean():.3f}, t={t_stat:.2f}, "
+        f"inside={inside:.3f} of [{lo:.2f}, {hi:.2f}], time-avg={mean_nees.mean():.3f}, "
+        f"t={t_stat:.2f}, "
         f"spurious={spurious} (expected {expected_spurious:.1f})"
     )
     assert inside >= 0.90, summary
@@ -434,8 +498,14 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"system_noise_cov_diag": (1e-4, -1e-4, 1e-4)}, "system_noise_cov_diag\\[1\\] must be a positive variance"),
-        ({"observation_noise_cov_diag": (0.0, 1e-4)}, "observation_noise_cov_diag\\[0\\] must be a positive"),
+        (
+            {"system_noise_cov_diag": (1e-4, -1e-4, 1e-4)},
+            "system_noise_cov_diag\\[1\\] must be a positive variance",
+        ),
+        (
+            {"observation_noise_cov_diag": (0.0, 1e-4)},
+            "observation_noise_cov_diag\\[0\\] must be a positive",
+        ),
         ({"observation_noise_cov_diag": (1e-4, 1e-4, 1e-4)}, "tuple of 2 variances"),
         ({"initial_pose_cov_diag": (1e-6, math.nan, 1e-6)}, "must be finite"),
         ({"initial_pose": (1.0, math.inf, 0.0)}, "initial_pose\\[1\\] must be finite"),
@@ -443,8 +513,10 @@ def test_monte_carlo_pose_nees_is_consistent() -> None:
         ({"association_gate": 50.0}, "new_landmark_gate .* must be >= association_gate"),
         ({"process_noise_model": "fixed"}, "process_noise_model must be one of 'odometry'"),
         ({"motion_discretization": "rk4"}, "motion_discretization must be one of 'midpoint'"),
-        ({"odometry_noise_std": (0.002, -0.005)},
-         "odometry_noise_std\\[1\\] must be a standard deviation >= 0"),
+        (
+            {"odometry_noise_std": (0.002, -0.005)},
+            "odometry_noise_std\\[1\\] must be a standard deviation >= 0",
+        ),
         ({"odometry_noise_std": (0.002,)}, "odometry_noise_std must be a tuple of 2"),
         ({"model_error_std": (0.0, math.inf, 0.0)}, "model_error_std\\[1\\] must be finite"),
         ({"confirm_sightings": 0}, "confirm_sightings must be an integer >= 1"),
@@ -462,8 +534,13 @@ def test_bad_config_raises(kwargs: dict[str, object], match: str) -> None:
 
 @pytest.mark.parametrize(
     ("range_m", "bearing_rad", "match"),
-    [(math.nan, 0.0, "range_m must be finite"), (1.0, math.inf, "bearing_rad must be finite"),
-     (0.0, 0.0, "range_m must be > 0"), (-1.0, 0.0, "range_m must be > 0"), ("1", 0.0, "must be a real number")],
+    [
+        (math.nan, 0.0, "range_m must be finite"),
+        (1.0, math.inf, "bearing_rad must be finite"),
+        (0.0, 0.0, "range_m must be > 0"),
+        (-1.0, 0.0, "range_m must be > 0"),
+        ("1", 0.0, "must be a real number"),
+    ],
 )
 def test_bad_range_bearing_raises(range_m: object, bearing_rad: object, match: str) -> None:
     with pytest.raises(EkfSlamError, match=match):
@@ -471,7 +548,7 @@ def test_bad_range_bearing_raises(range_m: object, bearing_rad: object, match: s
 
 
 def _tampered(range_m: float, bearing_rad: float) -> RangeBearing:
-    """A RangeBearing whose validation was bypassed (e.g. built with object.__setattr__)."""
+    """Return a RangeBearing whose validation was bypassed (built with object.__setattr__)."""
     obs = RangeBearing(range_m=1.0, bearing_rad=0.0)
     object.__setattr__(obs, "range_m", range_m)
     object.__setattr__(obs, "bearing_rad", bearing_rad)
@@ -482,23 +559,42 @@ def _tampered(range_m: float, bearing_rad: float) -> RangeBearing:
     ("call", "match"),
     [
         (
-            lambda s: s.update([RangeBearing(range_m=1.0, bearing_rad=0.1), _tampered(math.nan, 0.0)]),
+            lambda s: s.update(
+                [RangeBearing(range_m=1.0, bearing_rad=0.1), _tampered(math.nan, 0.0)]
+            ),
             "observations\\[1\\].range_m must be finite",
         ),
-        (lambda s: s.update([_tampered(1.0, -math.inf)]), "observations\\[0\\].bearing_rad must be finite"),
+        (
+            lambda s: s.update([_tampered(1.0, -math.inf)]),
+            "observations\\[0\\].bearing_rad must be finite",
+        ),
         (lambda s: s.update([(1.0, 0.0)]), "observations\\[0\\] must be a RangeBearing"),
         (lambda s: s.update(np.array([[1.0, 0.0]])), "observations must be a sequence"),
-        (lambda s: s.update(scan(s.pose, LANDMARKS[:2]), landmark_ids=[10]), "1 entries for 2 observations"),
+        (
+            lambda s: s.update(scan(s.pose, LANDMARKS[:2]), landmark_ids=[10]),
+            "1 entries for 2 observations",
+        ),
         (lambda s: s.update(scan(s.pose, LANDMARKS[:2]), landmark_ids=[10, 10]), "duplicates"),
-        (lambda s: s.update(scan(s.pose, LANDMARKS[:1]), landmark_ids=[True]), "landmark_ids\\[0\\] must be an int"),
+        (
+            lambda s: s.update(scan(s.pose, LANDMARKS[:1]), landmark_ids=[True]),
+            "landmark_ids\\[0\\] must be an int",
+        ),
         (lambda s: s.predict(speed_mps=0.1, yaw_rate_radps=0.0, dt_s=0.0), "dt_s must be > 0"),
         (lambda s: s.predict(speed_mps=0.1, yaw_rate_radps=0.0, dt_s=-0.09), "dt_s must be > 0"),
-        (lambda s: s.predict(speed_mps=math.nan, yaw_rate_radps=0.0, dt_s=0.09), "speed_mps must be finite"),
-        (lambda s: s.predict(speed_mps=0.1, yaw_rate_radps=math.inf, dt_s=0.09), "yaw_rate_radps must be finite"),
+        (
+            lambda s: s.predict(speed_mps=math.nan, yaw_rate_radps=0.0, dt_s=0.09),
+            "speed_mps must be finite",
+        ),
+        (
+            lambda s: s.predict(speed_mps=0.1, yaw_rate_radps=math.inf, dt_s=0.09),
+            "yaw_rate_radps must be finite",
+        ),
         (lambda s: s.pose_nees([1.0, 3.0]), "true_pose must have shape \\(3,\\)"),
     ],
 )
-def test_bad_input_raises_and_leaves_state_untouched(call: Callable[[EkfSlam], object], match: str) -> None:
+def test_bad_input_raises_and_leaves_state_untouched(
+    call: Callable[[EkfSlam], object], match: str
+) -> None:
     slam = mapped_slam()
     before = snapshot(slam)
     ids_before = slam.external_id_map
@@ -525,12 +621,16 @@ def test_empty_observation_list_is_a_no_op() -> None:
     slam = mapped_slam()
     before = snapshot(slam)
     assert slam.update([]) == UpdateReport(associations=(), new_landmarks=(), nis=(), rejected=0)
-    assert slam.update([], landmark_ids=[]) == UpdateReport(associations=(), new_landmarks=(), nis=(), rejected=0)
+    assert slam.update([], landmark_ids=[]) == UpdateReport(
+        associations=(), new_landmarks=(), nis=(), rejected=0
+    )
     assert_unchanged(slam, before)
 
 
 def test_accessors_return_copies_and_pose_nees_wraps_heading() -> None:
-    config = default_config(initial_pose=(0.0, 0.0, math.pi - 0.01), initial_pose_cov_diag=(1e-2, 1e-2, 1e-2))
+    config = default_config(
+        initial_pose=(0.0, 0.0, math.pi - 0.01), initial_pose_cov_diag=(1e-2, 1e-2, 1e-2)
+    )
     slam = EkfSlam(config=config)
     slam.pose[0] = 99.0
     slam.covariance[0, 0] = 99.0
@@ -559,7 +659,9 @@ def test_update_and_predict_never_contract_over_the_full_state_dimension() -> No
             plain = [i.view(np.ndarray) if isinstance(i, Tracked) else i for i in inputs]
             outs = kwargs.get("out")
             if outs is not None:
-                kwargs["out"] = tuple(o.view(np.ndarray) if isinstance(o, Tracked) else o for o in outs)
+                kwargs["out"] = tuple(
+                    o.view(np.ndarray) if isinstance(o, Tracked) else o for o in outs
+                )
             result = getattr(ufunc, method)(*plain, **kwargs)
             if outs is not None:
                 return outs[0] if len(outs) == 1 else outs
@@ -585,6 +687,8 @@ def test_update_and_predict_never_contract_over_the_full_state_dimension() -> No
 
 
 def test_core_imports_neither_rclpy_nor_filterpy() -> None:
-    code = "import sys, rover_slam.ekf_slam; print(sorted({'rclpy', 'filterpy'} & set(sys.modules)))"
+    code = (
+        "import sys, rover_slam.ekf_slam; print(sorted({'rclpy', 'filterpy'} & set(sys.modules)))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

@@ -1,16 +1,28 @@
 """Potential-field guidance (eqs. 21-28) and the moving repulsive potential (32-36)."""
+
 from __future__ import annotations
 
 import math
 
 import pytest
 
-from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceError,
-                                       LookaheadNorm,
-                                       PotentialGuidance, heading_command, lookahead_factor,
-                                       moving_centre_origin_free, moving_centre_paper, repulsive_gradient,
-                                       repulsive_potential, sigmoid_gain, speed_command, steering_gradient,
-                                       steering_potential)
+from rover_guidance.potentials import (
+    AvoidanceMode,
+    Circulation,
+    GuidanceError,
+    LookaheadNorm,
+    PotentialGuidance,
+    heading_command,
+    lookahead_factor,
+    moving_centre_origin_free,
+    moving_centre_paper,
+    repulsive_gradient,
+    repulsive_potential,
+    sigmoid_gain,
+    speed_command,
+    steering_gradient,
+    steering_potential,
+)
 from rover_guidance.settings import default_config
 
 H = 1e-6
@@ -29,7 +41,9 @@ def test_steering_gradient_matches_finite_differences(p):
 
 def test_steering_potential_hand_values():
     # |X - X_d| = 5 (3-4-5): U = 0.06 sqrt(25 + 0.3) = 0.06 * 5.0299 = 0.301794
-    assert steering_potential(4.0, 0.0, 7.0, 4.0, c_s=0.06, l_s=0.3) == pytest.approx(0.06 * math.sqrt(25.3))
+    assert steering_potential(4.0, 0.0, 7.0, 4.0, c_s=0.06, l_s=0.3) == pytest.approx(
+        0.06 * math.sqrt(25.3)
+    )
     # far from the goal the speed of -grad tends to C_s = 0.06 m/s
     gx, gy = steering_gradient(-993.0, 4.0, 7.0, 4.0, c_s=0.06, l_s=0.3)
     assert math.hypot(gx, gy) == pytest.approx(0.06, rel=1e-6)
@@ -39,7 +53,9 @@ def test_steering_potential_hand_values():
 def test_repulsive_gradient_matches_finite_differences(p):
     gx, gy = repulsive_gradient(*p, 1.6, 1.9, c_r=0.3, l_r=0.6)
     nx, ny = _fd(lambda x, y: repulsive_potential(x, y, 1.6, 1.9, c_r=0.3, l_r=0.6), *p)
-    assert gx == pytest.approx(nx, rel=1e-6, abs=1e-10) and gy == pytest.approx(ny, rel=1e-6, abs=1e-10)
+    assert gx == pytest.approx(nx, rel=1e-6, abs=1e-10) and gy == pytest.approx(
+        ny, rel=1e-6, abs=1e-10
+    )
     # repulsive: -grad points away from the centre
     assert (-gx) * (p[0] - 1.6) + (-gy) * (p[1] - 1.9) > 0.0
 
@@ -54,18 +70,20 @@ def test_repulsive_hand_values_and_centre():
 
 def test_sigmoid_hand_values():
     # eq. (34) with gamma = 2.5, z_bar = 0.4: f(0) = 1/(1 + e^(2.5*0.4)) = 1/(1 + e) = 0.268941
-    assert sigmoid_gain(0.0, gamma=2.5, z_bar=0.4) == pytest.approx(1.0 / (1.0 + math.e), rel=1e-12)
+    assert sigmoid_gain(0.0, gamma=2.5, z_bar=0.4) == pytest.approx(
+        1.0 / (1.0 + math.e), rel=1e-12
+    )
     assert sigmoid_gain(0.0, gamma=2.5, z_bar=0.4) == pytest.approx(0.268941, rel=1e-5)
     assert sigmoid_gain(0.4, gamma=2.5, z_bar=0.4) == pytest.approx(0.5)
-    assert sigmoid_gain(-0.4, gamma=2.5, z_bar=0.4) == pytest.approx(0.5)    # uses |z|
+    assert sigmoid_gain(-0.4, gamma=2.5, z_bar=0.4) == pytest.approx(0.5)  # uses |z|
     # 0.5: 1/(1 + e^-0.25) = 0.562177
     assert sigmoid_gain(0.5, gamma=2.5, z_bar=0.4) == pytest.approx(0.562177, rel=1e-5)
     assert 0.0 < sigmoid_gain(1e6, gamma=2.5, z_bar=0.4) <= 1.0
-    assert 0.0 < sigmoid_gain(0.0, gamma=1e4, z_bar=0.4) < 1e-300            # no overflow
+    assert 0.0 < sigmoid_gain(0.0, gamma=1e4, z_bar=0.4) < 1e-300  # no overflow
 
 
 def test_moving_centres_hand_values():
-    f = 1.0 / (1.0 + math.e)          # 0.268941 (|z| = 0)
+    f = 1.0 / (1.0 + math.e)  # 0.268941 (|z| = 0)
     # paper (32)-(33): ((2 + 0.3) / f, 3 / f) = (8.5520, 11.1548): far away from the rover
     cx, cy = moving_centre_paper(2.0, 3.0, 0.0, r_m=0.3, f=f)
     assert (cx, cy) == pytest.approx((2.3 * (1 + math.e), 3.0 * (1 + math.e)))
@@ -75,12 +93,13 @@ def test_moving_centres_hand_values():
     assert (cx, cy) == pytest.approx((2.0, 3.0 + 0.3 * (1 + math.e)), abs=1e-12)
     # both agree when the origin is at the rover (X = 0)
     assert moving_centre_paper(0.0, 0.0, 0.7, r_m=0.3, f=0.6) == pytest.approx(
-        moving_centre_origin_free(0.0, 0.0, 0.7, r_m=0.3, f=0.6))
+        moving_centre_origin_free(0.0, 0.0, 0.7, r_m=0.3, f=0.6)
+    )
 
 
 def test_lookahead_factor_limit_at_goal():
     assert lookahead_factor(0.0) == 0.0
-    assert lookahead_factor(1e-3) == pytest.approx(0.0, abs=1e-300)   # exp(-1000)
+    assert lookahead_factor(1e-3) == pytest.approx(0.0, abs=1e-300)  # exp(-1000)
     assert lookahead_factor(0.05) == pytest.approx(math.exp(-20.0))
     assert lookahead_factor(1.0) == pytest.approx(1.0 / math.e)
     assert lookahead_factor(2.0) == pytest.approx(math.exp(-0.5))
@@ -90,7 +109,9 @@ def test_lookahead_factor_limit_at_goal():
 
 
 def test_heading_and_speed_commands_four_quadrant():
-    assert heading_command(-1.0, -1.0) == pytest.approx(-3 * math.pi / 4)   # atan(vy/vx) would be pi/4
+    assert heading_command(-1.0, -1.0) == pytest.approx(
+        -3 * math.pi / 4
+    )  # atan(vy/vx) would be pi/4
     assert heading_command(-1.0, 1.0) == pytest.approx(3 * math.pi / 4)
     assert heading_command(1.0, -1.0) == pytest.approx(-math.pi / 4)
     assert heading_command(-2.0, 0.0) == pytest.approx(math.pi)
@@ -99,8 +120,13 @@ def test_heading_and_speed_commands_four_quadrant():
 
 # The tests in this file check the point forms (eqs. 21-36, printed and origin-free) with the
 # earlier goal handling; test_guidance_region.py covers the region hazards and goal capture.
-EARLIER = dict(mode=AvoidanceMode.ORIGIN_FREE, circulation=Circulation.FIXED,
-               goal_stop_radius_m=0.3, goal_capture_radius_m=0.0, approach_speed_floor_mps=0.0)
+EARLIER = dict(
+    mode=AvoidanceMode.ORIGIN_FREE,
+    circulation=Circulation.FIXED,
+    goal_stop_radius_m=0.3,
+    goal_capture_radius_m=0.0,
+    approach_speed_floor_mps=0.0,
+)
 
 
 def _cfg(**kw):
@@ -119,24 +145,29 @@ def _total_potential(cfg, landmarks, hazards):
         for (hx, hy), l_r in hazards:
             total += repulsive_potential(x, y, hx, hy, c_r=cfg.hazard_c_r, l_r=l_r)
         return total
+
     return u
 
 
 def test_velocity_field_is_minus_gradient_and_heading_is_atan2():
-    cfg = _cfg(obstacle_c_r=0.05)     # stronger obstacles so their part is visible
+    cfg = _cfg(obstacle_c_r=0.05)  # stronger obstacles so their part is visible
     g = PotentialGuidance(config=cfg)
     lms = [(8.2, 5.3), (7.4, 6.0)]
     # rover beyond the goal: the field points to the third quadrant
     cmd = g.step(x_m=8.0, y_m=5.0, psi_rad=0.0, landmarks_xy=lms, z_t1_hat=0.0, detected=False)
     nx, ny = _fd(_total_potential(cfg, lms, []), 8.0, 5.0)
-    assert cmd.v_x_mps == pytest.approx(-nx, abs=1e-9) and cmd.v_y_mps == pytest.approx(-ny, abs=1e-9)
+    assert cmd.v_x_mps == pytest.approx(-nx, abs=1e-9) and cmd.v_y_mps == pytest.approx(
+        -ny, abs=1e-9
+    )
     assert cmd.v_x_mps < 0 and cmd.v_y_mps < 0
     assert cmd.psi_c_rad == pytest.approx(math.atan2(-ny, -nx), abs=1e-7)
     assert cmd.psi_c_rad < -math.pi / 2
     assert cmd.v_c_mps == pytest.approx(math.hypot(nx, ny), abs=1e-9)
     # eqs. (27)-(28), Euclidean distance: x_c = x + v_x exp(-1/|X - X_d|)
     fac = math.exp(-1.0 / math.hypot(1.0, 1.0))
-    assert cmd.x_c_m == pytest.approx(8.0 + cmd.v_x_mps * fac) and cmd.y_c_m == pytest.approx(5.0 + cmd.v_y_mps * fac)
+    assert cmd.x_c_m == pytest.approx(8.0 + cmd.v_x_mps * fac) and cmd.y_c_m == pytest.approx(
+        5.0 + cmd.v_y_mps * fac
+    )
 
 
 def test_per_axis_lookahead_as_printed():
@@ -148,9 +179,13 @@ def test_per_axis_lookahead_as_printed():
 
 def test_goal_tolerance():
     g = PotentialGuidance(config=_cfg(goal_tolerance_m=0.3))
-    out = g.step(x_m=7.0 - 0.31, y_m=4.0, psi_rad=0.2, landmarks_xy=[], z_t1_hat=0.0, detected=False)
+    out = g.step(
+        x_m=7.0 - 0.31, y_m=4.0, psi_rad=0.2, landmarks_xy=[], z_t1_hat=0.0, detected=False
+    )
     assert not out.goal_reached and out.v_c_mps > 0.0
-    out = g.step(x_m=7.0 - 0.29, y_m=4.0, psi_rad=0.2, landmarks_xy=[], z_t1_hat=0.0, detected=False)
+    out = g.step(
+        x_m=7.0 - 0.29, y_m=4.0, psi_rad=0.2, landmarks_xy=[], z_t1_hat=0.0, detected=False
+    )
     assert out.goal_reached
     assert (out.x_c_m, out.y_c_m, out.psi_c_rad, out.v_c_mps) == (7.0 - 0.29, 4.0, 0.2, 0.0)
     # near the goal (outside the tolerance) the look-ahead nearly vanishes: |x_c - x| << |v|
@@ -163,9 +198,14 @@ def _detect_sequence(g, pose, shift=(0.0, 0.0), steps=3, z=0.5):
     x, y, psi = pose
     out = None
     for _ in range(steps):
-        out = g.step(x_m=x + shift[0], y_m=y + shift[1], psi_rad=psi,
-                     landmarks_xy=[(1.6 + shift[0], 1.9 + shift[1]), (2.6 + shift[0], 4.6 + shift[1])],
-                     z_t1_hat=z, detected=True)
+        out = g.step(
+            x_m=x + shift[0],
+            y_m=y + shift[1],
+            psi_rad=psi,
+            landmarks_xy=[(1.6 + shift[0], 1.9 + shift[1]), (2.6 + shift[0], 4.6 + shift[1])],
+            z_t1_hat=z,
+            detected=True,
+        )
     return out
 
 
@@ -173,12 +213,18 @@ def _detect_sequence(g, pose, shift=(0.0, 0.0), steps=3, z=0.5):
 def test_paper_centre_depends_on_origin_origin_free_does_not(shift):
     """Translating the whole world: PAPER centre does not move with it; ORIGIN_FREE does."""
     pose = (2.0, 3.2, 0.1)
-    f = sigmoid_gain(0.5, gamma=2.5, z_bar=0.4)      # 0.562177
+    f = sigmoid_gain(0.5, gamma=2.5, z_bar=0.4)  # 0.562177
     for mode in (AvoidanceMode.PAPER, AvoidanceMode.ORIGIN_FREE):
         a = PotentialGuidance(config=_cfg(mode=mode))
-        b = PotentialGuidance(config=_cfg(mode=mode, goal_x_m=7.0 + shift[0], goal_y_m=4.0 + shift[1],
-                                          hazard_initial_x_m=100.0 + shift[0],
-                                          hazard_initial_y_m=100.0 + shift[1]))
+        b = PotentialGuidance(
+            config=_cfg(
+                mode=mode,
+                goal_x_m=7.0 + shift[0],
+                goal_y_m=4.0 + shift[1],
+                hazard_initial_x_m=100.0 + shift[0],
+                hazard_initial_y_m=100.0 + shift[1],
+            )
+        )
         ca, cb = _detect_sequence(a, pose), _detect_sequence(b, pose, shift)
         if mode is AvoidanceMode.PAPER:
             # hand value of eqs. (32)-(33) in the original frame
@@ -191,13 +237,19 @@ def test_paper_centre_depends_on_origin_origin_free_does_not(shift):
             assert math.hypot(moved[0] - shift[0], moved[1] - shift[1]) > 1.0
             # the rover-to-centre distance (what the repulsion sees) depends on the origin
             da = math.hypot(a.paper_centre[0] - pose[0], a.paper_centre[1] - pose[1])
-            db = math.hypot(b.paper_centre[0] - pose[0] - shift[0], b.paper_centre[1] - pose[1] - shift[1])
+            db = math.hypot(
+                b.paper_centre[0] - pose[0] - shift[0], b.paper_centre[1] - pose[1] - shift[1]
+            )
             assert abs(da - db) > 1.0
             if shift == (-2.0, -3.0):
                 # origin moved next to the rover: the printed centre lands 0.57 m from it
                 # (instead of 3.3 m away) and the commanded field changes markedly
-                assert db == pytest.approx(math.hypot(0.3 * math.cos(0.1) / f - 0.0,
-                                                      (0.2 + 0.3 * math.sin(0.1)) / f - 0.2), rel=1e-9)
+                assert db == pytest.approx(
+                    math.hypot(
+                        0.3 * math.cos(0.1) / f - 0.0, (0.2 + 0.3 * math.sin(0.1)) / f - 0.2
+                    ),
+                    rel=1e-9,
+                )
                 assert math.hypot(ca.v_x_mps - cb.v_x_mps, ca.v_y_mps - cb.v_y_mps) > 0.05
         else:
             ha, hb = a.hazards[0].centre, b.hazards[0].centre
@@ -206,7 +258,8 @@ def test_paper_centre_depends_on_origin_origin_free_does_not(shift):
             assert (hb[0] - ha[0], hb[1] - ha[1]) == pytest.approx(shift, abs=1e-9)
             # the whole command is translation-equivariant
             assert (cb.v_x_mps, cb.v_y_mps, cb.psi_c_rad) == pytest.approx(
-                (ca.v_x_mps, ca.v_y_mps, ca.psi_c_rad), abs=1e-12)
+                (ca.v_x_mps, ca.v_y_mps, ca.psi_c_rad), abs=1e-12
+            )
             assert (cb.x_c_m - ca.x_c_m, cb.y_c_m - ca.y_c_m) == pytest.approx(shift, abs=1e-9)
 
 
@@ -220,7 +273,7 @@ def test_paper_mode_field_is_minus_gradient_with_l_r_times_f():
     assert g.paper_centre == (100.0, 100.0)
     # detection at a pose close to the origin so the printed centre is near the rover
     out = g.step(x_m=0.5, y_m=0.4, psi_rad=0.0, landmarks_xy=[], z_t1_hat=0.6, detected=True)
-    f = sigmoid_gain(0.6, gamma=2.5, z_bar=0.4)      # 1/(1 + e^-0.5) = 0.622459
+    f = sigmoid_gain(0.6, gamma=2.5, z_bar=0.4)  # 1/(1 + e^-0.5) = 0.622459
     assert f == pytest.approx(0.622459, rel=1e-5)
     centre = ((0.5 + 0.3) / f, 0.4 / f)
     assert g.paper_centre == pytest.approx(centre)
@@ -234,14 +287,25 @@ def test_origin_free_field_gradient_plus_circulation():
     circ = PotentialGuidance(config=_cfg(circulation_gain=1.0))
     lms_free = []
     for g in (plain, circ):
-        g.step(x_m=pose[0], y_m=pose[1], psi_rad=pose[2], landmarks_xy=lms_free, z_t1_hat=0.5, detected=True)
+        g.step(
+            x_m=pose[0],
+            y_m=pose[1],
+            psi_rad=pose[2],
+            landmarks_xy=lms_free,
+            z_t1_hat=0.5,
+            detected=True,
+        )
     h = plain.hazards[0]
     f = sigmoid_gain(0.5, gamma=2.5, z_bar=0.4)
     assert h.f == pytest.approx(f)
     # evaluate at a point beside the hazard
     p = (h.centre[0] - 0.2, h.centre[1] + 0.3)
-    a = plain.step(x_m=p[0], y_m=p[1], psi_rad=0.0, landmarks_xy=lms_free, z_t1_hat=0.0, detected=False)
-    b = circ.step(x_m=p[0], y_m=p[1], psi_rad=0.0, landmarks_xy=lms_free, z_t1_hat=0.0, detected=False)
+    a = plain.step(
+        x_m=p[0], y_m=p[1], psi_rad=0.0, landmarks_xy=lms_free, z_t1_hat=0.0, detected=False
+    )
+    b = circ.step(
+        x_m=p[0], y_m=p[1], psi_rad=0.0, landmarks_xy=lms_free, z_t1_hat=0.0, detected=False
+    )
     nx, ny = _fd(_total_potential(plain.config, [], [(h.centre, 0.6 * f)]), *p)
     assert (a.v_x_mps, a.v_y_mps) == pytest.approx((-nx, -ny), abs=1e-8)
     # circulation adds the repulsive gradient rotated by 90 deg: orthogonal to it, same length
@@ -257,7 +321,7 @@ def test_origin_free_keeps_the_largest_f_of_the_episode():
     g = PotentialGuidance(config=_cfg())
     for z in (0.45, 0.9, 0.5):
         g.step(x_m=2.0, y_m=3.2, psi_rad=0.0, landmarks_xy=[], z_t1_hat=z, detected=True)
-    f_max = sigmoid_gain(0.9, gamma=2.5, z_bar=0.4)   # 1/(1 + e^-1.25) = 0.777300
+    f_max = sigmoid_gain(0.9, gamma=2.5, z_bar=0.4)  # 1/(1 + e^-1.25) = 0.777300
     assert g.hazards[0].f == pytest.approx(f_max) and f_max == pytest.approx(0.777300, rel=1e-5)
     assert g.hazards[0].centre == pytest.approx((2.0 + 0.3 / f_max, 3.2))
     assert len(g.hazards) == 1
@@ -268,7 +332,7 @@ def test_reverse_while_detected_keeps_rear_toward_field():
     # goal straight behind (field direction pi), heading 0, detection on -> back out, psi_c ~ 0
     out = g.step(x_m=5.0, y_m=0.0, psi_rad=0.0, landmarks_xy=[], z_t1_hat=0.0, detected=True)
     assert abs(math.remainder(out.psi_c_rad, 2 * math.pi)) < 0.3
-    assert out.x_c_m < 5.0              # the position command lies behind: the rover reverses
+    assert out.x_c_m < 5.0  # the position command lies behind: the rover reverses
     g2 = PotentialGuidance(config=_cfg(goal_x_m=0.0, goal_y_m=0.0, reverse_while_detected=False))
     out = g2.step(x_m=5.0, y_m=0.0, psi_rad=0.0, landmarks_xy=[], z_t1_hat=0.0, detected=True)
     assert abs(out.psi_c_rad) > math.pi - 0.3
@@ -288,8 +352,9 @@ def test_guidance_config_validation():
     with pytest.raises(GuidanceError, match='default_side'):
         default_config(default_side=0)
     with pytest.raises(GuidanceError):
-        PotentialGuidance(config=default_config()).step(x_m=float('inf'), y_m=0.0, psi_rad=0.0,
-                                                        landmarks_xy=[], z_t1_hat=0.0, detected=False)
+        PotentialGuidance(config=default_config()).step(
+            x_m=float('inf'), y_m=0.0, psi_rad=0.0, landmarks_xy=[], z_t1_hat=0.0, detected=False
+        )
 
 
 @pytest.mark.parametrize('heading, side', [(0.3, 1), (-0.3, -1)])

@@ -1,20 +1,35 @@
 """Region hazards and goal capture (ours): hand values, finite differences, field geometry."""
+
 from __future__ import annotations
 
 import math
 
 import pytest
 
-from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceError,
-                                       Hazard, HazardPoint, PotentialGuidance, circulation_weight,
-                                       goal_capture, goal_side, line_of_sight_weight,
-                                       lookahead_factor, lookahead_offset, region_gradient,
-                                       region_nearest, region_potential, segment_distance,
-                                       sigmoid_gain, smoothstep)
+from rover_guidance.potentials import (
+    AvoidanceMode,
+    Circulation,
+    GuidanceError,
+    Hazard,
+    HazardPoint,
+    PotentialGuidance,
+    circulation_weight,
+    goal_capture,
+    goal_side,
+    line_of_sight_weight,
+    lookahead_factor,
+    lookahead_offset,
+    region_gradient,
+    region_nearest,
+    region_potential,
+    segment_distance,
+    sigmoid_gain,
+    smoothstep,
+)
 from rover_guidance.settings import default_config
 
 H = 1e-6
-R = 0.3                                        # hazard_distance_r_m
+R = 0.3  # hazard_distance_r_m
 F05 = sigmoid_gain(0.5, gamma=2.5, z_bar=0.4)  # 1 / (1 + e^-0.25) = 0.562177
 
 
@@ -32,7 +47,7 @@ def _quiet(g, x, y, psi=0.0):
     return g.step(x_m=x, y_m=y, psi_rad=psi, landmarks_xy=[], z_t1_hat=0.0, detected=False)
 
 
-def _detect(g, x, y, psi=0.0, z=-0.5):   # z < 0: resisting forward motion
+def _detect(g, x, y, psi=0.0, z=-0.5):  # z < 0: resisting forward motion
     return g.step(x_m=x, y_m=y, psi_rad=psi, landmarks_xy=[], z_t1_hat=z, detected=True)
 
 
@@ -46,15 +61,16 @@ def test_region_potential_hand_value_is_the_dominating_point():
     e = [-(d[0] - 0.1) / 0.36, -(d[1] - 0.1) / 0.48, -(d[2] - 0.1) / 0.42]
     assert region_nearest(1.0, 0.0, POINTS, l_r=0.6, inflation_m=0.1) == 1
     assert region_potential(1.0, 0.0, POINTS, c_r=0.3, l_r=0.6, inflation_m=0.1) == pytest.approx(
-        0.3 * math.exp(max(e)), rel=1e-12)
+        0.3 * math.exp(max(e)), rel=1e-12
+    )
     # equal f: the nearest point dominates, whatever the inflation
     same = [p._replace(f=0.7) for p in POINTS]
     for infl in (0.0, 0.25):
         assert region_nearest(0.3, -0.9, same, l_r=0.6, inflation_m=infl) == 2
     # a point with a larger f reaches further: it can dominate though it is further away
     pts = [HazardPoint(0.0, 0.0, 0.3), HazardPoint(1.2, 0.0, 1.0)]
-    assert region_nearest(-0.5, 0.0, pts, l_r=0.6, inflation_m=0.0) == 0   # 0.5/0.18 < 1.7/0.6
-    assert region_nearest(0.55, 0.0, pts, l_r=0.6, inflation_m=0.0) == 1   # 0.55/0.18 > 0.65/0.6
+    assert region_nearest(-0.5, 0.0, pts, l_r=0.6, inflation_m=0.0) == 0  # 0.5/0.18 < 1.7/0.6
+    assert region_nearest(0.55, 0.0, pts, l_r=0.6, inflation_m=0.0) == 1  # 0.55/0.18 > 0.65/0.6
     assert region_potential(0.0, 0.0, [], c_r=0.3, l_r=0.6, inflation_m=0.0) == 0.0
     assert region_gradient(0.0, 0.0, [], c_r=0.3, l_r=0.6, inflation_m=0.0) == (0.0, 0.0)
 
@@ -88,8 +104,10 @@ def test_region_grows_along_the_detected_track_by_hand():
 
 
 def test_turning_in_place_while_detected_keeps_the_episode_direction():
-    """The region lies ahead of where the rover entered: a rover turning on the spot must not
-    surround itself with points (that would trap it)."""
+    """The region lies ahead of where the rover entered.
+
+    A rover turning on the spot must not surround itself with points (that would trap it).
+    """
     g = PotentialGuidance(config=_cfg())
     for k in range(12):
         _detect(g, 1.0, 2.0, psi=0.3 * k)
@@ -99,20 +117,20 @@ def test_turning_in_place_while_detected_keeps_the_episode_direction():
 
 
 def test_flicker_continues_the_episode_a_gap_starts_a_new_one():
-    g = PotentialGuidance(config=_cfg(hazard_episode_gap_s=0.9, dt_s=0.09))   # 10 steps
+    g = PotentialGuidance(config=_cfg(hazard_episode_gap_s=0.9, dt_s=0.09))  # 10 steps
     _detect(g, 0.0, 0.0, psi=0.0)
-    for _ in range(9):                       # 9 quiet steps: shorter than the gap
+    for _ in range(9):  # 9 quiet steps: shorter than the gap
         _quiet(g, 0.0, 0.0)
-    _detect(g, 0.0, 0.3, psi=math.pi / 2)    # heading changed: still the first episode's +x
+    _detect(g, 0.0, 0.3, psi=math.pi / 2)  # heading changed: still the first episode's +x
     (h,) = g.hazards
     assert [c for p in h.points for c in p[:2]] == pytest.approx([R / F05, 0.0, R / F05, 0.3])
-    for _ in range(25):                      # a gap of 10 steps ends the episode
-        _quiet(g, -3.0, 0.6)                 # (driving forward, away from the points)
-    _detect(g, 0.0, 0.6, psi=math.pi / 2)    # new episode, same hazard (merge radius 0.8 m),
-    assert len(g.hazards) == 1               # entered along +x (from (-3, 0.6) 1 s before)
+    for _ in range(25):  # a gap of 10 steps ends the episode
+        _quiet(g, -3.0, 0.6)  # (driving forward, away from the points)
+    _detect(g, 0.0, 0.6, psi=math.pi / 2)  # new episode, same hazard (merge radius 0.8 m),
+    assert len(g.hazards) == 1  # entered along +x (from (-3, 0.6) 1 s before)
     assert [h.points[-1].x_m, h.points[-1].y_m] == pytest.approx([R / F05, 0.6])
     _quiet(g, 5.0, 5.0)
-    _detect(g, 5.0, 5.0)                     # far from every point: a new hazard
+    _detect(g, 5.0, 5.0)  # far from every point: a new hazard
     assert len(g.hazards) == 2 and len(g.hazard_points()) == 4
 
 
@@ -127,22 +145,24 @@ def test_new_hazard_direction_from_the_sign_of_the_resistance(z, expect_x):
 
 def test_known_hazard_direction_toward_its_nearest_point():
     g = PotentialGuidance(config=_cfg())
-    _detect(g, 0.0, 0.0, psi=0.0)                         # point at (R/f, 0)
+    _detect(g, 0.0, 0.0, psi=0.0)  # point at (R/f, 0)
     for _ in range(30):
-        _quiet(g, 0.1, -0.5, psi=math.pi)                 # standing (turning) before the onset
-    _detect(g, 0.1, -0.5, psi=math.pi / 2, z=0.5)         # heading and z say otherwise
+        _quiet(g, 0.1, -0.5, psi=math.pi)  # standing (turning) before the onset
+    _detect(g, 0.1, -0.5, psi=math.pi / 2, z=0.5)  # heading and z say otherwise
     a = math.atan2(0.5, R / F05 - 0.1)
     p = g.hazards[0].points[-1]
     assert len(g.hazards) == 1
-    assert (p.x_m, p.y_m) == pytest.approx((0.1 + R / F05 * math.cos(a),
-                                            -0.5 + R / F05 * math.sin(a)))
+    assert (p.x_m, p.y_m) == pytest.approx(
+        (0.1 + R / F05 * math.cos(a), -0.5 + R / F05 * math.sin(a))
+    )
 
 
 def test_entry_direction_from_the_track_and_backing_out_while_detected():
-    g = PotentialGuidance(config=_cfg(goal_x_m=0.0, goal_y_m=10.0, dt_s=0.1,
-                                      hazard_episode_gap_s=1.0))
-    for k in range(10):                       # 10 steps from (1, 1) to (1.18, 1.24)
-        _quiet(g, 1.0 + 0.02 * k, 1.0 + 0.0267 * k, psi=-2.0)   # heading says nothing
+    g = PotentialGuidance(
+        config=_cfg(goal_x_m=0.0, goal_y_m=10.0, dt_s=0.1, hazard_episode_gap_s=1.0)
+    )
+    for k in range(10):  # 10 steps from (1, 1) to (1.18, 1.24)
+        _quiet(g, 1.0 + 0.02 * k, 1.0 + 0.0267 * k, psi=-2.0)  # heading says nothing
     out = _detect(g, 1.2, 1.267, psi=-2.0)
     # track of 10 positions: oldest third k = 0..2 (mean k = 1), newest third k = 7..9 and
     # the onset (mean k = 8.5, y: (7 + 8 + 9) 0.0267 / 4 + 1.267 / 4 - 1): 7.5 steps apart
@@ -150,15 +170,17 @@ def test_entry_direction_from_the_track_and_backing_out_while_detected():
     nx, ny = (1.14 + 1.16 + 1.18 + 1.2) / 4, (1.1869 + 1.2136 + 1.2403 + 1.267) / 4
     a = math.atan2(ny - ey, nx - ex)
     (p,) = g.hazards[0].points
-    assert (p.x_m, p.y_m) == pytest.approx((1.2 + R / F05 * math.cos(a),
-                                            1.267 + R / F05 * math.sin(a)))
+    assert (p.x_m, p.y_m) == pytest.approx(
+        (1.2 + R / F05 * math.cos(a), 1.267 + R / F05 * math.sin(a))
+    )
     # while detected: steering + the push of the episode's points along -(entry direction)
     gx, gy = region_gradient(1.2, 1.267, [p], c_r=0.3, l_r=0.6, inflation_m=0.0)
     push = math.hypot(gx, gy)
     d = math.hypot(1.2, 10.0 - 1.267)
     sx, sy = 0.06 * -1.2 / math.sqrt(d * d + 0.3), 0.06 * (10.0 - 1.267) / math.sqrt(d * d + 0.3)
     assert (out.v_x_mps, out.v_y_mps) == pytest.approx(
-        (sx - push * math.cos(a), sy - push * math.sin(a)), abs=1e-12)
+        (sx - push * math.cos(a), sy - push * math.sin(a)), abs=1e-12
+    )
 
 
 def test_spacing_and_point_bound():
@@ -174,9 +196,9 @@ def test_after_the_episode_the_whole_region_acts():
     g.hazards.append(Hazard(0.0, 0.0, 0.0, F05, 1, points=[HazardPoint(0.0, -0.45, F05)]))
     for k in range(12):
         _quiet(g, -0.24 + 0.02 * k, 0.0)
-    _detect(g, 0.0, 0.0, psi=0.0)            # merges (0.45 m < 0.8 m); entered along +x
+    _detect(g, 0.0, 0.0, psi=0.0)  # merges (0.45 m < 0.8 m); entered along +x
     assert g.hazards[0].points[-1] == pytest.approx(HazardPoint(R / F05, 0.0, F05))
-    out = _quiet(g, 0.0, -0.2)               # the nearest point is now the old one below
+    out = _quiet(g, 0.0, -0.2)  # the nearest point is now the old one below
     pts = g.hazards[0].points
     gx, gy = region_gradient(0.0, -0.2, pts, c_r=0.3, l_r=0.6, inflation_m=0.0)
     assert region_nearest(0.0, -0.2, pts, l_r=0.6, inflation_m=0.0) == 0
@@ -186,29 +208,34 @@ def test_after_the_episode_the_whole_region_acts():
 
 # -- circulation ----------------------------------------------------------------------------
 def test_circulation_weight_hand_values():
-    assert circulation_weight(-1.0, 0.0, 1.0, 0.0) == pytest.approx(1.0)    # push away from goal
-    assert circulation_weight(1.0, 0.0, 1.0, 0.0) == pytest.approx(0.0)     # push toward goal
-    assert circulation_weight(0.0, 2.0, 3.0, 0.0) == pytest.approx(0.5)     # across
+    assert circulation_weight(-1.0, 0.0, 1.0, 0.0) == pytest.approx(1.0)  # push away from goal
+    assert circulation_weight(1.0, 0.0, 1.0, 0.0) == pytest.approx(0.0)  # push toward goal
+    assert circulation_weight(0.0, 2.0, 3.0, 0.0) == pytest.approx(0.5)  # across
     assert circulation_weight(-1.0, 1.0, 1.0, 0.0) == pytest.approx(0.5 * (1 + math.sqrt(0.5)))
     assert circulation_weight(0.0, 0.0, 1.0, 0.0) == 0.5
 
 
 def test_goal_side_hysteresis():
     # push along -x, goal along +x plus a little +y: CCW tangent of the push is (0, -1)
-    assert goal_side(-1.0, 0.0, 1.0, 0.2, current=1) == 1      # |sin| 0.196 < 0.5: keep
+    assert goal_side(-1.0, 0.0, 1.0, 0.2, current=1) == 1  # |sin| 0.196 < 0.5: keep
     assert goal_side(-1.0, 0.0, 1.0, 0.2, current=-1) == -1
-    assert goal_side(-1.0, 0.0, 1.0, 1.0, current=1) == -1     # goal at 45 deg left: CW wins
+    assert goal_side(-1.0, 0.0, 1.0, 1.0, current=1) == -1  # goal at 45 deg left: CW wins
     assert goal_side(-1.0, 0.0, 1.0, -1.0, current=-1) == 1
     assert goal_side(0.0, 0.0, 1.0, 1.0, current=-1) == -1
 
 
 def _region_by_the_goal(**kw):
-    """Goal at (10, 0); points on a disc of radius 0.25 m around (9, 0). The points lie
-    R/f ~ 0.45 m inside where the rover felt the region, so this stands for a rough disc of
-    radius ~0.7 m whose edge is 0.3 m from the goal (the worlds' smallest clearance)."""
+    """Goal at (10, 0); points on a disc of radius 0.25 m around (9, 0).
+
+    The points lie R/f ~ 0.45 m inside where the rover felt the region, so this stands for
+    a rough disc of radius ~0.7 m whose edge is 0.3 m from the goal (the worlds' smallest
+    clearance).
+    """
     g = PotentialGuidance(config=_cfg(**kw))
-    pts = [HazardPoint(9.0 + 0.25 * math.cos(a), 0.25 * math.sin(a), 0.7)
-           for a in [2 * math.pi * i / 12 for i in range(12)]] + [HazardPoint(9.0, 0.0, 0.7)]
+    pts = [
+        HazardPoint(9.0 + 0.25 * math.cos(a), 0.25 * math.sin(a), 0.7)
+        for a in [2 * math.pi * i / 12 for i in range(12)]
+    ] + [HazardPoint(9.0, 0.0, 0.7)]
     g.hazards.append(Hazard(8.4, 0.0, 0.0, 0.7, 1, points=pts))
     return g
 
@@ -223,14 +250,28 @@ def _streamline(g, x, y, steps=6000, dt=1.0):
     return x, y, False
 
 
-@pytest.mark.parametrize('start', [(7.0, 0.0), (7.5, 0.3), (7.5, -0.3), (8.0, 1.2), (9.0, -1.3),
-                                   (6.0, 0.05), (8.3, 0.0), (11.0, 0.5)])
+@pytest.mark.parametrize(
+    'start',
+    [
+        (7.0, 0.0),
+        (7.5, 0.3),
+        (7.5, -0.3),
+        (8.0, 1.2),
+        (9.0, -1.3),
+        (6.0, 0.05),
+        (8.3, 0.0),
+        (11.0, 0.5),
+    ],
+)
 @pytest.mark.parametrize('axis_region', [False, True])
 def test_no_local_minimum_next_to_a_hazard_by_the_goal(start, axis_region):
     g = _region_by_the_goal()
-    if axis_region:   # the region of the control test below
-        g.hazards[0].points = [HazardPoint(8.75, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7),
-                               HazardPoint(9.25, 0.0, 0.7)]
+    if axis_region:  # the region of the control test below
+        g.hazards[0].points = [
+            HazardPoint(8.75, 0.0, 0.7),
+            HazardPoint(9.0, 0.0, 0.7),
+            HazardPoint(9.25, 0.0, 0.7),
+        ]
     x, y, reached = _streamline(g, *start)
     assert reached, f'stalled at ({x:.3f}, {y:.3f}) from {start}'
     assert math.hypot(x - 10.0, y) <= g.config.goal_stop_radius_m
@@ -238,14 +279,15 @@ def test_no_local_minimum_next_to_a_hazard_by_the_goal(start, axis_region):
 
 def test_pure_gradient_has_the_local_minimum():
     """Control: without circulation the same region traps a rover coming head-on."""
-    g = PotentialGuidance(config=_cfg(circulation_gain=0.0, goal_capture_radius_m=0.0,
-                                      approach_speed_floor_mps=0.0))
+    g = PotentialGuidance(
+        config=_cfg(circulation_gain=0.0, goal_capture_radius_m=0.0, approach_speed_floor_mps=0.0)
+    )
     pts = [HazardPoint(8.75, 0.0, 0.7), HazardPoint(9.0, 0.0, 0.7), HazardPoint(9.25, 0.0, 0.7)]
     g.hazards.append(Hazard(8.4, 0.0, 0.0, 0.7, 1, points=pts))
     x, y, reached = _streamline(g, 7.0, 0.0)
     assert not reached and 7.0 < x < 8.0 and abs(y) < 1e-9
     out = _quiet(g, x, y)
-    assert math.hypot(out.v_x_mps, out.v_y_mps) < 1e-3     # a zero of the field: stalled
+    assert math.hypot(out.v_x_mps, out.v_y_mps) < 1e-3  # a zero of the field: stalled
 
 
 def test_field_points_toward_the_goal_near_the_goal():
@@ -301,9 +343,9 @@ def test_goal_capture_hand_values():
 
 
 def test_segment_distance_and_line_of_sight_hand_values():
-    assert segment_distance(1.0, 1.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(1.0)     # beside
+    assert segment_distance(1.0, 1.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(1.0)  # beside
     assert segment_distance(3.0, 1.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(math.sqrt(2.0))
-    assert segment_distance(-3.0, 4.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(5.0)    # behind A
+    assert segment_distance(-3.0, 4.0, 0.0, 0.0, 2.0, 0.0) == pytest.approx(5.0)  # behind A
     assert segment_distance(1.0, 1.0, 0.5, 0.5, 0.5, 0.5) == pytest.approx(math.sqrt(0.5))
     # path (0, 0) -> (2, 0): the nearest point at 0.575 m, half-way in (0.45, 0.7)
     pts = [(1.0, 0.575), (1.0, -0.9)]
@@ -317,11 +359,11 @@ def test_goal_capture_needs_a_clear_path_to_the_goal():
     """A region between the rover and a near goal keeps its full field (it is skirted)."""
     g = PotentialGuidance(config=_cfg(circulation_gain=0.0))
     g.hazards.append(Hazard(9.0, 0.0, 0.0, 0.7, 1, points=[HazardPoint(9.4, 0.05, 0.7)]))
-    out = _quiet(g, 9.0, 0.0)                 # goal 1 m ahead, the point on the way
+    out = _quiet(g, 9.0, 0.0)  # goal 1 m ahead, the point on the way
     gx, gy = region_gradient(9.0, 0.0, g.hazards[0].points, c_r=0.3, l_r=0.6, inflation_m=0.0)
     s = 0.06 / math.sqrt(1.3)
     assert (out.v_x_mps, out.v_y_mps) == pytest.approx((s - gx, -gy), abs=1e-12)
-    assert out.v_x_mps < 0.0                  # pushed back: no capture
+    assert out.v_x_mps < 0.0  # pushed back: no capture
 
 
 def test_lookahead_offset_floor_hand_values():
@@ -342,26 +384,28 @@ def test_approach_speed_floor_in_the_last_metre(d):
     assert out.x_c_m - (10.0 - d) == pytest.approx(max(printed, 0.03))
     assert out.y_c_m == 0.0
     if d <= 0.9:
-        assert printed < 0.03        # the printed approach: 2.4 mm/s at 0.2 m from the goal
+        assert printed < 0.03  # the printed approach: 2.4 mm/s at 0.2 m from the goal
 
 
 def test_stop_radius_holds_inside_the_tolerance():
     g = PotentialGuidance(config=_cfg(goal_tolerance_m=0.3, goal_stop_radius_m=0.15))
-    assert not _quiet(g, 9.75, 0.0).goal_reached      # inside the tolerance, outside the stop
+    assert not _quiet(g, 9.75, 0.0).goal_reached  # inside the tolerance, outside the stop
     out = _quiet(g, 9.86, 0.0)
     assert out.goal_reached and (out.v_x_mps, out.v_y_mps, out.v_c_mps) == (0.0, 0.0, 0.0)
-    assert _quiet(g, 9.5, 0.0).goal_reached           # holds from then on
+    assert _quiet(g, 9.5, 0.0).goal_reached  # holds from then on
     with pytest.raises(GuidanceError, match='goal_stop_radius_m'):
         _cfg(goal_tolerance_m=0.3, goal_stop_radius_m=0.31)
 
 
 def test_new_options_validation():
-    for kw, match in ((dict(hazard_point_spacing_m=0.0), 'spacing'),
-                      (dict(hazard_inflation_m=-0.1), 'inflation'),
-                      (dict(approach_speed_floor_mps=float('nan')), 'floor'),
-                      (dict(hazard_max_points=0), 'max_points'),
-                      (dict(hazard_episode_gap_s=-1.0), 'gap'),
-                      (dict(circulation='fixed'), 'circulation')):
+    for kw, match in (
+        (dict(hazard_point_spacing_m=0.0), 'spacing'),
+        (dict(hazard_inflation_m=-0.1), 'inflation'),
+        (dict(approach_speed_floor_mps=float('nan')), 'floor'),
+        (dict(hazard_max_points=0), 'max_points'),
+        (dict(hazard_episode_gap_s=-1.0), 'gap'),
+        (dict(circulation='fixed'), 'circulation'),
+    ):
         with pytest.raises(GuidanceError, match=match):
             _cfg(**kw)
 
@@ -379,22 +423,25 @@ def test_hazard_points_in_every_mode():
             assert pts == [g.hazards[0].centre]
         else:
             assert [c for p in pts for c in p] == pytest.approx(
-                [2.0 + R / F05, 3.0, 2.1 + R / F05, 3.0])
+                [2.0 + R / F05, 3.0, 2.1 + R / F05, 3.0]
+            )
 
 
 def test_fixed_circulation_keeps_the_onset_side():
     g = PotentialGuidance(config=_cfg(circulation=Circulation.FIXED))
-    _detect(g, 0.0, 0.0, psi=0.3)              # hazard left of the goal line: side +1
+    _detect(g, 0.0, 0.0, psi=0.3)  # hazard left of the goal line: side +1
     side = g.hazards[0].side
     for _ in range(15):
         _quiet(g, 0.0, 0.0)
-    _quiet(g, 0.5, 2.0)                        # far round the other side
+    _quiet(g, 0.5, 2.0)  # far round the other side
     assert g.hazards[0].side == side == 1
 
 
 def _two_hazards_astride(**kw):
-    """Two hazards (parts of one region met in two episodes) either side of the goal line,
-    with opposite onset sides: per-hazard circulations would cancel on the line."""
+    """Two hazards (parts of one region met in two episodes) either side of the goal line.
+
+    With opposite onset sides: per-hazard circulations would cancel on the line.
+    """
     g = PotentialGuidance(config=_cfg(**kw))
     g.hazards.append(Hazard(5.0, 0.5, 0.0, 0.6, 1, points=[HazardPoint(5.0, 0.5, 0.6)]))
     g.hazards.append(Hazard(5.0, -0.5, 0.0, 0.6, -1, points=[HazardPoint(5.0, -0.5, 0.6)]))
@@ -404,4 +451,3 @@ def _two_hazards_astride(**kw):
 def test_one_circulation_for_hazards_astride_the_path():
     x, y, reached = _streamline(_two_hazards_astride(), 3.0, 0.0)
     assert reached, (x, y)
-

@@ -1,6 +1,10 @@
-"""Map management of the EKF-SLAM core: tentative landmarks, confirmation after k sightings,
-removal of stale tentative ones, and the fusion of two landmarks that are statistically one.
-Checked against hand values and dense formulas written out here."""
+"""Map management of the EKF-SLAM core.
+
+Tentative landmarks, confirmation after k sightings, removal of stale tentative ones, and
+the fusion of two landmarks that are statistically one.
+Checked against hand values and dense formulas written out here.
+"""
+
 from __future__ import annotations
 
 import math
@@ -76,14 +80,19 @@ def test_confirmed_and_known_id_landmarks_are_never_pruned() -> None:
 
 
 def _two_estimates_of_one_point() -> EkfSlam:
-    """A filter holding the point (2, 4) twice: gates so tight that its second sighting is new."""
-    config = default_config(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=0.0,
-                           initial_pose_cov_diag=(1e-4, 1e-4, 1e-4))
+    """Return a filter holding the point (2, 4) twice (gates so tight its 2nd sighting is new)."""
+    config = default_config(
+        association_gate=1e-12,
+        new_landmark_gate=1e-12,
+        merge_gate=0.0,
+        initial_pose_cov_diag=(1e-4, 1e-4, 1e-4),
+    )
     slam = EkfSlam(config=config)
     slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
     slam.predict(speed_mps=0.1, yaw_rate_radps=0.2, dt_s=0.09)
-    slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004,
-                              bearing_rad=math.pi / 4 - 0.01)])
+    slam.update(
+        [RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004, bearing_rad=math.pi / 4 - 0.01)]
+    )
     assert slam.num_landmarks == 2
     return slam
 
@@ -121,12 +130,17 @@ def test_fusion_is_the_noise_free_constraint_update_then_marginalisation() -> No
 
 
 def test_a_duplicate_born_in_an_update_is_merged_in_the_same_update() -> None:
-    config = default_config(association_gate=1e-12, new_landmark_gate=1e-12, merge_gate=9.21,
-                           initial_pose_cov_diag=(1e-4, 1e-4, 1e-4))
+    config = default_config(
+        association_gate=1e-12,
+        new_landmark_gate=1e-12,
+        merge_gate=9.21,
+        initial_pose_cov_diag=(1e-4, 1e-4, 1e-4),
+    )
     slam = EkfSlam(config=config)
     slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0), bearing_rad=math.pi / 4)])
-    report = slam.update([RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004,
-                                       bearing_rad=math.pi / 4 - 0.01)])
+    report = slam.update(
+        [RangeBearing(range_m=math.hypot(1.0, 1.0) + 0.004, bearing_rad=math.pi / 4 - 0.01)]
+    )
     assert report.new_landmarks == (1,) and report.merged == ((0, 1),)
     assert slam.num_landmarks == 1 and slam.sightings == (2,)
 
@@ -137,9 +151,13 @@ def test_distinct_landmarks_close_together_are_not_merged() -> None:
     rng = np.random.default_rng(4)
     pair = ((2.0, 4.0), (2.15, 4.0))
     for _ in range(30):
-        obs = [RangeBearing(range_m=o.range_m + 0.01 * rng.standard_normal(),
-                            bearing_rad=o.bearing_rad + math.radians(1.0) * rng.standard_normal())
-               for o in see(slam, *pair)]
+        obs = [
+            RangeBearing(
+                range_m=o.range_m + 0.01 * rng.standard_normal(),
+                bearing_rad=o.bearing_rad + math.radians(1.0) * rng.standard_normal(),
+            )
+            for o in see(slam, *pair)
+        ]
         report = slam.update(obs)
         assert report.merged == ()
         slam.predict(speed_mps=0.1, yaw_rate_radps=0.0, dt_s=0.09)
@@ -151,6 +169,7 @@ def test_bad_index_and_bad_settings_raise_clear_errors() -> None:
     from rover_common.params import resolve
     from rover_slam.ekf_slam import EkfSlamError
     from rover_slam.settings import SLAM_SPECS, build_slam
+
     slam = EkfSlam(config=default_config())
     with pytest.raises(EkfSlamError, match="landmark index 0 out of range"):
         slam.merge_distances_sq(0)
@@ -158,7 +177,8 @@ def test_bad_index_and_bad_settings_raise_clear_errors() -> None:
         build_slam(resolve(SLAM_SPECS, {'process_noise_model': 'tabel3'}))
     with pytest.raises(EkfSlamError, match="model_error_std needs 3 numbers"):
         build_slam(resolve(SLAM_SPECS, {'model_error_std': [1e-4]}))
-    built = build_slam(resolve(SLAM_SPECS, {'process_noise_model': 'table3',
-                                            'motion_discretization': 'euler'}))
+    built = build_slam(
+        resolve(SLAM_SPECS, {'process_noise_model': 'table3', 'motion_discretization': 'euler'})
+    )
     assert built.config.process_noise_model.value == 'table3'
     assert built.config.motion_discretization.value == 'euler'
