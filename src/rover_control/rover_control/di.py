@@ -29,8 +29,12 @@ def wrap_angle(angle_rad: float) -> float:
     return a - math.pi
 
 
-def lqr_gain_continuous_double_integrator(q_pos: float, q_vel: float, r: float) -> tuple[float, float]:
-    """Closed-form continuous LQR gain for ``e_ddot = v``: ``K = [sqrt(q1/r), sqrt(q2/r + 2 sqrt(q1/r))]``."""
+def lqr_gain_continuous_double_integrator(q_pos: float, q_vel: float,
+                                          r: float) -> tuple[float, float]:
+    """Closed-form continuous LQR gain for ``e_ddot = v``.
+
+    ``K = [sqrt(q1/r), sqrt(q2/r + 2 sqrt(q1/r))]``.
+    """
     k1 = math.sqrt(q_pos / r)
     return k1, math.sqrt(q_vel / r + 2.0 * k1)
 
@@ -40,7 +44,8 @@ def double_integrator_zoh(dt_s: float) -> tuple[np.ndarray, np.ndarray]:
     return np.array([[1.0, dt_s], [0.0, 1.0]]), np.array([[0.5 * dt_s * dt_s], [dt_s]])
 
 
-def lqr_gain_discrete(a: np.ndarray, b: np.ndarray, q_diag: Sequence[float], r: float) -> tuple[float, float]:
+def lqr_gain_discrete(a: np.ndarray, b: np.ndarray, q_diag: Sequence[float],
+                      r: float) -> tuple[float, float]:
     """Discrete LQR: ``K = (R + B^T P B)^-1 B^T P A`` with P from the DARE."""
     q = np.diag(np.asarray(q_diag, dtype=float))
     rr = np.array([[float(r)]])
@@ -74,13 +79,19 @@ def rotational_moment(*, inertia_kgm2: float, z_r1_hat: float, v_r: float) -> fl
 
 @dataclass(frozen=True, kw_only=True)
 class ControllerConfig:
-    mass_kg: float = 0.480               # paper Table I
-    inertia_kgm2: float = 0.00594        # paper Table I
-    half_gauge_b_m: float = 0.055        # paper Table I (2b = 0.110 m)
-    dt_s: float = 0.09                   # paper Table II
-    lqr_q: tuple[float, float] = (100.0, 100.0)  # paper Table II
-    lqr_r: float = 1.0                   # paper Table II
-    max_track_thrust_n: float = 0.6      # ours: per-track thrust limit |F_i|
+    """Controller parameters; every field is required.
+
+    The defaults are those of ``rover_control.settings.CONTROLLER_SPECS``, defined there once
+    (``default_config()`` builds them).
+    """
+
+    mass_kg: float                   # paper Table I: m
+    inertia_kgm2: float              # paper Table I: J
+    half_gauge_b_m: float            # paper Table I: b (2b = track gauge)
+    dt_s: float                      # paper Table II: control period
+    lqr_q: tuple[float, float]       # paper Table II: LQR state weights
+    lqr_r: float                     # paper Table II: LQR input weight
+    max_track_thrust_n: float        # ours: per-track thrust limit |F_i|
 
     def __post_init__(self) -> None:
         for name in ('mass_kg', 'inertia_kgm2', 'half_gauge_b_m', 'dt_s', 'lqr_r',
@@ -106,7 +117,7 @@ class ThrustCommand(NamedTuple):
 
 def saturate_tracks(*, u_c_n: float, m_c_nm: float, half_gauge_b_m: float,
                     max_thrust_n: float) -> tuple[float, float, bool]:
-    """Limit ``|F_i| <= F_max`` giving the turning moment priority; returns (U_c, M_c, saturated)."""
+    """Limit ``|F_i| <= F_max``, the turning moment first; returns (U_c, M_c, saturated)."""
     b = half_gauge_b_m
     diff = m_c_nm / b                       # F1 - F2
     diff_lim = max(-2.0 * max_thrust_n, min(2.0 * max_thrust_n, diff))
@@ -141,7 +152,8 @@ class DiController:
             m_c = -cfg.inertia_kgm2 * v_r
         else:
             # (8): x_c is treated as constant, so the error rate is the body speed.
-            e_fwd, _ = body_frame_error(x_m=x_m, y_m=y_m, psi_rad=psi_rad, x_c_m=x_c_m, y_c_m=y_c_m)
+            e_fwd, _ = body_frame_error(x_m=x_m, y_m=y_m, psi_rad=psi_rad, x_c_m=x_c_m,
+                                        y_c_m=y_c_m)
             v_t = -(k1 * e_fwd + k2 * speed_mps)                   # LQR on (14)
             psi_e = heading_error(psi_rad, psi_c_rad)
             v_r = -(k1 * psi_e + k2 * yaw_rate_radps)              # LQR on (20)

@@ -1,38 +1,63 @@
-"""Parameters of the guidance node and the core they build (no rclpy)."""
+"""Parameters of the guidance node and the core they build (no rclpy).
+
+Each default is defined once, in :data:`GUIDANCE_SPECS`; the core's :class:`GuidanceConfig`
+has none and is built from resolved values (:func:`guidance_config`, :func:`default_config`).
+"""
 from __future__ import annotations
 
-from typing import Any, Mapping
+import dataclasses
+import enum
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
-from rover_common.params import ParamSpec
+from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                        LookaheadNorm, PotentialGuidance)
 
+if TYPE_CHECKING:
+    from rover_guidance.stepper import GuidanceStepper
+
 GUIDANCE_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper', description='guidance period [s] (Table II)'),
-    ParamSpec(name='scenario_file', default='', description='scenario YAML; its goal overrides the goal parameter'),
-    ParamSpec(name='goal', default=[7.0, 4.0], source='paper', description='destination x_d [m] (Table II)'),
-    ParamSpec(name='c_s', default=0.06, source='paper', description='steering potential C_s (Table II)'),
-    ParamSpec(name='l_s', default=0.3, source='paper', description='steering potential L_s (Table II)'),
-    ParamSpec(name='obstacle_c_r', default=0.0001, source='paper', description='obstacle potential C_r (Table II)'),
-    ParamSpec(name='obstacle_l_r', default=0.5, source='paper', description='obstacle potential L_r [m] (Table II)'),
-    ParamSpec(name='hazard_c_r', default=0.3, source='paper', description='sigmoid potential C_r (Table V)'),
-    ParamSpec(name='hazard_l_r', default=0.6, source='paper', description='sigmoid potential L_r [m] (Table V)'),
-    ParamSpec(name='sigmoid_gamma', default=2.5, source='paper', description='sigmoid gradient gamma (Table V, printed alpha)'),
-    ParamSpec(name='sigmoid_z_bar', default=0.4, source='paper', description='sigmoid threshold z_bar_t1 [m/s^2] (Table V)'),
-    ParamSpec(name='hazard_initial', default=[100.0, 100.0], source='paper', description='initial position of the moving potential [m] (Table V)'),
+    ParamSpec(name='dt_s', default=0.09, source='paper',
+              description='guidance period [s] (Table II)'),
+    ParamSpec(name='scenario_file', default='',
+              description='scenario YAML; its goal overrides the goal parameter'),
+    ParamSpec(name='goal', default=[7.0, 4.0], source='paper',
+              description='destination x_d [m] (Table II)'),
+    ParamSpec(name='c_s', default=0.06, source='paper',
+              description='steering potential C_s (Table II)'),
+    ParamSpec(name='l_s', default=0.3, source='paper',
+              description='steering potential L_s (Table II)'),
+    ParamSpec(name='obstacle_c_r', default=0.0001, source='paper',
+              description='obstacle potential C_r (Table II)'),
+    ParamSpec(name='obstacle_l_r', default=0.5, source='paper',
+              description='obstacle potential L_r [m] (Table II)'),
+    ParamSpec(name='hazard_c_r', default=0.3, source='paper',
+              description='sigmoid potential C_r (Table V)'),
+    ParamSpec(name='hazard_l_r', default=0.6, source='paper',
+              description='sigmoid potential L_r [m] (Table V)'),
+    ParamSpec(name='sigmoid_gamma', default=2.5, source='paper',
+              description='sigmoid gradient gamma (Table V, printed alpha)'),
+    ParamSpec(name='sigmoid_z_bar', default=0.4, source='paper',
+              description='sigmoid threshold z_bar_t1 [m/s^2] (Table V)'),
+    ParamSpec(name='hazard_initial', default=[100.0, 100.0], source='paper',
+              description='initial position of the moving potential [m] (Table V)'),
     ParamSpec(name='hazard_distance_r_m', default=0.3, description='R of eqs. (32)-(33) [m]'),
     ParamSpec(name='avoidance_mode', default='region',
               description="'region' (ours, default: points remembered along the detected "
                           "track), 'origin_free' (ours: one point per detection) or 'paper' "
                           '(eqs. 32-33 as printed)'),
-    ParamSpec(name='circulation_gain', default=1.0, description='tangential/radial ratio of the hazard field (ours; 0 = pure gradient)'),
+    ParamSpec(name='circulation_gain', default=1.0,
+              description='tangential/radial ratio of the hazard field (ours; 0 = pure gradient)'),
     ParamSpec(name='circulation', default='goal_directed',
               description="side of the circulation: 'goal_directed' (ours: toward the goal's "
                           "side, fading behind the hazard) or 'fixed' (side chosen at the "
                           'detection onset)'),
-    ParamSpec(name='default_side', default=1, description='+1: deviate right of a hazard dead ahead, -1: left'),
-    ParamSpec(name='lookahead_norm', default='euclidean', description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' (printed)"),
+    ParamSpec(name='default_side', default=1,
+              description='+1: deviate right of a hazard dead ahead, -1: left'),
+    ParamSpec(name='lookahead_norm', default='euclidean',
+              description="distance in eqs. (27)-(28): 'euclidean' (ours) or 'per_axis' "
+                          '(printed)'),
     ParamSpec(name='goal_tolerance_m', default=0.3,
               description='success radius around the goal [m] (judged on the true pose)'),
     ParamSpec(name='goal_stop_radius_m', default=0.15,
@@ -63,42 +88,89 @@ GUIDANCE_SPECS = (
     ParamSpec(name='hazard_max_points', default=500,
               description="avoidance_mode 'region': bound on the remembered hazard points "
                           '(later ones are dropped)'),
-    ParamSpec(name='reverse_while_detected', default=True, description='while rough terrain is detected, back out (psi_c = field direction + pi) instead of turning in place'),
-    ParamSpec(name='max_speed_mps', default=0.0, description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no cap'),
+    ParamSpec(name='reverse_while_detected', default=True,
+              description='while rough terrain is detected, back out (psi_c = field direction + '
+                          'pi) instead of turning in place'),
+    ParamSpec(name='max_speed_mps', default=0.0,
+              description='cap on the magnitude of the velocity field (eqs. 23-24) [m/s]; 0 = no '
+                          'cap'),
+    ParamSpec(name='max_map_landmarks', default=1000,
+              description='a slam_landmarks message with more landmarks than this is dropped '
+                          'as bad input (the node; not used by the core)'),
 )
 
 
+def check_values(specs: Sequence[ParamSpec], values: Mapping[str, Any],
+                 error: type[ValueError], *, nonnegative_ints: tuple[str, ...] = ()) -> None:
+    """Raise ``error`` for a list of the wrong length or a negative integer.
+
+    The same rule as ``rover_slam.settings.check_values`` (a candidate for rover_common).
+    """
+    for s in specs:
+        if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
+            raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
+    for name in nonnegative_ints:
+        if values[name] < 0:
+            raise error(f'{name} must be an integer >= 0, got {values[name]!r}')
+
+
+def _choice(kind: type[enum.Enum], name: str, value: Any) -> Any:
+    """Return the ``kind`` member of ``value``; GuidanceError names parameter and choices."""
+    try:
+        return kind(value)
+    except ValueError:
+        known = ', '.join(repr(m.value) for m in kind)
+        raise GuidanceError(f'{name} must be one of {known}, got {value!r}') from None
+
+
 def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
+    """``values`` with the scenario file's goal as ``goal`` (when one is given)."""
     out = dict(values)
     if out.get('scenario_file'):
         out['goal'] = list(load_scenario(out['scenario_file']).goal)
     return out
 
 
+def default_values() -> dict[str, Any]:
+    """Return the resolved defaults of :data:`GUIDANCE_SPECS` (no scenario)."""
+    return resolve(GUIDANCE_SPECS, {})
+
+
+# Core field -> parameter, where the spec's value goes into the config as it is.
+_SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r',
+         'sigmoid_gamma', 'sigmoid_z_bar', 'hazard_distance_r_m', 'circulation_gain',
+         'default_side', 'goal_tolerance_m', 'goal_stop_radius_m', 'goal_capture_radius_m',
+         'approach_speed_floor_mps', 'hazard_merge_radius_m', 'hazard_point_spacing_m',
+         'hazard_inflation_m', 'hazard_max_points', 'hazard_episode_gap_s', 'dt_s',
+         'max_speed_mps', 'reverse_while_detected')
+
+
+def guidance_config(v: Mapping[str, Any]) -> GuidanceConfig:
+    """Build the core configuration from resolved values (scenario applied).
+
+    Raises GuidanceError naming the bad parameter.
+    """
+    check_values(GUIDANCE_SPECS, v, GuidanceError, nonnegative_ints=('max_map_landmarks',))
+    return GuidanceConfig(
+        goal_x_m=v['goal'][0], goal_y_m=v['goal'][1],
+        hazard_initial_x_m=v['hazard_initial'][0], hazard_initial_y_m=v['hazard_initial'][1],
+        mode=_choice(AvoidanceMode, 'avoidance_mode', v['avoidance_mode']),
+        circulation=_choice(Circulation, 'circulation', v['circulation']),
+        lookahead_norm=_choice(LookaheadNorm, 'lookahead_norm', v['lookahead_norm']),
+        **{name: v[name] for name in _SAME})
+
+
+def default_config(**changes: Any) -> GuidanceConfig:
+    """Return the default configuration (:func:`default_values`) with ``changes``."""
+    return dataclasses.replace(guidance_config(default_values()), **changes)
+
+
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
-    try:
-        mode = AvoidanceMode(v['avoidance_mode'])
-        norm = LookaheadNorm(v['lookahead_norm'])
-        circulation = Circulation(v['circulation'])
-    except ValueError as exc:
-        raise GuidanceError(str(exc)) from exc
-    if len(v['goal']) != 2 or len(v['hazard_initial']) != 2:
-        raise GuidanceError('goal and hazard_initial need [x, y]')
-    return PotentialGuidance(config=GuidanceConfig(
-        goal_x_m=v['goal'][0], goal_y_m=v['goal'][1], c_s=v['c_s'], l_s=v['l_s'],
-        obstacle_c_r=v['obstacle_c_r'], obstacle_l_r=v['obstacle_l_r'],
-        hazard_c_r=v['hazard_c_r'], hazard_l_r=v['hazard_l_r'], sigmoid_gamma=v['sigmoid_gamma'],
-        sigmoid_z_bar=v['sigmoid_z_bar'], hazard_initial_x_m=v['hazard_initial'][0],
-        hazard_initial_y_m=v['hazard_initial'][1], hazard_distance_r_m=v['hazard_distance_r_m'],
-        mode=mode, circulation_gain=v['circulation_gain'], circulation=circulation,
-        default_side=v['default_side'], lookahead_norm=norm,
-        goal_tolerance_m=v['goal_tolerance_m'],
-        goal_stop_radius_m=v['goal_stop_radius_m'],
-        goal_capture_radius_m=v['goal_capture_radius_m'],
-        approach_speed_floor_mps=v['approach_speed_floor_mps'],
-        hazard_merge_radius_m=v['hazard_merge_radius_m'],
-        hazard_point_spacing_m=v['hazard_point_spacing_m'],
-        hazard_inflation_m=v['hazard_inflation_m'], hazard_max_points=v['hazard_max_points'],
-        hazard_episode_gap_s=v['hazard_episode_gap_s'], dt_s=v['dt_s'],
-        max_speed_mps=v['max_speed_mps'],
-        reverse_while_detected=v['reverse_while_detected']))
+    """Build the guidance core from resolved values (scenario applied)."""
+    return PotentialGuidance(config=guidance_config(v))
+
+
+def build_guidance_core(values: Mapping[str, Any]) -> GuidanceStepper:
+    """Build the graph entry's core: values (before the scenario) -> GuidanceStepper."""
+    from rover_guidance.stepper import GuidanceStepper
+    return GuidanceStepper(apply_scenario(values))
