@@ -13,14 +13,6 @@ import yaml
 
 from rover_common import graph
 from rover_common.params import ParamSpec, load_params_file, node_params, resolve
-from rover_control.settings import build_controller
-from rover_guidance import settings as guidance_settings
-from rover_guidance.settings import build_guidance
-from rover_observer.settings import build_observer
-from rover_sim import settings as sim_settings
-from rover_sim.settings import build_sensor, build_sim
-from rover_slam import settings as slam_settings
-from rover_slam.settings import build_slam
 
 NODE_SPECS: dict[str, Sequence[ParamSpec]] = {
     name: entry.param_specs() for name, entry in graph.NODES.items()}
@@ -94,12 +86,6 @@ def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
 
 
 def validate_all(values: Mapping[str, Mapping[str, Any]]) -> None:
-    """Build every core once from resolved values: raises the core's error on a bad value."""
-    build_sim(sim_settings.apply_scenario(values['simulator'])[0])
-    build_sensor(sim_settings.apply_scenario(values['range_bearing_sensor'])[0])
-    build_observer(values['dac_observer'])
-    build_slam(slam_settings.apply_scenario(values['ekf_slam']))
-    build_guidance(guidance_settings.apply_scenario(values['potential_guidance']))
-    build_controller(values['di_controller'])
-
-
+    """Build every node's core once from resolved values: raises the core's error."""
+    for name, entry in graph.NODES.items():
+        entry.build_core(values[name])

@@ -84,6 +84,25 @@ def landmark_duplicates(mapped: Sequence[tuple[float, float]],
     return len(mapped) - len(claimed), len(claimed)
 
 
+def scoring_context(values: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
+    """What :func:`summarize` needs besides the rows, from every node's resolved values.
+
+    The headless runner and the launcher score a run with the same context.
+    """
+    from rover_common import graph
+    from rover_sim.settings import apply_scenario
+    scenario = apply_scenario(values['simulator'])[1]
+    sim = graph.NODES['simulator'].build_core(values['simulator'])
+    sensor = graph.NODES['range_bearing_sensor'].build_core(values['range_bearing_sensor'])
+    guidance = graph.NODES['potential_guidance'].build_core(values['potential_guidance'])
+    config = guidance.guidance.config
+    return {'sim': sim.core, 'goal': (config.goal_x_m, config.goal_y_m),
+            'tolerance_m': config.goal_tolerance_m,
+            'scenario': scenario.name if scenario is not None else 'params',
+            'seed': sim.seed, 'mode': config.mode.value,
+            'landmarks_true': len(sensor.sensor.landmarks), 'sensor': sensor.sensor}
+
+
 def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[float, float],
               tolerance_m: float, scenario: str, seed: int, mode: str, landmarks_true: int,
               wall_s: float, sensor: Any = None,

@@ -21,30 +21,22 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping, NamedTuple, Sequence
 
-from rover_bringup.metrics import summarize
-from rover_common import codec
-from rover_common.run_end import GOAL_SETTLE_S
-from rover_control.settings import build_controller
-from rover_guidance import settings as guidance_settings
-from rover_guidance.settings import build_guidance
-from rover_observer.settings import build_observer
-from rover_observer.stepper import ObserverStepper
-from rover_sim import settings as sim_settings
-from rover_sim.dynamics import measure_odometry, thrusts_from_force_moment
-from rover_sim.sensor import in_dropout
-from rover_sim.settings import ODOMETRY_STREAM, SENSOR_STREAM, build_sensor, build_sim, rng_stream
-from rover_slam import settings as slam_settings
-from rover_slam.settings import build_slam
-from rover_slam.stepper import slam_step
+from rover_bringup.metrics import scoring_context, summarize
+from rover_common import graph, messages
+from rover_common.messages import (Disturbance, Pose2D, RoughTerrain, SlamPose, Thrust,
+                                   TruthTwist, Velocity)
+from rover_common.run_end import GOAL_SETTLE_S, RunEnd
 
 __all__ = ['COV_FIELDS', 'GOAL_SETTLE_S', 'RunResult', 'TRAJECTORY_FIELDS', 'format_summary',
-           'make_row', 'run', 'write_trajectory']
+           'make_row', 'row_from_values', 'run', 'write_trajectory']
 
 
 @dataclass
 class RunResult:
+    """A run's summary (``metrics.summarize``) and its trajectory rows."""
+
     summary: dict[str, Any]
     rows: list[dict[str, float]] = field(default_factory=list)
 
@@ -76,91 +68,71 @@ def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat:
     return row
 
 
+def row_from_values(t_ns: int, *, truth: Pose2D, twist: TruthTwist, pose: SlamPose,
+                    disturbance: Disturbance, rough: RoughTerrain, setpoint: Pose2D,
+                    velocity: Velocity, thrust: Thrust, landmarks: int) -> dict[str, float]:
+    """The row of step ``t_ns`` from the values of its topics (as the subscribers read them)."""
+    return make_row(t=t_ns * 1e-9, state=_Truth(*truth, *twist), est=tuple(pose.pose),
+                    z_t1_hat=disturbance.z_t1_hat, z_r1_hat=disturbance.z_r1_hat,
+                    detected=rough.detected, setpoint=tuple(setpoint), velocity=tuple(velocity),
+                    thrust=tuple(thrust), landmarks=landmarks, est_cov=pose.cov)
+
+
+class _Truth(NamedTuple):
+    x_m: float
+    y_m: float
+    psi_rad: float
+    v_mps: float
+    omega_radps: float
+
+
 def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
         keep_rows: bool = True, progress: bool = False) -> RunResult:
-    """Run one scenario headless; ``values`` from :func:`resolve_all`."""
-    sim_v, sim_scenario = sim_settings.apply_scenario(values['simulator'])
-    sensor_v, sensor_scenario = sim_settings.apply_scenario(values['range_bearing_sensor'])
-    dropouts = sensor_scenario.landmark_dropouts if sensor_scenario is not None else ()
-    guidance_v = guidance_settings.apply_scenario(values['potential_guidance'])
-    slam_v = slam_settings.apply_scenario(values['ekf_slam'])
-    sim = build_sim(sim_v)
-    sensor = build_sensor(sensor_v)
-    observer = ObserverStepper(build_observer(values['dac_observer']))
-    slam = build_slam(slam_v)
-    guidance = build_guidance(guidance_v)
-    controller = build_controller(values['di_controller'])
-    dt = sim.dt_s
-    odom_rng = rng_stream(sim_v['seed'], ODOMETRY_STREAM)
-    sensor_rng = rng_stream(sensor_v['seed'], SENSOR_STREAM)
-    goal = guidance.config.goal_x_m, guidance.config.goal_y_m
-    tol = guidance.config.goal_tolerance_m
+    """Run one scenario headless: the graph's steppers chained per step (``values`` from
+    :func:`rover_bringup.config.resolve_all`).
 
-    state = sim.start
-    prev_obs_input: tuple[float, float, float, float] | None = None
-    prev_odom: tuple[float, float] | None = None
-    n_steps = int(math.floor(sim_v['duration_s'] / dt + 1e-9))
-    if max_steps is not None:
-        n_steps = min(n_steps, max_steps)
+    Every value crosses its topic's codec (``messages.roundtrip``), as it does in the graph.
+    """
+    sim, sensor, observer, slam, guidance, controller = (
+        graph.NODES[name].build_core(values[name]) for name in graph.NODES)
+    rt = messages.roundtrip
+    end = RunEnd(sim.duration_s, sim.dt_s)
+    context = scoring_context(values)
+    goal = context['goal']
     rows: list[dict[str, float]] = []
-    goal_t = None
+    previous_thrust: Thrust | None = None
     wall0 = time.perf_counter()
-    for k in range(n_steps + 1):
-        t = codec.step_time_ns(k, dt) * 1e-9
-        # 1. simulator outputs at t_k
-        odom = measure_odometry(state, sim.odometry_noise, odom_rng)
-        truth_psi = codec.yaw_through_quaternion(state.psi_rad)
-        # 2. sensor
-        dets = ([] if in_dropout(t, dropouts)
-                else sensor.observe(state.x_m, state.y_m, truth_psi, sensor_rng))
-        obs = [codec.range_bearing_through_point(d.range_m, d.bearing_rad) for d in dets]
-        # 3. observer
-        o = observer.step(prev_obs_input)
-        # 4. SLAM
-        # the SLAM node predicts over the stamp difference in integer ns: do exactly the same
-        slam_step(slam, previous_odometry=prev_odom,
-                  dt_s=(codec.step_time_ns(k, dt) - codec.step_time_ns(k - 1, dt)) / 1e9,
-                  observations=obs, odometry=(odom.speed_mps, odom.yaw_rate_radps))
-        est = slam.pose
-        pc = slam.pose_cov
-        est_cov = (pc[0, 0], pc[0, 1], pc[0, 2], pc[1, 1], pc[1, 2], pc[2, 2])
-        est_psi = codec.yaw_through_quaternion(float(est[2]))
-        lms = [(float(a), float(b)) for a, b in slam.landmarks]
-        # 5. guidance
-        g = guidance.step(x_m=float(est[0]), y_m=float(est[1]), psi_rad=est_psi, landmarks_xy=lms,
-                          z_t1_hat=o.z_t1_hat, detected=o.detected)
-        psi_c = codec.yaw_through_quaternion(g.psi_c_rad)
-        hold = g.v_x_mps == 0.0 and g.v_y_mps == 0.0
-        # 6. controller
-        cmd = controller.compute(x_m=float(est[0]), y_m=float(est[1]), psi_rad=est_psi,
-                                 speed_mps=odom.speed_mps, yaw_rate_radps=odom.yaw_rate_radps,
-                                 x_c_m=g.x_c_m, y_c_m=g.y_c_m, psi_c_rad=psi_c,
-                                 z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, hold=hold)
-        u_c, m_c = codec.wrench_to_thrust(*codec.thrust_to_wrench(cmd.u_c_n, cmd.m_c_nm))
-        rows.append(make_row(t=t, state=state._replace(psi_rad=truth_psi), est=(float(est[0]), float(est[1]), est_psi),
-                             z_t1_hat=o.z_t1_hat, z_r1_hat=o.z_r1_hat, detected=o.detected,
-                             setpoint=(g.x_c_m, g.y_c_m, psi_c), velocity=(g.v_x_mps, g.v_y_mps),
-                             thrust=(u_c, m_c), landmarks=len(lms), est_cov=est_cov))
+    k = 0
+    while True:
+        out = sim.outputs()  # 1. the simulator at t_k
+        t = out.t_ns
+        truth, odom = rt('ground_truth', t, out.truth), rt('odometry', t, out.odometry)
+        twist = rt('ground_truth_twist', t, out.truth_twist)
+        detections = rt('landmark_detections', t, sensor.step(t, truth))  # 2.
+        o = observer.step(t, odom, previous_thrust)  # 3.
+        disturbance = rt('disturbance', t, o.disturbance)
+        rough = rt('rough_terrain', t, o.rough_terrain)
+        s = slam.step(t, odom, detections)  # 4.
+        pose = rt('slam_pose', t, s.pose)
+        landmarks = rt('slam_landmarks', t, s.landmarks)
+        g = guidance.step(t, pose.pose, landmarks, disturbance, rough)  # 5.
+        setpoint, velocity = rt('setpoint', t, g.setpoint), rt('velocity', t, g.velocity)
+        thrust = rt('thrust', t, controller.step(t, pose.pose, setpoint, velocity, disturbance,
+                                                 odom))  # 6.
+        rows.append(row_from_values(t, truth=truth, twist=twist, pose=pose,
+                                    disturbance=disturbance, rough=rough, setpoint=setpoint,
+                                    velocity=velocity, thrust=thrust, landmarks=len(landmarks)))
         if progress and k % 500 == 0:
-            print(f'[headless] t={t:7.2f} s  goal distance={math.hypot(state.x_m - goal[0], state.y_m - goal[1]):5.2f} m',
-                  file=sys.stderr)
-        if hold and goal_t is None:
-            goal_t = t
-        if goal_t is not None and t - goal_t >= GOAL_SETTLE_S:
-            break  # goal reached and the rover has come to rest
-        # 7. simulator integrates with this command
-        prev_obs_input = (odom.speed_mps, odom.yaw_rate_radps, u_c, m_c)
-        prev_odom = (odom.speed_mps, odom.yaw_rate_radps)
-        state = sim.dynamics.step(state, thrusts_from_force_moment(
-            u_c_n=u_c, m_c_nm=m_c, half_gauge_b_m=sim.dynamics.rover.half_gauge_b_m), dt)
-    wall = time.perf_counter() - wall0
-    summary = summarize(rows, sim=sim, goal=goal, tolerance_m=tol,
-                        scenario=sim_scenario.name if sim_scenario else 'params', seed=sim_v['seed'],
-                        mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall,
-                        sensor=sensor, final_landmarks=lms)
-    if not keep_rows:
-        rows = []
-    return RunResult(summary, rows)
+            d = math.hypot(truth.x_m - goal[0], truth.y_m - goal[1])
+            print(f'[headless] t={t * 1e-9:7.2f} s  goal distance={d:5.2f} m', file=sys.stderr)
+        k += 1
+        if end.update(t, velocity.hold) or (max_steps is not None and k > max_steps):
+            break
+        previous_thrust = thrust
+        sim.advance(thrust)  # 7. integrate [t_k, t_k+1] holding the command
+    summary = summarize(rows, **context, wall_s=time.perf_counter() - wall0,
+                        final_landmarks=list(landmarks))
+    return RunResult(summary, rows if keep_rows else [])
 
 
 def format_summary(s: Mapping[str, Any]) -> str:
