@@ -12,6 +12,9 @@ simulator:
   ros__parameters:
     clock_mode: lockstep             # ours: lockstep | realtime
     command_timeout_s: 2.0           # ours: lockstep wait before holding the last command
+    startup_timeout_s: 30.0          # ours: start barrier / first command wait [s]
+    start_barrier_nodes: ''          # ours: the launcher fills it in
+    stats_file: ''                   # ours: the launcher sets it (child processes)
     duration_s: 400.0                # ours
     substeps: 9                      # ours: 10 ms internal integration step
     seed: 1                          # ours
@@ -70,6 +73,7 @@ ekf_slam:
     max_landmarks: 200               # ours
     confirm_sightings: 3             # ours (tentative until sighted 3 times)
     tentative_timeout_scans: 20      # ours (unconfirmed and unseen this long: removed)
+    max_detections_per_scan: 64      # ours (longer detection arrays are dropped)
     merge_gate: 9.21                 # ours (chi2 2 dof, 99 %: two landmarks are one)
 
 potential_guidance:
@@ -101,6 +105,7 @@ potential_guidance:
     hazard_episode_gap_s: 1.0        # ours
     max_speed_mps: 0.0               # ours (0 = no cap)
     reverse_while_detected: true     # ours
+    max_map_landmarks: 1000          # ours (longer landmark arrays are dropped)
 
 di_controller:
   ros__parameters:
@@ -110,3 +115,4 @@ di_controller:
     lqr_q: [100.0, 100.0]            # paper Table II
     lqr_r: 1.0                       # paper Table II
     max_track_thrust_n: 0.6          # ours
+    watchdog_periods: 0              # ours (real time: the launcher sets 3)
