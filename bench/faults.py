@@ -26,9 +26,14 @@ from typing import Any, Callable, Sequence
 
 import yaml
 
+from rover_common import graph
+
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / 'src' / 'rover_bringup' / 'config'
-from rover_bringup.launcher import NODE_MODULES as MODULE_OF  # noqa: E402 - one node registry
+MODULE_OF = {name: entry.module for name, entry in graph.NODES.items()}  # the graph table's
+CLOCK = graph.default_name('clock')
+DETECTIONS = graph.default_name('landmark_detections')
+READY = graph.default_name('ready')
 
 
 def children_of(pid: int) -> list[int]:
@@ -150,21 +155,36 @@ def recovered_count(bag: Path) -> tuple[int, str]:
 Row = dict[str, Any]
 
 
-def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
-    bag = tmp / 'run.mcap'
-    lp = LaunchProcess(['--processes', 'many', '--record', str(bag), '--scenario',
-                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+def _fault_mid_run(tmp: Path, act: Callable[[LaunchProcess], None], *, after_s: float,
+                   extra: Sequence[str] = ()) -> tuple[int | None, str, Any, float] | None:
+    """A long recorded many-process run: after step 0 and ``after_s`` more, ``act(launcher)``.
+
+    Returns the launcher's (exit code, output, summary, seconds from the act to its exit),
+    or None when the run never started. The launcher is killed if it is still up.
+    """
+    lp = LaunchProcess(['--processes', 'many', *extra, '--record', str(tmp / 'run.mcap'),
+                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
     try:
         if not lp.wait_progress():
-            return {'outcome': 'never started'}
+            return None
         time.sleep(after_s)
-        pid = node_pids(lp.proc.pid)[node]
-        os.kill(pid, signal.SIGKILL)
+        act(lp)
         t0 = time.monotonic()
         rc, out, s = lp.finish()
-        took = time.monotonic() - t0
+        return rc, out, s, time.monotonic() - t0
     finally:
         lp.kill()
+
+
+def _signal_node(node: str, sig: int) -> Callable[[LaunchProcess], None]:
+    return lambda lp: os.kill(node_pids(lp.proc.pid)[node], sig)
+
+
+def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
+    got = _fault_mid_run(tmp, _signal_node(node, signal.SIGKILL), after_s=after_s)
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, _out, s, took = got
     reason = s['graph']['end_reason'] if s else '?'
     topics = s['recording']['topics'] if s else {}
     stop_s = s['graph'].get('stop_s') if s else None
@@ -176,19 +196,11 @@ def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
 
 
 def fault_stop_node(tmp: Path, node: str, stall_s: float = 3.0) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'),
-                        '--stall-timeout', str(stall_s),
-                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
-    try:
-        if not lp.wait_progress():
-            return {'outcome': 'never started'}
-        time.sleep(2.0)
-        os.kill(node_pids(lp.proc.pid)[node], signal.SIGSTOP)
-        t0 = time.monotonic()
-        rc, out, s = lp.finish()
-        took = time.monotonic() - t0
-    finally:
-        lp.kill()
+    got = _fault_mid_run(tmp, _signal_node(node, signal.SIGSTOP), after_s=2.0,
+                         extra=('--stall-timeout', str(stall_s)))
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, _out, s, took = got
     reason = s['graph']['end_reason'] if s else '?'
     return {'outcome': f'{reason}; exited {took:.1f} s after SIGSTOP', 'exit_code': rc,
             'lost': lost(s), 'summary': s, 'took_s': took}
@@ -201,7 +213,7 @@ def _stamps(bag: Path, recover: bool) -> dict[str, list[int]]:
     out: dict[str, list[int]] = {}
     with open_bag(bag, recover=recover) as b:
         for m in b.messages():
-            if m.topic.startswith('/rover/ready') or len(m.data) < 12:
+            if m.topic.startswith(READY) or len(m.data) < 12:
                 continue
             sec, nsec = struct.unpack_from('<iI', m.data, 4)
             out.setdefault(m.topic, []).append(sec * 1_000_000_000 + nsec)
@@ -245,8 +257,8 @@ def fault_kill_launcher(tmp: Path) -> Row:
     for topic, stamps in ref.items():
         newest = max(got.get(topic, [-1]))
         tail += sum(1 for t in stamps if t > newest)
-    ref_last = max(ref.get('/clock', [0]))
-    got_last = max(got.get('/clock', [0]))
+    ref_last = max(ref.get(CLOCK, [0]))
+    got_last = max(got.get(CLOCK, [0]))
     lag_steps = (ref_last - got_last) / 90_000_000
     return {'outcome': f'{len(orphans)} of {len(pids)} children alive 3 s later; '
                        f'--recover reads {n} '
@@ -257,16 +269,10 @@ def fault_kill_launcher(tmp: Path) -> Row:
 
 
 def fault_signal_launcher(tmp: Path, sig: int) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'), '--scenario',
-                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
-    try:
-        if not lp.wait_progress():
-            return {'outcome': 'never started'}
-        time.sleep(2.0)
-        os.kill(lp.proc.pid, sig)
-        rc, out, s = lp.finish()
-    finally:
-        lp.kill()
+    got = _fault_mid_run(tmp, lambda lp: os.kill(lp.proc.pid, sig), after_s=2.0)
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, _out, s, _took = got
     return {'outcome': s['graph']['end_reason'] if s else '?', 'exit_code': rc, 'lost': lost(s),
             'summary': s}
 
@@ -290,7 +296,7 @@ def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
             p.wait()
     s = row.get('summary') or {}
     rec = s.get('recording', {})
-    first = rec.get('topics', {}).get('/clock', {})
+    first = rec.get('topics', {}).get(CLOCK, {})
     row['outcome'] = (f"{row['outcome']} with {hogs} CPU hogs; recorded "
                       f"{rec.get('total_recorded')} messages, "
                       f"/clock {first.get('recorded')} of {first.get('published')}")
@@ -354,7 +360,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
     ctx = Context()
     rclpy.init(context=ctx)
     node = rclpy.create_node('fault_injector', context=ctx)
-    pub = node.create_publisher(PoseArray, '/rover/landmark_detections', STEP_QOS)
+    pub = node.create_publisher(PoseArray, DETECTIONS, STEP_QOS)
     dt = 90_000_000
 
     def on_clock(m: Clock) -> None:
@@ -369,7 +375,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
                 msg.poses.append(q)
             pub.publish(msg)
             sent.append(1)
-    node.create_subscription(Clock, '/clock', on_clock, CLOCK_QOS)
+    node.create_subscription(Clock, CLOCK, on_clock, CLOCK_QOS)
     ReadyAnnouncer(node, 'fault_injector', lambda: all_matched(node.subscriptions)
                    and pub.get_subscription_count() >= 2 and writers_matched(node))
     ex = SingleThreadedExecutor(context=ctx)
@@ -395,7 +401,7 @@ def fault_future_detections(tmp: Path) -> Row:
     stop.set()
     th.join(timeout=10)
     same = (tmp / 'ref.csv').read_bytes() == (tmp / 'faked.csv').read_bytes()
-    rec = s['recording']['topics']['/rover/landmark_detections'] if s else {}
+    rec = s['recording']['topics'][DETECTIONS] if s else {}
     return {'outcome': f"{'sent' if sent else 'NOT sent'}; dropped by ekf_slam (the bag has "
                        f"{rec.get('recorded')} = {rec.get('published')} steps + the fake); "
                        f"trajectory "
@@ -420,17 +426,11 @@ def fault_landmark_dropout(tmp: Path) -> Row:
 
 
 def fault_realtime_watchdog(tmp: Path) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--clock', 'realtime',
-                        '--record', str(tmp / 'run.mcap'),
-                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
-    try:
-        if not lp.wait_progress():
-            return {'outcome': 'never started'}
-        time.sleep(3.0)
-        os.kill(node_pids(lp.proc.pid)['ekf_slam'], signal.SIGSTOP)
-        rc, out, s = lp.finish()
-    finally:
-        lp.kill()
+    got = _fault_mid_run(tmp, _signal_node('ekf_slam', signal.SIGSTOP), after_s=3.0,
+                         extra=('--clock', 'realtime'))
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, out, s, _took = got
     warned = out.count('watchdog: inputs are')
     return {'outcome': f"real time, ekf_slam stopped: controller warned {warned}x and "
                        f"commanded zero "

@@ -194,7 +194,8 @@ def test_recorded_graph_directory(tmp_path: Path) -> None:
 
     from rover_bringup.figures import make_figures
     from rover_bringup.config import default_config_path
-    from rover_bringup.replay_offline import record_graph_run, replay
+    from graph_helpers import record_graph_run
+    from rover_bringup.replay_offline import replay
     scenario = tmp_path / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO)
     bag = tmp_path / 'run'

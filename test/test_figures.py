@@ -17,6 +17,7 @@ import pytest  # noqa: E402
 from rover_bringup import figures  # noqa: E402
 from rover_bringup.bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
+from rover_bringup.run_context import load_run_context  # noqa: E402
 
 PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
 SUFFIXES = ('fig5_trajectory', 'fig6_states', 'fig7_disturbance', 'fig8_control')
@@ -53,14 +54,14 @@ def test_run_context_comes_from_the_bag(run_bag: Path, tmp_path: Path) -> None:
     with BagReader(run_bag) as reader:
         meta = reader.metadata('rover_run')
         assert meta is not None and meta['scenario_yaml'] == SHORT_SCENARIO
-        ctx = figures.load_run_context(reader)
+        ctx = load_run_context(reader)
         assert 'rover_run' in ctx.source
         values = ctx.values()
         assert values['simulator']['rough_regions'][:2] == [2.0, 3.17]
         assert values['range_bearing_sensor']['landmarks'] == [1.6, 1.9, 2.6, 4.6, 3.6, 2.3]
         # an explicit file replaces the recorded text
         paper = default_config_path('scenario_paper.yaml')
-        ctx2 = figures.load_run_context(reader, scenario=paper)
+        ctx2 = load_run_context(reader, scenario=paper)
         assert ctx2.values()['simulator']['rough_regions'][:2] == [2.15, 3.1917]
         data = figures.RunData.from_bag(reader)
     rt = data.series['/observer/rough_terrain']

@@ -7,9 +7,9 @@ from typing import Any, Iterator
 from rover_bringup.bag.reader import get_message_class
 from rover_bringup.foxglove_layout import LAYOUT_PATH, layout_json
 from rover_bringup.markers import VIZ_TOPICS
-from rover_bringup.recording import GRAPH_TOPICS
+from rover_common import graph
 
-TOPICS = {**GRAPH_TOPICS, **VIZ_TOPICS}
+TOPICS = graph.topics_of_type()  # every recorded topic: the graph's and the marker scenes
 
 
 def _walk(node: Any) -> Iterator[dict[str, Any]]:

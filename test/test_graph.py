@@ -17,37 +17,19 @@ from typing import Any, Iterator
 
 import pytest
 
+from graph_helpers import PARAMS, write_scenario
 from rover_bringup.runner import RunResult, run
 from rover_bringup.config import resolve_all
 from rover_bringup.launcher import LaunchConfig, launch
 from rover_common import codec
 
-ROOT = Path(__file__).resolve().parent.parent
-PARAMS = ROOT / 'src' / 'rover_bringup' / 'config' / 'params.yaml'
 DT_S = 0.09
 TOLERANCE_M = 1e-9
-# Starts 0.3 m before the paper's rough disc (detection after ~9 s), three landmarks in view.
-SCENARIO = """\
-scenario:
-  name: test_short
-  seed: 7
-  start: [1.3, 3.05, 0.0]
-  goal: [7.0, 4.0]
-  duration_s: {duration}
-  rough_regions:
-    - {{x_m: 2.15, y_m: 3.1917, radius_m: 0.5, strength_c_c: 1.5, sharpness_l_c: 40.0}}
-  landmarks:
-    - [1.6, 1.9]
-    - [2.6, 4.6]
-    - [3.6, 2.3]
-    - [4.4, 5.0]
-"""
 DURATION_S = 27.0
 
 
 def _scenario(path: Path, duration_s: float) -> Path:
-    path.write_text(SCENARIO.format(duration=duration_s))
-    return path
+    return write_scenario(path, duration_s=duration_s)
 
 
 @pytest.fixture(scope='module')

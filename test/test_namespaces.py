@@ -25,37 +25,20 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from rosgraph_msgs.msg import Clock
 
+from graph_helpers import PARAMS, write_scenario
 from ros_harness import Driver, Harness, node_cases
 from rover_bringup.config import resolve_all
 from rover_bringup.runner import run
 from rover_bringup.launcher import LaunchConfig, launch_rovers, parse_rover, per_rover_path
-from rover_common import codec
+from rover_common import codec, graph
 from rover_common.ros import normalize_namespace, resolve_topic
 
-ROOT = Path(__file__).resolve().parent.parent
-PARAMS = ROOT / 'src' / 'rover_bringup' / 'config' / 'params.yaml'
 DEFAULT_QOS = QoSProfile(depth=10)  # rclpy's default = `ros2 topic pub`'s: reliable, volatile
 CASES = node_cases()
-SCENARIO = """\
-scenario:
-  name: ns_{name}
-  seed: {seed}
-  start: [{x0}, 3.05, 0.0]
-  goal: [7.0, 4.0]
-  duration_s: {duration}
-  rough_regions:
-    - {{x_m: 2.15, y_m: 3.1917, radius_m: 0.5, strength_c_c: 1.5, sharpness_l_c: 40.0}}
-  landmarks:
-    - [1.6, 1.9]
-    - [2.6, 4.6]
-    - [3.6, 2.3]
-    - [4.4, 5.0]
-"""
 
 
 def _scenario(path: Path, name: str, seed: int, x0: float, duration_s: float) -> Path:
-    path.write_text(SCENARIO.format(name=name, seed=seed, x0=x0, duration=duration_s))
-    return path
+    return write_scenario(path, name=f'ns_{name}', seed=seed, x0=x0, duration_s=duration_s)
 
 
 def _spin(ex: Any, until: Any, timeout_s: float = 15.0) -> bool:
@@ -135,7 +118,7 @@ def test_default_qos_publisher_reaches_node(name: str) -> None:
 
 def test_default_qos_publishers_match_markers_monitor_recorder(tmp_path: Path) -> None:
     """Side readers (marker node, launcher monitor, recorder) accept volatile publishers."""
-    from rover_bringup.launcher import MONITOR_TOPICS, MonitorNode
+    from rover_bringup.launcher import MonitorNode
     from rover_bringup.markers_node import MarkersNode
     from rover_bringup.recording import GRAPH_TOPICS, GraphRecorder
     from rover_bringup.bag.reader import get_message_class
@@ -147,8 +130,7 @@ def test_default_qos_publishers_match_markers_monitor_recorder(tmp_path: Path) -
             for t, typ in GRAPH_TOPICS.items()}
     assert '/guidance/hazards' in pubs  # read by the marker node
     markers = MarkersNode(context=ctx)
-    monitor = MonitorNode(context=ctx, last_step_ns=10**9, step_ns=90_000_000, goal=(7.0, 4.0),
-                          quiet=True)
+    monitor = MonitorNode(context=ctx, duration_s=1.0, dt_s=0.09, goal=(7.0, 4.0), quiet=True)
     rec = GraphRecorder(context=ctx, path=str(tmp_path / 'qos.mcap'))
     nodes = [probe, markers, monitor]
     for n in nodes + [rec.node]:
@@ -165,7 +147,7 @@ def test_default_qos_publishers_match_markers_monitor_recorder(tmp_path: Path) -
         truth.header.frame_id = 'map'
         truth.pose.orientation.w = 1.0
         assert _spin(ex, lambda: all(p.get_subscription_count() >= 1 for p in pubs.values()))
-        topic = MONITOR_TOPICS['truth'][0]
+        topic = graph.default_name('ground_truth')
         pubs[topic].publish(truth)  # one volatile message reaches the monitor and the recorder
         assert _spin(ex, lambda: monitor.counts[topic] == 1
                      and rec.counts().get(topic, 0) == 1), (monitor.counts, rec.counts())
@@ -288,7 +270,6 @@ def test_autonomy_nodes_driven_by_external_source(external_world: tuple[Any, Any
             poses[codec.stamp_to_ns(m.header.stamp.sec, m.header.stamp.nanosec)] = (p.x, p.y)
         robot.create_subscription(WrenchStamped, 'control/thrust', on_thrust, DEFAULT_QOS)
         robot.create_subscription(PoseWithCovarianceStamped, 'slam/pose', on_pose, DEFAULT_QOS)
-        pubs = [pub_odom, pub_det] + ([pub_clock] if pub_clock else [])
         assert pub_odom.topic_name == '/robot/rover/odometry'
         # the robot's own start barrier: every publisher matched (volatile: nothing is replayed)
         assert _spin(ex, lambda: pub_odom.get_subscription_count() == 3

@@ -25,175 +25,39 @@ from __future__ import annotations
 
 import argparse
 import sys
-import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
-import yaml
 
 from rover_bringup.bag import BagError, BagReader, decode
+from rover_bringup.run_context import load_run_context
+from rover_common import graph
 
-__all__ = [
-    'FIGURES', 'FigureError', 'RUN_METADATA', 'RunContext', 'RunData', 'load_run_context',
-    'main', 'make_figures',
-]
+__all__ = ['FIGURES', 'FigureError', 'RunData', 'main', 'make_figures']
 
 PROG = 'figures'
-RUN_METADATA = 'rover_run'          # metadata record name written by the launcher
-PARAMS_KEY = 'params_yaml'
-SCENARIO_KEY = 'scenario_yaml'
-OVERRIDES_KEY = 'overrides_yaml'    # optional: YAML {node: {param: value}} of --set values
 
-TOPIC_TYPES = {
-    '/rover/ground_truth': 'geometry_msgs/msg/PoseStamped',
-    '/rover/ground_truth_twist': 'geometry_msgs/msg/TwistStamped',
-    '/rover/odometry': 'geometry_msgs/msg/TwistStamped',
-    '/slam/pose': 'geometry_msgs/msg/PoseWithCovarianceStamped',
-    '/slam/landmarks': 'geometry_msgs/msg/PoseArray',
-    '/observer/disturbance': 'geometry_msgs/msg/AccelStamped',
-    '/observer/rough_terrain': 'geometry_msgs/msg/Vector3Stamped',
-    '/control/thrust': 'geometry_msgs/msg/WrenchStamped',
-}
+# The topics the figures read (default-namespace names, from the graph table).
+TRUTH, TRUTH_TWIST, ODOMETRY, SLAM_POSE, SLAM_LANDMARKS, DISTURBANCE, ROUGH, THRUST = (
+    graph.default_name(k) for k in ('ground_truth', 'ground_truth_twist', 'odometry',
+                                    'slam_pose', 'slam_landmarks', 'disturbance',
+                                    'rough_terrain', 'thrust'))
+TOPIC_TYPES = {name: graph.topic_by_name(name).type for name in (
+    TRUTH, TRUTH_TWIST, ODOMETRY, SLAM_POSE, SLAM_LANDMARKS, DISTURBANCE, ROUGH, THRUST)}
 
 # figure key -> (file suffix, topics it cannot do without)
 FIGURES: dict[str, tuple[str, tuple[str, ...]]] = {
-    'fig5': ('fig5_trajectory', ('/rover/ground_truth', '/slam/pose')),
-    'fig6': ('fig6_states', ('/rover/ground_truth', '/rover/ground_truth_twist', '/slam/pose')),
-    'fig7': ('fig7_disturbance', ('/observer/disturbance',)),
-    'fig8': ('fig8_control', ('/control/thrust',)),
+    'fig5': ('fig5_trajectory', (TRUTH, SLAM_POSE)),
+    'fig6': ('fig6_states', (TRUTH, TRUTH_TWIST, SLAM_POSE)),
+    'fig7': ('fig7_disturbance', (DISTURBANCE,)),
+    'fig8': ('fig8_control', (THRUST,)),
 }
 
 
 class FigureError(ValueError):
     """The figures cannot be made from this input (one-line message)."""
-
-
-# -- run context -------------------------------------------------------------------------
-@dataclass
-class RunContext:
-    """Parameter/scenario text of a run and where it came from."""
-
-    params_text: str
-    scenario_text: str | None                 # None: the run used the params' own values
-    overrides: dict[str, dict[str, Any]] = field(default_factory=dict)
-    source: str = ''
-    params_label: str = 'params'            # how messages name the texts' origins
-    scenario_label: str = 'scenario'
-
-    def write(self, directory: str | Path) -> tuple[Path, Path | None]:
-        """Write the texts into ``directory``; returns (params path, scenario path or None)."""
-        d = Path(directory)
-        params = d / 'run_params.yaml'
-        params.write_text(self.params_text)
-        scenario = None
-        if self.scenario_text is not None:
-            scenario = d / 'run_scenario.yaml'
-            scenario.write_text(self.scenario_text)
-        return params, scenario
-
-    def relabel(self, text: str, directory: str | Path) -> str:
-        """Name the texts' origins instead of the temporary files written by :meth:`write`."""
-        d = Path(directory)
-        return (text.replace(str(d / 'run_params.yaml'), self.params_label)
-                .replace(str(d / 'run_scenario.yaml'), self.scenario_label))
-
-    def values(self) -> dict[str, dict[str, Any]]:
-        """Every node's resolved parameter values with the scenario applied per node."""
-        from rover_bringup.config import resolve_all
-        from rover_guidance.settings import apply_scenario as guidance_scenario
-        from rover_sim.settings import apply_scenario as sim_scenario
-        from rover_slam.settings import apply_scenario as slam_scenario
-
-        with tempfile.TemporaryDirectory(prefix='rover_ctx_') as tmp:
-            params, scenario = self.write(tmp)
-            try:
-                values = resolve_all(params, scenario, self.overrides)
-                out = {
-                    'simulator': sim_scenario(values['simulator'])[0],
-                    'range_bearing_sensor': sim_scenario(values['range_bearing_sensor'])[0],
-                    'ekf_slam': slam_scenario(values['ekf_slam']),
-                    'potential_guidance': guidance_scenario(values['potential_guidance']),
-                    'dac_observer': dict(values['dac_observer']),
-                    'di_controller': dict(values['di_controller']),
-                }
-            except ValueError as exc:
-                raise FigureError(f'invalid run context: {self.relabel(str(exc), tmp)}') from exc
-        for v in out.values():
-            v.pop('scenario_file', None)  # the temporary file is gone
-        return out
-
-
-def _default_path(name: str) -> Path:
-    from rover_bringup.config import default_config_path
-    return default_config_path(name)
-
-
-def _read_text(path: str | Path, what: str) -> str:
-    try:
-        return Path(path).read_text()
-    except OSError as exc:
-        raise FigureError(f'cannot read {what} file {path}: {exc.strerror or exc}') from exc
-
-
-def load_run_context(reader: BagReader | None, *, params: str | Path | None = None,
-                     scenario: str | Path | None = None,
-                     overrides: Mapping[str, Mapping[str, Any]] | None = None) -> RunContext:
-    """Run context: explicit files > the bag's ``rover_run`` record > package defaults.
-
-    ``scenario=''`` means "no scenario file" (the params' own start/regions/landmarks).
-    ``overrides`` are applied on top of any recorded ``overrides_yaml``.
-    """
-    meta = reader.metadata(RUN_METADATA) if reader is not None else None
-    meta = meta or {}
-    sources = []
-    recorded = f"the bag's {RUN_METADATA!r} record"
-    if params is not None:
-        params_text = _read_text(params, 'params')
-        params_label = str(params)
-        sources.append(f'params {params}')
-    elif PARAMS_KEY in meta:
-        params_text = meta[PARAMS_KEY]
-        params_label = f'{PARAMS_KEY} of {recorded}'
-        sources.append(f'params from {recorded}')
-    else:
-        path = _default_path('params.yaml')
-        params_text = _read_text(path, 'params')
-        params_label = str(path)
-        sources.append(f'params {path} (default)')
-    scenario_text: str | None
-    if scenario is not None:
-        scenario_text = _read_text(scenario, 'scenario') if str(scenario) else None
-        scenario_label = str(scenario)
-        sources.append(f'scenario {scenario}' if str(scenario) else 'no scenario')
-    elif SCENARIO_KEY in meta:
-        scenario_text = meta[SCENARIO_KEY] or None
-        scenario_label = f'{SCENARIO_KEY} of {recorded}'
-        sources.append(f'scenario from {recorded}')
-    else:
-        path = _default_path('scenario_paper.yaml')
-        scenario_text = _read_text(path, 'scenario')
-        scenario_label = str(path)
-        sources.append(f'scenario {path} (default)')
-    merged: dict[str, dict[str, Any]] = {}
-    if meta.get(OVERRIDES_KEY):
-        try:
-            recorded = yaml.safe_load(meta[OVERRIDES_KEY]) or {}
-        except yaml.YAMLError as exc:
-            raise FigureError(f"the bag's {OVERRIDES_KEY} is not valid YAML: {exc}") from exc
-        if not isinstance(recorded, Mapping):
-            raise FigureError(f"the bag's {OVERRIDES_KEY} must map node -> {{param: value}}")
-        for node, vals in recorded.items():
-            merged.setdefault(str(node), {}).update(dict(vals or {}))
-        sources.append('recorded overrides')
-    for node, vals in (overrides or {}).items():
-        merged.setdefault(node, {}).update(vals)
-    if overrides:
-        sources.append('--set overrides')
-    return RunContext(params_text=params_text, scenario_text=scenario_text, overrides=merged,
-                      source=', '.join(sources), params_label=params_label,
-                      scenario_label=scenario_label)
 
 
 # -- data ---------------------------------------------------------------------------------
@@ -228,10 +92,10 @@ def bag_namespace(topics: Any) -> str:
     """'' for a bag of the default namespace, '/rover1' when its rover topics are all
     under /rover1 (where its /rover/ground_truth or /slam/pose is)."""
     names = list(topics)
-    if any(n in ('/rover/ground_truth', '/slam/pose') for n in names):
+    if any(n in (TRUTH, SLAM_POSE) for n in names):
         return ''
     for n in names:
-        for suffix in ('/rover/ground_truth', '/slam/pose'):
+        for suffix in (TRUTH, SLAM_POSE):
             if n.endswith(suffix) and len(n) > len(suffix):
                 return n[:-len(suffix)]
     return ''
@@ -270,33 +134,33 @@ class RunData:
             msg = decode(m)
             t = _t(msg)
             topic = m.topic[len(prefix):]
-            if topic == '/rover/ground_truth':
+            if topic == TRUTH:
                 p = msg.pose.position
                 rows[topic].append((t, p.x, p.y, _yaw(msg.pose.orientation)))
-            elif topic in ('/rover/ground_truth_twist', '/rover/odometry'):
+            elif topic in (TRUTH_TWIST, ODOMETRY):
                 rows[topic].append((t, msg.twist.linear.x, msg.twist.angular.z))
-            elif topic == '/slam/pose':
+            elif topic == SLAM_POSE:
                 p = msg.pose.pose.position
                 rows[topic].append((t, p.x, p.y, _yaw(msg.pose.pose.orientation)))
-            elif topic == '/slam/landmarks':
+            elif topic == SLAM_LANDMARKS:
                 rows[topic].append((t, float(len(msg.poses))))
                 if last_landmarks is None or t >= last_landmarks[0]:
                     last_landmarks = (t, [(p.position.x, p.position.y) for p in msg.poses])
-            elif topic == '/observer/disturbance':
+            elif topic == DISTURBANCE:
                 rows[topic].append((t, msg.accel.linear.x, msg.accel.angular.z))
-            elif topic == '/observer/rough_terrain':
+            elif topic == ROUGH:
                 rows[topic].append((t, msg.vector.x, msg.vector.y, msg.vector.z))
-            elif topic == '/control/thrust':
+            elif topic == THRUST:
                 rows[topic].append((t, msg.wrench.force.x, -msg.wrench.torque.z))
         names = {
-            '/rover/ground_truth': ('x', 'y', 'psi'),
-            '/rover/ground_truth_twist': ('v', 'omega'),
-            '/rover/odometry': ('v', 'omega'),
-            '/slam/pose': ('x', 'y', 'psi'),
-            '/slam/landmarks': ('n',),
-            '/observer/disturbance': ('z_t1', 'z_r1'),
-            '/observer/rough_terrain': ('detected', 'abs_z', 'threshold'),
-            '/control/thrust': ('u_c', 'm_c'),
+            TRUTH: ('x', 'y', 'psi'),
+            TRUTH_TWIST: ('v', 'omega'),
+            ODOMETRY: ('v', 'omega'),
+            SLAM_POSE: ('x', 'y', 'psi'),
+            SLAM_LANDMARKS: ('n',),
+            DISTURBANCE: ('z_t1', 'z_r1'),
+            ROUGH: ('detected', 'abs_z', 'threshold'),
+            THRUST: ('u_c', 'm_c'),
         }
         series = {t: _series(r, names[t]) for t, r in rows.items() if r}
         lms = np.asarray(last_landmarks[1] if last_landmarks else [], dtype=float).reshape(-1, 2)
@@ -306,15 +170,15 @@ class RunData:
 # -- figures ------------------------------------------------------------------------------
 def _onsets(data: RunData) -> list[int]:
     """Indices into /observer/rough_terrain where detection switches on."""
-    if not data.has('/observer/rough_terrain'):
+    if not data.has(ROUGH):
         return []
-    det = data.series['/observer/rough_terrain']['detected'] > 0.5
+    det = data.series[ROUGH]['detected'] > 0.5
     prev = np.concatenate(([False], det[:-1]))
     return [int(i) for i in np.flatnonzero(det & ~prev)]
 
 
 def _onset_times(data: RunData) -> list[float]:
-    return [float(data.series['/observer/rough_terrain'].t[i]) for i in _onsets(data)]
+    return [float(data.series[ROUGH].t[i]) for i in _onsets(data)]
 
 
 def _mark_onsets(ax: Any, times: Iterable[float], label: bool = True) -> None:
@@ -332,7 +196,7 @@ def _positions_at(truth: Series, times: np.ndarray) -> tuple[np.ndarray, np.ndar
 def _extent(data: RunData, values: Mapping[str, Mapping[str, Any]]) -> tuple[float, float, float, float]:
     xs: list[float] = []
     ys: list[float] = []
-    truth = data.series['/rover/ground_truth']
+    truth = data.series[TRUTH]
     xs += [float(truth['x'].min()), float(truth['x'].max())]
     ys += [float(truth['y'].min()), float(truth['y'].max())]
     sim = values['simulator']
@@ -368,8 +232,8 @@ def _resistance_grid(values: Mapping[str, Mapping[str, Any]], extent: tuple[floa
 def _fig5(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> Any:
     extent = _extent(data, values)
     gx, gy, factor, r0 = _resistance_grid(values, extent)
-    truth = data.series['/rover/ground_truth']
-    est = data.series['/slam/pose']
+    truth = data.series[TRUTH]
+    est = data.series[SLAM_POSE]
     sim = values['simulator']
     goal = values['potential_guidance']['goal']
     lm = np.asarray(values['range_bearing_sensor']['landmarks'], dtype=float).reshape(-1, 2)
@@ -393,8 +257,8 @@ def _fig5(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
                   mew=2, label='landmarks (SLAM, last map)')
     ax_b.plot(sim['start_pose'][0], sim['start_pose'][1], 'o', color='tab:green', ms=10, label='start')
     ax_b.plot(goal[0], goal[1], '*', color='gold', mec='k', ms=16, label='goal')
-    if data.has('/observer/rough_terrain'):
-        rt = data.series['/observer/rough_terrain']
+    if data.has(ROUGH):
+        rt = data.series[ROUGH]
         on = rt['detected'] > 0.5
         if on.any():
             px, py = _positions_at(truth, rt.t[on])
@@ -416,9 +280,9 @@ def _fig5(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
 
 
 def _fig6(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> Any:
-    truth = data.series['/rover/ground_truth']
-    est = data.series['/slam/pose']
-    tw = data.series['/rover/ground_truth_twist']
+    truth = data.series[TRUTH]
+    est = data.series[SLAM_POSE]
+    tw = data.series[TRUTH_TWIST]
     onsets = _onset_times(data)
     fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True, constrained_layout=True)
     labels = (('x', 'x [m]', '(a)'), ('y', 'y [m]', '(b)'), ('psi', r'$\psi$ [rad]', '(c)'))
@@ -428,8 +292,8 @@ def _fig6(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
         ax.set_ylabel(ylabel)
         ax.set_title(f'{tag} {key}', loc='left', fontsize=9)
     ax = axes[3]
-    if data.has('/rover/odometry'):
-        od = data.series['/rover/odometry']
+    if data.has(ODOMETRY):
+        od = data.series[ODOMETRY]
         ax.plot(od.t, od['v'], '-', color='tab:gray', lw=0.6, alpha=0.6, label='odometry V (measured)')
     ax.plot(tw.t, tw['v'], '-', color='tab:blue', label='true forward speed v')
     ax.set_ylabel('v [m/s]')
@@ -444,9 +308,9 @@ def _fig6(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
 
 
 def _fig7(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> Any:
-    z = data.series['/observer/disturbance']
-    if data.has('/observer/rough_terrain'):
-        threshold = float(data.series['/observer/rough_terrain']['threshold'][-1])
+    z = data.series[DISTURBANCE]
+    if data.has(ROUGH):
+        threshold = float(data.series[ROUGH]['threshold'][-1])
     else:
         threshold = float(values['dac_observer']['threshold_on_mps2'])
     fig, ax = plt.subplots(figsize=(9, 4.8), constrained_layout=True)
@@ -455,8 +319,8 @@ def _fig7(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
     ax.axhline(threshold, color='tab:red', ls='--', lw=1.0,
                label=fr'threshold $\pm\bar z_{{t1}}$ = {threshold:g} m/s$^2$')
     ax.axhline(-threshold, color='tab:red', ls='--', lw=1.0)
-    if data.has('/observer/rough_terrain'):
-        rt = data.series['/observer/rough_terrain']
+    if data.has(ROUGH):
+        rt = data.series[ROUGH]
         on = rt['detected'] > 0.5
         if on.any():
             ax.fill_between(rt.t, 0, 1, where=on, transform=ax.get_xaxis_transform(),
@@ -472,7 +336,7 @@ def _fig7(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
 
 def _fig8(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> Any:
     from rover_sim.dynamics import thrusts_from_force_moment
-    th = data.series['/control/thrust']
+    th = data.series[THRUST]
     b = float(values['simulator']['half_gauge_b_m'])
     f = np.array([thrusts_from_force_moment(u_c_n=float(u), m_c_nm=float(m), half_gauge_b_m=b)
                   for u, m in zip(th['u_c'], th['m_c'])]).reshape(-1, 2)

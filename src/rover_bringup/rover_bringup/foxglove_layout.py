@@ -27,36 +27,43 @@ from typing import Any
 import foxglove.layouts as fl
 
 from rover_bringup.markers import VIZ_TOPICS
+from rover_common import graph
 
 LAYOUT_PATH = Path(__file__).resolve().parent.parent / 'config' / 'foxglove_layout.json'
 
 
-def _series(value: str, label: str, color: str) -> fl.PlotSeries:
-    return fl.PlotSeries(value=value, label=label, color=color, enabled=True, timestamp_method='headerStamp')
+def _series(key: str, path: str, label: str, color: str) -> fl.PlotSeries:
+    """A plot series of field ``path`` of graph topic ``key`` (by its header stamp)."""
+    return fl.PlotSeries(value=f'{graph.default_name(key)}.{path}', label=label, color=color,
+                         enabled=True, timestamp_method='headerStamp')
 
 
 def build_layout() -> fl.Layout:
-    topics: dict[str, Any] = {t: fl.BaseRendererRosMarkerTopicSettings(visible=True) for t in VIZ_TOPICS}
-    topics['/slam/pose'] = fl.BaseRendererPoseTopicSettings(visible=True, type='arrow', show_covariance=True,
-                                                             color='#3366ffff', covariance_color='#3366ff40')
+    """The layout: the 3D scene (markers, SLAM pose) beside detection, speed and thrust plots."""
+    topics: dict[str, Any] = {t: fl.BaseRendererRosMarkerTopicSettings(visible=True)
+                              for t in VIZ_TOPICS}
+    topics[graph.default_name('slam_pose')] = fl.BaseRendererPoseTopicSettings(
+        visible=True, type='arrow', show_covariance=True, color='#3366ffff',
+        covariance_color='#3366ff40')
     three_d = fl.ThreeDeePanel(title='Run (map frame)', config=fl.ThreeDeeConfig(
         follow_tf='map', fixed_frame='map', follow_mode='follow-none', topics=topics,
-        camera_state=fl.ThreeDeeCameraState(perspective=False, distance=9.0, phi=0.0, theta_offset=0.0,
-                                            target_offset=(4.5, 3.8, 0.0))))
-    detection = fl.PlotPanel(title='Rough terrain: |z_t1 hat| vs threshold', config=fl.PlotConfig(paths=[
-        _series('/observer/rough_terrain.vector.y', '|z_t1 hat| [m/s^2]', '#ff7f0e'),
-        _series('/observer/rough_terrain.vector.z', 'threshold z_t1 bar [m/s^2]', '#d62728'),
-        _series('/observer/rough_terrain.vector.x', 'detected (1/0)', '#7f7f7f'),
+        camera_state=fl.ThreeDeeCameraState(perspective=False, distance=9.0, phi=0.0,
+                                            theta_offset=0.0, target_offset=(4.5, 3.8, 0.0))))
+    detection = fl.PlotPanel(title='Rough terrain: |z_t1 hat| vs threshold',
+                             config=fl.PlotConfig(paths=[
+        _series('rough_terrain', 'vector.y', '|z_t1 hat| [m/s^2]', '#ff7f0e'),
+        _series('rough_terrain', 'vector.z', 'threshold z_t1 bar [m/s^2]', '#d62728'),
+        _series('rough_terrain', 'vector.x', 'detected (1/0)', '#7f7f7f'),
     ]))
     speed = fl.PlotPanel(title='Speed', config=fl.PlotConfig(paths=[
-        _series('/rover/ground_truth_twist.twist.linear.x', 'true x_b dot [m/s]', '#2ca02c'),
-        _series('/rover/odometry.twist.linear.x', 'odometry V [m/s]', '#1f77b4'),
-        _series('/guidance/velocity.twist.linear.x', 'command v_x [m/s]', '#9467bd'),
-        _series('/guidance/velocity.twist.linear.y', 'command v_y [m/s]', '#8c564b'),
+        _series('ground_truth_twist', 'twist.linear.x', 'true x_b dot [m/s]', '#2ca02c'),
+        _series('odometry', 'twist.linear.x', 'odometry V [m/s]', '#1f77b4'),
+        _series('velocity', 'twist.linear.x', 'command v_x [m/s]', '#9467bd'),
+        _series('velocity', 'twist.linear.y', 'command v_y [m/s]', '#8c564b'),
     ]))
     thrust = fl.PlotPanel(title='Thrust', config=fl.PlotConfig(paths=[
-        _series('/control/thrust.wrench.force.x', 'U_c = F1 + F2 [N]', '#1f77b4'),
-        _series('/control/thrust.wrench.torque.z', '-M_c [N m]', '#ff7f0e'),
+        _series('thrust', 'wrench.force.x', 'U_c = F1 + F2 [N]', '#1f77b4'),
+        _series('thrust', 'wrench.torque.z', '-M_c [N m]', '#ff7f0e'),
     ]))
     plots = fl.SplitContainer(direction='column', items=[
         fl.SplitItem(content=detection), fl.SplitItem(content=speed), fl.SplitItem(content=thrust)])

@@ -47,8 +47,6 @@ from typing import Any, Mapping, Sequence
 
 import rclpy
 import yaml
-from geometry_msgs.msg import (AccelStamped, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped,
-                               Vector3Stamped, WrenchStamped)
 from rclpy.context import Context
 from rclpy.signals import SignalHandlerOptions
 from rclpy.node import Node
@@ -56,43 +54,26 @@ from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
 from rclpy.task import Future
 
-from rover_common.run_end import GOAL_SETTLE_S
-from rover_bringup.config import (NODE_SPECS, RunError, default_config_path, parse_overrides,
+from rover_bringup.config import (NODE_SPECS, RunError, default_config_path,
                                   resolve_all, validate_all)
 from rover_bringup.runner import format_summary, make_row, write_trajectory
 from rover_bringup.metrics import summarize
 from rover_bringup.profiles import overrides_from_args
-from rover_common import codec
+from rover_common import codec, graph, messages
 from rover_common.params import ParamError, defaults_used, load_params_file, resolve
 from rosgraph_msgs.msg import Clock
-from rover_common.ros import (ARRAY_LIMITS, CLOCK_REMAP_ARGS, CLOCK_SUB_QOS, CLOCK_TOPIC,
+from rover_common.ros import (CLOCK_REMAP_ARGS, CLOCK_SUB_QOS, CLOCK_TOPIC,
                               PARENT_PID_ENV, STEP_SUB_QOS, ReadyAnnouncer, all_matched,
-                              make_executor, normalize_namespace, resolve_topic)
+                              RoverNode, make_executor, message_class, normalize_namespace,
+                              resolve_topic)
+from rover_common.run_end import RunEnd
 from rover_common.scenario import ScenarioError
 from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
 
-# Topic-table names (the default namespace '/'); a namespaced rover uses resolve_topic(ns, ...).
-SIM_TOPICS = ('/clock', '/rover/ground_truth', '/rover/ground_truth_twist', '/rover/odometry')
-
-NODE_MODULES = {
-    'simulator': 'rover_sim.simulator_node',
-    'range_bearing_sensor': 'rover_sim.sensor_node',
-    'dac_observer': 'rover_observer.observer_node',
-    'ekf_slam': 'rover_slam.slam_node',
-    'potential_guidance': 'rover_guidance.guidance_node',
-    'di_controller': 'rover_control.controller_node',
-}
-MONITOR_TOPICS = {
-    'truth': ('/rover/ground_truth', PoseStamped),
-    'truth_twist': ('/rover/ground_truth_twist', TwistStamped),
-    'pose': ('/slam/pose', PoseWithCovarianceStamped),
-    'landmarks': ('/slam/landmarks', PoseArray),
-    'disturbance': ('/observer/disturbance', AccelStamped),
-    'rough_terrain': ('/observer/rough_terrain', Vector3Stamped),
-    'setpoint': ('/guidance/setpoint', PoseStamped),
-    'velocity': ('/guidance/velocity', TwistStamped),
-    'thrust': ('/control/thrust', WrenchStamped),
-}
+# The simulator's topics (default-namespace names; a namespaced rover: resolve_topic(ns, ...)).
+SIM_TOPICS = tuple(graph.default_name(k) for k in graph.NODES['simulator'].outputs)
+# What the monitor assembles per step: graph key -> its ROS message class.
+MONITOR_TOPICS = {k: message_class(graph.topic(k).type) for k in graph.MONITOR_INPUTS}
 
 
 _STAMP = struct.Struct('<iI')
@@ -137,16 +118,106 @@ def _yaw(q: Any) -> float:
     return codec.quaternion_to_yaw(q.x, q.y, q.z, q.w)
 
 
-class MonitorNode(Node):
-    """Assembles per-step rows from the graph's topics; decides when the run is over."""
+def _hold(data: bytes) -> bool:
+    """The hold flag of a serialized velocity message (``messages.Velocity.hold``)."""
+    try:
+        return bool(messages.CODECS['velocity'].decode(data)[1].hold)
+    except messages.BadMessage:  # kept as the monitor keeps every message: read it as it is
+        v = deserialize_message(data, MONITOR_TOPICS['velocity']).twist.linear
+        return messages.Velocity(v.x, v.y).hold
 
-    def __init__(self, *, context: Context, last_step_ns: int, step_ns: int, goal: tuple[float, float],
+
+def array_limits(values: Mapping[str, Mapping[str, Any]]) -> dict[str, int]:
+    """Topic key -> the longest array its reading nodes accept (their resolved limits).
+
+    A topic with an ``array_limit`` in the graph table is bounded by that parameter of each
+    node that reads it; the monitor drops what they drop.
+    """
+    out: dict[str, int] = {}
+    for key, t in graph.TOPICS.items():
+        if t.array_limit is None:
+            continue
+        limits = [int(values[n][t.array_limit]) if t.array_limit in values.get(n, {})
+                  else _LEGACY_LIMITS[t.array_limit] for n in graph.readers_of(key)]
+        if limits:
+            out[key] = min(limits)
+    return out
+
+
+# SHIM (until the node packages' branches put these parameters in their specs; then delete):
+# the node parameters still declared by the nodes themselves, with their types and defaults.
+_NOT_YET_IN_SPECS: dict[str, dict[str, type]] = {
+    'simulator': {'startup_timeout_s': float, 'start_barrier_nodes': str, 'stats_file': str},
+    'di_controller': {'watchdog_periods': int},
+    'ekf_slam': {'max_detections_per_scan': int},
+    'potential_guidance': {'max_map_landmarks': int},
+}
+_LEGACY_LIMITS = {'max_detections_per_scan': 64, 'max_map_landmarks': 1000}
+_LEGACY_STARTUP_TIMEOUT_S = 30.0
+
+
+def node_stats(node: Any) -> dict[str, Any]:
+    """A node's ``stats()``.
+
+    SHIM: a legacy node (before its package's branch lands) has a ``stats`` dict attribute.
+    """
+    st = node.stats
+    return dict(st() if callable(st) else st)
+
+
+def stop_simulator(node: Any) -> None:
+    """Stop the in-process simulator stepping (``node.stop()``).
+
+    SHIM: a legacy simulator (before its package's branch lands) stops on ``finished``.
+    """
+    node.stop()
+    if hasattr(node, 'finished') and type(node).stop is RoverNode.stop:
+        node.finished = True
+
+
+def _in_specs(node: str, name: str) -> bool:
+    return any(s.name == name for s in NODE_SPECS.get(node, ()))
+
+
+def _split_legacy(overrides: Mapping[str, Mapping[str, Any]]
+                  ) -> tuple[dict[str, dict[str, Any]], dict[str, dict[str, Any]]]:
+    """SHIM: (spec overrides, checked overrides of parameters not yet in the specs)."""
+    spec: dict[str, dict[str, Any]] = {}
+    legacy: dict[str, dict[str, Any]] = {}
+    for node, values in overrides.items():
+        for k, v in values.items():
+            typ = _NOT_YET_IN_SPECS.get(node, {}).get(k)
+            if typ is None or _in_specs(node, k):
+                spec.setdefault(node, {})[k] = v
+                continue
+            if typ is str:
+                ok = isinstance(v, str)
+            else:
+                ok = not isinstance(v, bool) and isinstance(v, (int, float)) \
+                    and (typ is float or isinstance(v, int)) and math.isfinite(v) and v >= 0
+            if not ok:
+                raise RunError(f'{node}.{k} must be a {typ.__name__} >= 0, got {v!r}')
+            legacy.setdefault(node, {})[k] = typ(v)
+    return spec, legacy
+
+
+class MonitorNode(Node):
+    """Assembles per-step rows from the graph's topics; decides when the run is over.
+
+    The run ends as the headless runner ends it (``rover_common.run_end.RunEnd``): the goal
+    plus the settle time, or the scenario's duration. ``limits`` are the array limits of
+    :func:`array_limits` (an array longer than its readers accept is dropped here too).
+    """
+
+    def __init__(self, *, context: Context, duration_s: float, dt_s: float,
+                 goal: tuple[float, float], limits: Mapping[str, int] | None = None,
                  progress_every_s: float = 20.0, quiet: bool = False) -> None:
         super().__init__('graph_monitor', context=context)
         # A passive observer cannot rely on causality (messages of step k+1 may arrive before
         # the last one of step k across processes), so steps are assembled in stamp order and
         # none is dropped while it is incomplete.
-        self.step_ns = step_ns
+        self.step_ns = codec.step_time_ns(1, dt_s)
+        self.end = RunEnd(duration_s, dt_s)
         self.pending: dict[int, dict[str, Any]] = {}
         self.next_ns = 0
         self.lost_steps = 0
@@ -155,8 +226,6 @@ class MonitorNode(Node):
         self._rows: list[dict[str, float]] = []
         self._was_detected = False
         self.goal = goal
-        self.last_step_ns = last_step_ns
-        self.goal_t: float | None = None
         self.done_reason: str | None = None
         self.detections = 0
         self.progress_every_s = progress_every_s
@@ -164,30 +233,34 @@ class MonitorNode(Node):
         self.quiet = quiet
         self.wall0 = time.monotonic()
         # the names this rover's topics have in its namespace (relative names, resolved)
-        self.names = {t: resolve_topic(self.get_namespace(), t[1:])
-                      for t, _ in MONITOR_TOPICS.values()}
-        self.counts: dict[str, int] = {self.names[t]: 0 for t, _ in MONITOR_TOPICS.values()}
+        self.names = {k: resolve_topic(self.get_namespace(), graph.topic(k).name)
+                      for k in MONITOR_TOPICS}
+        self.counts: dict[str, int] = {self.names[k]: 0 for k in MONITOR_TOPICS}
         self.last_progress = time.monotonic()  # wall time of the last completed step
         self.clock_ns: int | None = None
         self.early: dict[int, set[str]] = {}
-        for key, (topic, typ) in MONITOR_TOPICS.items():
-            self.create_subscription(typ, topic[1:], self._make_cb(key, topic), STEP_SUB_QOS,
-                                     raw=True)
+        limits = dict(array_limits({}) if limits is None else limits)
+        for key, typ in MONITOR_TOPICS.items():
+            self.create_subscription(typ, graph.topic(key).name,
+                                     self._make_cb(key, limits.get(key)), STEP_SUB_QOS, raw=True)
         self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS, raw=True)
         self.ready = ReadyAnnouncer(self, self.get_name(), lambda: all_matched(self.subscriptions))
+
+    @property
+    def goal_t(self) -> float | None:
+        """When the goal was first reached [s] (None before)."""
+        return self.end.goal_time_s
 
     def missing_topics(self) -> list[str]:
         """Topics the next step still waits for."""
         group = self.pending.get(self.next_ns, {})
-        return [self.names[topic] for key, (topic, _) in MONITOR_TOPICS.items()
-                if key not in group]
+        return [self.names[k] for k in MONITOR_TOPICS if k not in group]
 
-    def _make_cb(self, key: str, topic: str) -> Any:
-        # Serialized subscriptions: the stamp is read straight from the CDR header (little-endian
-        # CDR: 4-byte encapsulation, int32 sec, uint32 nanosec) and messages are only deserialised
-        # when a step is complete -- this keeps the monitor cheap next to the graph.
-        limit = ARRAY_LIMITS[topic][1] if topic in ARRAY_LIMITS else None
-        name = self.names[topic]
+    def _make_cb(self, key: str, limit: int | None) -> Any:
+        # Serialized subscriptions: the stamp is read straight from the CDR header
+        # (little-endian CDR: 4-byte encapsulation, int32 sec, uint32 nanosec) and messages
+        # are only deserialised when a step is complete -- this keeps the monitor cheap.
+        name = self.names[key]
 
         def cb(data: bytes) -> None:
             self.counts[name] += 1
@@ -198,7 +271,7 @@ class MonitorNode(Node):
             if t_ns < self.next_ns:
                 return  # a step already assembled (duplicate or replayed history)
             if limit is not None and _array_length(data) > limit:
-                return  # dropped by the nodes too (rover_common.ros.ARRAY_LIMITS)
+                return  # dropped by the nodes that read it too
             group = self.pending.setdefault(t_ns, {})
             early = self.early.setdefault(t_ns, set())
             if key in group and key not in early:
@@ -235,30 +308,25 @@ class MonitorNode(Node):
             self.last_progress = time.monotonic()
 
     def _step_done(self, t_ns: int, group: dict[str, bytes]) -> None:
-        """Per step only the velocity (goal test) and the detection flag are decoded; rows are
-        decoded after the run."""
+        """Decode only the velocity (hold) and the detection flag per step; rows come later."""
         if self.done_reason is not None:
             return
         self.raw_steps.append((t_ns, group))
         t = t_ns * 1e-9
-        v = deserialize_message(group['velocity'], TwistStamped).twist.linear
-        if self.goal_t is None and v.x == 0.0 and v.y == 0.0:
-            self.goal_t = t
-        detected = deserialize_message(group['rough_terrain'], Vector3Stamped).vector.x == 1.0
+        rough = deserialize_message(group['rough_terrain'], MONITOR_TOPICS['rough_terrain'])
+        detected = rough.vector.x == 1.0
         if detected and not self._was_detected:
             self.detections += 1
         self._was_detected = detected
         if not self.quiet and t >= self._next_progress:
             self._next_progress = t + self.progress_every_s
-            tp = deserialize_message(group['truth'], PoseStamped).pose
+            tp = deserialize_message(group['ground_truth'], MONITOR_TOPICS['ground_truth']).pose
             dist = math.hypot(tp.position.x - self.goal[0], tp.position.y - self.goal[1])
             wall = time.monotonic() - self.wall0
-            print(f'[launch] sim t={t:7.2f} s  distance to goal {dist:5.2f} m  detections {self.detections}'
+            print(f'[launch] sim t={t:7.2f} s  distance to goal {dist:5.2f} m  '
+                  f'detections {self.detections}'
                   f'  ({t / wall if wall > 0 else 0:.0f}x real time)', flush=True)
-        if self.goal_t is not None and t - self.goal_t >= GOAL_SETTLE_S:
-            self.done_reason = 'goal'
-        elif t_ns >= self.last_step_ns:
-            self.done_reason = 'duration'
+        self.done_reason = self.end.update(t_ns, _hold(group['velocity']))
         if self.done_reason is not None and not self.done_future.done():
             self.done_future.set_result(self.done_reason)
 
@@ -267,7 +335,7 @@ class MonitorNode(Node):
         """Trajectory rows, decoded on first use after the run."""
         while len(self._rows) < len(self.raw_steps):
             t_ns, group = self.raw_steps[len(self._rows)]
-            self._rows.append(self._row(t_ns, {k: deserialize_message(v, MONITOR_TOPICS[k][1])
+            self._rows.append(self._row(t_ns, {k: deserialize_message(v, MONITOR_TOPICS[k])
                                                for k, v in group.items()}))
         return self._rows
 
@@ -282,20 +350,22 @@ class MonitorNode(Node):
         return False
 
     def _row(self, t_ns: int, g: Mapping[str, Any]) -> dict[str, float]:
-        tp, tw = g['truth'].pose, g['truth_twist'].twist
-        p = g['pose'].pose.pose
+        tp, tw = g['ground_truth'].pose, g['ground_truth_twist'].twist
+        p = g['slam_pose'].pose.pose
         sp = g['setpoint'].pose
         v = g['velocity'].twist.linear
-        u_c, m_c = codec.wrench_to_thrust(g['thrust'].wrench.force.x, g['thrust'].wrench.torque.z)
+        w = g['thrust'].wrench
+        u_c, m_c = codec.wrench_to_thrust(w.force.x, w.torque.z)
         return make_row(
             t=t_ns * 1e-9,
-            state=TruthState(tp.position.x, tp.position.y, _yaw(tp.orientation), tw.linear.x, tw.angular.z),
+            state=TruthState(tp.position.x, tp.position.y, _yaw(tp.orientation), tw.linear.x,
+                             tw.angular.z),
             est=(p.position.x, p.position.y, _yaw(p.orientation)),
             z_t1_hat=g['disturbance'].accel.linear.x, z_r1_hat=g['disturbance'].accel.angular.z,
             detected=g['rough_terrain'].vector.x == 1.0,
             setpoint=(sp.position.x, sp.position.y, _yaw(sp.orientation)),
-            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['landmarks'].poses),
-            est_cov=[g['pose'].pose.covariance[i] for i in (0, 1, 5, 7, 11, 35)])
+            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['slam_landmarks'].poses),
+            est_cov=[g['slam_pose'].pose.covariance[i] for i in (0, 1, 5, 7, 11, 35)])
 
 
 def _format_ros_value(v: Any) -> str:
@@ -325,61 +395,31 @@ class LaunchConfig:
     namespace: str = '/'  # the rover's ROS namespace: every node, topic and its clock move
 
 
-# Node parameters outside the ParamSpecs (declared by the node itself, not in params.yaml):
-# settable with --set; name -> (type, check, meaning).
-NODE_ONLY_PARAMS: dict[str, dict[str, tuple[type, str]]] = {
-    'simulator': {'startup_timeout_s': (
-        float, 'wall time step 0 waits for discovery and the start barrier [s]')},
-    'di_controller': {'watchdog_periods': (
-        int, 'real time: inputs older than this many periods -> zero thrust (0 = off)')},
-    'ekf_slam': {'max_detections_per_scan': (
-        int, 'longer /rover/landmark_detections arrays are dropped')},
-    'potential_guidance': {'max_map_landmarks': (
-        int, 'longer /slam/landmarks arrays are dropped')},
-}
-
-
-def split_node_only(overrides: Mapping[str, Mapping[str, Any]]) -> tuple[dict[str, dict[str, Any]],
-                                                                        dict[str, dict[str, Any]]]:
-    """(spec overrides, node-only overrides); a node-only value of the wrong type raises."""
-    spec: dict[str, dict[str, Any]] = {}
-    only: dict[str, dict[str, Any]] = {}
-    for node, values in overrides.items():
-        for k, v in values.items():
-            known = NODE_ONLY_PARAMS.get(node, {})
-            if k in known and not any(k == s.name for s in NODE_SPECS.get(node, ())):
-                typ = known[k][0]
-                bad_type = isinstance(v, bool) or not isinstance(v, (int, float)) \
-                    or (typ is int and not isinstance(v, int))
-                if bad_type or not math.isfinite(v) or v < 0:
-                    raise RunError(f'{node}.{k} must be a {typ.__name__} >= 0, got {v!r}')
-                only.setdefault(node, {})[k] = typ(v)
-            else:
-                spec.setdefault(node, {})[k] = v
-    return spec, only
-
-
-def node_overrides(cfg: LaunchConfig) -> dict[str, dict[str, Any]]:
-    """Typed per-node overrides: scenario file, clock mode, --set values (checked against specs)."""
-    out: dict[str, dict[str, Any]] = {}
-    spec_over, only = split_node_only(cfg.overrides)
-    for node, specs in NODE_SPECS.items():
-        over = dict(spec_over.get(node, {}))
-        if cfg.scenario:
-            over['scenario_file'] = str(Path(cfg.scenario).resolve())
-        if node == 'simulator':
-            over['clock_mode'] = cfg.clock
-        typed = resolve(specs, over)
-        out[node] = {k: typed[k] for k in over}
-        out[node].update(only.get(node, {}))
+def node_overrides(cfg: LaunchConfig, *, stats_file: str = '') -> dict[str, dict[str, Any]]:
+    """Typed per-node overrides (checked against the specs): the --set values, the scenario
+    file, the clock mode, the start barrier, the simulator's ``stats_file`` and, in real
+    time, the controller's watchdog."""
     # the start barrier: every other node, the monitor and (when recording) the recorder
     barrier = [n for n in NODE_SPECS if n != 'simulator'] + ['graph_monitor']
     if cfg.record:
         barrier.append('rover_recorder')
     barrier += [n for n in cfg.wait_for if n not in barrier]
-    out['simulator']['start_barrier_nodes'] = ','.join(barrier)
+    wanted = {node: dict(values) for node, values in cfg.overrides.items()}
+    sim = wanted.setdefault('simulator', {})
+    sim.update(clock_mode=cfg.clock, start_barrier_nodes=','.join(barrier))
+    if stats_file:
+        sim['stats_file'] = stats_file
     if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)
-        out['di_controller'].setdefault('watchdog_periods', WATCHDOG_PERIODS)
+        wanted.setdefault('di_controller', {}).setdefault('watchdog_periods', WATCHDOG_PERIODS)
+    spec_over, legacy = _split_legacy(wanted)  # SHIM: legacy is empty once the specs have all
+    out: dict[str, dict[str, Any]] = {}
+    for node, specs in NODE_SPECS.items():
+        over = dict(spec_over.get(node, {}))
+        if cfg.scenario:
+            over['scenario_file'] = str(Path(cfg.scenario).resolve())
+        typed = resolve(specs, over)
+        out[node] = {k: typed[k] for k in over}
+        out[node].update(legacy.get(node, {}))
     return out
 
 
@@ -392,7 +432,7 @@ class GraphRun:
         unknown = set(cfg.overrides) - set(NODE_SPECS)
         if unknown:
             raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
-        self.values = resolve_all(cfg.params, cfg.scenario, split_node_only(cfg.overrides)[0])
+        self.values = resolve_all(cfg.params, cfg.scenario, _split_legacy(cfg.overrides)[0])
         left = defaults_used(load_params_file(cfg.params), NODE_SPECS)
         if left:
             print(f'[launch] params file {cfg.params}: defaults used: {", ".join(left)}',
@@ -405,7 +445,7 @@ class GraphRun:
                   flush=True)
         self.sim_core = build_sim(sim_v)
         self.sim_values = sim_v
-        self.overrides = node_overrides(cfg)
+        self.overrides = node_overrides(cfg)  # checked here, before anything starts
         self.context = Context()
         self.nodes: list[Node] = []
         self.children: list[subprocess.Popen[bytes]] = []
@@ -413,11 +453,10 @@ class GraphRun:
         self.end_kind: str | None = None
         self.failure: dict[str, Any] | None = None
         self.recorder: Any = None
-        self.sim_node: Any = None
+        self.graph_nodes: dict[str, Any] = {}  # one process: graph name -> node
         self.published_steps: int | None = None
         self.interrupted = False
         self.stop_signal: list[int] = []
-        self.published_counts: dict[str, int] = {}
         self.tmpdir: str | None = None
         self.final_sim_stats: dict[str, Any] | None = None
         self.live_view: Any = None
@@ -430,7 +469,7 @@ class GraphRun:
         # named by pid: a SIGKILLed launcher's can be found (bench/faults.py)
         self.tmpdir = tempfile.mkdtemp(prefix=f'rover_launch_{os.getpid()}_')
         self.stats_file = os.path.join(self.tmpdir, 'simulator_stats.json')
-        self.overrides['simulator']['stats_file'] = self.stats_file
+        self.overrides = node_overrides(self.cfg, stats_file=self.stats_file)
         # A namespace moves every node of this context (`-r __ns:=NS`), and the use_sim_time
         # clock follows the rover's own clock topic (`-r /clock:=clock` -> NS/clock). The
         # params file's node sections ('simulator:') match only '/simulator', so a
@@ -446,11 +485,9 @@ class GraphRun:
         g = self.values['potential_guidance']
         from rover_guidance.settings import apply_scenario as g_apply
         goal = tuple(g_apply(g)['goal'])
-        dt = self.sim_core.dt_s
-        last_step_ns = codec.step_time_ns(int(math.floor(self.sim_values['duration_s'] / dt + 1e-9)), dt)
-        self.monitor = MonitorNode(context=self.context, last_step_ns=last_step_ns,
-                                   step_ns=codec.step_time_ns(1, dt),
-                                   goal=goal, quiet=self.cfg.quiet)  # type: ignore[arg-type]
+        self.monitor = MonitorNode(context=self.context, duration_s=self.sim_values['duration_s'],
+                                   dt_s=self.sim_core.dt_s, goal=goal,  # type: ignore[arg-type]
+                                   limits=array_limits(self.values), quiet=self.cfg.quiet)
         self.nodes.append(self.monitor)
         if self.cfg.record:
             from rover_bringup.recording import start_recorder
@@ -467,19 +504,14 @@ class GraphRun:
             # info (receive time), which this rclpy's EventsExecutor cannot deliver.
             self.recorder.recorder.spin_in_background()
         if self.cfg.processes == 'one':
-            for name, module in NODE_MODULES.items():
-                mod = __import__(module, fromlist=['main'])
-                cls = next(v for k, v in vars(mod).items() if k.endswith('Node') and k != 'RoverNode'
-                           and isinstance(v, type) and getattr(v, '__module__', '') == module)
+            for name, entry in graph.NODES.items():
                 params = [Parameter(k, value=v) for k, v in self.overrides[name].items()]
-                node = cls(context=self.context, parameter_overrides=params)
-                if name == 'simulator':
-                    self.sim_node = node
-                self._count_publications(node)
+                node = entry.node_class()(context=self.context, parameter_overrides=params)
+                self.graph_nodes[name] = node
                 self.nodes.append(node)
         else:
-            for name, module in NODE_MODULES.items():
-                cmd = self.child_command(module, name, self.overrides[name])
+            for name, entry in graph.NODES.items():
+                cmd = self.child_command(entry.module, name, self.overrides[name])
                 env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # die with the launcher
                 self.children.append(subprocess.Popen(cmd, env=env, start_new_session=True))
                 self.child_names.append(name)
@@ -521,24 +553,29 @@ class GraphRun:
             cmd += ['--params-file', self.namespaced_params_file(name, {name: values})]
         return cmd + self.ros_args
 
-    def _count_publications(self, node: Node) -> None:
-        """In one process, count what every graph publisher really publishes, per topic."""
-        for pub in node.publishers:
-            topic = pub.topic_name
-            self.published_counts.setdefault(topic, 0)
-            original = pub.publish
+    @property
+    def sim_node(self) -> Any:
+        """The simulator node when it runs in this process, else None."""
+        return self.graph_nodes.get('simulator')
 
-            def publish(msg: Any, _orig: Any = original, _topic: str = topic) -> None:
-                _orig(msg)
-                self.published_counts[_topic] += 1
-            pub.publish = publish  # type: ignore[method-assign]
+    def published_counts(self) -> dict[str, int]:
+        """One process: the messages each node published, per topic (this rover's names)."""
+        out: dict[str, int] = {}
+        for node in self.graph_nodes.values():
+            for name, n in node_stats(node).get('published', {}).items():
+                topic = resolve_topic(self.namespace, name.lstrip('/'))
+                out[topic] = out.get(topic, 0) + int(n)
+        return out
 
     # -- run ----------------------------------------------------------------------------
     def spin(self) -> str:
         t0 = time.monotonic()
         deadline = t0 + self.cfg.wall_timeout_s
         # step 0 may wait for discovery and the start barrier (the simulator's start-up timeout)
-        startup_s = float(self.overrides['simulator'].get('startup_timeout_s', 30.0))
+        sim = self.values['simulator']
+        startup_s = float(sim['startup_timeout_s'] if 'startup_timeout_s' in sim else  # SHIM
+                          self.overrides['simulator'].get('startup_timeout_s',
+                                                          _LEGACY_STARTUP_TIMEOUT_S))
         first_step_s = startup_s + self.cfg.stall_timeout_s
         m = self.monitor
         m.last_progress = t0
@@ -600,7 +637,7 @@ class GraphRun:
         # Stop the source first, then let the recorder and monitor drain what is in flight.
         t_stop = time.monotonic()
         if self.sim_node is not None:
-            self.sim_node.finished = True
+            stop_simulator(self.sim_node)
         if self.children and self.children[0].poll() is None:
             # the simulator (first child) first: a node stopping before it would make its
             # last step count as a late command in real-time mode. It stops stepping within
@@ -670,7 +707,7 @@ class GraphRun:
         if self.final_sim_stats is not None:
             return self.final_sim_stats
         if self.sim_node is not None:
-            return dict(self.sim_node.stats)
+            return node_stats(self.sim_node)
         try:
             with open(self.stats_file) as fh:
                 return dict(json.load(fh))
@@ -685,7 +722,8 @@ class GraphRun:
         """The map of the last assembled step (the run's final map)."""
         if not self.monitor.raw_steps:
             return []
-        msg = deserialize_message(self.monitor.raw_steps[-1][1]['landmarks'], PoseArray)
+        msg = deserialize_message(self.monitor.raw_steps[-1][1]['slam_landmarks'],
+                                  MONITOR_TOPICS['slam_landmarks'])
         return [(p.position.x, p.position.y) for p in msg.poses]
 
     def summary(self, wall_s: float) -> dict[str, Any]:
@@ -719,7 +757,8 @@ class GraphRun:
                 'period_s': self.sim_core.dt_s, 'barrier_wait_s': st.get('barrier_wait_s'),
                 'barrier_missing': st.get('barrier_missing')}
         if self.recorder is not None:
-            published = self.published_counts or None
+            counted = self.published_counts()
+            published = counted or None
             if published is None:
                 # many processes: a topic was published at least as often as any of our two
                 # independent subscribers saw it; the simulator's topics once per step
@@ -731,7 +770,7 @@ class GraphRun:
                         t = resolve_topic(self.namespace, t[1:])
                         published[t] = max(published[t], self.published_steps)
             s['recording'] = self.recorder.report(self.published_steps, published)
-            s['recording']['published_counted'] = bool(self.published_counts)
+            s['recording']['published_counted'] = bool(counted)
         return s
 
 

@@ -23,6 +23,8 @@ from typing import Any
 
 from rclpy.parameter import Parameter
 
+from rover_common import graph
+
 
 def marker_values(run: Any) -> dict[str, Any]:
     """The marker node's parameter values for this run (typed, checked)."""
@@ -34,7 +36,8 @@ def marker_values(run: Any) -> dict[str, Any]:
     values[SLAM_PREFIX + 'scenario_file'] = scenario
     values['scenario_file'] = scenario
     values['goal_tolerance_m'] = float(run.values['potential_guidance']['goal_tolerance_m'])
-    values['ground_truth_topic'] = 'rover/ground_truth'  # relative: the rover's namespace
+    # relative: the rover's namespace
+    values['ground_truth_topic'] = graph.topic('ground_truth').name
     return resolve(SPECS, values)
 
 

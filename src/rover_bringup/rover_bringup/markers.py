@@ -25,13 +25,17 @@ import math
 from dataclasses import dataclass, field
 from typing import Sequence
 
+from rover_common import graph
+
 __all__ = [
     'Color', 'Marker', 'MarkerConfig', 'MarkerScene', 'SCENES', 'VIZ_TOPICS', 'covariance_ellipse',
     'ellipse_scale',
 ]
 
 SCENES = ('map', 'landmarks', 'hazards', 'path')
-VIZ_TOPICS = {f'/viz/{scene}': 'visualization_msgs/msg/MarkerArray' for scene in SCENES}
+VIZ_KEYS = {scene: f'viz_{scene}' for scene in SCENES}  # scene -> its graph-table topic key
+# Default-namespace name -> type of each scene's topic (the graph table's viz_* topics).
+VIZ_TOPICS = {graph.default_name(k): graph.topic(k).type for k in VIZ_KEYS.values()}
 
 # Marker type and action codes of visualization_msgs/Marker.
 ARROW, CUBE, SPHERE, CYLINDER, LINE_STRIP, LINE_LIST = 0, 1, 2, 3, 4, 5

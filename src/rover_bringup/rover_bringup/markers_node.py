@@ -30,8 +30,8 @@ from geometry_msgs.msg import Point, PoseArray, PoseStamped, PoseWithCovarianceS
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from visualization_msgs.msg import Marker as MarkerMsg, MarkerArray
 
-from rover_bringup.markers import SCENES, VIZ_TOPICS, Marker, MarkerConfig, MarkerScene  # noqa: F401
-from rover_common import codec
+from rover_bringup.markers import VIZ_KEYS, Marker, MarkerConfig, MarkerScene
+from rover_common import codec, graph
 from rover_common.params import ParamSpec, resolve
 from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_SUB_QOS, BadMessage, RoverNode,
                               finite_values, header_ns, planar_pose, run_node)
@@ -50,7 +50,7 @@ MARKER_SPECS = (
     ParamSpec(name='scenario_file', default='', description='scenario YAML: obstacles, rough regions, start, goal'),
     ParamSpec(name='ground_truth_topic', default='',
               description="ground-truth pose topic to draw ('' = none, e.g. on a robot)"),
-    ParamSpec(name='hazards_topic', default='guidance/hazards',
+    ParamSpec(name='hazards_topic', default=graph.topic('hazards').name,
               description='PoseArray of mapped hazards; replaces the detection onsets when published'),
     ParamSpec(name='slam_check_tolerance_m', default=1e-9,
               description='max |own EKF copy - /slam/pose| for drawing ellipses [m]'),
@@ -97,31 +97,45 @@ def to_msg(m: Marker, sec: int, nsec: int) -> MarkerMsg:
     return out
 
 
+def _points(msg: PoseArray, label: str) -> list[tuple[float, float]]:
+    """The finite (x, y) of every pose of ``msg`` [m]; raises BadMessage."""
+    pts = []
+    for p in msg.poses:
+        finite_values(label, (p.position.x, p.position.y))
+        pts.append((p.position.x, p.position.y))
+    return pts
+
+
 class MarkersNode(RoverNode):
+    """The marker scenes of the run (graph tool ``rover_markers``)."""
+
+    NODE = 'rover_markers'
     SPECS = SPECS
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__('rover_markers', **kwargs)
+        super().__init__(**kwargs)
         self.scene = build_scene(self.values)
         self.slam = build_slam(slam_apply_scenario(slam_values(self.values)))
         self.prev: tuple[int, tuple[float, float]] | None = None
         truth_topic = self.values['ground_truth_topic']
         keys = ('odometry', 'detections', 'pose', 'landmarks', 'rough') + (('truth',) if truth_topic else ())
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(keys, queue_size=200)
-        self.pubs = {scene: self.create_publisher(MarkerArray, f'viz/{scene}', VIZ_QOS)
-                     for scene in SCENES}
+        self.pubs = {scene: self.create_publisher(MarkerArray, graph.topic(key).name, VIZ_QOS)
+                     for scene, key in VIZ_KEYS.items()}
         self.scenes_published = 0
         self.slam_disagrees = 0
-        subs = [('odometry', TwistStamped, 'rover/odometry', self.on_odometry),
-                ('detections', PoseArray, 'rover/landmark_detections', self.on_detections),
-                ('pose', PoseWithCovarianceStamped, 'slam/pose', self.on_pose),
-                ('landmarks', PoseArray, 'slam/landmarks', self.on_landmarks),
-                ('rough', Vector3Stamped, 'observer/rough_terrain', self.on_rough)]
+        subs = [(TwistStamped, 'odometry', self.on_odometry),
+                (PoseArray, 'landmark_detections', self.on_detections),
+                (PoseWithCovarianceStamped, 'slam_pose', self.on_pose),
+                (PoseArray, 'slam_landmarks', self.on_landmarks),
+                (Vector3Stamped, 'rough_terrain', self.on_rough)]
+        for typ, key, cb in subs:  # labelled by default-namespace name (legacy guarded())
+            t = graph.topic(key)
+            self.create_subscription(typ, t.name, self.guarded(t.default_name, cb), STEP_SUB_QOS)
         if truth_topic:
-            subs.append(('truth', PoseStamped, truth_topic, self.on_truth))
-        for _key, typ, topic, cb in subs:
-            label = topic if topic.startswith('/') else '/' + topic  # as ARRAY_LIMITS' keys
-            self.create_subscription(typ, topic, self.guarded(label, cb), STEP_SUB_QOS)
+            label = truth_topic if truth_topic.startswith('/') else '/' + truth_topic
+            self.create_subscription(PoseStamped, truth_topic, self.guarded(label, self.on_truth),
+                                     STEP_SUB_QOS)
         if self.values['hazards_topic']:
             self.create_subscription(PoseArray, self.values['hazards_topic'],
                                      self.guarded(self.values['hazards_topic'], self.on_hazards),
@@ -156,11 +170,7 @@ class MarkersNode(RoverNode):
 
     def on_landmarks(self, msg: PoseArray) -> None:
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='landmarks')
-        pts = []
-        for p in msg.poses:
-            finite_values('landmark', (p.position.x, p.position.y))
-            pts.append((p.position.x, p.position.y))
-        self.offer('landmarks', t_ns, pts)
+        self.offer('landmarks', t_ns, _points(msg, 'landmark'))
 
     def on_rough(self, msg: Vector3Stamped) -> None:
         t_ns = header_ns(msg, frame_id=None, label='rough terrain')
@@ -172,11 +182,7 @@ class MarkersNode(RoverNode):
         self.offer('truth', t_ns, (x, y))
 
     def on_hazards(self, msg: PoseArray) -> None:
-        pts = []
-        for p in msg.poses:
-            finite_values('hazard', (p.position.x, p.position.y))
-            pts.append((p.position.x, p.position.y))
-        self.scene.external_hazards = pts
+        self.scene.external_hazards = _points(msg, 'hazard')
 
     def offer(self, key: str, t_ns: int, value: Any) -> None:
         status, groups = self.sync.add(key, t_ns, value)

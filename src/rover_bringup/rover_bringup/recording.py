@@ -1,6 +1,6 @@
 """The launcher's recorder: every topic of the rover graph into one rosbag2-compatible MCAP.
 
-GRAPH_TOPICS are the topic-table names, i.e. the nodes' relative names resolved in the
+GRAPH_TOPICS are the graph table's topics (``rover_common.graph``) under their names in the
 default namespace '/'. A rover launched in a namespace (``--namespace /rover1``) is recorded
 under its fully qualified names (``/rover1/slam/pose``...): :func:`namespaced`.
 """
@@ -12,22 +12,13 @@ from typing import Any
 from rclpy.context import Context
 
 from rover_bringup.bag import Recorder, RecorderOptions, WriterOptions
+from rover_bringup.markers import VIZ_TOPICS
+from rover_common import graph
 
-GRAPH_TOPICS = {
-    '/clock': 'rosgraph_msgs/msg/Clock',
-    '/rover/ground_truth': 'geometry_msgs/msg/PoseStamped',
-    '/rover/ground_truth_twist': 'geometry_msgs/msg/TwistStamped',
-    '/rover/odometry': 'geometry_msgs/msg/TwistStamped',
-    '/rover/landmark_detections': 'geometry_msgs/msg/PoseArray',
-    '/observer/disturbance': 'geometry_msgs/msg/AccelStamped',
-    '/observer/rough_terrain': 'geometry_msgs/msg/Vector3Stamped',
-    '/slam/pose': 'geometry_msgs/msg/PoseWithCovarianceStamped',
-    '/slam/landmarks': 'geometry_msgs/msg/PoseArray',
-    '/guidance/setpoint': 'geometry_msgs/msg/PoseStamped',
-    '/guidance/velocity': 'geometry_msgs/msg/TwistStamped',
-    '/guidance/hazards': 'geometry_msgs/msg/PoseArray',
-    '/control/thrust': 'geometry_msgs/msg/WrenchStamped',
-}
+# Default-namespace name -> type of every recorded topic, from the graph table: the graph's
+# own topics (published by its nodes) and the viewers' marker scenes (rover_bringup.markers).
+GRAPH_TOPICS = {name: typ for name, typ in graph.topics_of_type().items()
+                if graph.publishers_of(graph.topic_by_name(name).key)}
 
 
 def namespaced(topics: dict[str, str], namespace: str = '/') -> dict[str, str]:
@@ -44,12 +35,12 @@ class GraphRecorder:
         self.namespace = namespace
         self.topics = namespaced(GRAPH_TOPICS, namespace)
         Path(self.path).parent.mkdir(parents=True, exist_ok=True)
-        from rover_bringup.markers import VIZ_TOPICS  # the marker scenes go into the bag too
         wanted = {**self.topics, **namespaced(VIZ_TOPICS, namespace)}
         self.recorder = Recorder.create(self.path, wanted, context=context,
-                                        options=RecorderOptions(qos_depth=1000, wait_for_publishers=True,
-                                                                discovery_period_s=0.05,
-                                                                writer=WriterOptions(overwrite=True)))
+                                        options=RecorderOptions(
+                                            qos_depth=1000, wait_for_publishers=True,
+                                            discovery_period_s=0.05,
+                                            writer=WriterOptions(overwrite=True)))
         self.node = self.recorder.node
         self.closed = False
 
@@ -60,9 +51,11 @@ class GraphRecorder:
             add('rover_run', dict(texts))
 
     def counts(self) -> dict[str, int]:
+        """Messages recorded so far, per topic."""
         return dict(self.recorder.counts())
 
     def close(self) -> None:
+        """Finalise the bag (once)."""
         if not self.closed:
             self.closed = True
             self.recorder.close()
@@ -84,9 +77,11 @@ class GraphRecorder:
                 per_topic[t]['published'] = published_steps
                 per_topic[t]['published_inferred'] = True
         known = [v for v in per_topic.values() if 'published' in v]
+        lost = sum(max(0, v['published'] - v['recorded']) for v in known) if known else None
         return {'path': self.path, 'total_recorded': sum(counts.values()), 'topics': per_topic,
-                'lost': sum(max(0, v['published'] - v['recorded']) for v in known) if known else None}
+                'lost': lost}
 
 
 def start_recorder(*, context: Context, path: str, namespace: str = '/') -> GraphRecorder:
+    """The launcher's recorder of the rover in ``namespace``."""
     return GraphRecorder(context=context, path=path, namespace=namespace)

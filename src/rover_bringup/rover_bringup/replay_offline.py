@@ -30,190 +30,53 @@ Determinism notes: SLAM, observer, guidance and controller replays of a lockstep
 bit-identical. The sensor draws its noise from a seeded generator, so its replay matches only
 when the bag holds the run from step 0.
 
-:func:`record_graph_run` is a minimal in-process recorded run (all six nodes and a
-:class:`~rover_bringup.bag.Recorder` in one executor) used by the tests.
+The report types and the comparison are in :mod:`rover_bringup.replay_report`; the run
+context in :mod:`rover_bringup.run_context`.
 """
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 import tempfile
 import time
 from contextlib import contextmanager
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator, Mapping, Sequence
-
-import yaml
+from typing import Any, Callable, Iterator, Mapping, Sequence
 
 from rover_bringup.bag import BagError, BagReader, get_message_class
-from rover_bringup.figures import RUN_METADATA, load_run_context
+from rover_bringup.replay_report import ReplayReport, compare_topic
+from rover_bringup.run_context import load_run_context
+from rover_common import graph
 
-__all__ = [
-    'NODES', 'NodeIO', 'ReplayError', 'ReplayReport', 'TopicComparison', 'main',
-    'record_graph_run', 'replay',
-]
+__all__ = ['NODES', 'ReplayError', 'discovery_env', 'init_context', 'main', 'replay',
+           'shutdown', 'spin_until', 'typed_params']
 
 PROG = 'replay_offline'
 
 
-@dataclass(frozen=True)
-class NodeIO:
-    module: str
-    cls: str
-    inputs: tuple[str, ...]
-    outputs: tuple[str, ...]
+# The nodes a bag can replay (every graph node but the simulator): inputs and outputs come
+# from the graph table, as default-namespace names.
+NODES: dict[str, graph.NodeEntry] = {n: e for n, e in graph.NODES.items() if n != 'simulator'}
 
 
-NODES: dict[str, NodeIO] = {
-    'ekf_slam': NodeIO('rover_slam.slam_node', 'SlamNode',
-                       ('/rover/odometry', '/rover/landmark_detections'),
-                       ('/slam/pose', '/slam/landmarks')),
-    'dac_observer': NodeIO('rover_observer.observer_node', 'ObserverNode',
-                           ('/rover/odometry', '/control/thrust'),
-                           ('/observer/disturbance', '/observer/rough_terrain')),
-    'potential_guidance': NodeIO('rover_guidance.guidance_node', 'GuidanceNode',
-                                 ('/slam/pose', '/slam/landmarks', '/observer/disturbance',
-                                  '/observer/rough_terrain'),
-                                 ('/guidance/setpoint', '/guidance/velocity',
-                                  '/guidance/hazards')),
-    'di_controller': NodeIO('rover_control.controller_node', 'ControllerNode',
-                            ('/slam/pose', '/guidance/setpoint', '/guidance/velocity',
-                             '/observer/disturbance', '/rover/odometry'),
-                            ('/control/thrust',)),
-    'range_bearing_sensor': NodeIO('rover_sim.sensor_node', 'SensorNode',
-                                   ('/rover/ground_truth',), ('/rover/landmark_detections',)),
-}
-SIMULATOR = NodeIO('rover_sim.simulator_node', 'SimulatorNode', ('/control/thrust',),
-                   ('/clock', '/rover/ground_truth', '/rover/ground_truth_twist', '/rover/odometry'))
+def inputs_of(entry: graph.NodeEntry) -> tuple[str, ...]:
+    """The default-namespace names of the node's inputs."""
+    return tuple(graph.default_name(k) for k in entry.inputs)
 
-from rover_bringup.recording import GRAPH_TOPICS  # noqa: E402 - one list of the graph's topics
-STEP_TOPICS = tuple(t for t in GRAPH_TOPICS if t != '/clock')
+
+def outputs_of(entry: graph.NodeEntry) -> tuple[str, ...]:
+    """The default-namespace names of the node's outputs."""
+    return tuple(graph.default_name(k) for k in entry.outputs)
 
 
 class ReplayError(ValueError):
     """The replay cannot be set up (bad bag, missing topics, invalid parameters)."""
 
 
-# -- report -------------------------------------------------------------------------------
-@dataclass
-class TopicComparison:
-    topic: str
-    recorded: int = 0          # recorded messages expected (stamp within the recorded inputs)
-    replayed: int = 0          # messages the node published
-    compared: int = 0          # stamps present on both sides
-    missing: int = 0           # recorded, not reproduced
-    extra: int = 0             # reproduced, not recorded
-    beyond_inputs: int = 0     # recorded messages stamped after the last recorded input (ignored)
-    max_abs_diff: float = 0.0
-    worst_field: str | None = None
-    worst_stamp_s: float | None = None
-    field_max: dict[str, float] = field(default_factory=dict)   # fields whose max diff > 0
-
-    def identical(self, tolerance: float) -> bool:
-        return (self.compared > 0 and self.missing == 0 and self.extra == 0
-                and self.max_abs_diff <= tolerance)
-
-
-@dataclass
-class ReplayReport:
-    bag: Path
-    node: str
-    context_source: str
-    tolerance: float
-    inputs: dict[str, int]
-    outputs: dict[str, TopicComparison]
-    dropped_by_node: dict[str, int]
-    stalled: bool
-    wall_s: float
-
-    @property
-    def identical(self) -> bool:
-        return bool(self.outputs) and all(c.identical(self.tolerance) for c in self.outputs.values())
-
-    @property
-    def max_abs_diff(self) -> float:
-        return max((c.max_abs_diff for c in self.outputs.values()), default=math.inf)
-
-    def format(self) -> str:
-        lines = [f'offline replay of {self.node} on {self.bag}',
-                 f'  run context: {self.context_source}',
-                 '  inputs published: ' + ', '.join(f'{t} {n}' for t, n in self.inputs.items())]
-        if self.dropped_by_node:
-            lines.append('  dropped by the node: ' + ', '.join(f'{t} {n}' for t, n in self.dropped_by_node.items()))
-        if self.stalled:
-            lines.append('  note: the node stopped answering for a while (bounded waits expired)')
-        width = max(len(t) for t in self.outputs) if self.outputs else 0
-        for c in self.outputs.values():
-            line = (f'  {c.topic:<{width}}  compared {c.compared:5d}  missing {c.missing:4d}  '
-                    f'extra {c.extra:4d}  max |diff| {c.max_abs_diff:.3g}')
-            if c.max_abs_diff > 0 and c.worst_field is not None:
-                line += f'  (worst: {c.worst_field} at t={c.worst_stamp_s:.2f} s)'
-            if c.beyond_inputs:
-                line += f'  [{c.beyond_inputs} recorded after the last input, ignored]'
-            lines.append(line)
-        verdict = 'IDENTICAL' if self.identical else 'DIFFERENT'
-        lines.append(f'  result: {verdict} (tolerance {self.tolerance:g}; {self.wall_s:.1f} s wall)')
-        return '\n'.join(lines)
-
-
-# -- message comparison -------------------------------------------------------------------
-def _flatten(value: Any, prefix: str, out: dict[str, Any]) -> None:
-    if hasattr(value, 'get_fields_and_field_types'):
-        for name in value.get_fields_and_field_types():
-            _flatten(getattr(value, name), f'{prefix}.{name}' if prefix else name, out)
-    elif isinstance(value, (str, bytes, bool, int, float)):
-        out[prefix] = value
-    else:
-        try:
-            items = list(value)
-        except TypeError:
-            out[prefix] = value
-            return
-        out[f'{prefix}.len'] = len(items)
-        for i, item in enumerate(items):
-            _flatten(item, f'{prefix}[{i}]', out)
-
-
-def _diff(a: Any, b: Any) -> float:
-    if isinstance(a, (str, bytes)) or isinstance(b, (str, bytes)):
-        return 0.0 if a == b else math.inf
-    fa, fb = float(a), float(b)
-    if math.isnan(fa) or math.isnan(fb):
-        return 0.0 if math.isnan(fa) and math.isnan(fb) else math.inf
-    if fa == fb:
-        return 0.0
-    return abs(fa - fb)
-
-
-def _pattern(key: str) -> str:
-    import re
-    return re.sub(r'\[\d+\]', '[*]', key)
-
-
-def compare_messages(recorded: Any, replayed: Any) -> dict[str, float]:
-    """Per field (indices generalised to ``[*]``): max abs difference (inf = mismatch)."""
-    fa: dict[str, Any] = {}
-    fb: dict[str, Any] = {}
-    _flatten(recorded, '', fa)
-    _flatten(replayed, '', fb)
-    out: dict[str, float] = {}
-    for key in fa.keys() | fb.keys():
-        d = _diff(fa[key], fb[key]) if key in fa and key in fb else math.inf
-        pat = _pattern(key)
-        out[pat] = max(out.get(pat, 0.0), d)
-    return out
-
-
-def _stamp_ns(msg: Any) -> int:
-    return int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
-
-
 # -- rclpy plumbing -----------------------------------------------------------------------
 @contextmanager
-def _discovery_env(isolate: bool) -> Iterator[None]:
+def discovery_env(isolate: bool) -> Iterator[None]:
     """Keep DDS traffic inside this process while a context and its nodes are created."""
     if not isolate:
         yield
@@ -230,12 +93,7 @@ def _discovery_env(isolate: bool) -> Iterator[None]:
             os.environ[key] = saved
 
 
-def _node_class(io: NodeIO) -> type:
-    import importlib
-    return getattr(importlib.import_module(io.module), io.cls)
-
-
-def _typed_params(node: str, over: Mapping[str, Any]) -> list[Any]:
+def typed_params(node: str, over: Mapping[str, Any]) -> list[Any]:
     from rclpy.parameter import Parameter
 
     from rover_bringup.config import NODE_SPECS
@@ -244,7 +102,7 @@ def _typed_params(node: str, over: Mapping[str, Any]) -> list[Any]:
     return [Parameter(k, value=typed[k]) for k in over]
 
 
-def _init_context(params_path: Path) -> Any:
+def init_context(params_path: Path) -> Any:
     import rclpy
     from rclpy.context import Context
     from rclpy.signals import SignalHandlerOptions
@@ -254,7 +112,7 @@ def _init_context(params_path: Path) -> Any:
     return ctx
 
 
-def _shutdown(ctx: Any, executor: Any, nodes: Sequence[Any]) -> None:
+def shutdown(ctx: Any, executor: Any, nodes: Sequence[Any]) -> None:
     import rclpy
     for n in nodes:
         try:
@@ -274,7 +132,7 @@ def _shutdown(ctx: Any, executor: Any, nodes: Sequence[Any]) -> None:
     rclpy.try_shutdown(context=ctx)
 
 
-def _spin_until(executor: Any, cond: Any, timeout_s: float, step_s: float = 0.01) -> bool:
+def spin_until(executor: Any, cond: Any, timeout_s: float, step_s: float = 0.01) -> bool:
     deadline = time.monotonic() + timeout_s
     while not cond():
         if time.monotonic() >= deadline:
@@ -284,36 +142,55 @@ def _spin_until(executor: Any, cond: Any, timeout_s: float, step_s: float = 0.01
 
 
 # -- replay -------------------------------------------------------------------------------
-def _count_takes(node: Any, topics: Sequence[str]) -> dict[str, int]:
-    """Count the messages ``node``'s subscriptions on ``topics`` have handled (wraps callbacks)."""
+def _taken(node: Any, topics: Sequence[str]) -> Callable[[str], int]:
+    """``taken(topic)``: how many messages on ``topic`` the node has taken (handled or dropped).
+
+    Read from the node's public ``handled`` and ``dropped`` counters (default-namespace
+    names, the replay's). Raises ReplayError when the node does not subscribe to a topic.
+    """
+    seen = {sub.topic_name for sub in node.subscriptions}
+    absent = [t for t in topics if t not in seen]
+    if absent:
+        raise ReplayError(f'{node.get_name()} does not subscribe to {", ".join(absent)}')
+    if not type(node).NODE:
+        return _legacy_taken(node, topics)
+    return lambda topic: node.handled.get(topic, 0) + node.dropped.get(topic, 0)
+
+
+def _legacy_taken(node: Any, topics: Sequence[str]) -> Callable[[str], int]:
+    """SHIM for a legacy node (no handled counter, before its package's branch lands).
+
+    Counts the calls of its subscription callbacks; delete with the legacy RoverNode style.
+    """
     taken = {t: 0 for t in topics}
     for sub in list(node.subscriptions):
-        topic = sub.topic_name
-        if topic not in taken:
+        if sub.topic_name not in taken:
             continue
         inner = sub.callback
 
-        def wrapped(msg: Any, _inner: Any = inner, _topic: str = topic) -> None:
+        def wrapped(msg: Any, _inner: Any = inner, _topic: str = sub.topic_name) -> None:
             try:
                 _inner(msg)
             finally:
                 taken[_topic] += 1
         sub.callback = wrapped
-    seen = {sub.topic_name for sub in node.subscriptions}
-    absent = [t for t in topics if t not in seen]
-    if absent:
-        raise ReplayError(f'{node.get_name()} does not subscribe to {", ".join(absent)}')
-    return taken
+    return taken.__getitem__
 
 
-def _check_topics(reader: BagReader, io: NodeIO, node: str) -> dict[str, str]:
+def _stamp_ns(msg: Any) -> int:
+    return int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
+
+
+def _check_topics(reader: BagReader, entry: graph.NodeEntry) -> dict[str, str]:
+    """Topic -> type of the node's inputs and outputs; ReplayError when the bag lacks one."""
     present = {t.name: t for t in reader.info.topics}
     types = {}
-    for topic in (*io.inputs, *io.outputs):
+    node = entry.name
+    for topic in (*inputs_of(entry), *outputs_of(entry)):
         t = present.get(topic)
         if t is None or t.message_count == 0:
             raise ReplayError(f'{reader.path} has no messages on {topic} ({node} needs it)')
-        expected = GRAPH_TOPICS[topic]
+        expected = graph.topic_by_name(topic).type
         if t.type.replace('/msg/', '/') != expected.replace('/msg/', '/'):
             raise ReplayError(f'{reader.path}: {topic} has type {t.type}, expected {expected}')
         types[topic] = expected
@@ -332,22 +209,23 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
         raise ReplayError(f'unknown node {node!r}; choose one of {", ".join(NODES)}')
     if not (tolerance >= 0.0):
         raise ReplayError(f'tolerance must be >= 0, got {tolerance!r}')
-    io = NODES[node]
+    entry = NODES[node]
+    ins, outs = inputs_of(entry), outputs_of(entry)
     bag = Path(bag)
     wall0 = time.monotonic()
     from rclpy.serialization import deserialize_message
 
     with BagReader(bag, recover=recover) as reader:
-        types = _check_topics(reader, io, node)
+        types = _check_topics(reader, entry)
         ctx_info = load_run_context(reader, params=params, scenario=scenario, overrides=overrides)
         classes = {t: get_message_class(types[t]) for t in types}
         inputs: list[tuple[int, int, str, int, bytes]] = []   # (publish time, order, topic, stamp, data)
-        recorded: dict[str, dict[int, list[tuple[bytes, Any]]]] = {t: {} for t in io.outputs}
+        recorded: dict[str, dict[int, list[tuple[bytes, Any]]]] = {t: {} for t in outs}
         try:
-            for order, m in enumerate(reader.messages([*io.inputs, *io.outputs])):
+            for order, m in enumerate(reader.messages([*ins, *outs])):
                 msg = deserialize_message(m.data, classes[m.topic])
                 stamp = _stamp_ns(msg)
-                if m.topic in io.inputs:
+                if m.topic in ins:
                     inputs.append((m.publish_time_ns, order, m.topic, stamp, m.data))
                 if m.topic in recorded:
                     recorded[m.topic].setdefault(stamp, []).append((m.data, msg))
@@ -356,39 +234,39 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
         except Exception as exc:  # noqa: BLE001 - undecodable bytes
             raise ReplayError(f'{bag}: cannot decode a recorded message: {exc}') from exc
     inputs.sort(key=lambda r: (r[0], r[1]))
-    last_input = {t: max((s for _, _, tt, s, _ in inputs if tt == t), default=-1) for t in io.inputs}
+    last_input = {t: max((s for _, _, tt, s, _ in inputs if tt == t), default=-1) for t in ins}
     horizon = min(last_input.values())
     if horizon < 0:
         raise ReplayError(f'{bag} has no input messages for {node}')
 
     with tempfile.TemporaryDirectory(prefix='rover_replay_') as tmp:
         params_path, scenario_path = ctx_info.write(tmp)
-        ctx_info.values()  # FigureError (a ValueError) with a clean message up front
+        ctx_info.values()  # RunContextError (a ValueError) with a clean message up front
         over = dict(ctx_info.overrides.get(node, {}))
         over['scenario_file'] = str(scenario_path) if scenario_path is not None else ''
-        received: dict[str, dict[int, list[tuple[bytes, Any]]]] = {t: {} for t in io.outputs}
+        received: dict[str, dict[int, list[tuple[bytes, Any]]]] = {t: {} for t in outs}
         last_output_at = [time.monotonic()]
-        counts = {t: 0 for t in io.inputs}
+        counts = {t: 0 for t in ins}
         stalled = False
         nodes: list[Any] = []
         executor = None
-        with _discovery_env(isolate):
-            ctx = _init_context(params_path)
+        with discovery_env(isolate):
+            ctx = init_context(params_path)
         try:
             import rclpy
             from rclpy.executors import SingleThreadedExecutor
 
             from rover_common.ros import STEP_QOS
-            with _discovery_env(isolate):
+            with discovery_env(isolate):
                 try:
-                    under_test = _node_class(io)(context=ctx, parameter_overrides=_typed_params(node, over))
+                    under_test = entry.node_class()(context=ctx, parameter_overrides=typed_params(node, over))
                 except ValueError as exc:
                     raise ReplayError(f'{node} refused the run context: '
                                       f'{ctx_info.relabel(str(exc), tmp)}') from exc
                 nodes.append(under_test)
                 feeder = rclpy.create_node('offline_replay', context=ctx)
                 nodes.append(feeder)
-            pubs = {t: feeder.create_publisher(classes[t], t, STEP_QOS) for t in io.inputs}
+            pubs = {t: feeder.create_publisher(classes[t], t, STEP_QOS) for t in ins}
 
             def make_cb(topic: str) -> Any:
                 def cb(data: bytes) -> None:
@@ -399,12 +277,12 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
                 return cb
 
             subs = [feeder.create_subscription(classes[t], t, make_cb(t), STEP_QOS, raw=True)
-                    for t in io.outputs]
-            taken = _count_takes(under_test, io.inputs)
+                    for t in outs]
+            taken = _taken(under_test, ins)
             executor = SingleThreadedExecutor(context=ctx)
             for n in nodes:
                 executor.add_node(n)
-            matched = _spin_until(executor, lambda: all(p.get_subscription_count() >= 1 for p in pubs.values())
+            matched = spin_until(executor, lambda: all(p.get_subscription_count() >= 1 for p in pubs.values())
                                   and all(s.get_publisher_count() >= 1 for s in subs), 10.0)
             if not matched:
                 raise ReplayError(f'{node} did not connect to the replay publishers within 10 s')
@@ -413,114 +291,28 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
                 pubs[topic].publish(data)
                 counts[topic] += 1
                 # strictly in recorded order: the node takes this message before the next one
-                if not _spin_until(executor, lambda: taken[topic] >= counts[topic],
+                if not spin_until(executor, lambda: taken(topic) >= counts[topic],
                                    min(0.2 if stalled else stall_s, max(0.0, deadline - time.monotonic())),
                                    0.005):
                     stalled = True
                 if time.monotonic() > deadline:
                     raise ReplayError(f'replay timed out after {timeout_s:g} s')
-            expected = {t: {s for s in recorded[t] if s <= horizon} for t in io.outputs}
+            expected = {t: {s for s in recorded[t] if s <= horizon} for t in outs}
             last_output_at[0] = time.monotonic()
-            _spin_until(executor, lambda: all(expected[t] <= received[t].keys() for t in io.outputs)
+            spin_until(executor, lambda: all(expected[t] <= received[t].keys() for t in outs)
                         or time.monotonic() - last_output_at[0] > (0.5 if stalled else stall_s),
                         max(0.0, deadline - time.monotonic()))
             # a short bounded drain: outputs the node might still publish (extra messages)
             last_output_at[0] = time.monotonic()
-            _spin_until(executor, lambda: time.monotonic() - last_output_at[0] > 0.1, 1.0)
-            dropped = {k: v for k, v in getattr(under_test, 'dropped', {}).items() if v}
+            spin_until(executor, lambda: time.monotonic() - last_output_at[0] > 0.1, 1.0)
+            dropped = {k: v for k, v in under_test.dropped.items() if v}
         finally:
-            _shutdown(ctx, executor, nodes)
+            shutdown(ctx, executor, nodes)
 
-    outputs = {t: _compare_topic(t, recorded[t], received[t], horizon) for t in io.outputs}
+    outputs = {t: compare_topic(t, recorded[t], received[t], horizon) for t in outs}
     return ReplayReport(bag=bag, node=node, context_source=ctx_info.source, tolerance=tolerance,
                         inputs=counts, outputs=outputs, dropped_by_node=dropped, stalled=stalled,
                         wall_s=time.monotonic() - wall0)
-
-
-def _compare_topic(topic: str, recorded: Mapping[int, list[tuple[bytes, Any]]],
-                   replayed: Mapping[int, list[tuple[bytes, Any]]], horizon: int) -> TopicComparison:
-    c = TopicComparison(topic=topic)
-    c.beyond_inputs = sum(len(v) for s, v in recorded.items() if s > horizon)
-    c.replayed = sum(len(v) for v in replayed.values())
-    for stamp in sorted(s for s in recorded if s <= horizon):
-        rec = recorded[stamp]
-        c.recorded += len(rec)
-        rep = replayed.get(stamp, [])
-        c.missing += max(0, len(rec) - len(rep))
-        for (rb, rm), (pb, pm) in zip(rec, rep):
-            c.compared += 1
-            if rb == pb:
-                continue
-            for key, d in compare_messages(rm, pm).items():
-                if d > 0:
-                    c.field_max[key] = max(c.field_max.get(key, 0.0), d)
-                if d > c.max_abs_diff:
-                    c.max_abs_diff, c.worst_field, c.worst_stamp_s = d, key, stamp * 1e-9
-    for stamp, rep in replayed.items():
-        n_rec = len(recorded.get(stamp, [])) if stamp <= horizon else 0
-        c.extra += max(0, len(rep) - n_rec)
-    return c
-
-
-# -- a minimal recorded run ---------------------------------------------------------------
-def record_graph_run(path: str | Path, *, params: str | Path, scenario: str | Path | None,
-                     overrides: Mapping[str, Mapping[str, Any]] | None = None,
-                     wall_timeout_s: float = 60.0, isolate: bool = True) -> dict[str, Any]:
-    """Run the six nodes + a recorder in one executor until the simulator's duration (lockstep).
-
-    The bag gets the ``rover_run`` metadata record (params/scenario text). Returns
-    ``{'steps': published steps, 'counts': recorded per topic, 'finished': bool}``.
-    """
-    from rclpy.executors import SingleThreadedExecutor
-
-    from rover_bringup.bag import Recorder, RecorderOptions, WriterOptions
-
-    ctx_info = load_run_context(None, params=params, scenario=scenario if scenario is not None else '',
-                                overrides=overrides)
-    meta = {'params_yaml': ctx_info.params_text, 'scenario_yaml': ctx_info.scenario_text or ''}
-    if ctx_info.overrides:
-        meta['overrides_yaml'] = yaml.safe_dump(ctx_info.overrides)
-    names = ('simulator', 'range_bearing_sensor', 'dac_observer', 'ekf_slam', 'potential_guidance',
-             'di_controller')
-    ios = {'simulator': SIMULATOR, **NODES}
-    nodes: list[Any] = []
-    executor = None
-    recorder = None
-    with tempfile.TemporaryDirectory(prefix='rover_record_') as tmp:
-        params_path, scenario_path = ctx_info.write(tmp)
-        with _discovery_env(isolate):
-            ctx = _init_context(params_path)
-        try:
-            with _discovery_env(isolate):
-                built = {}
-                for name in names:
-                    over = dict(ctx_info.overrides.get(name, {}))
-                    over['scenario_file'] = str(scenario_path) if scenario_path else ''
-                    if name == 'simulator':
-                        over['clock_mode'] = 'lockstep'
-                    built[name] = _node_class(ios[name])(context=ctx,
-                                                         parameter_overrides=_typed_params(name, over))
-                    nodes.append(built[name])
-                recorder = Recorder.create(path, dict(GRAPH_TOPICS), context=ctx,
-                                           options=RecorderOptions(qos_depth=1000,
-                                                                   writer=WriterOptions(overwrite=True)))
-                recorder.add_metadata(RUN_METADATA, meta)
-            # Not the EventsExecutor: in this rclpy it fails (SystemError) on subscriptions
-            # whose callback takes the message info, as the recorder's do.
-            executor = SingleThreadedExecutor(context=ctx)
-            for n in [*nodes, recorder.node]:
-                executor.add_node(n)
-            sim = built['simulator']
-            finished = _spin_until(executor, lambda: sim.finished, wall_timeout_s, 0.05)
-            steps = sim.k
-            _spin_until(executor, lambda: all(recorder.counts().get(t, 0) >= steps for t in STEP_TOPICS),
-                        5.0, 0.02)
-            counts = recorder.counts()
-        finally:
-            if recorder is not None:
-                recorder.close()
-            _shutdown(ctx, executor, nodes)
-    return {'steps': steps, 'counts': counts, 'finished': finished}
 
 
 # -- CLI ----------------------------------------------------------------------------------

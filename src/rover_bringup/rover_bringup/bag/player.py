@@ -29,6 +29,8 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
                        ReliabilityPolicy)
 from rosgraph_msgs.msg import Clock
 
+from rover_common import graph
+
 from .qos import INFINITE_NS, QosProfile
 from .reader import BagError, BagMessage, BagReader, get_message_class
 from .recorder import destroy_own_node
@@ -42,7 +44,7 @@ __all__ = [
     'profile_to_rclpy',
 ]
 
-CLOCK_TOPIC = '/clock'
+CLOCK_TOPIC = graph.default_name('clock')  # the simulated clock (--clock)
 _MAX_SLEEP_S = 0.05
 
 

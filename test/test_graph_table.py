@@ -1,0 +1,163 @@
+"""One graph table: no module but ``rover_common/graph.py`` spells a topic name, and it is sound.
+
+The literal check parses every ``.py`` under ``src/`` and looks at string constants only
+(docstrings and comments may name topics). A constant fails when it equals a topic name of
+the table, relative (``'rover/odometry'``) or absolute (``'/slam/pose'``), or starts with one
+followed by a character that cannot continue a name (``'/slam/pose:=...'``, ``'/observer/rough_terrain.vector.x'``).
+"""
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+from rover_common import graph, messages
+
+ROOT = Path(__file__).resolve().parent.parent
+SRC = ROOT / 'src'
+TABLE = SRC / 'rover_common' / 'rover_common' / 'graph.py'
+README = ROOT / 'README.md'
+
+
+def _docstring_ids(tree: ast.AST) -> set[int]:
+    """The ids of the docstring constants of a module, its classes and functions."""
+    ids = set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+                    and isinstance(body[0].value.value, str):
+                ids.add(id(body[0].value))
+    return ids
+
+
+def _spells_topic(text: str, names: set[str]) -> str | None:
+    """The topic name ``text`` spells, or None."""
+    bare = text[1:] if text.startswith('/') else text
+    for name in names:
+        if bare == name:
+            return name
+        after = bare[len(name):len(name) + 1]
+        if text.startswith('/') and bare.startswith(name) and not (after.isalnum() or after == '_'):
+            return name  # '/slam/pose:=...', '/observer/rough_terrain.vector.x'
+    return None
+
+
+def topic_literals(path: Path) -> list[tuple[int, str]]:
+    """(line, constant) of every string constant in ``path`` that spells a topic name.
+
+    A bare constant that is also a topic key (``'clock'``: key, QoS kind and relative name
+    at once) is read as the key.
+    """
+    names = {t.name for t in graph.TOPICS.values()}
+    tree = ast.parse(path.read_text(), filename=str(path))
+    skip = _docstring_ids(tree)
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Constant) and isinstance(node.value, str) \
+                and id(node) not in skip and node.value not in graph.TOPICS \
+                and _spells_topic(node.value, names):
+            found.append((node.lineno, node.value))
+    return found
+
+
+def _offenders(paths: list[Path]) -> list[str]:
+    out = []
+    for path in paths:
+        out += [f'{path.relative_to(ROOT)}:{line}: {text!r}'
+                for line, text in topic_literals(path)]
+    return out
+
+
+def _sources() -> list[Path]:
+    return [p for p in sorted(SRC.rglob('*.py'))
+            if p != TABLE and 'build' not in p.relative_to(SRC).parts]
+
+
+# PENDING (the integrator empties this when merging issue 7): files of the node packages and
+# of rover_common that other branches convert to graph-table names.
+PENDING = {SRC / rel for rel in (
+    'rover_sim/rover_sim/simulator_node.py', 'rover_sim/rover_sim/sensor_node.py',
+    'rover_observer/rover_observer/observer_node.py', 'rover_slam/rover_slam/slam_node.py',
+    'rover_guidance/rover_guidance/guidance_node.py',
+    'rover_control/rover_control/controller_node.py', 'rover_common/rover_common/ros.py',
+)}
+
+
+def test_literal_scan_finds_what_it_must() -> None:
+    names = {t.name for t in graph.TOPICS.values()}
+    assert _spells_topic('rover/odometry', names) == 'rover/odometry'
+    assert _spells_topic('/slam/pose', names) == 'slam/pose'
+    assert _spells_topic('viz/map', names) == 'viz/map'
+    assert _spells_topic('/clock:=clock', names) == 'clock'
+    assert _spells_topic('/slam/pose/extra', names) == 'slam/pose'
+    assert _spells_topic('/observer/rough_terrain.vector.x', names) == 'observer/rough_terrain'
+    assert _spells_topic('slam/poses', names) is None
+    assert _spells_topic('clock_mode', names) is None
+    assert _spells_topic('rover/odometry is the input', names) is None
+
+
+def test_only_the_table_spells_topic_names() -> None:
+    offenders = _offenders([p for p in _sources() if p not in PENDING])
+    assert not offenders, ('topic names spelled outside rover_common/graph.py (use '
+                           'graph.topic(key).name / .default_name):\n' + '\n'.join(offenders))
+
+
+def test_pending_files_spell_no_topic_name() -> None:
+    offenders = _offenders(sorted(PENDING))
+    if offenders:
+        pytest.xfail(f'{len(offenders)} topic names in files other branches convert '
+                     f'(PENDING), e.g. {offenders[0]}')
+
+
+def test_every_node_input_has_a_publisher() -> None:
+    for entry in [*graph.NODES.values(), *graph.TOOLS.values()]:
+        for key in entry.inputs:
+            assert graph.publishers_of(key), f'{entry.name} reads {key}, which no node publishes'
+    for key in graph.MONITOR_INPUTS:
+        assert graph.publishers_of(key), f'the monitor reads {key}, which no node publishes'
+
+
+def test_every_topic_key_and_name_is_unique_and_relative() -> None:
+    names = [t.name for t in graph.TOPICS.values()]
+    assert len(set(names)) == len(names)
+    for key, t in graph.TOPICS.items():
+        assert t.key == key and not t.name.startswith('/') and t.qos in ('step', 'clock', 'ready')
+        assert graph.topic_by_name(t.default_name) is t
+
+
+def test_every_topic_has_a_codec() -> None:
+    if not messages.CODECS:
+        pytest.skip('messages.CODECS is not filled in yet')
+    for key, t in graph.TOPICS.items():
+        if t.qos == 'ready' or t.type.startswith('visualization_msgs/'):
+            continue  # the barrier's strings and the viewers' markers are not step values
+        assert key in messages.CODECS, f'topic {key} ({t.type}) has no codec'
+
+
+def test_every_array_limit_is_a_parameter_of_each_reader() -> None:
+    legacy = []
+    for key, t in graph.TOPICS.items():
+        if t.array_limit is None:
+            continue
+        readers = graph.readers_of(key)
+        assert readers, f'{key} has an array limit but no reader'
+        for name in readers:
+            entry = graph.node(name)
+            if t.array_limit in {s.name for s in entry.param_specs()}:
+                continue
+            # PENDING: a legacy node (no NODE, before its package's branch lands) declares it
+            assert not entry.node_class().NODE, (
+                f'{name} reads {key} but has no parameter {t.array_limit} (its array limit)')
+            legacy.append(f'{name}.{t.array_limit}')
+    if legacy:
+        pytest.xfail(f'legacy nodes declare their array limits outside the specs: {legacy}')
+
+
+def test_readme_topic_table_lists_every_recorded_topic() -> None:
+    text = README.read_text()
+    for name in graph.topics_of_type():
+        if name.startswith('/viz/'):
+            continue  # the viewers' marker topics are described with the markers node
+        assert f'`{name}`' in text, f'topic {name} missing from the README topic table'
