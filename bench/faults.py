@@ -37,6 +37,7 @@ READY = graph.default_name('ready')
 
 
 def children_of(pid: int) -> list[int]:
+    """The pids of a process's children (none when it is gone)."""
     try:
         return [int(p) for p in Path(f'/proc/{pid}/task/{pid}/children').read_text().split()]
     except OSError:
@@ -67,6 +68,7 @@ def node_pids(launcher_pid: int) -> dict[str, int]:
 
 
 def scenario_file(path: Path, duration_s: float, **extra: Any) -> Path:
+    """The paper scenario with its duration (and ``extra`` keys) changed, written to ``path``."""
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     doc['scenario']['duration_s'] = duration_s
     doc['scenario'].update(extra)
@@ -99,6 +101,7 @@ class LaunchProcess:
             return False
 
     def wait_for(self, pred: Callable[[str], bool], timeout_s: float) -> bool:
+        """Collect output until a line satisfies ``pred``; False on exit or timeout."""
         deadline = time.monotonic() + timeout_s
         while not any(pred(x) for x in self.lines):
             if self.proc.poll() is not None and self._queue.empty():
@@ -113,6 +116,7 @@ class LaunchProcess:
         return self.wait_for(lambda x: x.startswith('[launch] sim t='), timeout_s)
 
     def finish(self, timeout_s: float = 60.0) -> tuple[int | None, str, dict[str, Any] | None]:
+        """Wait for the launcher's exit; (exit code or None, output, JSON summary or None)."""
         try:
             rc: int | None = self.proc.wait(timeout=timeout_s)
         except subprocess.TimeoutExpired:
@@ -126,6 +130,7 @@ class LaunchProcess:
         return rc, ''.join(self.lines), summary
 
     def kill(self) -> None:
+        """SIGKILL the launcher's session if it is still up; remove its temporary directory."""
         if self.proc.poll() is None:
             os.killpg(self.proc.pid, signal.SIGKILL)
             self.proc.wait(timeout=10)
@@ -140,12 +145,14 @@ class LaunchProcess:
 
 
 def lost(summary: dict[str, Any] | None) -> int | None:
+    """Messages lost by the recording (published minus recorded), None without one."""
     if not summary or 'recording' not in summary:
         return None
     return summary['recording'].get('lost')
 
 
 def recovered_count(bag: Path) -> tuple[int, str]:
+    """(messages ``--recover`` reads from ``bag``, why its reading stopped)."""
     from rover_bringup.bag import open_bag
     with open_bag(bag, recover=True) as b:
         return b.info.message_count, b.info.stop_reason or ''
@@ -181,6 +188,7 @@ def _signal_node(node: str, sig: int) -> Callable[[LaunchProcess], None]:
 
 
 def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
+    """SIGKILL ``node`` mid-run: how the launcher ends, stops and closes the bag."""
     got = _fault_mid_run(tmp, _signal_node(node, signal.SIGKILL), after_s=after_s)
     if got is None:
         return {'outcome': 'never started'}
@@ -196,6 +204,7 @@ def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
 
 
 def fault_stop_node(tmp: Path, node: str, stall_s: float = 3.0) -> Row:
+    """SIGSTOP ``node`` mid-run: the stall is seen within the stall timeout."""
     got = _fault_mid_run(tmp, _signal_node(node, signal.SIGSTOP), after_s=2.0,
                          extra=('--stall-timeout', str(stall_s)))
     if got is None:
@@ -221,8 +230,11 @@ def _stamps(bag: Path, recover: bool) -> dict[str, list[int]]:
 
 
 def fault_kill_launcher(tmp: Path) -> Row:
-    """SIGKILL the launcher; a stand-alone recorder_node (not killed) is the witness of what was
-    published, so the tail the launcher's recorder lost is counted."""
+    """SIGKILL the launcher and count what its recorder lost.
+
+    SIGKILL the launcher; a stand-alone recorder_node (not killed) is the witness of what was
+    published, so the tail the launcher's recorder lost is counted.
+    """
     bag = tmp / 'run.mcap'
     witness_bag = tmp / 'witness.mcap'
     witness = subprocess.Popen([sys.executable, '-m', 'rover_bringup.recorder_node',
@@ -269,6 +281,7 @@ def fault_kill_launcher(tmp: Path) -> Row:
 
 
 def fault_signal_launcher(tmp: Path, sig: int) -> Row:
+    """Send ``sig`` to the launcher mid-run: a clean, interrupted end."""
     got = _fault_mid_run(tmp, lambda lp: os.kill(lp.proc.pid, sig), after_s=2.0)
     if got is None:
         return {'outcome': 'never started'}
@@ -278,6 +291,7 @@ def fault_signal_launcher(tmp: Path, sig: int) -> Row:
 
 
 def fault_clean_run(tmp: Path, processes: str = 'many', duration_s: float = 30.0) -> Row:
+    """A clean recorded run: nothing lost."""
     lp = LaunchProcess(['--processes', processes, '--record', str(tmp / 'run.mcap'), '--scenario',
                         str(scenario_file(tmp / 's.yaml', duration_s))], tmp)
     rc, out, s = lp.finish(timeout_s=300.0)
@@ -304,6 +318,7 @@ def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
 
 
 def fault_config(tmp: Path, kind: str) -> Row:
+    """A bad scenario file of ``kind``: one error line, exit code 2."""
     scen = tmp / 'bad.yaml'
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     if kind == 'no goal':
@@ -322,6 +337,7 @@ def fault_config(tmp: Path, kind: str) -> Row:
 
 
 def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
+    """The paper bag with ``flips`` bytes flipped: what ``--recover`` reads back."""
     src = ROOT / 'bags' / 'paper_run.mcap'
     data = bytearray(src.read_bytes())
     rng = random.Random(9)
@@ -387,6 +403,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
 
 
 def fault_future_detections(tmp: Path) -> Row:
+    """A future-stamped oversize detection array: dropped, the run bit-identical."""
     scen = str(scenario_file(tmp / 's.yaml', 30.0))
     ref = LaunchProcess(['--quiet', '--scenario', scen, '--trajectory', str(tmp / 'ref.csv')], tmp)
     ref.finish(300.0)
@@ -411,6 +428,7 @@ def fault_future_detections(tmp: Path) -> Row:
 
 
 def fault_landmark_dropout(tmp: Path) -> Row:
+    """Landmarks invisible 20-60 s: the run still reaches the goal."""
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     doc['scenario']['landmark_dropouts'] = [[20.0, 60.0]]
     scen = tmp / 'dropout.yaml'
@@ -426,6 +444,7 @@ def fault_landmark_dropout(tmp: Path) -> Row:
 
 
 def fault_realtime_watchdog(tmp: Path) -> Row:
+    """SIGSTOP ekf_slam in real time: the controller's watchdog commands zero thrust."""
     got = _fault_mid_run(tmp, _signal_node('ekf_slam', signal.SIGSTOP), after_s=3.0,
                          extra=('--clock', 'realtime'))
     if got is None:
@@ -459,6 +478,7 @@ FAULTS: dict[str, Callable[[Path], Row]] = {
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run the fault matrix (command line); print the table."""
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--only', nargs='+', default=[], help='substrings of fault names to run')
     ap.add_argument('--json', help='write the rows as JSON here')

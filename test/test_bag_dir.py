@@ -189,7 +189,8 @@ def test_info_cli_on_directory_and_file(tmp_path: Path) -> None:
 def test_recorded_graph_directory(tmp_path: Path) -> None:
     """A graph run recorded to a directory: rosbags reads every message, the counts agree
     with metadata.yaml, decoded values agree with ours, and figures and the offline replay
-    take the directory."""
+    take the directory.
+    """
     from short_run import SHORT_SCENARIO
 
     from rover_bringup.figures import make_figures

@@ -30,7 +30,7 @@ def env() -> Iterator[RosTestEnv]:
 
 
 def _bag(tmp_path: Path, topics: list[str], n: int = 11) -> Path:
-    """n messages per topic, evenly spread over exactly SPAN_NS; data = index."""
+    """N messages per topic, evenly spread over exactly SPAN_NS; data = index."""
     path = tmp_path / f'{uuid.uuid4().hex[:6]}.mcap'
     with BagWriter(path) as writer:
         for t in topics:

@@ -1,6 +1,7 @@
 """Issue 9, config errors are errors: a scenario without start/goal/regions fails, defaults
 that are used are printed, YAML errors are one `file:line:col: message` line, and every
-file error names the file."""
+file error names the file.
+"""
 from __future__ import annotations
 
 from pathlib import Path

@@ -1,5 +1,6 @@
 """Issue 9, supervision: a dead or stalled node ends the run with a named reason and a finalised
-bag; children never outlive the launcher, even when it is SIGKILLed."""
+bag; children never outlive the launcher, even when it is SIGKILLed.
+"""
 from __future__ import annotations
 
 import os

@@ -56,7 +56,8 @@ async def _connect(port: int, deadline_s: float) -> Any:
 async def _session(port: int, topic: str, *, want: int, connect_s: float, recv_s: float,
                    wait_for_topics: frozenset[str] = frozenset()) -> tuple[dict[str, dict[str, Any]], list[bytes]]:
     """Connect, collect advertisements, subscribe to ``topic`` once advertised (and every
-    topic of ``wait_for_topics`` is), return (channels by topic, CDR payloads received)."""
+    topic of ``wait_for_topics`` is), return (channels by topic, CDR payloads received).
+    """
     ws = await _connect(port, connect_s)
     channels: dict[str, dict[str, Any]] = {}
     payloads: list[bytes] = []
@@ -185,7 +186,8 @@ VIZ = ('/viz/map', '/viz/landmarks', '/viz/hazards', '/viz/path')
 def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     """`launcher --foxglove PORT --record DIR`: a client sees every graph and marker topic,
     the /slam/pose CDR it receives decodes to the poses the graph published (the monitor's
-    trajectory rows and the recorded bytes), and the bag holds the same marker scenes."""
+    trajectory rows and the recorded bytes), and the bag holds the same marker scenes.
+    """
     from short_run import SHORT_SCENARIO
     scenario = tmp_path / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO.replace('duration_s: 18.0', 'duration_s: 40.0'))
@@ -269,7 +271,8 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
 
 def test_standalone_bridge_node_across_processes() -> None:
     """`ros2 run rover_bringup foxglove_bridge` (here `python -m`): a publisher in this process,
-    the bridge in its own, a client: the CDR decodes to the published values."""
+    the bridge in its own, a client: the CDR decodes to the published values.
+    """
     port = _free_port()
     bridge = subprocess.Popen([sys.executable, '-m', 'rover_bringup.foxglove_bridge', '--ros-args',
                                '-p', f'port:={port}', '-p', 'topics:=/slam/pose'],

@@ -123,7 +123,8 @@ def test_marker_core_does_not_import_rclpy() -> None:
 
 def test_marker_node_draws_ellipses_only_while_its_ekf_copy_agrees() -> None:
     """The node's own EKF copy (same core, same slam.* parameters) gives the landmark
-    covariances; a /slam/pose it does not reproduce (other parameters) gets no ellipses."""
+    covariances; a /slam/pose it does not reproduce (other parameters) gets no ellipses.
+    """
     import rclpy
     from rclpy.context import Context
     from rclpy.parameter import Parameter

@@ -3,7 +3,8 @@
 The literal check parses every ``.py`` under ``src/`` and looks at string constants only
 (docstrings and comments may name topics). A constant fails when it equals a topic name of
 the table, relative (``'rover/odometry'``) or absolute (``'/slam/pose'``), or starts with one
-followed by a character that cannot continue a name (``'/slam/pose:=...'``, ``'/observer/rough_terrain.vector.x'``).
+followed by a character that cannot continue a name (``'/slam/pose:=...'``,
+``'/observer/rough_terrain.vector.x'``).
 """
 from __future__ import annotations
 
@@ -39,7 +40,8 @@ def _spells_topic(text: str, names: set[str]) -> str | None:
         if bare == name:
             return name
         after = bare[len(name):len(name) + 1]
-        if text.startswith('/') and bare.startswith(name) and not (after.isalnum() or after == '_'):
+        if text.startswith('/') and bare.startswith(name) \
+                and not (after.isalnum() or after == '_'):
             return name  # '/slam/pose:=...', '/observer/rough_terrain.vector.x'
     return None
 

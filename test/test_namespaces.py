@@ -191,7 +191,8 @@ def test_two_namespaced_rovers_in_one_process(tmp_path: Path) -> None:
 def test_namespaced_rover_many_processes_cli(tmp_path: Path) -> None:
     """`launcher --namespace /rover3 --processes many`: the children get `-r __ns:=/rover3`,
     the use_sim_time clock remap and a namespaced params file (with the launcher's values),
-    and the trajectory still equals the headless run's."""
+    and the trajectory still equals the headless run's.
+    """
     import json
     import subprocess
     import sys
@@ -229,7 +230,8 @@ def test_autonomy_nodes_driven_by_external_source(external_world: tuple[Any, Any
     """A robot stand-in (the simulator's cores, no simulator node) publishes odometry and
     landmark detections -- and /clock when ``with_clock`` -- with plain default-QoS
     publishers in namespace /robot, and applies the /robot/control/thrust it gets back. The
-    four nodes' commands and SLAM poses equal the headless runner's, bit for bit."""
+    four nodes' commands and SLAM poses equal the headless runner's, bit for bit.
+    """
     from rover_control.controller_node import ControllerNode
     from rover_guidance.guidance_node import GuidanceNode
     from rover_observer.observer_node import ObserverNode

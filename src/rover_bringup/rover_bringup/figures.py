@@ -89,8 +89,11 @@ def _series(rows: list[tuple[float, ...]], names: Sequence[str]) -> Series:
 
 
 def bag_namespace(topics: Any) -> str:
-    """'' for a bag of the default namespace, '/rover1' when its rover topics are all
-    under /rover1 (where its /rover/ground_truth or /slam/pose is)."""
+    """The namespace of the rover a bag recorded.
+
+    '' for a bag of the default namespace, '/rover1' when its rover topics are all
+    under /rover1 (where its /rover/ground_truth or /slam/pose is).
+    """
     names = list(topics)
     if any(n in (TRUTH, SLAM_POSE) for n in names):
         return ''
@@ -110,10 +113,12 @@ class RunData:
     bag: Path
 
     def has(self, topic: str) -> bool:
+        """True when the bag had messages on ``topic``."""
         return topic in self.series and len(self.series[topic]) > 0
 
     @classmethod
     def from_bag(cls, reader: BagReader) -> RunData:
+        """Read the series of every figure topic the bag has (checking their types)."""
         info = reader.info
         # a rover recorded in a namespace (launcher --namespace/--rover): its topics are
         # /NS/slam/pose..., read here under their default-namespace names
@@ -193,7 +198,9 @@ def _positions_at(truth: Series, times: np.ndarray) -> tuple[np.ndarray, np.ndar
     return truth['x'][idx], truth['y'][idx]
 
 
-def _extent(data: RunData, values: Mapping[str, Mapping[str, Any]]) -> tuple[float, float, float, float]:
+def _extent(
+    data: RunData, values: Mapping[str, Mapping[str, Any]]
+) -> tuple[float, float, float, float]:
     xs: list[float] = []
     ys: list[float] = []
     truth = data.series[TRUTH]
@@ -217,8 +224,11 @@ def _extent(data: RunData, values: Mapping[str, Mapping[str, Any]]) -> tuple[flo
     return min(xs) - m, max(xs) + m, min(ys) - m, max(ys) + m
 
 
-def _resistance_grid(values: Mapping[str, Mapping[str, Any]], extent: tuple[float, float, float, float],
-                     n: int = 260) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+def _resistance_grid(
+    values: Mapping[str, Mapping[str, Any]],
+    extent: tuple[float, float, float, float],
+    n: int = 260,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
     from rover_sim.settings import build_sim
     core = build_sim(values['simulator'])
     fld = core.dynamics.field
@@ -255,7 +265,9 @@ def _fig5(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
     if len(data.landmarks_est):
         ax_b.plot(data.landmarks_est[:, 0], data.landmarks_est[:, 1], 'x', color='tab:red', ms=9,
                   mew=2, label='landmarks (SLAM, last map)')
-    ax_b.plot(sim['start_pose'][0], sim['start_pose'][1], 'o', color='tab:green', ms=10, label='start')
+    ax_b.plot(
+        sim['start_pose'][0], sim['start_pose'][1], 'o', color='tab:green', ms=10, label='start'
+    )
     ax_b.plot(goal[0], goal[1], '*', color='gold', mec='k', ms=16, label='goal')
     if data.has(ROUGH):
         rt = data.series[ROUGH]
@@ -294,7 +306,9 @@ def _fig6(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
     ax = axes[3]
     if data.has(ODOMETRY):
         od = data.series[ODOMETRY]
-        ax.plot(od.t, od['v'], '-', color='tab:gray', lw=0.6, alpha=0.6, label='odometry V (measured)')
+        ax.plot(
+            od.t, od['v'], '-', color='tab:gray', lw=0.6, alpha=0.6, label='odometry V (measured)'
+        )
     ax.plot(tw.t, tw['v'], '-', color='tab:blue', label='true forward speed v')
     ax.set_ylabel('v [m/s]')
     ax.set_title('(d) forward speed', loc='left', fontsize=9)
@@ -315,7 +329,9 @@ def _fig7(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
         threshold = float(values['dac_observer']['threshold_on_mps2'])
     fig, ax = plt.subplots(figsize=(9, 4.8), constrained_layout=True)
     ax.plot(z.t, z['z_t1'], '-', color='tab:blue', label=r'$\hat z_{t1}$')
-    ax.plot(z.t, np.abs(z['z_t1']), '-', color='tab:gray', lw=0.7, alpha=0.8, label=r'$|\hat z_{t1}|$')
+    ax.plot(
+        z.t, np.abs(z['z_t1']), '-', color='tab:gray', lw=0.7, alpha=0.8, label=r'$|\hat z_{t1}|$'
+    )
     ax.axhline(threshold, color='tab:red', ls='--', lw=1.0,
                label=fr'threshold $\pm\bar z_{{t1}}$ = {threshold:g} m/s$^2$')
     ax.axhline(-threshold, color='tab:red', ls='--', lw=1.0)
@@ -349,7 +365,14 @@ def _fig8(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
     ax2.plot(th.t, th['u_c'], '-', color='tab:green', label='$U_c = F_1 + F_2$ [N]')
     ax2.set_ylabel('$U_c$ [N]')
     ax2r = ax2.twinx()
-    ax2r.plot(th.t, th['m_c'], '-', color='tab:purple', lw=1.0, label=f'$M_c = b(F_1 - F_2)$ [N m], b = {b:g} m')
+    ax2r.plot(
+        th.t,
+        th['m_c'],
+        '-',
+        color='tab:purple',
+        lw=1.0,
+        label=f'$M_c = b(F_1 - F_2)$ [N m], b = {b:g} m',
+    )
     ax2r.set_ylabel('$M_c$ [N m]')
     ax2.set_title('(b) force and moment', loc='left', fontsize=9)
     ax2.set_xlabel('time [s]')
@@ -367,9 +390,17 @@ def _fig8(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
 _DRAW = {'fig5': _fig5, 'fig6': _fig6, 'fig7': _fig7, 'fig8': _fig8}
 
 
-def make_figures(bag: str | Path, *, out_dir: str | Path | None = None, params: str | Path | None = None,
-                 scenario: str | Path | None = None, overrides: Mapping[str, Mapping[str, Any]] | None = None,
-                 recover: bool = False, partial: bool = False, dpi: int = 120) -> tuple[list[Path], list[str]]:
+def make_figures(
+    bag: str | Path,
+    *,
+    out_dir: str | Path | None = None,
+    params: str | Path | None = None,
+    scenario: str | Path | None = None,
+    overrides: Mapping[str, Mapping[str, Any]] | None = None,
+    recover: bool = False,
+    partial: bool = False,
+    dpi: int = 120,
+) -> tuple[list[Path], list[str]]:
     """Draw Figs. 5-8 from ``bag``; returns (paths written, notes on figures skipped).
 
     Raises :class:`FigureError` / :class:`BagError` / ``ValueError`` on bad input. With
@@ -416,11 +447,18 @@ def make_figures(bag: str | Path, *, out_dir: str | Path | None = None, params: 
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog=PROG, description="The paper's Figs. 5-8 from a recorded run (.mcap).")
+    """Draw the figures of a bag (command line); 0, or 2 on bad input."""
+    ap = argparse.ArgumentParser(
+        prog=PROG, description="The paper's Figs. 5-8 from a recorded run (.mcap)."
+    )
     ap.add_argument('bag', help='recorded run (.mcap)')
     ap.add_argument('--out-dir', help='directory for the PNG files (default: beside the bag)')
-    ap.add_argument('--params', help="params YAML (default: the bag's recorded one, else the package's)")
-    ap.add_argument('--scenario', help="scenario YAML (default: the bag's recorded one, else the paper's)")
+    ap.add_argument(
+        '--params', help="params YAML (default: the bag's recorded one, else the package's)"
+    )
+    ap.add_argument(
+        '--scenario', help="scenario YAML (default: the bag's recorded one, else the paper's)"
+    )
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE',
                     help='override a parameter of the run context')
     ap.add_argument('--recover', action='store_true', help='read a bag whose recorder was killed')

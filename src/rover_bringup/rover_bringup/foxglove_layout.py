@@ -65,8 +65,14 @@ def build_layout() -> fl.Layout:
         _series('thrust', 'wrench.force.x', 'U_c = F1 + F2 [N]', '#1f77b4'),
         _series('thrust', 'wrench.torque.z', '-M_c [N m]', '#ff7f0e'),
     ]))
-    plots = fl.SplitContainer(direction='column', items=[
-        fl.SplitItem(content=detection), fl.SplitItem(content=speed), fl.SplitItem(content=thrust)])
+    plots = fl.SplitContainer(
+        direction='column',
+        items=[
+            fl.SplitItem(content=detection),
+            fl.SplitItem(content=speed),
+            fl.SplitItem(content=thrust),
+        ],
+    )
     return fl.Layout(content=fl.SplitContainer(direction='row', items=[
         fl.SplitItem(proportion=3, content=three_d), fl.SplitItem(proportion=2, content=plots)]))
 
@@ -77,7 +83,10 @@ def layout_json() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog='foxglove_layout', description='Write the Foxglove layout JSON.')
+    """Write the layout JSON (command line)."""
+    ap = argparse.ArgumentParser(
+        prog='foxglove_layout', description='Write the Foxglove layout JSON.'
+    )
     ap.add_argument('--out', default=str(LAYOUT_PATH))
     args = ap.parse_args(argv)
     Path(args.out).write_text(layout_json())

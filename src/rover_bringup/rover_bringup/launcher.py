@@ -86,8 +86,11 @@ STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts a
 
 
 def _array_length(data: bytes) -> int:
-    """Entries of a serialized PoseArray (CDR: header stamp, frame_id string, then the
-    sequence length), without deserialising it; a huge number when unreadable."""
+    """Entries of a serialized PoseArray, without deserialising it.
+
+    CDR: header stamp, frame_id string, then the sequence length; a huge number when
+    unreadable.
+    """
     try:
         n = struct.unpack_from('<I', data, 12)[0]
         at = 16 + n
@@ -380,6 +383,8 @@ def _format_ros_value(v: Any) -> str:
 
 @dataclass
 class LaunchConfig:
+    """What to launch: files, overrides, process and clock mode, outputs, limits."""
+
     params: str
     scenario: str | None
     processes: str = 'one'
@@ -396,9 +401,11 @@ class LaunchConfig:
 
 
 def node_overrides(cfg: LaunchConfig, *, stats_file: str = '') -> dict[str, dict[str, Any]]:
-    """Typed per-node overrides (checked against the specs): the --set values, the scenario
-    file, the clock mode, the start barrier, the simulator's ``stats_file`` and, in real
-    time, the controller's watchdog."""
+    """Typed per-node overrides, checked against the specs.
+
+    The --set values, the scenario file, the clock mode, the start barrier, the
+    simulator's ``stats_file`` and, in real time, the controller's watchdog.
+    """
     # the start barrier: every other node, the monitor and (when recording) the recorder
     barrier = [n for n in NODE_SPECS if n != 'simulator'] + ['graph_monitor']
     if cfg.record:
@@ -464,6 +471,7 @@ class GraphRun:
 
     # -- start --------------------------------------------------------------------------
     def start(self) -> None:
+        """Start the monitor, the recorder, the nodes (here or as children), the live view."""
         # rclpy's signal handlers off: SIGINT/SIGTERM only set a flag (see launch()); a
         # KeyboardInterrupt raised inside a native executor callback would not unwind cleanly.
         # named by pid: a SIGKILLed launcher's can be found (bench/faults.py)
@@ -516,17 +524,24 @@ class GraphRun:
                 self.children.append(subprocess.Popen(cmd, env=env, start_new_session=True))
                 self.child_names.append(name)
         if self.cfg.record or self.cfg.foxglove_port is not None:
-            from rover_bringup.live_view import attach_live_view  # markers (+ bridge): side outputs
+            # markers (+ bridge): side outputs
+            from rover_bringup.live_view import attach_live_view
             self.live_view = attach_live_view(self)
-        self.executor = make_executor(self.context) if self.cfg.executor == 'events' else \
-            __import__('rclpy.executors', fromlist=['SingleThreadedExecutor']).SingleThreadedExecutor(context=self.context)
+        if self.cfg.executor == 'events':
+            self.executor = make_executor(self.context)
+        else:
+            from rclpy.executors import SingleThreadedExecutor
+            self.executor = SingleThreadedExecutor(context=self.context)
         for n in self.nodes:
             self.executor.add_node(n)
 
     def namespaced_params_file(self, tag: str,
                                extra: Mapping[str, Mapping[str, Any]] | None = None) -> str:
-        """The params file with its node sections qualified by the namespace ('simulator:' ->
-        '/rover1/simulator:'; '/**' kept), ``extra`` values merged into their node's section."""
+        """The params file with its node sections qualified by the namespace.
+
+        'simulator:' -> '/rover1/simulator:' ('/**' kept), ``extra`` values merged into their
+        node's section.
+        """
         data = yaml.safe_load(Path(self.cfg.params).read_text()) or {}
         out: dict[str, Any] = {}
         for key, section in data.items():
@@ -569,6 +584,7 @@ class GraphRun:
 
     # -- run ----------------------------------------------------------------------------
     def spin(self) -> str:
+        """Spin until the run ends (goal, duration, death, stall, timeout, signal); why."""
         t0 = time.monotonic()
         deadline = t0 + self.cfg.wall_timeout_s
         # step 0 may wait for discovery and the start barrier (the simulator's start-up timeout)
@@ -634,6 +650,7 @@ class GraphRun:
 
     # -- stop ---------------------------------------------------------------------------
     def stop(self) -> None:
+        """Stop the graph: the simulator first, drain, the others, the bag; reap children."""
         # Stop the source first, then let the recorder and monitor drain what is in flight.
         t_stop = time.monotonic()
         if self.sim_node is not None:
@@ -677,9 +694,11 @@ class GraphRun:
         rclpy.try_shutdown(context=self.context)
 
     def _drain(self, quiet_s: float = 0.3, limit_s: float = 3.0, sim_wait_s: float = 1.5) -> None:
-        """Spin until the simulator process has exited (it publishes nothing more; waited for
-        at most ``sim_wait_s``) and nothing new has arrived for ``quiet_s``; at most
-        ``limit_s`` in all."""
+        """Spin until the simulator has exited and nothing new has arrived for ``quiet_s``.
+
+        The simulator process (it publishes nothing more) is waited for at most
+        ``sim_wait_s``; at most ``limit_s`` in all.
+        """
         if not hasattr(self, 'executor'):
             return
         sim = self.children[0] if self.children else None
@@ -727,6 +746,7 @@ class GraphRun:
         return [(p.position.x, p.position.y) for p in msg.poses]
 
     def summary(self, wall_s: float) -> dict[str, Any]:
+        """The headless runner's summary of the monitored rows, plus graph and recording."""
         g = self.values['potential_guidance']
         from rover_guidance.settings import apply_scenario as g_apply, build_guidance
         gv = g_apply(g)
@@ -735,9 +755,10 @@ class GraphRun:
         sensor = build_sensor(sim_apply_scenario(self.values['range_bearing_sensor'])[0])
         s = summarize(self.monitor.rows, sim=self.sim_core, goal=tuple(gv['goal']),  # type: ignore[arg-type]
                       tolerance_m=guidance.config.goal_tolerance_m,
-                      scenario=self.scenario.name if self.scenario else 'params', seed=self.sim_values['seed'],
-                      mode=guidance.config.mode.value, landmarks_true=len(sensor.landmarks), wall_s=wall_s,
-                      sensor=sensor, final_landmarks=self._final_landmarks())
+                      scenario=self.scenario.name if self.scenario else 'params',
+                      seed=self.sim_values['seed'], mode=guidance.config.mode.value,
+                      landmarks_true=len(sensor.landmarks), wall_s=wall_s, sensor=sensor,
+                      final_landmarks=self._final_landmarks())
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
                       'namespace': self.namespace,
                       'end_reason': self.monitor.done_reason, 'end_kind': self.end_kind,
@@ -751,7 +772,8 @@ class GraphRun:
             def pct(q: float) -> float | None:
                 return lat[min(len(lat) - 1, int(q * len(lat)))] if lat else None
             s['graph']['simulator'] = {
-                'clock_mode': st.get('clock_mode'), 'published_steps': st.get('published_steps'), 'late_commands': st.get('late_commands'),
+                'clock_mode': st.get('clock_mode'), 'published_steps': st.get('published_steps'),
+                'late_commands': st.get('late_commands'),
                 'command_timeouts': st.get('timeouts'), 'latency_p50_s': pct(0.50),
                 'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
                 'period_s': self.sim_core.dt_s, 'barrier_wait_s': st.get('barrier_wait_s'),
@@ -826,9 +848,11 @@ def launch(cfg: LaunchConfig) -> tuple[dict[str, Any], list[dict[str, float]]]:
 
 def launch_rovers(cfgs: Sequence[LaunchConfig]
                   ) -> list[tuple[dict[str, Any], list[dict[str, float]]]]:
-    """Several rovers at once on one domain, one namespace each, in this process: each is a
-    GraphRun of its own (context, monitor, recorder, summary), spun in its own thread.
-    SIGINT/SIGTERM end every run. Returns (summary, rows) per rover, in ``cfgs`` order."""
+    """Several rovers at once on one domain, one namespace each, in this process.
+
+    Each is a GraphRun of its own (context, monitor, recorder, summary), spun in its own thread.
+    SIGINT/SIGTERM end every run. Returns (summary, rows) per rover, in ``cfgs`` order.
+    """
     import threading
     spaces = [normalize_namespace(c.namespace) for c in cfgs]
     if len(set(spaces)) != len(spaces):
@@ -868,8 +892,11 @@ def launch_rovers(cfgs: Sequence[LaunchConfig]
 
 
 def per_rover_path(path: str | None, namespace: str) -> str | None:
-    """'bags/run.mcap' -> 'bags/run_rover1.mcap', 'bags/run' -> 'bags/run_rover1' (a bag
-    directory), 'out.json' -> 'out_rover1.json' for the rover in '/rover1'."""
+    """An output path with the rover's namespace in it.
+
+    'bags/run.mcap' -> 'bags/run_rover1.mcap', 'bags/run' -> 'bags/run_rover1' (a bag
+    directory), 'out.json' -> 'out_rover1.json' for the rover in '/rover1'.
+    """
     if not path:
         return path
     tag = normalize_namespace(namespace).strip('/').replace('/', '_') or 'root'
@@ -886,6 +913,7 @@ def parse_rover(text: str) -> tuple[str, str]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Launch the graph (command line); the exit code of EXIT_CODES."""
     ap = argparse.ArgumentParser(prog='launch_graph', description=__doc__.split('\n\n')[0])
     ap.add_argument('--params', default=str(default_config_path('params.yaml')))
     ap.add_argument('--scenario', default=str(default_config_path('scenario_paper.yaml')))
@@ -894,12 +922,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--profile', action='append', default=[],
                     help='named parameter profile from config/profiles.yaml (e.g. paper_guidance)')
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE')
-    ap.add_argument('--record', help='record every topic: x.mcap (one file) or DIR (a rosbag2 bag directory)')
+    ap.add_argument('--record', help='record every topic: x.mcap (one file) or DIR (a rosbag2 '
+                    'bag directory)')
     ap.add_argument('--foxglove', nargs='?', const=8765, type=int, metavar='PORT',
-                    help='serve every topic over the Foxglove WebSocket protocol (default port 8765)')
+                    help='serve every topic over the Foxglove WebSocket protocol (default port '
+                         '8765)')
     ap.add_argument('--json', help='write the summary as JSON here')
     ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
-    ap.add_argument('--wall-timeout', type=float, default=900.0, help='wall-clock limit of the run [s]')
+    ap.add_argument('--wall-timeout', type=float, default=900.0,
+                    help='wall-clock limit of the run [s]')
     ap.add_argument('--stall-timeout', type=float, default=STALL_TIMEOUT_S,
                     help='wall time a step may take before the run ends as stalled [s] '
                          '(default %(default)s)')
@@ -922,8 +953,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                   file=sys.stderr)
             return 2
     try:
-        cfg = LaunchConfig(params=args.params, scenario=args.scenario or None, processes=args.processes,
-                           clock=args.clock, overrides=overrides_from_args(args.profile, args.set),
+        cfg = LaunchConfig(params=args.params, scenario=args.scenario or None,
+                           processes=args.processes, clock=args.clock,
+                           overrides=overrides_from_args(args.profile, args.set),
                            record=args.record,
                            wall_timeout_s=args.wall_timeout, quiet=args.quiet,
                            executor=args.executor, stall_timeout_s=args.stall_timeout,

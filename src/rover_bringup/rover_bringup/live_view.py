@@ -42,6 +42,8 @@ def marker_values(run: Any) -> dict[str, Any]:
 
 
 class LiveView:
+    """The live view of a launcher run: the marker node and the Foxglove bridge."""
+
     def __init__(self, run: Any) -> None:
         import rclpy
         self.markers_node: Any = None
@@ -55,12 +57,13 @@ class LiveView:
                 Parameter(k, value=v) for k, v in values.items()])
             run.nodes.append(self.markers_node)
         else:
-            cmd = run.child_command('rover_bringup.markers_node', 'rover_markers', values)
+            markers = graph.TOOLS['rover_markers']
+            cmd = run.child_command(markers.module, markers.name, values)
             from rover_common.ros import PARENT_PID_ENV
             env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # dies with the launcher
             self.markers_child = subprocess.Popen(cmd, env=env, start_new_session=True)
             run.children.append(self.markers_child)
-            run.child_names.append('rover_markers')  # supervised like the graph's nodes
+            run.child_names.append(markers.name)  # supervised like the graph's nodes
         port = getattr(run.cfg, 'foxglove_port', None)
         if port is not None:
             from rover_bringup.foxglove_bridge import BridgeError, FoxgloveBridge
@@ -76,10 +79,12 @@ class LiveView:
                       f'(Foxglove: Open connection -> Foxglove WebSocket)', flush=True)
 
     def close(self) -> None:
+        """Close the Foxglove bridge (the marker node stops with the graph)."""
         if self.bridge is not None:
             self.bridge.close()
             self.bridge = None
 
 
 def attach_live_view(run: Any) -> LiveView:
+    """Start the live view of ``run`` (what its recording and --foxglove need)."""
     return LiveView(run)

@@ -46,6 +46,8 @@ Point = tuple[float, float]
 
 @dataclass(frozen=True)
 class Color:
+    """An RGBA colour, components in [0, 1]."""
+
     r: float
     g: float
     b: float
@@ -81,6 +83,8 @@ class Marker:
 
 @dataclass(frozen=True, kw_only=True)
 class MarkerConfig:
+    """What the scenes draw and how often (ours)."""
+
     publish_period_s: float = 1.0       # ours: simulated time between two scenes
     path_spacing_m: float = 0.05        # ours: a path point at least this far from the last
     ellipse_probability: float = 0.95   # ours: probability mass inside a covariance ellipse
@@ -93,21 +97,29 @@ class MarkerConfig:
             if not (math.isfinite(v) and v > 0.0):
                 raise ValueError(f'{name} must be a finite number > 0, got {v!r}')
         if not 0.0 < self.ellipse_probability < 1.0:
-            raise ValueError(f'ellipse_probability must be in (0, 1), got {self.ellipse_probability!r}')
+            raise ValueError(
+                f'ellipse_probability must be in (0, 1), got {self.ellipse_probability!r}'
+            )
         if self.ellipse_points < 8:
             raise ValueError(f'ellipse_points must be >= 8, got {self.ellipse_points!r}')
 
 
 def ellipse_scale(probability: float) -> float:
-    """k such that the ellipse (p-m)ᵀ C⁻¹ (p-m) = k² holds ``probability`` of a 2-D Gaussian:
-    the chi-square (2 dof) quantile, k² = −2 ln(1 − p) (k ≈ 2.4477 at p = 0.95)."""
+    """The ellipse scale k for a probability (chi-square, 2 dof).
+
+    K such that the ellipse (p-m)ᵀ C⁻¹ (p-m) = k² holds ``probability`` of a 2-D Gaussian:
+    the chi-square (2 dof) quantile, k² = −2 ln(1 − p) (k ≈ 2.4477 at p = 0.95).
+    """
     return math.sqrt(-2.0 * math.log1p(-probability))
 
 
 def covariance_ellipse(mean: Point, cov: Sequence[Sequence[float]], *, probability: float = 0.95,
                        n: int = 48) -> list[Point]:
-    """Closed polygon (n + 1 points, last = first) of the ``probability`` ellipse of a 2x2
-    covariance: semi-axes k·√λ₁, k·√λ₂ along the eigenvectors (closed-form 2x2 eigen)."""
+    """The probability ellipse of a 2x2 covariance as a closed polygon.
+
+    Closed polygon (n + 1 points, last = first) of the ``probability`` ellipse of a 2x2
+    covariance: semi-axes k·√λ₁, k·√λ₂ along the eigenvectors (closed-form 2x2 eigen).
+    """
     a, b, c = float(cov[0][0]), 0.5 * (float(cov[0][1]) + float(cov[1][0])), float(cov[1][1])
     if not all(math.isfinite(v) for v in (a, b, c)):
         raise ValueError(f'covariance is not finite: {cov!r}')
@@ -172,8 +184,11 @@ class MarkerScene:
              landmarks: Sequence[Point],
              landmark_covs: Sequence[Sequence[Sequence[float]]] | None = None,
              true_pose: Point | None = None) -> dict[str, list[Marker]] | None:
-        """Take step ``t_ns``'s SLAM pose, detection flag, mapped landmarks (and their 2x2
-        covariances if known); returns {scene: markers} when a scene is due, else None."""
+        """Take one step's inputs; the scenes when they are due.
+
+        Take step ``t_ns``'s SLAM pose, detection flag, mapped landmarks (and their 2x2
+        covariances if known); returns {scene: markers} when a scene is due, else None.
+        """
         x, y, psi = slam_pose
         self.pose = (float(x), float(y), float(psi))
         moved = self.est_path.add((x, y))
@@ -203,6 +218,7 @@ class MarkerScene:
 
     # -- scenes -------------------------------------------------------------------------
     def scenes(self) -> dict[str, list[Marker]]:
+        """Every scene's markers, by scene name."""
         return {'map': self.map_markers(), 'landmarks': self.landmark_markers(),
                 'hazards': self.hazard_markers(), 'path': self.path_markers()}
 
@@ -211,6 +227,7 @@ class MarkerScene:
         return Marker(ns=ns, id=0, type=ARROW, action=DELETEALL)
 
     def map_markers(self) -> list[Marker]:
+        """The scenario scene: obstacles, rough regions, start, goal."""
         out = [self._clear('map')]
         for i, (x, y) in enumerate(self.landmarks_true):
             out.append(Marker(ns='map/obstacles', id=i, type=CYLINDER, x_m=x, y_m=y, z_m=0.05,
@@ -232,6 +249,7 @@ class MarkerScene:
         return out
 
     def landmark_markers(self) -> list[Marker]:
+        """The SLAM map scene: landmark spheres and their ellipses."""
         out = [self._clear('landmarks')]
         for i, (x, y) in enumerate(self.landmarks):
             out.append(Marker(ns='landmarks/estimate', id=i, type=SPHERE, x_m=x, y_m=y, z_m=0.05,
@@ -245,6 +263,7 @@ class MarkerScene:
         return out
 
     def hazard_markers(self) -> list[Marker]:
+        """The hazards scene: detection onsets and the detected stretches of path."""
         out = [self._clear('hazards')]
         onsets = self.hazard_onsets if self.external_hazards is None else self.external_hazards
         for i, (x, y) in enumerate(onsets):
@@ -258,6 +277,7 @@ class MarkerScene:
         return out
 
     def path_markers(self) -> list[Marker]:
+        """The path scene: SLAM and true paths and the current pose."""
         out = [self._clear('path')]
         if len(self.est_path.points) >= 2:
             out.append(Marker(ns='path/slam', id=0, type=LINE_STRIP, scale=(0.015, 0.0, 0.0),

@@ -1,6 +1,6 @@
-"""Marker node: the run as visualization_msgs/MarkerArray scenes (a side output of the graph).
+r"""Marker node: the run as visualization_msgs/MarkerArray scenes (a side output of the graph).
 
-Subscribes  /rover/odometry            geometry_msgs/TwistStamped   \\ the SLAM node's inputs
+Subscribes  /rover/odometry            geometry_msgs/TwistStamped   \ the SLAM node's inputs
             /rover/landmark_detections geometry_msgs/PoseArray      /  (for the ellipses)
             /slam/pose                 geometry_msgs/PoseWithCovarianceStamped (map)
             /slam/landmarks            geometry_msgs/PoseArray (map)
@@ -26,7 +26,14 @@ from __future__ import annotations
 import math
 from typing import Any, Mapping
 
-from geometry_msgs.msg import Point, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped, Vector3Stamped
+from geometry_msgs.msg import (
+    Point,
+    PoseArray,
+    PoseStamped,
+    PoseWithCovarianceStamped,
+    TwistStamped,
+    Vector3Stamped,
+)
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from visualization_msgs.msg import Marker as MarkerMsg, MarkerArray
 
@@ -42,38 +49,82 @@ from rover_slam.stepper import slam_step
 
 SLAM_PREFIX = 'slam.'
 MARKER_SPECS = (
-    ParamSpec(name='publish_period_s', default=1.0, description='simulated time between two marker scenes [s]'),
-    ParamSpec(name='path_spacing_m', default=0.05, description='spacing of the drawn path points [m]'),
-    ParamSpec(name='ellipse_probability', default=0.95,
-              description='probability inside a landmark covariance ellipse (chi-square, 2 dof)'),
-    ParamSpec(name='goal_tolerance_m', default=0.3, description="'goal reached' ring radius [m] (as guidance)"),
-    ParamSpec(name='scenario_file', default='', description='scenario YAML: obstacles, rough regions, start, goal'),
-    ParamSpec(name='ground_truth_topic', default='',
-              description="ground-truth pose topic to draw ('' = none, e.g. on a robot)"),
-    ParamSpec(name='hazards_topic', default=graph.topic('hazards').name,
-              description='PoseArray of mapped hazards; replaces the detection onsets when published'),
-    ParamSpec(name='slam_check_tolerance_m', default=1e-9,
-              description='max |own EKF copy - /slam/pose| for drawing ellipses [m]'),
+    ParamSpec(
+        name='publish_period_s',
+        default=1.0,
+        description='simulated time between two marker scenes [s]',
+    ),
+    ParamSpec(
+        name='path_spacing_m', default=0.05, description='spacing of the drawn path points [m]'
+    ),
+    ParamSpec(
+        name='ellipse_probability',
+        default=0.95,
+        description='probability inside a landmark covariance ellipse (chi-square, 2 dof)',
+    ),
+    ParamSpec(
+        name='goal_tolerance_m',
+        default=0.3,
+        description="'goal reached' ring radius [m] (as guidance)",
+    ),
+    ParamSpec(
+        name='scenario_file',
+        default='',
+        description='scenario YAML: obstacles, rough regions, start, goal',
+    ),
+    ParamSpec(
+        name='ground_truth_topic',
+        default='',
+        description="ground-truth pose topic to draw ('' = none, e.g. on a robot)",
+    ),
+    ParamSpec(
+        name='hazards_topic',
+        default=graph.topic('hazards').name,
+        description='PoseArray of mapped hazards; replaces the detection onsets when published',
+    ),
+    ParamSpec(
+        name='slam_check_tolerance_m',
+        default=1e-9,
+        description='max |own EKF copy - /slam/pose| for drawing ellipses [m]',
+    ),
 )
 SPECS = MARKER_SPECS + tuple(
-    ParamSpec(name=SLAM_PREFIX + s.name, default=s.default, description=f'as ekf_slam: {s.description}',
-              source=s.source) for s in SLAM_SPECS)
-VIZ_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                     history=HistoryPolicy.KEEP_LAST, depth=100)  # ours
+    ParamSpec(
+        name=SLAM_PREFIX + s.name,
+        default=s.default,
+        description=f'as ekf_slam: {s.description}',
+        source=s.source,
+    )
+    for s in SLAM_SPECS
+)
+VIZ_QOS = QoSProfile(
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+    history=HistoryPolicy.KEEP_LAST,
+    depth=100,
+)  # ours
 
 
 def slam_values(values: Mapping[str, Any]) -> dict[str, Any]:
     """The ``slam.*`` parameters as the SLAM node's own (resolved against SLAM_SPECS)."""
-    return resolve(SLAM_SPECS, {k[len(SLAM_PREFIX):]: v for k, v in values.items() if k.startswith(SLAM_PREFIX)})
+    return resolve(
+        SLAM_SPECS,
+        {k[len(SLAM_PREFIX) :]: v for k, v in values.items() if k.startswith(SLAM_PREFIX)},
+    )
 
 
 def marker_config(values: Mapping[str, Any]) -> MarkerConfig:
-    return MarkerConfig(publish_period_s=values['publish_period_s'], path_spacing_m=values['path_spacing_m'],
-                        ellipse_probability=values['ellipse_probability'],
-                        goal_tolerance_m=values['goal_tolerance_m'])
+    """The marker core's configuration from resolved values."""
+    return MarkerConfig(
+        publish_period_s=values['publish_period_s'],
+        path_spacing_m=values['path_spacing_m'],
+        ellipse_probability=values['ellipse_probability'],
+        goal_tolerance_m=values['goal_tolerance_m'],
+    )
 
 
 def build_scene(values: Mapping[str, Any]) -> MarkerScene:
+    """The marker scene (the scenario's map when a scenario file is given)."""
     cfg = marker_config(values)
     if not values['scenario_file']:
         return MarkerScene(cfg)
@@ -84,6 +135,7 @@ def build_scene(values: Mapping[str, Any]) -> MarkerScene:
 
 
 def to_msg(m: Marker, sec: int, nsec: int) -> MarkerMsg:
+    """One core marker as a visualization_msgs/Marker in the map frame."""
     out = MarkerMsg()
     out.header.stamp.sec, out.header.stamp.nanosec, out.header.frame_id = sec, nsec, MAP_FRAME
     out.ns, out.id, out.type, out.action = m.ns, m.id, m.type, m.action
@@ -118,7 +170,9 @@ class MarkersNode(RoverNode):
         self.slam = build_slam(slam_apply_scenario(slam_values(self.values)))
         self.prev: tuple[int, tuple[float, float]] | None = None
         truth_topic = self.values['ground_truth_topic']
-        keys = ('odometry', 'detections', 'pose', 'landmarks', 'rough') + (('truth',) if truth_topic else ())
+        keys = ('odometry', 'detections', 'pose', 'landmarks', 'rough') + (
+            ('truth',) if truth_topic else ()
+        )
         self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(keys, queue_size=200)
         self.pubs = {scene: self.create_publisher(MarkerArray, graph.topic(key).name, VIZ_QOS)
                      for scene, key in VIZ_KEYS.items()}
@@ -143,17 +197,20 @@ class MarkersNode(RoverNode):
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
+        """Build a candidate scene and EKF copy (raises on invalid values)."""
         build_scene(values)
         build_slam(slam_apply_scenario(slam_values(values)))
 
     # -- inputs (checked as the SLAM node checks them) ------------------------------------
     def on_odometry(self, msg: TwistStamped) -> None:
+        """Take one odometry message (as the SLAM node checks it)."""
         t_ns = header_ns(msg, frame_id=BASE_FRAME, label='odometry')
         v, w = msg.twist.linear.x, msg.twist.angular.z
         finite_values('odometry', (v, w), limit=100.0)
         self.offer('odometry', t_ns, (v, w))
 
     def on_detections(self, msg: PoseArray) -> None:
+        """Take one scan of landmark detections as (range, bearing) pairs."""
         t_ns = header_ns(msg, frame_id=BASE_FRAME, label='detections')
         obs = []
         for p in msg.poses:
@@ -165,26 +222,32 @@ class MarkersNode(RoverNode):
         self.offer('detections', t_ns, obs)
 
     def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        """Take one SLAM pose."""
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='slam pose')
         self.offer('pose', t_ns, planar_pose(msg.pose.pose, 'slam pose'))
 
     def on_landmarks(self, msg: PoseArray) -> None:
+        """Take one SLAM map (landmark positions)."""
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='landmarks')
         self.offer('landmarks', t_ns, _points(msg, 'landmark'))
 
     def on_rough(self, msg: Vector3Stamped) -> None:
+        """Take one rough-terrain flag."""
         t_ns = header_ns(msg, frame_id=None, label='rough terrain')
         self.offer('rough', t_ns, msg.vector.x == 1.0)
 
     def on_truth(self, msg: PoseStamped) -> None:
+        """Take one true pose (drawn as the true path)."""
         t_ns = header_ns(msg, frame_id=MAP_FRAME, label='ground truth')
         x, y, _ = planar_pose(msg.pose, 'ground truth')
         self.offer('truth', t_ns, (x, y))
 
     def on_hazards(self, msg: PoseArray) -> None:
+        """Take the mapped hazards (they replace the detection onsets)."""
         self.scene.external_hazards = _points(msg, 'hazard')
 
     def offer(self, key: str, t_ns: int, value: Any) -> None:
+        """Match a value with the other inputs of its step; run every complete step."""
         status, groups = self.sync.add(key, t_ns, value)
         if status != 'ok':
             raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
@@ -193,6 +256,7 @@ class MarkersNode(RoverNode):
 
     # -- one step -------------------------------------------------------------------------
     def step(self, t_ns: int, g: Mapping[str, Any]) -> None:
+        """Run the EKF copy on one complete step and publish the scenes when due."""
         prev_odom, dt = None, 0.0
         if self.prev is not None:
             prev_odom, dt = self.prev[1], (t_ns - self.prev[0]) / 1e9
@@ -203,14 +267,26 @@ class MarkersNode(RoverNode):
         x, y, psi = g['pose']
         err = math.hypot(float(own[0]) - x, float(own[1]) - y)
         covs = None
-        if err <= self.values['slam_check_tolerance_m'] and len(self.slam.landmarks) == len(g['landmarks']):
+        if err <= self.values['slam_check_tolerance_m'] and len(self.slam.landmarks) == len(
+            g['landmarks']
+        ):
             covs = [c.tolist() for c in self.slam.landmark_covs]
         else:
             self.slam_disagrees += 1
-            self.warn_limited('slam_check', f'no landmark ellipses: this node\'s EKF copy is {err:.3g} m from '
-                              '/slam/pose (give it the SLAM node\'s parameters as slam.*)', period_s=10.0)
-        scenes = self.scene.step(t_ns, slam_pose=(x, y, psi), detected=g['rough'], landmarks=g['landmarks'],
-                                 landmark_covs=covs, true_pose=g.get('truth'))
+            self.warn_limited(
+                'slam_check',
+                f'no landmark ellipses: this node\'s EKF copy is {err:.3g} m from '
+                '/slam/pose (give it the SLAM node\'s parameters as slam.*)',
+                period_s=10.0,
+            )
+        scenes = self.scene.step(
+            t_ns,
+            slam_pose=(x, y, psi),
+            detected=g['rough'],
+            landmarks=g['landmarks'],
+            landmark_covs=covs,
+            true_pose=g.get('truth'),
+        )
         if scenes is None:
             return
         sec, nsec = codec.ns_to_stamp(t_ns)
@@ -220,6 +296,7 @@ class MarkersNode(RoverNode):
 
 
 def main(args: list[str] | None = None) -> int:
+    """Run the marker node (ros2 run entry point)."""
     return run_node(MarkersNode, args)
 
 

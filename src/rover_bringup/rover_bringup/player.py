@@ -1,7 +1,7 @@
 """``play``: replay an MCAP bag (``ros2 bag play`` stand-in).
 
-    python -m rover_bringup.player BAG [--rate R] [--loop] [--topics ...]
-        [--start-offset S] [--clock [HZ]] [--recover] [--ros-args ...]
+python -m rover_bringup.player BAG [--rate R] [--loop] [--topics ...]
+[--start-offset S] [--clock [HZ]] [--recover] [--ros-args ...]
 """
 
 from __future__ import annotations

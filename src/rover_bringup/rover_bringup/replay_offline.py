@@ -1,8 +1,9 @@
 """Offline replay: feed a recorded run's inputs to ONE node and compare its outputs with the bag.
 
-    python -m rover_bringup.replay_offline BAG --node {ekf_slam,dac_observer,potential_guidance,
-        di_controller,range_bearing_sensor} [--params P] [--scenario S] [--set node.param=value ...]
-        [--tolerance 0] [--recover] [--timeout 300]
+    python -m rover_bringup.replay_offline BAG
+        --node {ekf_slam,dac_observer,potential_guidance,di_controller,range_bearing_sensor}
+        [--params P] [--scenario S] [--set node.param=value ...] [--tolerance 0] [--recover]
+        [--timeout 300]
 
 The real node class runs in-process: a fresh rclpy Context initialised with the run's params
 file (``--ros-args --params-file``), the node constructed with ``scenario_file`` pointing to
@@ -94,6 +95,7 @@ def discovery_env(isolate: bool) -> Iterator[None]:
 
 
 def typed_params(node: str, over: Mapping[str, Any]) -> list[Any]:
+    """Typed rclpy parameter overrides of ``node`` (checked against its specs)."""
     from rclpy.parameter import Parameter
 
     from rover_bringup.config import NODE_SPECS
@@ -103,6 +105,7 @@ def typed_params(node: str, over: Mapping[str, Any]) -> list[Any]:
 
 
 def init_context(params_path: Path) -> Any:
+    """A fresh rclpy context initialised with the params file."""
     import rclpy
     from rclpy.context import Context
     from rclpy.signals import SignalHandlerOptions
@@ -113,6 +116,7 @@ def init_context(params_path: Path) -> Any:
 
 
 def shutdown(ctx: Any, executor: Any, nodes: Sequence[Any]) -> None:
+    """Destroy the nodes, shut the executor and the context down (never raises)."""
     import rclpy
     for n in nodes:
         try:
@@ -133,6 +137,7 @@ def shutdown(ctx: Any, executor: Any, nodes: Sequence[Any]) -> None:
 
 
 def spin_until(executor: Any, cond: Any, timeout_s: float, step_s: float = 0.01) -> bool:
+    """Spin until ``cond()`` or ``timeout_s``; whether it holds."""
     deadline = time.monotonic() + timeout_s
     while not cond():
         if time.monotonic() >= deadline:
@@ -197,10 +202,19 @@ def _check_topics(reader: BagReader, entry: graph.NodeEntry) -> dict[str, str]:
     return types
 
 
-def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
-           scenario: str | Path | None = None, overrides: Mapping[str, Mapping[str, Any]] | None = None,
-           tolerance: float = 0.0, recover: bool = False, timeout_s: float = 300.0,
-           stall_s: float = 5.0, isolate: bool = True) -> ReplayReport:
+def replay(
+    bag: str | Path,
+    node: str,
+    *,
+    params: str | Path | None = None,
+    scenario: str | Path | None = None,
+    overrides: Mapping[str, Mapping[str, Any]] | None = None,
+    tolerance: float = 0.0,
+    recover: bool = False,
+    timeout_s: float = 300.0,
+    stall_s: float = 5.0,
+    isolate: bool = True,
+) -> ReplayReport:
     """Replay ``bag``'s inputs of ``node`` through the real node class; compare its outputs.
 
     Raises :class:`ReplayError` (or :class:`BagError`) when the replay cannot be set up.
@@ -219,7 +233,9 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
         types = _check_topics(reader, entry)
         ctx_info = load_run_context(reader, params=params, scenario=scenario, overrides=overrides)
         classes = {t: get_message_class(types[t]) for t in types}
-        inputs: list[tuple[int, int, str, int, bytes]] = []   # (publish time, order, topic, stamp, data)
+        inputs: list[
+            tuple[int, int, str, int, bytes]
+        ] = []  # (publish time, order, topic, stamp, data)
         recorded: dict[str, dict[int, list[tuple[bytes, Any]]]] = {t: {} for t in outs}
         try:
             for order, m in enumerate(reader.messages([*ins, *outs])):
@@ -259,10 +275,13 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
             from rover_common.ros import STEP_QOS
             with discovery_env(isolate):
                 try:
-                    under_test = entry.node_class()(context=ctx, parameter_overrides=typed_params(node, over))
+                    under_test = entry.node_class()(
+                        context=ctx, parameter_overrides=typed_params(node, over)
+                    )
                 except ValueError as exc:
-                    raise ReplayError(f'{node} refused the run context: '
-                                      f'{ctx_info.relabel(str(exc), tmp)}') from exc
+                    raise ReplayError(
+                        f'{node} refused the run context: {ctx_info.relabel(str(exc), tmp)}'
+                    ) from exc
                 nodes.append(under_test)
                 feeder = rclpy.create_node('offline_replay', context=ctx)
                 nodes.append(feeder)
@@ -282,8 +301,14 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
             executor = SingleThreadedExecutor(context=ctx)
             for n in nodes:
                 executor.add_node(n)
-            matched = spin_until(executor, lambda: all(p.get_subscription_count() >= 1 for p in pubs.values())
-                                  and all(s.get_publisher_count() >= 1 for s in subs), 10.0)
+            matched = spin_until(
+                executor,
+                lambda: (
+                    all(p.get_subscription_count() >= 1 for p in pubs.values())
+                    and all(s.get_publisher_count() >= 1 for s in subs)
+                ),
+                10.0,
+            )
             if not matched:
                 raise ReplayError(f'{node} did not connect to the replay publishers within 10 s')
             deadline = wall0 + timeout_s
@@ -291,9 +316,12 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
                 pubs[topic].publish(data)
                 counts[topic] += 1
                 # strictly in recorded order: the node takes this message before the next one
-                if not spin_until(executor, lambda: taken(topic) >= counts[topic],
-                                   min(0.2 if stalled else stall_s, max(0.0, deadline - time.monotonic())),
-                                   0.005):
+                if not spin_until(
+                    executor,
+                    lambda: taken(topic) >= counts[topic],
+                    min(0.2 if stalled else stall_s, max(0.0, deadline - time.monotonic())),
+                    0.005,
+                ):
                     stalled = True
                 if time.monotonic() > deadline:
                     raise ReplayError(f'replay timed out after {timeout_s:g} s')
@@ -317,17 +345,29 @@ def replay(bag: str | Path, node: str, *, params: str | Path | None = None,
 
 # -- CLI ----------------------------------------------------------------------------------
 def main(argv: Sequence[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog=PROG, description="Replay a recorded run's inputs into one node "
-                                 'and compare its outputs with the recorded ones.')
+    """Replay one node of a bag (command line); 0 identical, 1 different, 2 bad input."""
+    ap = argparse.ArgumentParser(
+        prog=PROG,
+        description="Replay a recorded run's inputs into one node "
+        'and compare its outputs with the recorded ones.',
+    )
     ap.add_argument('bag', help='recorded run (.mcap)')
     ap.add_argument('--node', required=True, choices=sorted(NODES))
-    ap.add_argument('--params', help="params YAML (default: the bag's recorded one, else the package's)")
-    ap.add_argument('--scenario', help="scenario YAML (default: the bag's recorded one, else the paper's)")
+    ap.add_argument(
+        '--params', help="params YAML (default: the bag's recorded one, else the package's)"
+    )
+    ap.add_argument(
+        '--scenario', help="scenario YAML (default: the bag's recorded one, else the paper's)"
+    )
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE',
                     help='override a parameter of the node under test')
-    ap.add_argument('--tolerance', type=float, default=0.0, help='max abs difference accepted (default 0)')
+    ap.add_argument(
+        '--tolerance', type=float, default=0.0, help='max abs difference accepted (default 0)'
+    )
     ap.add_argument('--recover', action='store_true', help='read a bag whose recorder was killed')
-    ap.add_argument('--timeout', type=float, default=300.0, help='wall-clock limit of the replay [s]')
+    ap.add_argument(
+        '--timeout', type=float, default=300.0, help='wall-clock limit of the replay [s]'
+    )
     args = ap.parse_args(argv)
     try:
         from rover_bringup.config import parse_overrides
@@ -335,7 +375,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                         overrides=parse_overrides(args.set), tolerance=args.tolerance,
                         recover=args.recover, timeout_s=args.timeout)
     except (BagError, ReplayError, ValueError, OSError) as exc:
-        print(f'{PROG}: error: {" ".join(str(exc).split()) or type(exc).__name__}', file=sys.stderr)
+        print(
+            f'{PROG}: error: {" ".join(str(exc).split()) or type(exc).__name__}', file=sys.stderr
+        )
         return 2
     except KeyboardInterrupt:
         print(f'{PROG}: interrupted', file=sys.stderr)

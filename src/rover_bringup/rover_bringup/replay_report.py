@@ -55,7 +55,9 @@ class ReplayReport:
     @property
     def identical(self) -> bool:
         """Every output topic identical within the tolerance."""
-        return bool(self.outputs) and all(c.identical(self.tolerance) for c in self.outputs.values())
+        return bool(self.outputs) and all(
+            c.identical(self.tolerance) for c in self.outputs.values()
+        )
 
     @property
     def max_abs_diff(self) -> float:
@@ -68,7 +70,10 @@ class ReplayReport:
                  f'  run context: {self.context_source}',
                  '  inputs published: ' + ', '.join(f'{t} {n}' for t, n in self.inputs.items())]
         if self.dropped_by_node:
-            lines.append('  dropped by the node: ' + ', '.join(f'{t} {n}' for t, n in self.dropped_by_node.items()))
+            lines.append(
+                '  dropped by the node: '
+                + ', '.join(f'{t} {n}' for t, n in self.dropped_by_node.items())
+            )
         if self.stalled:
             lines.append('  note: the node stopped answering for a while (bounded waits expired)')
         width = max(len(t) for t in self.outputs) if self.outputs else 0
@@ -81,7 +86,9 @@ class ReplayReport:
                 line += f'  [{c.beyond_inputs} recorded after the last input, ignored]'
             lines.append(line)
         verdict = 'IDENTICAL' if self.identical else 'DIFFERENT'
-        lines.append(f'  result: {verdict} (tolerance {self.tolerance:g}; {self.wall_s:.1f} s wall)')
+        lines.append(
+            f'  result: {verdict} (tolerance {self.tolerance:g}; {self.wall_s:.1f} s wall)'
+        )
         return '\n'.join(lines)
 
 
@@ -138,8 +145,11 @@ def _stamp_ns(msg: Any) -> int:
 def compare_topic(topic: str, recorded: Mapping[int, list[tuple[bytes, Any]]],
                   replayed: Mapping[int, list[tuple[bytes, Any]]],
                   horizon: int) -> TopicComparison:
-    """Compare one topic's (bytes, message) lists by stamp; stamps after ``horizon`` (the
-    last stamp of every input) are not expected."""
+    """Compare one topic's (bytes, message) lists by stamp.
+
+    Compare one topic's (bytes, message) lists by stamp; stamps after ``horizon`` (the
+    last stamp of every input) are not expected.
+    """
     c = TopicComparison(topic=topic)
     c.beyond_inputs = sum(len(v) for s, v in recorded.items() if s > horizon)
     c.replayed = sum(len(v) for v in replayed.values())

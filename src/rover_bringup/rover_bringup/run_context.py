@@ -77,7 +77,9 @@ class RunContext:
                     'di_controller': dict(values['di_controller']),
                 }
             except ValueError as exc:
-                raise RunContextError(f'invalid run context: {self.relabel(str(exc), tmp)}') from exc
+                raise RunContextError(
+                    f'invalid run context: {self.relabel(str(exc), tmp)}'
+                ) from exc
         for v in out.values():
             v.pop('scenario_file', None)  # the temporary file is gone
         return out

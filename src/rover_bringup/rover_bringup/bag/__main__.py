@@ -86,7 +86,8 @@ def _lines(first: str, items: list[str]) -> list[str]:
 
 def format_ros2_info(meta: dict[str, Any], bag_size_b: int) -> str:
     """The text ``ros2 bag info`` prints for rosbag2 ``BagMetadata`` ``meta`` (a dict as in
-    metadata.yaml). Service event topics are listed apart, as rosbag2 does."""
+    metadata.yaml). Service event topics are listed apart, as rosbag2 does.
+    """
     def is_service(t: dict[str, Any]) -> bool:
         md = t['topic_metadata']
         return md['name'].endswith('/_service_event') and md['type'].endswith('_Event')
@@ -122,7 +123,8 @@ def format_ros2_info(meta: dict[str, Any], bag_size_b: int) -> str:
 
 def bag_metadata_of(path: str | os.PathLike[str]) -> tuple[dict[str, Any], int]:
     """(rosbag2 BagMetadata dict, bag size in bytes) the way ``ros2 bag info`` finds them:
-    a directory's ``metadata.yaml`` (size: the files in the directory), else the file."""
+    a directory's ``metadata.yaml`` (size: the files in the directory), else the file.
+    """
     p = Path(path)
     if not p.exists():
         raise BagError(f'Bag path {p} does not exist.')

@@ -197,7 +197,8 @@ class Recorder:
         """Wanted topics not yet subscribed, or subscribed without a matched publisher.
 
         With ``all_topics`` (nothing named), the discovered topics. Empty = nothing
-        published from now on can be missed (the start barrier waits for this)."""
+        published from now on can be missed (the start barrier waits for this).
+        """
         names = set(self._wanted) | set(self._subs)
         out = []
         for name in sorted(names):
