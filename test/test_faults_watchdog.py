@@ -3,87 +3,127 @@ clock step; fresh inputs -> control resumes. Off (0) by default; lockstep waits 
 """
 from __future__ import annotations
 
-from typing import Any
+import time
+from typing import Any, Iterator
 
 import pytest
 import rclpy
 from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
-from rosgraph_msgs.msg import Clock
 
-from rover_common import codec
+from rover_common import graph
+from rover_common.messages import (CODECS, Disturbance, Odometry, Pose2D, SlamPose, Velocity)
+from rover_common.ros import QOS, message_class
 
 DT_NS = 90_000_000
+STALE_S = 3 * 0.09 + 0.05  # longer than 3 periods of dt_s = 0.09 s
+INPUTS = {'slam_pose': SlamPose(Pose2D(1.0, 3.0, 0.0), (0.0,) * 6),
+          'setpoint': Pose2D(1.5, 3.2, 0.3), 'velocity': Velocity(0.05, 0.01),
+          'disturbance': Disturbance(0.0, 0.0), 'odometry': Odometry(0.02, 0.0)}
 
 
-def _clock(step: int) -> Clock:
-    m = Clock()
-    m.clock.sec, m.clock.nanosec = codec.ns_to_stamp(step * DT_NS)
-    return m
+class Rig:
+    """The controller node with a feeder: /clock and its inputs in, its commands out."""
+
+    def __init__(self, params: list[Parameter]) -> None:
+        from rover_control.controller_node import ControllerNode
+        self.ctx = Context()
+        rclpy.init(context=self.ctx)
+        self.node = ControllerNode(context=self.ctx, parameter_overrides=params)
+        self.feeder = rclpy.create_node('watchdog_feeder', context=self.ctx)
+        self.pubs = {k: self.feeder.create_publisher(message_class(graph.topic(k).type),
+                                                     graph.topic(k).name,
+                                                     QOS[graph.topic(k).qos][0])
+                     for k in ('clock', *INPUTS)}
+        self.sent: list[tuple[int, float, float]] = []
+        t = graph.topic('thrust')
+        self.sub = self.feeder.create_subscription(message_class(t.type), t.name,
+                                                   self._on_thrust, QOS[t.qos][1], raw=True)
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.node)
+        self.ex.add_node(self.feeder)
+        assert self.spin(lambda: all(p.get_subscription_count() >= 1
+                                     for p in self.pubs.values())
+                         and self.sub.get_publisher_count() >= 1)
+
+    def _on_thrust(self, data: bytes) -> None:
+        stamp, thrust = CODECS['thrust'].decode(data)
+        self.sent.append((stamp, thrust.u_c_n, thrust.m_c_nm))
+
+    def spin(self, until: Any, timeout_s: float = 10.0) -> bool:
+        end = time.monotonic() + timeout_s
+        while not until():
+            if time.monotonic() > end:
+                return bool(until())
+            self.ex.spin_once(timeout_sec=0.01)
+        return True
+
+    def idle(self, seconds: float) -> None:
+        """Spin for ``seconds`` of wall time (the watchdog runs on the steady clock)."""
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.ex.spin_once(timeout_sec=0.01)
+
+    def clock(self, k: int) -> None:
+        self.pubs['clock'].publish(CODECS['clock'].encode(k * DT_NS, None))
+        assert self.spin(lambda: self.node.clock_ns == k * DT_NS)
+
+    def inputs(self, k: int) -> None:
+        for key, value in INPUTS.items():
+            self.pubs[key].publish(CODECS[key].encode(k * DT_NS, value))
+
+    def close(self) -> None:
+        self.node.destroy_node()
+        self.feeder.destroy_node()
+        rclpy.try_shutdown(context=self.ctx)
 
 
 @pytest.fixture
-def controller() -> Any:
-    from rover_control.controller_node import ControllerNode
-    ctx = Context()
-    rclpy.init(context=ctx)
-    node = ControllerNode(context=ctx,
-                          parameter_overrides=[Parameter('watchdog_periods', value=3)])
-    sent: list[tuple[int, float, float]] = []
-    def publish(m: Any) -> None:
-        t = codec.stamp_to_ns(m.header.stamp.sec, m.header.stamp.nanosec)
-        sent.append((t, m.wrench.force.x, m.wrench.torque.z))
-    node.pub.publish = publish  # type: ignore[method-assign]
-    yield node, sent
-    node.destroy_node()
-    rclpy.try_shutdown(context=ctx)
+def rig() -> Iterator[Rig]:
+    r = Rig([Parameter('watchdog_periods', value=3)])
+    yield r
+    r.close()
 
 
-def _step(node: Any, k: int) -> None:
-    t = k * DT_NS
-    node._on_clock(_clock(k))
-    for topic, value in (('pose', (1.0, 3.0, 0.0)), ('setpoint', (1.5, 3.2, 0.3)),
-                         ('velocity', (0.05, 0.01)), ('disturbance', (0.0, 0.0)),
-                         ('odometry', (0.02, 0.0))):
-        node.offer(topic, t, value)
-
-
-def test_stale_inputs_command_zero_thrust_once_per_step_then_resume(controller: Any) -> None:
-    node, sent = controller
-    node.on_watchdog()  # nothing received yet: nothing to guard
-    _step(node, 0)
-    assert len(sent) == 1 and sent[0][0] == 0 and sent[0][1] != 0.0  # a moving command
-    node.on_watchdog()  # fresh
-    assert len(sent) == 1 and not node.watchdog_tripped
-    node.last_fresh -= 3 * 0.09 + 0.01  # inputs now older than 3 periods
-    node._on_clock(_clock(1))
-    node.on_watchdog()
-    node.on_watchdog()  # same clock step: no second command
-    assert sent[1:] == [(DT_NS, 0.0, 0.0)] and node.watchdog_tripped
-    node._on_clock(_clock(2))
-    node.on_watchdog()
-    assert sent[2:] == [(2 * DT_NS, 0.0, 0.0)] and node.watchdog_commands == 2
-    _step(node, 3)  # fresh inputs return
-    assert not node.watchdog_tripped and sent[3][0] == 3 * DT_NS and sent[3][1] != 0.0
+def test_stale_inputs_command_zero_thrust_once_per_step_then_resume(rig: Rig) -> None:
+    rig.clock(0)
+    rig.inputs(0)
+    assert rig.spin(lambda: len(rig.sent) == 1)
+    assert rig.sent[0][0] == 0 and rig.sent[0][1] != 0.0  # a moving command
+    assert not rig.node.watchdog_tripped
+    rig.clock(1)  # no inputs for step 1: they grow stale
+    assert rig.spin(lambda: len(rig.sent) == 2)
+    assert rig.sent[1] == (DT_NS, 0.0, 0.0) and rig.node.watchdog_tripped
+    rig.idle(STALE_S)  # same clock step: no second command
+    assert len(rig.sent) == 2
+    rig.clock(2)
+    assert rig.spin(lambda: len(rig.sent) == 3)
+    assert rig.sent[2] == (2 * DT_NS, 0.0, 0.0) and rig.node.watchdog_commands == 2
+    # fresh inputs return (step 3's command may still be the watchdog's: it saw the tick
+    # first); from then on the controller commands again
+    rig.clock(3)
+    rig.inputs(3)
+    assert rig.spin(lambda: not rig.node.watchdog_tripped)
+    rig.clock(4)
+    rig.inputs(4)
+    assert rig.spin(lambda: any(t == 4 * DT_NS for t, _, _ in rig.sent))
+    assert [u for t, u, _ in rig.sent if t == 4 * DT_NS][0] != 0.0
+    assert not rig.node.watchdog_tripped
 
 
 def test_watchdog_is_off_by_default() -> None:
-    from rover_control.controller_node import ControllerNode
-    ctx = Context()
-    rclpy.init(context=ctx)
-    node = ControllerNode(context=ctx)
+    r = Rig([])
     try:
-        assert node.get_parameter('watchdog_periods').value == 0
-        sent: list[Any] = []
-        node.pub.publish = sent.append  # type: ignore[method-assign]
-        _step(node, 0)
-        node.last_fresh -= 100.0
-        node._on_clock(_clock(1))
-        node.on_watchdog()
-        assert len(sent) == 1
+        assert r.node.get_parameter('watchdog_periods').value == 0
+        r.clock(0)
+        r.inputs(0)
+        assert r.spin(lambda: len(r.sent) == 1)
+        r.clock(1)
+        r.idle(STALE_S)
+        assert len(r.sent) == 1
     finally:
-        node.destroy_node()
-        rclpy.try_shutdown(context=ctx)
+        r.close()
 
 
 def test_the_launcher_turns_the_watchdog_on_in_real_time_only() -> None:
