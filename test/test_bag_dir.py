@@ -39,7 +39,9 @@ def _write_dir(path: Path, n: int = 5, **opts: object) -> None:
     with open_writer(path, options=WriterOptions(**opts)) as w:  # type: ignore[arg-type]
         w.add_topic(TopicInfo(name='/pose', type='geometry_msgs/msg/PoseStamped'))
         for i in range(n):
-            w.write('/pose', serialize_message(_pose(i)), log_time_ns=(10 + i) * 10**9 + 250_000_000)
+            w.write(
+                '/pose', serialize_message(_pose(i)), log_time_ns=(10 + i) * 10**9 + 250_000_000
+            )
 
 
 def test_directory_layout_and_metadata(tmp_path: Path) -> None:
@@ -58,8 +60,9 @@ def test_directory_layout_and_metadata(tmp_path: Path) -> None:
     with BagReader(bag) as r:
         assert r.path == bag / 'my_bag_0.mcap'
         assert r.info.rosbag2_metadata == meta
-        assert [deserialize_message(m.data, PoseStamped).pose.position.x for m in r.messages()] == \
-            [0.0, 0.5, 1.0, 1.5, 2.0]
+        assert [
+            deserialize_message(m.data, PoseStamped).pose.position.x for m in r.messages()
+        ] == [0.0, 0.5, 1.0, 1.5, 2.0]
 
 
 def test_rosbags_reads_directory(tmp_path: Path) -> None:
@@ -68,10 +71,14 @@ def test_rosbags_reads_directory(tmp_path: Path) -> None:
     store = get_typestore(Stores.ROS2_JAZZY)
     with RosbagsReader(bag) as r:
         assert r.message_count == 5
-        assert [(c.topic, c.msgtype) for c in r.connections] == [('/pose', 'geometry_msgs/msg/PoseStamped')]
+        assert [(c.topic, c.msgtype) for c in r.connections] == [
+            ('/pose', 'geometry_msgs/msg/PoseStamped')
+        ]
         got = [(t, store.deserialize_cdr(raw, c.msgtype)) for c, t, raw in r.messages()]
     assert [t for t, _ in got] == [(10 + i) * 10**9 + 250_000_000 for i in range(5)]
-    assert [(m.pose.position.x, m.pose.position.y) for _, m in got] == [(0.5 * i, -0.25 * i) for i in range(5)]
+    assert [(m.pose.position.x, m.pose.position.y) for _, m in got] == [
+        (0.5 * i, -0.25 * i) for i in range(5)
+    ]
     assert all(m.header.frame_id == 'map' for _, m in got)
 
 
@@ -187,7 +194,9 @@ def test_info_cli_on_directory_and_file(tmp_path: Path) -> None:
 
 
 def test_recorded_graph_directory(tmp_path: Path) -> None:
-    """A graph run recorded to a directory: rosbags reads every message, the counts agree
+    """A graph run recorded to a directory is read by rosbags, figures and replay.
+
+    A graph run recorded to a directory: rosbags reads every message, the counts agree
     with metadata.yaml, decoded values agree with ours, and figures and the offline replay
     take the directory.
     """
@@ -205,7 +214,9 @@ def test_recorded_graph_directory(tmp_path: Path) -> None:
     assert result['finished'] and result['steps'] == 201
     assert sorted(p.name for p in bag.iterdir()) == ['metadata.yaml', 'run_0.mcap']
     meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
-    per_topic = {t['topic_metadata']['name']: t['message_count'] for t in meta['topics_with_message_count']}
+    per_topic = {
+        t['topic_metadata']['name']: t['message_count'] for t in meta['topics_with_message_count']
+    }
     assert per_topic['/slam/pose'] == 201 and sum(per_topic.values()) == meta['message_count']
     store = get_typestore(Stores.ROS2_JAZZY)
     seen: dict[str, int] = {}

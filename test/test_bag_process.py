@@ -1,4 +1,7 @@
-"""The record/play CLIs as processes: signals finalise the bag, SIGKILL loses only the open chunk."""
+"""The record/play CLIs as processes.
+
+Signals finalise the bag, SIGKILL loses only the open chunk.
+"""
 
 from __future__ import annotations
 

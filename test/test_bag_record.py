@@ -103,7 +103,9 @@ def test_round_trip_values_and_metadata(env: RosTestEnv, tmp_path: Path) -> None
         for schema, channel, message, decoded in reader.iter_decoded_messages():
             key = key_of[channel.topic]
             got[key].append(decoded)
-            assert schema.name == f'{types[key].__module__.split(".")[0]}/msg/{types[key].__name__}'
+            assert (
+                schema.name == f'{types[key].__module__.split(".")[0]}/msg/{types[key].__name__}'
+            )
             assert 0 < message.publish_time <= message.log_time
             log_times.append(message.log_time)
         channels = {c.topic: c for c in reader.get_summary().channels.values()}
@@ -121,7 +123,9 @@ def test_round_trip_values_and_metadata(env: RosTestEnv, tmp_path: Path) -> None
     # our reader + rclpy decoding agree, and the rosbag2 metadata record counts match
     with BagReader(path) as bag:
         assert bag.info.message_count == N * len(types)
-        assert {t.name: t.message_count for t in bag.info.topics} == {t: N for t in topics.values()}
+        assert {t.name: t.message_count for t in bag.info.topics} == {
+            t: N for t in topics.values()
+        }
         md = bag.info.rosbag2_metadata
         assert md is not None and md['message_count'] == N * len(types)
         assert [decode(m) for m in bag.messages([topics['pose']])] == [s['pose'] for s in sent]

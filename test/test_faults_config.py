@@ -1,4 +1,6 @@
-"""Issue 9, config errors are errors: a scenario without start/goal/regions fails, defaults
+"""Issue 9: configuration errors are clear errors.
+
+Issue 9, config errors are errors: a scenario without start/goal/regions fails, defaults
 that are used are printed, YAML errors are one `file:line:col: message` line, and every
 file error names the file.
 """

@@ -1,4 +1,6 @@
-"""Issue 9, supervision: a dead or stalled node ends the run with a named reason and a finalised
+"""Issue 9: the launcher supervises its nodes.
+
+Issue 9, supervision: a dead or stalled node ends the run with a named reason and a finalised
 bag; children never outlive the launcher, even when it is SIGKILLed.
 """
 from __future__ import annotations
@@ -53,7 +55,10 @@ def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path
     # flight (a SIGKILLed writer may deliver it to the next node and not to the recorder).
     steps = summary['graph']['simulator']['published_steps']
     killed = ('/slam/pose', '/slam/landmarks')
-    assert min(counts[t] for t in GRAPH_TOPICS if t not in killed) >= steps - 1 > 0, (steps, counts)
+    assert min(counts[t] for t in GRAPH_TOPICS if t not in killed) >= steps - 1 > 0, (
+        steps,
+        counts,
+    )
     assert min(counts[t] for t in killed) >= steps - 2, (steps, counts)
     assert summary['recording']['lost'] == 0
 

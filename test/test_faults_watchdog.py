@@ -1,4 +1,6 @@
-"""Issue 9, the controller's safety watchdog: stale inputs -> zero thrust (warned once), once per
+"""Issue 9: the controller's safety watchdog.
+
+Issue 9, the controller's safety watchdog: stale inputs -> zero thrust (warned once), once per
 clock step; fresh inputs -> control resumes. Off (0) by default; lockstep waits instead.
 """
 from __future__ import annotations

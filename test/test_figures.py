@@ -28,7 +28,9 @@ from short_run import SHORT_SCENARIO  # noqa: E402,F401 - the run_bag fixture's 
 
 def _env() -> dict[str, str]:
     env = dict(os.environ)
-    env['PYTHONPATH'] = os.pathsep.join(str(p) for p in sorted((REPO / 'src').iterdir()) if p.is_dir())
+    env['PYTHONPATH'] = os.pathsep.join(
+        str(p) for p in sorted((REPO / 'src').iterdir()) if p.is_dir()
+    )
     return env
 
 
@@ -92,9 +94,13 @@ def _one_error_line(capsys: pytest.CaptureFixture[str], rc: int) -> str:
     return lines[0]
 
 
-def test_cli_error_paths(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_cli_error_paths(
+    run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     out = ['--out-dir', str(tmp_path / 'none')]
-    assert 'cannot open' in _one_error_line(capsys, figures.main([str(tmp_path / 'nope.mcap'), *out]))
+    assert 'cannot open' in _one_error_line(
+        capsys, figures.main([str(tmp_path / 'nope.mcap'), *out])
+    )
     assert 'directory' in _one_error_line(capsys, figures.main([str(tmp_path), *out]))
     empty = tmp_path / 'empty.mcap'
     empty.write_bytes(b'')
@@ -113,17 +119,26 @@ def test_cli_error_paths(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFi
         w.write('/clock', b'\x00\x01\x00\x00' + bytes(8), log_time_ns=1)
     line = _one_error_line(capsys, figures.main([str(only_clock), *out]))
     assert '/rover/ground_truth' in line and '/control/thrust' in line
-    assert 'no figure' in _one_error_line(capsys, figures.main([str(only_clock), '--partial', *out]))
+    assert 'no figure' in _one_error_line(
+        capsys, figures.main([str(only_clock), '--partial', *out])
+    )
     # a bad scenario file given explicitly
     bad = tmp_path / 'bad.yaml'
     bad.write_text('scenario: [1, 2\n')
-    assert 'bad.yaml' in _one_error_line(capsys, figures.main([str(run_bag), '--scenario', str(bad), *out]))
+    assert 'bad.yaml' in _one_error_line(
+        capsys, figures.main([str(run_bag), '--scenario', str(bad), *out])
+    )
     assert not (tmp_path / 'none').exists()
 
 
 def test_cli_error_in_a_fresh_process_has_no_traceback(tmp_path: Path) -> None:
-    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.figures', str(tmp_path / 'missing.mcap')],
-                          env=_env(), capture_output=True, text=True, timeout=60)
+    proc = subprocess.run(
+        [sys.executable, '-m', 'rover_bringup.figures', str(tmp_path / 'missing.mcap')],
+        env=_env(),
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert proc.returncode == 2
     assert proc.stdout == ''
     assert proc.stderr.strip().count('\n') == 0 and 'Traceback' not in proc.stderr
@@ -136,7 +151,9 @@ def test_recovered_and_partial_bags(run_bag: Path, tmp_path: Path) -> None:
     truncated.write_bytes(data[:len(data) * 2 // 3])
     with BagReader(truncated, recover=True) as reader:
         assert reader.metadata('rover_run') is not None  # written at the start: survives a kill
-    written, _ = figures.make_figures(truncated, out_dir=tmp_path / 'rec', recover=True, partial=True)
+    written, _ = figures.make_figures(
+        truncated, out_dir=tmp_path / 'rec', recover=True, partial=True
+    )
     assert written
     for p in written:
         _check_png(p)

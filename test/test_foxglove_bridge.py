@@ -53,9 +53,18 @@ async def _connect(port: int, deadline_s: float) -> Any:
             await asyncio.sleep(0.05)
 
 
-async def _session(port: int, topic: str, *, want: int, connect_s: float, recv_s: float,
-                   wait_for_topics: frozenset[str] = frozenset()) -> tuple[dict[str, dict[str, Any]], list[bytes]]:
-    """Connect, collect advertisements, subscribe to ``topic`` once advertised (and every
+async def _session(
+    port: int,
+    topic: str,
+    *,
+    want: int,
+    connect_s: float,
+    recv_s: float,
+    wait_for_topics: frozenset[str] = frozenset(),
+) -> tuple[dict[str, dict[str, Any]], list[bytes]]:
+    """Collect what a Foxglove client receives.
+
+    Connect, collect advertisements, subscribe to ``topic`` once advertised (and every
     topic of ``wait_for_topics`` is), return (channels by topic, CDR payloads received).
     """
     ws = await _connect(port, connect_s)
@@ -76,8 +85,10 @@ async def _session(port: int, topic: str, *, want: int, connect_s: float, recv_s
                 break
             if isinstance(frame, str):
                 doc = json.loads(frame)
-                log.append(f'{time.monotonic() - t0:.2f} {doc["op"]} {len(doc.get("channels", []))} '
-                           f'{doc.get("message", "")}')
+                log.append(
+                    f'{time.monotonic() - t0:.2f} {doc["op"]} {len(doc.get("channels", []))} '
+                    f'{doc.get("message", "")}'
+                )
                 if doc['op'] == 'advertise':
                     channels.update({c['topic']: c for c in doc['channels']})
                 if doc['op'] == 'status' and 'Unknown channel' in doc.get('message', ''):
@@ -134,8 +145,9 @@ def test_bridge_relays_the_published_cdr_bytes() -> None:
     thread = threading.Thread(target=spin, daemon=True)
     thread.start()
     try:
-        channels, payloads = asyncio.run(_session(bridge.port, '/slam/pose', want=20, connect_s=10.0,
-                                                  recv_s=10.0))
+        channels, payloads = asyncio.run(
+            _session(bridge.port, '/slam/pose', want=20, connect_s=10.0, recv_s=10.0)
+        )
     finally:
         stop.set()
         thread.join(timeout=5.0)
@@ -184,7 +196,9 @@ VIZ = ('/viz/map', '/viz/landmarks', '/viz/hazards', '/viz/path')
 
 
 def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
-    """`launcher --foxglove PORT --record DIR`: a client sees every graph and marker topic,
+    """The launcher's live view serves every topic to a Foxglove client.
+
+    `launcher --foxglove PORT --record DIR`: a client sees every graph and marker topic,
     the /slam/pose CDR it receives decodes to the poses the graph published (the monitor's
     trajectory rows and the recorded bytes), and the bag holds the same marker scenes.
     """
@@ -194,12 +208,37 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     port = _free_port()
     bag, traj = tmp_path / 'live', tmp_path / 'traj.csv'
     proc = subprocess.Popen(
-        [sys.executable, '-m', 'rover_bringup.launcher', '--scenario', str(scenario), '--quiet',
-         '--record', str(bag), '--foxglove', str(port), '--trajectory', str(traj), '--wall-timeout', '120'],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=os.environ.copy())
+        [
+            sys.executable,
+            '-m',
+            'rover_bringup.launcher',
+            '--scenario',
+            str(scenario),
+            '--quiet',
+            '--record',
+            str(bag),
+            '--foxglove',
+            str(port),
+            '--trajectory',
+            str(traj),
+            '--wall-timeout',
+            '120',
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        env=os.environ.copy(),
+    )
     try:
-        channels, payloads = asyncio.run(_session(port, '/slam/pose', want=10**6, connect_s=60.0, recv_s=20.0,
-                                                  wait_for_topics=frozenset(GRAPH)))
+        channels, payloads = asyncio.run(
+            _session(
+                port,
+                '/slam/pose',
+                want=10**6,
+                connect_s=60.0,
+                recv_s=20.0,
+                wait_for_topics=frozenset(GRAPH),
+            )
+        )
         out, _ = proc.communicate(timeout=120)
     finally:
         if proc.poll() is None:
@@ -211,7 +250,9 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     assert len(payloads) >= 10, (len(payloads), ' | '.join(log))
     for topic in GRAPH + VIZ:
         assert topic in channels, (topic, sorted(channels))
-        assert channels[topic]['encoding'] == 'cdr' and channels[topic]['schemaEncoding'] == 'ros2msg'
+        assert (
+            channels[topic]['encoding'] == 'cdr' and channels[topic]['schemaEncoding'] == 'ros2msg'
+        )
         assert channels[topic]['schema'] == message_definition(channels[topic]['schemaName'])
     assert channels['/viz/path']['schemaName'] == 'visualization_msgs/msg/MarkerArray'
     assert len(payloads) >= 10, (len(payloads), channels['_log'])
@@ -242,7 +283,10 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     assert len(ref) == len(rows) == 445
     for r in ref:
         got = rows[r['t_s']]
-        assert all(float(got[k]) == r[k] for k in ('x_m', 'y_m', 'x_est_m', 'y_est_m', 'z_t1_hat', 'u_c_n')), r['t_s']
+        assert all(
+            float(got[k]) == r[k]
+            for k in ('x_m', 'y_m', 'x_est_m', 'y_est_m', 'z_t1_hat', 'u_c_n')
+        ), r['t_s']
     # the bag holds the scenes too (read with rosbags, as Foxglove or rosbag2 would)
     rosbags = pytest.importorskip('rosbags')  # noqa: F841
     from rosbags.rosbag2 import Reader
@@ -270,13 +314,27 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
 
 
 def test_standalone_bridge_node_across_processes() -> None:
-    """`ros2 run rover_bringup foxglove_bridge` (here `python -m`): a publisher in this process,
+    """The bridge runs as a node of its own.
+
+    `ros2 run rover_bringup foxglove_bridge` (here `python -m`): a publisher in this process,
     the bridge in its own, a client: the CDR decodes to the published values.
     """
     port = _free_port()
-    bridge = subprocess.Popen([sys.executable, '-m', 'rover_bringup.foxglove_bridge', '--ros-args',
-                               '-p', f'port:={port}', '-p', 'topics:=/slam/pose'],
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=os.environ.copy())
+    bridge = subprocess.Popen(
+        [
+            sys.executable,
+            '-m',
+            'rover_bringup.foxglove_bridge',
+            '--ros-args',
+            '-p',
+            f'port:={port}',
+            '-p',
+            'topics:=/slam/pose',
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        env=os.environ.copy(),
+    )
     ctx = Context()
     rclpy.init(context=ctx)
     node = rclpy.create_node('fake_slam_2', context=ctx)
@@ -298,7 +356,9 @@ def test_standalone_bridge_node_across_processes() -> None:
     thread = threading.Thread(target=publish, daemon=True)
     thread.start()
     try:
-        channels, payloads = asyncio.run(_session(port, '/slam/pose', want=5, connect_s=60.0, recv_s=30.0))
+        channels, payloads = asyncio.run(
+            _session(port, '/slam/pose', want=5, connect_s=60.0, recv_s=30.0)
+        )
     finally:
         stop.set()
         thread.join(timeout=5.0)
@@ -315,5 +375,8 @@ def test_standalone_bridge_node_across_processes() -> None:
     assert len(payloads) == 5
     for data in payloads:
         m = deserialize_message(data, PoseWithCovarianceStamped)
-        assert (m.pose.pose.position.x, m.pose.pose.position.y) == (0.125 * m.header.stamp.sec, 2.0)
+        assert (m.pose.pose.position.x, m.pose.pose.position.y) == (
+            0.125 * m.header.stamp.sec,
+            2.0,
+        )
     assert bridge.returncode == 0, out.decode(errors='replace')

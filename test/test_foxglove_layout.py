@@ -35,7 +35,9 @@ def test_every_topic_and_field_of_the_layout_exists() -> None:
     assert set(three_d['config']['topics']) == set(VIZ_TOPICS) | {'/slam/pose'}
     assert three_d['config']['followTf'] == 'map'
     paths = [s['value'] for p in panels if p['panelType'] == 'Plot' for s in p['config']['paths']]
-    assert '/observer/rough_terrain.vector.y' in paths and '/observer/rough_terrain.vector.z' in paths
+    assert (
+        '/observer/rough_terrain.vector.y' in paths and '/observer/rough_terrain.vector.z' in paths
+    )
     for path in paths:
         topic, *fields = path.split('.')
         value = get_message_class(TOPICS[topic])()

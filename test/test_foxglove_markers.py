@@ -6,8 +6,17 @@ import math
 import numpy as np
 import pytest
 
-from rover_bringup.markers import (ADD, CYLINDER, DELETEALL, LINE_STRIP, SPHERE, MarkerConfig, MarkerScene,
-                                   covariance_ellipse, ellipse_scale)
+from rover_bringup.markers import (
+    ADD,
+    CYLINDER,
+    DELETEALL,
+    LINE_STRIP,
+    SPHERE,
+    MarkerConfig,
+    MarkerScene,
+    covariance_ellipse,
+    ellipse_scale,
+)
 
 
 def test_ellipse_scale_is_the_chi_square_quantile() -> None:
@@ -58,9 +67,14 @@ def _run(scene: MarkerScene, n: int, dt_ns: int = 90_000_000, detected: set[int]
          covs: bool = True) -> list[int]:
     published = []
     for k in range(n):
-        out = scene.step(k * dt_ns, slam_pose=(k / 64, 0.0, 0.0), detected=k in detected,
-                         landmarks=[(1.0, 1.0)], landmark_covs=[[[0.01, 0.0], [0.0, 0.04]]] if covs else None,
-                         true_pose=(k / 64, 0.001))
+        out = scene.step(
+            k * dt_ns,
+            slam_pose=(k / 64, 0.0, 0.0),
+            detected=k in detected,
+            landmarks=[(1.0, 1.0)],
+            landmark_covs=[[[0.01, 0.0], [0.0, 0.04]]] if covs else None,
+            true_pose=(k / 64, 0.001),
+        )
         if out is not None:
             published.append(k)
     return published
@@ -86,13 +100,20 @@ def test_path_spacing_hazards_and_landmark_ellipses() -> None:
     for markers in s.values():  # every scene is a full state: DELETEALL first
         assert markers[0].action == DELETEALL and all(m.action == ADD for m in markers[1:])
     lm = s['landmarks']
-    assert [(m.ns, m.type) for m in lm[1:]] == [('landmarks/estimate', SPHERE), ('landmarks/covariance', LINE_STRIP)]
+    assert [(m.ns, m.type) for m in lm[1:]] == [
+        ('landmarks/estimate', SPHERE),
+        ('landmarks/covariance', LINE_STRIP),
+    ]
     k = ellipse_scale(0.95)
     ys = [p[1] for p in lm[2].points]
     assert max(ys) == pytest.approx(1.0 + 0.2 * k)  # sigma_y = 0.2 m
     hz = s['hazards']
-    assert [m.ns for m in hz[1:]] == ['hazards/detected', 'hazards/detected', 'hazards/detected_path',
-                                      'hazards/detected_path']
+    assert [m.ns for m in hz[1:]] == [
+        'hazards/detected',
+        'hazards/detected',
+        'hazards/detected_path',
+        'hazards/detected_path',
+    ]
     assert (hz[1].x_m, hz[1].y_m) == (10 / 64, 0.0)
     # the path while detected: spaced path points, then the last detected pose
     assert [p[0] for p in hz[3].points] == [10 / 64, 12 / 64, 16 / 64]
@@ -103,7 +124,9 @@ def test_path_spacing_hazards_and_landmark_ellipses() -> None:
     assert all(math.hypot(x - 2.0, y) == pytest.approx(0.1) for x, y, _ in ring)
     # guidance's hazards replace the detection onsets once published
     scene.external_hazards = [(5.0, 5.0)]
-    assert [(m.x_m, m.y_m) for m in scene.hazard_markers() if m.ns == 'hazards/detected'] == [(5.0, 5.0)]
+    assert [(m.x_m, m.y_m) for m in scene.hazard_markers() if m.ns == 'hazards/detected'] == [
+        (5.0, 5.0)
+    ]
 
 
 def test_no_covariance_no_ellipse() -> None:
@@ -122,7 +145,9 @@ def test_marker_core_does_not_import_rclpy() -> None:
 
 
 def test_marker_node_draws_ellipses_only_while_its_ekf_copy_agrees() -> None:
-    """The node's own EKF copy (same core, same slam.* parameters) gives the landmark
+    """The marker node's landmark ellipses are the SLAM covariances.
+
+    The node's own EKF copy (same core, same slam.* parameters) gives the landmark
     covariances; a /slam/pose it does not reproduce (other parameters) gets no ellipses.
     """
     import rclpy
@@ -148,7 +173,10 @@ def test_marker_node_draws_ellipses_only_while_its_ekf_copy_agrees() -> None:
         node.step(0, {'odometry': (0.0, 0.0), 'detections': obs, 'pose': pose, 'landmarks': lms,
                       'rough': False})
         ns = [m.ns for m in sent['landmarks'][-1].markers]
-        assert ns == ['landmarks', 'landmarks/estimate', 'landmarks/covariance'] and node.slam_disagrees == 0
+        assert (
+            ns == ['landmarks', 'landmarks/estimate', 'landmarks/covariance']
+            and node.slam_disagrees == 0
+        )
         # the ellipse is the one of the twin's landmark covariance (95 %)
         cov = twin.landmark_covs[0]
         ring = sent['landmarks'][-1].markers[2].points
@@ -157,8 +185,16 @@ def test_marker_node_draws_ellipses_only_while_its_ekf_copy_agrees() -> None:
             d = np.array([p.x - lms[0][0], p.y - lms[0][1]])
             assert d @ inv @ d == pytest.approx(ellipse_scale(0.95) ** 2, rel=1e-9)
         # a SLAM node with other parameters: its pose is not reproduced -> no ellipses
-        node.step(90_000_000, {'odometry': (0.0, 0.0), 'detections': obs,
-                               'pose': (pose[0] + 0.01, pose[1], pose[2]), 'landmarks': lms, 'rough': True})
+        node.step(
+            90_000_000,
+            {
+                'odometry': (0.0, 0.0),
+                'detections': obs,
+                'pose': (pose[0] + 0.01, pose[1], pose[2]),
+                'landmarks': lms,
+                'rough': True,
+            },
+        )
         ns = [m.ns for m in sent['landmarks'][-1].markers]
         assert ns == ['landmarks', 'landmarks/estimate'] and node.slam_disagrees == 1
         assert [m.ns for m in sent['hazards'][-1].markers] == ['hazards', 'hazards/detected']

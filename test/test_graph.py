@@ -1,4 +1,6 @@
-"""The whole graph on a short scenario: one process, one process per node, and the headless
+"""The whole graph on a short scenario.
+
+One process, one process per node, and the headless
 runner give the same trajectory for the same seed (item 6); no child process outlives a run;
 the launcher CLI stops cleanly on Ctrl-C (SIGINT).
 """
@@ -44,8 +46,15 @@ def headless(scenario: Path) -> RunResult:
 
 @pytest.fixture(scope='module')
 def one_process(scenario: Path) -> tuple[dict[str, Any], list[dict[str, float]]]:
-    return launch(LaunchConfig(params=str(PARAMS), scenario=str(scenario), processes='one', quiet=True,
-                               wall_timeout_s=120.0))
+    return launch(
+        LaunchConfig(
+            params=str(PARAMS),
+            scenario=str(scenario),
+            processes='one',
+            quiet=True,
+            wall_timeout_s=120.0,
+        )
+    )
 
 
 class _RecordingPopen(subprocess.Popen):  # type: ignore[type-arg]
@@ -57,13 +66,22 @@ class _RecordingPopen(subprocess.Popen):  # type: ignore[type-arg]
 
 
 @pytest.fixture(scope='module')
-def many_processes(scenario: Path) -> Iterator[tuple[dict[str, Any], list[dict[str, float]], list[Any]]]:
+def many_processes(
+    scenario: Path,
+) -> Iterator[tuple[dict[str, Any], list[dict[str, float]], list[Any]]]:
     original = subprocess.Popen
     _RecordingPopen.started = []
     subprocess.Popen = _RecordingPopen  # type: ignore[misc]  # the launcher's children, to check them
     try:
-        summary, rows = launch(LaunchConfig(params=str(PARAMS), scenario=str(scenario), processes='many',
-                                            quiet=True, wall_timeout_s=150.0))
+        summary, rows = launch(
+            LaunchConfig(
+                params=str(PARAMS),
+                scenario=str(scenario),
+                processes='many',
+                quiet=True,
+                wall_timeout_s=150.0,
+            )
+        )
     finally:
         subprocess.Popen = original  # type: ignore[misc]
     children = list(_RecordingPopen.started)
@@ -104,7 +122,9 @@ def test_many_process_graph_detects_with_consecutive_stamps(many_processes: Any)
     _check_rows(rows, summary)
 
 
-def _max_difference(a: list[dict[str, float]], b: list[dict[str, float]]) -> tuple[float, int, str]:
+def _max_difference(
+    a: list[dict[str, float]], b: list[dict[str, float]]
+) -> tuple[float, int, str]:
     worst = (0.0, -1, '')
     for k, (ra, rb) in enumerate(zip(a, b)):
         for key in ('x_m', 'y_m', 'x_est_m', 'y_est_m'):
@@ -122,8 +142,11 @@ def test_same_trajectory_one_process_many_processes_headless(headless: RunResult
         assert len(rows) == len(ref), f'{label}: {len(rows)} steps, headless {len(ref)}'
         d, k, key = _max_difference(rows, ref)
         assert d <= TOLERANCE_M, f'{label} differs from headless by {d:g} m in {key} at step {k}'
-    assert one_process[0]['first_detection_time_s'] == many_processes[0]['first_detection_time_s'] == \
-        headless.summary['first_detection_time_s']
+    assert (
+        one_process[0]['first_detection_time_s']
+        == many_processes[0]['first_detection_time_s']
+        == headless.summary['first_detection_time_s']
+    )
 
 
 def _gone(pid: int) -> bool:
@@ -155,7 +178,9 @@ def _children_of(pid: int) -> list[int]:
 def test_many_process_run_leaves_no_child(many_processes: Any) -> None:
     _, _, children = many_processes
     assert len(children) == 6
-    assert all(c.returncode is not None for c in children), [c.args for c in children if c.returncode is None]
+    assert all(c.returncode is not None for c in children), [
+        c.args for c in children if c.returncode is None
+    ]
     assert all(_gone(c.pid) and _group_gone(c.pid) for c in children)  # own sessions: pgid == pid
     assert not [p for p in _children_of(os.getpid()) if Path(f'/proc/{p}/cmdline').exists()
                 and b'rover_' in Path(f'/proc/{p}/cmdline').read_bytes()]
@@ -163,13 +188,29 @@ def test_many_process_run_leaves_no_child(many_processes: Any) -> None:
 
 def test_launcher_cli_stops_on_sigint(tmp_path: Path) -> None:
     scenario = _scenario(tmp_path / 'long.yaml', 300.0)
-    proc = subprocess.Popen([sys.executable, '-m', 'rover_bringup.launcher', '--processes', 'many',
-                             '--scenario', str(scenario), '--wall-timeout', '120'],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            '-m',
+            'rover_bringup.launcher',
+            '--processes',
+            'many',
+            '--scenario',
+            str(scenario),
+            '--wall-timeout',
+            '120',
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
     lines: list[str] = []
     queue: Queue[str] = Queue()
-    reader = threading.Thread(target=lambda: [queue.put(x) for x in iter(proc.stdout.readline, '')],  # type: ignore[union-attr]
-                              daemon=True)
+    reader = threading.Thread(
+        target=lambda: [queue.put(x) for x in iter(proc.stdout.readline, '')],  # type: ignore[union-attr]
+        daemon=True,
+    )
     reader.start()
     children: list[int] = []
     try:
@@ -179,7 +220,9 @@ def test_launcher_cli_stops_on_sigint(tmp_path: Path) -> None:
                 lines.append(queue.get(timeout=max(0.01, deadline - time.monotonic())))
             except Empty:
                 pytest.fail('no progress line within 90 s:\n' + ''.join(lines))
-            assert proc.poll() is None, f'launcher exited early ({proc.returncode}):\n{"".join(lines)}'
+            assert proc.poll() is None, (
+                f'launcher exited early ({proc.returncode}):\n{"".join(lines)}'
+            )
         children = _children_of(proc.pid)
         assert len(children) == 6, children
         t0 = time.monotonic()

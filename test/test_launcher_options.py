@@ -28,7 +28,9 @@ def short_scenario(tmp_path: Path, duration_s: float) -> Path:
 def test_overrides_parse_yaml_errors_and_exponents() -> None:
     with pytest.raises(RunError, match='not valid YAML'):
         parse_overrides(['simulator.seed=[1'])
-    assert parse_overrides(['simulator.command_timeout_s=1e3']) == {'simulator': {'command_timeout_s': 1000.0}}
+    assert parse_overrides(['simulator.command_timeout_s=1e3']) == {
+        'simulator': {'command_timeout_s': 1000.0}
+    }
 
 
 def test_scenario_controlled_parameter_cannot_be_overridden_silently(capsys) -> None:
@@ -42,10 +44,17 @@ def test_scenario_controlled_parameter_cannot_be_overridden_silently(capsys) -> 
 
 @pytest.mark.parametrize('processes', ['one', 'many'])
 def test_clock_mode_and_overrides_reach_the_nodes(tmp_path: Path, processes: str) -> None:
-    summary, rows = launch(LaunchConfig(params=str(PARAMS), scenario=str(short_scenario(tmp_path, 1.8)),
-                                        processes=processes, clock='realtime', quiet=True,
-                                        wall_timeout_s=60.0,
-                                        overrides={'simulator': {'command_timeout_s': 5.0}}))
+    summary, rows = launch(
+        LaunchConfig(
+            params=str(PARAMS),
+            scenario=str(short_scenario(tmp_path, 1.8)),
+            processes=processes,
+            clock='realtime',
+            quiet=True,
+            wall_timeout_s=60.0,
+            overrides={'simulator': {'command_timeout_s': 5.0}},
+        )
+    )
     assert summary['graph']['simulator']['clock_mode'] == 'realtime'
     assert summary['graph']['end_reason'] == 'duration'
     assert len(rows) == 21  # steps 0..20 of a 1.8 s run
@@ -64,8 +73,16 @@ def test_invalid_override_fails_before_any_process_starts(capsys) -> None:
 def test_multi_process_recording_loses_nothing(tmp_path: Path) -> None:
     """The recorder subscribes once it sees a publisher and takes the transient-local history."""
     bag = tmp_path / 'many.mcap'
-    summary, rows = launch(LaunchConfig(params=str(PARAMS), scenario=str(short_scenario(tmp_path, 9.0)),
-                                        processes='many', record=str(bag), quiet=True, wall_timeout_s=120.0))
+    summary, rows = launch(
+        LaunchConfig(
+            params=str(PARAMS),
+            scenario=str(short_scenario(tmp_path, 9.0)),
+            processes='many',
+            record=str(bag),
+            quiet=True,
+            wall_timeout_s=120.0,
+        )
+    )
     rec = summary['recording']
     assert rec['lost'] == 0, rec['topics']
     assert all(c['recorded'] == len(rows) for c in rec['topics'].values()), rec['topics']

@@ -1,4 +1,6 @@
-"""Issue 10 items 1, 2, 5: standard QoS on the way in, relative names and namespaces, and the
+"""Issue 10: standard QoS, relative names and namespaces, an external source.
+
+Issue 10 items 1, 2, 5: standard QoS on the way in, relative names and namespaces, and the
 autonomy nodes driven by an external source (the simulator off).
 
 * A default-QoS publisher (``ros2 topic pub``'s: reliable, volatile, keep-last 10) reaches
@@ -189,7 +191,9 @@ def test_two_namespaced_rovers_in_one_process(tmp_path: Path) -> None:
 
 
 def test_namespaced_rover_many_processes_cli(tmp_path: Path) -> None:
-    """`launcher --namespace /rover3 --processes many`: the children get `-r __ns:=/rover3`,
+    """A namespaced rover in many processes equals its headless run.
+
+    `launcher --namespace /rover3 --processes many`: the children get `-r __ns:=/rover3`,
     the use_sim_time clock remap and a namespaced params file (with the launcher's values),
     and the trajectory still equals the headless run's.
     """
@@ -227,7 +231,9 @@ def external_world(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[A
 @pytest.mark.parametrize('with_clock', [True, False], ids=['clock', 'no_clock'])
 def test_autonomy_nodes_driven_by_external_source(external_world: tuple[Any, Any],
                                                   with_clock: bool) -> None:
-    """A robot stand-in (the simulator's cores, no simulator node) publishes odometry and
+    """The autonomy nodes driven by a robot stand-in equal the headless runner.
+
+    A robot stand-in (the simulator's cores, no simulator node) publishes odometry and
     landmark detections -- and /clock when ``with_clock`` -- with plain default-QoS
     publishers in namespace /robot, and applies the /robot/control/thrust it gets back. The
     four nodes' commands and SLAM poses equal the headless runner's, bit for bit.

@@ -30,15 +30,23 @@ def copy_bag(src: Path, dst: Path, *, keep_metadata: bool = True,
     """Copy a bag; ``transform`` may change a message's bytes or drop it (None)."""
     with BagReader(src) as r, BagWriter(dst) as w:
         for t in r.info.topics:
-            w.add_topic(TopicInfo(name=t.name, type=t.type, offered_qos_profiles=t.offered_qos_profiles,
-                                  type_description_hash=t.type_description_hash))
+            w.add_topic(
+                TopicInfo(
+                    name=t.name,
+                    type=t.type,
+                    offered_qos_profiles=t.offered_qos_profiles,
+                    type_description_hash=t.type_description_hash,
+                )
+            )
         meta = r.metadata('rover_run')
         if keep_metadata and meta is not None:
             w.add_metadata('rover_run', meta)
         for m in r.messages():
             data = transform(m) if transform is not None else m.data
             if data is not None:
-                w.write(m.topic, data, log_time_ns=m.log_time_ns, publish_time_ns=m.publish_time_ns)
+                w.write(
+                    m.topic, data, log_time_ns=m.log_time_ns, publish_time_ns=m.publish_time_ns
+                )
     return dst
 
 
@@ -59,14 +67,18 @@ def test_replay_of_every_node_is_identical(run_bag: Path, node: str) -> None:
 
 
 @pytest.mark.parametrize('node', ['ekf_slam', 'dac_observer'])
-def test_cli_exit_0_when_identical(run_bag: Path, node: str, capsys: pytest.CaptureFixture[str]) -> None:
+def test_cli_exit_0_when_identical(
+    run_bag: Path, node: str, capsys: pytest.CaptureFixture[str]
+) -> None:
     assert replay_offline.main([str(run_bag), '--node', node]) == 0
     out = capsys.readouterr().out
     assert 'result: IDENTICAL' in out and 'max |diff| 0' in out
 
 
 def test_changed_parameter_is_reported(run_bag: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    rc = replay_offline.main([str(run_bag), '--node', 'dac_observer', '--set', 'dac_observer.observer_r=2.0'])
+    rc = replay_offline.main(
+        [str(run_bag), '--node', 'dac_observer', '--set', 'dac_observer.observer_r=2.0']
+    )
     out = capsys.readouterr().out
     assert rc == 1 and 'result: DIFFERENT' in out
     assert 'worst: accel.linear.x' in out or 'worst: accel.angular.z' in out
@@ -85,7 +97,9 @@ def test_changed_params_file_is_reported(run_bag: Path, tmp_path: Path) -> None:
     assert report.context_source.startswith(f'params {params}')
 
 
-def test_tampered_input_is_reported(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_tampered_input_is_reported(
+    run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     def nudge(m: BagMessage) -> bytes | None:
         if m.topic == '/rover/odometry' and abs(_stamp_s(m) - 4.5) < 1e-6:
             msg = deserialize_message(m.data, get_message_class(m.type))
@@ -114,9 +128,13 @@ def test_bag_without_metadata_uses_the_given_files(run_bag: Path, tmp_path: Path
 
 
 def test_sensor_replay_needs_the_run_from_step_0(run_bag: Path, tmp_path: Path) -> None:
-    bag = copy_bag(run_bag, tmp_path / 'late.mcap',
-                   transform=lambda m: None if m.topic == '/rover/ground_truth' and _stamp_s(m) < 0.5
-                   else m.data)
+    bag = copy_bag(
+        run_bag,
+        tmp_path / 'late.mcap',
+        transform=lambda m: (
+            None if m.topic == '/rover/ground_truth' and _stamp_s(m) < 0.5 else m.data
+        ),
+    )
     report = replay(bag, 'range_bearing_sensor')
     det = report.outputs['/rover/landmark_detections']
     assert not report.identical and det.missing == 6 and det.max_abs_diff > 0
@@ -133,7 +151,9 @@ def _one_error_line(capsys: pytest.CaptureFixture[str], rc: int) -> str:
 
 def test_error_paths(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     main = replay_offline.main
-    assert 'cannot open' in _one_error_line(capsys, main([str(tmp_path / 'x.mcap'), '--node', 'ekf_slam']))
+    assert 'cannot open' in _one_error_line(
+        capsys, main([str(tmp_path / 'x.mcap'), '--node', 'ekf_slam'])
+    )
     junk = tmp_path / 'junk.mcap'
     junk.write_bytes(b'\x00' * 100)
     assert 'not an MCAP' in _one_error_line(capsys, main([str(junk), '--node', 'ekf_slam']))
@@ -141,22 +161,39 @@ def test_error_paths(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixtur
                          transform=lambda m: None if m.topic == '/control/thrust' else m.data)
     line = _one_error_line(capsys, main([str(no_thrust), '--node', 'dac_observer']))
     assert '/control/thrust' in line and 'dac_observer' in line
-    line = _one_error_line(capsys, main([str(run_bag), '--node', 'ekf_slam', '--set', 'ekf_slam.nope=1']))
+    line = _one_error_line(
+        capsys, main([str(run_bag), '--node', 'ekf_slam', '--set', 'ekf_slam.nope=1'])
+    )
     assert 'nope' in line
     bad = tmp_path / 'bad_slam.yaml'
     doc: dict[str, Any] = yaml.safe_load(default_config_path('params.yaml').read_text())
     doc['ekf_slam']['ros__parameters']['initial_pose'] = [1.0, 2.0]
     bad.write_text(yaml.safe_dump(doc))
-    assert 'initial_pose' in _one_error_line(capsys, main([str(run_bag), '--node', 'ekf_slam',
-                                                            '--params', str(bad), '--scenario', '']))
+    assert 'initial_pose' in _one_error_line(
+        capsys, main([str(run_bag), '--node', 'ekf_slam', '--params', str(bad), '--scenario', ''])
+    )
     with pytest.raises(SystemExit):
         main([str(run_bag), '--node', 'simulator'])
 
 
 def test_cli_in_a_fresh_process(run_bag: Path) -> None:
     env = dict(os.environ)
-    env['PYTHONPATH'] = os.pathsep.join(str(p) for p in sorted((REPO / 'src').iterdir()) if p.is_dir())
-    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.replay_offline', str(run_bag),
-                           '--node', 'dac_observer'], env=env, capture_output=True, text=True, timeout=60)
+    env['PYTHONPATH'] = os.pathsep.join(
+        str(p) for p in sorted((REPO / 'src').iterdir()) if p.is_dir()
+    )
+    proc = subprocess.run(
+        [
+            sys.executable,
+            '-m',
+            'rover_bringup.replay_offline',
+            str(run_bag),
+            '--node',
+            'dac_observer',
+        ],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert 'result: IDENTICAL' in proc.stdout

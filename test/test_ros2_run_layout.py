@@ -1,4 +1,6 @@
-"""The colcon install is what `ros2 run` needs: executables at lib/<pkg>/<exe>, the ament index,
+"""The colcon install is what ros2 run needs.
+
+The colcon install is what `ros2 run` needs: executables at lib/<pkg>/<exe>, the ament index,
 format-3 package.xml; each node executable, run with only the install's site-packages on
 PYTHONPATH, says it is up and exits with code 0 on SIGINT.
 
@@ -20,8 +22,15 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 VENV = ROOT / '.venv'
-PACKAGES = ('rover_common', 'rover_sim', 'rover_observer', 'rover_slam', 'rover_guidance', 'rover_control',
-            'rover_bringup')
+PACKAGES = (
+    'rover_common',
+    'rover_sim',
+    'rover_observer',
+    'rover_slam',
+    'rover_guidance',
+    'rover_control',
+    'rover_bringup',
+)
 EXECUTABLES = {
     'rover_sim': ('simulator', 'range_bearing_sensor'),
     'rover_observer': ('dac_observer',),
@@ -31,8 +40,12 @@ EXECUTABLES = {
     'rover_bringup': ('launch_graph', 'headless_run', 'record', 'play', 'figures'),
 }
 NODES = {  # executable -> node name
-    'simulator': 'simulator', 'range_bearing_sensor': 'range_bearing_sensor', 'dac_observer': 'dac_observer',
-    'ekf_slam': 'ekf_slam', 'potential_guidance': 'potential_guidance', 'di_controller': 'di_controller',
+    'simulator': 'simulator',
+    'range_bearing_sensor': 'range_bearing_sensor',
+    'dac_observer': 'dac_observer',
+    'ekf_slam': 'ekf_slam',
+    'potential_guidance': 'potential_guidance',
+    'di_controller': 'di_controller',
 }
 PKG_OF = {exe: pkg for pkg, exes in EXECUTABLES.items() for exe in exes}
 UP_TIMEOUT_S = 60.0
@@ -90,15 +103,23 @@ def test_ament_index_lists_package(install: Path, pkg: str) -> None:
 def test_package_xml_is_format_3(install: Path, pkg: str) -> None:
     for path in (ROOT / 'src' / pkg / 'package.xml', install / 'share' / pkg / 'package.xml'):
         root = ET.parse(path).getroot()
-        assert root.tag == 'package' and root.get('format') == '3', f'{path}: format {root.get("format")!r}'
+        assert root.tag == 'package' and root.get('format') == '3', (
+            f'{path}: format {root.get("format")!r}'
+        )
         assert root.findtext('name') == pkg
         assert root.findtext('export/build_type') == 'ament_python'
 
 
 class _Proc:
     def __init__(self, cmd: list[str], env: dict[str, str]) -> None:
-        self.popen = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                      start_new_session=True)
+        self.popen = subprocess.Popen(
+            cmd,
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            start_new_session=True,
+        )
         self.lines: list[str] = []
         self.changed = threading.Condition()
         self.reader = threading.Thread(target=self._read, daemon=True)
@@ -147,7 +168,9 @@ def node_runs(install: Path) -> Iterator[dict[str, dict[str, object]]]:
         sent = time.monotonic()
         for exe, p in procs.items():
             try:
-                results[exe]['rc'] = p.popen.wait(timeout=max(0.1, sent + STOP_TIMEOUT_S - time.monotonic()))
+                results[exe]['rc'] = p.popen.wait(
+                    timeout=max(0.1, sent + STOP_TIMEOUT_S - time.monotonic())
+                )
             except subprocess.TimeoutExpired:
                 results[exe]['rc'] = None
             results[exe]['stop_s'] = time.monotonic() - sent
@@ -163,7 +186,9 @@ def node_runs(install: Path) -> Iterator[dict[str, dict[str, object]]]:
 
 
 @pytest.mark.parametrize('exe', list(NODES))
-def test_node_executable_up_and_clean_exit_on_sigint(node_runs: dict[str, dict[str, object]], exe: str) -> None:
+def test_node_executable_up_and_clean_exit_on_sigint(
+    node_runs: dict[str, dict[str, object]], exe: str
+) -> None:
     r = node_runs[exe]
     out = r['output']
     assert r['up'], f'{exe}: no "{NODES[exe]} is up" within {UP_TIMEOUT_S} s:\n{out}'

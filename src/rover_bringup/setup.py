@@ -1,3 +1,4 @@
+"""The rover_bringup package (ament_python)."""
 from glob import glob
 
 from setuptools import find_packages, setup
@@ -17,7 +18,8 @@ setup(
     zip_safe=True,
     maintainer='Rover team',
     maintainer_email='rover-team@example.com',
-    description='Launcher, headless runner, MCAP recorder/player, figures, parameters and scenarios of the rough-terrain rover.',
+    description=('Launcher, headless runner, MCAP recorder/player, figures, parameters and '
+                 'scenarios of the rough-terrain rover.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -1,1 +1,4 @@
-"""Launcher, headless runner, MCAP recorder/player, figures, parameters and scenarios of the rough-terrain rover."""
+"""The rough-terrain rover's bring-up.
+
+Launcher, headless runner, MCAP recorder and player, figures, parameters and scenarios.
+"""

@@ -11,12 +11,12 @@ as the recorder writes it into bags. Foxglove decodes the bytes itself, so any m
 whose interface files are installed works.
 
 Topics are discovered from the ROS graph every ``discovery_period_s`` (steady clock) and
-advertised as soon as they have a publisher; a topic with several types, or a type whose definition is not
-installed, is skipped with a warning. The subscription QoS follows the publishers' offer
-(reliable only if every publisher is reliable) and is always volatile with a short queue:
-a live view wants the newest data, not history, and never holds the graph back. A channel
-with no client subscribed costs only the check ``has_sinks()``. Log time = the bridge
-node's clock (simulated time when ``use_sim_time`` is true, as in the launcher).
+advertised as soon as they have a publisher; a topic with several types, or a type whose
+definition is not installed, is skipped with a warning. The subscription QoS follows the
+publishers' offer (reliable only if every publisher is reliable) and is always volatile with
+a short queue: a live view wants the newest data, not history, and never holds the graph
+back. A channel with no client subscribed costs only the check ``has_sinks()``. Log time =
+the bridge node's clock (simulated time when ``use_sim_time`` is true, as in the launcher).
 """
 from __future__ import annotations
 
@@ -30,16 +30,37 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from rover_bringup.bag.reader import BagError, get_message_class
-from rover_bringup.bag.schema import SCHEMA_ENCODING, SchemaError, message_definition, normalize_type_name
+from rover_bringup.bag.schema import (
+    SCHEMA_ENCODING,
+    SchemaError,
+    message_definition,
+    normalize_type_name,
+)
 from rover_common.params import ParamSpec
 
 DEFAULT_PORT = 8765  # the Foxglove app's default for "Foxglove WebSocket"
 BRIDGE_SPECS = (
-    ParamSpec(name='port', default=DEFAULT_PORT, description='Foxglove WebSocket port (0 = any free port)'),
-    ParamSpec(name='address', default='127.0.0.1', description="interface to listen on ('0.0.0.0' = all)"),
-    ParamSpec(name='topics', default='', description="comma-separated topics to relay ('' = every topic)"),
-    ParamSpec(name='discovery_period_s', default=0.5, description='graph discovery period [s] (steady clock)'),
-    ParamSpec(name='queue_depth', default=10, description='subscription queue per topic (volatile, keep-last)'),
+    ParamSpec(
+        name='port',
+        default=DEFAULT_PORT,
+        description='Foxglove WebSocket port (0 = any free port)',
+    ),
+    ParamSpec(
+        name='address', default='127.0.0.1', description="interface to listen on ('0.0.0.0' = all)"
+    ),
+    ParamSpec(
+        name='topics', default='', description="comma-separated topics to relay ('' = every topic)"
+    ),
+    ParamSpec(
+        name='discovery_period_s',
+        default=0.5,
+        description='graph discovery period [s] (steady clock)',
+    ),
+    ParamSpec(
+        name='queue_depth',
+        default=10,
+        description='subscription queue per topic (volatile, keep-last)',
+    ),
 )
 
 
@@ -73,7 +94,9 @@ class FoxgloveBridge:
             self.server = foxglove.start_server(name=server_name, host=host, port=int(port),
                                                 context=self.context, supported_encodings=['cdr'])
         except Exception as exc:  # foxglove raises RuntimeError-like errors from Rust
-            raise BridgeError(f'cannot start the Foxglove WebSocket server on {host}:{port}: {exc}') from exc
+            raise BridgeError(
+                f'cannot start the Foxglove WebSocket server on {host}:{port}: {exc}'
+            ) from exc
         self.channels: dict[str, Channel] = {}
         self.types: dict[str, str] = {}
         self.relayed: dict[str, int] = {}
@@ -86,6 +109,7 @@ class FoxgloveBridge:
 
     @property
     def port(self) -> int:
+        """The TCP port the server listens on."""
         return int(self.server.port)
 
     def discover(self) -> None:
@@ -134,14 +158,18 @@ class FoxgloveBridge:
             endpoints = []
         reliable = bool(endpoints) and all(e.qos_profile.reliability == ReliabilityPolicy.RELIABLE
                                            for e in endpoints)
-        qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=self.queue_depth,
-                         durability=DurabilityPolicy.VOLATILE,
-                         reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT)
+        qos = QoSProfile(
+            history=HistoryPolicy.KEEP_LAST,
+            depth=self.queue_depth,
+            durability=DurabilityPolicy.VOLATILE,
+            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        )
         self.channels[name] = channel
         self.types[name] = type_name
         self.relayed[name] = 0
-        self._subs[name] = self.node.create_subscription(msg_type, name, self._relay(name, channel), qos,
-                                                         raw=True)
+        self._subs[name] = self.node.create_subscription(
+            msg_type, name, self._relay(name, channel), qos, raw=True
+        )
 
     def _relay(self, name: str, channel: Channel) -> Callable[[bytes], None]:
         clock = self.node.get_clock()
@@ -178,9 +206,16 @@ class FoxgloveBridge:
 
 
 def bridge_from_values(node: Node, values: Mapping[str, Any]) -> FoxgloveBridge:
+    """A bridge on ``node`` configured by resolved BRIDGE_SPECS values."""
     topics = [t.strip() for t in values['topics'].split(',') if t.strip()]
-    return FoxgloveBridge(node, port=values['port'], host=values['address'], topics=topics or None,
-                          discovery_period_s=values['discovery_period_s'], queue_depth=values['queue_depth'])
+    return FoxgloveBridge(
+        node,
+        port=values['port'],
+        host=values['address'],
+        topics=topics or None,
+        discovery_period_s=values['discovery_period_s'],
+        queue_depth=values['queue_depth'],
+    )
 
 
 def main(args: list[str] | None = None) -> int:

@@ -39,6 +39,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(args: list[str] | None = None) -> int:
+    """Play a bag (command line); the exit code."""
     argv = sys.argv if args is None else ['play', *args]
     parser = _parser()
     opts = parser.parse_args(remove_ros_args(argv)[1:])

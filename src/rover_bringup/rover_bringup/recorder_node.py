@@ -46,6 +46,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(args: list[str] | None = None) -> int:
+    """Record topics to MCAP (command line); the exit code."""
     argv = sys.argv if args is None else ['record', *args]
     parser = _parser()
     opts = parser.parse_args(remove_ros_args(argv)[1:])

@@ -18,6 +18,7 @@ from .reader import BagError, BagReader, read_directory_metadata
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``python -m rover_bringup.bag`` (record, play, info); the exit code."""
     argv = sys.argv[1:] if argv is None else list(argv)
     if argv[:1] == ['info']:
         return info_main(argv[1:])
@@ -85,7 +86,9 @@ def _lines(first: str, items: list[str]) -> list[str]:
 
 
 def format_ros2_info(meta: dict[str, Any], bag_size_b: int) -> str:
-    """The text ``ros2 bag info`` prints for rosbag2 ``BagMetadata`` ``meta`` (a dict as in
+    """The text ``ros2 bag info`` prints for a bag's metadata.
+
+    The text ``ros2 bag info`` prints for rosbag2 ``BagMetadata`` ``meta`` (a dict as in
     metadata.yaml). Service event topics are listed apart, as rosbag2 does.
     """
     def is_service(t: dict[str, Any]) -> bool:
@@ -122,7 +125,9 @@ def format_ros2_info(meta: dict[str, Any], bag_size_b: int) -> str:
 
 
 def bag_metadata_of(path: str | os.PathLike[str]) -> tuple[dict[str, Any], int]:
-    """(rosbag2 BagMetadata dict, bag size in bytes) the way ``ros2 bag info`` finds them:
+    """A bag's rosbag2 metadata and size, found as ``ros2 bag info`` finds them.
+
+    (rosbag2 BagMetadata dict, bag size in bytes) the way ``ros2 bag info`` finds them:
     a directory's ``metadata.yaml`` (size: the files in the directory), else the file.
     """
     p = Path(path)
@@ -151,6 +156,7 @@ def bag_metadata_of(path: str | os.PathLike[str]) -> tuple[dict[str, Any], int]:
 
 
 def info_main(argv: list[str]) -> int:
+    """Print a bag's summary as ``ros2 bag info`` does; the exit code."""
     parser = argparse.ArgumentParser(prog='python -m rover_bringup.bag info',
                                      description='Print what `ros2 bag info PATH` prints.')
     parser.add_argument('bag', help='bag directory (with metadata.yaml) or .mcap file')

@@ -54,6 +54,8 @@ class PlayerError(Exception):
 
 @dataclass(frozen=True, kw_only=True)
 class PlayOptions:
+    """How a bag is played: rate, loop, topic filter, clock, waits."""
+
     rate: float = 1.0
     loop: bool = False
     topics: tuple[str, ...] | None = None  # None: all topics
@@ -76,6 +78,8 @@ class PlayOptions:
 
 @dataclass(frozen=True, kw_only=True)
 class PlayStats:
+    """What a playback did: messages per topic, loops, wall time."""
+
     published: dict[str, int]
     clock_published: int  # synthesised /clock messages
     loops: int
@@ -84,6 +88,7 @@ class PlayStats:
 
 
 def profile_to_rclpy(profile: QosProfile, *, depth: int = 10) -> QoSProfile:
+    """The rclpy QoS profile of a recorded offered profile (keep-last ``depth``)."""
     def enum(cls: Any, name: str) -> Any:
         return cls.SYSTEM_DEFAULT if name in ('unknown', '') else cls[name.upper()]
 
@@ -120,7 +125,9 @@ class Player:
         self.node = node
         self._options = options
         self._own_node = _own_node
-        self._reader = bag if isinstance(bag, BagReader) else BagReader(bag, recover=options.recover)
+        self._reader = (
+            bag if isinstance(bag, BagReader) else BagReader(bag, recover=options.recover)
+        )
         self._stop = threading.Event()
         self._publishers: dict[str, Publisher] = {}
         self._clock_pub: Publisher | None = None
@@ -159,12 +166,15 @@ class Player:
 
     @property
     def topics(self) -> tuple[str, ...]:
+        """The topics this player publishes."""
         return tuple(self._publishers)
 
     def stop(self) -> None:
+        """Ask the playback to stop (from any thread)."""
         self._stop.set()
 
     def close(self) -> None:
+        """Stop, join the playback and destroy the player's own node."""
         self._stop.set()
         for pub in list(self._publishers.values()) + (
                 [self._clock_pub] if self._clock_pub else []):

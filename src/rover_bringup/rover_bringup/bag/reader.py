@@ -59,6 +59,8 @@ class BagError(Exception):
 
 @dataclass(frozen=True, kw_only=True)
 class BagMessage:
+    """One recorded message: topic, type, times, serialized CDR bytes."""
+
     topic: str
     type: str
     log_time_ns: int
@@ -68,6 +70,8 @@ class BagMessage:
 
 @dataclass(frozen=True, kw_only=True)
 class TopicSummary:
+    """One topic of a bag: name, type, message count, QoS."""
+
     name: str
     type: str
     serialization_format: str
@@ -80,6 +84,8 @@ class TopicSummary:
 
 @dataclass(frozen=True, kw_only=True)
 class BagInfo:
+    """A bag's summary: topics, counts, time span, how it was read."""
+
     path: Path
     profile: str
     library: str
@@ -93,9 +99,11 @@ class BagInfo:
 
     @property
     def duration_ns(self) -> int:
+        """The time span of the bag's messages [ns]."""
         return self.end_ns - self.start_ns
 
     def topic(self, name: str) -> TopicSummary:
+        """The summary of topic ``name`` (KeyError when absent)."""
         for t in self.topics:
             if t.name == name:
                 return t
@@ -130,6 +138,7 @@ class BagReader:
     # -- public ---------------------------------------------------------------------
     @property
     def info(self) -> BagInfo:
+        """The bag's summary."""
         return self._info
 
     def messages(self, topics: Iterable[str] | None = None, *,
@@ -177,6 +186,7 @@ class BagReader:
         return list(self._metadata)
 
     def close(self) -> None:
+        """Close the file."""
         self._file.close()
 
     def __enter__(self) -> BagReader:
@@ -261,12 +271,18 @@ class BagReader:
                            counts.get(channel.id, 0), self.path)
             for channel in sorted(summary.channels.values(), key=lambda c: c.id))
         return BagInfo(
-            path=self.path, profile=header.profile, library=header.library,
+            path=self.path,
+            profile=header.profile,
+            library=header.library,
             message_count=stats.message_count if stats is not None else sum(counts.values()),
             start_ns=stats.message_start_time if stats is not None else 0,
             end_ns=stats.message_end_time if stats is not None else 0,
-            topics=topics, recovered=False,
-            rosbag2_metadata=_parse_rosbag2_metadata(metadata[-1], self.path) if metadata else None)
+            topics=topics,
+            recovered=False,
+            rosbag2_metadata=_parse_rosbag2_metadata(metadata[-1], self.path)
+            if metadata
+            else None,
+        )
 
     # -- scanning (recovery) --------------------------------------------------------
     def _scan(self) -> Iterator[Schema | Channel | Message | Metadata | str]:
@@ -486,6 +502,7 @@ def _parse_rosbag2_metadata(record: Metadata, path: Path) -> dict[str, Any] | No
 
 
 def open_bag(path: str | os.PathLike[str], *, recover: bool = False) -> BagReader:
+    """Open a bag file or bag directory for reading."""
     return BagReader(path, recover=recover)
 
 

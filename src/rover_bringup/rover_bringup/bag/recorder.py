@@ -73,6 +73,8 @@ class RecorderError(Exception):
 
 @dataclass(frozen=True, kw_only=True)
 class RecorderOptions:
+    """How a recorder subscribes and writes: QoS depth, discovery, writer options."""
+
     all_topics: bool = False
     include_hidden: bool = False
     exclude: tuple[str, ...] = ()
@@ -89,6 +91,7 @@ class RecorderOptions:
 
 
 def profile_from_rclpy(qos: QoSProfile) -> QosProfile:
+    """The recorded form of an rclpy QoS profile."""
     return QosProfile(
         history=HistoryPolicy(qos.history).name.lower(),
         depth=int(qos.depth),

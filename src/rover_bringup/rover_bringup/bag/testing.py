@@ -27,12 +27,15 @@ def unique_domain_id(low: int = 40, high: int = 60) -> int:
 
 @dataclass
 class RosTestEnv:
+    """An isolated rclpy context with its executor and the nodes made in it."""
+
     context: Context
     executor: SingleThreadedExecutor
     domain_id: int
     nodes: list[Node] = field(default_factory=list)
 
     def node(self, name: str) -> Node:
+        """A node of this context (added to the executor)."""
         node = rclpy.create_node(name, context=self.context)
         self.executor.add_node(node)
         self.nodes.append(node)

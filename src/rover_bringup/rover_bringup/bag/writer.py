@@ -35,7 +35,13 @@ import yaml
 from mcap.writer import CompressionType, Writer
 
 from .qos import QosProfile, qos_profiles_to_yaml
-from .schema import SCHEMA_ENCODING, SchemaError, message_definition, normalize_type_name, type_hash
+from .schema import (
+    SCHEMA_ENCODING,
+    SchemaError,
+    message_definition,
+    normalize_type_name,
+    type_hash,
+)
 
 __all__ = [
     'BagWriter',
@@ -154,7 +160,9 @@ class BagWriter:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             self._sink = _Sink(self.path, options.overwrite)
         except FileExistsError as exc:
-            raise WriterError(f'{self.path} already exists (pass overwrite=True to replace it)') from exc
+            raise WriterError(
+                f'{self.path} already exists (pass overwrite=True to replace it)'
+            ) from exc
         except OSError as exc:
             raise WriterError(f'cannot create {self.path}: {exc.strerror or exc}') from exc
         self._mcap = Writer(
@@ -205,6 +213,7 @@ class BagWriter:
             return channel_id
 
     def has_topic(self, name: str) -> bool:
+        """True once topic ``name`` has a channel."""
         with self._lock:
             return name in self._topics
 
@@ -252,7 +261,9 @@ class BagWriter:
                 raise WriterError(f'cannot write to {self.path}: {exc.strerror or exc}') from exc
             entry.count += 1
             self._message_count += 1
-            self._start_ns = log_time_ns if self._start_ns is None else min(self._start_ns, log_time_ns)
+            self._start_ns = (
+                log_time_ns if self._start_ns is None else min(self._start_ns, log_time_ns)
+            )
             self._end_ns = max(self._end_ns, log_time_ns)
             if self._open_chunk_since is None:
                 self._open_chunk_since = time.monotonic()
@@ -285,11 +296,13 @@ class BagWriter:
 
     # -- info -----------------------------------------------------------------------
     def counts(self) -> dict[str, int]:
+        """Messages written so far, per topic."""
         with self._lock:
             return {name: t.count for name, t in self._topics.items()}
 
     @property
     def closed(self) -> bool:
+        """True once the file is finalised."""
         return self._closed
 
     def bag_metadata(self) -> dict[str, Any]:
