@@ -37,7 +37,7 @@ READY = graph.default_name('ready')
 
 
 def children_of(pid: int) -> list[int]:
-    """The pids of a process's children (none when it is gone)."""
+    """Return the pids of a process's children (none when it is gone)."""
     try:
         return [int(p) for p in Path(f'/proc/{pid}/task/{pid}/children').read_text().split()]
     except OSError:
@@ -45,7 +45,7 @@ def children_of(pid: int) -> list[int]:
 
 
 def alive(pid: int) -> bool:
-    """Running (not gone, not a zombie)."""
+    """Return whether the process runs (not gone, not a zombie)."""
     try:
         stat = Path(f'/proc/{pid}/stat').read_text()
     except OSError:
@@ -54,7 +54,7 @@ def alive(pid: int) -> bool:
 
 
 def node_pids(launcher_pid: int) -> dict[str, int]:
-    """The launcher's children by node name."""
+    """Return the launcher's children by node name."""
     out = {}
     for pid in children_of(launcher_pid):
         try:
@@ -68,7 +68,7 @@ def node_pids(launcher_pid: int) -> dict[str, int]:
 
 
 def scenario_file(path: Path, duration_s: float, **extra: Any) -> Path:
-    """The paper scenario with its duration (and ``extra`` keys) changed, written to ``path``."""
+    """Write the paper scenario, its duration (and ``extra`` keys) changed, to ``path``."""
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     doc['scenario']['duration_s'] = duration_s
     doc['scenario'].update(extra)
@@ -137,7 +137,7 @@ class LaunchProcess:
         self.remove_tmp()
 
     def remove_tmp(self) -> None:
-        """A SIGKILLed launcher cannot remove its temporary directory (named by its pid)."""
+        """Remove the temporary directory a SIGKILLed launcher leaves (named by its pid)."""
         import glob
         import shutil
         for d in glob.glob(os.path.join(tempfile.gettempdir(), f'rover_launch_{self.proc.pid}_*')):
@@ -164,7 +164,7 @@ Row = dict[str, Any]
 
 def _fault_mid_run(tmp: Path, act: Callable[[LaunchProcess], None], *, after_s: float,
                    extra: Sequence[str] = ()) -> tuple[int | None, str, Any, float] | None:
-    """A long recorded many-process run: after step 0 and ``after_s`` more, ``act(launcher)``.
+    """Run a long recorded many-process run; after step 0 and ``after_s`` more, ``act``.
 
     Returns the launcher's (exit code, output, summary, seconds from the act to its exit),
     or None when the run never started. The launcher is killed if it is still up.
@@ -291,7 +291,7 @@ def fault_signal_launcher(tmp: Path, sig: int) -> Row:
 
 
 def fault_clean_run(tmp: Path, processes: str = 'many', duration_s: float = 30.0) -> Row:
-    """A clean recorded run: nothing lost."""
+    """Run a clean recorded run: nothing lost."""
     lp = LaunchProcess(['--processes', processes, '--record', str(tmp / 'run.mcap'), '--scenario',
                         str(scenario_file(tmp / 's.yaml', duration_s))], tmp)
     rc, out, s = lp.finish(timeout_s=300.0)
@@ -300,7 +300,7 @@ def fault_clean_run(tmp: Path, processes: str = 'many', duration_s: float = 30.0
 
 
 def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
-    """A clean recorded run next to ``hogs`` busy-looping processes (start-of-recording loss)."""
+    """Run a clean recorded run next to ``hogs`` busy-looping processes."""
     procs = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(hogs)]
     try:
         row = fault_clean_run(tmp)
@@ -318,7 +318,7 @@ def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
 
 
 def fault_config(tmp: Path, kind: str) -> Row:
-    """A bad scenario file of ``kind``: one error line, exit code 2."""
+    """Launch with a bad scenario file of ``kind``: one error line, exit code 2."""
     scen = tmp / 'bad.yaml'
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     if kind == 'no goal':
@@ -337,7 +337,7 @@ def fault_config(tmp: Path, kind: str) -> Row:
 
 
 def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
-    """The paper bag with ``flips`` bytes flipped: what ``--recover`` reads back."""
+    """Flip ``flips`` bytes of the paper bag; what ``--recover`` reads back."""
     src = ROOT / 'bags' / 'paper_run.mcap'
     data = bytearray(src.read_bytes())
     rng = random.Random(9)
@@ -403,7 +403,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
 
 
 def fault_future_detections(tmp: Path) -> Row:
-    """A future-stamped oversize detection array: dropped, the run bit-identical."""
+    """Inject a future-stamped oversize detection array: dropped, the run unchanged."""
     scen = str(scenario_file(tmp / 's.yaml', 30.0))
     ref = LaunchProcess(['--quiet', '--scenario', scen, '--trajectory', str(tmp / 'ref.csv')], tmp)
     ref.finish(300.0)

@@ -33,7 +33,7 @@ ROUGH_DISC = {'x_m': 2.15, 'y_m': 3.1917, 'radius_m': 0.5, 'strength_c_c': 1.5,
 def scenario_text(*, name: str, seed: int, duration_s: float, start: Sequence[float],
                   rough: Mapping[str, float] = ROUGH_DISC,
                   landmarks: Sequence[Sequence[float]] = FOUR_LANDMARKS) -> str:
-    """A scenario file: ``start`` (x, y, psi), the goal (7, 4), one rough disc, landmarks."""
+    """Return a scenario file: ``start``, the goal (7, 4), one rough disc, landmarks."""
     doc = {'scenario': {'name': name, 'seed': seed, 'start': [float(v) for v in start],
                         'goal': [7.0, 4.0], 'duration_s': float(duration_s),
                         'rough_regions': [dict(rough)],
@@ -43,7 +43,7 @@ def scenario_text(*, name: str, seed: int, duration_s: float, start: Sequence[fl
 
 def write_scenario(path: Path, *, name: str = 'test_short', seed: int = 7, x0: float = 1.3,
                    duration_s: float = 27.0) -> Path:
-    """The short scenario (start (x0, 3.05, 0)) written to ``path``."""
+    """Return the short scenario (start (x0, 3.05, 0)) written to ``path``."""
     path.write_text(scenario_text(name=name, seed=seed, duration_s=duration_s,
                                   start=(x0, 3.05, 0.0)))
     return path

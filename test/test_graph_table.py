@@ -22,7 +22,7 @@ README = ROOT / 'README.md'
 
 
 def _docstring_ids(tree: ast.AST) -> set[int]:
-    """The ids of the docstring constants of a module, its classes and functions."""
+    """Return the ids of the docstring constants of a module, its classes and functions."""
     ids = set()
     for node in ast.walk(tree):
         if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
@@ -34,7 +34,7 @@ def _docstring_ids(tree: ast.AST) -> set[int]:
 
 
 def _spells_topic(text: str, names: set[str]) -> str | None:
-    """The topic name ``text`` spells, or None."""
+    """Return the topic name ``text`` spells, or None."""
     bare = text[1:] if text.startswith('/') else text
     for name in names:
         if bare == name:

@@ -89,7 +89,7 @@ def _series(rows: list[tuple[float, ...]], names: Sequence[str]) -> Series:
 
 
 def bag_namespace(topics: Any) -> str:
-    """The namespace of the rover a bag recorded.
+    """Return the namespace of the rover a bag recorded.
 
     '' for a bag of the default namespace, '/rover1' when its rover topics are all
     under /rover1 (where its /rover/ground_truth or /slam/pose is).
@@ -113,7 +113,7 @@ class RunData:
     bag: Path
 
     def has(self, topic: str) -> bool:
-        """True when the bag had messages on ``topic``."""
+        """Return True when the bag had messages on ``topic``."""
         return topic in self.series and len(self.series[topic]) > 0
 
     @classmethod
@@ -174,7 +174,7 @@ class RunData:
 
 # -- figures ------------------------------------------------------------------------------
 def _onsets(data: RunData) -> list[int]:
-    """Indices into /observer/rough_terrain where detection switches on."""
+    """Return the indices into /observer/rough_terrain where detection switches on."""
     if not data.has(ROUGH):
         return []
     det = data.series[ROUGH]['detected'] > 0.5
@@ -193,7 +193,7 @@ def _mark_onsets(ax: Any, times: Iterable[float], label: bool = True) -> None:
 
 
 def _positions_at(truth: Series, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """True positions at the given stamps (exact match by stamp, else nearest earlier)."""
+    """Return the true positions at the given stamps (exact, else nearest earlier)."""
     idx = np.clip(np.searchsorted(truth.t, times - 1e-6), 0, len(truth) - 1)
     return truth['x'][idx], truth['y'][idx]
 

@@ -206,7 +206,7 @@ class FoxgloveBridge:
 
 
 def bridge_from_values(node: Node, values: Mapping[str, Any]) -> FoxgloveBridge:
-    """A bridge on ``node`` configured by resolved BRIDGE_SPECS values."""
+    """Return a bridge on ``node`` configured by resolved BRIDGE_SPECS values."""
     topics = [t.strip() for t in values['topics'].split(',') if t.strip()]
     return FoxgloveBridge(
         node,

@@ -33,13 +33,13 @@ LAYOUT_PATH = Path(__file__).resolve().parent.parent / 'config' / 'foxglove_layo
 
 
 def _series(key: str, path: str, label: str, color: str) -> fl.PlotSeries:
-    """A plot series of field ``path`` of graph topic ``key`` (by its header stamp)."""
+    """Return a plot series of field ``path`` of graph topic ``key`` (by its header stamp)."""
     return fl.PlotSeries(value=f'{graph.default_name(key)}.{path}', label=label, color=color,
                          enabled=True, timestamp_method='headerStamp')
 
 
 def build_layout() -> fl.Layout:
-    """The layout: the 3D scene (markers, SLAM pose) beside detection, speed and thrust plots."""
+    """Build the layout: the 3D scene beside detection, speed and thrust plots."""
     topics: dict[str, Any] = {t: fl.BaseRendererRosMarkerTopicSettings(visible=True)
                               for t in VIZ_TOPICS}
     topics[graph.default_name('slam_pose')] = fl.BaseRendererPoseTopicSettings(
@@ -78,7 +78,7 @@ def build_layout() -> fl.Layout:
 
 
 def layout_json() -> str:
-    """The layout as indented JSON (stable key order, as committed)."""
+    """Return the layout as indented JSON (stable key order, as committed)."""
     return json.dumps(json.loads(build_layout().to_json()), indent=2) + '\n'
 
 

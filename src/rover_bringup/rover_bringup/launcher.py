@@ -122,7 +122,7 @@ def _yaw(q: Any) -> float:
 
 
 def _hold(data: bytes) -> bool:
-    """The hold flag of a serialized velocity message (``messages.Velocity.hold``)."""
+    """Return the hold flag of a serialized velocity message (``messages.Velocity.hold``)."""
     try:
         return bool(messages.CODECS['velocity'].decode(data)[1].hold)
     except messages.BadMessage:  # kept as the monitor keeps every message: read it as it is
@@ -160,7 +160,7 @@ _LEGACY_STARTUP_TIMEOUT_S = 30.0
 
 
 def node_stats(node: Any) -> dict[str, Any]:
-    """A node's ``stats()``.
+    """Return a node's ``stats()``.
 
     SHIM: a legacy node (before its package's branch lands) has a ``stats`` dict attribute.
     """
@@ -537,7 +537,7 @@ class GraphRun:
 
     def namespaced_params_file(self, tag: str,
                                extra: Mapping[str, Mapping[str, Any]] | None = None) -> str:
-        """The params file with its node sections qualified by the namespace.
+        """Return the params file with its node sections qualified by the namespace.
 
         'simulator:' -> '/rover1/simulator:' ('/**' kept), ``extra`` values merged into their
         node's section.
@@ -556,7 +556,7 @@ class GraphRun:
         return path
 
     def child_command(self, module: str, name: str, values: Mapping[str, Any]) -> list[str]:
-        """The command line of the child process running node ``name`` with ``values``."""
+        """Return the command line of the child process running node ``name`` with ``values``."""
         cmd = [sys.executable, '-m', module, '--ros-args']
         if self.namespace == '/':
             cmd += ['--params-file', str(self.cfg.params)]
@@ -722,7 +722,7 @@ class GraphRun:
             print(f'[launch] while draining: {type(exc).__name__}: {exc}', file=sys.stderr)
 
     def sim_stats(self) -> dict[str, Any] | None:
-        """The simulator's step/latency statistics (in-process object or its stats file)."""
+        """Return the simulator's step/latency statistics (in-process object or its stats file)."""
         if self.final_sim_stats is not None:
             return self.final_sim_stats
         if self.sim_node is not None:
@@ -738,7 +738,7 @@ class GraphRun:
         return None if st is None else int(st.get('published_steps', 0))
 
     def _final_landmarks(self) -> list[tuple[float, float]]:
-        """The map of the last assembled step (the run's final map)."""
+        """Return the map of the last assembled step (the run's final map)."""
         if not self.monitor.raw_steps:
             return []
         msg = deserialize_message(self.monitor.raw_steps[-1][1]['slam_landmarks'],
@@ -746,7 +746,7 @@ class GraphRun:
         return [(p.position.x, p.position.y) for p in msg.poses]
 
     def summary(self, wall_s: float) -> dict[str, Any]:
-        """The headless runner's summary of the monitored rows, plus graph and recording."""
+        """Return the headless runner's summary of the monitored rows, plus graph and recording."""
         g = self.values['potential_guidance']
         from rover_guidance.settings import apply_scenario as g_apply, build_guidance
         gv = g_apply(g)
@@ -892,7 +892,7 @@ def launch_rovers(cfgs: Sequence[LaunchConfig]
 
 
 def per_rover_path(path: str | None, namespace: str) -> str | None:
-    """An output path with the rover's namespace in it.
+    """Return an output path with the rover's namespace in it.
 
     'bags/run.mcap' -> 'bags/run_rover1.mcap', 'bags/run' -> 'bags/run_rover1' (a bag
     directory), 'out.json' -> 'out_rover1.json' for the rover in '/rover1'.

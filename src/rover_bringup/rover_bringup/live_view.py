@@ -27,7 +27,7 @@ from rover_common import graph
 
 
 def marker_values(run: Any) -> dict[str, Any]:
-    """The marker node's parameter values for this run (typed, checked)."""
+    """Return the marker node's parameter values for this run (typed, checked)."""
     from rover_bringup.markers_node import SLAM_PREFIX, SPECS
     from rover_common.params import resolve
     cfg = run.cfg

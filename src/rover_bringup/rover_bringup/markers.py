@@ -105,7 +105,7 @@ class MarkerConfig:
 
 
 def ellipse_scale(probability: float) -> float:
-    """The ellipse scale k for a probability (chi-square, 2 dof).
+    """Return the ellipse scale k for a probability (chi-square, 2 dof).
 
     K such that the ellipse (p-m)ᵀ C⁻¹ (p-m) = k² holds ``probability`` of a 2-D Gaussian:
     the chi-square (2 dof) quantile, k² = −2 ln(1 − p) (k ≈ 2.4477 at p = 0.95).
@@ -115,7 +115,7 @@ def ellipse_scale(probability: float) -> float:
 
 def covariance_ellipse(mean: Point, cov: Sequence[Sequence[float]], *, probability: float = 0.95,
                        n: int = 48) -> list[Point]:
-    """The probability ellipse of a 2x2 covariance as a closed polygon.
+    """Return the probability ellipse of a 2x2 covariance as a closed polygon.
 
     Closed polygon (n + 1 points, last = first) of the ``probability`` ellipse of a 2x2
     covariance: semi-axes k·√λ₁, k·√λ₂ along the eigenvectors (closed-form 2x2 eigen).
@@ -227,7 +227,7 @@ class MarkerScene:
         return Marker(ns=ns, id=0, type=ARROW, action=DELETEALL)
 
     def map_markers(self) -> list[Marker]:
-        """The scenario scene: obstacles, rough regions, start, goal."""
+        """Return the scenario scene: obstacles, rough regions, start, goal."""
         out = [self._clear('map')]
         for i, (x, y) in enumerate(self.landmarks_true):
             out.append(Marker(ns='map/obstacles', id=i, type=CYLINDER, x_m=x, y_m=y, z_m=0.05,
@@ -249,7 +249,7 @@ class MarkerScene:
         return out
 
     def landmark_markers(self) -> list[Marker]:
-        """The SLAM map scene: landmark spheres and their ellipses."""
+        """Return the SLAM map scene: landmark spheres and their ellipses."""
         out = [self._clear('landmarks')]
         for i, (x, y) in enumerate(self.landmarks):
             out.append(Marker(ns='landmarks/estimate', id=i, type=SPHERE, x_m=x, y_m=y, z_m=0.05,
@@ -263,7 +263,7 @@ class MarkerScene:
         return out
 
     def hazard_markers(self) -> list[Marker]:
-        """The hazards scene: detection onsets and the detected stretches of path."""
+        """Return the hazards scene: detection onsets and the detected stretches of path."""
         out = [self._clear('hazards')]
         onsets = self.hazard_onsets if self.external_hazards is None else self.external_hazards
         for i, (x, y) in enumerate(onsets):
@@ -277,7 +277,7 @@ class MarkerScene:
         return out
 
     def path_markers(self) -> list[Marker]:
-        """The path scene: SLAM and true paths and the current pose."""
+        """Return the path scene: SLAM and true paths and the current pose."""
         out = [self._clear('path')]
         if len(self.est_path.points) >= 2:
             out.append(Marker(ns='path/slam', id=0, type=LINE_STRIP, scale=(0.015, 0.0, 0.0),

@@ -106,7 +106,7 @@ VIZ_QOS = QoSProfile(
 
 
 def slam_values(values: Mapping[str, Any]) -> dict[str, Any]:
-    """The ``slam.*`` parameters as the SLAM node's own (resolved against SLAM_SPECS)."""
+    """Return the ``slam.*`` parameters as the SLAM node's own (resolved against SLAM_SPECS)."""
     return resolve(
         SLAM_SPECS,
         {k[len(SLAM_PREFIX) :]: v for k, v in values.items() if k.startswith(SLAM_PREFIX)},
@@ -114,7 +114,7 @@ def slam_values(values: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def marker_config(values: Mapping[str, Any]) -> MarkerConfig:
-    """The marker core's configuration from resolved values."""
+    """Return the marker core's configuration from resolved values."""
     return MarkerConfig(
         publish_period_s=values['publish_period_s'],
         path_spacing_m=values['path_spacing_m'],
@@ -124,7 +124,7 @@ def marker_config(values: Mapping[str, Any]) -> MarkerConfig:
 
 
 def build_scene(values: Mapping[str, Any]) -> MarkerScene:
-    """The marker scene (the scenario's map when a scenario file is given)."""
+    """Return the marker scene (the scenario's map when a scenario file is given)."""
     cfg = marker_config(values)
     if not values['scenario_file']:
         return MarkerScene(cfg)
@@ -150,7 +150,7 @@ def to_msg(m: Marker, sec: int, nsec: int) -> MarkerMsg:
 
 
 def _points(msg: PoseArray, label: str) -> list[tuple[float, float]]:
-    """The finite (x, y) of every pose of ``msg`` [m]; raises BadMessage."""
+    """Return the finite (x, y) of every pose of ``msg`` [m]; raises BadMessage."""
     pts = []
     for p in msg.poses:
         finite_values(label, (p.position.x, p.position.y))

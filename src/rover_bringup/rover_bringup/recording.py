@@ -62,7 +62,7 @@ class GraphRecorder:
 
     def report(self, published_steps: int | None = None,
                published: dict[str, int] | None = None) -> dict[str, Any]:
-        """Recorded versus published counts per topic.
+        """Return the recorded versus published counts per topic.
 
         ``published`` are counted publish calls (one-process graph); otherwise every topic is
         expected once per simulated step (``published_steps``), marked ``published_inferred``.
@@ -83,5 +83,5 @@ class GraphRecorder:
 
 
 def start_recorder(*, context: Context, path: str, namespace: str = '/') -> GraphRecorder:
-    """The launcher's recorder of the rover in ``namespace``."""
+    """Return the launcher's recorder of the rover in ``namespace``."""
     return GraphRecorder(context=context, path=path, namespace=namespace)

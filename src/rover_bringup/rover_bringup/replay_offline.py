@@ -62,12 +62,12 @@ NODES: dict[str, graph.NodeEntry] = {n: e for n, e in graph.NODES.items() if n !
 
 
 def inputs_of(entry: graph.NodeEntry) -> tuple[str, ...]:
-    """The default-namespace names of the node's inputs."""
+    """Return the default-namespace names of the node's inputs."""
     return tuple(graph.default_name(k) for k in entry.inputs)
 
 
 def outputs_of(entry: graph.NodeEntry) -> tuple[str, ...]:
-    """The default-namespace names of the node's outputs."""
+    """Return the default-namespace names of the node's outputs."""
     return tuple(graph.default_name(k) for k in entry.outputs)
 
 
@@ -105,7 +105,7 @@ def typed_params(node: str, over: Mapping[str, Any]) -> list[Any]:
 
 
 def init_context(params_path: Path) -> Any:
-    """A fresh rclpy context initialised with the params file."""
+    """Return a fresh rclpy context initialised with the params file."""
     import rclpy
     from rclpy.context import Context
     from rclpy.signals import SignalHandlerOptions

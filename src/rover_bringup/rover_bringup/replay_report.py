@@ -65,7 +65,7 @@ class ReplayReport:
         return max((c.max_abs_diff for c in self.outputs.values()), default=math.inf)
 
     def format(self) -> str:
-        """The report as printed by the command line."""
+        """Return the report as printed by the command line."""
         lines = [f'offline replay of {self.node} on {self.bag}',
                  f'  run context: {self.context_source}',
                  '  inputs published: ' + ', '.join(f'{t} {n}' for t, n in self.inputs.items())]

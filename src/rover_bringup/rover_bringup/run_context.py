@@ -86,13 +86,13 @@ class RunContext:
 
 
 def _default_path(name: str) -> Path:
-    """A file of the package config."""
+    """Return a file of the package config."""
     from rover_bringup.config import default_config_path
     return default_config_path(name)
 
 
 def _read_text(path: str | Path, what: str) -> str:
-    """The text of ``path``; RunContextError names the file when it cannot be read."""
+    """Return the text of ``path``; RunContextError names the file when it cannot be read."""
     try:
         return Path(path).read_text()
     except OSError as exc:

@@ -57,7 +57,7 @@ class WorldError(ValueError):
 
 
 def profile_for(index: int, worlds: str) -> str:
-    """The range of world ``index``: ``standard``, ``hard``, or alternating for ``mixed``."""
+    """Return the range of world ``index``: standard, hard, or alternating (mixed)."""
     if worlds == 'mixed':
         return PROFILES[index % 2]
     if worlds not in PROFILES:
@@ -126,7 +126,7 @@ def generate_world(seed: int, index: int, profile: str) -> Scenario:
 
 
 def scenario_to_mapping(s: Scenario) -> dict:
-    """The ``scenario:`` document of a scenario file (inverse of ``scenario_from_mapping``)."""
+    """Return the ``scenario:`` document of a file (inverse of ``scenario_from_mapping``)."""
     return {'scenario': {
         'name': s.name, 'seed': s.seed, 'start': list(s.start), 'goal': list(s.goal),
         'duration_s': s.duration_s,

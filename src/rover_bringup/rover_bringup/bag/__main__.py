@@ -86,7 +86,7 @@ def _lines(first: str, items: list[str]) -> list[str]:
 
 
 def format_ros2_info(meta: dict[str, Any], bag_size_b: int) -> str:
-    """The text ``ros2 bag info`` prints for a bag's metadata.
+    """Return the text ``ros2 bag info`` prints for a bag's metadata.
 
     The text ``ros2 bag info`` prints for rosbag2 ``BagMetadata`` ``meta`` (a dict as in
     metadata.yaml). Service event topics are listed apart, as rosbag2 does.
@@ -125,7 +125,7 @@ def format_ros2_info(meta: dict[str, Any], bag_size_b: int) -> str:
 
 
 def bag_metadata_of(path: str | os.PathLike[str]) -> tuple[dict[str, Any], int]:
-    """A bag's rosbag2 metadata and size, found as ``ros2 bag info`` finds them.
+    """Return a bag's rosbag2 metadata and size, found as ``ros2 bag info`` finds them.
 
     (rosbag2 BagMetadata dict, bag size in bytes) the way ``ros2 bag info`` finds them:
     a directory's ``metadata.yaml`` (size: the files in the directory), else the file.

@@ -88,7 +88,7 @@ class PlayStats:
 
 
 def profile_to_rclpy(profile: QosProfile, *, depth: int = 10) -> QoSProfile:
-    """The rclpy QoS profile of a recorded offered profile (keep-last ``depth``)."""
+    """Return the rclpy QoS profile of a recorded offered profile (keep-last ``depth``)."""
     def enum(cls: Any, name: str) -> Any:
         return cls.SYSTEM_DEFAULT if name in ('unknown', '') else cls[name.upper()]
 

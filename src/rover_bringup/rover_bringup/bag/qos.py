@@ -60,7 +60,7 @@ class QosProfile:
     avoid_ros_namespace_conventions: bool = False
 
     def to_dict(self) -> dict[str, Any]:
-        """The profile as the rosbag2 metadata mapping."""
+        """Return the profile as the rosbag2 metadata mapping."""
         return {
             'history': self.history,
             'depth': self.depth,
@@ -75,7 +75,7 @@ class QosProfile:
 
     @classmethod
     def from_dict(cls, node: Mapping[str, Any]) -> QosProfile:
-        """A profile from a rosbag2 metadata mapping."""
+        """Return a profile from a rosbag2 metadata mapping."""
         try:
             return cls(
                 history=_policy(node['history'], _HISTORY),
@@ -127,7 +127,7 @@ def qos_profiles_to_yaml(profiles: Sequence[QosProfile]) -> str:
 
 
 def qos_profiles_from_yaml(text: str) -> tuple[QosProfile, ...]:
-    """The profiles of an ``offered_qos_profiles`` YAML text."""
+    """Return the profiles of an ``offered_qos_profiles`` YAML text."""
     if not text.strip():
         return ()
     try:

@@ -103,7 +103,7 @@ class BagInfo:
         return self.end_ns - self.start_ns
 
     def topic(self, name: str) -> TopicSummary:
-        """The summary of topic ``name`` (KeyError when absent)."""
+        """Return the summary of topic ``name`` (KeyError when absent)."""
         for t in self.topics:
             if t.name == name:
                 return t
@@ -163,7 +163,7 @@ class BagReader:
             raise BagError(f'{self.path} is corrupt: {_describe(exc)}') from exc
 
     def metadata(self, name: str) -> dict[str, str] | None:
-        """The last MCAP metadata record called ``name`` (keys/values), None if there is none."""
+        """Return the last MCAP metadata record called ``name`` (None if there is none)."""
         found: dict[str, str] | None = None
         for record_name, data in self.metadata_records():
             if record_name == name:
@@ -555,7 +555,7 @@ def read_directory_metadata(directory: str | os.PathLike[str]) -> dict[str, Any]
 
 
 def resolve_bag_file(path: str | os.PathLike[str]) -> Path:
-    """The ``.mcap`` file of a bag given as a file or as a rosbag2 bag directory.
+    """Return the ``.mcap`` file of a bag given as a file or as a rosbag2 bag directory.
 
     A directory's file is the one ``metadata.yaml`` lists (``relative_file_paths``); without
     ``metadata.yaml`` (a recorder killed before it closed) the directory's only ``.mcap``

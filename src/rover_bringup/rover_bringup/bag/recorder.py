@@ -91,7 +91,7 @@ class RecorderOptions:
 
 
 def profile_from_rclpy(qos: QoSProfile) -> QosProfile:
-    """The recorded form of an rclpy QoS profile."""
+    """Return the recorded form of an rclpy QoS profile."""
     return QosProfile(
         history=HistoryPolicy(qos.history).name.lower(),
         depth=int(qos.depth),
@@ -214,7 +214,7 @@ class Recorder:
         return out if names else ['(no topic discovered yet)']
 
     def topics(self) -> dict[str, str]:
-        """Subscribed topic -> type."""
+        """Return the subscribed topics and their types."""
         with self._lock:
             return dict(self._types)
 

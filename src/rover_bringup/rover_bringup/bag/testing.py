@@ -21,7 +21,7 @@ _counter = itertools.count()
 
 
 def unique_domain_id(low: int = 40, high: int = 60) -> int:
-    """A domain id in ``[low, high]`` that differs between consecutive calls and processes."""
+    """Return a domain id in ``[low, high]`` differing between calls and processes."""
     return low + (os.getpid() * 7 + next(_counter)) % (high - low + 1)
 
 
@@ -35,7 +35,7 @@ class RosTestEnv:
     nodes: list[Node] = field(default_factory=list)
 
     def node(self, name: str) -> Node:
-        """A node of this context (added to the executor)."""
+        """Return a node of this context (added to the executor)."""
         node = rclpy.create_node(name, context=self.context)
         self.executor.add_node(node)
         self.nodes.append(node)

@@ -213,7 +213,7 @@ class BagWriter:
             return channel_id
 
     def has_topic(self, name: str) -> bool:
-        """True once topic ``name`` has a channel."""
+        """Return True once topic ``name`` has a channel."""
         with self._lock:
             return name in self._topics
 
@@ -378,7 +378,7 @@ class BagWriter:
 def write_messages(path: str | os.PathLike[str], topics: Sequence[TopicInfo],
                    messages: Sequence[tuple[str, int, bytes]], *,
                    options: WriterOptions = WriterOptions()) -> None:
-    """Convenience for tests/tools: write ``(topic, log_time_ns, data)`` tuples in one go."""
+    """Write ``(topic, log_time_ns, data)`` tuples in one go (for tests and tools)."""
     with BagWriter(path, options=options) as writer:
         for info in topics:
             writer.add_topic(info)
@@ -391,7 +391,7 @@ BAG_METADATA_FILE = 'metadata.yaml'
 
 
 def is_bag_directory_target(path: str | os.PathLike[str]) -> bool:
-    """A recording target without the ``.mcap`` suffix is a bag directory (``ros2 bag -o``)."""
+    """Return True for a bag directory target: no ``.mcap`` suffix (``ros2 bag -o``)."""
     return Path(path).suffix.lower() != '.mcap'
 
 
@@ -449,7 +449,7 @@ class BagDirectoryWriter(BagWriter):
 
 def open_writer(path: str | os.PathLike[str], *, options: WriterOptions = WriterOptions(),
                 custom_data: Mapping[str, str] | None = None) -> BagWriter:
-    """A :class:`BagWriter` for ``x.mcap``, a :class:`BagDirectoryWriter` for any other path."""
+    """Open a :class:`BagWriter` for ``x.mcap``, else a :class:`BagDirectoryWriter`."""
     if is_bag_directory_target(path):
         return BagDirectoryWriter(path, options=options, custom_data=custom_data)
     return BagWriter(path, options=options, custom_data=custom_data)
