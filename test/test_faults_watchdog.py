@@ -14,6 +14,7 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
+from rover_bringup.replay_offline import spin_until
 from rover_common import graph
 from rover_common.messages import (CODECS, Disturbance, Odometry, Pose2D, SlamPose, Velocity)
 from rover_common.ros import QOS, message_class
@@ -54,12 +55,7 @@ class Rig:
         self.sent.append((stamp, thrust.u_c_n, thrust.m_c_nm))
 
     def spin(self, until: Any, timeout_s: float = 10.0) -> bool:
-        end = time.monotonic() + timeout_s
-        while not until():
-            if time.monotonic() > end:
-                return bool(until())
-            self.ex.spin_once(timeout_sec=0.01)
-        return True
+        return spin_until(self.ex, until, timeout_s)
 
     def idle(self, seconds: float) -> None:
         """Spin for ``seconds`` of wall time (the watchdog runs on the steady clock)."""
