@@ -26,12 +26,18 @@ from typing import Any, Callable, Sequence
 
 import yaml
 
+from rover_common import graph
+
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / 'src' / 'rover_bringup' / 'config'
-from rover_bringup.launcher import NODE_MODULES as MODULE_OF  # noqa: E402 - one node registry
+MODULE_OF = {name: entry.module for name, entry in graph.NODES.items()}  # the graph table's
+CLOCK = graph.default_name('clock')
+DETECTIONS = graph.default_name('landmark_detections')
+READY = graph.default_name('ready')
 
 
 def children_of(pid: int) -> list[int]:
+    """Return the pids of a process's children (none when it is gone)."""
     try:
         return [int(p) for p in Path(f'/proc/{pid}/task/{pid}/children').read_text().split()]
     except OSError:
@@ -39,7 +45,7 @@ def children_of(pid: int) -> list[int]:
 
 
 def alive(pid: int) -> bool:
-    """Running (not gone, not a zombie)."""
+    """Return whether the process runs (not gone, not a zombie)."""
     try:
         stat = Path(f'/proc/{pid}/stat').read_text()
     except OSError:
@@ -48,7 +54,7 @@ def alive(pid: int) -> bool:
 
 
 def node_pids(launcher_pid: int) -> dict[str, int]:
-    """The launcher's children by node name."""
+    """Return the launcher's children by node name."""
     out = {}
     for pid in children_of(launcher_pid):
         try:
@@ -62,6 +68,7 @@ def node_pids(launcher_pid: int) -> dict[str, int]:
 
 
 def scenario_file(path: Path, duration_s: float, **extra: Any) -> Path:
+    """Write the paper scenario, its duration (and ``extra`` keys) changed, to ``path``."""
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     doc['scenario']['duration_s'] = duration_s
     doc['scenario'].update(extra)
@@ -94,6 +101,7 @@ class LaunchProcess:
             return False
 
     def wait_for(self, pred: Callable[[str], bool], timeout_s: float) -> bool:
+        """Collect output until a line satisfies ``pred``; False on exit or timeout."""
         deadline = time.monotonic() + timeout_s
         while not any(pred(x) for x in self.lines):
             if self.proc.poll() is not None and self._queue.empty():
@@ -108,6 +116,7 @@ class LaunchProcess:
         return self.wait_for(lambda x: x.startswith('[launch] sim t='), timeout_s)
 
     def finish(self, timeout_s: float = 60.0) -> tuple[int | None, str, dict[str, Any] | None]:
+        """Wait for the launcher's exit; (exit code or None, output, JSON summary or None)."""
         try:
             rc: int | None = self.proc.wait(timeout=timeout_s)
         except subprocess.TimeoutExpired:
@@ -121,13 +130,14 @@ class LaunchProcess:
         return rc, ''.join(self.lines), summary
 
     def kill(self) -> None:
+        """SIGKILL the launcher's session if it is still up; remove its temporary directory."""
         if self.proc.poll() is None:
             os.killpg(self.proc.pid, signal.SIGKILL)
             self.proc.wait(timeout=10)
         self.remove_tmp()
 
     def remove_tmp(self) -> None:
-        """A SIGKILLed launcher cannot remove its temporary directory (named by its pid)."""
+        """Remove the temporary directory a SIGKILLed launcher leaves (named by its pid)."""
         import glob
         import shutil
         for d in glob.glob(os.path.join(tempfile.gettempdir(), f'rover_launch_{self.proc.pid}_*')):
@@ -135,12 +145,14 @@ class LaunchProcess:
 
 
 def lost(summary: dict[str, Any] | None) -> int | None:
+    """Messages lost by the recording (published minus recorded), None without one."""
     if not summary or 'recording' not in summary:
         return None
     return summary['recording'].get('lost')
 
 
 def recovered_count(bag: Path) -> tuple[int, str]:
+    """(messages ``--recover`` reads from ``bag``, why its reading stopped)."""
     from rover_bringup.bag import open_bag
     with open_bag(bag, recover=True) as b:
         return b.info.message_count, b.info.stop_reason or ''
@@ -150,21 +162,37 @@ def recovered_count(bag: Path) -> tuple[int, str]:
 Row = dict[str, Any]
 
 
-def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
-    bag = tmp / 'run.mcap'
-    lp = LaunchProcess(['--processes', 'many', '--record', str(bag), '--scenario',
-                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+def _fault_mid_run(tmp: Path, act: Callable[[LaunchProcess], None], *, after_s: float,
+                   extra: Sequence[str] = ()) -> tuple[int | None, str, Any, float] | None:
+    """Run a long recorded many-process run; after step 0 and ``after_s`` more, ``act``.
+
+    Returns the launcher's (exit code, output, summary, seconds from the act to its exit),
+    or None when the run never started. The launcher is killed if it is still up.
+    """
+    lp = LaunchProcess(['--processes', 'many', *extra, '--record', str(tmp / 'run.mcap'),
+                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
     try:
         if not lp.wait_progress():
-            return {'outcome': 'never started'}
+            return None
         time.sleep(after_s)
-        pid = node_pids(lp.proc.pid)[node]
-        os.kill(pid, signal.SIGKILL)
+        act(lp)
         t0 = time.monotonic()
         rc, out, s = lp.finish()
-        took = time.monotonic() - t0
+        return rc, out, s, time.monotonic() - t0
     finally:
         lp.kill()
+
+
+def _signal_node(node: str, sig: int) -> Callable[[LaunchProcess], None]:
+    return lambda lp: os.kill(node_pids(lp.proc.pid)[node], sig)
+
+
+def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
+    """SIGKILL ``node`` mid-run: how the launcher ends, stops and closes the bag."""
+    got = _fault_mid_run(tmp, _signal_node(node, signal.SIGKILL), after_s=after_s)
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, _out, s, took = got
     reason = s['graph']['end_reason'] if s else '?'
     topics = s['recording']['topics'] if s else {}
     stop_s = s['graph'].get('stop_s') if s else None
@@ -176,19 +204,12 @@ def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
 
 
 def fault_stop_node(tmp: Path, node: str, stall_s: float = 3.0) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'),
-                        '--stall-timeout', str(stall_s),
-                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
-    try:
-        if not lp.wait_progress():
-            return {'outcome': 'never started'}
-        time.sleep(2.0)
-        os.kill(node_pids(lp.proc.pid)[node], signal.SIGSTOP)
-        t0 = time.monotonic()
-        rc, out, s = lp.finish()
-        took = time.monotonic() - t0
-    finally:
-        lp.kill()
+    """SIGSTOP ``node`` mid-run: the stall is seen within the stall timeout."""
+    got = _fault_mid_run(tmp, _signal_node(node, signal.SIGSTOP), after_s=2.0,
+                         extra=('--stall-timeout', str(stall_s)))
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, _out, s, took = got
     reason = s['graph']['end_reason'] if s else '?'
     return {'outcome': f'{reason}; exited {took:.1f} s after SIGSTOP', 'exit_code': rc,
             'lost': lost(s), 'summary': s, 'took_s': took}
@@ -201,7 +222,7 @@ def _stamps(bag: Path, recover: bool) -> dict[str, list[int]]:
     out: dict[str, list[int]] = {}
     with open_bag(bag, recover=recover) as b:
         for m in b.messages():
-            if m.topic.startswith('/rover/ready') or len(m.data) < 12:
+            if m.topic.startswith(READY) or len(m.data) < 12:
                 continue
             sec, nsec = struct.unpack_from('<iI', m.data, 4)
             out.setdefault(m.topic, []).append(sec * 1_000_000_000 + nsec)
@@ -209,8 +230,11 @@ def _stamps(bag: Path, recover: bool) -> dict[str, list[int]]:
 
 
 def fault_kill_launcher(tmp: Path) -> Row:
-    """SIGKILL the launcher; a stand-alone recorder_node (not killed) is the witness of what was
-    published, so the tail the launcher's recorder lost is counted."""
+    """SIGKILL the launcher and count what its recorder lost.
+
+    SIGKILL the launcher; a stand-alone recorder_node (not killed) is the witness of what was
+    published, so the tail the launcher's recorder lost is counted.
+    """
     bag = tmp / 'run.mcap'
     witness_bag = tmp / 'witness.mcap'
     witness = subprocess.Popen([sys.executable, '-m', 'rover_bringup.recorder_node',
@@ -245,8 +269,8 @@ def fault_kill_launcher(tmp: Path) -> Row:
     for topic, stamps in ref.items():
         newest = max(got.get(topic, [-1]))
         tail += sum(1 for t in stamps if t > newest)
-    ref_last = max(ref.get('/clock', [0]))
-    got_last = max(got.get('/clock', [0]))
+    ref_last = max(ref.get(CLOCK, [0]))
+    got_last = max(got.get(CLOCK, [0]))
     lag_steps = (ref_last - got_last) / 90_000_000
     return {'outcome': f'{len(orphans)} of {len(pids)} children alive 3 s later; '
                        f'--recover reads {n} '
@@ -257,21 +281,17 @@ def fault_kill_launcher(tmp: Path) -> Row:
 
 
 def fault_signal_launcher(tmp: Path, sig: int) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--record', str(tmp / 'run.mcap'), '--scenario',
-                        str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
-    try:
-        if not lp.wait_progress():
-            return {'outcome': 'never started'}
-        time.sleep(2.0)
-        os.kill(lp.proc.pid, sig)
-        rc, out, s = lp.finish()
-    finally:
-        lp.kill()
+    """Send ``sig`` to the launcher mid-run: a clean, interrupted end."""
+    got = _fault_mid_run(tmp, lambda lp: os.kill(lp.proc.pid, sig), after_s=2.0)
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, _out, s, _took = got
     return {'outcome': s['graph']['end_reason'] if s else '?', 'exit_code': rc, 'lost': lost(s),
             'summary': s}
 
 
 def fault_clean_run(tmp: Path, processes: str = 'many', duration_s: float = 30.0) -> Row:
+    """Run a clean recorded run: nothing lost."""
     lp = LaunchProcess(['--processes', processes, '--record', str(tmp / 'run.mcap'), '--scenario',
                         str(scenario_file(tmp / 's.yaml', duration_s))], tmp)
     rc, out, s = lp.finish(timeout_s=300.0)
@@ -280,7 +300,7 @@ def fault_clean_run(tmp: Path, processes: str = 'many', duration_s: float = 30.0
 
 
 def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
-    """A clean recorded run next to ``hogs`` busy-looping processes (start-of-recording loss)."""
+    """Run a clean recorded run next to ``hogs`` busy-looping processes."""
     procs = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(hogs)]
     try:
         row = fault_clean_run(tmp)
@@ -290,7 +310,7 @@ def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
             p.wait()
     s = row.get('summary') or {}
     rec = s.get('recording', {})
-    first = rec.get('topics', {}).get('/clock', {})
+    first = rec.get('topics', {}).get(CLOCK, {})
     row['outcome'] = (f"{row['outcome']} with {hogs} CPU hogs; recorded "
                       f"{rec.get('total_recorded')} messages, "
                       f"/clock {first.get('recorded')} of {first.get('published')}")
@@ -298,6 +318,7 @@ def fault_clean_run_loaded(tmp: Path, hogs: int = 2) -> Row:
 
 
 def fault_config(tmp: Path, kind: str) -> Row:
+    """Launch with a bad scenario file of ``kind``: one error line, exit code 2."""
     scen = tmp / 'bad.yaml'
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     if kind == 'no goal':
@@ -316,6 +337,7 @@ def fault_config(tmp: Path, kind: str) -> Row:
 
 
 def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
+    """Flip ``flips`` bytes of the paper bag; what ``--recover`` reads back."""
     src = ROOT / 'bags' / 'paper_run.mcap'
     data = bytearray(src.read_bytes())
     rng = random.Random(9)
@@ -354,7 +376,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
     ctx = Context()
     rclpy.init(context=ctx)
     node = rclpy.create_node('fault_injector', context=ctx)
-    pub = node.create_publisher(PoseArray, '/rover/landmark_detections', STEP_QOS)
+    pub = node.create_publisher(PoseArray, DETECTIONS, STEP_QOS)
     dt = 90_000_000
 
     def on_clock(m: Clock) -> None:
@@ -369,7 +391,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
                 msg.poses.append(q)
             pub.publish(msg)
             sent.append(1)
-    node.create_subscription(Clock, '/clock', on_clock, CLOCK_QOS)
+    node.create_subscription(Clock, CLOCK, on_clock, CLOCK_QOS)
     ReadyAnnouncer(node, 'fault_injector', lambda: all_matched(node.subscriptions)
                    and pub.get_subscription_count() >= 2 and writers_matched(node))
     ex = SingleThreadedExecutor(context=ctx)
@@ -381,6 +403,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
 
 
 def fault_future_detections(tmp: Path) -> Row:
+    """Inject a future-stamped oversize detection array: dropped, the run unchanged."""
     scen = str(scenario_file(tmp / 's.yaml', 30.0))
     ref = LaunchProcess(['--quiet', '--scenario', scen, '--trajectory', str(tmp / 'ref.csv')], tmp)
     ref.finish(300.0)
@@ -395,7 +418,7 @@ def fault_future_detections(tmp: Path) -> Row:
     stop.set()
     th.join(timeout=10)
     same = (tmp / 'ref.csv').read_bytes() == (tmp / 'faked.csv').read_bytes()
-    rec = s['recording']['topics']['/rover/landmark_detections'] if s else {}
+    rec = s['recording']['topics'][DETECTIONS] if s else {}
     return {'outcome': f"{'sent' if sent else 'NOT sent'}; dropped by ekf_slam (the bag has "
                        f"{rec.get('recorded')} = {rec.get('published')} steps + the fake); "
                        f"trajectory "
@@ -405,6 +428,7 @@ def fault_future_detections(tmp: Path) -> Row:
 
 
 def fault_landmark_dropout(tmp: Path) -> Row:
+    """Landmarks invisible 20-60 s: the run still reaches the goal."""
     doc = yaml.safe_load((CONFIG / 'scenario_paper.yaml').read_text())
     doc['scenario']['landmark_dropouts'] = [[20.0, 60.0]]
     scen = tmp / 'dropout.yaml'
@@ -420,17 +444,12 @@ def fault_landmark_dropout(tmp: Path) -> Row:
 
 
 def fault_realtime_watchdog(tmp: Path) -> Row:
-    lp = LaunchProcess(['--processes', 'many', '--clock', 'realtime',
-                        '--record', str(tmp / 'run.mcap'),
-                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
-    try:
-        if not lp.wait_progress():
-            return {'outcome': 'never started'}
-        time.sleep(3.0)
-        os.kill(node_pids(lp.proc.pid)['ekf_slam'], signal.SIGSTOP)
-        rc, out, s = lp.finish()
-    finally:
-        lp.kill()
+    """SIGSTOP ekf_slam in real time: the controller's watchdog commands zero thrust."""
+    got = _fault_mid_run(tmp, _signal_node('ekf_slam', signal.SIGSTOP), after_s=3.0,
+                         extra=('--clock', 'realtime'))
+    if got is None:
+        return {'outcome': 'never started'}
+    rc, out, s, _took = got
     warned = out.count('watchdog: inputs are')
     return {'outcome': f"real time, ekf_slam stopped: controller warned {warned}x and "
                        f"commanded zero "
@@ -459,6 +478,7 @@ FAULTS: dict[str, Callable[[Path], Row]] = {
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run the fault matrix (command line); print the table."""
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--only', nargs='+', default=[], help='substrings of fault names to run')
     ap.add_argument('--json', help='write the rows as JSON here')

@@ -17,6 +17,7 @@ import pytest  # noqa: E402
 from rover_bringup import figures  # noqa: E402
 from rover_bringup.bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
+from rover_bringup.run_context import load_run_context  # noqa: E402
 
 PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
 SUFFIXES = ('fig5_trajectory', 'fig6_states', 'fig7_disturbance', 'fig8_control')
@@ -27,7 +28,9 @@ from short_run import SHORT_SCENARIO  # noqa: E402,F401 - the run_bag fixture's 
 
 def _env() -> dict[str, str]:
     env = dict(os.environ)
-    env['PYTHONPATH'] = os.pathsep.join(str(p) for p in sorted((REPO / 'src').iterdir()) if p.is_dir())
+    env['PYTHONPATH'] = os.pathsep.join(
+        str(p) for p in sorted((REPO / 'src').iterdir()) if p.is_dir()
+    )
     return env
 
 
@@ -53,14 +56,14 @@ def test_run_context_comes_from_the_bag(run_bag: Path, tmp_path: Path) -> None:
     with BagReader(run_bag) as reader:
         meta = reader.metadata('rover_run')
         assert meta is not None and meta['scenario_yaml'] == SHORT_SCENARIO
-        ctx = figures.load_run_context(reader)
+        ctx = load_run_context(reader)
         assert 'rover_run' in ctx.source
         values = ctx.values()
         assert values['simulator']['rough_regions'][:2] == [2.0, 3.17]
         assert values['range_bearing_sensor']['landmarks'] == [1.6, 1.9, 2.6, 4.6, 3.6, 2.3]
         # an explicit file replaces the recorded text
         paper = default_config_path('scenario_paper.yaml')
-        ctx2 = figures.load_run_context(reader, scenario=paper)
+        ctx2 = load_run_context(reader, scenario=paper)
         assert ctx2.values()['simulator']['rough_regions'][:2] == [2.15, 3.1917]
         data = figures.RunData.from_bag(reader)
     rt = data.series['/observer/rough_terrain']
@@ -91,9 +94,13 @@ def _one_error_line(capsys: pytest.CaptureFixture[str], rc: int) -> str:
     return lines[0]
 
 
-def test_cli_error_paths(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_cli_error_paths(
+    run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     out = ['--out-dir', str(tmp_path / 'none')]
-    assert 'cannot open' in _one_error_line(capsys, figures.main([str(tmp_path / 'nope.mcap'), *out]))
+    assert 'cannot open' in _one_error_line(
+        capsys, figures.main([str(tmp_path / 'nope.mcap'), *out])
+    )
     assert 'directory' in _one_error_line(capsys, figures.main([str(tmp_path), *out]))
     empty = tmp_path / 'empty.mcap'
     empty.write_bytes(b'')
@@ -112,17 +119,26 @@ def test_cli_error_paths(run_bag: Path, tmp_path: Path, capsys: pytest.CaptureFi
         w.write('/clock', b'\x00\x01\x00\x00' + bytes(8), log_time_ns=1)
     line = _one_error_line(capsys, figures.main([str(only_clock), *out]))
     assert '/rover/ground_truth' in line and '/control/thrust' in line
-    assert 'no figure' in _one_error_line(capsys, figures.main([str(only_clock), '--partial', *out]))
+    assert 'no figure' in _one_error_line(
+        capsys, figures.main([str(only_clock), '--partial', *out])
+    )
     # a bad scenario file given explicitly
     bad = tmp_path / 'bad.yaml'
     bad.write_text('scenario: [1, 2\n')
-    assert 'bad.yaml' in _one_error_line(capsys, figures.main([str(run_bag), '--scenario', str(bad), *out]))
+    assert 'bad.yaml' in _one_error_line(
+        capsys, figures.main([str(run_bag), '--scenario', str(bad), *out])
+    )
     assert not (tmp_path / 'none').exists()
 
 
 def test_cli_error_in_a_fresh_process_has_no_traceback(tmp_path: Path) -> None:
-    proc = subprocess.run([sys.executable, '-m', 'rover_bringup.figures', str(tmp_path / 'missing.mcap')],
-                          env=_env(), capture_output=True, text=True, timeout=60)
+    proc = subprocess.run(
+        [sys.executable, '-m', 'rover_bringup.figures', str(tmp_path / 'missing.mcap')],
+        env=_env(),
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert proc.returncode == 2
     assert proc.stdout == ''
     assert proc.stderr.strip().count('\n') == 0 and 'Traceback' not in proc.stderr
@@ -135,7 +151,9 @@ def test_recovered_and_partial_bags(run_bag: Path, tmp_path: Path) -> None:
     truncated.write_bytes(data[:len(data) * 2 // 3])
     with BagReader(truncated, recover=True) as reader:
         assert reader.metadata('rover_run') is not None  # written at the start: survives a kill
-    written, _ = figures.make_figures(truncated, out_dir=tmp_path / 'rec', recover=True, partial=True)
+    written, _ = figures.make_figures(
+        truncated, out_dir=tmp_path / 'rec', recover=True, partial=True
+    )
     assert written
     for p in written:
         _check_png(p)

@@ -7,9 +7,9 @@ from typing import Any, Iterator
 from rover_bringup.bag.reader import get_message_class
 from rover_bringup.foxglove_layout import LAYOUT_PATH, layout_json
 from rover_bringup.markers import VIZ_TOPICS
-from rover_bringup.recording import GRAPH_TOPICS
+from rover_common import graph
 
-TOPICS = {**GRAPH_TOPICS, **VIZ_TOPICS}
+TOPICS = graph.topics_of_type()  # every recorded topic: the graph's and the marker scenes
 
 
 def _walk(node: Any) -> Iterator[dict[str, Any]]:
@@ -35,7 +35,9 @@ def test_every_topic_and_field_of_the_layout_exists() -> None:
     assert set(three_d['config']['topics']) == set(VIZ_TOPICS) | {'/slam/pose'}
     assert three_d['config']['followTf'] == 'map'
     paths = [s['value'] for p in panels if p['panelType'] == 'Plot' for s in p['config']['paths']]
-    assert '/observer/rough_terrain.vector.y' in paths and '/observer/rough_terrain.vector.z' in paths
+    assert (
+        '/observer/rough_terrain.vector.y' in paths and '/observer/rough_terrain.vector.z' in paths
+    )
     for path in paths:
         topic, *fields = path.split('.')
         value = get_message_class(TOPICS[topic])()

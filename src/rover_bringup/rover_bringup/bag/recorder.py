@@ -73,6 +73,8 @@ class RecorderError(Exception):
 
 @dataclass(frozen=True, kw_only=True)
 class RecorderOptions:
+    """How a recorder subscribes and writes: QoS depth, discovery, writer options."""
+
     all_topics: bool = False
     include_hidden: bool = False
     exclude: tuple[str, ...] = ()
@@ -89,6 +91,7 @@ class RecorderOptions:
 
 
 def profile_from_rclpy(qos: QoSProfile) -> QosProfile:
+    """Return the recorded form of an rclpy QoS profile."""
     return QosProfile(
         history=HistoryPolicy(qos.history).name.lower(),
         depth=int(qos.depth),
@@ -197,7 +200,8 @@ class Recorder:
         """Wanted topics not yet subscribed, or subscribed without a matched publisher.
 
         With ``all_topics`` (nothing named), the discovered topics. Empty = nothing
-        published from now on can be missed (the start barrier waits for this)."""
+        published from now on can be missed (the start barrier waits for this).
+        """
         names = set(self._wanted) | set(self._subs)
         out = []
         for name in sorted(names):
@@ -210,7 +214,7 @@ class Recorder:
         return out if names else ['(no topic discovered yet)']
 
     def topics(self) -> dict[str, str]:
-        """Subscribed topic -> type."""
+        """Return the subscribed topics and their types."""
         with self._lock:
             return dict(self._types)
 

@@ -21,18 +21,21 @@ _counter = itertools.count()
 
 
 def unique_domain_id(low: int = 40, high: int = 60) -> int:
-    """A domain id in ``[low, high]`` that differs between consecutive calls and processes."""
+    """Return a domain id in ``[low, high]`` differing between calls and processes."""
     return low + (os.getpid() * 7 + next(_counter)) % (high - low + 1)
 
 
 @dataclass
 class RosTestEnv:
+    """An isolated rclpy context with its executor and the nodes made in it."""
+
     context: Context
     executor: SingleThreadedExecutor
     domain_id: int
     nodes: list[Node] = field(default_factory=list)
 
     def node(self, name: str) -> Node:
+        """Return a node of this context (added to the executor)."""
         node = rclpy.create_node(name, context=self.context)
         self.executor.add_node(node)
         self.nodes.append(node)
