@@ -281,3 +281,30 @@ def test_controller_config_validation():
             z_t1_hat=0.0,
             z_r1_hat=0.0,
         )
+
+
+# -- the stepper (one step of the graph's di_controller) ------------------------------------
+def test_stepper_holds_exactly_when_the_velocity_is_zero() -> None:
+    """The hold rule is Velocity.hold: (0, 0) holds, any other velocity tracks the setpoint."""
+    from rover_common.messages import Disturbance, Odometry, Pose2D, Velocity
+    from rover_control.settings import build_controller_core, default_values
+
+    stepper = build_controller_core(default_values())
+    ctl = DiController(config=default_config())
+    pose, setpoint = Pose2D(1.0, 3.0, 0.1), Pose2D(1.5, 3.2, 0.4)
+    dist, odo = Disturbance(0.2, -0.1), Odometry(0.03, 0.02)
+    for k, (velocity, hold) in enumerate(((Velocity(0.0, 0.0), True),
+                                          (Velocity(0.0, 1e-12), False),
+                                          (Velocity(-0.0, 0.0), True))):
+        thrust = stepper.step(k * 90_000_000, pose, setpoint, velocity, dist, odo)
+        cmd = ctl.compute(x_m=1.0, y_m=3.0, psi_rad=0.1, speed_mps=0.03, yaw_rate_radps=0.02,
+                          x_c_m=1.5, y_c_m=3.2, psi_c_rad=0.4, z_t1_hat=0.2, z_r1_hat=-0.1,
+                          hold=hold)
+        assert thrust == (cmd.u_c_n, cmd.m_c_nm)
+    with pytest.raises(ControlError, match='not after the previous'):
+        stepper.step(90_000_000, pose, setpoint, Velocity(0.1, 0.0), dist, odo)
+    stepper.reconfigure({**default_values(), 'max_track_thrust_n': 1e-3})
+    thrust = stepper.step(3 * 90_000_000, pose, setpoint, Velocity(0.1, 0.0), dist, odo)
+    assert abs(thrust.u_c_n) + abs(thrust.m_c_nm / 0.055) <= 2e-3 + 1e-15
+    with pytest.raises(ControlError, match='watchdog_periods must be an integer >= 0'):
+        build_controller_core({**default_values(), 'watchdog_periods': -1})

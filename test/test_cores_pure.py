@@ -9,9 +9,9 @@ import sys
 CORE_MODULES = (
     'rover_sim.terrain', 'rover_sim.dynamics', 'rover_sim.sensor', 'rover_sim.settings',
     'rover_observer.dac', 'rover_observer.settings', 'rover_observer.stepper',
-    'rover_guidance.potentials', 'rover_guidance.settings',
+    'rover_guidance.potentials', 'rover_guidance.settings', 'rover_guidance.stepper',
     'rover_slam.ekf_slam', 'rover_slam.settings', 'rover_slam.stepper',
-    'rover_control.di', 'rover_control.settings',
+    'rover_control.di', 'rover_control.settings', 'rover_control.stepper',
     'rover_common.params', 'rover_common.scenario', 'rover_common.codec', 'rover_common.sync',
     'rover_bringup.headless',
 )

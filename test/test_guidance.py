@@ -377,3 +377,33 @@ def test_circulation_deviates_to_the_documented_side_for_a_hazard_dead_ahead(def
     d = 0.3 / f
     push = 0.3 / (0.6 * f) * math.exp(-d / (0.6 * f))
     assert out.v_y_mps == pytest.approx(-default_side * push, rel=1e-9)
+
+
+# -- the stepper (one step of the graph's potential_guidance) -------------------------------
+def test_stepper_outputs_the_core_command_and_keeps_hazards_on_reconfigure() -> None:
+    """Setpoint, velocity and hazards are the core's; a live change keeps the hazard map."""
+    from rover_common.messages import Disturbance, Pose2D, RoughTerrain
+    from rover_guidance.settings import build_guidance_core, build_guidance, default_values
+
+    values = default_values()
+    stepper = build_guidance_core(values)
+    core = build_guidance(values)
+    lms = ((2.0, 3.5), (4.0, 4.5))
+    for k in range(6):
+        detected = 2 <= k <= 4
+        pose = Pose2D(1.0 + 0.05 * k, 3.0, 0.2)
+        out = stepper.step(k * 90_000_000, pose, lms, Disturbance(0.6 if detected else 0.0, 0.0),
+                           RoughTerrain(detected, 0.6 if detected else 0.0, 0.4))
+        cmd = core.step(x_m=pose.x_m, y_m=pose.y_m, psi_rad=0.2, landmarks_xy=lms,
+                        z_t1_hat=0.6 if detected else 0.0, detected=detected)
+        assert out.setpoint == (cmd.x_c_m, cmd.y_c_m, cmd.psi_c_rad)
+        assert out.velocity == (cmd.v_x_mps, cmd.v_y_mps) and not out.velocity.hold
+        assert out.hazards == tuple(core.hazard_points())
+    assert out.hazards
+    stepper.reconfigure({**values, 'c_s': 0.1})
+    assert stepper.guidance.config.c_s == 0.1 and stepper.guidance.hazard_points() == list(
+        out.hazards)
+    with pytest.raises(GuidanceError, match='not after the previous'):
+        stepper.step(0, pose, lms, Disturbance(0.0, 0.0), RoughTerrain(False, 0.0, 0.4))
+    with pytest.raises(GuidanceError, match="avoidance_mode must be one of 'paper'"):
+        build_guidance_core({**values, 'avoidance_mode': 'zigzag'})

@@ -182,3 +182,50 @@ def test_bad_index_and_bad_settings_raise_clear_errors() -> None:
     )
     assert built.config.process_noise_model.value == 'table3'
     assert built.config.motion_discretization.value == 'euler'
+
+
+# -- the stepper (one step of the graph's ekf_slam) -----------------------------------------
+def test_stepper_predicts_over_the_stamp_difference_in_integer_ns() -> None:
+    """Step k predicts over (t_k - t_k-1) / 1e9 with step k-1's and step k's odometry."""
+    from rover_common.messages import Odometry
+    from rover_slam.settings import build_slam_core, default_values
+    from rover_slam.stepper import slam_step
+
+    stepper = build_slam_core(default_values())
+    twin = EkfSlam(config=default_config())
+    obs = ((2.0, 0.3), (3.0, -0.4))
+    stamps = (0, 90_000_000, 180_000_000, 315_000_000)  # the last interval is 0.135 s
+    odometry = (Odometry(0.05, 0.0), Odometry(0.06, 0.1), Odometry(0.04, -0.1), Odometry(0.0, 0.0))
+    previous = None
+    for k, (t_ns, odo) in enumerate(zip(stamps, odometry)):
+        out = stepper.step(t_ns, odo, obs)
+        dt = 1.0 if k == 0 else (t_ns - stamps[k - 1]) / 1e9
+        slam_step(twin, previous_odometry=previous, dt_s=dt, observations=obs, odometry=odo)
+        previous = odo
+        assert out.pose.pose == tuple(float(v) for v in twin.pose) and out.finite
+        c = twin.pose_cov
+        assert out.pose.cov == (c[0, 0], c[0, 1], c[0, 2], c[1, 1], c[1, 2], c[2, 2])
+        assert out.landmarks == tuple((float(a), float(b)) for a, b in twin.landmarks)
+    assert len(out.landmarks) == 2  # confirmed after 3 sightings
+
+
+def test_stepper_rejects_an_old_stamp_and_a_late_configuration_change() -> None:
+    """A stamp not after the last one raises and changes nothing; the filter is not live."""
+    from rover_common.messages import Odometry
+    from rover_slam.ekf_slam import EkfSlamError
+    from rover_slam.settings import build_slam_core, default_values
+
+    values = default_values()
+    stepper = build_slam_core(values)
+    stepper.reconfigure({**values, 'confirm_sightings': 1})  # before the first step: rebuilt
+    assert stepper.slam.config.confirm_sightings == 1
+    stepper.step(90_000_000, Odometry(0.05, 0.0), ())
+    before = stepper.slam.state
+    with pytest.raises(EkfSlamError, match='not after the previous'):
+        stepper.step(90_000_000, Odometry(0.05, 0.0), ())
+    np.testing.assert_array_equal(stepper.slam.state, before)
+    stepper.reconfigure({**values, 'confirm_sightings': 1, 'max_detections_per_scan': 5})
+    with pytest.raises(EkfSlamError, match='cannot change after the first step'):
+        stepper.reconfigure(values)
+    with pytest.raises(EkfSlamError, match='max_detections_per_scan must be an integer >= 0'):
+        build_slam_core({**values, 'max_detections_per_scan': -1})
