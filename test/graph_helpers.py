@@ -14,7 +14,6 @@ from typing import Any, Mapping, Sequence
 import yaml
 
 from rover_bringup.bag import Recorder, RecorderOptions, WriterOptions
-from rover_bringup.launcher import node_stats
 from rover_bringup.recording import GRAPH_TOPICS
 from rover_bringup.replay_offline import (discovery_env, init_context, shutdown, spin_until,
                                           typed_params)
@@ -96,7 +95,7 @@ def record_graph_run(path: str | Path, *, params: str | Path, scenario: str | Pa
                 executor.add_node(n)
             sim = built['simulator']
             finished = spin_until(executor, lambda: sim.finished, wall_timeout_s, 0.05)
-            steps = int(node_stats(sim)['published_steps'])
+            steps = int(sim.stats()['published_steps'])
             spin_until(executor, lambda: all(recorder.counts().get(t, 0) >= steps
                                              for t in step_topics), 5.0, 0.02)
             counts = recorder.counts()

@@ -502,7 +502,7 @@ class Driver:
                 self.h.publisher(topic, spec.typ)
             self.out = {topic: self.h.collect(topic, typ) for topic, (typ, _) in case.outputs.items()}
             self.node = self.h.start(case.cls, **self.params)
-            names = {spec.name for spec in case.cls.SPECS}
+            names = {spec.name for spec in self.node.specs}
             self.ref = case.reference({k: v for k, v in self.params.items() if k in names})
             self.h.wait_matched(case.inputs)
             for topic in case.outputs:

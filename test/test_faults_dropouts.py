@@ -18,7 +18,7 @@ from faults import scenario_file  # noqa: E402
 from rover_bringup.bag import open_bag  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.launcher import LaunchConfig, launch  # noqa: E402
-from rover_common.messages import Odometry, Thrust  # noqa: E402
+from rover_common.messages import CODECS, Odometry, SlamPose, Thrust  # noqa: E402
 from rover_observer.stepper import ObserverSequencer, ObserverStepper  # noqa: E402
 from rover_sim.sensor import in_dropout  # noqa: E402
 
@@ -80,20 +80,22 @@ def test_an_odometry_gap_does_not_make_the_slam_diverge() -> None:
     ctx = Context()
     rclpy.init(context=ctx)
     node = SlamNode(context=ctx)
-    poses: list[PoseWithCovarianceStamped] = []
-    node.pub_pose.publish = poses.append  # type: ignore[method-assign]
-    node.pub_map.publish = lambda m: None  # type: ignore[method-assign]
+    poses: list[SlamPose] = []
+
+    def publish(key: str, data: bytes) -> None:
+        if key == 'slam_pose':
+            poses.append(CODECS[key].decode(data)[1])
+    node.publish = publish  # type: ignore[method-assign]
     dt = 90_000_000
     try:
         for k in range(120):
             if not 50 <= k < 80:
-                node.offer('odometry', k * dt, (0.05, 0.0))
-            node.offer('detections', k * dt, [])
+                node.offer('odometry', k * dt, Odometry(0.05, 0.0))
+            node.offer('landmark_detections', k * dt, ())
         x0 = node.values['initial_pose'][0]
-        assert len(poses) == 90 and node.sync.stats.dropped_incomplete == 30
-        last = poses[-1].pose
-        assert math.isclose(last.pose.position.x, x0 + 0.05 * 119 * 0.09, abs_tol=1e-9)
-        var = [p.pose.covariance[0] for p in poses]
+        assert len(poses) == 90 and node.stats()['sync']['dropped_incomplete'] == 30
+        assert math.isclose(poses[-1].pose.x_m, x0 + 0.05 * 119 * 0.09, abs_tol=1e-9)
+        var = [p.cov[0] for p in poses]
         assert all(math.isfinite(v) for v in var) and var[-1] > var[48]
     finally:
         node.destroy_node()

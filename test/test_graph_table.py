@@ -77,14 +77,6 @@ def _sources() -> list[Path]:
             if p != TABLE and 'build' not in p.relative_to(SRC).parts]
 
 
-# PENDING (the integrator empties this when merging issue 7): files of the node packages and
-# of rover_common that other branches convert to graph-table names.
-PENDING = {SRC / rel for rel in (
-    'rover_sim/rover_sim/simulator_node.py', 'rover_sim/rover_sim/sensor_node.py',
-    'rover_observer/rover_observer/observer_node.py', 'rover_slam/rover_slam/slam_node.py',
-    'rover_guidance/rover_guidance/guidance_node.py',
-    'rover_control/rover_control/controller_node.py', 'rover_common/rover_common/ros.py',
-)}
 
 
 def test_literal_scan_finds_what_it_must() -> None:
@@ -101,16 +93,9 @@ def test_literal_scan_finds_what_it_must() -> None:
 
 
 def test_only_the_table_spells_topic_names() -> None:
-    offenders = _offenders([p for p in _sources() if p not in PENDING])
+    offenders = _offenders(list(_sources()))
     assert not offenders, ('topic names spelled outside rover_common/graph.py (use '
                            'graph.topic(key).name / .default_name):\n' + '\n'.join(offenders))
-
-
-def test_pending_files_spell_no_topic_name() -> None:
-    offenders = _offenders(sorted(PENDING))
-    if offenders:
-        pytest.xfail(f'{len(offenders)} topic names in files other branches convert '
-                     f'(PENDING), e.g. {offenders[0]}')
 
 
 def test_every_node_input_has_a_publisher() -> None:
@@ -139,7 +124,6 @@ def test_every_topic_has_a_codec() -> None:
 
 
 def test_every_array_limit_is_a_parameter_of_each_reader() -> None:
-    legacy = []
     for key, t in graph.TOPICS.items():
         if t.array_limit is None:
             continue
@@ -147,14 +131,8 @@ def test_every_array_limit_is_a_parameter_of_each_reader() -> None:
         assert readers, f'{key} has an array limit but no reader'
         for name in readers:
             entry = graph.node(name)
-            if t.array_limit in {s.name for s in entry.param_specs()}:
-                continue
-            # PENDING: a legacy node (no NODE, before its package's branch lands) declares it
-            assert not entry.node_class().NODE, (
+            assert t.array_limit in {s.name for s in entry.param_specs()}, (
                 f'{name} reads {key} but has no parameter {t.array_limit} (its array limit)')
-            legacy.append(f'{name}.{t.array_limit}')
-    if legacy:
-        pytest.xfail(f'legacy nodes declare their array limits outside the specs: {legacy}')
 
 
 def test_readme_topic_table_lists_every_recorded_topic() -> None:

@@ -37,6 +37,7 @@ from rover_bringup.bag.schema import (
     normalize_type_name,
 )
 from rover_common.params import ParamSpec
+from rover_common.ros import RoverNode, run_node
 
 DEFAULT_PORT = 8765  # the Foxglove app's default for "Foxglove WebSocket"
 BRIDGE_SPECS = (
@@ -218,34 +219,43 @@ def bridge_from_values(node: Node, values: Mapping[str, Any]) -> FoxgloveBridge:
     )
 
 
+def validate_values(values: Mapping[str, Any]) -> None:
+    """Raise ValueError for resolved BRIDGE_SPECS values no bridge can run with."""
+    if not 0 <= values['port'] <= 65535:
+        raise ValueError(f'port must be in 0..65535, got {values["port"]}')
+    if values['discovery_period_s'] <= 0 or values['queue_depth'] <= 0:
+        raise ValueError('discovery_period_s and queue_depth must be > 0')
+
+
+class FoxgloveBridgeNode(RoverNode):
+    """The stand-alone bridge node (graph tool ``foxglove_bridge``)."""
+
+    NODE = 'foxglove_bridge'
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        try:
+            self.bridge = bridge_from_values(self, self.values)
+        except BridgeError as exc:
+            raise ValueError(str(exc)) from exc
+        url = f'ws://{self.values["address"]}:{self.bridge.port}'
+        self.get_logger().info(f'Foxglove WebSocket on {url}')
+        self.running = True
+
+    def validate(self, values: Mapping[str, Any]) -> None:
+        """Check the bridge's values (port, periods)."""
+        validate_values(values)
+
+    def destroy_node(self) -> None:
+        """Close the WebSocket server, then the node."""
+        bridge = getattr(self, 'bridge', None)
+        if bridge is not None:
+            bridge.close()
+        super().destroy_node()
+
+
 def main(args: list[str] | None = None) -> int:
     """Stand-alone bridge node (``ros2 run rover_bringup foxglove_bridge``)."""
-    from rover_common.ros import RoverNode, run_node
-
-    class FoxgloveBridgeNode(RoverNode):
-        SPECS = BRIDGE_SPECS
-
-        def __init__(self, **kwargs: Any) -> None:
-            super().__init__('foxglove_bridge', **kwargs)
-            try:
-                self.bridge = bridge_from_values(self, self.values)
-            except BridgeError as exc:
-                raise ValueError(str(exc)) from exc
-            self.get_logger().info(f'Foxglove WebSocket on ws://{self.values["address"]}:{self.bridge.port}')
-            self.running = True
-
-        def validate(self, values: Mapping[str, Any]) -> None:
-            if not 0 <= values['port'] <= 65535:
-                raise ValueError(f'port must be in 0..65535, got {values["port"]}')
-            if values['discovery_period_s'] <= 0 or values['queue_depth'] <= 0:
-                raise ValueError('discovery_period_s and queue_depth must be > 0')
-
-        def destroy_node(self) -> None:
-            bridge = getattr(self, 'bridge', None)
-            if bridge is not None:
-                bridge.close()
-            super().destroy_node()
-
     return run_node(FoxgloveBridgeNode, args)
 
 

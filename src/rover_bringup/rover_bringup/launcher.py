@@ -64,7 +64,7 @@ from rover_common.params import ParamError, defaults_used, load_params_file, res
 from rosgraph_msgs.msg import Clock
 from rover_common.ros import (CLOCK_REMAP_ARGS, CLOCK_SUB_QOS, CLOCK_TOPIC,
                               PARENT_PID_ENV, STEP_SUB_QOS, ReadyAnnouncer, all_matched,
-                              RoverNode, make_executor, message_class, normalize_namespace,
+                              make_executor, message_class, normalize_namespace,
                               resolve_topic)
 from rover_common.run_end import RunEnd
 from rover_common.scenario import ScenarioError
@@ -140,68 +140,10 @@ def array_limits(values: Mapping[str, Mapping[str, Any]]) -> dict[str, int]:
     for key, t in graph.TOPICS.items():
         if t.array_limit is None:
             continue
-        limits = [int(values[n][t.array_limit]) if t.array_limit in values.get(n, {})
-                  else _LEGACY_LIMITS[t.array_limit] for n in graph.readers_of(key)]
+        limits = [int(values[n][t.array_limit]) for n in graph.readers_of(key)]
         if limits:
             out[key] = min(limits)
     return out
-
-
-# SHIM (until the node packages' branches put these parameters in their specs; then delete):
-# the node parameters still declared by the nodes themselves, with their types and defaults.
-_NOT_YET_IN_SPECS: dict[str, dict[str, type]] = {
-    'simulator': {'startup_timeout_s': float, 'start_barrier_nodes': str, 'stats_file': str},
-    'di_controller': {'watchdog_periods': int},
-    'ekf_slam': {'max_detections_per_scan': int},
-    'potential_guidance': {'max_map_landmarks': int},
-}
-_LEGACY_LIMITS = {'max_detections_per_scan': 64, 'max_map_landmarks': 1000}
-_LEGACY_STARTUP_TIMEOUT_S = 30.0
-
-
-def node_stats(node: Any) -> dict[str, Any]:
-    """Return a node's ``stats()``.
-
-    SHIM: a legacy node (before its package's branch lands) has a ``stats`` dict attribute.
-    """
-    st = node.stats
-    return dict(st() if callable(st) else st)
-
-
-def stop_simulator(node: Any) -> None:
-    """Stop the in-process simulator stepping (``node.stop()``).
-
-    SHIM: a legacy simulator (before its package's branch lands) stops on ``finished``.
-    """
-    node.stop()
-    if hasattr(node, 'finished') and type(node).stop is RoverNode.stop:
-        node.finished = True
-
-
-def _in_specs(node: str, name: str) -> bool:
-    return any(s.name == name for s in NODE_SPECS.get(node, ()))
-
-
-def _split_legacy(overrides: Mapping[str, Mapping[str, Any]]
-                  ) -> tuple[dict[str, dict[str, Any]], dict[str, dict[str, Any]]]:
-    """SHIM: (spec overrides, checked overrides of parameters not yet in the specs)."""
-    spec: dict[str, dict[str, Any]] = {}
-    legacy: dict[str, dict[str, Any]] = {}
-    for node, values in overrides.items():
-        for k, v in values.items():
-            typ = _NOT_YET_IN_SPECS.get(node, {}).get(k)
-            if typ is None or _in_specs(node, k):
-                spec.setdefault(node, {})[k] = v
-                continue
-            if typ is str:
-                ok = isinstance(v, str)
-            else:
-                ok = not isinstance(v, bool) and isinstance(v, (int, float)) \
-                    and (typ is float or isinstance(v, int)) and math.isfinite(v) and v >= 0
-            if not ok:
-                raise RunError(f'{node}.{k} must be a {typ.__name__} >= 0, got {v!r}')
-            legacy.setdefault(node, {})[k] = typ(v)
-    return spec, legacy
 
 
 class MonitorNode(Node):
@@ -418,15 +360,13 @@ def node_overrides(cfg: LaunchConfig, *, stats_file: str = '') -> dict[str, dict
         sim['stats_file'] = stats_file
     if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)
         wanted.setdefault('di_controller', {}).setdefault('watchdog_periods', WATCHDOG_PERIODS)
-    spec_over, legacy = _split_legacy(wanted)  # SHIM: legacy is empty once the specs have all
     out: dict[str, dict[str, Any]] = {}
     for node, specs in NODE_SPECS.items():
-        over = dict(spec_over.get(node, {}))
+        over = dict(wanted.get(node, {}))
         if cfg.scenario:
             over['scenario_file'] = str(Path(cfg.scenario).resolve())
         typed = resolve(specs, over)
         out[node] = {k: typed[k] for k in over}
-        out[node].update(legacy.get(node, {}))
     return out
 
 
@@ -439,7 +379,7 @@ class GraphRun:
         unknown = set(cfg.overrides) - set(NODE_SPECS)
         if unknown:
             raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
-        self.values = resolve_all(cfg.params, cfg.scenario, _split_legacy(cfg.overrides)[0])
+        self.values = resolve_all(cfg.params, cfg.scenario, cfg.overrides)
         left = defaults_used(load_params_file(cfg.params), NODE_SPECS)
         if left:
             print(f'[launch] params file {cfg.params}: defaults used: {", ".join(left)}',
@@ -577,7 +517,7 @@ class GraphRun:
         """One process: the messages each node published, per topic (this rover's names)."""
         out: dict[str, int] = {}
         for node in self.graph_nodes.values():
-            for name, n in node_stats(node).get('published', {}).items():
+            for name, n in node.stats().get('published', {}).items():
                 topic = resolve_topic(self.namespace, name.lstrip('/'))
                 out[topic] = out.get(topic, 0) + int(n)
         return out
@@ -589,9 +529,8 @@ class GraphRun:
         deadline = t0 + self.cfg.wall_timeout_s
         # step 0 may wait for discovery and the start barrier (the simulator's start-up timeout)
         sim = self.values['simulator']
-        startup_s = float(sim['startup_timeout_s'] if 'startup_timeout_s' in sim else  # SHIM
-                          self.overrides['simulator'].get('startup_timeout_s',
-                                                          _LEGACY_STARTUP_TIMEOUT_S))
+        startup_s = float(self.overrides['simulator'].get('startup_timeout_s',
+                                                          sim['startup_timeout_s']))
         first_step_s = startup_s + self.cfg.stall_timeout_s
         m = self.monitor
         m.last_progress = t0
@@ -654,7 +593,7 @@ class GraphRun:
         # Stop the source first, then let the recorder and monitor drain what is in flight.
         t_stop = time.monotonic()
         if self.sim_node is not None:
-            stop_simulator(self.sim_node)
+            self.sim_node.stop()
         if self.children and self.children[0].poll() is None:
             # the simulator (first child) first: a node stopping before it would make its
             # last step count as a late command in real-time mode. It stops stepping within
@@ -726,7 +665,7 @@ class GraphRun:
         if self.final_sim_stats is not None:
             return self.final_sim_stats
         if self.sim_node is not None:
-            return node_stats(self.sim_node)
+            return dict(self.sim_node.stats())
         try:
             with open(self.stats_file) as fh:
                 return dict(json.load(fh))

@@ -24,28 +24,21 @@ run is unchanged by it.
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
-from geometry_msgs.msg import (
-    Point,
-    PoseArray,
-    PoseStamped,
-    PoseWithCovarianceStamped,
-    TwistStamped,
-    Vector3Stamped,
-)
+from geometry_msgs.msg import Point
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from visualization_msgs.msg import Marker as MarkerMsg, MarkerArray
 
 from rover_bringup.markers import VIZ_KEYS, Marker, MarkerConfig, MarkerScene
 from rover_common import codec, graph
 from rover_common.params import ParamSpec, resolve
-from rover_common.ros import (BASE_FRAME, MAP_FRAME, STEP_SUB_QOS, BadMessage, RoverNode,
-                              finite_values, header_ns, planar_pose, run_node)
+from rover_common.messages import Odometry, Pose2D, RoughTerrain, SlamPose
+from rover_common.ros import MAP_FRAME, BadMessage, RoverNode, run_node
 from rover_common.scenario import load_scenario
 from rover_common.sync import ExactTimeSynchronizer
 from rover_slam.settings import SLAM_SPECS, apply_scenario as slam_apply_scenario, build_slam
-from rover_slam.stepper import slam_step
+from rover_slam.stepper import SlamStepper
 
 SLAM_PREFIX = 'slam.'
 MARKER_SPECS = (
@@ -149,26 +142,16 @@ def to_msg(m: Marker, sec: int, nsec: int) -> MarkerMsg:
     return out
 
 
-def _points(msg: PoseArray, label: str) -> list[tuple[float, float]]:
-    """Return the finite (x, y) of every pose of ``msg`` [m]; raises BadMessage."""
-    pts = []
-    for p in msg.poses:
-        finite_values(label, (p.position.x, p.position.y))
-        pts.append((p.position.x, p.position.y))
-    return pts
-
-
 class MarkersNode(RoverNode):
     """The marker scenes of the run (graph tool ``rover_markers``)."""
 
     NODE = 'rover_markers'
-    SPECS = SPECS
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.scene = build_scene(self.values)
-        self.slam = build_slam(slam_apply_scenario(slam_values(self.values)))
-        self.prev: tuple[int, tuple[float, float]] | None = None
+        self.ekf = SlamStepper(slam_apply_scenario(slam_values(self.values)))
+        self.slam = self.ekf.slam  # the EKF copy (its landmark covariances draw the ellipses)
         truth_topic = self.values['ground_truth_topic']
         keys = ('odometry', 'detections', 'pose', 'landmarks', 'rough') + (
             ('truth',) if truth_topic else ()
@@ -178,22 +161,15 @@ class MarkersNode(RoverNode):
                      for scene, key in VIZ_KEYS.items()}
         self.scenes_published = 0
         self.slam_disagrees = 0
-        subs = [(TwistStamped, 'odometry', self.on_odometry),
-                (PoseArray, 'landmark_detections', self.on_detections),
-                (PoseWithCovarianceStamped, 'slam_pose', self.on_pose),
-                (PoseArray, 'slam_landmarks', self.on_landmarks),
-                (Vector3Stamped, 'rough_terrain', self.on_rough)]
-        for typ, key, cb in subs:  # labelled by default-namespace name (legacy guarded())
-            t = graph.topic(key)
-            self.create_subscription(typ, t.name, self.guarded(t.default_name, cb), STEP_SUB_QOS)
+        for key, cb in (('odometry', self.on_odometry),
+                        ('landmark_detections', self.on_detections),
+                        ('slam_pose', self.on_pose), ('slam_landmarks', self.on_landmarks),
+                        ('rough_terrain', self.on_rough)):
+            self.subscribe(key, cb)
         if truth_topic:
-            label = truth_topic if truth_topic.startswith('/') else '/' + truth_topic
-            self.create_subscription(PoseStamped, truth_topic, self.guarded(label, self.on_truth),
-                                     STEP_SUB_QOS)
+            self.subscribe('ground_truth', self.on_truth, topic_name=truth_topic)
         if self.values['hazards_topic']:
-            self.create_subscription(PoseArray, self.values['hazards_topic'],
-                                     self.guarded(self.values['hazards_topic'], self.on_hazards),
-                                     STEP_SUB_QOS)
+            self.subscribe('hazards', self.on_hazards, topic_name=self.values['hazards_topic'])
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
@@ -201,50 +177,34 @@ class MarkersNode(RoverNode):
         build_scene(values)
         build_slam(slam_apply_scenario(slam_values(values)))
 
-    # -- inputs (checked as the SLAM node checks them) ------------------------------------
-    def on_odometry(self, msg: TwistStamped) -> None:
-        """Take one odometry message (as the SLAM node checks it)."""
-        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='odometry')
-        v, w = msg.twist.linear.x, msg.twist.angular.z
-        finite_values('odometry', (v, w), limit=100.0)
-        self.offer('odometry', t_ns, (v, w))
+    # -- inputs (decoded and checked by the topics' codecs, as the nodes do) ------------
+    def on_odometry(self, t_ns: int, value: Odometry) -> None:
+        """Take one odometry message."""
+        self.offer('odometry', t_ns, value)
 
-    def on_detections(self, msg: PoseArray) -> None:
+    def on_detections(self, t_ns: int, value: Sequence[tuple[float, float]]) -> None:
         """Take one scan of landmark detections as (range, bearing) pairs."""
-        t_ns = header_ns(msg, frame_id=BASE_FRAME, label='detections')
-        obs = []
-        for p in msg.poses:
-            finite_values('detection', (p.position.x, p.position.y), limit=1000.0)
-            r, b = codec.point_to_range_bearing(p.position.x, p.position.y)
-            if r <= 0.0:
-                raise BadMessage('detection at zero range')
-            obs.append((r, b))
-        self.offer('detections', t_ns, obs)
+        self.offer('detections', t_ns, value)
 
-    def on_pose(self, msg: PoseWithCovarianceStamped) -> None:
+    def on_pose(self, t_ns: int, value: SlamPose) -> None:
         """Take one SLAM pose."""
-        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='slam pose')
-        self.offer('pose', t_ns, planar_pose(msg.pose.pose, 'slam pose'))
+        self.offer('pose', t_ns, value.pose)
 
-    def on_landmarks(self, msg: PoseArray) -> None:
+    def on_landmarks(self, t_ns: int, value: Sequence[tuple[float, float]]) -> None:
         """Take one SLAM map (landmark positions)."""
-        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='landmarks')
-        self.offer('landmarks', t_ns, _points(msg, 'landmark'))
+        self.offer('landmarks', t_ns, list(value))
 
-    def on_rough(self, msg: Vector3Stamped) -> None:
+    def on_rough(self, t_ns: int, value: RoughTerrain) -> None:
         """Take one rough-terrain flag."""
-        t_ns = header_ns(msg, frame_id=None, label='rough terrain')
-        self.offer('rough', t_ns, msg.vector.x == 1.0)
+        self.offer('rough', t_ns, value.detected)
 
-    def on_truth(self, msg: PoseStamped) -> None:
+    def on_truth(self, t_ns: int, value: Pose2D) -> None:
         """Take one true pose (drawn as the true path)."""
-        t_ns = header_ns(msg, frame_id=MAP_FRAME, label='ground truth')
-        x, y, _ = planar_pose(msg.pose, 'ground truth')
-        self.offer('truth', t_ns, (x, y))
+        self.offer('truth', t_ns, (value.x_m, value.y_m))
 
-    def on_hazards(self, msg: PoseArray) -> None:
+    def on_hazards(self, _t_ns: int, value: Sequence[tuple[float, float]]) -> None:
         """Take the mapped hazards (they replace the detection onsets)."""
-        self.scene.external_hazards = _points(msg, 'hazard')
+        self.scene.external_hazards = list(value)
 
     def offer(self, key: str, t_ns: int, value: Any) -> None:
         """Match a value with the other inputs of its step; run every complete step."""
@@ -257,12 +217,7 @@ class MarkersNode(RoverNode):
     # -- one step -------------------------------------------------------------------------
     def step(self, t_ns: int, g: Mapping[str, Any]) -> None:
         """Run the EKF copy on one complete step and publish the scenes when due."""
-        prev_odom, dt = None, 0.0
-        if self.prev is not None:
-            prev_odom, dt = self.prev[1], (t_ns - self.prev[0]) / 1e9
-        slam_step(self.slam, previous_odometry=prev_odom, dt_s=dt if prev_odom else 1.0,
-                  observations=g['detections'], odometry=g['odometry'])
-        self.prev = (t_ns, g['odometry'])
+        self.ekf.step(t_ns, g['odometry'], g['detections'])
         own = self.slam.pose
         x, y, psi = g['pose']
         err = math.hypot(float(own[0]) - x, float(own[1]) - y)

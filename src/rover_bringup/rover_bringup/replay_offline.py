@@ -157,29 +157,7 @@ def _taken(node: Any, topics: Sequence[str]) -> Callable[[str], int]:
     absent = [t for t in topics if t not in seen]
     if absent:
         raise ReplayError(f'{node.get_name()} does not subscribe to {", ".join(absent)}')
-    if not type(node).NODE:
-        return _legacy_taken(node, topics)
     return lambda topic: node.handled.get(topic, 0) + node.dropped.get(topic, 0)
-
-
-def _legacy_taken(node: Any, topics: Sequence[str]) -> Callable[[str], int]:
-    """SHIM for a legacy node (no handled counter, before its package's branch lands).
-
-    Counts the calls of its subscription callbacks; delete with the legacy RoverNode style.
-    """
-    taken = {t: 0 for t in topics}
-    for sub in list(node.subscriptions):
-        if sub.topic_name not in taken:
-            continue
-        inner = sub.callback
-
-        def wrapped(msg: Any, _inner: Any = inner, _topic: str = sub.topic_name) -> None:
-            try:
-                _inner(msg)
-            finally:
-                taken[_topic] += 1
-        sub.callback = wrapped
-    return taken.__getitem__
 
 
 def _stamp_ns(msg: Any) -> int:

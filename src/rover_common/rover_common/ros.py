@@ -27,7 +27,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
 from rover_common import graph, messages
-from rover_common.codec import quaternion_to_yaw, stamp_to_ns
+from rover_common.codec import stamp_to_ns
 from rover_common.messages import ABSURD, BadMessage, finite_values
 from rover_common.params import ParamError, ParamSpec, resolve
 
@@ -104,37 +104,8 @@ def message_class(type_name: str) -> Any:
     return getattr(importlib.import_module(f'{package}.msg'), name)
 
 
-def checked_yaw(q: Any, label: str) -> float:
-    """Yaw of a finite unit quaternion message field; raises BadMessage otherwise."""
-    finite_values(label, (q.x, q.y, q.z, q.w))
-    if abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) > 1e-6:
-        raise BadMessage(f'{label} orientation is not a unit quaternion')
-    return quaternion_to_yaw(q.x, q.y, q.z, q.w)
-
-
-def planar_pose(pose: Any, label: str) -> tuple[float, float, float]:
-    """(x, y, yaw) of a geometry_msgs/Pose with finite position and unit quaternion."""
-    p = pose.position
-    finite_values(label, (p.x, p.y))
-    return p.x, p.y, checked_yaw(pose.orientation, label)
-
-
-def header_ns(msg: Any, *, frame_id: str | None, label: str) -> int:
-    """Stamp in ns after checking the frame; raises BadMessage."""
-    h = msg.header
-    if frame_id is not None and h.frame_id != frame_id:
-        raise BadMessage(f"{label} has frame_id '{h.frame_id}', expected '{frame_id}'")
-    return stamp_to_ns(h.stamp.sec, h.stamp.nanosec)
-
-
 def _ros_value(v: Any) -> Any:
     return list(v) if isinstance(v, (list, tuple)) else v
-
-
-def stamp_of(msg: Any) -> int | None:
-    """Header stamp in ns of a stamped message, None for a message without a header."""
-    stamp = getattr(getattr(msg, 'header', None), 'stamp', None)
-    return None if stamp is None else stamp_to_ns(stamp.sec, stamp.nanosec)
 
 
 def _is_ready_topic(resolved: str) -> bool:
@@ -283,13 +254,10 @@ class RoverNode(Node):
     STAMP_HORIZON = True
     ANNOUNCE_READY = True
 
-    SPECS: Sequence[ParamSpec] = ()  # legacy (before the graph table): no NODE, own SPECS
-
-    def __init__(self, name: str | None = None, **kwargs: Any) -> None:
-        self.entry = graph.node(self.NODE or str(name))
+    def __init__(self, **kwargs: Any) -> None:
+        self.entry = graph.node(self.NODE)
         super().__init__(self.entry.name, **kwargs)
-        self.specs: Sequence[ParamSpec] = self.SPECS or self.entry.param_specs()
-        self._array_limits: dict[str, tuple[str, int]] = {}
+        self.specs: Sequence[ParamSpec] = self.entry.param_specs()
         self._warn_last: dict[str, float] = {}
         self.published: dict[str, int] = {}
         self.handled: dict[str, int] = {}
@@ -372,12 +340,18 @@ class RoverNode(Node):
         name = graph.TOPICS[key].default_name
         self.published[name] = self.published.get(name, 0) + 1
 
-    def subscribe(self, key: str, handler: Callable[[int, Any], None]) -> Any:
-        """Subscribe to topic ``key`` (raw CDR); ``handler(stamp_ns, value)`` gets it decoded."""
+    def subscribe(self, key: str, handler: Callable[[int, Any], None], *,
+                  topic_name: str | None = None) -> Any:
+        """Subscribe to topic ``key`` (raw CDR); ``handler(stamp_ns, value)`` gets it decoded.
+
+        ``topic_name`` reads the topic's type under another name (a node parameter that
+        points at the robot's topic); its counters are then keyed by that name.
+        """
         t = graph.topic(key)
         decode = messages.CODECS[key].decode
-        name = t.default_name
-        limit = t.array_limit
+        name = t.default_name if topic_name is None else '/' + topic_name.lstrip('/')
+        # the table's array limit, when this node has that parameter (tools may not)
+        limit = t.array_limit if t.array_limit in self.values else None
 
         def callback(data: bytes) -> None:
             try:
@@ -395,8 +369,8 @@ class RoverNode(Node):
                 self.drop(name, f'rejected by the core: {exc}')
                 return
             self.handled[name] = self.handled.get(name, 0) + 1
-        return self.create_subscription(message_class(t.type), t.name, callback, QOS[t.qos][1],
-                                        raw=True)
+        return self.create_subscription(message_class(t.type), topic_name or t.name, callback,
+                                        QOS[t.qos][1], raw=True)
 
     # -- run state --------------------------------------------------------------------
     def stats(self) -> dict[str, Any]:
@@ -437,36 +411,6 @@ class RoverNode(Node):
                 and stamp_ns > self.clock_ns:
             raise BadMessage(f'stamp {stamp_ns * 1e-9:.3f} s is ahead of the clock '
                              f'({self.clock_ns * 1e-9:.3f} s): not the current step')
-
-    def guarded(self, key: str, handler: Callable[[Any], None]) -> Callable[[Any], None]:
-        """Legacy: wrap a message-object callback (until every node uses subscribe())."""
-        if key in ARRAY_LIMITS and key not in self._array_limits:
-            pname, default = ARRAY_LIMITS[key]
-            if not self.has_parameter(pname):
-                self.declare_parameter(pname, default)
-            self._array_limits[key] = ARRAY_LIMITS[key]
-
-        def callback(msg: Any) -> None:
-            try:
-                self.admit(stamp_of(msg))
-                limit = self._array_limits.get(key)
-                poses = getattr(msg, 'poses', None)
-                if limit is not None and poses is not None:
-                    n = self.get_parameter(limit[0]).value
-                    if len(poses) > n:
-                        raise BadMessage(f'{len(poses)} entries, more than {limit[0]} = {n}')
-                handler(msg)
-            except BadMessage as exc:
-                self.drop(key, str(exc))
-            except ValueError as exc:  # a core rejected the values
-                self.drop(key, f'rejected by the core: {exc}')
-        return callback
-
-
-ARRAY_LIMITS: dict[str, tuple[str, int]] = {  # legacy, for guarded()
-    '/rover/landmark_detections': ('max_detections_per_scan', 64),
-    '/slam/landmarks': ('max_map_landmarks', 1000),
-}
 
 
 def make_executor(context: Any = None) -> Any:

@@ -35,9 +35,6 @@ class ObserverOutput(NamedTuple):
         return self.rough_terrain.detected
 
 
-_LEGACY = object()
-
-
 class ObserverStepper:
     """Step k: advance both observers with step k-1's odometry and command, then detect.
 
@@ -47,25 +44,14 @@ class ObserverStepper:
     nothing.
     """
 
-    def __init__(self, values: Mapping[str, Any] | ObserverCore) -> None:
-        # Legacy (until rover_bringup/headless.py chains build_observer_core): a built core.
-        self.core = values if isinstance(values, ObserverCore) else build_observer(values)
+    def __init__(self, values: Mapping[str, Any]) -> None:
+        self.core: ObserverCore = build_observer(values)
         self.last_ns: int | None = None
         self.previous_odometry: Odometry | None = None
 
-    def step(self, t_ns: Any, odometry: Any = _LEGACY,
-             previous_thrust: Thrust | None = None) -> ObserverOutput:
-        """Step ``t_ns``: eqs. (30)-(31) over [t_k-1, t_k], then the detector.
-
-        Legacy form (headless runner, until it is switched): ``step(previous)`` with
-        ``previous`` = (speed_mps, yaw_rate_radps, U_c, M_c) of step k-1, None at k = 0.
-        """
-        if odometry is _LEGACY:
-            previous = t_ns
-            if previous is not None:
-                self._advance(Odometry(previous[0], previous[1]),
-                              Thrust(previous[2], previous[3]))
-            return self._output()
+    def step(self, t_ns: int, odometry: Odometry,
+             previous_thrust: Thrust | None) -> ObserverOutput:
+        """Step ``t_ns``: eqs. (30)-(31) over [t_k-1, t_k], then the detector."""
         if self.last_ns is not None and t_ns <= self.last_ns:
             raise ValueError(f'odometry stamp {t_ns} ns is not newer than {self.last_ns} ns')
         for v in odometry:

@@ -37,18 +37,6 @@ from rover_sim.settings import build_sim_core
 MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
 
 
-class _CallableStats(dict):
-    """Legacy view of ``stats()``: a dict that is also callable (``node.stats()``).
-
-    Until ``rover_bringup.launcher`` calls ``sim_node.stats()``, it reads
-    ``dict(sim_node.stats)``; both work with this view.
-    """
-
-    def __call__(self) -> dict[str, Any]:
-        """Return the statistics as a plain dict."""
-        return dict(self)
-
-
 class SimulatorNode(RoverNode):
     """The simulated rover: clock source, lockstep/realtime stepping, start barrier."""
 
@@ -114,21 +102,14 @@ class SimulatorNode(RoverNode):
         """True once the duration is reached or the node was stopped."""
         return self._finished or self.stopped
 
-    @finished.setter
-    def finished(self, value: bool) -> None:
-        # Legacy: rover_bringup.launcher sets ``finished = True``; that is ``stop()``.
-        if value:
-            self.stop()
-
     def stop(self) -> None:
         """Stop stepping: nothing more is integrated or published."""
         super().stop()
         self._finished = True
 
-    @property  # type: ignore[override]
-    def stats(self) -> _CallableStats:
-        """Counters plus the step statistics; call it (``stats()``) or read it as a dict."""
-        return _CallableStats({**RoverNode.stats(self), **self.step_stats})
+    def stats(self) -> dict[str, Any]:
+        """Counters plus the step statistics (steps, latencies, barrier wait)."""
+        return {**super().stats(), **self.step_stats}
 
     # -- stepping ---------------------------------------------------------------------
     def publish_step(self) -> None:
