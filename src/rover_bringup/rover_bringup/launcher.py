@@ -134,13 +134,16 @@ def array_limits(values: Mapping[str, Mapping[str, Any]]) -> dict[str, int]:
     """Topic key -> the longest array its reading nodes accept (their resolved limits).
 
     A topic with an ``array_limit`` in the graph table is bounded by that parameter of each
-    node that reads it; the monitor drops what they drop.
+    node that reads it (its default when ``values`` lacks the node); the monitor drops
+    what they drop.
     """
     out: dict[str, int] = {}
     for key, t in graph.TOPICS.items():
         if t.array_limit is None:
             continue
-        limits = [int(values[n][t.array_limit]) for n in graph.readers_of(key)]
+        limits = [int(values[n][t.array_limit]) if n in values
+                  else int(resolve(NODE_SPECS[n], {})[t.array_limit])  # its default
+                  for n in graph.readers_of(key)]
         if limits:
             out[key] = min(limits)
     return out
