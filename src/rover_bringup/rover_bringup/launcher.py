@@ -51,13 +51,12 @@ from rclpy.context import Context
 from rclpy.signals import SignalHandlerOptions
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.serialization import deserialize_message
 from rclpy.task import Future
 
 from rover_bringup.config import (NODE_SPECS, RunError, default_config_path,
                                   resolve_all, validate_all)
-from rover_bringup.runner import format_summary, make_row, write_trajectory
-from rover_bringup.metrics import summarize
+from rover_bringup.runner import format_summary, row_from_values, write_trajectory
+from rover_bringup.metrics import scoring_context, summarize
 from rover_bringup.profiles import overrides_from_args
 from rover_common import codec, graph, messages
 from rover_common.params import ParamError, defaults_used, load_params_file, resolve
@@ -85,21 +84,6 @@ WATCHDOG_PERIODS = 3  # ours: real time, controller inputs older than this -> ze
 STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
 
 
-def _array_length(data: bytes) -> int:
-    """Entries of a serialized PoseArray, without deserialising it.
-
-    CDR: header stamp, frame_id string, then the sequence length; a huge number when
-    unreadable.
-    """
-    try:
-        n = struct.unpack_from('<I', data, 12)[0]
-        at = 16 + n
-        at += -at % 4
-        return int(struct.unpack_from('<I', data, at)[0])
-    except struct.error:
-        return 1 << 31
-
-
 def describe_exit(returncode: int) -> str:
     """'exit code 1' or 'killed by SIGKILL' for a Popen return code."""
     if returncode < 0:
@@ -108,26 +92,6 @@ def describe_exit(returncode: int) -> str:
         except ValueError:
             return f'killed by signal {-returncode}'
     return f'exit code {returncode}'
-
-
-class TruthState:
-    """Duck-typed state for make_row."""
-
-    def __init__(self, x: float, y: float, psi: float, v: float, w: float) -> None:
-        self.x_m, self.y_m, self.psi_rad, self.v_mps, self.omega_radps = x, y, psi, v, w
-
-
-def _yaw(q: Any) -> float:
-    return codec.quaternion_to_yaw(q.x, q.y, q.z, q.w)
-
-
-def _hold(data: bytes) -> bool:
-    """Return the hold flag of a serialized velocity message (``messages.Velocity.hold``)."""
-    try:
-        return bool(messages.CODECS['velocity'].decode(data)[1].hold)
-    except messages.BadMessage:  # kept as the monitor keeps every message: read it as it is
-        v = deserialize_message(data, MONITOR_TOPICS['velocity']).twist.linear
-        return messages.Velocity(v.x, v.y).hold
 
 
 def array_limits(values: Mapping[str, Mapping[str, Any]]) -> dict[str, int]:
@@ -170,7 +134,8 @@ class MonitorNode(Node):
         self.next_ns = 0
         self.lost_steps = 0
         self.done_future = Future()
-        self.raw_steps: list[tuple[int, dict[str, bytes]]] = []
+        self.steps: list[tuple[int, dict[str, Any]]] = []  # complete steps' values
+        self.refused: dict[str, int] = {}  # messages the topic's codec refused
         self._rows: list[dict[str, float]] = []
         self._was_detected = False
         self.goal = goal
@@ -205,20 +170,22 @@ class MonitorNode(Node):
         return [self.names[k] for k in MONITOR_TOPICS if k not in group]
 
     def _make_cb(self, key: str, limit: int | None) -> Any:
-        # Serialized subscriptions: the stamp is read straight from the CDR header
-        # (little-endian CDR: 4-byte encapsulation, int32 sec, uint32 nanosec) and messages
-        # are only deserialised when a step is complete -- this keeps the monitor cheap.
+        # Serialized subscriptions decoded with the topic's codec (rover_common.messages), as
+        # the nodes decode them: what a node would drop as bad input is dropped here too and
+        # counted in ``refused``; rows are built from the values the nodes used.
         name = self.names[key]
+        decode = messages.CODECS[key].decode
 
         def cb(data: bytes) -> None:
             self.counts[name] += 1
-            if len(data) < 12 or data[1] != 1:
+            try:
+                t_ns, value = decode(data)
+            except messages.BadMessage:
+                self.refused[name] = self.refused.get(name, 0) + 1
                 return
-            sec, nsec = _STAMP.unpack_from(data, 4)
-            t_ns = codec.stamp_to_ns(sec, nsec)
             if t_ns < self.next_ns:
                 return  # a step already assembled (duplicate or replayed history)
-            if limit is not None and _array_length(data) > limit:
+            if limit is not None and len(value) > limit:
                 return  # dropped by the nodes that read it too
             group = self.pending.setdefault(t_ns, {})
             early = self.early.setdefault(t_ns, set())
@@ -226,7 +193,7 @@ class MonitorNode(Node):
                 return  # keep the first message that came in its step's time
             # A message stamped ahead of /clock is not (yet) its step's: it is kept only
             # until one comes in time (a future-stamped fake must not replace the real one).
-            group[key] = data
+            group[key] = value
             if self.clock_ns is not None and t_ns > self.clock_ns:
                 early.add(key)
             else:
@@ -255,36 +222,38 @@ class MonitorNode(Node):
             self.next_ns += self.step_ns
             self.last_progress = time.monotonic()
 
-    def _step_done(self, t_ns: int, group: dict[str, bytes]) -> None:
-        """Decode only the velocity (hold) and the detection flag per step; rows come later."""
+    def _step_done(self, t_ns: int, group: dict[str, Any]) -> None:
+        """Take one complete step: its row, detection onsets, progress, the end rule."""
         if self.done_reason is not None:
             return
-        self.raw_steps.append((t_ns, group))
+        self.steps.append((t_ns, group))
         t = t_ns * 1e-9
-        rough = deserialize_message(group['rough_terrain'], MONITOR_TOPICS['rough_terrain'])
-        detected = rough.vector.x == 1.0
+        detected = group['rough_terrain'].detected
         if detected and not self._was_detected:
             self.detections += 1
         self._was_detected = detected
         if not self.quiet and t >= self._next_progress:
             self._next_progress = t + self.progress_every_s
-            tp = deserialize_message(group['ground_truth'], MONITOR_TOPICS['ground_truth']).pose
-            dist = math.hypot(tp.position.x - self.goal[0], tp.position.y - self.goal[1])
+            truth = group['ground_truth']
+            dist = math.hypot(truth.x_m - self.goal[0], truth.y_m - self.goal[1])
             wall = time.monotonic() - self.wall0
             print(f'[launch] sim t={t:7.2f} s  distance to goal {dist:5.2f} m  '
                   f'detections {self.detections}'
                   f'  ({t / wall if wall > 0 else 0:.0f}x real time)', flush=True)
-        self.done_reason = self.end.update(t_ns, _hold(group['velocity']))
+        self.done_reason = self.end.update(t_ns, group['velocity'].hold)
         if self.done_reason is not None and not self.done_future.done():
             self.done_future.set_result(self.done_reason)
 
     @property
     def rows(self) -> list[dict[str, float]]:
-        """Trajectory rows, decoded on first use after the run."""
-        while len(self._rows) < len(self.raw_steps):
-            t_ns, group = self.raw_steps[len(self._rows)]
-            self._rows.append(self._row(t_ns, {k: deserialize_message(v, MONITOR_TOPICS[k])
-                                               for k, v in group.items()}))
+        """Trajectory rows (the headless runner's), built on first use after the run."""
+        while len(self._rows) < len(self.steps):
+            t_ns, g = self.steps[len(self._rows)]
+            self._rows.append(row_from_values(
+                t_ns, truth=g['ground_truth'], twist=g['ground_truth_twist'],
+                pose=g['slam_pose'], disturbance=g['disturbance'], rough=g['rough_terrain'],
+                setpoint=g['setpoint'], velocity=g['velocity'], thrust=g['thrust'],
+                landmarks=len(g['slam_landmarks'])))
         return self._rows
 
     def _skip_stuck(self) -> bool:
@@ -296,24 +265,6 @@ class MonitorNode(Node):
             self.early.pop(self.next_ns, None)
             return True
         return False
-
-    def _row(self, t_ns: int, g: Mapping[str, Any]) -> dict[str, float]:
-        tp, tw = g['ground_truth'].pose, g['ground_truth_twist'].twist
-        p = g['slam_pose'].pose.pose
-        sp = g['setpoint'].pose
-        v = g['velocity'].twist.linear
-        w = g['thrust'].wrench
-        u_c, m_c = codec.wrench_to_thrust(w.force.x, w.torque.z)
-        return make_row(
-            t=t_ns * 1e-9,
-            state=TruthState(tp.position.x, tp.position.y, _yaw(tp.orientation), tw.linear.x,
-                             tw.angular.z),
-            est=(p.position.x, p.position.y, _yaw(p.orientation)),
-            z_t1_hat=g['disturbance'].accel.linear.x, z_r1_hat=g['disturbance'].accel.angular.z,
-            detected=g['rough_terrain'].vector.x == 1.0,
-            setpoint=(sp.position.x, sp.position.y, _yaw(sp.orientation)),
-            velocity=(v.x, v.y), thrust=(u_c, m_c), landmarks=len(g['slam_landmarks'].poses),
-            est_cov=[g['slam_pose'].pose.covariance[i] for i in (0, 1, 5, 7, 11, 35)])
 
 
 def _format_ros_value(v: Any) -> str:
@@ -681,25 +632,12 @@ class GraphRun:
 
     def _final_landmarks(self) -> list[tuple[float, float]]:
         """Return the map of the last assembled step (the run's final map)."""
-        if not self.monitor.raw_steps:
-            return []
-        msg = deserialize_message(self.monitor.raw_steps[-1][1]['slam_landmarks'],
-                                  MONITOR_TOPICS['slam_landmarks'])
-        return [(p.position.x, p.position.y) for p in msg.poses]
+        steps = self.monitor.steps
+        return list(steps[-1][1]['slam_landmarks']) if steps else []
 
     def summary(self, wall_s: float) -> dict[str, Any]:
         """Return the headless runner's summary of the monitored rows, plus graph and recording."""
-        g = self.values['potential_guidance']
-        from rover_guidance.settings import apply_scenario as g_apply, build_guidance
-        gv = g_apply(g)
-        guidance = build_guidance(gv)
-        from rover_sim.settings import build_sensor
-        sensor = build_sensor(sim_apply_scenario(self.values['range_bearing_sensor'])[0])
-        s = summarize(self.monitor.rows, sim=self.sim_core, goal=tuple(gv['goal']),  # type: ignore[arg-type]
-                      tolerance_m=guidance.config.goal_tolerance_m,
-                      scenario=self.scenario.name if self.scenario else 'params',
-                      seed=self.sim_values['seed'], mode=guidance.config.mode.value,
-                      landmarks_true=len(sensor.landmarks), wall_s=wall_s, sensor=sensor,
+        s = summarize(self.monitor.rows, **scoring_context(self.values), wall_s=wall_s,
                       final_landmarks=self._final_landmarks())
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
                       'namespace': self.namespace,
@@ -707,6 +645,7 @@ class GraphRun:
                       'exit_code': EXIT_CODES.get(self.end_kind or '', 1),
                       'failure': self.failure, 'stop_s': self.stop_s,
                       'steps_lost_by_monitor': self.monitor.lost_steps,
+                      'refused_by_monitor': self.monitor.refused,
                       'topic_counts_seen_by_monitor': self.monitor.counts}
         st = self.sim_stats()
         if st is not None:

@@ -267,7 +267,8 @@ class RoverNode(Node):
         self.stopped = False
         self.clock_ns: int | None = None
         if self.STAMP_HORIZON:
-            self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS)
+            self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS,
+                                     raw=True)
         if self.ANNOUNCE_READY:
             self.ready = ReadyAnnouncer(self, self.entry.name, lambda: self.running
                                         and all_matched(self.subscriptions)
@@ -397,7 +398,15 @@ class RoverNode(Node):
         self.warn_limited(key, f'dropping message on {key}: {reason}')
 
     def _on_clock(self, msg: Any) -> None:
-        t = stamp_to_ns(msg.clock.sec, msg.clock.nanosec)
+        """Take a /clock tick: serialized CDR (the subscription) or a Clock message."""
+        if isinstance(msg, (bytes, bytearray, memoryview)):
+            try:
+                t = messages.CODECS['clock'].decode(msg)[0]
+            except BadMessage as exc:
+                self.drop(CLOCK_NAME, str(exc))
+                return
+        else:
+            t = stamp_to_ns(msg.clock.sec, msg.clock.nanosec)
         if self.clock_ns is not None and t > self.clock_ns + MAX_CLOCK_JUMP_NS:
             self.drop(CLOCK_NAME, f'tick {t * 1e-9:.3f} s jumps more than '
                                   f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past '
