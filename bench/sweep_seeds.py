@@ -25,6 +25,7 @@ CONFIGS = {  # name -> profiles of config/profiles.yaml applied on top of params
 
 
 def main() -> int:
+    """Run every configuration over the seeds and print one row of statistics each."""
     ap = argparse.ArgumentParser()
     ap.add_argument('--seeds', type=int, default=20)
     ap.add_argument('--set', action='append', default=[])
@@ -32,7 +33,8 @@ def main() -> int:
     extra = parse_overrides(args.set)
     scenario = default_config_path('scenario_paper.yaml')
     params = default_config_path('params.yaml')
-    print(f'{"configuration":32s} {"detected":>8s} {"success":>7s} {"goal":>5s} {"false":>5s} {"t_det s":>8s} '
+    print(f'{"configuration":32s} {"detected":>8s} {"success":>7s} {"goal":>5s} {"false":>5s} '
+          f'{"t_det s":>8s} '
           f'{"in-rough s":>10s} {"max depth m":>11s} {"t_goal s":>8s} {"RMSE m":>7s}')
     profiles = load_profiles()
     for name, names in CONFIGS.items():
@@ -56,15 +58,19 @@ def main() -> int:
         goal = sum(r['goal_reached'] for r in res)
         ok = sum(r['success'] for r in res)
         false = sum(r['false_detections_on_normal_ground'] for r in res)
-        tdet = [r['first_detection_time_s'] for r in res if r['first_detection_time_s'] is not None]
+        tdet = [r['first_detection_time_s'] for r in res
+                if r['first_detection_time_s'] is not None]
         tin = [r['time_in_rough_s'] for r in res]
         depth = [r['max_depth_in_rough_m'] for r in res]
         tgoal = [r['goal_reached_time_s'] for r in res if r['goal_reached_time_s'] is not None]
         rmse = [r['slam_position_rmse_m'] for r in res]
-        print(f'{name:32s} {det:>4d}/{len(res):<3d} {ok:>4d}/{len(res):<2d} {goal:>2d}/{len(res):<2d} {false:>5d} '
+        print(f'{name:32s} {det:>4d}/{len(res):<3d} {ok:>4d}/{len(res):<2d} '
+              f'{goal:>2d}/{len(res):<2d} {false:>5d} '
               f'{statistics.mean(tdet) if tdet else float("nan"):8.2f} '
-              f'{statistics.mean(tin):5.2f}/{max(tin):4.1f} {statistics.mean(depth):5.3f}/{max(depth):5.3f} '
-              f'{statistics.mean(tgoal) if tgoal else float("nan"):8.1f} {statistics.mean(rmse):7.4f}')
+              f'{statistics.mean(tin):5.2f}/{max(tin):4.1f} '
+              f'{statistics.mean(depth):5.3f}/{max(depth):5.3f} '
+              f'{statistics.mean(tgoal) if tgoal else float("nan"):8.1f} '
+              f'{statistics.mean(rmse):7.4f}')
     return 0
 
 

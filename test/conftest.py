@@ -33,6 +33,6 @@ import pytest  # noqa: E402
 
 @pytest.fixture(scope='session')
 def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The short recorded run (test/short_run.py), recorded once per test session."""
+    """Record the short run (test/short_run.py) once per test session."""
     from short_run import record_short_run
     return record_short_run(tmp_path_factory.mktemp('shortrun'))

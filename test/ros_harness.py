@@ -1,5 +1,7 @@
-"""Shared by test_nodes.py and test_bad_input.py: one node under test in its own rclpy context,
-test publishers and collectors, bounded waits, hand-made inputs and reference computations.
+"""Run one node under test in its own rclpy context (shared by test_nodes and test_bad_input).
+
+Provides test publishers and collectors, bounded waits, hand-made inputs and reference
+computations.
 
 Each ``NodeCase`` describes a node: its input topics (payload of step k -> message), its output
 topics (message -> comparable tuple) and a ``Reference`` that computes the expected outputs of
@@ -15,8 +17,9 @@ from typing import Any, Callable, Iterable, Mapping
 
 import numpy as np
 import rclpy
-from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped, PoseWithCovarianceStamped, TwistStamped,
-                               Vector3Stamped, WrenchStamped)
+from geometry_msgs.msg import (AccelStamped, Pose, PoseArray, PoseStamped,
+                               PoseWithCovarianceStamped, TwistStamped, Vector3Stamped,
+                               WrenchStamped)
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -26,7 +29,7 @@ from rosgraph_msgs.msg import Clock
 
 from rover_common import codec
 from rover_common.params import resolve
-from rover_common.ros import CLOCK_QOS, STEP_QOS
+from rover_common.ros import STEP_QOS
 
 DT_S = 0.09
 STEP_NS = codec.step_time_ns(1, DT_S)
@@ -51,7 +54,8 @@ class Harness:
         self.got: dict[str, list[Any]] = {}
 
     def start(self, cls: type, **params: Any) -> Any:
-        node = cls(context=self.context, parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
+        node = cls(context=self.context,
+                   parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
         self.executor.add_node(node)
         self.nodes.append(node)
         return node
@@ -206,7 +210,8 @@ def thrust_payload(k: int) -> tuple[float, float]:
 
 
 def truth_payload(k: int) -> tuple[float, float, float]:
-    return 1.0 + 0.4 * math.sin(0.05 * k), 3.0 + 0.3 * math.sin(0.03 * k), math.remainder(0.07 * k, 2 * math.pi)
+    return (1.0 + 0.4 * math.sin(0.05 * k), 3.0 + 0.3 * math.sin(0.03 * k),
+            math.remainder(0.07 * k, 2 * math.pi))
 
 
 def est_pose_payload(k: int) -> tuple[float, float, float]:
@@ -215,7 +220,8 @@ def est_pose_payload(k: int) -> tuple[float, float, float]:
 
 
 def detections_payload(k: int) -> list[tuple[float, float]]:
-    return [(1.0 + 0.002 * math.sin(k), 0.5 - 0.1 * math.sin(0.1 * k)), (2.0, -0.8 + 0.003 * math.cos(k))]
+    return [(1.0 + 0.002 * math.sin(k), 0.5 - 0.1 * math.sin(0.1 * k)),
+            (2.0, -0.8 + 0.003 * math.cos(k))]
 
 
 def landmarks_payload(k: int) -> list[tuple[float, float]]:
@@ -233,7 +239,8 @@ def rough_payload(k: int) -> tuple[float, float, float]:
 
 def setpoint_payload(k: int) -> tuple[float, float, float]:
     x, y, psi = est_pose_payload(k)
-    return x + 0.2, y + 0.05 * math.sin(k), math.remainder(psi + 0.3 * math.sin(0.1 * k), 2 * math.pi)
+    return (x + 0.2, y + 0.05 * math.sin(k),
+            math.remainder(psi + 0.3 * math.sin(0.1 * k), 2 * math.pi))
 
 
 def velocity_payload(k: int) -> tuple[float, float]:
@@ -284,13 +291,16 @@ def _fields(*paths: str) -> dict[str, Callable[[Any, float], None]]:
     return {p: _s(p) for p in paths}
 
 
-ODOM_IN = TopicIn(TwistStamped, 'base_link', odometry_payload, twist_msg, _fields('twist.linear.x', 'twist.angular.z'))
-THRUST_IN = TopicIn(WrenchStamped, 'base_link', thrust_payload, wrench_msg, _fields('wrench.force.x', 'wrench.torque.z'))
+ODOM_IN = TopicIn(TwistStamped, 'base_link', odometry_payload, twist_msg,
+                  _fields('twist.linear.x', 'twist.angular.z'))
+THRUST_IN = TopicIn(WrenchStamped, 'base_link', thrust_payload, wrench_msg,
+                    _fields('wrench.force.x', 'wrench.torque.z'))
 PWCS_IN = TopicIn(PoseWithCovarianceStamped, 'map', est_pose_payload, pwcs_msg,
-                  _fields('pose.pose.position.x', 'pose.pose.position.y', 'pose.pose.orientation.z',
-                          'pose.pose.orientation.w'),
+                  _fields('pose.pose.position.x', 'pose.pose.position.y',
+                          'pose.pose.orientation.z', 'pose.pose.orientation.w'),
                   quaternion=lambda m: m.pose.pose.orientation)
-DIST_IN = TopicIn(AccelStamped, 'base_link', disturbance_payload, accel_msg, _fields('accel.linear.x', 'accel.angular.z'))
+DIST_IN = TopicIn(AccelStamped, 'base_link', disturbance_payload, accel_msg,
+                  _fields('accel.linear.x', 'accel.angular.z'))
 
 
 # -- references (the cores, called directly) --------------------------------------------
@@ -301,7 +311,8 @@ def _yq(psi: float) -> tuple[float, float]:
 
 class SimReference:
     def __init__(self, params: Mapping[str, Any]) -> None:
-        from rover_sim.settings import ODOMETRY_STREAM, SIM_SPECS, apply_scenario, build_sim, rng_stream
+        from rover_sim.settings import (ODOMETRY_STREAM, SIM_SPECS, apply_scenario, build_sim,
+                                        rng_stream)
         v, _ = apply_scenario(resolve(SIM_SPECS, params))
         self.core = build_sim(v)
         self.rng = rng_stream(v['seed'], ODOMETRY_STREAM)
@@ -327,7 +338,8 @@ class SimReference:
 
 class SensorReference:
     def __init__(self, params: Mapping[str, Any]) -> None:
-        from rover_sim.settings import SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor, rng_stream
+        from rover_sim.settings import (SENSOR_SPECS, SENSOR_STREAM, apply_scenario, build_sensor,
+                                        rng_stream)
         v, _ = apply_scenario(resolve(SENSOR_SPECS, params))
         self.sensor = build_sensor(v)
         self.rng = rng_stream(v['seed'], SENSOR_STREAM)
@@ -335,8 +347,8 @@ class SensorReference:
     def expected(self, k: int, p: Mapping[str, Any]) -> dict[str, Any]:
         x, y, psi = p['/rover/ground_truth']
         dets = self.sensor.observe(x, y, codec.yaw_through_quaternion(psi), self.rng)
-        return {'/rover/landmark_detections': tuple(codec.range_bearing_to_point(d.range_m, d.bearing_rad)
-                                                    for d in dets)}
+        return {'/rover/landmark_detections':
+                tuple(codec.range_bearing_to_point(d.range_m, d.bearing_rad) for d in dets)}
 
 
 class ObserverReference:
@@ -403,10 +415,11 @@ class ControllerReference:
         v_x, v_y = p['/guidance/velocity']
         z_t1, z_r1 = p['/observer/disturbance']
         speed, rate = p['/rover/odometry']
-        cmd = self.controller.compute(x_m=x, y_m=y, psi_rad=codec.yaw_through_quaternion(psi), speed_mps=speed,
-                                      yaw_rate_radps=rate, x_c_m=x_c, y_c_m=y_c,
+        cmd = self.controller.compute(x_m=x, y_m=y, psi_rad=codec.yaw_through_quaternion(psi),
+                                      speed_mps=speed, yaw_rate_radps=rate, x_c_m=x_c, y_c_m=y_c,
                                       psi_c_rad=codec.yaw_through_quaternion(psi_c),
-                                      z_t1_hat=z_t1, z_r1_hat=z_r1, hold=(v_x == 0.0 and v_y == 0.0))
+                                      z_t1_hat=z_t1, z_r1_hat=z_r1,
+                                      hold=(v_x == 0.0 and v_y == 0.0))
         return {'/control/thrust': codec.thrust_to_wrench(cmd.u_c_n, cmd.m_c_nm)}
 
 
@@ -437,36 +450,46 @@ def node_cases() -> dict[str, NodeCase]:
         'simulator': NodeCase(
             'simulator', SimulatorNode, {'/control/thrust': THRUST_IN},
             {'/rover/ground_truth': (PoseStamped, _truth_out),
-             '/rover/ground_truth_twist': (TwistStamped, lambda m: (m.twist.linear.x, m.twist.angular.z)),
+             '/rover/ground_truth_twist': (TwistStamped,
+                                           lambda m: (m.twist.linear.x, m.twist.angular.z)),
              '/rover/odometry': (TwistStamped, lambda m: (m.twist.linear.x, m.twist.angular.z))},
-            SimReference, params={'command_timeout_s': 300.0, 'startup_timeout_s': 300.0}, output_offset=1),
+            SimReference, params={'command_timeout_s': 300.0, 'startup_timeout_s': 300.0},
+            output_offset=1),
         'range_bearing_sensor': NodeCase(
             'range_bearing_sensor', SensorNode,
             {'/rover/ground_truth': TopicIn(PoseStamped, 'map', truth_payload, pose_msg,
-                                            _fields('pose.position.x', 'pose.position.y', 'pose.orientation.z',
-                                                    'pose.orientation.w'),
+                                            _fields('pose.position.x', 'pose.position.y',
+                                                    'pose.orientation.z', 'pose.orientation.w'),
                                             quaternion=lambda m: m.pose.orientation)},
             {'/rover/landmark_detections': (PoseArray, _points_out)}, SensorReference),
         'dac_observer': NodeCase(
-            'dac_observer', ObserverNode, {'/rover/odometry': ODOM_IN, '/control/thrust': THRUST_IN},
-            {'/observer/disturbance': (AccelStamped, lambda m: (m.accel.linear.x, m.accel.angular.z)),
-             '/observer/rough_terrain': (Vector3Stamped, lambda m: (m.vector.x, m.vector.y, m.vector.z))},
+            'dac_observer', ObserverNode,
+            {'/rover/odometry': ODOM_IN, '/control/thrust': THRUST_IN},
+            {'/observer/disturbance': (AccelStamped,
+                                       lambda m: (m.accel.linear.x, m.accel.angular.z)),
+             '/observer/rough_terrain': (Vector3Stamped,
+                                         lambda m: (m.vector.x, m.vector.y, m.vector.z))},
             ObserverReference),
         'ekf_slam': NodeCase(
             'ekf_slam', SlamNode,
             {'/rover/odometry': ODOM_IN,
              '/rover/landmark_detections': TopicIn(
-                 PoseArray, 'base_link', detections_payload, lambda k, p: points_msg(k, p, 'base_link'),
+                 PoseArray, 'base_link', detections_payload,
+                 lambda k, p: points_msg(k, p, 'base_link'),
                  _fields('poses[0].position.x', 'poses[-1].position.y'), array=True)},
-            {'/slam/pose': (PoseWithCovarianceStamped, _slam_pose_out), '/slam/landmarks': (PoseArray, _points_out)},
+            {'/slam/pose': (PoseWithCovarianceStamped, _slam_pose_out),
+             '/slam/landmarks': (PoseArray, _points_out)},
             SlamReference),
         'potential_guidance': NodeCase(
             'potential_guidance', GuidanceNode,
             {'/slam/pose': PWCS_IN,
-             '/slam/landmarks': TopicIn(PoseArray, 'map', landmarks_payload, lambda k, p: points_msg(k, p, 'map'),
-                                        _fields('poses[0].position.x', 'poses[-1].position.y'), array=True),
+             '/slam/landmarks': TopicIn(PoseArray, 'map', landmarks_payload,
+                                        lambda k, p: points_msg(k, p, 'map'),
+                                        _fields('poses[0].position.x', 'poses[-1].position.y'),
+                                        array=True),
              '/observer/disturbance': DIST_IN,
-             '/observer/rough_terrain': TopicIn(Vector3Stamped, 'base_link', rough_payload, rough_msg,
+             '/observer/rough_terrain': TopicIn(Vector3Stamped, 'base_link', rough_payload,
+                                                rough_msg,
                                                 _fields('vector.x', 'vector.y', 'vector.z'))},
             {'/guidance/setpoint': (PoseStamped, _truth_out),
              '/guidance/velocity': (TwistStamped, lambda m: (m.twist.linear.x, m.twist.linear.y)),
@@ -476,8 +499,8 @@ def node_cases() -> dict[str, NodeCase]:
             'di_controller', ControllerNode,
             {'/slam/pose': PWCS_IN,
              '/guidance/setpoint': TopicIn(PoseStamped, 'map', setpoint_payload, pose_msg,
-                                           _fields('pose.position.x', 'pose.position.y', 'pose.orientation.z',
-                                                   'pose.orientation.w'),
+                                           _fields('pose.position.x', 'pose.position.y',
+                                                   'pose.orientation.z', 'pose.orientation.w'),
                                            quaternion=lambda m: m.pose.orientation),
              '/guidance/velocity': TopicIn(TwistStamped, 'map', velocity_payload, velocity_msg,
                                            _fields('twist.linear.x', 'twist.linear.y')),
@@ -500,7 +523,8 @@ class Driver:
         try:
             for topic, spec in case.inputs.items():
                 self.h.publisher(topic, spec.typ)
-            self.out = {topic: self.h.collect(topic, typ) for topic, (typ, _) in case.outputs.items()}
+            self.out = {topic: self.h.collect(topic, typ)
+                        for topic, (typ, _) in case.outputs.items()}
             self.node = self.h.start(case.cls, **self.params)
             names = {spec.name for spec in self.node.specs}
             self.ref = case.reference({k: v for k, v in self.params.items() if k in names})
@@ -510,7 +534,8 @@ class Driver:
             if case.output_offset:  # the simulator publishes step 0 before any input
                 got = self.wait_outputs(-case.output_offset)
                 for topic, (_, extract) in case.outputs.items():
-                    assert [extract(m) for m in got[topic]] == [self.ref.initial[topic]], f'{topic} step 0'
+                    assert ([extract(m) for m in got[topic]]
+                            == [self.ref.initial[topic]]), f'{topic} step 0'
         except BaseException:
             self.h.close()
             raise
@@ -519,10 +544,11 @@ class Driver:
     def close(self) -> None:
         self.h.close()
 
-    def send(self, k: int, topic: str, payload: Any = None, mutate: Callable[[Any], None] | None = None,
-             stamp_k: int | None = None) -> None:
+    def send(self, k: int, topic: str, payload: Any = None,
+             mutate: Callable[[Any], None] | None = None, stamp_k: int | None = None) -> None:
         spec = self.case.inputs[topic]
-        msg = spec.to_msg(k if stamp_k is None else stamp_k, spec.payload(k) if payload is None else payload)
+        msg = spec.to_msg(k if stamp_k is None else stamp_k,
+                          spec.payload(k) if payload is None else payload)
         if mutate is not None:
             mutate(msg)
         self.h.publish(topic, msg)
@@ -544,7 +570,8 @@ class Driver:
                 bad = non_finite(m)
                 assert not bad, f'{self.case.name} published non-finite {bad} on {topic}'
 
-    def step(self, k: int, payloads: Mapping[str, Any] | None = None, skip: Iterable[str] = ()) -> None:
+    def step(self, k: int, payloads: Mapping[str, Any] | None = None,
+             skip: Iterable[str] = ()) -> None:
         """Send step k's inputs (except ``skip``, already sent), check outputs against the core."""
         p = {t: spec.payload(k) for t, spec in self.case.inputs.items()}
         p.update(payloads or {})

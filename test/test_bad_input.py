@@ -1,7 +1,8 @@
-"""Bad input on every subscriber of every node: the message is dropped (the node's ``dropped``
-counter for that topic goes up by exactly one), the node keeps running (the following good
-step gives the outputs the core computes without the bad message), and nothing non-finite is
-ever published.
+"""Bad input on every subscriber of every node is dropped and the node keeps working.
+
+The message is dropped (the node's ``dropped`` counter for that topic goes up by exactly one),
+the node keeps running (the following good step gives the outputs the core computes without the
+bad message), and nothing non-finite is ever published.
 
 One node instance per node type serves all of its cases in turn (each case advances it two
 steps); a failed case makes the next one start a fresh node.
@@ -49,8 +50,10 @@ def faults_for(case: NodeCase, topic: str) -> list[Fault]:
     fields = list(spec.fields.items())
     first = fields[0][1]
     out = [Fault(f'nan:{path}', 'value', _set(setter, math.nan)) for path, setter in fields]
-    out += [Fault('inf', 'value', _set(first, math.inf)), Fault('-inf', 'value', _set(fields[-1][1], -math.inf)),
-            Fault('absurd', 'value', _set(first, 1e9)), Fault('absurd_negative', 'value', _set(fields[-1][1], -1e12)),
+    out += [Fault('inf', 'value', _set(first, math.inf)),
+            Fault('-inf', 'value', _set(fields[-1][1], -math.inf)),
+            Fault('absurd', 'value', _set(first, 1e9)),
+            Fault('absurd_negative', 'value', _set(fields[-1][1], -1e12)),
             Fault('wrong_frame', 'value', _frame),
             Fault('stale', 'stamp', stamp_back=3), Fault('out_of_order', 'stamp', stamp_back=2),
             Fault('duplicate_of_last', 'stamp', stamp_back=1), Fault('repeated', 'repeat')]
@@ -61,14 +64,16 @@ def faults_for(case: NodeCase, topic: str) -> list[Fault]:
     if spec.array:
         out.append(Fault('empty_array_is_valid', 'valid', payload=[]))
     if topic == '/rover/landmark_detections':
-        out.append(Fault('zero_range', 'value', lambda m: (_set(first, 0.0)(m), setattr(m.poses[0].position, 'y', 0.0))))
+        out.append(Fault('zero_range', 'value',
+                         lambda m: (_set(first, 0.0)(m), setattr(m.poses[0].position, 'y', 0.0))))
     if topic == '/observer/rough_terrain':
         out.append(Fault('not_boolean', 'value', _set(first, 0.5)))
     return out
 
 
 PARAMS = [pytest.param(name, topic, fault, id=f'{name}-{topic}-{fault.name}')
-          for name, case in CASES.items() for topic in case.inputs for fault in faults_for(case, topic)]
+          for name, case in CASES.items() for topic in case.inputs
+          for fault in faults_for(case, topic)]
 
 
 class Pool:
@@ -105,7 +110,8 @@ def pool() -> Iterator[Pool]:
 
 
 @pytest.mark.parametrize('name,topic,fault', PARAMS)
-def test_bad_input_dropped_node_keeps_working(pool: Pool, name: str, topic: str, fault: Fault) -> None:
+def test_bad_input_dropped_node_keeps_working(pool: Pool, name: str, topic: str,
+                                              fault: Fault) -> None:
     d = pool.get(name)
     pool.broken = True
     node, k = d.node, d.k

@@ -1,5 +1,8 @@
-"""Campaigns: identical rows whatever the engine or the number of jobs; a fixed-seed campaign
-on random worlds meets the autonomy targets (judged on the true state)."""
+"""Campaigns: identical rows whatever the engine or jobs; random worlds meet the targets.
+
+Rows are identical whatever the engine or the number of jobs; a fixed-seed campaign on random
+worlds meets the autonomy targets (judged on the true state).
+"""
 from __future__ import annotations
 
 import dataclasses

@@ -35,7 +35,7 @@ CX, CY, RADIUS, GOAL = _geometry()
 
 @pytest.fixture(scope='module')
 def scenario_files(tmp_path_factory):
-    """The paper scenario with only the seed changed."""
+    """Write the paper scenario with only the seed changed, one file per seed."""
     doc = yaml.safe_load(SCENARIO.read_text())
     out = {}
     for seed in SEEDS:
@@ -52,7 +52,8 @@ _CACHE: dict = {}
 def _run(scenario_files, seed, mode='origin_free', max_steps=None):
     key = (seed, mode, max_steps)
     if key not in _CACHE:
-        values = resolve_all(PARAMS, scenario_files[seed], {'potential_guidance': {'avoidance_mode': mode}})
+        values = resolve_all(PARAMS, scenario_files[seed],
+                             {'potential_guidance': {'avoidance_mode': mode}})
         _CACHE[key] = run(values, max_steps=max_steps)
     return _CACHE[key]
 
@@ -121,12 +122,13 @@ def test_paper_form_drives_through_the_region(scenario_files):
     assert s['avoidance_mode'] == 'paper'
     t, x, y, det = _arrays(res.rows, 't_s', 'x_m', 'y_m', 'detected')
     rho = _rho(x, y)
-    assert 10.0 <= t[np.argmax(det > 0.5)] <= 25.0       # it does detect ...
+    assert 10.0 <= t[np.argmax(det > 0.5)] <= 25.0  # it does detect ...
     depth = RADIUS - rho.min()
-    assert depth > 0.3                                     # ... and drives deep into the disc anyway
+    assert depth > 0.3  # ... and drives deep into the disc anyway
     assert s['max_depth_in_rough_m'] == pytest.approx(depth, abs=1e-9)
     # far longer inside than the origin-free form
-    assert 0.09 * np.count_nonzero(rho <= RADIUS) > 2 * _run(scenario_files, 1).summary['time_in_rough_s'] + 5.0
+    origin_free_s = _run(scenario_files, 1).summary['time_in_rough_s']
+    assert 0.09 * np.count_nonzero(rho <= RADIUS) > 2 * origin_free_s + 5.0
 
 
 def test_same_seed_gives_identical_rows(scenario_files):

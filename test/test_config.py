@@ -65,7 +65,8 @@ def test_spec_lists_have_unique_names_and_descriptions():
 # Paper Tables I-V, typed by hand from NOTES.md.
 PAPER_VALUES = {
     'dt_s': 0.09, 'mass_kg': 0.480, 'inertia_kgm2': 0.00594, 'half_length_l_m': 0.075,
-    'half_gauge_b_m': 0.055, 'lqr_q': [100.0, 100.0], 'lqr_r': 1.0, 'observer_q': [1.0, 100.0, 1.0],
+    'half_gauge_b_m': 0.055, 'lqr_q': [100.0, 100.0], 'lqr_r': 1.0,
+    'observer_q': [1.0, 100.0, 1.0],
     'observer_r': 1.0, 'goal': [7.0, 4.0], 'c_s': 0.06, 'l_s': 0.3, 'obstacle_c_r': 0.0001,
     'obstacle_l_r': 0.5, 'hazard_c_r': 0.3, 'hazard_l_r': 0.6, 'sigmoid_gamma': 2.5,
     'sigmoid_z_bar': 0.4, 'hazard_initial': [100.0, 100.0], 'threshold_on_mps2': 0.4,
@@ -83,8 +84,9 @@ def test_paper_sourced_values_match_the_tables():
             if s.source != 'paper':
                 continue
             assert s.name in PAPER_VALUES, f'{node}.{s.name} marked paper but not in the tables'
-            assert s.default == pytest.approx(PAPER_VALUES[s.name], rel=1e-12), f'{node}.{s.name} default'
-            assert values[node][s.name] == pytest.approx(PAPER_VALUES[s.name], rel=1e-12), f'{node}.{s.name}'
+            paper = pytest.approx(PAPER_VALUES[s.name], rel=1e-12)
+            assert s.default == paper, f'{node}.{s.name} default'
+            assert values[node][s.name] == paper, f'{node}.{s.name}'
             seen.add(s.name)
     assert seen == set(PAPER_VALUES)
 
@@ -97,13 +99,15 @@ def test_params_file_builds_every_core():
     ctl = build_controller(v['di_controller'])
     g = build_guidance(v['potential_guidance'])
     # R_x0 of the built field = hand value 0.0832768 N (see test_terrain_dynamics)
-    assert sim.dynamics.field.nominal_resistance_n == pytest.approx(0.07776 + 26.873856 / 52000 + 0.005)
+    assert sim.dynamics.field.nominal_resistance_n == pytest.approx(
+        0.07776 + 26.873856 / 52000 + 0.005)
     assert sim.start == (1.0, 3.0, 0.0, 0.0, 0.0)
     assert len(sensor.landmarks) == 8
     assert obs.translational.input_gain == pytest.approx(1 / 0.48)
     assert obs.rotational.input_gain == pytest.approx(-1 / 0.00594)
     assert ctl.config.max_track_thrust_n == 0.6
-    assert g.config.mode is AvoidanceMode.REGION and (g.config.goal_x_m, g.config.goal_y_m) == (7.0, 4.0)
+    assert g.config.mode is AvoidanceMode.REGION
+    assert (g.config.goal_x_m, g.config.goal_y_m) == (7.0, 4.0)
 
 
 # --------------------------------------------------------------- scenario file --------
@@ -168,8 +172,11 @@ def _write(tmp_path, name, text):
 
 
 def test_nan_parameter_is_rejected_with_its_name(tmp_path):
-    text = PARAMS.read_text().replace('mass_kg: 0.480                   # paper Table I\n    inertia_kgm2: 0.00594            # paper Table I\n    half_length_l_m',
-                                      'mass_kg: .nan\n    inertia_kgm2: 0.00594\n    half_length_l_m', 1)
+    text = PARAMS.read_text().replace('mass_kg: 0.480                   # paper Table I\n'
+                                      '    inertia_kgm2: 0.00594            # paper Table I\n'
+                                      '    half_length_l_m',
+                                      'mass_kg: .nan\n    inertia_kgm2: 0.00594\n'
+                                      '    half_length_l_m', 1)
     assert '.nan' in text
     p = _write(tmp_path, 'p.yaml', text)
     with pytest.raises(ParamError, match='mass_kg'):
@@ -233,7 +240,8 @@ def test_unknown_keys_are_rejected_with_the_name(tmp_path):
     with pytest.raises(ParamError, match='mass_kgg'):
         resolve(SIM_SPECS, {'mass_kgg': 0.48})
     assert 'mass_kgg' not in resolve(SIM_SPECS, {'mass_kgg': 0.48}, strict=False)
-    text = PARAMS.read_text().replace('    max_track_thrust_n: 0.6', '    max_track_thrust_n: 0.6\n    max_thrust: 0.7')
+    text = PARAMS.read_text().replace('    max_track_thrust_n: 0.6',
+                                      '    max_track_thrust_n: 0.6\n    max_thrust: 0.7')
     p = _write(tmp_path, 'p.yaml', text)
     with pytest.raises(ParamError, match='max_thrust'):
         resolve_all(p, None)
@@ -293,7 +301,8 @@ def test_headless_main_reports_config_errors(capsys, tmp_path):
     assert 'mass_kg' in capsys.readouterr().err
     with pytest.raises(RunError, match='node.param=value'):
         parse_overrides(['lqr_r=2'])
-    assert parse_overrides(['potential_guidance.avoidance_mode=paper', 'di_controller.lqr_q=[1, 2]']) == {
+    assert parse_overrides(['potential_guidance.avoidance_mode=paper',
+                            'di_controller.lqr_q=[1, 2]']) == {
         'potential_guidance': {'avoidance_mode': 'paper'}, 'di_controller': {'lqr_q': [1, 2]}}
 
 
@@ -305,7 +314,8 @@ def test_param_spec_with_unsupported_default():
 # ------------------------------------------------------------------------ codec -------
 
 def test_codec_quaternion_hand_values_and_round_trip():
-    assert codec.yaw_to_quaternion(math.pi / 2) == pytest.approx((0.0, 0.0, math.sqrt(0.5), math.sqrt(0.5)))
+    assert codec.yaw_to_quaternion(math.pi / 2) == pytest.approx(
+        (0.0, 0.0, math.sqrt(0.5), math.sqrt(0.5)))
     assert codec.yaw_to_quaternion(0.0) == (0.0, 0.0, 0.0, 1.0)
     assert codec.quaternion_to_yaw(0.0, 0.0, 1.0, 0.0) == pytest.approx(math.pi)
     for yaw in (-3.1, -1.0, 0.0, 0.5, 2.9, math.pi):

@@ -1,6 +1,9 @@
-"""Cores stay free of rclpy: the algorithms, settings/steppers and the headless runner import
-without it. rover_common/ros.py is the nodes' support module (the only rclpy module of
-rover_common) and is deliberately not in this list."""
+"""Cores stay free of rclpy.
+
+The algorithms, settings/steppers and the headless runner import without it.
+rover_common/ros.py is the nodes' support module (the only rclpy module of rover_common) and is
+deliberately not in this list.
+"""
 from __future__ import annotations
 
 import subprocess

@@ -71,9 +71,12 @@ def test_an_odometry_gap_does_not_make_the_observer_diverge() -> None:
 
 
 def test_an_odometry_gap_does_not_make_the_slam_diverge() -> None:
-    """Straight drive at 0.05 m/s, no landmarks in view, odometry lost for steps 50-79: the
+    """Lose odometry for steps 50-79 of a straight drive; the SLAM lands on dead reckoning.
+
+    Straight drive at 0.05 m/s, no landmarks in view, odometry lost for steps 50-79: the
     SLAM node skips the incomplete steps, predicts across the gap with the last odometry, and
-    lands where dead reckoning without a gap does (eq. 38 is exact for omega = 0)."""
+    lands where dead reckoning without a gap does (eq. 38 is exact for omega = 0).
+    """
     import rclpy
     from rclpy.context import Context
     from rover_slam.slam_node import SlamNode

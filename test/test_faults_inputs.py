@@ -1,6 +1,9 @@
-"""Issue 9, inputs cannot wreck state: on every input topic of the graph, a message stamped at a
-future step or at the step already computed (and, for arrays, one with more entries than the
-limit) is dropped, and the run's outputs are bit-identical to the run without it."""
+"""Issue 9, inputs cannot wreck state: a stale, future or oversized input is dropped.
+
+On every input topic of the graph, a message stamped at a future step or at the step already
+computed (and, for arrays, one with more entries than the limit) is dropped, and the run's
+outputs are bit-identical to the run without it.
+"""
 from __future__ import annotations
 
 import threading
@@ -103,7 +106,7 @@ FAKES: dict[str, tuple[type, list[Callable[[int], Any]]]] = {
 
 
 def _past(fake: Callable[[int], Any]) -> Callable[[int], Any]:
-    """The same fake, stamped at the step before the clock's (already computed)."""
+    """Return the same fake, stamped at the step before the clock's (already computed)."""
     def make(k: int) -> Any:
         m = fake(k)
         m.header.stamp.sec, m.header.stamp.nanosec = codec.ns_to_stamp((k - 1) * DT_NS)

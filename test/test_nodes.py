@@ -1,5 +1,7 @@
-"""Each node alone in a fresh rclpy context, fed hand-made messages by test publishers; what it
-publishes is compared with its core called directly (same inputs, same seeded rng).
+"""Each node alone in a fresh rclpy context publishes what its core computes.
+
+Test publishers feed it hand-made messages; what it publishes is compared with its core called
+directly (same inputs, same seeded rng).
 
 Waits are bounded: the executor is spun with spin_once(timeout_sec=0.05) until a condition
 or a monotonic deadline; negative checks spin a fixed short window.
@@ -16,8 +18,9 @@ from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from rosgraph_msgs.msg import Clock
 
-from ros_harness import CLOCK_QOS, Driver, Harness, clock_msg, node_cases, t_ns, thrust_payload, truth_payload
+from ros_harness import Driver, Harness, clock_msg, node_cases, t_ns, thrust_payload, truth_payload
 from rover_common.params import ParamError
+from rover_common.ros import CLOCK_QOS
 
 CASES = node_cases()
 
@@ -50,7 +53,8 @@ def _driver(drivers: list[Driver], name: str, **kwargs: Any) -> Driver:
 def set_params(h: Harness, node_name: str, params: dict[str, Any]) -> list[Any]:
     """Set parameters through the node's parameter service, as `ros2 param set` does."""
     client = AsyncParameterClient(h.probe, node_name)
-    assert client.wait_for_services(timeout_sec=15.0), f'{node_name} parameter services not available'
+    assert client.wait_for_services(timeout_sec=15.0), \
+        f'{node_name} parameter services not available'
     future = client.set_parameters([Parameter(k, value=v) for k, v in params.items()])
     assert h.spin_until(future.done), 'set_parameters did not complete'
     return list(future.result().results)
@@ -83,7 +87,8 @@ def test_slam_accepts_empty_detections(drivers: list[Driver]) -> None:
 
 
 # -- simulator clock modes -------------------------------------------------------------------
-def test_simulator_lockstep_waits_for_thrust_stamped_t0(ros: Harness, drivers: list[Driver]) -> None:
+def test_simulator_lockstep_waits_for_thrust_stamped_t0(ros: Harness,
+                                                        drivers: list[Driver]) -> None:
     clock = ros.collect('/clock', Clock, CLOCK_QOS)
     d = _driver(drivers, 'simulator', harness=ros, params={'duration_s': 0.18})  # checks step 0
     ros.spin_for(0.5)  # without a command, no step 1 (command timeout is 300 s here)
@@ -96,13 +101,15 @@ def test_simulator_lockstep_waits_for_thrust_stamped_t0(ros: Harness, drivers: l
     assert d.node.finished and not any(d.outputs_at(2).values()), 'stepped past duration_s'
     stamps = [m.clock.sec * 10**9 + m.clock.nanosec for m in clock]
     # /clock is volatile: step 0's may precede the match; then one per step, in order
-    assert stamps[-2:] == [t_ns(1), t_ns(2)] and stamps in ([t_ns(0)] + stamps[-2:], stamps[-2:]), stamps
+    assert (stamps[-2:] == [t_ns(1), t_ns(2)]
+            and stamps in ([t_ns(0)] + stamps[-2:], stamps[-2:])), stamps
 
 
 def test_simulator_lockstep_command_timeout_holds_last_command(drivers: list[Driver]) -> None:
     d = _driver(drivers, 'simulator', params={'command_timeout_s': 0.3})
     d.step(0)  # step 1
-    got = d.wait_outputs(1)  # no thrust for step 1: after the timeout, step 2 with the held command
+    # no thrust for step 1: after the timeout, step 2 with the held command
+    got = d.wait_outputs(1)
     assert d.node.stats()['timeouts'] >= 1
     expected = d.ref.expected(1, {'/control/thrust': thrust_payload(0)})
     assert CASES['simulator'].outputs['/rover/ground_truth'][1](got['/rover/ground_truth'][0]) == \
@@ -126,7 +133,8 @@ def test_use_sim_time_follows_clock(ros: Harness, name: str) -> None:
         def follows(ns: int = ns) -> bool:
             pub.publish(clock_msg(ns))
             return node.get_clock().now().nanoseconds == ns
-        assert ros.spin_until(follows, 10.0), f'{name} clock at {node.get_clock().now()}, expected {ns} ns'
+        assert ros.spin_until(follows, 10.0), \
+            f'{name} clock at {node.get_clock().now()}, expected {ns} ns'
     assert node.get_clock().ros_time_is_active
 
 
@@ -152,7 +160,8 @@ def test_simulator_with_use_sim_time_still_steps(drivers: list[Driver]) -> None:
     ('di_controller', {'lqr_q': [1.0, 2.0, 3.0]}),
     ('di_controller', {'mass_kg': 1}),  # an integer where a double is declared
 ])
-def test_invalid_parameter_at_startup_refuses_to_start(ros: Harness, name: str, params: dict[str, Any]) -> None:
+def test_invalid_parameter_at_startup_refuses_to_start(ros: Harness, name: str,
+                                                       params: dict[str, Any]) -> None:
     with pytest.raises((ParamError, ValueError)):
         ros.start(CASES[name].cls, **params)
 
@@ -170,7 +179,8 @@ def test_invalid_parameter_process_exits_with_message() -> None:
     ({'lqr_q': [1.0]}, ('lqr_q',)),
     ({'max_track_thrust_n': 'lots'}, ('type',)),  # rclpy's own type check
 ])
-def test_invalid_set_rejected_with_reason_node_keeps_working(drivers: list[Driver], params: dict[str, Any],
+def test_invalid_set_rejected_with_reason_node_keeps_working(drivers: list[Driver],
+                                                             params: dict[str, Any],
                                                              words: tuple[str, ...]) -> None:
     d = _driver(drivers, 'di_controller')
     d.step(0)
@@ -198,7 +208,8 @@ def test_valid_live_set_accepted(drivers: list[Driver]) -> None:
 def test_observer_live_threshold_is_applied(drivers: list[Driver]) -> None:
     d = _driver(drivers, 'dac_observer')
     d.step(0)
-    results = set_params(d.h, 'dac_observer', {'threshold_on_mps2': 0.6, 'threshold_off_mps2': 0.5})
+    results = set_params(d.h, 'dac_observer',
+                         {'threshold_on_mps2': 0.6, 'threshold_off_mps2': 0.5})
     assert all(r.successful for r in results), [r.reason for r in results]
     d.ref.values.update(threshold_on_mps2=0.6, threshold_off_mps2=0.5)
     d.ref.stepper.reconfigure(d.ref.values)
@@ -212,7 +223,8 @@ def test_observer_live_threshold_is_applied(drivers: list[Driver]) -> None:
     ('range_bearing_sensor', {'max_range_m': 2.0}),
     ('potential_guidance', {'goal': [1.0, 1.0]}),
 ])
-def test_non_live_set_while_running_rejected(drivers: list[Driver], name: str, params: dict[str, Any]) -> None:
+def test_non_live_set_while_running_rejected(drivers: list[Driver], name: str,
+                                             params: dict[str, Any]) -> None:
     d = _driver(drivers, name)
     d.step(0)
     results = set_params(d.h, name, params)

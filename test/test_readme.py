@@ -12,7 +12,8 @@ README = Path(__file__).resolve().parent.parent / 'README.md'
 def test_readme_parameter_table_matches_code() -> None:
     text = README.read_text()
     generated = table(str(default_config_path('params.yaml')))
-    assert generated in text, 'README parameter table is stale: run python -m rover_bringup.param_table'
+    assert generated in text, \
+        'README parameter table is stale: run python -m rover_bringup.param_table'
 
 
 def test_every_parameter_is_marked_paper_or_ours() -> None:

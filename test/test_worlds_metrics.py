@@ -91,7 +91,8 @@ def _row(t, x, y, psi=0.0, *, est=None, cov=(1e-4, 0.0, 0.0, 1e-4, 0.0, 1e-4), d
 def test_pose_nees_hand_value():
     # diagonal P: e^T P^-1 e = sum e_i^2 / P_ii
     r = _row(0.0, 1.0, 2.0, 0.1, est=(1.1, 1.8, 0.15), cov=(0.01, 0.0, 0.0, 0.04, 0.0, 0.0025))
-    assert metrics.pose_nees(r) == pytest.approx(0.1 ** 2 / 0.01 + 0.2 ** 2 / 0.04 + 0.05 ** 2 / 0.0025)
+    assert metrics.pose_nees(r) == pytest.approx(
+        0.1 ** 2 / 0.01 + 0.2 ** 2 / 0.04 + 0.05 ** 2 / 0.0025)
     # full P against numpy
     cov = np.array([[0.02, 0.005, 0.001], [0.005, 0.03, -0.002], [0.001, -0.002, 0.004]])
     e = np.array([0.05, -0.1, 0.03])
@@ -128,7 +129,7 @@ def test_landmark_duplicates_hand_values():
 
 @pytest.fixture(scope='module')
 def one_disc(tmp_path_factory):
-    """A world with one disc of radius 0.5 m at (3, 0) on the line y = 0."""
+    """Build the simulator and sensor of a world with one disc of radius 0.5 m at (3, 0)."""
     from rover_common.scenario import RegionSpec, Scenario
     s = Scenario(name='t', seed=1, start=(0.0, 0.0, 0.0), goal=(6.0, 0.0), duration_s=100.0,
                  rough_regions=(RegionSpec(x_m=3.0, y_m=0.0, radius_m=0.5),),
@@ -149,7 +150,8 @@ def _summary(sim, sensor, rows, final=()):
 def test_summary_success_by_truth(one_disc):
     sim, sensor = one_disc
     # drives y = 1 past the disc (never enters), stops 0.34 m from the goal in truth
-    rows = [_row(0.09 * k, 0.05 * k, 1.0 if k < 100 else 1.0 - 0.02 * (k - 100)) for k in range(114)]
+    rows = [_row(0.09 * k, 0.05 * k, 1.0 if k < 100 else 1.0 - 0.02 * (k - 100))
+            for k in range(114)]
     rows[-1] = _row(rows[-1]['t_s'], 6.0, 0.34, hold=True)
     s = _summary(sim, sensor, rows, final=[(1.0, 1.0), (4.0, -1.0)])
     assert s['success'] and s['entered_regions'] == []
@@ -174,7 +176,8 @@ def test_summary_entry_latency_and_penetration(one_disc):
     assert e['entry_time_s'] == pytest.approx(0.09 * 52)
     assert e['detection_latency_s'] == pytest.approx(0.09 * 3)
     assert s['max_depth_in_rough_m'] == pytest.approx(0.205)
-    assert not s['success_checks']['penetration'] and s['success_checks']['entered_regions_detected']
+    assert (not s['success_checks']['penetration']
+            and s['success_checks']['entered_regions_detected'])
     # never detected: late
     rows = [_row(0.09 * k, x, 0.0) for k, x in enumerate(xs)]
     s = _summary(sim, sensor, rows)
