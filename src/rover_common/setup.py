@@ -1,4 +1,4 @@
-
+"""The rover_common package (ament_python)."""
 from setuptools import find_packages, setup
 
 package_name = 'rover_common'
@@ -15,11 +15,11 @@ setup(
     zip_safe=True,
     maintainer='Rover team',
     maintainer_email='rover-team@example.com',
-    description='Shared pure-Python helpers for the rover graph: exact-time synchroniser, message validation, scenario loading.',
+    description='Shared pure-Python helpers for the rover graph: exact-time synchroniser, '
+                'message validation, scenario loading.',
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            
         ],
     },
 )

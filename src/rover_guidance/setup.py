@@ -1,3 +1,4 @@
+"""The rover_guidance package (ament_python)."""
 from setuptools import find_packages, setup
 
 package_name = 'rover_guidance'

@@ -114,7 +114,8 @@ def _dask(tasks: Sequence[Task], jobs: int, scheduler: str | None) -> Iterator[d
 
 
 def execute(tasks: Sequence[Task], *, engine: str = 'local', jobs: int = 1,
-            scheduler: str | None = None, progress: bool = False) -> tuple[list[dict], list[float]]:
+            scheduler: str | None = None,
+            progress: bool = False) -> tuple[list[dict], list[float]]:
     """Run every task; rows sorted by world index, and the wall time of each run."""
     if engine == 'local':
         stream: Iterable[dict[str, Any]] = _local(tasks, jobs)
@@ -152,7 +153,7 @@ def _frac(rows: Sequence[Mapping[str, Any]], pred: Callable[[Mapping[str, Any]],
 
 
 def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
-    """The campaign's figures, each with the issue-8 target it is judged against."""
+    """Return the campaign's figures, each with the issue-8 target it is judged against."""
     if not rows:
         return {'runs': 0}
     nees = [r['nees_mean'] for r in rows if r.get('nees_mean') is not None]
@@ -175,7 +176,8 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
                                         if e['detection_latency_s'] is not None), default=None),
         'slam_final_error_ok': _frac(rows, lambda r: r['slam_final_position_error_m']
                                      <= SLAM_FINAL_ERROR_M),
-        'slam_final_error_p95_m': _quantile([r['slam_final_position_error_m'] for r in rows], 0.95),
+        'slam_final_error_p95_m': _quantile([r['slam_final_position_error_m'] for r in rows],
+                                            0.95),
         'no_duplicates': (sum(1 for d in dups if d == 0) / len(dups)) if dups else math.nan,
         'max_duplicates': max(dups) if dups else None,
         'nees_mean': nees_mean, 'nees_band_95': [lo, hi],
@@ -222,7 +224,8 @@ def success_table(groups: Mapping[str, Mapping[str, Any]]) -> str:
             continue
         band = a['nees_band_95']
         lines.append(
-            f"| {name} | {a['runs']} | {_pct(a['success'])} | {_pct(a['goal_reached_estimate'])} | "
+            f"| {name} | {a['runs']} | {_pct(a['success'])} | "
+            f"{_pct(a['goal_reached_estimate'])} | "
             f"{a['false_detections']} | {_num(a['max_penetration_m'])} m | "
             f"{a['regions_entered']} / {a['regions_detected_late']} | "
             f"{_pct(a['slam_final_error_ok'])} | {_num(a['slam_final_error_p95_m'])} m | "
@@ -340,20 +343,25 @@ def build_tasks(*, n: int, seed: int, worlds: str, out: Path, scenarios: str | N
     tasks = []
     for i in range(n):
         prof = profile_for(i, worlds)
-        path = write_scenario(generate_world(seed, i, prof), out / 'scenarios' / f'world_{i:04d}.yaml')
+        path = write_scenario(generate_world(seed, i, prof),
+                              out / 'scenarios' / f'world_{i:04d}.yaml')
         tasks.append(Task(i, str(path), prof, params, overrides))
     return tasks
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run the campaign from the command line; return the exit status."""
     ap = argparse.ArgumentParser(prog='campaign', description=__doc__.split('\n\n')[0])
-    ap.add_argument('--n', type=int, default=0, help='number of worlds (all files with --scenarios)')
-    ap.add_argument('--seed', type=int, default=1, help='campaign seed: world i comes from [seed, i]')
+    ap.add_argument('--n', type=int, default=0,
+                    help='number of worlds (all files with --scenarios)')
+    ap.add_argument('--seed', type=int, default=1,
+                    help='campaign seed: world i comes from [seed, i]')
     ap.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
     ap.add_argument('--engine', choices=('local', 'dask'), default='local')
     ap.add_argument('--scheduler', help='address of a running Dask scheduler (engine dask)')
     ap.add_argument('--worlds', choices=('standard', 'hard', 'mixed'), default='mixed',
-                    help='range of the generated worlds (mixed alternates; see rover_bringup.worlds)')
+                    help='range of the generated worlds '
+                         '(mixed alternates; see rover_bringup.worlds)')
     ap.add_argument('--profile', action='append', default=[],
                     help='named parameter profile from config/profiles.yaml (e.g. paper)')
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE')

@@ -25,7 +25,7 @@ SCENARIO_KEYS: dict[str, frozenset[str]] = {
 
 
 def default_config_path(name: str) -> Path:
-    """A config file from the source tree, or from the installed share directory."""
+    """Return a config file from the source tree, or from the installed share directory."""
     local = CONFIG_DIR / name
     if local.exists():
         return local
@@ -51,7 +51,8 @@ def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
         try:
             value = yaml.safe_load(raw)
         except yaml.YAMLError as exc:
-            raise RunError(f'override {item!r}: value is not valid YAML ({exc.__class__.__name__})') from exc
+            raise RunError(f'override {item!r}: value is not valid YAML '
+                           f'({exc.__class__.__name__})') from exc
         if isinstance(value, str):
             try:
                 value = float(value)  # YAML 1.1 reads 1e3 as a string
@@ -62,7 +63,8 @@ def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
 
 
 def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
-                overrides: Mapping[str, Mapping[str, Any]] | None = None) -> dict[str, dict[str, Any]]:
+                overrides: Mapping[str, Mapping[str, Any]] | None = None,
+                ) -> dict[str, dict[str, Any]]:
     """Every node's parameter values as the graph's nodes would resolve them."""
     params = load_params_file(params_path)
     overrides = overrides or {}

@@ -22,7 +22,9 @@ from rover_common.scenario import ScenarioError
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog='headless_run', description='Run one scenario headless (no ROS).')
+    """Run one scenario headless from the command line; return the exit status."""
+    ap = argparse.ArgumentParser(prog='headless_run',
+                                 description='Run one scenario headless (no ROS).')
     ap.add_argument('--params', default=str(default_config_path('params.yaml')))
     ap.add_argument('--scenario', default=str(default_config_path('scenario_paper.yaml')),
                     help="scenario YAML ('' to use the params file's values)")

@@ -78,14 +78,15 @@ def landmark_duplicates(mapped: Sequence[tuple[float, float]],
     for mx, my in mapped:
         if not true_xy:
             break
-        j = min(range(len(true_xy)), key=lambda i: math.hypot(mx - true_xy[i][0], my - true_xy[i][1]))
+        j = min(range(len(true_xy)),
+                key=lambda i: math.hypot(mx - true_xy[i][0], my - true_xy[i][1]))
         if math.hypot(mx - true_xy[j][0], my - true_xy[j][1]) <= LANDMARK_MATCH_M:
             claimed.add(j)
     return len(mapped) - len(claimed), len(claimed)
 
 
 def scoring_context(values: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
-    """What :func:`summarize` needs besides the rows, from every node's resolved values.
+    """Return what :func:`summarize` needs besides the rows, from every node's resolved values.
 
     The headless runner and the launcher score a run with the same context.
     """
@@ -136,8 +137,10 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
             det_times.append(r['t_s'])
         if det and not was:
             nx, ny = -math.sin(psi) * b, math.cos(psi) * b
-            touching = max(rough, field_.roughness(x + nx, y + ny), field_.roughness(x - nx, y - ny))
-            onsets.append({'t_s': r['t_s'], 'x_m': x, 'y_m': y, 'on_rough_ground': bool(touching >= 0.05)})
+            touching = max(rough, field_.roughness(x + nx, y + ny),
+                           field_.roughness(x - nx, y - ny))
+            onsets.append({'t_s': r['t_s'], 'x_m': x, 'y_m': y,
+                           'on_rough_ground': bool(touching >= 0.05)})
         was = det
         if rough >= 0.5:
             time_in_rough += dt
@@ -190,9 +193,10 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
         entered.append({'region': i, 'entry_time_s': t_in, 'detection_latency_s': latency,
                         'max_depth_m': depth_by_region[i]})
     n = max(1, len(rows))
-    last = rows[-1] if rows else {'x_m': math.nan, 'y_m': math.nan, 't_s': 0.0, 'landmarks_mapped': 0.0,
-                                  'x_est_m': math.nan, 'y_est_m': math.nan, 'psi_est_rad': math.nan,
-                                  'psi_rad': math.nan}
+    last = rows[-1] if rows else {'x_m': math.nan, 'y_m': math.nan, 't_s': 0.0,
+                                  'landmarks_mapped': 0.0,
+                                  'x_est_m': math.nan, 'y_est_m': math.nan,
+                                  'psi_est_rad': math.nan, 'psi_rad': math.nan}
     sim_t = last['t_s']
     first = onsets[0]['t_s'] if onsets else None
     final_true = math.hypot(last['x_m'] - goal[0], last['y_m'] - goal[1])
@@ -221,7 +225,8 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
         'scenario': scenario, 'seed': seed, 'avoidance_mode': mode, 'steps': len(rows),
         'sim_time_s': round(sim_t, 6),
         'success': all(checks.values()), 'success_checks': checks,
-        'goal_reached': goal_t is not None, 'goal_reached_time_s': goal_t, 'goal_tolerance_m': tolerance_m,
+        'goal_reached': goal_t is not None, 'goal_reached_time_s': goal_t,
+        'goal_tolerance_m': tolerance_m,
         'final_true_distance_to_goal_m': final_true,
         'straight_line_distance_m': straight, 'cruise_speed_mps': cruise,
         'goal_time_over_straight_line_time': ratio,
@@ -231,7 +236,8 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
         'entered_regions': entered, 'regions_detected_late': len(late),
         'avoidance_time_s': avoid_t,
         'time_in_rough_s': round(time_in_rough, 6), 'max_depth_in_rough_m': penetration,
-        'slam_position_rmse_m': math.sqrt(sq_pos / n), 'slam_heading_rmse_rad': math.sqrt(sq_yaw / n),
+        'slam_position_rmse_m': math.sqrt(sq_pos / n),
+        'slam_heading_rmse_rad': math.sqrt(sq_yaw / n),
         'slam_final_position_error_m': math.hypot(last['x_est_m'] - last['x_m'],
                                                   last['y_est_m'] - last['y_m']),
         'slam_final_heading_error_rad': abs(math.remainder(last['psi_est_rad'] - last['psi_rad'],

@@ -22,8 +22,10 @@ def _fmt(v: object) -> str:
 
 
 def table(params_path: str) -> str:
+    """Return the README's parameter table (Markdown) for the file ``params_path``."""
     params = load_params_file(params_path)
-    lines = ['| node | parameter | value in params.yaml | source | meaning |', '|---|---|---|---|---|']
+    lines = ['| node | parameter | value in params.yaml | source | meaning |',
+             '|---|---|---|---|---|']
     for node, specs in NODE_SPECS.items():
         values = {k: v for k, v in node_params(params, node).items() if k not in ROS_BUILTINS}
         for s in specs:
@@ -33,6 +35,7 @@ def table(params_path: str) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Print the parameter table from the command line; return the exit status."""
     ap = argparse.ArgumentParser(prog='param_table')
     ap.add_argument('--params', default=str(default_config_path('params.yaml')))
     args = ap.parse_args(argv)

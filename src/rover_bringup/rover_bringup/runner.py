@@ -49,8 +49,9 @@ TRAJECTORY_FIELDS = ('t_s', 'x_m', 'y_m', 'psi_rad', 'v_mps', 'omega_radps', 'x_
 COV_FIELDS = TRAJECTORY_FIELDS[-6:]
 
 
-def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat: float, z_r1_hat: float,
-             detected: bool, setpoint: tuple[float, float, float], velocity: tuple[float, float],
+def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat: float,
+             z_r1_hat: float, detected: bool, setpoint: tuple[float, float, float],
+             velocity: tuple[float, float],
              thrust: tuple[float, float], landmarks: int,
              est_cov: Sequence[float]) -> dict[str, float]:
     """One trajectory row; the launcher builds the same rows from the graph's topics.
@@ -62,7 +63,8 @@ def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat:
             'x_est_m': est[0], 'y_est_m': est[1], 'psi_est_rad': est[2],
             'z_t1_hat': z_t1_hat, 'z_r1_hat': z_r1_hat, 'detected': float(detected),
             'x_c_m': setpoint[0], 'y_c_m': setpoint[1], 'psi_c_rad': setpoint[2],
-            'v_x_mps': velocity[0], 'v_y_mps': velocity[1], 'u_c_n': thrust[0], 'm_c_nm': thrust[1],
+            'v_x_mps': velocity[0], 'v_y_mps': velocity[1],
+            'u_c_n': thrust[0], 'm_c_nm': thrust[1],
             'landmarks_mapped': float(landmarks)}
     row.update(zip(COV_FIELDS, (float(c) for c in est_cov)))
     return row
@@ -71,7 +73,7 @@ def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat:
 def row_from_values(t_ns: int, *, truth: Pose2D, twist: TruthTwist, pose: SlamPose,
                     disturbance: Disturbance, rough: RoughTerrain, setpoint: Pose2D,
                     velocity: Velocity, thrust: Thrust, landmarks: int) -> dict[str, float]:
-    """The row of step ``t_ns`` from the values of its topics (as the subscribers read them)."""
+    """Return the row of step ``t_ns`` from its topics' values (as the subscribers read them)."""
     return make_row(t=t_ns * 1e-9, state=_Truth(*truth, *twist), est=tuple(pose.pose),
                     z_t1_hat=disturbance.z_t1_hat, z_r1_hat=disturbance.z_r1_hat,
                     detected=rough.detected, setpoint=tuple(setpoint), velocity=tuple(velocity),
@@ -88,9 +90,9 @@ class _Truth(NamedTuple):
 
 def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
         keep_rows: bool = True, progress: bool = False) -> RunResult:
-    """Run one scenario headless: the graph's steppers chained per step (``values`` from
-    :func:`rover_bringup.config.resolve_all`).
+    """Run one scenario headless: the graph's steppers chained per step.
 
+    ``values`` come from :func:`rover_bringup.config.resolve_all`.
     Every value crosses its topic's codec (``messages.roundtrip``), as it does in the graph.
     """
     sim, sensor, observer, slam, guidance, controller = (
@@ -136,24 +138,32 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
 
 
 def format_summary(s: Mapping[str, Any]) -> str:
+    """Return the human-readable summary of the run summary ``s``."""
     def f(v: Any, unit: str = '') -> str:
-        return 'never' if v is None else (f'{v:.2f}{unit}' if isinstance(v, float) else f'{v}{unit}')
+        return ('never' if v is None
+                else (f'{v:.2f}{unit}' if isinstance(v, float) else f'{v}{unit}'))
     failed = [k for k, ok in s.get('success_checks', {}).items() if not ok]
     nees = s.get('nees_mean')
     lines = [
         f"scenario {s['scenario']} (seed {s['seed']}, avoidance {s['avoidance_mode']})",
         f"  SUCCESS (by truth):      {'yes' if s.get('success') else 'NO'}"
         + (f" (failed: {', '.join(failed)})" if failed else ''),
-        f"  goal reached (estimate): {'yes' if s['goal_reached'] else 'NO'} at {f(s['goal_reached_time_s'], ' s')}"
-        f" (tolerance {s['goal_tolerance_m']} m; final true distance {s['final_true_distance_to_goal_m']:.3f} m)",
+        f"  goal reached (estimate): {'yes' if s['goal_reached'] else 'NO'}"
+        f" at {f(s['goal_reached_time_s'], ' s')}"
+        f" (tolerance {s['goal_tolerance_m']} m;"
+        f" final true distance {s['final_true_distance_to_goal_m']:.3f} m)",
         f"  SLAM final error:        {s.get('slam_final_position_error_m', math.nan):.3f} m;"
-        f" mean NEES {f(nees)} (95 % band {s['nees_band_95'][0]:.2f}-{s['nees_band_95'][1]:.2f})"
+        f" mean NEES {f(nees)}"
+        f" (95 % band {s['nees_band_95'][0]:.2f}-{s['nees_band_95'][1]:.2f})"
         if 'nees_band_95' in s else '  SLAM final error:        n/a',
         f"  first detection:         {f(s['first_detection_time_s'], ' s')}",
-        f"  detections (onsets):     {s['detections']}, false on normal ground: {s['false_detections_on_normal_ground']}",
-        f"  inside rough regions:    {s['time_in_rough_s']:.2f} s, max depth {s['max_depth_in_rough_m']:.3f} m;"
+        f"  detections (onsets):     {s['detections']},"
+        f" false on normal ground: {s['false_detections_on_normal_ground']}",
+        f"  inside rough regions:    {s['time_in_rough_s']:.2f} s,"
+        f" max depth {s['max_depth_in_rough_m']:.3f} m;"
         f" past the region {f(s['avoidance_time_s'], ' s')} after the first detection",
-        f"  SLAM pose RMSE:          {s['slam_position_rmse_m']:.4f} m, {math.degrees(s['slam_heading_rmse_rad']):.3f} deg"
+        f"  SLAM pose RMSE:          {s['slam_position_rmse_m']:.4f} m,"
+        f" {math.degrees(s['slam_heading_rmse_rad']):.3f} deg"
         f" ({s['landmarks_mapped']} landmarks mapped of {s['landmarks_true']},"
         f" {f(s.get('landmarks_seen'))} seen, {f(s.get('duplicate_landmarks'))} duplicates)",
         f"  simulated {s['sim_time_s']:.2f} s in {s['wall_time_s']:.3f} s wall"
@@ -163,6 +173,7 @@ def format_summary(s: Mapping[str, Any]) -> str:
 
 
 def write_trajectory(path: str | Path, rows: Sequence[Mapping[str, float]]) -> None:
+    """Write ``rows`` to the CSV file ``path`` with the TRAJECTORY_FIELDS header."""
     with open(path, 'w', newline='') as fh:
         w = csv.DictWriter(fh, fieldnames=TRAJECTORY_FIELDS)
         w.writeheader()

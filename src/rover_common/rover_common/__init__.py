@@ -1,1 +1,4 @@
-"""Shared pure-Python helpers for the rover graph: exact-time synchroniser, message validation, scenario loading."""
+"""Shared pure-Python helpers for the rover graph.
+
+Exact-time synchroniser, message validation, scenario loading.
+"""

@@ -21,7 +21,7 @@ def quaternion_to_yaw(x: float, y: float, z: float, w: float) -> float:
 
 
 def yaw_through_quaternion(yaw_rad: float) -> float:
-    """The yaw a subscriber reads back after the publisher encoded ``yaw_rad``."""
+    """Return the yaw a subscriber reads back after the publisher encoded ``yaw_rad``."""
     return quaternion_to_yaw(*yaw_to_quaternion(yaw_rad))
 
 
@@ -36,7 +36,7 @@ def point_to_range_bearing(x_m: float, y_m: float) -> tuple[float, float]:
 
 
 def range_bearing_through_point(range_m: float, bearing_rad: float) -> tuple[float, float]:
-    """What the SLAM node reads back from the sensor's PoseArray."""
+    """Return what the SLAM node reads back from the sensor's PoseArray."""
     return point_to_range_bearing(*range_bearing_to_point(range_m, bearing_rad))
 
 
@@ -54,10 +54,12 @@ def wrench_to_thrust(force_x_n: float, torque_z_nm: float) -> tuple[float, float
 
 
 def stamp_to_ns(sec: int, nanosec: int) -> int:
+    """Return the stamp (sec, nanosec) as integer nanoseconds."""
     return int(sec) * 1_000_000_000 + int(nanosec)
 
 
 def ns_to_stamp(t_ns: int) -> tuple[int, int]:
+    """Return integer nanoseconds ``t_ns`` as a stamp (sec, nanosec)."""
     return t_ns // 1_000_000_000, t_ns % 1_000_000_000
 
 

@@ -122,15 +122,15 @@ class NodeEntry:
     scenario_keys: frozenset[str] = field(default_factory=frozenset)
 
     def param_specs(self) -> Sequence[Any]:
-        """The node's ParamSpecs."""
+        """Return the node's ParamSpecs."""
         return _load(self.specs)
 
     def build_core(self, values: Mapping[str, Any]) -> Any:
-        """The node's core built from resolved values (raises the core's error)."""
+        """Return the node's core built from resolved values (raises the core's error)."""
         return _load(self.core)(values)
 
     def node_class(self) -> Callable[..., Any]:
-        """The rclpy node class (imports rclpy)."""
+        """Return the rclpy node class (imports rclpy)."""
         return _load(f'{self.module}:{self.class_name}')
 
 
@@ -191,7 +191,7 @@ MONITOR_INPUTS: tuple[str, ...] = ('ground_truth', 'ground_truth_twist', 'slam_p
 
 
 def topic(key: str) -> Topic:
-    """The topic with this key; GraphError names the known keys."""
+    """Return the topic with this key; GraphError names the known keys."""
     try:
         return TOPICS[key]
     except KeyError:
@@ -199,7 +199,7 @@ def topic(key: str) -> Topic:
 
 
 def node(name: str) -> NodeEntry:
-    """The node with this name; GraphError names the known nodes."""
+    """Return the node with this name; GraphError names the known nodes."""
     try:
         return NODES[name] if name in NODES else TOOLS[name]
     except KeyError:
@@ -213,7 +213,7 @@ def default_name(key: str) -> str:
 
 
 def topic_by_name(name: str) -> Topic:
-    """The topic whose relative or default-namespace name is ``name``."""
+    """Return the topic whose relative or default-namespace name is ``name``."""
     bare = name.lstrip('/')
     for t in TOPICS.values():
         if t.name == bare:

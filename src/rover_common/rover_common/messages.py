@@ -120,7 +120,7 @@ def checked_yaw(qx: float, qy: float, qz: float, qw: float, label: str) -> float
 
 
 def codec_for(key: str) -> TopicCodec:
-    """The codec of topic ``key``."""
+    """Return the codec of topic ``key``."""
     return CODECS[key]
 
 
@@ -166,7 +166,7 @@ def _pose_codec(key: str, label: str) -> TopicCodec:
 
 def _twist_codec(key: str, label: str, make: Callable[[float, float], Any], *,
                  angular: bool, limit: float = ABSURD) -> TopicCodec:
-    """A TwistStamped carrying (linear.x, angular.z) or, ``angular=False``, (linear.x, .y)."""
+    """Return a TwistStamped codec: (linear.x, angular.z) or, ``angular=False``, (linear.x, .y)."""
     frame = TOPICS[key].frame_id
     assert frame is not None
 

@@ -20,6 +20,8 @@ class ParamError(ValueError):
 
 @dataclass(frozen=True, kw_only=True)
 class ParamSpec:
+    """One declared node parameter: its name, default, meaning and source (paper or ours)."""
+
     name: str
     default: Any                # bool, int, float, str or list[float]
     description: str
@@ -78,7 +80,8 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any], *,
 def read_yaml(path: str | Path, error: type[ValueError], what: str) -> Any:
     """Parse a YAML file; every problem raises ``error`` naming the file, on one line.
 
-    Syntax errors read ``file:line:col: not valid YAML: problem`` (1-based, like a compiler)."""
+    Syntax errors read ``file:line:col: not valid YAML: problem`` (1-based, like a compiler).
+    """
     p = Path(path)
     try:
         text = p.read_text(encoding='utf-8')
@@ -122,15 +125,18 @@ def load_params_file(path: str | Path) -> dict[str, dict[str, Any]]:
 
 
 def node_params(params: Mapping[str, Mapping[str, Any]], node: str) -> dict[str, Any]:
-    """The parameters a node would receive from the file (wildcard + its own section)."""
+    """Return the parameters a node would receive from the file (wildcard + its own section)."""
     return dict(params.get(node, params.get('/**', {})))
 
 
 def defaults_used(params: Mapping[str, Mapping[str, Any]],
                   specs_by_node: Mapping[str, Sequence[ParamSpec]],
                   skip: frozenset[str] = frozenset({'scenario_file'})) -> list[str]:
-    """``node.name=default`` for every parameter the params file leaves to its ParamSpec default
-    (the README's parameter table documents them); a run prints these."""
+    """Return ``node.name=default`` for each parameter left to its ParamSpec default.
+
+    These are the parameters the params file leaves out (the README's parameter table
+    documents them); a run prints these.
+    """
     out = []
     for node, specs in specs_by_node.items():
         section = node_params(params, node)

@@ -113,9 +113,11 @@ def _is_ready_topic(resolved: str) -> bool:
 
 
 def resolve_topic(namespace: str, name: str) -> str:
-    """Fully qualified name of a relative topic ``name`` in ``namespace`` (no remapping):
-    ('/', 'slam/pose') -> '/slam/pose', ('/rover1', 'slam/pose') -> '/rover1/slam/pose';
-    an absolute ``name`` is returned as it is."""
+    """Return the fully qualified name of a relative topic ``name`` in ``namespace``.
+
+    No remapping: ('/', 'slam/pose') -> '/slam/pose', ('/rover1', 'slam/pose') ->
+    '/rover1/slam/pose'; an absolute ``name`` is returned as it is.
+    """
     if name.startswith('/'):
         return name
     ns = normalize_namespace(namespace)
@@ -123,9 +125,11 @@ def resolve_topic(namespace: str, name: str) -> str:
 
 
 def normalize_namespace(namespace: str | None) -> str:
-    """'' / None / '/' -> '/'; 'rover1' or '/rover1/' -> '/rover1'. Raises ValueError when
-    it is not a valid ROS namespace (alphanumerics and '_' in '/'-separated tokens, a token
-    not starting with a digit)."""
+    """Return the namespace in canonical form: '' / None / '/' -> '/'; '/rover1/' -> '/rover1'.
+
+    'rover1' also gives '/rover1'. Raises ValueError when it is not a valid ROS namespace
+    (alphanumerics and '_' in '/'-separated tokens, a token not starting with a digit).
+    """
     text = (namespace or '').strip()
     tokens = [t for t in text.strip('/').split('/') if t] if text.strip('/') else []
     for t in tokens:
@@ -138,14 +142,17 @@ def normalize_namespace(namespace: str | None) -> str:
 
 
 def all_matched(subscriptions: Iterable[Any]) -> bool:
-    """True when every subscription has at least one matched publisher."""
+    """Tell whether every subscription has at least one matched publisher."""
     subs = [s for s in subscriptions if not _is_ready_topic(s.topic_name)]
     return bool(subs) and all(s.get_publisher_count() > 0 for s in subs)
 
 
 def writers_matched(node: Node) -> bool:
-    """True when each of ``node``'s publishers is matched to every subscriber the graph knows
-    of on its topic (the writer side of the match, which volatile delivery needs)."""
+    """Tell whether each of ``node``'s publishers is matched to every known subscriber.
+
+    Every subscriber the graph knows of on its topic counts (the writer side of the match,
+    which volatile delivery needs).
+    """
     for pub in node.publishers:
         topic = pub.topic_name
         if _is_ready_topic(topic) or topic in ('/rosout', '/parameter_events'):
@@ -207,14 +214,17 @@ class StartBarrier:
 
 
 def parse_names(text: str) -> list[str]:
-    """'a, b,c' -> ['a', 'b', 'c'] (node-name lists in string parameters)."""
+    """Split a node-name list in a string parameter: 'a, b,c' -> ['a', 'b', 'c']."""
     return [n.strip() for n in text.split(',') if n.strip()]
 
 
 def die_with_parent() -> None:
-    """When started by the launcher (PARENT_PID_ENV set): SIGKILL this process when the
-    launcher dies, even by SIGKILL (Linux ``prctl(PR_SET_PDEATHSIG)``); exit now if it has
-    already died. Elsewhere a no-op."""
+    """Have this process SIGKILLed when the launcher that started it dies.
+
+    Only when started by the launcher (PARENT_PID_ENV set): the kill comes even when the
+    launcher dies by SIGKILL (Linux ``prctl(PR_SET_PDEATHSIG)``); exit now if it has
+    already died. Elsewhere a no-op.
+    """
     want = os.environ.get(PARENT_PID_ENV)
     if not want or not sys.platform.startswith('linux'):
         return
@@ -432,7 +442,9 @@ def make_executor(context: Any = None) -> Any:
 
 
 def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> int:
-    """Standard Jazzy main: init, spin, clean shutdown on Ctrl-C / SIGTERM / external shutdown.
+    """Run a node as the standard Jazzy main: init, spin, clean shutdown.
+
+    The shutdown is clean on Ctrl-C, SIGTERM and external shutdown.
 
     SIGINT and SIGTERM only set a flag that the spin loop checks (rclpy's own handlers are
     off): a KeyboardInterrupt raised inside a callback that the executor's native loop runs

@@ -14,12 +14,12 @@ GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long
 
 
 def last_step(duration_s: float, dt_s: float) -> int:
-    """The index of the last step a run of ``duration_s`` publishes (t_k <= duration)."""
+    """Return the index of the last step a run of ``duration_s`` publishes (t_k <= duration)."""
     return int(math.floor(duration_s / dt_s + 1e-9))
 
 
 def last_step_ns(duration_s: float, dt_s: float) -> int:
-    """The stamp of that last step [ns]."""
+    """Return the stamp of that last step [ns]."""
     return step_time_ns(last_step(duration_s, dt_s), dt_s)
 
 

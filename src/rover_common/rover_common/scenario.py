@@ -39,6 +39,8 @@ class ScenarioError(ValueError):
 
 @dataclass(frozen=True, kw_only=True)
 class RegionSpec:
+    """One rough region of a scenario: centre, radius and the roughness field's C_c, L_c."""
+
     x_m: float
     y_m: float
     radius_m: float = 0.5
@@ -48,6 +50,8 @@ class RegionSpec:
 
 @dataclass(frozen=True, kw_only=True)
 class Scenario:
+    """A validated scenario: start, goal, duration, rough regions and landmarks."""
+
     name: str
     seed: int
     start: tuple[float, float, float]
@@ -67,7 +71,8 @@ class Scenario:
         if not math.isfinite(self.duration_s) or self.duration_s <= 0.0:
             raise ScenarioError(f'duration_s must be > 0, got {self.duration_s!r}')
         if not self.landmarks:
-            raise ScenarioError('scenario needs at least one landmark (the SLAM has nothing to map)')
+            raise ScenarioError('scenario needs at least one landmark '
+                                '(the SLAM has nothing to map)')
         for lm in self.landmarks:
             if len(lm) != 2 or not all(math.isfinite(v) for v in lm):
                 raise ScenarioError(f'landmark must be a finite [x, y] pair, got {lm!r}')
@@ -85,10 +90,12 @@ class Scenario:
     # Flattened forms for ROS parameters (double arrays).
     @property
     def landmarks_flat(self) -> list[float]:
+        """Return the landmarks as a flat [x0, y0, x1, y1, ...] list."""
         return [float(v) for lm in self.landmarks for v in lm]
 
     @property
     def regions_flat(self) -> list[float]:
+        """Return the regions as a flat list of (x, y, radius, C_c, L_c) quintuples."""
         return [float(v) for r in self.rough_regions
                 for v in (r.x_m, r.y_m, r.radius_m, r.strength_c_c, r.sharpness_l_c)]
 

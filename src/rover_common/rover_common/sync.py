@@ -20,6 +20,8 @@ class SyncError(ValueError):
 
 @dataclass
 class SyncStats:
+    """Counters of what the synchronizer emitted, dropped and rejected."""
+
     emitted: int = 0
     dropped_incomplete: int = 0
     rejected_stale: int = 0
@@ -29,6 +31,8 @@ class SyncStats:
 
 @dataclass
 class ExactTimeSynchronizer(Generic[T]):
+    """Group messages of ``topics`` that carry the same stamp (exact-time synchronizer)."""
+
     topics: Sequence[str]
     queue_size: int = 50
     stats: SyncStats = field(default_factory=SyncStats)
@@ -65,5 +69,6 @@ class ExactTimeSynchronizer(Generic[T]):
         return 'ok', done
 
     def pending(self) -> int:
+        """Return the number of incomplete groups waiting."""
         return len(self._groups)
 

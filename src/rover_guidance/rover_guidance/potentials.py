@@ -58,17 +58,23 @@ class GuidanceError(ValueError):
 
 
 class AvoidanceMode(enum.Enum):
+    """How the avoidance potential (eqs. 32-33) remembers detected rough ground."""
+
     PAPER = 'paper'               # eqs. (32)-(33) as printed
     ORIGIN_FREE = 'origin_free'   # ours: one remembered point per detection episode
     REGION = 'region'             # ours (default): remembered points along the detected track
 
 
 class Circulation(enum.Enum):
+    """Which side the guidance circulates around a detected region, and how strongly."""
+
     FIXED = 'fixed'                   # ours (earlier): side fixed at the onset, full strength
     GOAL_DIRECTED = 'goal_directed'   # ours (default): toward the goal's side, fading behind
 
 
 class LookaheadNorm(enum.Enum):
+    """The distance the lookahead of eqs. (27)-(28) uses."""
+
     PER_AXIS = 'per_axis'     # eqs. (27)-(28) as printed: |x - x_d| and |y - y_d| separately
     EUCLIDEAN = 'euclidean'   # ours: |X - X_d| for both axes (keeps x_c - x parallel to v)
 
@@ -396,6 +402,8 @@ class Hazard:
 
 
 class GuidanceCommand(NamedTuple):
+    """One guidance output: setpoint (eqs. 26-28), speed and velocity (eqs. 23-25), flags."""
+
     x_c_m: float        # eq. (27)
     y_c_m: float        # eq. (28)
     psi_c_rad: float    # eq. (26)

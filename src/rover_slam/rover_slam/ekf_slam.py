@@ -556,10 +556,12 @@ class EkfSlam:
 
     @property
     def config(self) -> EkfSlamConfig:
+        """Return the filter's configuration."""
         return self._config
 
     @property
     def num_landmarks(self) -> int:
+        """Return the number of landmarks in the state."""
         return int(self._x.shape[0] - POSE_DIM) // LANDMARK_DIM
 
     @property
