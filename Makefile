@@ -1,6 +1,6 @@
 # Two commands do everything on a fresh machine:
 #   make run   - venv + pinned deps, colcon build, run the paper scenario
-#   make test  - same set-up, then the pytest suite
+#   make test  - same set-up, then ruff (make lint) and the pytest suite
 # Both are idempotent: the venv is rebuilt only when requirements.txt changes.
 
 SHELL := /bin/bash
@@ -15,7 +15,7 @@ export PYTHONPATH := $(SRCPATH)
 export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
 export PYTHONDONTWRITEBYTECODE := 1
 
-.PHONY: venv dask-extra build run headless test bench campaign clean
+.PHONY: venv dask-extra build run headless lint test bench campaign clean
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
@@ -43,7 +43,11 @@ run: build
 headless: venv
 	$(PY) -m rover_bringup.headless --out bags/paper_run_headless
 
-test: build dask-extra
+# ruff (pyflakes, pycodestyle, pep257 docstrings; ruff.toml) at 0 findings, before the tests.
+lint: venv
+	$(VENV)/bin/ruff check src test bench
+
+test: build dask-extra lint
 	$(PY) -m pytest -q test
 
 # Random worlds (both ranges) on the headless runner, scored on the true state.

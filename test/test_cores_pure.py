@@ -17,7 +17,8 @@ CORE_MODULES = (
     'rover_slam.ekf_slam', 'rover_slam.settings', 'rover_slam.stepper',
     'rover_control.di', 'rover_control.settings', 'rover_control.stepper',
     'rover_common.params', 'rover_common.scenario', 'rover_common.codec', 'rover_common.sync',
-    'rover_bringup.headless',
+    'rover_common.graph', 'rover_common.messages', 'rover_common.wire', 'rover_common.run_end',
+    'rover_bringup.headless', 'rover_bringup.runner', 'rover_bringup.config',
 )
 
 
