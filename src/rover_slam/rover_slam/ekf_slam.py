@@ -818,31 +818,46 @@ class EkfSlam:
     # ------------------------------------------------------------------ map management
 
     def merge_distances_sq(self, j: int) -> FloatArray:
-        """(n,) Mahalanobis d^2 of ``l_i - l_j`` for every landmark i (inf at i = j). O(n).
+        """Return the (n,) Mahalanobis d^2 of ``l_i - l_j`` for every landmark i (inf at i = j).
 
         ``S_ij = P_ii + P_jj - P_ij - P_ji`` is the joint covariance of the difference, so the
-        shared pose error cancels; d^2 ~ chi2(2) if i and j are one landmark.
+        shared pose error cancels; d^2 ~ chi2(2) if i and j are one landmark. O(n).
+        """
+        return np.array(self._merge_distances(j))
+
+    def _merge_distances(self, j: int) -> list[float]:
+        """Compute :meth:`merge_distances_sq` as a list, in scalar arithmetic.
+
+        The map is small (tens of landmarks), so Python floats beat numpy's per-call
+        overhead; every operation is the one the vectorised form did, in the same order
+        (IEEE-exact + - * /), so the result is the same to the last bit.
         """
         n = self.num_landmarks
         if not 0 <= j < n:
             raise EkfSlamError(f"landmark index {j!r} out of range 0..{n - 1}")
         x, P = self._x, self._P
         cj = POSE_DIM + LANDMARK_DIM * j
-        lm = x[POSE_DIM:].reshape(n, LANDMARK_DIM)
-        d = lm - lm[j]
-        diag = np.diagonal(P)
-        cross = P[POSE_DIM:, cj : cj + LANDMARK_DIM].reshape(n, LANDMARK_DIM, LANDMARK_DIM)
+        lm = x[POSE_DIM:].tolist()
+        diag = np.diagonal(P)[POSE_DIM:].tolist()
+        upper = np.diagonal(P, 1)[POSE_DIM::2].tolist()
+        cross = P[POSE_DIM:, cj : cj + LANDMARK_DIM].tolist()  # rows (x_i, y_i) of Cov(., l_j)
         (pj00, pj01), (_, pj11) = P[cj : cj + LANDMARK_DIM, cj : cj + LANDMARK_DIM].tolist()
-        s00 = diag[POSE_DIM::2] + pj00 - 2.0 * cross[:, 0, 0]
-        s11 = diag[POSE_DIM + 1 :: 2] + pj11 - 2.0 * cross[:, 1, 1]
-        s01 = np.diagonal(P, 1)[POSE_DIM::2] + pj01 - cross[:, 0, 1] - cross[:, 1, 0]
-        det = s00 * s11 - s01 * s01
-        with np.errstate(divide="ignore", invalid="ignore"):
-            d2 = (d[:, 0] ** 2 * s11 - 2.0 * d[:, 0] * d[:, 1] * s01 + d[:, 1] ** 2 * s00) / det
-        d2 = np.where(det > 0.0, d2, np.inf)
-        d2[j] = np.inf
-        result: FloatArray = d2
-        return result
+        xj, yj = lm[2 * j], lm[2 * j + 1]
+        inf = math.inf
+        out = []
+        for i in range(n):
+            if i == j:
+                out.append(inf)
+                continue
+            d0, d1 = lm[2 * i] - xj, lm[2 * i + 1] - yj
+            (c00, c01), (c10, c11) = cross[2 * i], cross[2 * i + 1]
+            s00 = diag[2 * i] + pj00 - 2.0 * c00
+            s11 = diag[2 * i + 1] + pj11 - 2.0 * c11
+            s01 = upper[i] + pj01 - c01 - c10
+            det = s00 * s11 - s01 * s01
+            out.append((d0 * d0 * s11 - 2.0 * d0 * d1 * s01 + d1 * d1 * s00) / det
+                       if det > 0.0 else inf)
+        return out
 
     def _merge_duplicates(self, touched: Sequence[int]) -> tuple[tuple[int, int], ...]:
         """Fuse every landmark updated or created this scan with one that is statistically it."""
@@ -854,10 +869,10 @@ class EkfSlam:
         while candidates:
             best: tuple[float, int, int] | None = None
             for j in sorted(candidates):
-                d2 = self.merge_distances_sq(j)
-                i = int(np.argmin(d2))
+                d2 = self._merge_distances(j)
+                i = min(range(len(d2)), key=d2.__getitem__)  # the first smallest, as argmin
                 if d2[i] <= gate and (best is None or d2[i] < best[0]):
-                    best = (float(d2[i]), i, j)
+                    best = (d2[i], i, j)
             if best is None:
                 break
             _, i, j = best
