@@ -34,7 +34,7 @@ from rover_bringup.markers import VIZ_KEYS, Marker, MarkerConfig, MarkerScene
 from rover_common import codec, graph
 from rover_common.params import ParamSpec, resolve
 from rover_common.messages import Odometry, Pose2D, RoughTerrain, SlamPose
-from rover_common.ros import MAP_FRAME, BadMessage, RoverNode, run_node
+from rover_common.ros import MAP_FRAME, RoverNode, run_node
 from rover_common.scenario import load_scenario
 from rover_common.sync import ExactTimeSynchronizer
 from rover_slam.settings import SLAM_SPECS, apply_scenario as slam_apply_scenario, build_slam
@@ -205,14 +205,6 @@ class MarkersNode(RoverNode):
     def on_hazards(self, _t_ns: int, value: Sequence[tuple[float, float]]) -> None:
         """Take the mapped hazards (they replace the detection onsets)."""
         self.scene.external_hazards = list(value)
-
-    def offer(self, key: str, t_ns: int, value: Any) -> None:
-        """Match a value with the other inputs of its step; run every complete step."""
-        status, groups = self.sync.add(key, t_ns, value)
-        if status != 'ok':
-            raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
-        for stamp, group in groups:
-            self.step(stamp, group)
 
     # -- one step -------------------------------------------------------------------------
     def step(self, t_ns: int, g: Mapping[str, Any]) -> None:

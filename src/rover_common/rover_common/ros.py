@@ -383,6 +383,25 @@ class RoverNode(Node):
         return self.create_subscription(message_class(t.type), topic_name or t.name, callback,
                                         QOS[t.qos][1], raw=True)
 
+    sync: Any = None  # an ExactTimeSynchronizer, for nodes that use offer()
+
+    def step(self, t_ns: int, group: Mapping[str, Any]) -> None:  # pragma: no cover
+        """Compute one step from its matched inputs (nodes that use offer())."""
+        raise NotImplementedError
+
+    def offer(self, key: str, t_ns: int, value: Any) -> None:
+        """Add one decoded input to ``self.sync``; ``self.step`` every group it completes.
+
+        For nodes whose inputs are matched by exact stamp (an ``ExactTimeSynchronizer`` over
+        their input keys); a stale or duplicate stamp raises BadMessage (the message is
+        dropped and counted).
+        """
+        status, groups = self.sync.add(key, t_ns, value)
+        if status != 'ok':
+            raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
+        for stamp, group in groups:
+            self.step(stamp, group)
+
     # -- run state --------------------------------------------------------------------
     def stats(self) -> dict[str, Any]:
         """Counters: messages published, handled and dropped per topic (default names)."""

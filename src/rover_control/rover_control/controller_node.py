@@ -30,7 +30,7 @@ from typing import Any, Mapping
 from rclpy.clock import Clock as RosClock, ClockType
 
 from rover_common.messages import CODECS, Thrust
-from rover_common.ros import BadMessage, RoverNode, run_node
+from rover_common.ros import RoverNode, run_node
 from rover_common.sync import ExactTimeSynchronizer
 from rover_control.settings import build_controller_core
 
@@ -88,14 +88,6 @@ class ControllerNode(RoverNode):
         """Publish the command of step ``t_ns``."""
         self.last_command_ns = t_ns
         self.publish('thrust', CODECS['thrust'].encode(t_ns, thrust))
-
-    def offer(self, key: str, t_ns: int, value: Any) -> None:
-        """Add one decoded input; step every group of inputs it completes."""
-        status, groups = self.sync.add(key, t_ns, value)
-        if status != 'ok':
-            raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
-        for stamp, group in groups:
-            self.step(stamp, group)
 
     def step(self, t_ns: int, group: Mapping[str, Any]) -> None:
         """Step k with its matched inputs; publish the command unless the watchdog has."""

@@ -28,7 +28,7 @@ import dataclasses
 from typing import Any, Mapping
 
 from rover_common.messages import CODECS
-from rover_common.ros import BadMessage, RoverNode, run_node
+from rover_common.ros import RoverNode, run_node
 from rover_common.sync import ExactTimeSynchronizer
 from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario, build_guidance_core
 
@@ -60,14 +60,6 @@ class GuidanceNode(RoverNode):
     def apply_live(self, values: Mapping[str, Any]) -> None:
         """Swap the configuration; the hazards already in the map are kept."""
         self.stepper.reconfigure(apply_scenario(values))
-
-    def offer(self, key: str, t_ns: int, value: Any) -> None:
-        """Add one decoded input; step every group of inputs it completes."""
-        status, groups = self.sync.add(key, t_ns, value)
-        if status != 'ok':
-            raise BadMessage(f'{key} stamp {t_ns * 1e-9:.3f} s is {status}')
-        for stamp, group in groups:
-            self.step(stamp, group)
 
     def step(self, t_ns: int, group: Mapping[str, Any]) -> None:
         """Step k with its matched inputs; publish its outputs."""
