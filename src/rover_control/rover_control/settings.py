@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 from typing import TYPE_CHECKING, Any, Mapping
 
+from rover_common import paper
 from rover_common.params import ParamSpec, resolve
 from rover_control.di import ControlError, ControllerConfig, DiController
 
@@ -16,15 +17,15 @@ if TYPE_CHECKING:
     from rover_control.stepper import ControllerStepper
 
 CONTROLLER_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper',
+    ParamSpec(name='dt_s', default=paper.DT_S, source='paper',
               description='control period [s] (Table II)'),
     ParamSpec(name='scenario_file', default='',
               description='scenario YAML (unused by this node; accepted for a uniform launch)'),
-    ParamSpec(name='mass_kg', default=0.480, source='paper',
+    ParamSpec(name='mass_kg', default=paper.MASS_KG, source='paper',
               description='rover mass m [kg] (Table I)'),
-    ParamSpec(name='inertia_kgm2', default=0.00594, source='paper',
+    ParamSpec(name='inertia_kgm2', default=paper.INERTIA_KGM2, source='paper',
               description='yaw inertia J [kg m^2] (Table I)'),
-    ParamSpec(name='half_gauge_b_m', default=0.055, source='paper',
+    ParamSpec(name='half_gauge_b_m', default=paper.HALF_GAUGE_B_M, source='paper',
               description='half track gauge b [m] (Table I)'),
     ParamSpec(name='lqr_q', default=[100.0, 100.0], source='paper',
               description='LQR state weights Q (Table II), discrete LQR'),

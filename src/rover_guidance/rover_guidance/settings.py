@@ -9,6 +9,7 @@ import dataclasses
 import enum
 from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
+from rover_common import paper
 from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
@@ -18,7 +19,7 @@ if TYPE_CHECKING:
     from rover_guidance.stepper import GuidanceStepper
 
 GUIDANCE_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper',
+    ParamSpec(name='dt_s', default=paper.DT_S, source='paper',
               description='guidance period [s] (Table II)'),
     ParamSpec(name='scenario_file', default='',
               description='scenario YAML; its goal overrides the goal parameter'),

@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Mapping
 
+from rover_common import paper
 from rover_common.params import ParamSpec, resolve
 from rover_observer.dac import (DacObserver, DetectorConfig, ObserverError, RoughTerrainDetector,
                                 rotational_observer, translational_observer)
@@ -23,7 +24,7 @@ def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamS
 
 
 OBSERVER_SPECS = (
-    P('dt_s', 0.09, 'sampling time dT [s] (Table II)', 'paper'),
+    P('dt_s', paper.DT_S, 'sampling time dT [s] (Table II)', 'paper'),
     P('scenario_file', '',
       'scenario YAML (unused by this node; accepted for a uniform launch)'),
     P('mass_kg', 0.480, 'rover mass m [kg] (Table I)', 'paper'),

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import numpy as np
 
+from rover_common import paper
 from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import Scenario, load_scenario
 from rover_sim.dynamics import CrawlerDynamics, OdometryNoise, RoverParameters, RoverState
@@ -39,7 +40,7 @@ def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamS
 
 
 COMMON_SPECS = (
-    P('dt_s', 0.09, 'control/sampling period [s] (Table II)', 'paper'),
+    P('dt_s', paper.DT_S, 'control/sampling period [s] (Table II)', 'paper'),
     P('scenario_file', '',
       'scenario YAML; its start/goal/regions/landmarks/seed override the parameters'),
     P('seed', 1, 'random seed of the run'),
@@ -61,10 +62,11 @@ SIM_SPECS = COMMON_SPECS + (
     P('start_pose', [1.0, 3.0, 0.0], 'start x [m], y [m] (Table II), psi [rad] (ours)'),
     P('rough_regions', [2.15, 3.1917, 0.5, 1.5, 40.0],
       'rough discs, flat [x, y, radius, C_c, L_c] per region (eq. 44)'),
-    P('mass_kg', 0.480, 'rover mass m [kg] (Table I)', 'paper'),
-    P('inertia_kgm2', 0.00594, 'yaw inertia J [kg m^2] (Table I)', 'paper'),
+    P('mass_kg', paper.MASS_KG, 'rover mass m [kg] (Table I)', 'paper'),
+    P('inertia_kgm2', paper.INERTIA_KGM2, 'yaw inertia J [kg m^2] (Table I)', 'paper'),
     P('half_length_l_m', 0.075, 'half track length l [m] (Table I: 2l = 0.150)', 'paper'),
-    P('half_gauge_b_m', 0.055, 'half track gauge b [m] (Table I: 2b = 0.110)', 'paper'),
+    P('half_gauge_b_m', paper.HALF_GAUGE_B_M, 'half track gauge b [m] (Table I: 2b = 0.110)',
+      'paper'),
     P('slip_nominal', 0.05, 'track slip ratio a on normal ground'),
     P('slip_rough', 0.25, 'track slip ratio a inside a rough region'),
     P('gravity_mps2', 1.62, 'planet gravity g [m/s^2] (Moon)'),

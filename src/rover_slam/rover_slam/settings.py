@@ -9,6 +9,7 @@ import dataclasses
 import math
 from typing import TYPE_CHECKING, Any, Mapping
 
+from rover_common import paper
 from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import load_scenario
 from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, EkfSlamError
@@ -17,7 +18,7 @@ if TYPE_CHECKING:
     from rover_slam.stepper import SlamStepper
 
 SLAM_SPECS = (
-    ParamSpec(name='dt_s', default=0.09, source='paper',
+    ParamSpec(name='dt_s', default=paper.DT_S, source='paper',
               description='sampling period T [s] (Table II)'),
     ParamSpec(name='scenario_file', default='',
               description='scenario YAML; its start overrides initial_pose'),
