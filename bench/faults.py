@@ -468,7 +468,8 @@ FAULTS: dict[str, Callable[[Path], Row]] = {
     'SIGINT launcher': lambda t: fault_signal_launcher(t, signal.SIGINT),
     'SIGTERM launcher': lambda t: fault_signal_launcher(t, signal.SIGTERM),
     'SIGSTOP ekf_slam in real time (watchdog)': fault_realtime_watchdog,
-    'future-stamped 10000-point PoseArray on /rover/landmark_detections': fault_future_detections,
+    f'future-stamped 10000-point PoseArray on {graph.default_name("landmark_detections")}':
+        fault_future_detections,
     'landmarks invisible 20-60 s (scenario landmark_dropouts)': fault_landmark_dropout,
     'scenario without goal': lambda t: fault_config(t, 'no goal'),
     'scenario YAML syntax error': lambda t: fault_config(t, 'YAML syntax error'),

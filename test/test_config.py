@@ -367,3 +367,12 @@ def test_malformed_scenario_types_raise_scenario_error(tmp_path, patch, name):
 
 def test_quaternion_to_yaw_range_is_half_open():
     assert codec.yaw_through_quaternion(-math.pi) == pytest.approx(math.pi)
+
+
+def test_a_double_array_from_the_parameter_service_is_a_list() -> None:
+    """``ros2 param set`` hands a double array over as array.array('d'); it is accepted."""
+    import array
+
+    from rover_common.params import resolve
+    from rover_control.settings import CONTROLLER_SPECS
+    assert resolve(CONTROLLER_SPECS, {'lqr_q': array.array('d', [4.0, 5.0])})['lqr_q'] == [4.0, 5.0]

@@ -9,6 +9,7 @@ followed by a character that cannot continue a name (``'/slam/pose:=...'``,
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -37,6 +38,10 @@ def _spells_topic(text: str, names: set[str]) -> str | None:
     """Return the topic name ``text`` spells, or None."""
     bare = text[1:] if text.startswith('/') else text
     for name in names:
+        # a name of two or more segments anywhere as a path: '/rover1/slam/pose',
+        # 'rover/odometry:=/wheel/odom' (not in prose: 'rover/odometry is the input')
+        if '/' in name and re.search(rf'(^|/){re.escape(name)}($|[:/.])', text):
+            return name
         if bare == name:
             return name
         after = bare[len(name):len(name) + 1]
@@ -73,8 +78,10 @@ def _offenders(paths: list[Path]) -> list[str]:
 
 
 def _sources() -> list[Path]:
-    return [p for p in sorted(SRC.rglob('*.py'))
-            if p != TABLE and 'build' not in p.relative_to(SRC).parts]
+    """Every module of src/ (but the table) and bench/."""
+    found = [p for p in sorted(SRC.rglob('*.py'))
+             if p != TABLE and 'build' not in p.relative_to(SRC).parts]
+    return found + sorted((ROOT / 'bench').glob('*.py'))
 
 
 
@@ -90,6 +97,8 @@ def test_literal_scan_finds_what_it_must() -> None:
     assert _spells_topic('slam/poses', names) is None
     assert _spells_topic('clock_mode', names) is None
     assert _spells_topic('rover/odometry is the input', names) is None
+    assert _spells_topic('rover/odometry:=/wheel/odom', names) == 'rover/odometry'
+    assert _spells_topic('/rover1/slam/pose', names) == 'slam/pose'
 
 
 def test_only_the_table_spells_topic_names() -> None:

@@ -36,7 +36,6 @@ import math
 import os
 import shutil
 import signal
-import struct
 import subprocess
 import tempfile
 import sys
@@ -61,7 +60,7 @@ from rover_bringup.profiles import overrides_from_args
 from rover_common import codec, graph, messages
 from rover_common.params import ParamError, defaults_used, load_params_file, resolve
 from rosgraph_msgs.msg import Clock
-from rover_common.ros import (CLOCK_REMAP_ARGS, CLOCK_SUB_QOS, CLOCK_TOPIC,
+from rover_common.ros import (CLOCK_REMAP_ARGS, CLOCK_SUB_QOS, CLOCK_TOPIC, MAX_CLOCK_JUMP_NS,
                               PARENT_PID_ENV, STEP_SUB_QOS, ReadyAnnouncer, all_matched,
                               make_executor, message_class, normalize_namespace,
                               resolve_topic)
@@ -75,7 +74,6 @@ SIM_TOPICS = tuple(graph.default_name(k) for k in graph.NODES['simulator'].outpu
 MONITOR_TOPICS = {k: message_class(graph.topic(k).type) for k in graph.MONITOR_INPUTS}
 
 
-_STAMP = struct.Struct('<iI')
 
 # How a run ended -> the launcher's exit code (README: "Exit codes").
 EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
@@ -149,6 +147,7 @@ class MonitorNode(Node):
         self.names = {k: resolve_topic(self.get_namespace(), graph.topic(k).name)
                       for k in MONITOR_TOPICS}
         self.counts: dict[str, int] = {self.names[k]: 0 for k in MONITOR_TOPICS}
+        self.clock_name = resolve_topic(self.get_namespace(), CLOCK_TOPIC)
         self.last_progress = time.monotonic()  # wall time of the last completed step
         self.clock_ns: int | None = None
         self.early: dict[int, set[str]] = {}
@@ -186,6 +185,7 @@ class MonitorNode(Node):
             if t_ns < self.next_ns:
                 return  # a step already assembled (duplicate or replayed history)
             if limit is not None and len(value) > limit:
+                self.refused[name] = self.refused.get(name, 0) + 1
                 return  # dropped by the nodes that read it too
             group = self.pending.setdefault(t_ns, {})
             early = self.early.setdefault(t_ns, set())
@@ -202,10 +202,17 @@ class MonitorNode(Node):
         return cb
 
     def _on_clock(self, data: bytes) -> None:
-        if len(data) >= 12 and data[1] == 1:
-            t = codec.stamp_to_ns(*_STAMP.unpack_from(data, 4))
-            self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
-            self._advance()
+        # as the nodes take it (RoverNode._on_clock): decoded by its codec, a jump ignored
+        try:
+            t = messages.CODECS['clock'].decode(data)[0]
+        except messages.BadMessage:
+            self.refused[self.clock_name] = self.refused.get(self.clock_name, 0) + 1
+            return
+        if self.clock_ns is not None and t > self.clock_ns + MAX_CLOCK_JUMP_NS:
+            self.refused[self.clock_name] = self.refused.get(self.clock_name, 0) + 1
+            return
+        self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
+        self._advance()
 
     def _complete(self, t_ns: int) -> bool:
         if len(self.pending.get(t_ns, ())) != len(MONITOR_TOPICS):
@@ -573,13 +580,13 @@ class GraphRun:
         stop_children(self.children)  # escalate (SIGTERM, SIGKILL) and reap every child
         self.published_steps = self._published_steps()  # the simulator's stats file (exited)
         self.final_sim_stats = self.sim_stats()
-        if self.tmpdir is not None:
-            shutil.rmtree(self.tmpdir, ignore_errors=True)
-        for n in self.nodes:
+        for n in self.nodes:  # before the tmpdir goes: a simulator writes its stats file there
             try:
                 n.destroy_node()
             except Exception:  # noqa: BLE001
                 pass
+        if self.tmpdir is not None:
+            shutil.rmtree(self.tmpdir, ignore_errors=True)
         try:
             self.executor.shutdown(timeout_sec=1.0)
         except Exception:  # noqa: BLE001

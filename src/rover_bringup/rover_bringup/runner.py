@@ -95,8 +95,10 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     ``values`` come from :func:`rover_bringup.config.resolve_all`.
     Every value crosses its topic's codec (``messages.roundtrip``), as it does in the graph.
     """
-    sim, sensor, observer, slam, guidance, controller = (
-        graph.NODES[name].build_core(values[name]) for name in graph.NODES)
+    core = {name: entry.build_core(values[name]) for name, entry in graph.NODES.items()}
+    sim, sensor, observer = core['simulator'], core['range_bearing_sensor'], core['dac_observer']
+    slam, guidance, controller = (core['ekf_slam'], core['potential_guidance'],
+                                  core['di_controller'])
     rt = messages.roundtrip
     end = RunEnd(sim.duration_s, sim.dt_s)
     context = scoring_context(values)
@@ -115,6 +117,8 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         disturbance = rt('disturbance', t, o.disturbance)
         rough = rt('rough_terrain', t, o.rough_terrain)
         s = slam.step(t, odom, detections)  # 4.
+        if not s.finite:  # the node would stop publishing: the graph stalls there
+            raise ValueError(f'EKF-SLAM estimate became non-finite at t={t * 1e-9:.2f} s')
         pose = rt('slam_pose', t, s.pose)
         landmarks = rt('slam_landmarks', t, s.landmarks)
         g = guidance.step(t, pose.pose, landmarks, disturbance, rough)  # 5.

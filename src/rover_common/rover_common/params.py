@@ -6,6 +6,7 @@ resolves the same names from the same params YAML, so both build identical cores
 """
 from __future__ import annotations
 
+import array
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -49,7 +50,8 @@ def _coerce(spec: ParamSpec, value: Any) -> Any:
             raise ParamError(f'{spec.name} must be a string, got {value!r}')
         return value
     if isinstance(d, (list, tuple)):
-        if not isinstance(value, (list, tuple)):
+        # the parameter service hands double arrays over as array.array('d')
+        if not isinstance(value, (list, tuple, array.array)):
             raise ParamError(f'{spec.name} must be a list, got {value!r}')
         out = []
         for v in value:

@@ -329,7 +329,10 @@ class RoverNode(Node):
         candidate, self._pending = self._pending, None
         if candidate is not None:
             self.values = candidate
-            self.apply_live(candidate)
+            try:
+                self.apply_live(candidate)
+            except (ValueError, ArithmeticError, OSError) as exc:  # e.g. an edited scenario
+                self.get_logger().error(f'accepted parameter change not applied: {exc}')
 
     def validate(self, values: Mapping[str, Any]) -> None:  # pragma: no cover - overridden
         """Build a candidate core from ``values``; raise ParamError/ValueError if invalid."""
@@ -376,7 +379,7 @@ class RoverNode(Node):
             except BadMessage as exc:
                 self.drop(name, str(exc))
                 return
-            except ValueError as exc:  # a core rejected the values
+            except (ValueError, ArithmeticError) as exc:  # a core rejected the values
                 self.drop(name, f'rejected by the core: {exc}')
                 return
             self.handled[name] = self.handled.get(name, 0) + 1

@@ -34,7 +34,10 @@ from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario, build_guidan
 
 INPUTS = ('slam_pose', 'slam_landmarks', 'disturbance', 'rough_terrain')
 OUTPUTS = ('setpoint', 'velocity', 'hazards')
-FROZEN = frozenset({'scenario_file', 'goal', 'avoidance_mode', 'dt_s'})
+# not live: the core reads these once at start (the episode gap, the paper centre), or they
+# bound an input the launcher's monitor checks with the start value (the array limit)
+FROZEN = frozenset({'scenario_file', 'goal', 'avoidance_mode', 'dt_s', 'hazard_episode_gap_s',
+                    'hazard_initial', 'max_map_landmarks'})
 
 
 class GuidanceNode(RoverNode):

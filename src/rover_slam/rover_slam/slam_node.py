@@ -29,7 +29,7 @@ class SlamNode(RoverNode):
     """Decode, sync by stamp, step the EKF-SLAM, encode."""
 
     NODE = 'ekf_slam'
-    LIVE = frozenset({'max_detections_per_scan'})
+    LIVE: frozenset[str] = frozenset()  # the array limit too: the monitor uses its start value
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
