@@ -375,4 +375,5 @@ def test_a_double_array_from_the_parameter_service_is_a_list() -> None:
 
     from rover_common.params import resolve
     from rover_control.settings import CONTROLLER_SPECS
-    assert resolve(CONTROLLER_SPECS, {'lqr_q': array.array('d', [4.0, 5.0])})['lqr_q'] == [4.0, 5.0]
+    values = resolve(CONTROLLER_SPECS, {'lqr_q': array.array('d', [4.0, 5.0])})
+    assert values['lqr_q'] == [4.0, 5.0]
