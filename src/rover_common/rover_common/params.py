@@ -79,6 +79,21 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any], *,
     return out
 
 
+def check_values(specs: Sequence[ParamSpec], values: Mapping[str, Any],
+                 error: type[ValueError], *, nonnegative_ints: tuple[str, ...] = ()) -> None:
+    """Raise ``error`` for a list of the wrong length or a negative integer.
+
+    A list parameter must have its default's length; the parameters ``nonnegative_ints``
+    must be >= 0. These are the checks a core config cannot make by parameter name.
+    """
+    for s in specs:
+        if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
+            raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
+    for name in nonnegative_ints:
+        if values[name] < 0:
+            raise error(f'{name} must be an integer >= 0, got {values[name]!r}')
+
+
 def read_yaml(path: str | Path, error: type[ValueError], what: str) -> Any:
     """Parse a YAML file; every problem raises ``error`` naming the file, on one line.
 

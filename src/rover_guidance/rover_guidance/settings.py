@@ -7,10 +7,10 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping
 
 from rover_common import paper
-from rover_common.params import ParamSpec, resolve
+from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                        LookaheadNorm, PotentialGuidance)
@@ -99,20 +99,6 @@ GUIDANCE_SPECS = (
               description='a slam_landmarks message with more landmarks than this is dropped '
                           'as bad input (the node; not used by the core)'),
 )
-
-
-def check_values(specs: Sequence[ParamSpec], values: Mapping[str, Any],
-                 error: type[ValueError], *, nonnegative_ints: tuple[str, ...] = ()) -> None:
-    """Raise ``error`` for a list of the wrong length or a negative integer.
-
-    The same rule as ``rover_slam.settings.check_values`` (a candidate for rover_common).
-    """
-    for s in specs:
-        if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
-            raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
-    for name in nonnegative_ints:
-        if values[name] < 0:
-            raise error(f'{name} must be an integer >= 0, got {values[name]!r}')
 
 
 def _choice(kind: type[enum.Enum], name: str, value: Any) -> Any:

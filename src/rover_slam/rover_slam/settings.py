@@ -10,7 +10,7 @@ import math
 from typing import TYPE_CHECKING, Any, Mapping
 
 from rover_common import paper
-from rover_common.params import ParamSpec, resolve
+from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
 from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, EkfSlamError
 
@@ -65,21 +65,6 @@ SLAM_SPECS = (
               description='a landmark_detections message with more detections than this is '
                           'dropped as bad input (the node; not used by the core)'),
 )
-
-
-def check_values(specs: Any, values: Mapping[str, Any], error: type[ValueError], *,
-                 nonnegative_ints: tuple[str, ...] = ()) -> None:
-    """Raise ``error`` for a list of the wrong length or a negative integer.
-
-    A list parameter must have its default's length; the parameters ``nonnegative_ints``
-    must be >= 0. These are the checks the core config cannot make by parameter name.
-    """
-    for s in specs:
-        if isinstance(s.default, (list, tuple)) and len(values[s.name]) != len(s.default):
-            raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
-    for name in nonnegative_ints:
-        if values[name] < 0:
-            raise error(f'{name} must be an integer >= 0, got {values[name]!r}')
 
 
 def apply_scenario(values: Mapping[str, Any]) -> dict[str, Any]:
