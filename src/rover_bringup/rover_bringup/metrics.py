@@ -85,17 +85,22 @@ def landmark_duplicates(mapped: Sequence[tuple[float, float]],
     return len(mapped) - len(claimed), len(claimed)
 
 
-def scoring_context(values: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
+def scoring_context(values: Mapping[str, Mapping[str, Any]],
+                    cores: Mapping[str, Any] | None = None) -> dict[str, Any]:
     """Return what :func:`summarize` needs besides the rows, from every node's resolved values.
 
-    The headless runner and the launcher score a run with the same context.
+    The headless runner and the launcher score a run with the same context. ``cores``: the
+    steppers already built from ``values`` (graph node name -> stepper), if any; only their
+    fixed configuration is read.
     """
     from rover_common import graph
     from rover_sim.settings import apply_scenario
+
+    def core(name: str) -> Any:
+        return cores[name] if cores is not None else graph.NODES[name].build_core(values[name])
     scenario = apply_scenario(values['simulator'])[1]
-    sim = graph.NODES['simulator'].build_core(values['simulator'])
-    sensor = graph.NODES['range_bearing_sensor'].build_core(values['range_bearing_sensor'])
-    guidance = graph.NODES['potential_guidance'].build_core(values['potential_guidance'])
+    sim, sensor = core('simulator'), core('range_bearing_sensor')
+    guidance = core('potential_guidance')
     config = guidance.guidance.config
     return {'sim': sim.core, 'goal': (config.goal_x_m, config.goal_y_m),
             'tolerance_m': config.goal_tolerance_m,

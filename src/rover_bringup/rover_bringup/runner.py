@@ -101,7 +101,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
                                   core['di_controller'])
     rt = messages.roundtrip
     end = RunEnd(sim.duration_s, sim.dt_s)
-    context = scoring_context(values)
+    context = scoring_context(values, core)
     goal = context['goal']
     rows: list[dict[str, float]] = []
     previous_thrust: Thrust | None = None

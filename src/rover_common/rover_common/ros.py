@@ -345,14 +345,15 @@ class RoverNode(Node):
     def advertise(self, key: str) -> None:
         """Create the publisher of graph topic ``key`` (its type and offered QoS)."""
         t = graph.topic(key)
-        self._pubs[key] = self.create_publisher(message_class(t.type), t.name, QOS[t.qos][0])
+        pub = self.create_publisher(message_class(t.type), t.name, QOS[t.qos][0])
+        self._pubs[key] = (pub, t.default_name)
         self.published.setdefault(t.default_name, 0)
 
     def publish(self, key: str, data: bytes) -> None:
         """Publish serialized CDR ``data`` on topic ``key`` and count it."""
-        self._pubs[key].publish(data)
-        name = graph.TOPICS[key].default_name
-        self.published[name] = self.published.get(name, 0) + 1
+        pub, name = self._pubs[key]
+        pub.publish(data)
+        self.published[name] += 1
 
     def subscribe(self, key: str, handler: Callable[[int, Any], None], *,
                   topic_name: str | None = None) -> Any:
