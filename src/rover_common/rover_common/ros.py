@@ -40,7 +40,6 @@ from rover_common.params import ParamError, ParamSpec, resolve
 STEP_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.TRANSIENT_LOCAL,
                       history=HistoryPolicy.KEEP_LAST, depth=1000)
-STEP_PUB_QOS = STEP_QOS
 # Requested by every subscription: reliable, *volatile*, keep-last 1000 -- it accepts any
 # reliable publisher: `ros2 topic pub` with its defaults (reliable, volatile, depth 10), a
 # robot driver, `ros2 bag play`. The depth lets a reader outside the lockstep chain (monitor,
@@ -50,17 +49,13 @@ STEP_PUB_QOS = STEP_QOS
 STEP_SUB_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.VOLATILE,
                           history=HistoryPolicy.KEEP_LAST, depth=1000)
-# The clock topic: offered as the step topics, requested volatile.
-CLOCK_QOS = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                       history=HistoryPolicy.KEEP_LAST, depth=1000)
-CLOCK_PUB_QOS = CLOCK_QOS
-CLOCK_SUB_QOS = STEP_SUB_QOS
+# The clock topic: the same pair as the step topics.
+CLOCK_QOS, CLOCK_SUB_QOS = STEP_QOS, STEP_SUB_QOS
 
 # The offered/requested pair of each QoS kind of the graph table (rover_common.graph).
 QOS: dict[str, tuple[QoSProfile, QoSProfile]] = {
-    'step': (STEP_PUB_QOS, STEP_SUB_QOS),
-    'clock': (CLOCK_PUB_QOS, CLOCK_SUB_QOS),
+    'step': (STEP_QOS, STEP_SUB_QOS),
+    'clock': (CLOCK_QOS, CLOCK_SUB_QOS),
 }
 
 # Topic names are relative (issue 10): in the default namespace '/' they resolve to the
@@ -94,7 +89,6 @@ MAX_CLOCK_JUMP_NS = 60 * 1_000_000_000  # a /clock tick this far past the last o
 PARENT_PID_ENV = 'ROVER_PARENT_PID'
 
 MAP_FRAME = graph.MAP
-BASE_FRAME = graph.BASE
 __all__ = ['ABSURD', 'BadMessage', 'finite_values']  # re-exported from rover_common.messages
 
 
