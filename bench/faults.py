@@ -145,7 +145,10 @@ class LaunchProcess:
 
 
 def lost(summary: dict[str, Any] | None) -> int | None:
-    """Messages lost by the recording (published minus recorded), None without one."""
+    """Messages of running nodes lost by the recording (published minus recorded), or None.
+
+    A killed node's last messages the bag misses are reported apart (``lost_from_failed_node``).
+    """
     if not summary or 'recording' not in summary:
         return None
     return summary['recording'].get('lost')
@@ -199,7 +202,10 @@ def fault_kill_node(tmp: Path, node: str, after_s: float = 4.0) -> Row:
     stop_text = f'{stop_s:.1f}' if stop_s is not None else '?'
     return {'outcome': f'{reason}; graph stopped and bag closed {stop_text} s after '
                        f'the death was seen, launcher exited {took:.1f} s after the kill; '
-                       f'{len(topics)} topics in the bag',
+                       f'{len(topics)} topics in the bag'
+                       + (f"; {s['recording']['lost_from_failed_node']} of the killed node's "
+                          f'last messages not recorded'
+                          if s and s['recording'].get('lost_from_failed_node') else ''),
             'exit_code': rc, 'lost': lost(s), 'summary': s, 'took_s': took}
 
 

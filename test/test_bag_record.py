@@ -182,3 +182,27 @@ def test_background_spinning_recorder_api(env: RosTestEnv, tmp_path: Path) -> No
     rec.close()  # idempotent
     with BagReader(path) as bag:
         assert [decode(m).data for m in bag.messages()] == [str(i) for i in range(20)]
+
+
+def test_close_writes_what_was_delivered_but_not_yet_taken(env: RosTestEnv,
+                                                           tmp_path: Path) -> None:
+    """A recorder closed before it spun again still writes the messages DDS already holds."""
+    topic = f'{_prefix()}/clock'
+    pub = env.node('bag_test_pub').create_publisher(Clock, topic, 10)
+    seen: list[Clock] = []
+    env.node('bag_test_probe').create_subscription(Clock, topic, seen.append, 10)
+    path = tmp_path / 'pending.mcap'
+    rec = Recorder.create(path, {topic: Clock}, context=env.context)  # never spun
+    try:
+        assert env.spin_until(lambda: pub.get_subscription_count() == 2, 10.0)
+        for i in range(N):
+            msg = Clock()
+            msg.clock.sec = i
+            pub.publish(msg)
+        assert env.spin_until(lambda: len(seen) == N, 10.0)  # delivered to this process
+        assert rec.counts() == {topic: 0}
+    finally:
+        rec.close()
+    assert rec.counts() == {topic: N}
+    with BagReader(path) as bag:
+        assert [decode(m).clock.sec for m in bag.messages([topic])] == list(range(N))

@@ -60,7 +60,12 @@ def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path
         counts,
     )
     assert min(counts[t] for t in killed) >= steps - 2, (steps, counts)
-    assert summary['recording']['lost'] == 0
+    # nothing of the running nodes is lost; of the killed node, at most its last message per
+    # topic (delivered to some readers, not to the recorder), counted apart
+    rec = summary['recording']
+    assert rec['lost'] == 0, rec
+    assert rec['lost_from_failed_node'] <= len(killed), rec
+    assert {t for t, v in rec['topics'].items() if v.get('from_failed_node')} == set(killed), rec
 
 
 def test_a_stalled_node_ends_the_run_within_the_stall_timeout(tmp_path: Path) -> None:

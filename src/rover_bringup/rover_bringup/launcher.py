@@ -593,11 +593,13 @@ class GraphRun:
             pass
         rclpy.try_shutdown(context=self.context)
 
-    def _drain(self, quiet_s: float = 0.3, limit_s: float = 3.0, sim_wait_s: float = 1.5) -> None:
-        """Spin until the simulator has exited and nothing new has arrived for ``quiet_s``.
+    def _drain(self, quiet_s: float = 0.3, limit_s: float = 5.0, sim_wait_s: float = 1.5) -> None:
+        """Spin until the graph is quiet and the recorder holds all that is known to be sent.
 
-        The simulator process (it publishes nothing more) is waited for at most
-        ``sim_wait_s``; at most ``limit_s`` in all.
+        Quiet: the simulator has exited and nothing new arrived for ``quiet_s``; known to be
+        sent: :meth:`recorder_behind`. The simulator process (it publishes nothing more) is
+        waited for at most ``sim_wait_s``; at most ``limit_s`` in all (a message a reliable
+        writer has to resend can take a heartbeat period to arrive).
         """
         if not hasattr(self, 'executor'):
             return
@@ -605,13 +607,16 @@ class GraphRun:
         def seen() -> int:
             n = sum(self.monitor.counts.values())
             return n + (sum(self.recorder.counts().values()) if self.recorder is not None else 0)
+        def sim_running() -> bool:
+            return sim is not None and sim.poll() is None
         end = time.monotonic() + limit_s
         last, last_change = seen(), time.monotonic()
         try:
             sim_end = time.monotonic() + sim_wait_s
             while time.monotonic() < end and (
                     time.monotonic() - last_change < quiet_s
-                    or (sim is not None and sim.poll() is None and time.monotonic() < sim_end)):
+                    or (sim_running() and time.monotonic() < sim_end)
+                    or (not sim_running() and self.recorder_behind())):
                 self.executor.spin_once(timeout_sec=0.05)
                 now = seen()
                 if now != last:
@@ -620,6 +625,35 @@ class GraphRun:
             pass
         except Exception as exc:  # noqa: BLE001 - a crashing callback must not stop the stop
             print(f'[launch] while draining: {type(exc).__name__}: {exc}', file=sys.stderr)
+
+    def failed_topics(self) -> set[str]:
+        """Topics (this rover's names) whose publisher is the node that died, if one did."""
+        node = (self.failure or {}).get('node')
+        if node not in graph.NODES:
+            return set()
+        return {resolve_topic(self.namespace, graph.default_name(k)[1:])
+                for k in graph.NODES[node].outputs}
+
+    def recorder_behind(self) -> list[str]:
+        """Return the recorded topics of which the bag has fewer messages than are known sent.
+
+        Known to be sent: what the monitor (an independent subscriber) saw, and for the
+        simulator's topics its published steps (stats file, once it has exited). The failed
+        node's topics are left out: what a killed writer had in flight may never come.
+        """
+        if self.recorder is None:
+            return []
+        rec, failed = self.recorder.counts(), self.failed_topics()
+        steps = self._published_steps()
+        sim_topics = {resolve_topic(self.namespace, t[1:]) for t in SIM_TOPICS}
+        out = []
+        for t in self.recorder.topics:
+            want = self.monitor.counts.get(t, 0)
+            if steps is not None and t in sim_topics:
+                want = max(want, steps)
+            if t not in failed and rec.get(t, 0) < want:
+                out.append(t)
+        return out
 
     def sim_stats(self) -> dict[str, Any] | None:
         """Return the simulator's step/latency statistics (in-process object or its stats file)."""
@@ -679,7 +713,8 @@ class GraphRun:
                     for t in SIM_TOPICS:
                         t = resolve_topic(self.namespace, t[1:])
                         published[t] = max(published[t], self.published_steps)
-            s['recording'] = self.recorder.report(self.published_steps, published)
+            s['recording'] = self.recorder.report(self.published_steps, published,
+                                                  failed=self.failed_topics())
             s['recording']['published_counted'] = bool(counted)
         return s
 
@@ -883,7 +918,9 @@ def _report(summary: dict[str, Any], rows: list[dict[str, float]], json_path: st
     if 'recording' in summary:
         rec = summary['recording']
         print(f"  recorded to {rec.get('path')}: {rec.get('total_recorded')} messages"
-              + (f", {rec['lost']} lost" if rec.get('lost') is not None else ''))
+              + (f", {rec['lost']} lost" if rec.get('lost') is not None else '')
+              + (f", {rec['lost_from_failed_node']} of the failed node's last messages not"
+                 f" recorded" if rec.get('lost_from_failed_node') else ''))
         for topic, c in rec['topics'].items():
             print(f"    {topic:28s} recorded {c['recorded']:6d}"
                   + (f" / published {c['published']:6d}" if 'published' in c else '')

@@ -7,7 +7,7 @@ under its fully qualified names (``/rover1/slam/pose``...): :func:`namespaced`.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, Collection
 
 from rclpy.context import Context
 
@@ -61,11 +61,15 @@ class GraphRecorder:
             self.recorder.close()
 
     def report(self, published_steps: int | None = None,
-               published: dict[str, int] | None = None) -> dict[str, Any]:
+               published: dict[str, int] | None = None,
+               failed: Collection[str] = ()) -> dict[str, Any]:
         """Return the recorded versus published counts per topic.
 
         ``published`` are counted publish calls (one-process graph); otherwise every topic is
         expected once per simulated step (``published_steps``), marked ``published_inferred``.
+        ``failed`` are the topics of a node that died: a killed writer can deliver its last
+        message to some readers and not to others, so what the bag misses of them is counted
+        apart, as ``lost_from_failed_node``; ``lost`` is what it misses of running nodes.
         """
         counts = self.counts()
         per_topic: dict[str, dict[str, Any]] = {t: {'recorded': counts.get(t, 0)}
@@ -76,10 +80,16 @@ class GraphRecorder:
             elif published_steps is not None:
                 per_topic[t]['published'] = published_steps
                 per_topic[t]['published_inferred'] = True
-        known = [v for v in per_topic.values() if 'published' in v]
-        lost = sum(max(0, v['published'] - v['recorded']) for v in known) if known else None
+        for t in failed:
+            if t in per_topic:
+                per_topic[t]['from_failed_node'] = True
+        def missing(of_failed: bool) -> int:
+            return sum(max(0, v['published'] - v['recorded']) for v in per_topic.values()
+                       if 'published' in v and bool(v.get('from_failed_node')) == of_failed)
+        known = any('published' in v for v in per_topic.values())
         return {'path': self.path, 'total_recorded': sum(counts.values()), 'topics': per_topic,
-                'lost': lost}
+                'lost': missing(False) if known else None,
+                'lost_from_failed_node': missing(True) if known else None}
 
 
 def start_recorder(*, context: Context, path: str, namespace: str = '/') -> GraphRecorder:

@@ -149,6 +149,7 @@ class Recorder:
             raise RecorderError('nothing to record: give topics or all_topics=True')
         self._own_node = _own_node
         self._lock = threading.Lock()
+        self._closing = False
         self._closed = False
         self._subs: dict[str, Subscription] = {}
         self._types: dict[str, str] = {}
@@ -246,12 +247,16 @@ class Recorder:
     def close(self) -> None:
         """Stop recording and finalise the file (summary + rosbag2 metadata); idempotent."""
         with self._lock:
-            if self._closed:
+            if self._closing:
                 return
-            self._closed = True
+            self._closing = True
         self._stop.set()
         if self._thread is not None:
             self._thread.join(timeout=5.0)
+        if self._thread is None or not self._thread.is_alive():
+            self._take_pending()  # what DDS delivered but no spin took yet is written too
+        with self._lock:
+            self._closed = True
         # Every topic asked for is in the file, even one whose publisher died (or never
         # came) before the recorder subscribed: its type is known, its count is 0.
         known = {n: t for n, t in self._wanted.items() if t is not None}
@@ -274,6 +279,19 @@ class Recorder:
         self.close()
 
     # -- internals ------------------------------------------------------------------
+    def _take_pending(self, limit: int = 100_000) -> None:
+        """Write every message already in the subscriptions' queues (no spinning: none waits)."""
+        for sub in list(self._subs.values()):
+            for _ in range(limit):
+                try:
+                    with sub.handle:
+                        taken = sub.handle.take_message(sub.msg_type, sub.raw)
+                except Exception:  # noqa: BLE001 - context going down: nothing more to take
+                    break
+                if taken is None:
+                    break
+                sub.callback(*taken)
+
     def _teardown(self) -> None:
         if self._executor is not None:
             try:
