@@ -28,8 +28,6 @@ import math
 import statistics
 from typing import Any, Final, Mapping, Sequence
 
-from scipy.stats import chi2
-
 SUCCESS_MARGIN_M: Final[float] = 0.05      # ours (issue 8): true final distance <= tol + this
 MAX_PENETRATION_M: Final[float] = 0.15     # ours (issue 8)
 DETECTION_DEADLINE_S: Final[float] = 2.0   # ours (issue 8)
@@ -44,6 +42,7 @@ OPEN_GROUND_EDGE_M: Final[float] = 1.0     # from the goal and from every region
 
 def nees_band(dof: int, samples: int, confidence: float = 0.95) -> tuple[float, float]:
     """Two-sided ``confidence`` interval of the mean of ``samples`` chi^2(``dof``) draws."""
+    from scipy.stats import chi2  # here, not at import: scipy.stats takes about 1 s to import
     lo = (1.0 - confidence) / 2.0
     n = dof * samples
     return float(chi2.ppf(lo, n)) / samples, float(chi2.ppf(1.0 - lo, n)) / samples
