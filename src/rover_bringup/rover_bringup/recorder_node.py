@@ -16,7 +16,7 @@ import argparse
 import sys
 
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.utilities import remove_ros_args
 
 from rover_bringup.bag.recorder import Recorder, RecorderError, RecorderOptions
@@ -74,8 +74,12 @@ def main(args: list[str] | None = None) -> int:
     # Start barrier: a simulator whose start_barrier_nodes names this node waits for this
     # announcement (every named or discovered topic matched) before step 0.
     ReadyAnnouncer(node, node.get_name(), lambda: not recorder.unmatched())
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
     try:
-        rclpy.spin(node)
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.05)
+            recorder.take_pending()  # the rest of what is queued, in one batch
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

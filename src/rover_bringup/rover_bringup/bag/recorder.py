@@ -237,7 +237,10 @@ class Recorder:
         def run() -> None:
             try:
                 while not self._stop.is_set() and self.node.context.ok():
+                    # the executor waits for the first message (or the timer); the rest of
+                    # what is queued is taken in one batch (take_pending)
                     executor.spin_once(timeout_sec=0.05)
+                    self.take_pending()
             except (ExternalShutdownException, KeyboardInterrupt):
                 pass
 
@@ -254,7 +257,7 @@ class Recorder:
         if self._thread is not None:
             self._thread.join(timeout=5.0)
         if self._thread is None or not self._thread.is_alive():
-            self._take_pending()  # what DDS delivered but no spin took yet is written too
+            self.take_pending()  # what DDS delivered but no spin took yet is written too
         with self._lock:
             self._closed = True
         # Every topic asked for is in the file, even one whose publisher died (or never
@@ -278,10 +281,16 @@ class Recorder:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
-    # -- internals ------------------------------------------------------------------
-    def _take_pending(self, limit: int = 100_000) -> None:
-        """Write every message already in the subscriptions' queues (no spinning: none waits)."""
-        for sub in list(self._subs.values()):
+    def take_pending(self, limit: int = 100_000) -> int:
+        """Write every message already in the subscriptions' queues, in order of reception.
+
+        No waiting: what DDS holds now is taken (at most ``limit`` per topic). Returns how
+        many messages were taken. Call it after each ``spin_once`` of the recorder's node
+        (:meth:`spin_in_background` and ``recorder_node`` do): the executor's per-message
+        cost alone lets a fast lockstep graph outrun the recorder until its queues overflow.
+        """
+        batch: list[tuple[int, int, Subscription, Any]] = []
+        for n, sub in enumerate(list(self._subs.values())):
             for _ in range(limit):
                 try:
                     with sub.handle:
@@ -290,8 +299,13 @@ class Recorder:
                     break
                 if taken is None:
                     break
-                sub.callback(*taken)
+                batch.append((int(taken[1].get('received_timestamp') or 0), n, sub, taken))
+        batch.sort(key=lambda item: item[:2])  # stable: one topic's messages keep their order
+        for _, _, sub, taken in batch:
+            sub.callback(*taken)
+        return len(batch)
 
+    # -- internals ------------------------------------------------------------------
     def _teardown(self) -> None:
         if self._executor is not None:
             try:
