@@ -26,6 +26,7 @@ os.environ.setdefault('ROS_DOMAIN_ID', str(150 + os.getpid() % 50))
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 from rover_bringup.config import default_config_path, resolve_all  # noqa: E402
+from rover_bringup.dds import use_fast_discovery  # noqa: E402
 from rover_bringup.launcher import LaunchConfig, launch  # noqa: E402
 from rover_bringup.runner import run  # noqa: E402
 
@@ -75,6 +76,7 @@ def realtime(params: str, scenario: str, modes: Sequence[str], duration_s: float
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the benchmark (command line)."""
+    use_fast_discovery()  # as the launcher's command line does (rover_bringup.dds)
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--no-realtime', action='store_true',
                     help='print the lockstep figures alone (no real-time runs)')

@@ -30,6 +30,12 @@ if _missing:
 
 import pytest  # noqa: E402
 
+# The launcher's DDS discovery profile, as its command line sets it (rover_bringup.dds):
+# in-process graphs then discover as fast as launched ones.
+from rover_bringup.dds import use_fast_discovery  # noqa: E402
+
+use_fast_discovery()
+
 
 @pytest.fixture(scope='session')
 def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:

@@ -55,6 +55,7 @@ from rclpy.task import Future
 from rover_bringup.config import (NODE_SPECS, RunError, default_config_path,
                                   resolve_all, validate_all)
 from rover_bringup.runner import format_summary, row_from_values, write_trajectory
+from rover_bringup.dds import discovery_env, use_fast_discovery
 from rover_bringup.metrics import scoring_context, summarize
 from rover_bringup.profiles import overrides_from_args
 from rover_common import codec, graph, messages
@@ -421,7 +422,8 @@ class GraphRun:
         else:
             for name, entry in graph.NODES.items():
                 cmd = self.child_command(entry.module, name, self.overrides[name])
-                env = {**os.environ, PARENT_PID_ENV: str(os.getpid())}  # die with the launcher
+                env = {**os.environ, **discovery_env(),  # die with the launcher
+                       PARENT_PID_ENV: str(os.getpid())}
                 self.children.append(subprocess.Popen(cmd, env=env, start_new_session=True))
                 self.child_names.append(name)
         if self.cfg.record or self.cfg.foxglove_port is not None:
@@ -837,6 +839,7 @@ def parse_rover(text: str) -> tuple[str, str]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Launch the graph (command line); the exit code of EXIT_CODES."""
+    use_fast_discovery()  # before this process's first DDS participant (rover_bringup.dds)
     ap = argparse.ArgumentParser(prog='launch_graph', description=__doc__.split('\n\n')[0])
     ap.add_argument('--params', default=str(default_config_path('params.yaml')))
     ap.add_argument('--scenario', default=str(default_config_path('scenario_paper.yaml')))
