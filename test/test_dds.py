@@ -40,9 +40,9 @@ def test_discovery_env_leaves_a_users_profile_and_other_middleware_alone(
 
 
 def test_use_fast_discovery_sets_the_variable_once(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.delenv(dds.PROFILE_ENV, raising=False)
-    monkeypatch.delenv('FASTDDS_DEFAULT_PROFILES_FILE', raising=False)
-    monkeypatch.delenv('RMW_IMPLEMENTATION', raising=False)
+    for name in (*dds.PROFILE_ENVS, 'RMW_IMPLEMENTATION'):
+        monkeypatch.setenv(name, 'x')  # recorded, so that monkeypatch restores what was there
+        monkeypatch.delenv(name)
     assert dds.use_fast_discovery() is True
     import os
     assert os.environ[dds.PROFILE_ENV] == str(dds.profile_path())

@@ -422,8 +422,8 @@ class GraphRun:
         else:
             for name, entry in graph.NODES.items():
                 cmd = self.child_command(entry.module, name, self.overrides[name])
-                env = {**os.environ, **discovery_env(),  # die with the launcher
-                       PARENT_PID_ENV: str(os.getpid())}
+                env = {**os.environ, **discovery_env(),  # the discovery profile (dds.py)
+                       PARENT_PID_ENV: str(os.getpid())}  # die with the launcher
                 self.children.append(subprocess.Popen(cmd, env=env, start_new_session=True))
                 self.child_names.append(name)
         if self.cfg.record or self.cfg.foxglove_port is not None:

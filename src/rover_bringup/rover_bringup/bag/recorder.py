@@ -24,6 +24,7 @@ thread)::
 
 from __future__ import annotations
 
+import heapq
 import os
 import threading
 import time
@@ -257,7 +258,10 @@ class Recorder:
         if self._thread is not None:
             self._thread.join(timeout=5.0)
         if self._thread is None or not self._thread.is_alive():
-            self.take_pending()  # what DDS delivered but no spin took yet is written too
+            try:
+                self.take_pending()  # what DDS delivered but no spin took yet is written too
+            except Exception as exc:  # noqa: BLE001 - the file must still be finalised
+                self.node.get_logger().error(f'while taking the last messages: {exc}')
         with self._lock:
             self._closed = True
         # Every topic asked for is in the file, even one whose publisher died (or never
@@ -285,12 +289,15 @@ class Recorder:
         """Write every message already in the subscriptions' queues, in order of reception.
 
         No waiting: what DDS holds now is taken (at most ``limit`` per topic). Returns how
-        many messages were taken. Call it after each ``spin_once`` of the recorder's node
-        (:meth:`spin_in_background` and ``recorder_node`` do): the executor's per-message
-        cost alone lets a fast lockstep graph outrun the recorder until its queues overflow.
+        many messages were taken. Call it after each ``spin_once`` of the recorder's node,
+        from the thread that spins it (:meth:`spin_in_background` and ``recorder_node`` do):
+        the executor's per-message cost alone lets a fast lockstep graph outrun the recorder
+        until its queues overflow. :meth:`close` calls it too, so close a recorder that a
+        caller's executor spins from that executor's thread, or after it has stopped.
         """
-        batch: list[tuple[int, int, Subscription, Any]] = []
-        for n, sub in enumerate(list(self._subs.values())):
+        per_topic: list[list[tuple[int, Subscription, Any]]] = []
+        for sub in list(self._subs.values()):
+            queue: list[tuple[int, Subscription, Any]] = []
             for _ in range(limit):
                 try:
                     with sub.handle:
@@ -299,11 +306,15 @@ class Recorder:
                     break
                 if taken is None:
                     break
-                batch.append((int(taken[1].get('received_timestamp') or 0), n, sub, taken))
-        batch.sort(key=lambda item: item[:2])  # stable: one topic's messages keep their order
-        for _, _, sub, taken in batch:
+                queue.append((int(taken[1].get('received_timestamp') or 0), sub, taken))
+            per_topic.append(queue)
+        # merged by reception time; each topic's messages keep the order DDS handed them over
+        # in (a resent sample can carry a later reception time than the one after it)
+        count = 0
+        for _, sub, taken in heapq.merge(*per_topic, key=lambda item: item[0]):
             sub.callback(*taken)
-        return len(batch)
+            count += 1
+        return count
 
     # -- internals ------------------------------------------------------------------
     def _teardown(self) -> None:
@@ -426,7 +437,7 @@ class Recorder:
             if not self._writer.has_topic(name):
                 self._register(name, type_name)
             self._writer.write(name, data, log_time_ns=log_time, publish_time_ns=publish_time)
-        except WriterError as exc:
+        except (WriterError, RecorderError, SchemaError) as exc:
             if not self._closed:
                 self.node.get_logger().error(f'dropping a message on {name}: {exc}')
             return
