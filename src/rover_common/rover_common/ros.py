@@ -30,6 +30,7 @@ from rover_common import graph, messages
 from rover_common.codec import stamp_to_ns
 from rover_common.messages import ABSURD, BadMessage, finite_values
 from rover_common.params import ParamError, ParamSpec, resolve
+from rover_common.sync import ExactTimeSynchronizer
 
 # QoS (issue 10): what a publisher offers and what a subscription requests differ on purpose.
 #
@@ -382,6 +383,17 @@ class RoverNode(Node):
                                         QOS[t.qos][1], raw=True)
 
     sync: Any = None  # an ExactTimeSynchronizer, for nodes that use offer()
+
+    def advertise_outputs(self) -> None:
+        """Advertise every output of this node's graph entry."""
+        for key in self.entry.outputs:
+            self.advertise(key)
+
+    def match_inputs(self) -> None:
+        """Subscribe to every input of the graph entry, matched by exact stamp (:meth:`offer`)."""
+        self.sync = ExactTimeSynchronizer(self.entry.inputs)
+        for key in self.entry.inputs:
+            self.subscribe(key, lambda t_ns, value, key=key: self.offer(key, t_ns, value))
 
     def step(self, t_ns: int, group: Mapping[str, Any]) -> None:  # pragma: no cover
         """Compute one step from its matched inputs (nodes that use offer())."""

@@ -31,10 +31,8 @@ from rclpy.clock import Clock as RosClock, ClockType
 
 from rover_common.messages import CODECS, Thrust
 from rover_common.ros import RoverNode, run_node
-from rover_common.sync import ExactTimeSynchronizer
 from rover_control.settings import build_controller_core
 
-INPUTS = ('slam_pose', 'setpoint', 'velocity', 'disturbance', 'odometry')
 ZERO_THRUST = Thrust(0.0, 0.0)
 
 
@@ -47,10 +45,8 @@ class ControllerNode(RoverNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.stepper = build_controller_core(self.values)
-        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(INPUTS)
-        self.advertise('thrust')
-        for key in INPUTS:
-            self.subscribe(key, lambda t_ns, value, key=key: self.offer(key, t_ns, value))
+        self.advertise_outputs()
+        self.match_inputs()
         self.last_fresh: float | None = None  # wall time of the last complete input set
         self.last_command_ns: int | None = None
         self.watchdog_tripped = False

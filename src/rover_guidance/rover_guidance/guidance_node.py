@@ -29,11 +29,8 @@ from typing import Any, Mapping
 
 from rover_common.messages import CODECS
 from rover_common.ros import RoverNode, run_node
-from rover_common.sync import ExactTimeSynchronizer
 from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario, build_guidance_core
 
-INPUTS = ('slam_pose', 'slam_landmarks', 'disturbance', 'rough_terrain')
-OUTPUTS = ('setpoint', 'velocity', 'hazards')
 # not live: the core reads these once at start (the episode gap, the paper centre), or they
 # bound an input the launcher's monitor checks with the start value (the array limit)
 FROZEN = frozenset({'scenario_file', 'goal', 'avoidance_mode', 'dt_s', 'hazard_episode_gap_s',
@@ -49,11 +46,8 @@ class GuidanceNode(RoverNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.stepper = build_guidance_core(self.values)
-        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(INPUTS)
-        for key in OUTPUTS:
-            self.advertise(key)
-        for key in INPUTS:
-            self.subscribe(key, lambda t_ns, value, key=key: self.offer(key, t_ns, value))
+        self.advertise_outputs()
+        self.match_inputs()
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:

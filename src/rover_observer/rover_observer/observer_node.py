@@ -34,8 +34,7 @@ class ObserverNode(RoverNode):
         self.sequencer = ObserverSequencer(self.stepper)
         self._encode_z = CODECS['disturbance'].encode
         self._encode_rough = CODECS['rough_terrain'].encode
-        self.advertise('disturbance')
-        self.advertise('rough_terrain')
+        self.advertise_outputs()
         self.subscribe('odometry', self.on_odometry)
         self.subscribe('thrust', self.on_thrust)
         self.running = True

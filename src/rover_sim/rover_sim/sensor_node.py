@@ -27,7 +27,7 @@ class SensorNode(RoverNode):
         super().__init__(**kwargs)
         self.stepper = build_sensor_core(self.values)
         self._encode = CODECS['landmark_detections'].encode
-        self.advertise('landmark_detections')
+        self.advertise_outputs()
         self.subscribe('ground_truth', self.on_pose)
         self.running = True
 

@@ -58,8 +58,7 @@ class SimulatorNode(RoverNode):
             'clock_mode': self.mode, 'steps': 0, 'published_steps': 0, 'late_commands': 0,
             'timeouts': 0, 'latencies_s': []}
         self._encode = {key: CODECS[key].encode for key in self.entry.outputs}
-        for key in self.entry.outputs:
-            self.advertise(key)
+        self.advertise_outputs()
         self.thrust_sub = self.subscribe('thrust', self.on_thrust)
         # Start barrier (ours): step 0 waits until these nodes announce that all their
         # subscriptions are matched (rover_common.ros.ReadyAnnouncer), or startup_timeout_s.

@@ -18,11 +18,7 @@ from typing import Any, Mapping
 
 from rover_common.messages import CODECS
 from rover_common.ros import RoverNode, run_node
-from rover_common.sync import ExactTimeSynchronizer
 from rover_slam.settings import apply_scenario, build_slam_core
-
-INPUTS = ('odometry', 'landmark_detections')
-OUTPUTS = ('slam_pose', 'slam_landmarks')
 
 
 class SlamNode(RoverNode):
@@ -34,12 +30,9 @@ class SlamNode(RoverNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.stepper = build_slam_core(self.values)
-        self.sync: ExactTimeSynchronizer[Any] = ExactTimeSynchronizer(INPUTS)
         self.nonfinite_steps = 0
-        for key in OUTPUTS:
-            self.advertise(key)
-        for key in INPUTS:
-            self.subscribe(key, lambda t_ns, value, key=key: self.offer(key, t_ns, value))
+        self.advertise_outputs()
+        self.match_inputs()
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
