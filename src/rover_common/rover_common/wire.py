@@ -54,7 +54,7 @@ from __future__ import annotations
 
 import operator
 import struct
-from typing import Callable, Iterable, NamedTuple, Sequence
+from typing import Callable, Iterable, NamedTuple, Sequence, TypeVar
 
 __all__ = [
     'WireError', 'Clock', 'Pose', 'PoseStamped', 'TwistStamped', 'WrenchStamped',
@@ -199,6 +199,7 @@ _REPRESENTATIONS = {
 }
 _CACHE_MAX = 256                                     # ours: bound on every format cache
 _tuple_new = tuple.__new__
+T = TypeVar('T')
 _CLOCK = struct.Struct('<4siI')                      # encapsulation, sec, nanosec
 _PREFIX = struct.Struct('<2s2xiII')                  # encapsulation id, sec, nanosec, L
 _STAMP = struct.Struct('<2s2xiI')
@@ -521,34 +522,28 @@ def decode_clock(data: bytes | memoryview) -> Clock:
     return _tuple_new(Clock, (stamp_ns,))
 
 
-def decode_pose_stamped(data: bytes | memoryview) -> PoseStamped:
-    """Decode ``geometry_msgs/msg/PoseStamped``."""
-    stamp_ns, frame_id, values = _stamped_doubles(data, 7, 'PoseStamped')
-    return _tuple_new(PoseStamped, (stamp_ns, frame_id) + values)
+def _flat_decoder(cls: type[T]) -> Callable[[bytes | memoryview], T]:
+    """Return the decoder of a stamped message of doubles only (``cls`` names its type).
+
+    The number of doubles is ``cls``'s field count less the stamp and the frame.
+    """
+    n = len(cls._fields) - 2  # type: ignore[attr-defined]
+    typename = cls.__name__
+
+    def decode(data: bytes | memoryview) -> T:
+        stamp_ns, frame_id, values = _stamped_doubles(data, n, typename)
+        return _tuple_new(cls, (stamp_ns, frame_id) + values)
+
+    decode.__name__ = decode.__qualname__ = f'decode_{cls.__name__}'
+    decode.__doc__ = f'Decode ``geometry_msgs/msg/{typename}``.'
+    return decode
 
 
-def decode_twist_stamped(data: bytes | memoryview) -> TwistStamped:
-    """Decode ``geometry_msgs/msg/TwistStamped``."""
-    stamp_ns, frame_id, values = _stamped_doubles(data, 6, 'TwistStamped')
-    return _tuple_new(TwistStamped, (stamp_ns, frame_id) + values)
-
-
-def decode_wrench_stamped(data: bytes | memoryview) -> WrenchStamped:
-    """Decode ``geometry_msgs/msg/WrenchStamped``."""
-    stamp_ns, frame_id, values = _stamped_doubles(data, 6, 'WrenchStamped')
-    return _tuple_new(WrenchStamped, (stamp_ns, frame_id) + values)
-
-
-def decode_accel_stamped(data: bytes | memoryview) -> AccelStamped:
-    """Decode ``geometry_msgs/msg/AccelStamped``."""
-    stamp_ns, frame_id, values = _stamped_doubles(data, 6, 'AccelStamped')
-    return _tuple_new(AccelStamped, (stamp_ns, frame_id) + values)
-
-
-def decode_vector3_stamped(data: bytes | memoryview) -> Vector3Stamped:
-    """Decode ``geometry_msgs/msg/Vector3Stamped``."""
-    stamp_ns, frame_id, values = _stamped_doubles(data, 3, 'Vector3Stamped')
-    return _tuple_new(Vector3Stamped, (stamp_ns, frame_id) + values)
+decode_pose_stamped = _flat_decoder(PoseStamped)
+decode_twist_stamped = _flat_decoder(TwistStamped)
+decode_wrench_stamped = _flat_decoder(WrenchStamped)
+decode_accel_stamped = _flat_decoder(AccelStamped)
+decode_vector3_stamped = _flat_decoder(Vector3Stamped)
 
 
 def decode_pose_with_covariance_stamped(data: bytes | memoryview) -> PoseWithCovarianceStamped:
