@@ -99,6 +99,29 @@ def _read_text(path: str | Path, what: str) -> str:
         raise RunContextError(f'cannot read {what} file {path}: {exc.strerror or exc}') from exc
 
 
+def _pick_source(what: str, given: str | Path | None, meta: Mapping[str, str], key: str,
+                 default_name: str, sources: list[str], *, optional: bool = False,
+                 ) -> tuple[Any, str]:
+    """Return (text, label) of the ``what`` file: given > the bag's record > the default.
+
+    ``optional``: an empty name or recorded text means no file (text None). Appends the
+    source's description to ``sources``.
+    """
+    recorded = f"the bag's {RUN_METADATA!r} record"
+    if given is not None:
+        if optional and not str(given):
+            sources.append(f'no {what}')
+            return None, ''
+        sources.append(f'{what} {given}')
+        return _read_text(given, what), str(given)
+    if key in meta:
+        sources.append(f'{what} from {recorded}')
+        return (meta[key] or None) if optional else meta[key], f'{key} of {recorded}'
+    path = _default_path(default_name)
+    sources.append(f'{what} {path} (default)')
+    return _read_text(path, what), str(path)
+
+
 def load_run_context(reader: BagReader | None, *, params: str | Path | None = None,
                      scenario: str | Path | None = None,
                      overrides: Mapping[str, Mapping[str, Any]] | None = None) -> RunContext:
@@ -109,35 +132,11 @@ def load_run_context(reader: BagReader | None, *, params: str | Path | None = No
     """
     meta = reader.metadata(RUN_METADATA) if reader is not None else None
     meta = meta or {}
-    sources = []
-    recorded = f"the bag's {RUN_METADATA!r} record"
-    if params is not None:
-        params_text = _read_text(params, 'params')
-        params_label = str(params)
-        sources.append(f'params {params}')
-    elif PARAMS_KEY in meta:
-        params_text = meta[PARAMS_KEY]
-        params_label = f'{PARAMS_KEY} of {recorded}'
-        sources.append(f'params from {recorded}')
-    else:
-        path = _default_path('params.yaml')
-        params_text = _read_text(path, 'params')
-        params_label = str(path)
-        sources.append(f'params {path} (default)')
-    scenario_text: str | None
-    if scenario is not None:
-        scenario_text = _read_text(scenario, 'scenario') if str(scenario) else None
-        scenario_label = str(scenario)
-        sources.append(f'scenario {scenario}' if str(scenario) else 'no scenario')
-    elif SCENARIO_KEY in meta:
-        scenario_text = meta[SCENARIO_KEY] or None
-        scenario_label = f'{SCENARIO_KEY} of {recorded}'
-        sources.append(f'scenario from {recorded}')
-    else:
-        path = _default_path('scenario_paper.yaml')
-        scenario_text = _read_text(path, 'scenario')
-        scenario_label = str(path)
-        sources.append(f'scenario {path} (default)')
+    sources: list[str] = []
+    params_text, params_label = _pick_source('params', params, meta, PARAMS_KEY, 'params.yaml',
+                                             sources)
+    scenario_text, scenario_label = _pick_source('scenario', scenario, meta, SCENARIO_KEY,
+                                                 'scenario_paper.yaml', sources, optional=True)
     merged: dict[str, dict[str, Any]] = {}
     if meta.get(OVERRIDES_KEY):
         try:
