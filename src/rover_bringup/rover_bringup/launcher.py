@@ -611,6 +611,11 @@ class GraphRun:
             return n + (sum(self.recorder.counts().values()) if self.recorder is not None else 0)
         def sim_running() -> bool:
             return sim is not None and sim.poll() is None
+        exited_steps: list[int | None] = []  # its published steps, read once it has exited
+        def behind() -> bool:
+            if not exited_steps:
+                exited_steps.append(self._published_steps())
+            return bool(self.recorder_behind(exited_steps[0]))
         end = time.monotonic() + limit_s
         last, last_change = seen(), time.monotonic()
         try:
@@ -618,7 +623,7 @@ class GraphRun:
             while time.monotonic() < end and (
                     time.monotonic() - last_change < quiet_s
                     or (sim_running() and time.monotonic() < sim_end)
-                    or (not sim_running() and self.recorder_behind())):
+                    or (not sim_running() and behind())):
                 self.executor.spin_once(timeout_sec=0.05)
                 now = seen()
                 if now != last:
@@ -636,17 +641,16 @@ class GraphRun:
         return {resolve_topic(self.namespace, graph.default_name(k)[1:])
                 for k in graph.NODES[node].outputs}
 
-    def recorder_behind(self) -> list[str]:
+    def recorder_behind(self, steps: int | None) -> list[str]:
         """Return the recorded topics of which the bag has fewer messages than are known sent.
 
         Known to be sent: what the monitor (an independent subscriber) saw, and for the
-        simulator's topics its published steps (stats file, once it has exited). The failed
+        simulator's topics its ``steps`` published steps (None: not known). The failed
         node's topics are left out: what a killed writer had in flight may never come.
         """
         if self.recorder is None:
             return []
         rec, failed = self.recorder.counts(), self.failed_topics()
-        steps = self._published_steps()
         sim_topics = {resolve_topic(self.namespace, t[1:]) for t in SIM_TOPICS}
         out = []
         for t in self.recorder.topics:
