@@ -160,32 +160,15 @@ def test_dynamic_inversion_with_exact_disturbance_gives_double_integrators(a1, a
     cfg = default_config(max_track_thrust_n=10.0)
     ctl = DiController(config=cfg)
     x, y, psi, v, w = pose
-    target = dict(x_c_m=x + 0.08, y_c_m=y + 0.01, psi_c_rad=psi + 0.05)
+    state_and_target = dict(x_m=x, y_m=y, psi_rad=psi, speed_mps=v, yaw_rate_radps=w,
+                            x_c_m=x + 0.08, y_c_m=y + 0.01, psi_c_rad=psi + 0.05)
     r_x = 0.1
-    probe = ctl.compute(
-        x_m=x,
-        y_m=y,
-        psi_rad=psi,
-        speed_mps=v,
-        yaw_rate_radps=w,
-        z_t1_hat=0.0,
-        z_r1_hat=0.0,
-        **target,
-    )
+    probe = ctl.compute(z_t1_hat=0.0, z_r1_hat=0.0, **state_and_target)
     f1, f2 = _fixed_point_thrusts(r_x=r_x, a1=a1, a2=a2, v_t=probe.v_t, v_r=probe.v_r, rover=rover)
     # exact disturbances of eqs. (12), (18) at those thrusts (v > 0: sgn = +1)
     z_t1 = (-r_x - (a1 * f1 + a2 * f2)) / rover.mass_kg
     z_r1 = rover.half_gauge_b_m / rover.inertia_kgm2 * (a1 * f1 - a2 * f2)
-    cmd = ctl.compute(
-        x_m=x,
-        y_m=y,
-        psi_rad=psi,
-        speed_mps=v,
-        yaw_rate_radps=w,
-        z_t1_hat=z_t1,
-        z_r1_hat=z_r1,
-        **target,
-    )
+    cmd = ctl.compute(z_t1_hat=z_t1, z_r1_hat=z_r1, **state_and_target)
     assert not cmd.saturated
     assert (cmd.f1_n, cmd.f2_n) == pytest.approx((f1, f2), rel=1e-9)
     # plug the commanded thrusts into the plant cores (1)-(2)

@@ -44,17 +44,15 @@ def headless(scenario: Path) -> RunResult:
     return run(resolve_all(PARAMS, scenario))
 
 
+def _launch(scenario: Path, processes: str,
+            wall_timeout_s: float) -> tuple[dict[str, Any], list[dict[str, float]]]:
+    return launch(LaunchConfig(params=str(PARAMS), scenario=str(scenario), processes=processes,
+                               quiet=True, wall_timeout_s=wall_timeout_s))
+
+
 @pytest.fixture(scope='module')
 def one_process(scenario: Path) -> tuple[dict[str, Any], list[dict[str, float]]]:
-    return launch(
-        LaunchConfig(
-            params=str(PARAMS),
-            scenario=str(scenario),
-            processes='one',
-            quiet=True,
-            wall_timeout_s=120.0,
-        )
-    )
+    return _launch(scenario, 'one', 120.0)
 
 
 class _RecordingPopen(subprocess.Popen):  # type: ignore[type-arg]
@@ -73,15 +71,7 @@ def many_processes(
     _RecordingPopen.started = []
     subprocess.Popen = _RecordingPopen  # type: ignore[misc]  # the launcher's children, to check them
     try:
-        summary, rows = launch(
-            LaunchConfig(
-                params=str(PARAMS),
-                scenario=str(scenario),
-                processes='many',
-                quiet=True,
-                wall_timeout_s=150.0,
-            )
-        )
+        summary, rows = _launch(scenario, 'many', 150.0)
     finally:
         subprocess.Popen = original  # type: ignore[misc]
     children = list(_RecordingPopen.started)
