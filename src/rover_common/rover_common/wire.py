@@ -52,6 +52,7 @@ path only short-cuts inputs that path already accepted (same length, same frame 
 """
 from __future__ import annotations
 
+import functools
 import operator
 import struct
 from typing import Callable, Iterable, NamedTuple, Sequence, TypeVar
@@ -206,9 +207,6 @@ _STAMP = struct.Struct('<2s2xiI')
 _U32 = struct.Struct('<I')
 _frame_bytes: dict[str, bytes] = {}                  # frame_id -> UTF-8 + NUL
 _frame_names: dict[bytes, str] = {}                  # UTF-8 + NUL -> frame_id (validated)
-_stamped_structs: dict[tuple[int, int], struct.Struct] = {}
-_array_heads: dict[int, struct.Struct] = {}
-_double_structs: dict[int, struct.Struct] = {}
 _whole_structs: dict[tuple[int, int], struct.Struct] = {}   # decode: (L, n doubles) -> all
 
 
@@ -239,35 +237,22 @@ for _common in ('map', 'base_link', 'odom', ''):
     _frame(_common)
 
 
+@functools.lru_cache(maxsize=_CACHE_MAX)
 def _stamped_struct(length: int, n_doubles: int) -> struct.Struct:
-    """Return the cached Struct: encapsulation, stamp, string of length L, n doubles."""
-    key = (length, n_doubles)
-    st = _stamped_structs.get(key)
-    if st is None:
-        st = struct.Struct(f'<4siII{length}s{_pad8(12 + length)}x{n_doubles}d')
-        if len(_stamped_structs) < _CACHE_MAX:
-            _stamped_structs[key] = st
-    return st
+    """Return the (cached) Struct: encapsulation, stamp, string of length L, n doubles."""
+    return struct.Struct(f'<4siII{length}s{_pad8(12 + length)}x{n_doubles}d')
 
 
+@functools.lru_cache(maxsize=_CACHE_MAX)
 def _array_head(length: int) -> struct.Struct:
-    """Return the cached Struct of a PoseArray up to and including its count."""
-    st = _array_heads.get(length)
-    if st is None:
-        st = struct.Struct(f'<4siII{length}s{-(12 + length) % 4}xI')
-        if len(_array_heads) < _CACHE_MAX:
-            _array_heads[length] = st
-    return st
+    """Return the (cached) Struct of a PoseArray up to and including its count."""
+    return struct.Struct(f'<4siII{length}s{-(12 + length) % 4}xI')
 
 
+@functools.lru_cache(maxsize=_CACHE_MAX)
 def _doubles(n: int) -> struct.Struct:
-    """Return the cached Struct of n float64."""
-    st = _double_structs.get(n)
-    if st is None:
-        st = struct.Struct(f'<{n}d')
-        if len(_double_structs) < _CACHE_MAX:
-            _double_structs[n] = st
-    return st
+    """Return the (cached) Struct of n float64."""
+    return struct.Struct(f'<{n}d')
 
 
 def _split_stamp(stamp_ns: int) -> tuple[int, int]:
