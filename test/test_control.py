@@ -19,10 +19,11 @@ from rover_control.di import (
     rotational_moment,
     saturate_tracks,
     translational_force,
-    wrap_angle,
 )
+from rover_common.angles import wrap_angle
 from rover_control.settings import default_config
-from rover_sim.dynamics import RoverParameters, drive_force, forward_acceleration, yaw_acceleration
+from rover_sim.dynamics import drive_force, forward_acceleration, yaw_acceleration
+from rover_sim.settings import default_rover_parameters
 
 A_C = np.array([[0.0, 1.0], [0.0, 0.0]])
 B_C = np.array([[0.0], [1.0]])
@@ -156,7 +157,7 @@ def _fixed_point_thrusts(*, r_x, a1, a2, v_t, v_r, rover):
 @pytest.mark.parametrize('a1, a2', [(0.05, 0.05), (0.25, 0.05), (0.1, 0.2)])
 @pytest.mark.parametrize('pose', [(1.2, 3.0, 0.1, 0.03, 0.02), (2.0, 3.3, -0.4, 0.05, -0.05)])
 def test_dynamic_inversion_with_exact_disturbance_gives_double_integrators(a1, a2, pose):
-    rover = RoverParameters()
+    rover = default_rover_parameters()
     cfg = default_config(max_track_thrust_n=10.0)
     ctl = DiController(config=cfg)
     x, y, psi, v, w = pose
@@ -270,9 +271,10 @@ def test_controller_config_validation():
 def test_stepper_holds_exactly_when_the_velocity_is_zero() -> None:
     """The hold rule is Velocity.hold: (0, 0) holds, any other velocity tracks the setpoint."""
     from rover_common.messages import Disturbance, Odometry, Pose2D, Velocity
-    from rover_control.settings import build_controller_core, default_values
+    from rover_control.settings import default_values
+    from rover_control.stepper import build_controller_stepper
 
-    stepper = build_controller_core(default_values())
+    stepper = build_controller_stepper(default_values())
     ctl = DiController(config=default_config())
     pose, setpoint = Pose2D(1.0, 3.0, 0.1), Pose2D(1.5, 3.2, 0.4)
     dist, odo = Disturbance(0.2, -0.1), Odometry(0.03, 0.02)
@@ -290,4 +292,4 @@ def test_stepper_holds_exactly_when_the_velocity_is_zero() -> None:
     thrust = stepper.step(3 * 90_000_000, pose, setpoint, Velocity(0.1, 0.0), dist, odo)
     assert abs(thrust.u_c_n) + abs(thrust.m_c_nm / 0.055) <= 2e-3 + 1e-15
     with pytest.raises(ControlError, match='watchdog_periods must be an integer >= 0'):
-        build_controller_core({**default_values(), 'watchdog_periods': -1})
+        build_controller_stepper({**default_values(), 'watchdog_periods': -1})

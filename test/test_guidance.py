@@ -383,10 +383,11 @@ def test_circulation_deviates_to_the_documented_side_for_a_hazard_dead_ahead(def
 def test_stepper_outputs_the_core_command_and_keeps_hazards_on_reconfigure() -> None:
     """Setpoint, velocity and hazards are the core's; a live change keeps the hazard map."""
     from rover_common.messages import Disturbance, Pose2D, RoughTerrain
-    from rover_guidance.settings import build_guidance_core, build_guidance, default_values
+    from rover_guidance.settings import build_guidance, default_values
+    from rover_guidance.stepper import build_guidance_stepper
 
     values = default_values()
-    stepper = build_guidance_core(values)
+    stepper = build_guidance_stepper(values)
     core = build_guidance(values)
     lms = ((2.0, 3.5), (4.0, 4.5))
     for k in range(6):
@@ -406,4 +407,4 @@ def test_stepper_outputs_the_core_command_and_keeps_hazards_on_reconfigure() -> 
     with pytest.raises(GuidanceError, match='not after the previous'):
         stepper.step(0, pose, lms, Disturbance(0.0, 0.0), RoughTerrain(False, 0.0, 0.4))
     with pytest.raises(GuidanceError, match="avoidance_mode must be one of 'paper'"):
-        build_guidance_core({**values, 'avoidance_mode': 'zigzag'})
+        build_guidance_stepper({**values, 'avoidance_mode': 'zigzag'})

@@ -188,10 +188,11 @@ def test_bad_index_and_bad_settings_raise_clear_errors() -> None:
 def test_stepper_predicts_over_the_stamp_difference_in_integer_ns() -> None:
     """Step k predicts over (t_k - t_k-1) / 1e9 with step k-1's and step k's odometry."""
     from rover_common.messages import Odometry
-    from rover_slam.settings import build_slam_core, default_values
+    from rover_slam.settings import default_values
+    from rover_slam.stepper import build_slam_stepper
     from rover_slam.stepper import slam_step
 
-    stepper = build_slam_core(default_values())
+    stepper = build_slam_stepper(default_values())
     twin = EkfSlam(config=default_config())
     obs = ((2.0, 0.3), (3.0, -0.4))
     stamps = (0, 90_000_000, 180_000_000, 315_000_000)  # the last interval is 0.135 s
@@ -213,10 +214,11 @@ def test_stepper_rejects_an_old_stamp_and_a_late_configuration_change() -> None:
     """A stamp not after the last one raises and changes nothing; the filter is not live."""
     from rover_common.messages import Odometry
     from rover_slam.ekf_slam import EkfSlamError
-    from rover_slam.settings import build_slam_core, default_values
+    from rover_slam.settings import default_values
+    from rover_slam.stepper import build_slam_stepper
 
     values = default_values()
-    stepper = build_slam_core(values)
+    stepper = build_slam_stepper(values)
     stepper.reconfigure({**values, 'confirm_sightings': 1})  # before the first step: rebuilt
     assert stepper.slam.config.confirm_sightings == 1
     stepper.step(90_000_000, Odometry(0.05, 0.0), ())
@@ -228,4 +230,4 @@ def test_stepper_rejects_an_old_stamp_and_a_late_configuration_change() -> None:
     with pytest.raises(EkfSlamError, match='cannot change after the first step'):
         stepper.reconfigure(values)
     with pytest.raises(EkfSlamError, match='max_detections_per_scan must be an integer >= 0'):
-        build_slam_core({**values, 'max_detections_per_scan': -1})
+        build_slam_stepper({**values, 'max_detections_per_scan': -1})

@@ -12,16 +12,17 @@ import numpy as np
 import pytest
 import scipy.stats
 
-from rover_sim.dynamics import (CrawlerDynamics, DynamicsError, OdometryNoise, RoverParameters,
-                                RoverState, TrackInputs, drive_force, forward_acceleration,
-                                measure_odometry, slip_ratio, thrusts_from_force_moment,
-                                wrap_angle, yaw_acceleration)
+from rover_common.angles import wrap_angle
+from rover_sim.dynamics import (CrawlerDynamics, DynamicsError, OdometryNoise, RoverState,
+                                TrackInputs, drive_force, forward_acceleration, measure_odometry,
+                                slip_ratio, thrusts_from_force_moment, yaw_acceleration)
 from rover_sim.sensor import RangeBearingSensor, SensorConfig, SensorError, range_bearing
 from rover_sim.terrain import (ResistanceField, RoughRegion, TerrainError,
                                bulldozing_resistance, compaction_resistance, friction_resistance,
                                nominal_resistance, rough_indicator)
-from rover_sim.settings import (SENSOR_SPECS, SIM_SPECS, default_values, regions_from_flat,
-                                sensor_config, soil_parameters)
+from rover_sim.settings import (SENSOR_SPECS, SIM_SPECS, default_rover_parameters,
+                                default_values, regions_from_flat, sensor_config,
+                                soil_parameters)
 
 # ---------------------------------------------------------------------------------------
 # Hand computation of R_x0 for the default soil (SIM_SPECS) and Table I rover:
@@ -193,7 +194,7 @@ def _steady_disturbance_magnitude(resistance_n, slip):
 
 def test_threshold_separates_normal_ground_from_disc():
     """NOTES: |z_t1| on normal ground (incl. ripple max) < 0.4 with margin; in the disc > 0.4."""
-    rover = RoverParameters()
+    rover = default_rover_parameters()
     # Normal ground, ripple maximum (factor 1.5): 1.5 * 0.0832768 / (0.48 * 0.95) = 0.273937
     z_normal_max = _steady_disturbance_magnitude(1.5 * R_X0, rover.slip_nominal)
     assert z_normal_max == pytest.approx(0.273937, rel=1e-5)
@@ -233,7 +234,7 @@ def test_threshold_separates_normal_ground_from_disc():
 # ================================= dynamics ===========================================
 
 def _flat_dynamics(substeps=9):
-    return CrawlerDynamics(rover=RoverParameters(), field=_field([]), substeps=substeps)
+    return CrawlerDynamics(rover=default_rover_parameters(), field=_field([]), substeps=substeps)
 
 
 def test_wrap_angle_hand_values():
@@ -298,7 +299,7 @@ def test_coasting_stops_exactly_and_never_reverses(v0):
 
 
 def test_yaw_acceleration_sign_and_hand_value():
-    rover = RoverParameters()
+    rover = default_rover_parameters()
     # F1 = 0.2, F2 = 0.1, a = 0.05:
     #   (b/J)((0.01 - 0.005) - 0.1) = (0.055/0.00594)(-0.095) = -0.879630
     acc = yaw_acceleration(f1_n=0.2, f2_n=0.1, a1=0.05, a2=0.05, rover=rover)
@@ -341,7 +342,7 @@ def test_thrusts_from_force_moment_inverts_eqs_13_19():
 
 
 def test_slip_model_and_drive_force_hand_values():
-    rover = RoverParameters()
+    rover = default_rover_parameters()
     assert slip_ratio(0.0, rover) == pytest.approx(0.05)
     assert slip_ratio(0.5, rover) == pytest.approx(0.15)
     assert slip_ratio(1.7, rover) == pytest.approx(0.25)     # saturates at slip_rough
@@ -372,11 +373,11 @@ def test_odometry_noise_statistics():
 
 def test_rover_and_dynamics_reject_bad_values():
     with pytest.raises(DynamicsError, match='mass_kg'):
-        RoverParameters(mass_kg=-0.48)
+        default_rover_parameters(mass_kg=-0.48)
     with pytest.raises(DynamicsError, match='slip_rough'):
-        RoverParameters(slip_rough=1.0)
+        default_rover_parameters(slip_rough=1.0)
     with pytest.raises(DynamicsError, match='substeps'):
-        CrawlerDynamics(rover=RoverParameters(), field=_field([]), substeps=0)
+        CrawlerDynamics(rover=default_rover_parameters(), field=_field([]), substeps=0)
     with pytest.raises(DynamicsError, match='F1'):
         _flat_dynamics().step(RoverState(0, 0, 0, 0, 0), TrackInputs(float('nan'), 0.0), 0.09)
 

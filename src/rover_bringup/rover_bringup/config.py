@@ -90,4 +90,4 @@ def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
 def validate_all(values: Mapping[str, Mapping[str, Any]]) -> None:
     """Build every node's core once from resolved values: raises the core's error."""
     for name, entry in graph.NODES.items():
-        entry.build_core(values[name])
+        entry.build_stepper(values[name])

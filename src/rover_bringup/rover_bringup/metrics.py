@@ -96,7 +96,7 @@ def scoring_context(values: Mapping[str, Mapping[str, Any]],
     from rover_sim.settings import apply_scenario
 
     def core(name: str) -> Any:
-        return cores[name] if cores is not None else graph.NODES[name].build_core(values[name])
+        return cores[name] if cores is not None else graph.NODES[name].build_stepper(values[name])
     scenario = apply_scenario(values['simulator'])[1]
     sim, sensor = core('simulator'), core('range_bearing_sensor')
     guidance = core('potential_guidance')

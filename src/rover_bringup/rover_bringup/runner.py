@@ -95,7 +95,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     ``values`` come from :func:`rover_bringup.config.resolve_all`.
     Every value crosses its topic's codec (``messages.roundtrip``), as it does in the graph.
     """
-    core = {name: entry.build_core(values[name]) for name, entry in graph.NODES.items()}
+    core = {name: entry.build_stepper(values[name]) for name, entry in graph.NODES.items()}
     sim, sensor, observer = core['simulator'], core['range_bearing_sensor'], core['dac_observer']
     slam, guidance, controller = (core['ekf_slam'], core['potential_guidance'],
                                   core['di_controller'])

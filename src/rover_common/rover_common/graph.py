@@ -104,9 +104,10 @@ TOPICS: dict[str, Topic] = {t.key: t for t in (
 class NodeEntry:
     """One node of the graph.
 
-    ``specs`` and ``core`` are ``module:attribute`` references, imported on use (so this
+    ``specs`` and ``stepper`` are ``module:attribute`` references, imported on use (so this
     table stays importable without the node packages): the node's ParamSpecs and the
-    function that builds its core from resolved values (scenario applied). ``scenario_keys``
+    function that builds its stepper from resolved values (it applies the scenario); for a
+    tool, the function that builds what the node drives. ``scenario_keys``
     are the parameters a scenario file sets for it. ``inputs`` and ``outputs`` are topic keys.
     Its ``ros2 run`` executable has the node's name.
     """
@@ -116,7 +117,7 @@ class NodeEntry:
     module: str
     class_name: str
     specs: str
-    core: str
+    stepper: str
     inputs: tuple[str, ...]
     outputs: tuple[str, ...]
     scenario_keys: frozenset[str] = field(default_factory=frozenset)
@@ -125,9 +126,9 @@ class NodeEntry:
         """Return the node's ParamSpecs."""
         return _load(self.specs)
 
-    def build_core(self, values: Mapping[str, Any]) -> Any:
-        """Return the node's core built from resolved values (raises the core's error)."""
-        return _load(self.core)(values)
+    def build_stepper(self, values: Mapping[str, Any]) -> Any:
+        """Return the node's stepper built from resolved values (raises the core's error)."""
+        return _load(self.stepper)(values)
 
     def node_class(self) -> Callable[..., Any]:
         """Return the rclpy node class (imports rclpy)."""
@@ -142,32 +143,32 @@ def _load(ref: str) -> Any:
 # In step order: the simulator publishes step k, the chain computes the command for it.
 NODES: dict[str, NodeEntry] = {n.name: n for n in (
     NodeEntry('simulator', 'rover_sim', 'rover_sim.simulator_node', 'SimulatorNode',
-              'rover_sim.settings:SIM_SPECS', 'rover_sim.settings:build_sim_core',
+              'rover_sim.settings:SIM_SPECS', 'rover_sim.stepper:build_sim_stepper',
               inputs=('thrust',),
               outputs=('clock', 'ground_truth', 'ground_truth_twist', 'odometry'),
               scenario_keys=frozenset({'seed', 'start_pose', 'rough_regions', 'duration_s'})),
     NodeEntry('range_bearing_sensor', 'rover_sim', 'rover_sim.sensor_node', 'SensorNode',
-              'rover_sim.settings:SENSOR_SPECS', 'rover_sim.settings:build_sensor_core',
+              'rover_sim.settings:SENSOR_SPECS', 'rover_sim.stepper:build_sensor_stepper',
               inputs=('ground_truth',), outputs=('landmark_detections',),
               scenario_keys=frozenset({'seed', 'landmarks'})),
     NodeEntry('dac_observer', 'rover_observer', 'rover_observer.observer_node', 'ObserverNode',
               'rover_observer.settings:OBSERVER_SPECS',
-              'rover_observer.settings:build_observer_core',
+              'rover_observer.stepper:build_observer_stepper',
               inputs=('odometry', 'thrust'), outputs=('disturbance', 'rough_terrain')),
     NodeEntry('ekf_slam', 'rover_slam', 'rover_slam.slam_node', 'SlamNode',
-              'rover_slam.settings:SLAM_SPECS', 'rover_slam.settings:build_slam_core',
+              'rover_slam.settings:SLAM_SPECS', 'rover_slam.stepper:build_slam_stepper',
               inputs=('odometry', 'landmark_detections'),
               outputs=('slam_pose', 'slam_landmarks'),
               scenario_keys=frozenset({'initial_pose'})),
     NodeEntry('potential_guidance', 'rover_guidance', 'rover_guidance.guidance_node',
               'GuidanceNode', 'rover_guidance.settings:GUIDANCE_SPECS',
-              'rover_guidance.settings:build_guidance_core',
+              'rover_guidance.stepper:build_guidance_stepper',
               inputs=('slam_pose', 'slam_landmarks', 'disturbance', 'rough_terrain'),
               outputs=('setpoint', 'velocity', 'hazards'),
               scenario_keys=frozenset({'goal'})),
     NodeEntry('di_controller', 'rover_control', 'rover_control.controller_node',
               'ControllerNode', 'rover_control.settings:CONTROLLER_SPECS',
-              'rover_control.settings:build_controller_core',
+              'rover_control.stepper:build_controller_stepper',
               inputs=('slam_pose', 'setpoint', 'velocity', 'disturbance', 'odometry'),
               outputs=('thrust',)),
 )}

@@ -31,7 +31,7 @@ from rclpy.clock import Clock as RosClock, ClockType
 
 from rover_common.messages import CODECS, Thrust
 from rover_common.ros import RoverNode, run_node
-from rover_control.settings import build_controller_core
+from rover_control.stepper import build_controller_stepper
 
 ZERO_THRUST = Thrust(0.0, 0.0)
 
@@ -44,7 +44,7 @@ class ControllerNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.stepper = build_controller_core(self.values)
+        self.stepper = build_controller_stepper(self.values)
         self.advertise_outputs()
         self.match_inputs()
         self.last_fresh: float | None = None  # wall time of the last complete input set
@@ -57,7 +57,7 @@ class ControllerNode(RoverNode):
 
     def validate(self, values: Mapping[str, Any]) -> None:
         """Build a candidate stepper (raises on invalid values)."""
-        build_controller_core(values)
+        build_controller_stepper(values)
 
     def apply_live(self, values: Mapping[str, Any]) -> None:
         """Rebuild the controller with the accepted gains and limit."""

@@ -16,17 +16,11 @@ from typing import NamedTuple, Sequence
 import numpy as np
 import scipy.linalg
 
+from rover_common.angles import wrap_angle
+
 
 class ControlError(ValueError):
     """Invalid controller configuration or input."""
-
-
-def wrap_angle(angle_rad: float) -> float:
-    """Wrap an angle to (-pi, pi]."""
-    a = math.fmod(angle_rad + math.pi, 2.0 * math.pi)
-    if a <= 0.0:
-        a += 2.0 * math.pi
-    return a - math.pi
 
 
 def lqr_gain_continuous_double_integrator(q_pos: float, q_vel: float,

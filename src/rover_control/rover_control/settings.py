@@ -2,19 +2,17 @@
 
 Each default is defined once, in :data:`CONTROLLER_SPECS`; the core's
 :class:`ControllerConfig` has none and is built from resolved values
-(:func:`controller_config`, :func:`default_config`).
+(:func:`controller_config`, :func:`default_config`). The stepper is built in
+``rover_control.stepper`` (``build_controller_stepper``).
 """
 from __future__ import annotations
 
 import dataclasses
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import Any, Mapping
 
 from rover_common import paper
 from rover_common.params import ParamSpec, resolve
 from rover_control.di import ControlError, ControllerConfig, DiController
-
-if TYPE_CHECKING:
-    from rover_control.stepper import ControllerStepper
 
 CONTROLLER_SPECS = (
     ParamSpec(name='dt_s', default=paper.DT_S, source='paper',
@@ -66,9 +64,3 @@ def default_config(**changes: Any) -> ControllerConfig:
 def build_controller(v: Mapping[str, Any]) -> DiController:
     """Build the DI controller from resolved values."""
     return DiController(config=controller_config(v))
-
-
-def build_controller_core(values: Mapping[str, Any]) -> ControllerStepper:
-    """Build the graph entry's core: resolved values -> ControllerStepper (no scenario)."""
-    from rover_control.stepper import ControllerStepper
-    return ControllerStepper(values)

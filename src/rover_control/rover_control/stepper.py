@@ -41,3 +41,8 @@ class ControllerStepper:
     def reconfigure(self, values: Mapping[str, Any]) -> None:
         """Apply live parameter changes (gains, thrust limit): the controller is rebuilt."""
         self.controller = build_controller(values)
+
+
+def build_controller_stepper(values: Mapping[str, Any]) -> ControllerStepper:
+    """Build the graph entry's ControllerStepper from resolved values (no scenario)."""
+    return ControllerStepper(values)

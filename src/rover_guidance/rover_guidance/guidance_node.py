@@ -29,7 +29,8 @@ from typing import Any, Mapping
 
 from rover_common.messages import CODECS
 from rover_common.ros import RoverNode, run_node
-from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario, build_guidance_core
+from rover_guidance.settings import GUIDANCE_SPECS, apply_scenario
+from rover_guidance.stepper import build_guidance_stepper
 
 # not live: the core reads these once at start (the episode gap, the paper centre), or they
 # bound an input the launcher's monitor checks with the start value (the array limit)
@@ -45,14 +46,14 @@ class GuidanceNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.stepper = build_guidance_core(self.values)
+        self.stepper = build_guidance_stepper(self.values)
         self.advertise_outputs()
         self.match_inputs()
         self.running = True
 
     def validate(self, values: Mapping[str, Any]) -> None:
         """Build a candidate stepper (raises on invalid values)."""
-        build_guidance_core(values)
+        build_guidance_stepper(values)
 
     def apply_live(self, values: Mapping[str, Any]) -> None:
         """Swap the configuration; the hazards already in the map are kept."""

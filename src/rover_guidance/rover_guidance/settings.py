@@ -2,21 +2,19 @@
 
 Each default is defined once, in :data:`GUIDANCE_SPECS`; the core's :class:`GuidanceConfig`
 has none and is built from resolved values (:func:`guidance_config`, :func:`default_config`).
+The stepper is built in ``rover_guidance.stepper`` (``build_guidance_stepper``).
 """
 from __future__ import annotations
 
 import dataclasses
 import enum
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import Any, Mapping
 
 from rover_common import paper
 from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                        LookaheadNorm, PotentialGuidance)
-
-if TYPE_CHECKING:
-    from rover_guidance.stepper import GuidanceStepper
 
 GUIDANCE_SPECS = (
     ParamSpec(name='dt_s', default=paper.DT_S, source='paper',
@@ -155,9 +153,3 @@ def default_config(**changes: Any) -> GuidanceConfig:
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
     """Build the guidance core from resolved values (scenario applied)."""
     return PotentialGuidance(config=guidance_config(v))
-
-
-def build_guidance_core(values: Mapping[str, Any]) -> GuidanceStepper:
-    """Build the graph entry's core: values (before the scenario) -> GuidanceStepper."""
-    from rover_guidance.stepper import GuidanceStepper
-    return GuidanceStepper(apply_scenario(values))

@@ -12,7 +12,7 @@ from typing import Any, Mapping, NamedTuple, Sequence
 
 from rover_common.messages import Disturbance, Pose2D, RoughTerrain, Velocity
 from rover_guidance.potentials import GuidanceCommand, GuidanceError
-from rover_guidance.settings import build_guidance, guidance_config
+from rover_guidance.settings import apply_scenario, build_guidance, guidance_config
 
 
 class GuidanceOutput(NamedTuple):
@@ -49,3 +49,8 @@ class GuidanceStepper:
     def reconfigure(self, values: Mapping[str, Any]) -> None:
         """Apply live parameter changes: a new configuration, the remembered hazards kept."""
         self.guidance.config = guidance_config(values)
+
+
+def build_guidance_stepper(values: Mapping[str, Any]) -> GuidanceStepper:
+    """Build the graph entry's GuidanceStepper from resolved values (scenario applied here)."""
+    return GuidanceStepper(apply_scenario(values))

@@ -18,8 +18,8 @@ from typing import Any, Mapping
 
 from rover_common.messages import CODECS, Odometry, Thrust
 from rover_common.ros import RoverNode, run_node
-from rover_observer.settings import LIVE_PARAMS, build_observer_core
-from rover_observer.stepper import ObserverOutput, ObserverSequencer
+from rover_observer.settings import LIVE_PARAMS
+from rover_observer.stepper import ObserverOutput, ObserverSequencer, build_observer_stepper
 
 
 class ObserverNode(RoverNode):
@@ -30,7 +30,7 @@ class ObserverNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.stepper = build_observer_core(self.values)
+        self.stepper = build_observer_stepper(self.values)
         self.sequencer = ObserverSequencer(self.stepper)
         self._encode_z = CODECS['disturbance'].encode
         self._encode_rough = CODECS['rough_terrain'].encode
@@ -41,7 +41,7 @@ class ObserverNode(RoverNode):
 
     def validate(self, values: Mapping[str, Any]) -> None:
         """Build a candidate observer (raises on invalid values)."""
-        build_observer_core(values)
+        build_observer_stepper(values)
 
     def apply_live(self, values: Mapping[str, Any]) -> None:
         """Apply accepted detector changes (thresholds, dwell counts)."""

@@ -1,21 +1,18 @@
 """Parameters of the DAC observer node and the cores they build (no rclpy).
 
 Every default is defined once, in ``OBSERVER_SPECS``; the core configurations are built
-from resolved values (:func:`default_values` gives tests the defaults).
+from resolved values (:func:`default_values` gives tests the defaults). The stepper is
+built in ``rover_observer.stepper`` (``build_observer_stepper``).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import Any, Mapping
 
 from rover_common import paper
 from rover_common.params import ParamSpec, resolve
 from rover_observer.dac import (DacObserver, DetectorConfig, ObserverError, RoughTerrainDetector,
                                 rotational_observer, translational_observer)
-
-if TYPE_CHECKING:
-    from rover_observer.stepper import ObserverStepper
-
 
 
 def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamSpec:
@@ -74,9 +71,3 @@ def build_observer(v: Mapping[str, Any]) -> ObserverCore:
         translational_observer(dt_s=v['dt_s'], mass_kg=v['mass_kg'], q_diag=q, r=r),
         rotational_observer(dt_s=v['dt_s'], inertia_kgm2=v['inertia_kgm2'], q_diag=q, r=r),
         RoughTerrainDetector(config=detector_config(v)))
-
-
-def build_observer_core(values: Mapping[str, Any]) -> ObserverStepper:
-    """Build the graph entry's core: resolved observer values -> stepper (no scenario)."""
-    from rover_observer.stepper import ObserverStepper
-    return ObserverStepper(values)

@@ -13,6 +13,11 @@ from rover_common.messages import Disturbance, Odometry, RoughTerrain, Thrust
 from rover_observer.settings import ObserverCore, build_observer, detector_config
 
 
+def build_observer_stepper(values: Mapping[str, Any]) -> ObserverStepper:
+    """Build the graph entry's ObserverStepper from resolved values (no scenario)."""
+    return ObserverStepper(values)
+
+
 class ObserverOutput(NamedTuple):
     """Step k's disturbance estimates (eqs. 29-31) and rough-terrain flag."""
 

@@ -10,25 +10,17 @@ body-forward speed ``x_b_dot`` [m/s], yaw rate [rad/s]. Kinematics without later
 from __future__ import annotations
 
 import math
-import dataclasses
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
+from rover_common.angles import wrap_angle
 from rover_sim.terrain import ResistanceField
 
 
 class DynamicsError(ValueError):
     """Invalid rover parameters, state or command."""
-
-
-def wrap_angle(angle_rad: float) -> float:
-    """Wrap an angle to (-pi, pi]."""
-    a = math.fmod(angle_rad + math.pi, 2.0 * math.pi)
-    if a <= 0.0:
-        a += 2.0 * math.pi
-    return a - math.pi
 
 
 def _finite(name: str, value: float) -> float:
@@ -43,29 +35,20 @@ def _positive(name: str, value: float) -> float:
     return float(value)
 
 
-def _sim_default(name: str) -> float:
-    """Return the default of simulator parameter ``name`` (defined once, in ``SIM_SPECS``)."""
-    from rover_sim.settings import SIM_SPECS  # late: settings imports this module
-    return next(s.default for s in SIM_SPECS if s.name == name)
-
-
-def _derived(name: str) -> Any:
-    return dataclasses.field(default_factory=lambda: _sim_default(name))
-
-
 @dataclass(frozen=True, kw_only=True)
 class RoverParameters:
     """Table I of the paper (m, J, l, b), plus our slip model (a on normal/rough ground).
 
-    The defaults are those of ``rover_sim.settings.SIM_SPECS`` (derived, not restated).
+    Every field is required: the defaults are in ``rover_sim.settings.SIM_SPECS`` only
+    (``rover_sim.settings.default_rover_parameters()`` builds them).
     """
 
-    mass_kg: float = _derived('mass_kg')
-    inertia_kgm2: float = _derived('inertia_kgm2')
-    half_length_l_m: float = _derived('half_length_l_m')
-    half_gauge_b_m: float = _derived('half_gauge_b_m')
-    slip_nominal: float = _derived('slip_nominal')
-    slip_rough: float = _derived('slip_rough')
+    mass_kg: float
+    inertia_kgm2: float
+    half_length_l_m: float
+    half_gauge_b_m: float
+    slip_nominal: float
+    slip_rough: float
 
     def __post_init__(self) -> None:
         _positive('mass_kg', self.mass_kg)

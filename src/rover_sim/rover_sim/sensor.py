@@ -11,7 +11,7 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
-from rover_sim.dynamics import wrap_angle
+from rover_common.angles import wrap_angle
 
 
 class SensorError(ValueError):

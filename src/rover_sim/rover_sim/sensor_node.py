@@ -15,7 +15,7 @@ from typing import Any, Mapping
 
 from rover_common.messages import CODECS, Pose2D
 from rover_common.ros import RoverNode, run_node
-from rover_sim.settings import build_sensor_core
+from rover_sim.stepper import build_sensor_stepper
 
 
 class SensorNode(RoverNode):
@@ -25,7 +25,7 @@ class SensorNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.stepper = build_sensor_core(self.values)
+        self.stepper = build_sensor_stepper(self.values)
         self._encode = CODECS['landmark_detections'].encode
         self.advertise_outputs()
         self.subscribe('ground_truth', self.on_pose)
@@ -33,7 +33,7 @@ class SensorNode(RoverNode):
 
     def validate(self, values: Mapping[str, Any]) -> None:
         """Build a candidate sensor (raises on invalid values)."""
-        build_sensor_core(values)
+        build_sensor_stepper(values)
 
     def on_pose(self, stamp_ns: int, truth: Pose2D) -> None:
         """Step ``stamp_ns``: publish the detections from the true pose."""

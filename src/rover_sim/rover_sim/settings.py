@@ -1,14 +1,16 @@
 """Parameters of the simulator and sensor nodes, and the cores they build (no rclpy).
 
-Every default is defined once, in the ParamSpecs below: the core dataclasses
-(``RoverParameters`` excepted, whose defaults are derived from ``SIM_SPECS``) have required
-fields and are built from resolved values. :func:`default_values` gives tests the defaults.
+Every default is defined once, in the ParamSpecs below: the core dataclasses have required
+fields and are built from resolved values. :func:`default_values` and
+:func:`default_rover_parameters` give tests the defaults. The steppers are built in
+``rover_sim.stepper`` (``build_sim_stepper``, ``build_sensor_stepper``).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
@@ -19,9 +21,6 @@ from rover_sim.dynamics import CrawlerDynamics, OdometryNoise, RoverParameters, 
 from rover_sim.sensor import RangeBearingSensor, SensorConfig
 from rover_sim.terrain import ResistanceField, RoughRegion, SoilParameters, nominal_resistance
 
-if TYPE_CHECKING:
-    from rover_sim.stepper import SensorStepper, SimulatorStepper
-
 # Independent random streams spawned from the scenario seed (fixed index per consumer).
 ODOMETRY_STREAM = 0
 SENSOR_STREAM = 1
@@ -30,8 +29,6 @@ SENSOR_STREAM = 1
 def rng_stream(seed: int, index: int) -> np.random.Generator:
     """Deterministic generator ``index`` of ``SeedSequence(seed).spawn``."""
     return np.random.default_rng(np.random.SeedSequence(seed).spawn(index + 1)[index])
-
-
 
 
 def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamSpec:
@@ -153,6 +150,11 @@ def rover_parameters(v: Mapping[str, Any]) -> RoverParameters:
                            slip_nominal=v['slip_nominal'], slip_rough=v['slip_rough'])
 
 
+def default_rover_parameters(**changes: Any) -> RoverParameters:
+    """Return the rover of the default simulator values (``SIM_SPECS``) with ``changes``."""
+    return dataclasses.replace(rover_parameters(default_values(SIM_SPECS)), **changes)
+
+
 def soil_parameters(v: Mapping[str, Any]) -> SoilParameters:
     """Soil constants of eqs. (4)-(6) from resolved simulator values."""
     return SoilParameters(gravity_mps2=v['gravity_mps2'],
@@ -213,14 +215,3 @@ def build_sensor(v: Mapping[str, Any]) -> RangeBearingSensor:
     return RangeBearingSensor(config=sensor_config(v),
                               landmarks_xy=[flat[i:i + 2] for i in range(0, len(flat), 2)])
 
-
-def build_sim_core(values: Mapping[str, Any]) -> SimulatorStepper:
-    """Build the graph entry's core: resolved simulator values (before the scenario) -> stepper."""
-    from rover_sim.stepper import SimulatorStepper
-    return SimulatorStepper(apply_scenario(values)[0])
-
-
-def build_sensor_core(values: Mapping[str, Any]) -> SensorStepper:
-    """Build the graph entry's core: resolved sensor values (before the scenario) -> stepper."""
-    from rover_sim.stepper import SensorStepper
-    return SensorStepper(apply_scenario(values)[0])

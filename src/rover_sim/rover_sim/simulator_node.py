@@ -32,7 +32,7 @@ from rclpy.clock import Clock as RosClock, ClockType
 from rover_common.messages import CODECS, BadMessage, Thrust
 from rover_common.ros import (BARRIER_SETTLE_S, RoverNode, StartBarrier, parse_names, run_node,
                               writers_matched)
-from rover_sim.settings import build_sim_core
+from rover_sim.stepper import build_sim_stepper
 
 MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
 
@@ -47,7 +47,7 @@ class SimulatorNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.stepper = build_sim_core(self.values)
+        self.stepper = build_sim_stepper(self.values)
         self.mode = self.values['clock_mode']
         self.command = Thrust(0.0, 0.0)
         self.waiting_since: float | None = None
@@ -83,7 +83,7 @@ class SimulatorNode(RoverNode):
     # -- parameters -------------------------------------------------------------------
     def validate(self, values: Mapping[str, Any]) -> None:
         """Build a candidate stepper (raises on invalid values)."""
-        build_sim_core(values)
+        build_sim_stepper(values)
 
     # -- run state --------------------------------------------------------------------
     @property

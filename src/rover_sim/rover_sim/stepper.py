@@ -12,8 +12,8 @@ from rover_common.messages import Odometry, Pose2D, Thrust, TruthTwist
 from rover_common.run_end import last_step
 from rover_sim.dynamics import RoverState, measure_odometry, thrusts_from_force_moment
 from rover_sim.sensor import in_dropout
-from rover_sim.settings import (ODOMETRY_STREAM, SENSOR_STREAM, build_sensor, build_sim,
-                                rng_stream)
+from rover_sim.settings import (ODOMETRY_STREAM, SENSOR_STREAM, apply_scenario, build_sensor,
+                                build_sim, rng_stream)
 
 MAX_STAMP_JUMP_NS = 60 * 1_000_000_000  # a pose stamp this far past the last one is absurd
 
@@ -33,7 +33,7 @@ class SimulatorStepper:
     """The simulated rover: eqs. (1)-(6), (44)-(45), step by step.
 
     ``values`` are resolved simulator values with the scenario applied
-    (``rover_sim.settings.build_sim_core`` applies it). Step k: :meth:`outputs` (the true
+    (:func:`build_sim_stepper` applies it). Step k: :meth:`outputs` (the true
     state and the track odometry measured at t_k; the odometry noise is drawn once per step),
     then :meth:`advance` with the command for [t_k, t_k+1].
     """
@@ -121,3 +121,13 @@ class SensorStepper:
 
     def reconfigure(self, values: Mapping[str, Any]) -> None:
         """Live changes: the sensor has no live parameters."""
+
+
+def build_sim_stepper(values: Mapping[str, Any]) -> SimulatorStepper:
+    """Build the graph entry's SimulatorStepper from resolved values (scenario applied here)."""
+    return SimulatorStepper(apply_scenario(values)[0])
+
+
+def build_sensor_stepper(values: Mapping[str, Any]) -> SensorStepper:
+    """Build the graph entry's SensorStepper from resolved values (scenario applied here)."""
+    return SensorStepper(apply_scenario(values)[0])

@@ -1,21 +1,19 @@
 """Parameters of the EKF-SLAM node and the core they build (no rclpy).
 
 Each default is defined once, in :data:`SLAM_SPECS`; the core's :class:`EkfSlamConfig` has
-none and is built from resolved values (:func:`slam_config`, :func:`default_config`).
+none and is built from resolved values (:func:`slam_config`, :func:`default_config`). The
+stepper is built in ``rover_slam.stepper`` (``build_slam_stepper``).
 """
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import Any, Mapping
 
 from rover_common import paper
 from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
 from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, EkfSlamError
-
-if TYPE_CHECKING:
-    from rover_slam.stepper import SlamStepper
 
 SLAM_SPECS = (
     ParamSpec(name='dt_s', default=paper.DT_S, source='paper',
@@ -108,9 +106,3 @@ def default_config(**changes: Any) -> EkfSlamConfig:
 def build_slam(v: Mapping[str, Any]) -> EkfSlam:
     """Build the EKF-SLAM filter from resolved values (scenario applied)."""
     return EkfSlam(config=slam_config(v))
-
-
-def build_slam_core(values: Mapping[str, Any]) -> SlamStepper:
-    """Build the graph entry's core: resolved values (before the scenario) -> SlamStepper."""
-    from rover_slam.stepper import SlamStepper
-    return SlamStepper(apply_scenario(values))

@@ -18,7 +18,8 @@ from typing import Any, Mapping
 
 from rover_common.messages import CODECS
 from rover_common.ros import RoverNode, run_node
-from rover_slam.settings import apply_scenario, build_slam_core
+from rover_slam.settings import apply_scenario
+from rover_slam.stepper import build_slam_stepper
 
 
 class SlamNode(RoverNode):
@@ -29,7 +30,7 @@ class SlamNode(RoverNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
-        self.stepper = build_slam_core(self.values)
+        self.stepper = build_slam_stepper(self.values)
         self.nonfinite_steps = 0
         self.advertise_outputs()
         self.match_inputs()
@@ -37,7 +38,7 @@ class SlamNode(RoverNode):
 
     def validate(self, values: Mapping[str, Any]) -> None:
         """Build a candidate stepper (raises on invalid values)."""
-        build_slam_core(values)
+        build_slam_stepper(values)
 
     def apply_live(self, values: Mapping[str, Any]) -> None:
         """Pass accepted changes to the stepper (the filter has no live parameters)."""

@@ -11,7 +11,7 @@ from typing import Any, Mapping, NamedTuple, Sequence
 
 from rover_common.messages import Odometry, Pose2D, SlamPose
 from rover_slam.ekf_slam import EkfSlam, EkfSlamError, RangeBearing, UpdateReport
-from rover_slam.settings import build_slam, slam_config
+from rover_slam.settings import apply_scenario, build_slam, slam_config
 
 
 class SlamOutput(NamedTuple):
@@ -86,3 +86,8 @@ class SlamStepper:
         if self.previous is not None:
             raise EkfSlamError('the EKF-SLAM configuration cannot change after the first step')
         self.slam = EkfSlam(config=config)
+
+
+def build_slam_stepper(values: Mapping[str, Any]) -> SlamStepper:
+    """Build the graph entry's SlamStepper from resolved values (scenario applied here)."""
+    return SlamStepper(apply_scenario(values))
