@@ -1,4 +1,4 @@
-"""Tests for rover_slam.ekf_slam (EKF-SLAM core, paper eqs. 37-43).
+"""EKF-SLAM core, paper eqs. 37-43 (rover_slam.models, association, landmark_map, filter).
 
 Every test checks against something computed independently of the code under
 test: central finite differences, filterpy's dense ExtendedKalmanFilter, the
@@ -20,12 +20,9 @@ from scipy.linalg import block_diag
 from scipy.stats import chi2, poisson
 from scipy.stats import t as student_t
 
-from rover_slam.ekf_slam import (
-    EkfSlam,
-    EkfSlamConfig,
-    EkfSlamError,
-    RangeBearing,
-    UpdateReport,
+from rover_common.angles import wrap_angle_slam as wrap_angle
+from rover_slam.filter import EkfSlam, EkfSlamConfig, EkfSlamError, RangeBearing, UpdateReport
+from rover_slam.models import (
     inverse_observation,
     inverse_observation_jacobians,
     motion_input_jacobian,
@@ -33,7 +30,6 @@ from rover_slam.ekf_slam import (
     motion_model,
     observation_jacobian,
     observation_model,
-    wrap_angle,
 )
 from rover_slam.settings import default_config
 
@@ -688,7 +684,7 @@ def test_update_and_predict_never_contract_over_the_full_state_dimension() -> No
 
 def test_core_imports_neither_rclpy_nor_filterpy() -> None:
     code = (
-        "import sys, rover_slam.ekf_slam; print(sorted({'rclpy', 'filterpy'} & set(sys.modules)))"
+        "import sys, rover_slam.filter; print(sorted({'rclpy', 'filterpy'} & set(sys.modules)))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

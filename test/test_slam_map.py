@@ -12,7 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from rover_slam.ekf_slam import EkfSlam, RangeBearing, observation_model
+from rover_slam.filter import EkfSlam, RangeBearing
+from rover_slam.models import observation_model
 from rover_slam.settings import default_config
 
 
@@ -167,7 +168,7 @@ def test_distinct_landmarks_close_together_are_not_merged() -> None:
 
 def test_bad_index_and_bad_settings_raise_clear_errors() -> None:
     from rover_common.params import resolve
-    from rover_slam.ekf_slam import EkfSlamError
+    from rover_slam.filter import EkfSlamError
     from rover_slam.settings import SLAM_SPECS, build_slam
 
     slam = EkfSlam(config=default_config())
@@ -213,7 +214,7 @@ def test_stepper_predicts_over_the_stamp_difference_in_integer_ns() -> None:
 def test_stepper_rejects_an_old_stamp_and_a_late_configuration_change() -> None:
     """A stamp not after the last one raises and changes nothing; the filter is not live."""
     from rover_common.messages import Odometry
-    from rover_slam.ekf_slam import EkfSlamError
+    from rover_slam.filter import EkfSlamError
     from rover_slam.settings import default_values
     from rover_slam.stepper import build_slam_stepper
 

@@ -1,4 +1,4 @@
-"""Process noise Q_k of the EKF-SLAM prediction (rover_slam.ekf_slam).
+"""Process noise Q_k of the EKF-SLAM prediction (rover_slam.models, rover_slam.filter).
 
 Against hand values, finite differences of the motion model and a Monte Carlo of the filter
 on its own model.
@@ -12,15 +12,13 @@ import numpy as np
 import pytest
 from scipy.stats import chi2
 
-from rover_slam.ekf_slam import (
-    EkfSlam,
-    EkfSlamError,
-    RangeBearing,
+from rover_common.angles import wrap_angle_slam as wrap_angle
+from rover_slam.filter import EkfSlam, EkfSlamError, RangeBearing
+from rover_slam.models import (
     motion_input_jacobian,
     motion_model,
     observation_model,
     odometry_process_noise,
-    wrap_angle,
 )
 from rover_slam.settings import default_config
 

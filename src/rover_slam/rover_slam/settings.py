@@ -13,7 +13,7 @@ from typing import Any, Mapping
 from rover_common import paper
 from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
-from rover_slam.ekf_slam import EkfSlam, EkfSlamConfig, EkfSlamError
+from rover_slam.filter import EkfSlam, EkfSlamConfig, EkfSlamError
 
 SLAM_SPECS = (
     ParamSpec(name='dt_s', default=paper.DT_S, source='paper',

@@ -10,7 +10,7 @@ import math
 from typing import Any, Mapping, NamedTuple, Sequence
 
 from rover_common.messages import Odometry, Pose2D, SlamPose
-from rover_slam.ekf_slam import EkfSlam, EkfSlamError, RangeBearing, UpdateReport
+from rover_slam.filter import EkfSlam, EkfSlamError, RangeBearing, UpdateReport
 from rover_slam.settings import apply_scenario, build_slam, slam_config
 
 
