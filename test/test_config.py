@@ -14,7 +14,7 @@ from rover_common.params import ParamError, ParamSpec, load_params_file, node_pa
 from rover_common.scenario import ScenarioError, load_scenario, scenario_from_mapping
 from rover_control.di import ControlError
 from rover_control.settings import CONTROLLER_SPECS, build_controller
-from rover_guidance.potentials import AvoidanceMode, GuidanceError
+from rover_guidance.config import AvoidanceMode, GuidanceError
 from rover_guidance.settings import GUIDANCE_SPECS, build_guidance
 from rover_observer.dac import ObserverError
 from rover_observer.settings import OBSERVER_SPECS, build_observer

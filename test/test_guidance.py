@@ -6,12 +6,8 @@ import math
 
 import pytest
 
-from rover_guidance.potentials import (
-    AvoidanceMode,
-    Circulation,
-    GuidanceError,
-    LookaheadNorm,
-    PotentialGuidance,
+from rover_guidance.config import AvoidanceMode, Circulation, GuidanceError, LookaheadNorm
+from rover_guidance.fields import (
     heading_command,
     lookahead_factor,
     moving_centre_origin_free,
@@ -23,6 +19,7 @@ from rover_guidance.potentials import (
     steering_gradient,
     steering_potential,
 )
+from rover_guidance.guidance import PotentialGuidance
 from rover_guidance.settings import default_config
 
 H = 1e-6

@@ -6,25 +6,23 @@ import math
 
 import pytest
 
-from rover_guidance.potentials import (
-    AvoidanceMode,
-    Circulation,
-    GuidanceError,
+from rover_guidance.config import AvoidanceMode, Circulation, GuidanceError
+from rover_guidance.fields import lookahead_factor, lookahead_offset, sigmoid_gain
+from rover_guidance.goal_capture import (
+    goal_capture,
+    line_of_sight_weight,
+    segment_distance,
+    smoothstep,
+)
+from rover_guidance.guidance import PotentialGuidance
+from rover_guidance.hazards import (
     Hazard,
     HazardPoint,
-    PotentialGuidance,
     circulation_weight,
-    goal_capture,
     goal_side,
-    line_of_sight_weight,
-    lookahead_factor,
-    lookahead_offset,
     region_gradient,
     region_nearest,
     region_potential,
-    segment_distance,
-    sigmoid_gain,
-    smoothstep,
 )
 from rover_guidance.settings import default_config
 

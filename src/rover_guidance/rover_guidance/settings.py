@@ -13,8 +13,9 @@ from typing import Any, Mapping
 from rover_common import paper
 from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
-from rover_guidance.potentials import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
-                                       LookaheadNorm, PotentialGuidance)
+from rover_guidance.config import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
+                                   LookaheadNorm)
+from rover_guidance.guidance import PotentialGuidance
 
 GUIDANCE_SPECS = (
     ParamSpec(name='dt_s', default=paper.DT_S, source='paper',

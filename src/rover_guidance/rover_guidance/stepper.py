@@ -11,7 +11,8 @@ import math
 from typing import Any, Mapping, NamedTuple, Sequence
 
 from rover_common.messages import Disturbance, Pose2D, RoughTerrain, Velocity
-from rover_guidance.potentials import GuidanceCommand, GuidanceError
+from rover_guidance.config import GuidanceError
+from rover_guidance.guidance import GuidanceCommand
 from rover_guidance.settings import apply_scenario, build_guidance, guidance_config
 
 
