@@ -13,11 +13,6 @@ from rover_common.messages import Disturbance, Odometry, RoughTerrain, Thrust
 from rover_observer.settings import ObserverCore, build_observer, detector_config
 
 
-def build_observer_stepper(values: Mapping[str, Any]) -> ObserverStepper:
-    """Build the graph entry's ObserverStepper from resolved values (no scenario)."""
-    return ObserverStepper(values)
-
-
 class ObserverOutput(NamedTuple):
     """Step k's disturbance estimates (eqs. 29-31) and rough-terrain flag."""
 
@@ -88,6 +83,11 @@ class ObserverStepper:
     def reconfigure(self, values: Mapping[str, Any]) -> None:
         """Apply live detector changes (thresholds, dwell counts); its state is kept."""
         self.core.detector.config = detector_config(values)
+
+
+def build_observer_stepper(values: Mapping[str, Any]) -> ObserverStepper:
+    """Build the graph entry's ObserverStepper from resolved values (no scenario)."""
+    return ObserverStepper(values)
 
 
 MAX_STAMP_JUMP_NS = 60 * 1_000_000_000  # a stamp this far past the newest one is absurd
