@@ -453,7 +453,8 @@ def node_cases() -> dict[str, NodeCase]:
              '/rover/ground_truth_twist': (TwistStamped,
                                            lambda m: (m.twist.linear.x, m.twist.angular.z)),
              '/rover/odometry': (TwistStamped, lambda m: (m.twist.linear.x, m.twist.angular.z))},
-            SimReference, params={'command_timeout_s': 300.0, 'startup_timeout_s': 300.0},
+            SimReference, params={'command_timeout_s': 300.0, 'startup_timeout_s': 300.0,
+                                  'start_barrier_nodes': ''},
             output_offset=1),
         'range_bearing_sensor': NodeCase(
             'range_bearing_sensor', SensorNode,

@@ -195,3 +195,77 @@ def test_node_executable_up_and_clean_exit_on_sigint(
     assert r['alive_before_sigint'], f'{exe} exited before SIGINT:\n{out}'
     assert r['rc'] == 0, f'{exe}: exit code {r["rc"]} ({r["stop_s"]:.1f} s after SIGINT):\n{out}'
     assert 'Traceback' not in out and '[FATAL]' not in out, out  # type: ignore[operator]
+
+
+# -- the six nodes by hand, as the README's "Running the nodes" starts them ---------------------
+PARAMS_FILE = ROOT / 'src' / 'rover_bringup' / 'config' / 'params.yaml'
+SCENARIO_FILE = ROOT / 'src' / 'rover_bringup' / 'config' / 'scenario_paper.yaml'
+RUN_TIMEOUT_S = 300.0  # a bound on the whole paper run (it takes about 25 s here), not a claim
+
+
+def test_six_nodes_by_hand_run_to_the_goal_as_headless(install: Path) -> None:
+    """Six executables, only the README's arguments: the paper run ends at the goal, exit 0.
+
+    The simulator ends the run itself (``end_run``) on the step the headless runner ends it,
+    and its last true pose, read by a plain subscriber here, equals the headless one bit for
+    bit. The other five stay up until SIGINT, then exit 0.
+    """
+    import rclpy
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+
+    from rover_bringup.config import resolve_all
+    from rover_bringup.runner import run
+
+    reference = run(resolve_all(str(PARAMS_FILE), str(SCENARIO_FILE), {}))
+    last = reference.rows[-1]
+    env = {k: v for k, v in os.environ.items() if k != 'PYTHONPATH'}
+    env.update(PYTHONPATH=str(_site_packages(install)), AMENT_PREFIX_PATH=f'{install}:{VENV}',
+               PYTHONDONTWRITEBYTECODE='1')
+    args = ['--ros-args', '--params-file', str(PARAMS_FILE),
+            '-p', f'scenario_file:={SCENARIO_FILE}']
+    ctx = Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node('truth_watcher', context=ctx)
+    truth: list[tuple[int, float, float]] = []
+    node.create_subscription(
+        PoseStamped, '/rover/ground_truth',
+        lambda m: truth.append((m.header.stamp.sec * 10**9 + m.header.stamp.nanosec,
+                                m.pose.position.x, m.pose.position.y)), 1000)
+    executor = SingleThreadedExecutor(context=ctx)
+    executor.add_node(node)
+    procs: dict[str, _Proc] = {}
+    try:
+        for exe in NODES:
+            procs[exe] = _Proc([str(install / 'lib' / PKG_OF[exe] / exe), *args], env)
+        sim = procs['simulator'].popen
+        deadline = time.monotonic() + RUN_TIMEOUT_S
+        while sim.poll() is None and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        for _ in range(20):  # what is already queued
+            executor.spin_once(timeout_sec=0.01)
+        sim_out = procs['simulator'].output
+        assert sim.poll() == 0, f'simulator: exit {sim.poll()} (run not over in time?):\n{sim_out}'
+        t_end = last['t_s']
+        goal = reference.summary['goal_reached_time_s']
+        assert f'run ended at t={t_end:.2f} s, goal: goal reached at t={goal:.2f} s' in sim_out, \
+            sim_out
+        assert 'start barrier incomplete' not in sim_out and 'no command for' not in sim_out
+        others = {exe: p for exe, p in procs.items() if exe != 'simulator'}
+        assert all(p.popen.poll() is None for p in others.values()), 'a node exited early'
+        stamp, x, y = max(truth)
+        assert stamp * 1e-9 == pytest.approx(t_end, abs=1e-9)
+        assert (x, y) == (last['x_m'], last['y_m'])
+        for p in others.values():
+            p.popen.send_signal(signal.SIGINT)
+        for exe, p in others.items():
+            assert p.popen.wait(timeout=STOP_TIMEOUT_S) == 0, f'{exe}:\n{p.output}'
+    finally:
+        for p in procs.values():
+            if p.popen.poll() is None:
+                os.killpg(p.popen.pid, signal.SIGKILL)
+                p.popen.wait(timeout=10)
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)

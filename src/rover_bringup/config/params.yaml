@@ -13,7 +13,8 @@ simulator:
     clock_mode: lockstep             # ours: lockstep | realtime
     command_timeout_s: 2.0           # ours: lockstep wait before holding the last command
     startup_timeout_s: 30.0          # ours: start barrier / first command wait [s]
-    start_barrier_nodes: ''          # ours: the launcher fills it in
+    start_barrier_nodes: range_bearing_sensor,dac_observer,ekf_slam,potential_guidance,di_controller  # ours: the graph's other nodes (the launcher adds its own)
+    end_run: true                    # ours: end at goal + settle or duration, then exit 0 (the launcher sets false)
     stats_file: ''                   # ours: the launcher sets it (child processes)
     duration_s: 400.0                # ours
     substeps: 9                      # ours: 10 ms internal integration step

@@ -317,7 +317,7 @@ def node_overrides(cfg: LaunchConfig, *, stats_file: str = '') -> dict[str, dict
     barrier += [n for n in cfg.wait_for if n not in barrier]
     wanted = {node: dict(values) for node, values in cfg.overrides.items()}
     sim = wanted.setdefault('simulator', {})
-    sim.update(clock_mode=cfg.clock, start_barrier_nodes=','.join(barrier))
+    sim.update(clock_mode=cfg.clock, start_barrier_nodes=','.join(barrier), end_run=False)
     if stats_file:
         sim['stats_file'] = stats_file
     if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)

@@ -497,7 +497,8 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
         # EventsExecutor.spin() does not return on shutdown in this rclpy; a never-completed
         # future with a timeout runs the native loop and still notices shutdown.
         never = Future()
-        while rclpy.ok() and not stop:
+        # a node that ends its run itself (the simulator's ``end_run``) sets ``run_over``
+        while rclpy.ok() and not stop and not getattr(node, 'run_over', False):
             executor.spin_until_future_complete(never, timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

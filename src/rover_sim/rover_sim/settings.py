@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import numpy as np
 
-from rover_common import paper
+from rover_common import graph, paper
 from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import Scenario, load_scenario
 from rover_sim.dynamics import CrawlerDynamics, OdometryNoise, RoverParameters, RoverState
@@ -53,8 +53,13 @@ SIM_SPECS = COMMON_SPECS + (
       'the last one and warning [s]'),
     P('startup_timeout_s', 30.0, 'wall time to wait for the start barrier before step 0, '
       'and for the command of step 0 [s]'),
-    P('start_barrier_nodes', '', 'comma-separated node names that must announce ready '
-      '(inputs matched) before step 0; empty: wait only for a command publisher'),
+    P('start_barrier_nodes', ','.join(n for n in graph.NODES if n != 'simulator'),
+      'comma-separated node names that must announce ready (inputs matched) before step 0 '
+      '(default: the graph table\'s other nodes, so six `ros2 run`s start together); empty: '
+      'wait only for a command publisher'),
+    P('end_run', True, 'end the run here: at the goal plus the settle time (the guidance\'s '
+      'hold flag, rover_common.run_end) or at the duration, log the reason and exit 0; the '
+      'launcher sets it false (its monitor ends the run)'),
     P('stats_file', '', 'JSON file the step/latency statistics are written to on shutdown '
       '(empty: none)'),
     P('duration_s', 400.0, 'simulated time after which the simulator stops stepping [s]'),

@@ -8,6 +8,7 @@ namespace, shown here in the default namespace '/':
   /rover/odometry            geometry_msgs/TwistStamped  base_link  track odometry (noisy)
 Subscribes:
   /control/thrust            geometry_msgs/WrenchStamped base_link  U_c, -M_c
+  /guidance/velocity         geometry_msgs/TwistStamped  map        the hold flag (``end_run``)
 
 Clock modes (parameter ``clock_mode``):
   lockstep -- step k+1 is computed only when the command stamped t_k has arrived (or after
@@ -16,6 +17,13 @@ Clock modes (parameter ``clock_mode``):
   realtime -- a wall timer steps every dT once the first command has arrived (or after
               ``startup_timeout_s``); a command that has not arrived by the next tick is
               late: the last one is held and counted.
+
+The end of a run (parameter ``end_run``, on by default): the simulator ends the run as the
+launcher's monitor and the headless runner do (``rover_common.run_end.RunEnd``, fed with the
+guidance's hold flag step by step): at the goal plus the settle time, or at the duration, it
+logs the reason, stops stepping and exits 0. The other nodes stay up, idle, as any driver node
+does when its inputs stop; stop them with Ctrl-C. The launcher sets ``end_run`` false, since
+its monitor ends the run and stops every node.
 
 Thin node: the step is ``rover_sim.stepper.SimulatorStepper``; the values cross the wire
 with ``rover_common.messages.CODECS``. This node keeps only the clock logic, the start
@@ -29,9 +37,10 @@ from typing import Any, Mapping
 
 from rclpy.clock import Clock as RosClock, ClockType
 
-from rover_common.messages import CODECS, BadMessage, Thrust
+from rover_common.messages import CODECS, BadMessage, Thrust, Velocity
 from rover_common.ros import (BARRIER_SETTLE_S, RoverNode, StartBarrier, parse_names, run_node,
                               writers_matched)
+from rover_common.run_end import RunEnd
 from rover_sim.settings import build_sim_core
 
 MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
@@ -60,6 +69,14 @@ class SimulatorNode(RoverNode):
         self._encode = {key: CODECS[key].encode for key in self.entry.outputs}
         self.advertise_outputs()
         self.thrust_sub = self.subscribe('thrust', self.on_thrust)
+        # The run's end, decided here when no launcher does (``end_run``): RunEnd on the
+        # guidance's hold flag, one update per step in stamp order.
+        self.run_end: RunEnd | None = None
+        self.run_over = False  # run_node returns once this is set
+        self._end_stamp_ns = -1
+        if self.values['end_run']:
+            self.run_end = RunEnd(self.stepper.duration_s, self.stepper.dt_s)
+            self.subscribe('velocity', self.on_velocity)
         # Start barrier (ours): step 0 waits until these nodes announce that all their
         # subscriptions are matched (rover_common.ros.ReadyAnnouncer), or startup_timeout_s.
         self._ready_since: float | None = None
@@ -134,12 +151,38 @@ class SimulatorNode(RoverNode):
         more = self.stepper.advance(thrust)
         self.step_stats['steps'] = self.stepper.k
         if not more:
-            if not self._finished:
+            if self.run_end is not None:
+                self.end_run('duration')
+            elif not self._finished:
                 self.get_logger().info(
                     f'simulator: duration {self.stepper.duration_s} s reached; stopping')
             self._finished = True
             return
         self.publish_step()
+
+    def on_velocity(self, stamp_ns: int, velocity: Velocity) -> None:
+        """Feed the run's end with step ``stamp_ns``'s hold flag (``end_run``)."""
+        if self.run_end is None or stamp_ns <= self._end_stamp_ns or stamp_ns > self.t_ns:
+            return  # a repeated, stale or not yet stepped stamp: RunEnd takes each step once
+        self._end_stamp_ns = stamp_ns
+        reason = self.run_end.update(stamp_ns, velocity.hold)
+        if reason is not None:
+            self.end_run(reason)
+
+    def end_run(self, reason: str) -> None:
+        """Stop stepping, log why the run ended and let ``run_node`` return 0."""
+        if self.run_over:
+            return
+        self._finished = True
+        self.run_over = True
+        t = self.t_ns * 1e-9
+        if reason == 'goal':
+            what = (f'goal reached at t={self.run_end.goal_time_s:.2f} s '
+                    f'(+{self.run_end.settle_s:.1f} s settle)')
+        else:
+            what = f'duration {self.stepper.duration_s} s reached'
+        self.get_logger().info(f'simulator: run ended at t={t:.2f} s, {reason}: {what}; '
+                               f'exiting')
 
     def on_thrust(self, stamp_ns: int, thrust: Thrust) -> None:
         """Take the command for the current step (any other stamp is dropped)."""
