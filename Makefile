@@ -15,7 +15,7 @@ export PYTHONPATH := $(SRCPATH)
 export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
 export PYTHONDONTWRITEBYTECODE := 1
 
-.PHONY: venv dask-extra build run headless lint test bench campaign clean
+.PHONY: venv dask-extra build run reference headless lint test bench campaign clean
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
@@ -39,6 +39,12 @@ install/.stamp: $(VENV)/.stamp $(shell find src -type f -not -path '*/__pycache_
 run: build
 	$(PY) -m rover_bringup.launcher --record bags/paper_run.mcap --json bags/paper_run.summary.json
 	$(PY) -m rover_bringup.figures bags/paper_run.mcap
+
+# The committed reference run (bags/reference/): regenerate it on purpose when behaviour changes;
+# `make run` writes bags/paper_run.* instead, which git ignores, so `git status` stays clean.
+reference: build
+	$(PY) -m rover_bringup.launcher --record bags/reference/paper_run.mcap --json bags/reference/paper_run.summary.json
+	$(PY) -m rover_bringup.figures bags/reference/paper_run.mcap
 
 headless: venv
 	$(PY) -m rover_bringup.headless --out bags/paper_run_headless

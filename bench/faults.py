@@ -344,7 +344,7 @@ def fault_config(tmp: Path, kind: str) -> Row:
 
 def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
     """Flip ``flips`` bytes of the paper bag; what ``--recover`` reads back."""
-    src = ROOT / 'bags' / 'paper_run.mcap'
+    src = ROOT / 'bags' / 'reference' / 'paper_run.mcap'
     data = bytearray(src.read_bytes())
     rng = random.Random(9)
     hits = []
