@@ -42,4 +42,5 @@ def test_the_reference_outputs_are_tracked() -> None:
     tracked = _git('ls-files', 'bags/reference').stdout.split()
     assert 'bags/reference/paper_run.mcap' in tracked
     assert 'bags/reference/campaign/report.md' in tracked
-    assert _git('check-ignore', '-q', '--no-index', 'bags/reference/paper_run.mcap').returncode == 1
+    ref = 'bags/reference/paper_run.mcap'
+    assert _git('check-ignore', '-q', '--no-index', ref).returncode == 1

@@ -272,8 +272,8 @@ class RoverNode(Node):
         self.stopped = False
         self.clock_ns: int | None = None
         if self.STAMP_HORIZON:
-            self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS,
-                                     raw=True)
+            self._clock_sub = self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock,
+                                                       CLOCK_SUB_QOS, raw=True)
         if self.ANNOUNCE_READY:
             self.ready = ReadyAnnouncer(self, self.entry.name, lambda: self.running
                                         and all_matched(self.subscriptions)
@@ -373,14 +373,15 @@ class RoverNode(Node):
                         raise BadMessage(f'{len(value)} entries, more than {limit} = {n}')
                 handler(stamp_ns, value)
             except BadMessage as exc:
-                self.drop(name, str(exc))
+                self.drop(name, str(exc), shown=sub.topic_name)
                 return
             except (ValueError, ArithmeticError) as exc:  # a core rejected the values
-                self.drop(name, f'rejected by the core: {exc}')
+                self.drop(name, f'rejected by the core: {exc}', shown=sub.topic_name)
                 return
             self.handled[name] = self.handled.get(name, 0) + 1
-        return self.create_subscription(message_class(t.type), topic_name or t.name, callback,
-                                        QOS[t.qos][1], raw=True)
+        sub = self.create_subscription(message_class(t.type), topic_name or t.name, callback,
+                                       QOS[t.qos][1], raw=True)
+        return sub
 
     sync: Any = None  # an ExactTimeSynchronizer, for nodes that use offer()
 
@@ -423,18 +424,23 @@ class RoverNode(Node):
         self.stopped = True
 
     # -- bad input --------------------------------------------------------------------
-    def warn_limited(self, key: str, text: str, period_s: float = 2.0) -> None:
-        """Log a warning at most once per ``period_s`` for ``key``."""
+    def warn_limited(self, key: str, text: str, period_s: float = 2.0, *,
+                     shown: str | None = None) -> None:
+        """Log a warning at most once per ``period_s`` for ``key`` (named ``shown``)."""
         now = time.monotonic()
         if now - self._warn_last.get(key, -math.inf) >= period_s:
             self._warn_last[key] = now
             n = self.dropped.get(key, 0)
-            self.get_logger().warning(f'{text} (dropped {n} so far on {key})')
+            self.get_logger().warning(f'{text} (dropped {n} so far on {shown or key})')
 
-    def drop(self, key: str, reason: str) -> None:
-        """Count a dropped message on ``key`` and warn (rate-limited)."""
+    def drop(self, key: str, reason: str, *, shown: str | None = None) -> None:
+        """Count a dropped message on ``key`` and warn (rate-limited).
+
+        The counters keep the table's name (``key``); the warning names the topic as the
+        user sees it (``shown``: resolved after namespace and remapping).
+        """
         self.dropped[key] = self.dropped.get(key, 0) + 1
-        self.warn_limited(key, f'dropping message on {key}: {reason}')
+        self.warn_limited(key, f'dropping message on {shown or key}: {reason}', shown=shown)
 
     def _on_clock(self, msg: Any) -> None:
         """Take a /clock tick: serialized CDR (the subscription) or a Clock message."""
@@ -442,14 +448,15 @@ class RoverNode(Node):
             try:
                 t = messages.CODECS['clock'].decode(msg)[0]
             except BadMessage as exc:
-                self.drop(CLOCK_NAME, str(exc))
+                self.drop(CLOCK_NAME, str(exc), shown=self._clock_sub.topic_name)
                 return
         else:
             t = stamp_to_ns(msg.clock.sec, msg.clock.nanosec)
         if self.clock_ns is not None and t > self.clock_ns + MAX_CLOCK_JUMP_NS:
             self.drop(CLOCK_NAME, f'tick {t * 1e-9:.3f} s jumps more than '
                                   f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past '
-                                  f'{self.clock_ns * 1e-9:.3f} s')
+                                  f'{self.clock_ns * 1e-9:.3f} s',
+                      shown=self._clock_sub.topic_name)
             return
         self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
 
