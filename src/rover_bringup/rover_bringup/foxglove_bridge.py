@@ -20,7 +20,9 @@ the bridge node's clock (simulated time when ``use_sim_time`` is true, as in the
 """
 from __future__ import annotations
 
+import logging
 import sys
+import threading
 from typing import Any, Callable, Iterable, Mapping
 
 import foxglove
@@ -40,6 +42,10 @@ from rover_common.params import ParamSpec
 from rover_common.ros import RoverNode, run_node
 
 DEFAULT_PORT = 8765  # the Foxglove app's default for "Foxglove WebSocket"
+# ours: the longest a bridge's close waits for foxglove-sdk's server stop, which blocks for
+# tens of seconds while a client that stopped reading holds its socket; past it the stop
+# finishes on a daemon thread and the run goes on shutting down
+STOP_TIMEOUT_S = 0.8
 BRIDGE_SPECS = (
     ParamSpec(
         name='port',
@@ -67,6 +73,38 @@ BRIDGE_SPECS = (
 
 class BridgeError(Exception):
     """The bridge cannot start (port in use, bad option)."""
+
+
+class _ClientNoise(logging.Handler):
+    """Counts foxglove-sdk's per-client connection errors instead of logging them.
+
+    A client that resets its connection makes the SDK log an error per session (``Error
+    receiving from client ...: Connection reset by peer``, ``Broken pipe``); those are the
+    client's business, so they become the counter ``client_errors`` (``FoxgloveBridge.stats``).
+    The handler sits on the SDK's top logger (``foxglove``, which its module loggers propagate
+    to) and passes every other record on to stderr.
+    """
+
+    NOISE = ('error receiving from client', 'error sending to client', 'broken pipe',
+             'connection reset', 'os error 32', 'os error 104')
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.client_errors = 0
+        self.passed = logging.StreamHandler(sys.stderr)
+
+    def emit(self, record: logging.LogRecord) -> None:
+        text = record.getMessage().lower()
+        if any(n in text for n in self.NOISE):
+            self.client_errors += 1
+            return
+        self.passed.emit(record)
+
+
+_NOISE = _ClientNoise()
+_SDK_LOG = logging.getLogger('foxglove')
+_SDK_LOG.addHandler(_NOISE)
+_SDK_LOG.propagate = False
 
 
 def _is_hidden(name: str) -> bool:
@@ -104,6 +142,7 @@ class FoxgloveBridge:
         self._subs: dict[str, Any] = {}
         self._skipped: set[str] = set()
         self._closed = False
+        self.stop_timed_out = False
         self.discover()
         self._timer = node.create_timer(discovery_period_s, self.discover,
                                         clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -182,8 +221,18 @@ class FoxgloveBridge:
             self.relayed[name] += 1
         return callback
 
-    def close(self) -> None:
-        """Stop the server and drop the subscriptions; idempotent."""
+    def stats(self) -> dict[str, Any]:
+        """Messages relayed per topic, client connection errors, whether a stop timed out."""
+        return {'relayed': dict(self.relayed), 'client_errors': _NOISE.client_errors,
+                'stop_timed_out': self.stop_timed_out}
+
+    def close(self, timeout_s: float = STOP_TIMEOUT_S) -> None:
+        """Stop the server and drop the subscriptions, in at most about ``timeout_s``.
+
+        Idempotent. A client that stopped reading can hold foxglove-sdk's server stop for
+        tens of seconds: the stop then goes on on a daemon thread, ``stop_timed_out`` is set
+        and a warning says so, and the caller is not held.
+        """
         if self._closed:
             return
         self._closed = True
@@ -195,10 +244,20 @@ class FoxgloveBridge:
                     self.node.destroy_subscription(resource)
             except Exception:  # noqa: BLE001 - teardown must not raise
                 pass
+        stopper = threading.Thread(target=self._stop_server, name='foxglove-stop', daemon=True)
+        stopper.start()
+        stopper.join(timeout_s)
+        if stopper.is_alive():
+            self.stop_timed_out = True
+            self.node.get_logger().warning(
+                f'Foxglove server stop still blocked after {timeout_s:.1f} s (a client stopped '
+                f'reading); left to finish in the background')
+
+    def _stop_server(self) -> None:
         for channel in self.channels.values():
             try:
                 channel.close()
-            except Exception:  # noqa: BLE001
+            except Exception:  # noqa: BLE001 - teardown must not raise
                 pass
         try:
             self.server.stop()
