@@ -34,7 +34,7 @@ SCENARIO = CONFIG / 'scenario_paper.yaml'
 def test_params_file_sections_cover_every_node():
     params = load_params_file(PARAMS)
     assert set(params) == set(NODE_SPECS) | {'/**'}
-    assert params['/**'] == {'dt_s': 0.09, 'use_sim_time': True}
+    assert params['/**'] == {'dt_s': 0.09, 'use_sim_time': True, 'foreign_publishers': 'report'}
     # the wildcard is folded into each node
     for node in NODE_SPECS:
         assert params[node]['dt_s'] == 0.09

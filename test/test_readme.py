@@ -4,16 +4,15 @@ from __future__ import annotations
 from pathlib import Path
 
 from rover_bringup.config import NODE_SPECS, default_config_path
-from rover_bringup.param_table import table
+from rover_bringup.param_table import document
 
 README = Path(__file__).resolve().parent.parent / 'README.md'
 
 
-def test_readme_parameter_table_matches_code() -> None:
-    text = README.read_text()
-    generated = table(str(default_config_path('params.yaml')))
-    assert generated in text, \
-        'README parameter table is stale: run python -m rover_bringup.param_table'
+def test_parameter_reference_matches_code() -> None:
+    text = (README.parent / 'docs' / 'parameters.md').read_text()
+    assert text == document(str(default_config_path('params.yaml'))), \
+        'docs/parameters.md is stale: python -m rover_bringup.param_table > docs/parameters.md'
 
 
 def test_every_parameter_is_marked_paper_or_ours() -> None:

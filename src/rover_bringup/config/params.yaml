@@ -7,6 +7,7 @@
   ros__parameters:
     dt_s: 0.09                       # paper Table II: sampling time
     use_sim_time: true               # ours: the simulator publishes /clock
+    foreign_publishers: report       # ours: report | refuse a second publisher on a node's topics
 
 simulator:
   ros__parameters:

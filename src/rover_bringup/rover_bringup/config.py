@@ -12,11 +12,14 @@ from typing import Any, Mapping, Sequence
 import yaml
 
 from rover_common import graph
+from rover_common.intruders import GUARD_SPECS
 from rover_common.params import ParamSpec, load_params_file, node_params, resolve
 
 NODE_SPECS: dict[str, Sequence[ParamSpec]] = {
     name: entry.param_specs() for name, entry in graph.NODES.items()}
-ROS_BUILTINS = {'use_sim_time'}
+# parameters every node declares beside its specs: rclpy's clock, and the foreign-publisher
+# guard of rover_common.ros.RoverNode (rover_common.intruders)
+ROS_BUILTINS = {'use_sim_time'} | {s.name for s in GUARD_SPECS}
 CONFIG_DIR = Path(__file__).resolve().parent.parent / 'config'
 # Parameters that a scenario file sets; overriding them with --set while a scenario is in use
 # would be silently undone by the scenario, so it is refused with a clear message instead.

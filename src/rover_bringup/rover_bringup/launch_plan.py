@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from rover_bringup.config import ROS_BUILTINS
 from rover_common import graph
 from rover_common.params import load_params_file, node_params, resolve
 from rover_common.ros import CLOCK_NAME, CLOCK_TOPIC, normalize_namespace, resolve_topic
@@ -101,8 +102,8 @@ def plan(*, params: str, scenario: str = '', namespace: str = '/', clock: str = 
 
 def _checked(name: str, entry: graph.NodeEntry, values: dict[str, Any]) -> dict[str, Any]:
     """Resolve the node's values; PlanError names the node and the parameter."""
-    try:  # use_sim_time is rclpy's own parameter, not one of the node's specs
+    try:  # rclpy's use_sim_time and the foreign-publisher guard are not the node's specs
         return resolve(entry.param_specs(),
-                       {k: v for k, v in values.items() if k != 'use_sim_time'})
+                       {k: v for k, v in values.items() if k not in ROS_BUILTINS})
     except ValueError as exc:
         raise PlanError(f'params: {name}: {exc}') from None

@@ -65,7 +65,7 @@ from rover_common.ros import (CLOCK_REMAP_ARGS, CLOCK_SUB_QOS, CLOCK_TOPIC, MAX_
                               PARENT_PID_ENV, STEP_SUB_QOS, ReadyAnnouncer, all_matched,
                               make_executor, message_class, normalize_namespace,
                               resolve_topic)
-from rover_common.run_end import RunEnd
+from rover_common.run_end import EXIT_CODES, RunEnd
 from rover_common.scenario import ScenarioError
 from rover_sim.settings import apply_scenario as sim_apply_scenario, build_sim
 
@@ -77,8 +77,6 @@ MONITOR_TOPICS = {k: message_class(graph.topic(k).type) for k in graph.MONITOR_I
 
 
 # How a run ended -> the launcher's exit code (README: "Exit codes").
-EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
-              'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
 WATCHDOG_PERIODS = 3  # ours: real time, controller inputs older than this -> zero thrust
 STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
 

@@ -26,7 +26,7 @@ from rclpy.clock import Clock as RosClock, ClockType
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from rover_common import graph, messages
+from rover_common import graph, intruders, messages
 from rover_common.codec import stamp_to_ns
 from rover_common.messages import ABSURD, BadMessage, finite_values
 from rover_common.params import ParamError, ParamSpec, resolve
@@ -271,9 +271,26 @@ class RoverNode(Node):
         self.running = False
         self.stopped = False
         self.clock_ns: int | None = None
+        # Foreign publishers on this node's topics (rover_common.intruders): resolved topic ->
+        # graph key of every topic watched, what is foreign there now, messages taken meanwhile
+        self._watched: dict[str, str] = {}
+        self.foreign: dict[str, list[str]] = {}
+        self.foreign_seen: dict[str, list[str]] = {}
+        self.foreign_messages: dict[str, int] = {}
+        for spec in intruders.GUARD_SPECS:
+            self.declare_parameter(spec.name, spec.default, ParameterDescriptor(
+                description=f'{spec.description} [{spec.source}]'))
+        self.foreign_mode = str(self.get_parameter('foreign_publishers').value)
+        if self.foreign_mode not in intruders.FOREIGN_MODES:
+            raise ParamError(f'foreign_publishers must be one of '
+                             f'{", ".join(intruders.FOREIGN_MODES)}, got {self.foreign_mode!r}')
+        self._guard_timer = self.create_timer(intruders.FOREIGN_CHECK_PERIOD_S,
+                                              self.check_foreign,
+                                              clock=RosClock(clock_type=ClockType.STEADY_TIME))
         if self.STAMP_HORIZON:
             self._clock_sub = self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock,
                                                        CLOCK_SUB_QOS, raw=True)
+            self._watched[self._clock_sub.topic_name] = 'clock'
         if self.ANNOUNCE_READY:
             self.ready = ReadyAnnouncer(self, self.entry.name, lambda: self.running
                                         and all_matched(self.subscriptions)
@@ -343,6 +360,7 @@ class RoverNode(Node):
         pub = self.create_publisher(message_class(t.type), t.name, QOS[t.qos][0])
         self._pubs[key] = (pub, t.default_name)
         self.published.setdefault(t.default_name, 0)
+        self._watched[pub.topic_name] = key
 
     def publish(self, key: str, data: bytes) -> None:
         """Publish serialized CDR ``data`` on topic ``key`` and count it."""
@@ -364,6 +382,13 @@ class RoverNode(Node):
         limit = t.array_limit if t.array_limit in self.values else None
 
         def callback(data: bytes) -> None:
+            shown = resolved
+            if shown in self.foreign:  # taken while a foreign publisher is on the topic
+                self.foreign_messages[shown] = self.foreign_messages.get(shown, 0) + 1
+                if self.foreign_mode == 'refuse':
+                    self.drop(name, intruders.describe(shown, self.foreign[shown]) +
+                              ' (foreign_publishers: refuse)', shown=shown)
+                    return
             try:
                 stamp_ns, value = decode(data)
                 self.admit(stamp_ns)
@@ -373,14 +398,16 @@ class RoverNode(Node):
                         raise BadMessage(f'{len(value)} entries, more than {limit} = {n}')
                 handler(stamp_ns, value)
             except BadMessage as exc:
-                self.drop(name, str(exc), shown=sub.topic_name)
+                self.drop(name, str(exc), shown=resolved)
                 return
             except (ValueError, ArithmeticError) as exc:  # a core rejected the values
-                self.drop(name, f'rejected by the core: {exc}', shown=sub.topic_name)
+                self.drop(name, f'rejected by the core: {exc}', shown=resolved)
                 return
             self.handled[name] = self.handled.get(name, 0) + 1
         sub = self.create_subscription(message_class(t.type), topic_name or t.name, callback,
                                        QOS[t.qos][1], raw=True)
+        resolved = sub.topic_name  # after namespace and remapping, as the user sees it
+        self._watched[resolved] = key
         return sub
 
     sync: Any = None  # an ExactTimeSynchronizer, for nodes that use offer()
@@ -415,9 +442,45 @@ class RoverNode(Node):
 
     # -- run state --------------------------------------------------------------------
     def stats(self) -> dict[str, Any]:
-        """Counters: messages published, handled and dropped per topic (default names)."""
+        """Counters: messages published, handled and dropped per topic (default names).
+
+        Also every foreign publisher seen on this node's topics (resolved names) and the
+        messages taken while one was there.
+        """
         return {'node': self.entry.name, 'published': dict(self.published),
-                'handled': dict(self.handled), 'dropped': dict(self.dropped)}
+                'handled': dict(self.handled), 'dropped': dict(self.dropped),
+                'foreign_publishers': {t: list(v) for t, v in self.foreign_seen.items()},
+                'foreign_messages': dict(self.foreign_messages)}
+
+    # -- foreign publishers -----------------------------------------------------------
+    def check_foreign(self) -> None:
+        """Look at the publishers of every topic this node reads or writes (steady timer).
+
+        A new foreign publisher is logged once as an error, naming the topic and the node,
+        and :meth:`on_foreign` is called; one that has gone is logged too.
+        """
+        ns = self.get_namespace()
+        for topic, key in self._watched.items():
+            try:
+                infos = self.get_publishers_info_by_topic(topic)
+            except Exception:  # noqa: BLE001 - the context is going down
+                return
+            found = intruders.foreign_publishers(
+                key, [intruders.Endpoint(i.node_name, i.node_namespace) for i in infos], ns)
+            before = self.foreign.get(topic, [])
+            if found and found != before:
+                self.foreign[topic] = found
+                seen = self.foreign_seen.setdefault(topic, [])
+                seen += [f for f in found if f not in seen]
+                self.get_logger().error(intruders.describe(topic, found) + (
+                    '; its messages are refused' if self.foreign_mode == 'refuse' else ''))
+                self.on_foreign(topic, found)
+            elif not found and before:
+                del self.foreign[topic]
+                self.get_logger().warning(f'the foreign publisher on {topic} has gone')
+
+    def on_foreign(self, topic: str, foreign: list[str]) -> None:
+        """React to a new foreign publisher (default: the log line and counters only)."""
 
     def stop(self) -> None:
         """Stop stepping: inputs are still received, nothing more is computed or published."""
@@ -513,4 +576,4 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
         executor.shutdown(timeout_sec=1.0) if hasattr(executor, 'shutdown') else None
         node.destroy_node()
         rclpy.try_shutdown()
-    return 0
+    return int(getattr(node, 'exit_code', 0))

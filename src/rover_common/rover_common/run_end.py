@@ -12,6 +12,12 @@ from rover_common.codec import step_time_ns
 
 GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long (at rest)
 
+# How a run ended -> its exit code, for the launcher and for a simulator that ends the run
+# itself (``end_run``); docs/launcher.md lists them.
+EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
+              'wall_timeout': 5, 'foreign': 6, 'interrupted_sigint': 130,
+              'interrupted_sigterm': 143}
+
 
 def last_step(duration_s: float, dt_s: float) -> int:
     """Return the index of the last step a run of ``duration_s`` publishes (t_k <= duration)."""

@@ -40,7 +40,8 @@ from rclpy.clock import Clock as RosClock, ClockType
 from rover_common.messages import CODECS, BadMessage, Thrust, Velocity
 from rover_common.ros import (BARRIER_SETTLE_S, RoverNode, StartBarrier, parse_names, run_node,
                               writers_matched)
-from rover_common.run_end import RunEnd
+from rover_common.intruders import describe
+from rover_common.run_end import EXIT_CODES, RunEnd
 from rover_sim.settings import build_sim_core
 
 MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
@@ -72,7 +73,8 @@ class SimulatorNode(RoverNode):
         # The run's end, decided here when no launcher does (``end_run``): RunEnd on the
         # guidance's hold flag, one update per step in stamp order.
         self.run_end: RunEnd | None = None
-        self.run_over = False  # run_node returns once this is set
+        self.run_over = False  # run_node returns once this is set, with exit_code
+        self.exit_code = 0
         self._end_stamp_ns = -1
         if self.values['end_run']:
             self.run_end = RunEnd(self.stepper.duration_s, self.stepper.dt_s)
@@ -169,8 +171,12 @@ class SimulatorNode(RoverNode):
         if reason is not None:
             self.end_run(reason)
 
-    def end_run(self, reason: str) -> None:
-        """Stop stepping, log why the run ended and let ``run_node`` return 0."""
+    def end_run(self, reason: str, detail: str = '') -> None:
+        """Stop stepping, log why the run ended and let ``run_node`` return.
+
+        The exit code is 0 at the goal or the duration (the run is over, as planned), and
+        ``EXIT_CODES['foreign']`` when a foreign publisher ended a lockstep run.
+        """
         if self.run_over:
             return
         self._finished = True
@@ -179,10 +185,18 @@ class SimulatorNode(RoverNode):
         if reason == 'goal':
             what = (f'goal reached at t={self.run_end.goal_time_s:.2f} s '
                     f'(+{self.run_end.settle_s:.1f} s settle)')
-        else:
+        elif reason == 'duration':
             what = f'duration {self.stepper.duration_s} s reached'
-        self.get_logger().info(f'simulator: run ended at t={t:.2f} s, {reason}: {what}; '
-                               f'exiting')
+        else:
+            what = detail
+            self.exit_code = EXIT_CODES['foreign']
+        log = self.get_logger().info if self.exit_code == 0 else self.get_logger().error
+        log(f'simulator: run ended at t={t:.2f} s, {reason}: {what}; exiting')
+
+    def on_foreign(self, topic: str, foreign: list[str]) -> None:
+        """Lockstep: a foreign publisher ends the run at once (``end_run``); else counted."""
+        if self.mode == 'lockstep' and self.run_end is not None:
+            self.end_run('foreign', describe(topic, foreign))
 
     def on_thrust(self, stamp_ns: int, thrust: Thrust) -> None:
         """Take the command for the current step (any other stamp is dropped)."""
