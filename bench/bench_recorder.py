@@ -12,6 +12,7 @@ Run: ``source /work/wt-env.sh && python bench/bench_recorder.py [--per-topic 900
 from __future__ import annotations
 
 import argparse
+import sys
 import tempfile
 import time
 import uuid
@@ -20,8 +21,10 @@ from pathlib import Path
 from rclpy.executors import SingleThreadedExecutor
 from rosgraph_msgs.msg import Clock
 
-from rover_bringup.bag.recorder import Recorder, RecorderOptions
-from rover_bringup.bag.testing import ros_test_env
+from rover_bag.recorder import Recorder, RecorderOptions
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'test'))  # test/support
+from support.bag_fixtures import ros_test_env  # noqa: E402
 
 TOPICS = 13
 

@@ -156,7 +156,7 @@ def lost(summary: dict[str, Any] | None) -> int | None:
 
 def recovered_count(bag: Path) -> tuple[int, str]:
     """(messages ``--recover`` reads from ``bag``, why its reading stopped)."""
-    from rover_bringup.bag import open_bag
+    from rover_bag import open_bag
     with open_bag(bag, recover=True) as b:
         return b.info.message_count, b.info.stop_reason or ''
 
@@ -224,7 +224,7 @@ def fault_stop_node(tmp: Path, node: str, stall_s: float = 3.0) -> Row:
 def _stamps(bag: Path, recover: bool) -> dict[str, list[int]]:
     """Header stamps (ns) per topic, read from the CDR bytes (every graph type starts with one)."""
     import struct
-    from rover_bringup.bag import open_bag
+    from rover_bag import open_bag
     out: dict[str, list[int]] = {}
     with open_bag(bag, recover=recover) as b:
         for m in b.messages():
@@ -360,7 +360,7 @@ def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
                          for i in hits))
     bag = tmp / 'damaged.mcap'
     bag.write_bytes(bytes(data))
-    from rover_bringup.bag import open_bag
+    from rover_bag import open_bag
     with open_bag(src) as b:
         total = b.info.message_count
     n, why = recovered_count(bag)

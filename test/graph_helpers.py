@@ -2,7 +2,7 @@
 
 :func:`scenario_text` is the short scenario of test_graph.py, test_namespaces.py and
 short_run.py (a start just before a rough disc, a few landmarks in view). :func:`record_graph_run`
-runs the six nodes and a :class:`~rover_bringup.bag.Recorder` in one executor (the launcher
+runs the six nodes and a :class:`~rover_bag.Recorder` in one executor (the launcher
 without its monitor; a test fixture, not a tool).
 """
 from __future__ import annotations
@@ -13,7 +13,7 @@ from typing import Any, Mapping, Sequence
 
 import yaml
 
-from rover_bringup.bag import Recorder, RecorderOptions, WriterOptions
+from rover_bag import Recorder, RecorderOptions, WriterOptions
 from rover_bringup.recording import GRAPH_TOPICS
 from rover_bringup.replay_offline import (discovery_env, init_context, shutdown, spin_until,
                                           typed_params)

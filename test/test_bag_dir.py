@@ -16,9 +16,9 @@ import yaml
 from geometry_msgs.msg import PoseStamped
 from rclpy.serialization import deserialize_message, serialize_message
 
-from rover_bringup.bag.__main__ import format_ros2_info
-from rover_bringup.bag.reader import BagError, BagReader, resolve_bag_file
-from rover_bringup.bag.writer import (BagDirectoryWriter, TopicInfo, WriterError, WriterOptions,
+from rover_bag.__main__ import format_ros2_info
+from rover_bag.reader import BagError, BagReader, resolve_bag_file
+from rover_bag.writer import (BagDirectoryWriter, TopicInfo, WriterError, WriterOptions,
                                       bag_directory_file, open_writer)
 
 rosbags = pytest.importorskip('rosbags')
@@ -175,7 +175,7 @@ def test_info_cli_on_directory_and_file(tmp_path: Path) -> None:
     bag = tmp_path / 'b'
     _write_dir(bag)
     size = sum(f.stat().st_size for f in bag.iterdir())
-    run = [sys.executable, '-m', 'rover_bringup.bag', 'info']
+    run = [sys.executable, '-m', 'rover_bag', 'info']
     out = subprocess.run(run + [str(bag)], capture_output=True, text=True, check=True).stdout
     meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
     assert out == format_ros2_info(meta, size)
@@ -188,7 +188,7 @@ def test_info_cli_on_directory_and_file(tmp_path: Path) -> None:
     assert f'Files:             {bag / "b_0.mcap"}\n' in out_file
     bad = subprocess.run(run + [str(tmp_path / 'nope')], capture_output=True, text=True)
     assert bad.returncode == 1 and 'does not exist' in bad.stderr and 'Traceback' not in bad.stderr
-    verify = subprocess.run([sys.executable, '-m', 'rover_bringup.bag', str(bag), '--verify'],
+    verify = subprocess.run([sys.executable, '-m', 'rover_bag', str(bag), '--verify'],
                             capture_output=True, text=True)
     assert verify.returncode == 0 and 'Messages:     5' in verify.stdout
 

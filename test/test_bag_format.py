@@ -17,10 +17,10 @@ from mcap.stream_reader import StreamReader
 from mcap_ros2.decoder import DecoderFactory
 from rclpy.serialization import serialize_message
 
-from rover_bringup.bag.qos import QosProfile, qos_profiles_from_yaml, qos_profiles_to_yaml
-from rover_bringup.bag.reader import BagError, BagReader, decode
-from rover_bringup.bag.schema import DELIMITER, message_definition, type_hash
-from rover_bringup.bag.writer import BagWriter, TopicInfo, WriterError, WriterOptions
+from rover_bag.qos import QosProfile, qos_profiles_from_yaml, qos_profiles_to_yaml
+from rover_bag.reader import BagError, BagReader, decode
+from rover_bag.schema import DELIMITER, message_definition, type_hash
+from rover_bag.writer import BagWriter, TopicInfo, WriterError, WriterOptions
 
 SEP = '=' * 80
 
@@ -87,7 +87,7 @@ def test_file_layout_matches_rosbag2(bag: tuple[Path, list[PoseStamped]]) -> Non
     with open(path, 'rb') as f:
         reader = make_reader(f)
         header = reader.get_header()
-        assert header.profile == 'ros2' and header.library.startswith('rover_bringup.bag')
+        assert header.profile == 'ros2' and header.library.startswith('rover_bag')
         summary = reader.get_summary()
         assert summary is not None and summary.statistics is not None
         schemas = {s.name: s for s in summary.schemas.values()}
@@ -235,7 +235,7 @@ def test_truncated_file_recovers_complete_chunks(tmp_path: Path,
     assert 10 < len(got) < len(msgs) and got == msgs[: len(got)]
 
 
-@pytest.mark.parametrize('module', ['rover_bringup.bag', 'rover_bringup.player'])
+@pytest.mark.parametrize('module', ['rover_bag', 'rover_bringup.player'])
 def test_cli_reports_bad_bags_in_one_line(tmp_path: Path, bag: tuple[Path, list[PoseStamped]],
                                           module: str) -> None:
     files = _bad_files(tmp_path, bag[0])
@@ -245,7 +245,7 @@ def test_cli_reports_bad_bags_in_one_line(tmp_path: Path, bag: tuple[Path, list[
         assert proc.returncode != 0
         lines = proc.stderr.strip().splitlines()
         assert len(lines) == 1 and 'error:' in lines[0] and 'Traceback' not in proc.stderr
-    ok = subprocess.run([sys.executable, '-m', 'rover_bringup.bag', str(bag[0])],
+    ok = subprocess.run([sys.executable, '-m', 'rover_bag', str(bag[0])],
                         capture_output=True, text=True, timeout=30)
     assert ok.returncode == 0 and '/pose | geometry_msgs/msg/PoseStamped | 200 msgs' in ok.stdout
 

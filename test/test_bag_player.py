@@ -14,10 +14,10 @@ from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Int32
 
-from rover_bringup.bag.player import PlayOptions, Player, PlayStats
-from rover_bringup.bag.qos import QosProfile
-from rover_bringup.bag.testing import RosTestEnv, ros_test_env
-from rover_bringup.bag.writer import BagWriter, TopicInfo
+from rover_bag.player import PlayOptions, Player, PlayStats
+from rover_bag.qos import QosProfile
+from support.bag_fixtures import RosTestEnv, ros_test_env
+from rover_bag.writer import BagWriter, TopicInfo
 
 START_NS = 1_700_000_000_000_000_000
 SPAN_NS = 1_000_000_000

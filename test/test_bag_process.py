@@ -20,9 +20,9 @@ from mcap_ros2.decoder import DecoderFactory
 from rclpy.serialization import serialize_message
 from std_msgs.msg import Int32
 
-from rover_bringup.bag.reader import BagError, BagReader, decode
-from rover_bringup.bag.testing import RosTestEnv, ros_test_env
-from rover_bringup.bag.writer import BagWriter, TopicInfo
+from rover_bag.reader import BagError, BagReader, decode
+from support.bag_fixtures import RosTestEnv, ros_test_env
+from rover_bag.writer import BagWriter, TopicInfo
 
 
 @pytest.fixture

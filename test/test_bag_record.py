@@ -14,11 +14,11 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from rover_bringup.bag.reader import BagReader, decode
-from rover_bringup.bag.recorder import Recorder, RecorderOptions
-from rover_bringup.bag.schema import type_hash
-from rover_bringup.bag.testing import RosTestEnv, ros_test_env
-from rover_bringup.bag.writer import WriterOptions
+from rover_bag.reader import BagReader, decode
+from rover_bag.recorder import Recorder, RecorderOptions
+from rover_bag.schema import type_hash
+from support.bag_fixtures import RosTestEnv, ros_test_env
+from rover_bag.writer import WriterOptions
 
 N = 5
 

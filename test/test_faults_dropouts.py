@@ -15,7 +15,7 @@ from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
 from faults import scenario_file  # noqa: E402
 
-from rover_bringup.bag import open_bag  # noqa: E402
+from rover_bag import open_bag  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.launcher import LaunchConfig, launch  # noqa: E402
 from rover_common.messages import CODECS, Odometry, SlamPose, Thrust  # noqa: E402

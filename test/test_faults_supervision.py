@@ -16,7 +16,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
 from faults import LaunchProcess, alive, node_pids, scenario_file  # noqa: E402
 
-from rover_bringup.bag import open_bag  # noqa: E402
+from rover_bag import open_bag  # noqa: E402
 from rover_bringup.launcher import EXIT_CODES  # noqa: E402
 from rover_bringup.recording import GRAPH_TOPICS  # noqa: E402
 

@@ -15,7 +15,7 @@ from pathlib import Path  # noqa: E402
 import pytest  # noqa: E402
 
 from rover_bringup import figures  # noqa: E402
-from rover_bringup.bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
+from rover_bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.run_context import load_run_context  # noqa: E402
 

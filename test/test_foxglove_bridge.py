@@ -26,7 +26,7 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.serialization import deserialize_message, serialize_message
 
-from rover_bringup.bag.schema import message_definition
+from rover_bag.schema import message_definition
 
 websockets = pytest.importorskip('websockets')
 pytest.importorskip('foxglove')
@@ -258,7 +258,7 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     assert len(payloads) >= 10, (len(payloads), channels['_log'])
     print(f'client received {len(payloads)} /slam/pose messages of 445')
     rows = {float(r['t_s']): r for r in csv.DictReader(traj.open())}
-    from rover_bringup.bag.reader import BagReader
+    from rover_bag.reader import BagReader
     with BagReader(bag) as reader:
         recorded = {}
         for m in reader.messages(['/slam/pose']):

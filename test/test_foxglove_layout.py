@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 from typing import Any, Iterator
 
-from rover_bringup.bag.reader import get_message_class
+from rover_bag.reader import get_message_class
 from rover_bringup.foxglove_layout import LAYOUT_PATH, layout_json
 from rover_bringup.markers import VIZ_TOPICS
 from rover_common import graph

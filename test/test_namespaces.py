@@ -123,7 +123,7 @@ def test_default_qos_publishers_match_markers_monitor_recorder(tmp_path: Path) -
     from rover_bringup.launcher import MonitorNode
     from rover_bringup.markers_node import MarkersNode
     from rover_bringup.recording import GRAPH_TOPICS, GraphRecorder
-    from rover_bringup.bag.reader import get_message_class
+    from rover_bag.reader import get_message_class
     ctx = Context()
     rclpy.init(context=ctx)
     ex = SingleThreadedExecutor(context=ctx)
@@ -181,7 +181,7 @@ def test_two_namespaced_rovers_in_one_process(tmp_path: Path) -> None:
         rec = summary['recording']
         assert rec['lost'] == 0 and all(t.startswith(ns + '/') for t in rec['topics'])
         assert {c['recorded'] for c in rec['topics'].values()} == {len(rows)}
-    from rover_bringup.bag import open_bag
+    from rover_bag import open_bag
     topics = {t.name for t in open_bag(str(tmp_path / 'bag_rover2')).info.topics}
     assert '/rover2/slam/pose' in topics and not any(t.startswith('/rover1') for t in topics)
     from rover_bringup.figures import RunData  # figures read a namespaced bag

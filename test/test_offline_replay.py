@@ -17,7 +17,7 @@ import yaml  # noqa: E402
 from rclpy.serialization import deserialize_message, serialize_message  # noqa: E402
 
 from rover_bringup import replay_offline  # noqa: E402
-from rover_bringup.bag import BagMessage, BagReader, BagWriter, TopicInfo, get_message_class  # noqa: E402
+from rover_bag import BagMessage, BagReader, BagWriter, TopicInfo, get_message_class  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.replay_offline import NODES, replay  # noqa: E402
 

@@ -23,6 +23,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 VENV = ROOT / '.venv'
 PACKAGES = (
+    'rover_bag',
     'rover_common',
     'rover_sim',
     'rover_observer',
@@ -32,6 +33,7 @@ PACKAGES = (
     'rover_bringup',
 )
 EXECUTABLES = {
+    'rover_bag': ('bag',),
     'rover_sim': ('simulator', 'range_bearing_sensor'),
     'rover_observer': ('dac_observer',),
     'rover_slam': ('ekf_slam',),

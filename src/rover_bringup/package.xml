@@ -3,10 +3,11 @@
 <package format="3">
   <name>rover_bringup</name>
   <version>0.1.0</version>
-  <description>Launcher, headless runner, MCAP recorder/player, figures, parameters and scenarios of the rough-terrain rover.</description>
+  <description>Launcher, headless runner, recording (with rover_bag), figures, parameters and scenarios of the rough-terrain rover.</description>
   <maintainer email="rover-team@example.com">Rover team</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>rover_bag</exec_depend>
   <exec_depend>rover_common</exec_depend>
   <exec_depend>rover_sim</exec_depend>
   <exec_depend>rover_observer</exec_depend>
@@ -19,7 +20,6 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-mcap</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

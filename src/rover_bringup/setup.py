@@ -19,8 +19,8 @@ setup(
     zip_safe=True,
     maintainer='Rover team',
     maintainer_email='rover-team@example.com',
-    description=('Launcher, headless runner, MCAP recorder/player, figures, parameters and '
-                 'scenarios of the rough-terrain rover.'),
+    description=('Launcher, headless runner, recording (with rover_bag), figures, parameters '
+                 'and scenarios of the rough-terrain rover.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

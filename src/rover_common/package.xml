@@ -7,6 +7,7 @@
   <maintainer email="rover-team@example.com">Rover team</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>rover_bag</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 

@@ -9,8 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import yaml
-
+from rover_bag import strict_yaml
 from rover_common import graph
 from rover_common.params import ParamSpec, load_params_file, node_params, resolve
 
@@ -37,7 +36,10 @@ def default_config_path(name: str) -> Path:
 
 
 class RunError(ValueError):
-    """The run could not be configured."""
+    """The run could not be configured (one line, of bounded length)."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(strict_yaml.one_line(message))
 
 
 def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
@@ -47,12 +49,12 @@ def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
         key, sep, raw = item.partition('=')
         node, dot, param = key.partition('.')
         if not sep or not dot or not node or not param:
-            raise RunError(f'override {item!r} must look like node.param=value')
+            raise RunError(f'override {strict_yaml.brief(item)} must look like node.param=value')
         try:
-            value = yaml.safe_load(raw)
-        except yaml.YAMLError as exc:
-            raise RunError(f'override {item!r}: value is not valid YAML '
-                           f'({exc.__class__.__name__})') from exc
+            value = strict_yaml.load(raw, source=f'override {key}')
+        except strict_yaml.StrictYamlError as exc:
+            raise RunError(f'override {strict_yaml.brief(item)}: value is not valid YAML '
+                           f'({exc.problem})') from exc
         if isinstance(value, str):
             try:
                 value = float(value)  # YAML 1.1 reads 1e3 as a string

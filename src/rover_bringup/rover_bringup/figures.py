@@ -31,7 +31,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from rover_bringup.bag import BagError, BagReader, decode
+from rover_bag import BagError, BagReader, decode
 from rover_bringup.run_context import load_run_context
 from rover_common import graph
 

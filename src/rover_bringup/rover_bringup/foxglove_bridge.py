@@ -6,7 +6,7 @@
 Like ``foxglove_bridge`` (the C++ ROS 2 bridge), every topic is relayed as the raw CDR bytes
 the publisher sent -- the subscriptions are ``raw=True``, nothing is deserialised or
 re-serialised in Python -- on a channel with message encoding ``cdr`` and a ``ros2msg``
-schema: the full message definition text, built by :mod:`rover_bringup.bag.schema` exactly
+schema: the full message definition text, built by :mod:`rover_bag.schema` exactly
 as the recorder writes it into bags. Foxglove decodes the bytes itself, so any message type
 whose interface files are installed works.
 
@@ -29,8 +29,8 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from rover_bringup.bag.reader import BagError, get_message_class
-from rover_bringup.bag.schema import (
+from rover_bag.reader import BagError, get_message_class
+from rover_bag.schema import (
     SCHEMA_ENCODING,
     SchemaError,
     message_definition,

@@ -8,8 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import yaml
-
+from rover_bag import strict_yaml
 from rover_bringup.config import RunError, default_config_path, parse_overrides
 
 
@@ -17,13 +16,12 @@ def load_profiles(path: str | Path | None = None) -> dict[str, dict[str, dict[st
     """{name: {node: {param: value}}} from the profiles file; RunError names the file."""
     p = Path(path) if path else default_config_path('profiles.yaml')
     try:
-        doc = yaml.safe_load(p.read_text()) or {}
+        doc = strict_yaml.load_file(p) or {}
     except OSError as exc:
         raise RunError(f'cannot read profiles file {p}: {exc.strerror}') from exc
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, 'problem_mark', None)
-        where = f':{mark.line + 1}:{mark.column + 1}' if mark else ''
-        raise RunError(f'{p}{where}: not valid YAML ({getattr(exc, "problem", exc)})') from exc
+    except strict_yaml.StrictYamlError as exc:
+        where = '' if exc.line is None else f':{exc.line}:{exc.column}'
+        raise RunError(f'{p}{where}: not valid YAML ({exc.problem})') from exc
     if not isinstance(doc, Mapping) or not all(isinstance(v, Mapping) for v in doc.values()):
         raise RunError(f'profiles file {p} must map names to {{node: {{param: value}}}}')
     return {str(k): {str(n): dict(v) for n, v in (body or {}).items()} for k, body in doc.items()}

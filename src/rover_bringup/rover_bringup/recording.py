@@ -11,7 +11,7 @@ from typing import Any, Collection
 
 from rclpy.context import Context
 
-from rover_bringup.bag import Recorder, RecorderOptions, WriterOptions
+from rover_bag import Recorder, RecorderOptions, WriterOptions
 from rover_bringup.markers import VIZ_TOPICS
 from rover_common import graph
 

@@ -45,7 +45,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Callable, Iterator, Mapping, Sequence
 
-from rover_bringup.bag import BagError, BagReader, get_message_class
+from rover_bag import BagError, BagReader, get_message_class
 from rover_bringup.replay_report import ReplayReport, compare_topic
 from rover_bringup.run_context import load_run_context
 from rover_common import graph

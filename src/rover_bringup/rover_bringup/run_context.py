@@ -12,9 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
-
-from rover_bringup.bag import BagReader
+from rover_bag import BagReader, strict_yaml
 
 __all__ = ['OVERRIDES_KEY', 'PARAMS_KEY', 'RUN_METADATA', 'RunContext', 'RunContextError',
            'SCENARIO_KEY', 'load_run_context']
@@ -26,7 +24,10 @@ OVERRIDES_KEY = 'overrides_yaml'    # optional: YAML {node: {param: value}} of -
 
 
 class RunContextError(ValueError):
-    """The run context cannot be read or resolved (one-line message)."""
+    """The run context cannot be read or resolved (one line, of bounded length)."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(strict_yaml.one_line(message))
 
 
 @dataclass
@@ -140,9 +141,10 @@ def load_run_context(reader: BagReader | None, *, params: str | Path | None = No
     merged: dict[str, dict[str, Any]] = {}
     if meta.get(OVERRIDES_KEY):
         try:
-            recorded = yaml.safe_load(meta[OVERRIDES_KEY]) or {}
-        except yaml.YAMLError as exc:
-            raise RunContextError(f"the bag's {OVERRIDES_KEY} is not valid YAML: {exc}") from exc
+            recorded = strict_yaml.load(meta[OVERRIDES_KEY], source=f"the bag's {OVERRIDES_KEY}"
+                                        ) or {}
+        except strict_yaml.StrictYamlError as exc:
+            raise RunContextError(f'{exc} (not valid YAML)') from exc
         if not isinstance(recorded, Mapping):
             raise RunContextError(f"the bag's {OVERRIDES_KEY} must map node -> {{param: value}}")
         for node, vals in recorded.items():

@@ -12,11 +12,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import yaml
+from rover_bag import strict_yaml
+from rover_bag.strict_yaml import brief, one_line
 
 
 class ParamError(ValueError):
-    """A parameter value or params file is invalid."""
+    """A parameter value or params file is invalid (one line, of bounded length)."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(one_line(message))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -33,32 +37,32 @@ def _coerce(spec: ParamSpec, value: Any) -> Any:
     d = spec.default
     if isinstance(d, bool):
         if not isinstance(value, bool):
-            raise ParamError(f'{spec.name} must be a bool, got {value!r}')
+            raise ParamError(f'{spec.name} must be a bool, got {brief(value)}')
         return value
     if isinstance(d, int):
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ParamError(f'{spec.name} must be an integer, got {value!r}')
+            raise ParamError(f'{spec.name} must be an integer, got {brief(value)}')
         return value
     if isinstance(d, float):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ParamError(f'{spec.name} must be a number, got {value!r}')
+            raise ParamError(f'{spec.name} must be a number, got {brief(value)}')
         if not math.isfinite(float(value)):
-            raise ParamError(f'{spec.name} must be finite, got {value!r}')
+            raise ParamError(f'{spec.name} must be finite, got {brief(value)}')
         return float(value)
     if isinstance(d, str):
         if not isinstance(value, str):
-            raise ParamError(f'{spec.name} must be a string, got {value!r}')
+            raise ParamError(f'{spec.name} must be a string, got {brief(value)}')
         return value
     if isinstance(d, (list, tuple)):
         # the parameter service hands double arrays over as array.array('d')
         if not isinstance(value, (list, tuple, array.array)):
-            raise ParamError(f'{spec.name} must be a list, got {value!r}')
+            raise ParamError(f'{spec.name} must be a list, got {brief(value)}')
         out = []
         for v in value:
             if isinstance(v, bool) or not isinstance(v, (int, float)):
-                raise ParamError(f'{spec.name} must be a list of numbers, got {value!r}')
+                raise ParamError(f'{spec.name} must be a list of numbers, got {brief(value)}')
             if not math.isfinite(float(v)):
-                raise ParamError(f'{spec.name} must contain finite numbers, got {value!r}')
+                raise ParamError(f'{spec.name} must contain finite numbers, got {brief(value)}')
             out.append(float(v))
         return out
     raise ParamError(f'{spec.name}: unsupported default type {type(d).__name__}')
@@ -73,7 +77,7 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any], *,
     for key, value in values.items():
         if key not in by_name:
             if strict:
-                raise ParamError(f'unknown parameter {key!r}; known: {sorted(by_name)}')
+                raise ParamError(f'unknown parameter {brief(key)}; known: {sorted(by_name)}')
             continue
         out[key] = _coerce(by_name[key], value)
     return out
@@ -91,30 +95,24 @@ def check_values(specs: Sequence[ParamSpec], values: Mapping[str, Any],
             raise error(f'{s.name} needs {len(s.default)} numbers, got {len(values[s.name])}')
     for name in nonnegative_ints:
         if values[name] < 0:
-            raise error(f'{name} must be an integer >= 0, got {values[name]!r}')
+            raise error(f'{name} must be an integer >= 0, got {brief(values[name])}')
 
 
 def read_yaml(path: str | Path, error: type[ValueError], what: str) -> Any:
-    """Parse a YAML file; every problem raises ``error`` naming the file, on one line.
+    """Parse a YAML file strictly; every problem raises ``error`` naming the file, on one line.
 
-    Syntax errors read ``file:line:col: not valid YAML: problem`` (1-based, like a compiler).
+    The loader is :mod:`rover_bag.strict_yaml`: plain data only, no anchors or aliases, no
+    duplicate keys, at most ``strict_yaml.MAX_DOCUMENT_BYTES``. Problems with the content
+    read ``file:line:col: <what> is not valid YAML: problem`` (1-based, like a compiler).
     """
     p = Path(path)
     try:
-        text = p.read_text(encoding='utf-8')
-    except UnicodeDecodeError as exc:
-        raise error(f'{p}: {what} is not UTF-8 text (bad byte at offset {exc.start})') from exc
+        return strict_yaml.load_file(p)
+    except strict_yaml.StrictYamlError as exc:
+        where = p if exc.line is None else f'{p}:{exc.line}:{exc.column}'
+        raise error(f'{where}: {what} is not valid YAML: {exc.problem}') from exc
     except OSError as exc:
-        raise error(f'cannot read {what} {p}: {exc.strerror}') from exc
-    try:
-        return yaml.safe_load(text)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f'{p}:{mark.line + 1}:{mark.column + 1}' if mark is not None else str(p)
-        problem = ' '.join(str(exc.problem or exc.context or 'syntax error').split())
-        raise error(f'{where}: {what} is not valid YAML: {problem}') from exc
-    except yaml.YAMLError as exc:
-        raise error(f'{p}: {what} is not valid YAML: {" ".join(str(exc).split())}') from exc
+        raise error(f'cannot read {what} {p}: {exc.strerror or exc}') from exc
 
 
 def load_params_file(path: str | Path) -> dict[str, dict[str, Any]]:
@@ -130,7 +128,7 @@ def load_params_file(path: str | Path) -> dict[str, dict[str, Any]]:
     sections: dict[str, dict[str, Any]] = {}
     for node, body in doc.items():
         if not isinstance(body, Mapping) or 'ros__parameters' not in body:
-            raise ParamError(f'{p}: section {node!r} needs a "ros__parameters:" mapping')
+            raise ParamError(f'{p}: section {brief(node)} needs a "ros__parameters:" mapping')
         params = body['ros__parameters'] or {}
         if not isinstance(params, Mapping):
             raise ParamError(f'{p}: {node}.ros__parameters must be a mapping')

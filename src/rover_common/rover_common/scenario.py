@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
+from rover_bag.strict_yaml import brief, one_line
 from rover_common.params import read_yaml
 
 
@@ -34,7 +35,10 @@ OPTIONAL = ('landmark_dropouts',)  # absent = none
 
 
 class ScenarioError(ValueError):
-    """A scenario file or value is invalid."""
+    """A scenario file or value is invalid (one line, of bounded length)."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(one_line(message))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -64,28 +68,29 @@ class Scenario:
 
     def __post_init__(self) -> None:
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
-            raise ScenarioError(f'seed must be an integer >= 0, got {self.seed!r}')
+            raise ScenarioError(f'seed must be an integer >= 0, got {brief(self.seed)}')
         for label, values in (('start', self.start), ('goal', self.goal)):
             if not all(math.isfinite(v) for v in values):
-                raise ScenarioError(f'{label} must be finite, got {values!r}')
+                raise ScenarioError(f'{label} must be finite, got {brief(values)}')
         if not math.isfinite(self.duration_s) or self.duration_s <= 0.0:
-            raise ScenarioError(f'duration_s must be > 0, got {self.duration_s!r}')
+            raise ScenarioError(f'duration_s must be > 0, got {brief(self.duration_s)}')
         if not self.landmarks:
             raise ScenarioError('scenario needs at least one landmark '
                                 '(the SLAM has nothing to map)')
         for lm in self.landmarks:
             if len(lm) != 2 or not all(math.isfinite(v) for v in lm):
-                raise ScenarioError(f'landmark must be a finite [x, y] pair, got {lm!r}')
+                raise ScenarioError(f'landmark must be a finite [x, y] pair, got {brief(lm)}')
         for w in self.landmark_dropouts:
             if len(w) != 2 or not all(math.isfinite(v) for v in w) or not 0.0 <= w[0] < w[1]:
                 raise ScenarioError(f'landmark_dropouts entries must be [t_start_s, t_end_s] with '
-                                    f'0 <= t_start_s < t_end_s, got {w!r}')
+                                    f'0 <= t_start_s < t_end_s, got {brief(w)}')
         for r in self.rough_regions:
             vals = (r.x_m, r.y_m, r.radius_m, r.strength_c_c, r.sharpness_l_c)
             if not all(math.isfinite(v) for v in vals):
-                raise ScenarioError(f'rough region values must be finite, got {r!r}')
+                raise ScenarioError(f'rough region values must be finite, got {brief(r, 200)}')
             if r.radius_m <= 0.0 or r.sharpness_l_c <= 0.0 or r.strength_c_c < 0.0:
-                raise ScenarioError(f'rough region needs radius > 0, L_c > 0, C_c >= 0: {r!r}')
+                raise ScenarioError(f'rough region needs radius > 0, L_c > 0, C_c >= 0: '
+                                    f'{brief(r, 200)}')
 
     # Flattened forms for ROS parameters (double arrays).
     @property
@@ -104,7 +109,8 @@ def _floats(value: Any, n: int, label: str) -> tuple[float, ...]:
     try:
         out = tuple(float(v) for v in value)
     except (TypeError, ValueError) as exc:
-        raise ScenarioError(f'{label} must be a list of {n} numbers, got {value!r}') from exc
+        raise ScenarioError(
+            f'{label} must be a list of {n} numbers, got {brief(value)}') from exc
     if len(out) != n:
         raise ScenarioError(f'{label} must have {n} numbers, got {len(out)}')
     return out
@@ -123,7 +129,7 @@ def scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
 def _number(data: Mapping[str, Any], key: str, default: float) -> float:
     value = data.get(key, default)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ScenarioError(f'{key} must be a number, got {value!r}')
+        raise ScenarioError(f'{key} must be a number, got {brief(value)}')
     return float(value)
 
 
@@ -132,7 +138,7 @@ def _list(data: Mapping[str, Any], key: str, default: Any) -> Any:
     if value is None:
         return []
     if not isinstance(value, (list, tuple)):
-        raise ScenarioError(f'{key} must be a list, got {value!r}')
+        raise ScenarioError(f'{key} must be a list, got {brief(value)}')
     return value
 
 
@@ -142,7 +148,7 @@ def _scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
     known = set(REQUIRED) | set(DEFAULTS) | set(OPTIONAL)
     unknown = set(data) - known
     if unknown:
-        raise ScenarioError(f'unknown scenario keys: {sorted(unknown)}')
+        raise ScenarioError(f'unknown scenario keys: {brief(sorted(map(str, unknown)))}')
     missing = [k for k in REQUIRED if k not in data]
     if missing:
         raise ScenarioError(f'scenario needs {", ".join(missing)} '
@@ -158,7 +164,7 @@ def _scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
         start = [*start, 0.0]
     seed = data.get('seed', DEFAULTS['seed'])
     if isinstance(seed, bool) or not isinstance(seed, int):
-        raise ScenarioError(f'seed must be an integer, got {seed!r}')
+        raise ScenarioError(f'seed must be an integer, got {brief(seed)}')
     dropouts = tuple(_floats(w, 2, 'landmark_dropouts entry')
                      for w in _list(data, 'landmark_dropouts', []))
     return Scenario(name=str(data.get('name', DEFAULTS['name'])), seed=seed,

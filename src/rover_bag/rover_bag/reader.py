@@ -9,31 +9,32 @@ Two paths:
   chunk is skipped and the scan resumes at the next valid chunk (as ``mcap recover``
   does). Messages come in file order.
 
-Every problem (missing, empty, non-MCAP, truncated, corrupt) is raised as
-:class:`BagError` with a one-line message.
+Chunks are decoded by :mod:`rover_bag.recover` with bounded memory and work (a chunk's
+declared size and :data:`~rover_bag.recover.MAX_CHUNK_BYTES` cap its decompression);
+:meth:`BagReader.verify` checks every record length, CRC and count. Bag directories'
+``metadata.yaml`` is read with :mod:`rover_bag.strict_yaml` and may only name files inside
+the directory. Every problem (missing, empty, non-MCAP, truncated, corrupt, hostile) is
+raised as :class:`BagError` with a one-line message.
 """
 
 from __future__ import annotations
 
+import heapq
 import importlib
 import io
 import os
-import struct
-import zlib
 from dataclasses import dataclass, field
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 from typing import Any, Iterable, Iterator
 
-import yaml
-import zstandard
-from mcap.data_stream import ReadDataStream
 from mcap.exceptions import McapError
-from mcap.opcode import Opcode
 from mcap.reader import SeekingReader
-from mcap.records import Channel, Chunk, Header, Message, Metadata, Schema
-from mcap.stream_reader import breakup_chunk
+from mcap.records import Channel, Header, Message, Metadata, Schema
+from mcap.summary import Summary
 
+from . import strict_yaml
 from .qos import QosError, QosProfile, qos_profiles_from_yaml
+from .recover import MAX_CHUNK_BYTES, McapFile, McapFormatError, describe
 
 __all__ = [
     'BagError',
@@ -46,15 +47,17 @@ __all__ = [
     'open_bag',
 ]
 
-MAGIC = b'\x89MCAP0\r\n'
-_FOOTER_RECORD_SIZE = 1 + 8 + 8 + 8 + 4
-_RECORD_ERRORS = (McapError, ValueError, struct.error, KeyError, EOFError, OSError,
-                  zstandard.ZstdError, IndexError, UnicodeDecodeError, MemoryError, OverflowError)
-_KNOWN_OPCODES = frozenset(int(o) for o in Opcode)
+BAG_METADATA_FILE = 'metadata.yaml'
+MAX_METADATA_BYTES = 4 * 1024 * 1024  # metadata.yaml and the rosbag2 record: kilobytes in practice
+_SUMMARY_ERRORS = (McapError, McapFormatError, ValueError, KeyError, EOFError, OSError,
+                   IndexError, UnicodeDecodeError, MemoryError, OverflowError)
 
 
 class BagError(Exception):
-    """A bag cannot be opened, read or decoded. The message is one line."""
+    """A bag cannot be opened, read or decoded. The message is one line, of bounded length."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(strict_yaml.one_line(message))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -113,16 +116,22 @@ class BagInfo:
 class BagReader:
     """Open a bag; see module docstring. Use as a context manager or call :meth:`close`."""
 
-    def __init__(self, path: str | os.PathLike[str], *, recover: bool = False) -> None:
+    def __init__(self, path: str | os.PathLike[str], *, recover: bool = False,
+                 max_chunk_bytes: int = MAX_CHUNK_BYTES) -> None:
         self.path = resolve_bag_file(path)  # a bag directory -> its one .mcap file
-        self._recover = recover
         self._metadata: list[tuple[str, dict[str, str]]] | None = None
-        self._data: bytes | None = None  # whole file, loaded only to resynchronise a scan
+        self._summary: Summary | None = None
+        self._summary_start = 0
         self._file = self._open_file()
         try:
-            self._size = os.fstat(self._file.fileno()).st_size
-            header = self._check_header()
-            if recover or not self._has_footer():
+            size = os.fstat(self._file.fileno()).st_size
+            self._mcap = McapFile(self._file, size, str(self.path), max_chunk_bytes)
+            try:
+                header = self._mcap.header()
+                has_footer = self._mcap.has_footer()
+            except McapFormatError as exc:
+                raise BagError(str(exc)) from exc
+            if recover or not has_footer:
                 if not recover:
                     raise BagError(
                         f'{self.path} is truncated or was not closed (no MCAP footer); the '
@@ -132,7 +141,7 @@ class BagReader:
             else:
                 self._info = self._summary_info(header)
         except BaseException:
-            self._file.close()
+            self.close()
             raise
 
     # -- public ---------------------------------------------------------------------
@@ -145,22 +154,51 @@ class BagReader:
                  start_ns: int | None = None) -> Iterator[BagMessage]:
         """Yield messages (optionally of ``topics`` only, log time >= ``start_ns``)."""
         wanted = None if topics is None else frozenset(topics)
-        if self._info.recovered:
-            yield from self._scan_messages(wanted, start_ns)
+        if self._info.recovered or self._summary is None or not self._summary.chunk_indexes:
+            yield from self._scan_messages(wanted, start_ns, recover=self._info.recovered)
             return
-        self._file.seek(0)
-        reader = SeekingReader(self._file, validate_crcs=True)
         try:
-            for schema, channel, message in reader.iter_messages(
-                    topics=None if wanted is None else sorted(wanted), starting_at=start_ns,
-                    log_time_order=True):
-                yield BagMessage(topic=channel.topic,
-                                 type=schema.name if schema is not None else '',
-                                 log_time_ns=message.log_time,
-                                 publish_time_ns=message.publish_time,
-                                 data=bytes(message.data))
-        except _RECORD_ERRORS as exc:
-            raise BagError(f'{self.path} is corrupt: {_describe(exc)}') from exc
+            yield from self._indexed_messages(self._summary, wanted, start_ns)
+        except McapFormatError as exc:
+            raise BagError(f'{self.path} is corrupt: {exc}') from exc
+
+    def verify(self) -> int:
+        """Read every record and check every length, CRC and count; returns the messages read.
+
+        Normal path: the data section is walked record by record up to the summary (every
+        record length must fit; every chunk is decoded and its CRC checked), each chunk
+        index must point at a chunk record of its length, and the messages per channel must
+        equal the summary's statistics. Recovered bag: the scan is repeated and must find
+        the messages it found on opening. Raises :class:`BagError` on the first problem.
+        """
+        if self._info.recovered or self._summary is None:
+            read = sum(1 for _ in self._scan_messages(None, None,
+                                                      recover=self._info.recovered))
+            if read != self._info.message_count:
+                raise BagError(f'{self.path}: found {self._info.message_count} messages on '
+                               f'opening, read {read}')
+            return read
+        summary = self._summary
+        counts: dict[int, int] = {}
+        try:
+            for record in self._mcap.scan(recover=False, end=self._summary_start):
+                if isinstance(record, Message):
+                    counts[record.channel_id] = counts.get(record.channel_id, 0) + 1
+            for ci in summary.chunk_indexes:
+                self._mcap.check_chunk_index(ci.chunk_start_offset, ci.chunk_length)
+        except McapFormatError as exc:
+            raise BagError(f'{self.path} is corrupt: {exc}') from exc
+        read = sum(counts.values())
+        stats = summary.statistics
+        if stats is not None:
+            if read != stats.message_count:
+                raise BagError(f'{self.path}: summary says {stats.message_count} messages, '
+                               f'read {read}')
+            for cid, n in stats.channel_message_counts.items():
+                if counts.get(cid, 0) != n:
+                    raise BagError(f'{self.path}: summary says {n} messages on channel {cid}, '
+                                   f'read {counts.get(cid, 0)}')
+        return read
 
     def metadata(self, name: str) -> dict[str, str] | None:
         """Return the last MCAP metadata record called ``name`` (None if there is none)."""
@@ -173,20 +211,24 @@ class BagReader:
     def metadata_records(self) -> list[tuple[str, dict[str, str]]]:
         """Every MCAP metadata record as (name, data), in file order."""
         if self._metadata is None:
-            if self._info.recovered:
-                self._metadata = [(r.name, dict(r.metadata)) for r in self._scan()
+            if self._info.recovered or self._summary is None:
+                self._metadata = [(r.name, dict(r.metadata))
+                                  for r in self._records(recover=self._info.recovered)
                                   if isinstance(r, Metadata)]
             else:
                 self._file.seek(0)
                 reader = SeekingReader(self._file, validate_crcs=True)
                 try:
                     self._metadata = [(m.name, dict(m.metadata)) for m in reader.iter_metadata()]
-                except _RECORD_ERRORS as exc:
-                    raise BagError(f'{self.path} is corrupt: {_describe(exc)}') from exc
+                except _SUMMARY_ERRORS as exc:
+                    raise BagError(f'{self.path} is corrupt: {describe(exc)}') from exc
         return list(self._metadata)
 
     def close(self) -> None:
         """Close the file."""
+        mcap_file = getattr(self, '_mcap', None)
+        if mcap_file is not None:
+            mcap_file.close()
         self._file.close()
 
     def __enter__(self) -> BagReader:
@@ -204,54 +246,13 @@ class BagReader:
         except OSError as exc:
             raise BagError(f'cannot open {self.path}: {exc.strerror or exc}') from exc
 
-    def _read_at(self, offset: int, length: int) -> bytes:
-        self._file.seek(offset)
-        return self._file.read(length)
-
-    def _check_header(self) -> Header:
-        if self._size == 0:
-            raise BagError(f'{self.path} is empty, not an MCAP file')
-        if self._read_at(0, len(MAGIC)) != MAGIC:
-            raise BagError(f'{self.path} is not an MCAP file (bad magic bytes)')
-        record = self._read_record_at(len(MAGIC))
-        if not isinstance(record, Header):
-            raise BagError(f'{self.path} is corrupt: no MCAP header record after the magic')
-        return record
-
-    def _has_footer(self) -> bool:
-        if self._size < 2 * len(MAGIC) + _FOOTER_RECORD_SIZE:
-            return False
-        tail = self._read_at(self._size - len(MAGIC) - _FOOTER_RECORD_SIZE,
-                             _FOOTER_RECORD_SIZE + len(MAGIC))
-        return (tail[-len(MAGIC):] == MAGIC and tail[0] == Opcode.FOOTER
-                and struct.unpack_from('<Q', tail, 1)[0] == _FOOTER_RECORD_SIZE - 9)
-
-    def _read_record_at(self, offset: int) -> Any:
-        """Parse the top-level record at ``offset``; None if incomplete or unparsable."""
-        head = self._read_at(offset, 9)
-        if len(head) < 9:
-            return None
-        opcode, length = struct.unpack('<BQ', head)
-        if offset + 9 + length > self._size:
-            return None
-        body = self._file.read(length)
-        try:
-            return _parse_record(opcode, body)
-        except _RECORD_ERRORS:
-            return None
-
     def _summary_info(self, header: Header) -> BagInfo:
-        footer_at = self._size - len(MAGIC) - _FOOTER_RECORD_SIZE
-        summary_start, _, summary_crc = struct.unpack_from(
-            '<QQI', self._read_at(footer_at + 9, 20))
+        try:
+            summary_start = self._mcap.check_summary()
+        except McapFormatError as exc:
+            raise BagError(str(exc)) from exc
         if summary_start == 0:  # valid MCAP without a summary: fall back to a scan
             return self._scan_info(header)
-        if not len(MAGIC) < summary_start <= footer_at:
-            raise BagError(f'{self.path} is corrupt: summary offset {summary_start} out of range')
-        if summary_crc != 0:
-            data = self._read_at(summary_start, footer_at + 9 + 16 - summary_start)
-            if zlib.crc32(data) != summary_crc:
-                raise BagError(f'{self.path} is corrupt: summary CRC mismatch')
         self._file.seek(0)
         reader = SeekingReader(self._file, validate_crcs=True)
         try:
@@ -262,8 +263,9 @@ class BagReader:
                 if ci.chunk_start_offset + ci.chunk_length > summary_start:
                     raise BagError(f'{self.path} is corrupt: chunk index points past the data')
             metadata = [m for m in reader.iter_metadata() if m.name == 'rosbag2']
-        except _RECORD_ERRORS as exc:
-            raise BagError(f'{self.path} is corrupt: {_describe(exc)}') from exc
+        except _SUMMARY_ERRORS as exc:
+            raise BagError(f'{self.path} is corrupt: {describe(exc)}') from exc
+        self._summary, self._summary_start = summary, summary_start
         stats = summary.statistics
         counts = dict(stats.channel_message_counts) if stats is not None else {}
         topics = tuple(
@@ -284,113 +286,58 @@ class BagReader:
             else None,
         )
 
-    # -- scanning (recovery) --------------------------------------------------------
-    def _scan(self) -> Iterator[Schema | Channel | Message | Metadata | str]:
-        """Yield data-section records in file order; finally yield a str: why it stopped.
+    # -- reading through the chunk indexes ------------------------------------------
+    def _indexed_messages(self, summary: Summary, wanted: frozenset[str] | None,
+                          start_ns: int | None) -> Iterator[BagMessage]:
+        """Messages in log-time order: chunks are decoded when the merge reaches them.
 
-        A damaged record (bad CRC, unparsable, impossible length) is skipped: like
-        ``mcap recover``, the scan looks for the next byte offset where a complete chunk
-        with a valid CRC starts and reads on from there. The damaged spans are counted in
-        the final str (``skipped``). Schemas and channels known only from a damaged chunk
-        are taken from the summary section when it is intact (``_summary_records``).
+        One heap holds the chunks not yet decoded (keyed by their first log time) and the
+        messages of those decoded (by log time, then file position), so a message is yielded
+        only when no chunk that could hold an earlier one is left; memory holds the chunks
+        whose time ranges overlap, as in mcap's own reader.
         """
-        yield from self._summary_records()
-        offset = len(MAGIC)
-        skipped: list[tuple[int, int]] = []
-
-        def done(why: str) -> str:
-            if not skipped:
-                return why
-            lost = sum(b - a for a, b in skipped)
-            at = ', '.join(str(a) for a, _ in skipped[:5]) + (' ...' if len(skipped) > 5 else '')
-            text = f'skipped {len(skipped)} damaged span(s), {lost} bytes, at byte(s) {at}'
-            return f'{text}; {why}' if why else text
-
-        while True:
-            head = self._read_at(offset, 9)
-            if len(head) < 9:
-                yield done('end of file without a summary (truncated)')
-                return
-            opcode, length = struct.unpack('<BQ', head)
-            bad: str | None = None
-            inner: list[Any] = []
-            if offset + 9 + length > self._size:
-                bad = f'incomplete record at byte {offset} (truncated)'
-            else:
-                body = self._file.read(length)
-                if opcode in (Opcode.DATA_END, Opcode.FOOTER):
-                    yield done('')
-                    return
-                try:
-                    inner = self._records_of(opcode, body)
-                except _RECORD_ERRORS as exc:
-                    bad = f'corrupt record at byte {offset}: {_describe(exc)}'
-            if bad is not None:
-                nxt = self._next_chunk(offset + 1)
-                if nxt is None:
-                    yield done(bad)
-                    return
-                skipped.append((offset, nxt))
-                offset = nxt
+        channels = summary.channels
+        heap: list[tuple[int, int, int, int, Any]] = []
+        for ci in summary.chunk_indexes:
+            if start_ns is not None and ci.message_end_time < start_ns:
                 continue
-            for record in inner:
-                if isinstance(record, (Schema, Channel, Message, Metadata)):
-                    yield record
-            offset += 9 + length
+            if wanted is not None and ci.message_index_offsets and not any(
+                    channels[c].topic in wanted for c in ci.message_index_offsets
+                    if c in channels):
+                continue
+            heap.append((ci.message_start_time, 0, ci.chunk_start_offset, -1, ci))
+        heapq.heapify(heap)
+        while heap:
+            _, kind, offset, _, item = heapq.heappop(heap)
+            if kind == 1:
+                yield item
+                continue
+            for index, record in enumerate(self._mcap.chunk_at(offset, item.chunk_length)):
+                if not isinstance(record, Message):
+                    continue
+                channel = channels.get(record.channel_id)
+                if channel is None:
+                    raise McapFormatError(f'a message at byte {offset} is on channel '
+                                          f'{record.channel_id}, which the summary lacks')
+                if wanted is not None and channel.topic not in wanted:
+                    continue
+                if start_ns is not None and record.log_time < start_ns:
+                    continue
+                schema = summary.schemas.get(channel.schema_id)
+                message = BagMessage(topic=channel.topic,
+                                     type=schema.name if schema is not None else '',
+                                     log_time_ns=record.log_time,
+                                     publish_time_ns=record.publish_time, data=record.data)
+                heapq.heappush(heap, (record.log_time, 1, offset, index, message))
 
-    def _records_of(self, opcode: int, body: bytes) -> list[Any]:
-        if opcode == Opcode.CHUNK:
-            chunk = _parse_record(opcode, body)
-            if not isinstance(chunk, Chunk):
-                raise ValueError('unparsable chunk')
-            return list(breakup_chunk(chunk, validate_crc=True))
-        if opcode not in _KNOWN_OPCODES:
-            raise ValueError(f'unknown opcode 0x{opcode:02x}')
-        record = _parse_record(opcode, body)
-        return [] if record is None else [record]
-
-    def _next_chunk(self, start: int) -> int | None:
-        """Offset of the next complete, CRC-valid chunk record at or after ``start``."""
-        if self._data is None:
-            self._file.seek(0)
-            self._data = self._file.read()
-        data = self._data
-        pos = start
-        while True:
-            pos = data.find(bytes([Opcode.CHUNK]), pos)
-            if pos < 0 or pos + 9 > len(data):
-                return None
-            length = struct.unpack_from('<Q', data, pos + 1)[0]
-            if pos + 9 + length <= len(data):
-                try:
-                    self._records_of(Opcode.CHUNK, data[pos + 9:pos + 9 + length])
-                    return pos
-                except _RECORD_ERRORS:
-                    pass
-            pos += 1
-
-    def _summary_records(self) -> Iterator[Schema | Channel]:
-        """Schemas and channels of an intact summary section (else nothing)."""
-        if not self._has_footer():
-            return
+    # -- scanning (recovery, or a file without chunk indexes) -----------------------
+    def _records(self, *, recover: bool) -> Iterator[Schema | Channel | Message | Metadata | str]:
+        """Yield the data section's records (:meth:`McapFile.scan`); BagError on a problem."""
         try:
-            footer_at = self._size - len(MAGIC) - _FOOTER_RECORD_SIZE
-            summary_start = struct.unpack_from('<Q', self._read_at(footer_at + 9, 8))[0]
-            if not len(MAGIC) < summary_start <= footer_at:
-                return
-            offset = summary_start
-            found: list[Schema | Channel] = []
-            while offset < footer_at:
-                opcode, length = struct.unpack('<BQ', self._read_at(offset, 9))
-                if offset + 9 + length > footer_at:
-                    return
-                body = self._file.read(length)
-                if opcode in (Opcode.SCHEMA, Opcode.CHANNEL):
-                    found.append(_parse_record(opcode, body))
-                offset += 9 + length
-        except _RECORD_ERRORS:
-            return
-        yield from found
+            yield from self._mcap.scan(recover=recover,
+                                       end=self._summary_start if not recover else None)
+        except McapFormatError as exc:
+            raise BagError(str(exc)) from exc
 
     def _scan_info(self, header: Header) -> BagInfo:
         schemas: dict[int, Schema] = {}
@@ -399,7 +346,7 @@ class BagReader:
         start, end, total = 0, 0, 0
         metadata: Metadata | None = None
         stop = ''
-        for record in self._scan():
+        for record in self._records(recover=True):
             if isinstance(record, str):
                 stop = record
             elif isinstance(record, Schema):
@@ -425,11 +372,14 @@ class BagReader:
                               if metadata is not None else None),
             stop_reason=stop)
 
-    def _scan_messages(self, wanted: frozenset[str] | None,
-                       start_ns: int | None) -> Iterator[BagMessage]:
+    def _scan_messages(self, wanted: frozenset[str] | None, start_ns: int | None, *,
+                       recover: bool = True) -> Iterator[BagMessage]:
         schemas: dict[int, Schema] = {}
         channels: dict[int, Channel] = {}
-        for record in self._scan():
+        if self._summary is not None:
+            schemas.update(self._summary.schemas)
+            channels.update(self._summary.channels)
+        for record in self._records(recover=recover):
             if isinstance(record, Schema):
                 schemas[record.id] = record
             elif isinstance(record, Channel):
@@ -446,29 +396,6 @@ class BagReader:
                 yield BagMessage(topic=channel.topic, type=schema.name if schema else '',
                                  log_time_ns=record.log_time,
                                  publish_time_ns=record.publish_time, data=bytes(record.data))
-
-
-def _parse_record(opcode: int, body: bytes) -> Any:
-    """Parse one record body; raises on malformed data; None for unneeded record types."""
-    stream = ReadDataStream(io.BytesIO(body))
-    if opcode == Opcode.HEADER:
-        return Header.read(stream)
-    if opcode == Opcode.SCHEMA:
-        return Schema.read(stream)
-    if opcode == Opcode.CHANNEL:
-        return Channel.read(stream)
-    if opcode == Opcode.MESSAGE:
-        return Message.read(stream, len(body))
-    if opcode == Opcode.CHUNK:
-        return Chunk.read(stream)
-    if opcode == Opcode.METADATA:
-        return Metadata.read(stream)
-    return None
-
-
-def _describe(exc: BaseException) -> str:
-    text = str(exc).strip().splitlines()
-    return f'{type(exc).__name__}: {text[0]}' if text else type(exc).__name__
 
 
 def _topic_summary(channel: Channel, schema: Schema | None, count: int,
@@ -495,15 +422,17 @@ def _parse_rosbag2_metadata(record: Metadata, path: Path) -> dict[str, Any] | No
     if not text:
         return None
     try:
-        node = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise BagError(f'{path}: rosbag2 metadata record is not valid YAML') from exc
+        node = strict_yaml.load(text, source=f"{path} (rosbag2 metadata record)",
+                                max_bytes=MAX_METADATA_BYTES)
+    except strict_yaml.StrictYamlError as exc:
+        raise BagError(f'{exc}') from exc
     return node if isinstance(node, dict) else None
 
 
-def open_bag(path: str | os.PathLike[str], *, recover: bool = False) -> BagReader:
+def open_bag(path: str | os.PathLike[str], *, recover: bool = False,
+             max_chunk_bytes: int = MAX_CHUNK_BYTES) -> BagReader:
     """Open a bag file or bag directory for reading."""
-    return BagReader(path, recover=recover)
+    return BagReader(path, recover=recover, max_chunk_bytes=max_chunk_bytes)
 
 
 def get_message_class(type_name: str) -> type:
@@ -531,35 +460,70 @@ def decode(message: BagMessage) -> Any:
         return deserialize_message(message.data, cls)
     except Exception as exc:  # rclpy raises plain Exception subclasses from C
         raise BagError(f'cannot decode a {message.type} message on {message.topic!r}: '
-                       f'{_describe(exc)}') from exc
+                       f'{describe(exc)}') from exc
 
 
 # -- rosbag2 bag directories ---------------------------------------------------------------
 def read_directory_metadata(directory: str | os.PathLike[str]) -> dict[str, Any] | None:
-    """``rosbag2_bagfile_information`` of ``DIR/metadata.yaml``; None if there is no such file."""
-    target = Path(directory) / 'metadata.yaml'
+    """``rosbag2_bagfile_information`` of ``DIR/metadata.yaml``; None if there is no such file.
+
+    Read strictly (:mod:`rover_bag.strict_yaml`, at most :data:`MAX_METADATA_BYTES`); the
+    files it lists are checked by :func:`bag_files`.
+    """
+    target = Path(directory) / BAG_METADATA_FILE
     try:
-        text = target.read_text(encoding='utf-8')
+        node = strict_yaml.load_file(target, max_bytes=MAX_METADATA_BYTES)
     except FileNotFoundError:
         return None
     except OSError as exc:
         raise BagError(f'cannot read {target}: {exc.strerror or exc}') from exc
-    try:
-        node = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise BagError(f'{target} is not valid YAML') from exc
+    except strict_yaml.StrictYamlError as exc:
+        where = target if exc.line is None else f'{target}:{exc.line}:{exc.column}'
+        raise BagError(f'{where}: not valid YAML: {exc.problem}') from exc
     info = node.get('rosbag2_bagfile_information') if isinstance(node, dict) else None
     if not isinstance(info, dict):
         raise BagError(f'{target} has no rosbag2_bagfile_information mapping')
     return info
 
 
+def bag_files(directory: str | os.PathLike[str], meta: dict[str, Any]) -> list[Path]:
+    """Return the storage files ``metadata.yaml`` lists (``relative_file_paths``), checked.
+
+    Each must be a relative path inside the bag directory: an absolute path, a ``..``
+    component, or a symbolic link that leads out of the directory is refused, as is an entry
+    that is not a string.
+    """
+    d = Path(directory)
+    source = d / BAG_METADATA_FILE
+    entries = meta.get('relative_file_paths') or []
+    if not isinstance(entries, list):
+        raise BagError(f'{source}: relative_file_paths must be a list, got '
+                       f'{strict_yaml.brief(entries)}')
+    base = d.resolve()
+    out = []
+    for entry in entries:
+        if not isinstance(entry, str) or not entry or '\x00' in entry:
+            raise BagError(f'{source}: relative_file_paths entry {strict_yaml.brief(entry)} '
+                           f'is not a file name')
+        rel = PurePosixPath(entry)
+        if rel.is_absolute() or '..' in rel.parts or Path(entry).is_absolute():
+            raise BagError(f'{source}: relative_file_paths entry {strict_yaml.brief(entry)} is '
+                           f'not inside the bag directory (absolute or with ..)')
+        target = d / rel
+        if not target.resolve().is_relative_to(base):
+            raise BagError(f'{source}: relative_file_paths entry {strict_yaml.brief(entry)} '
+                           f'leads out of the bag directory (symbolic link)')
+        out.append(target)
+    return out
+
+
 def resolve_bag_file(path: str | os.PathLike[str]) -> Path:
     """Return the ``.mcap`` file of a bag given as a file or as a rosbag2 bag directory.
 
-    A directory's file is the one ``metadata.yaml`` lists (``relative_file_paths``); without
-    ``metadata.yaml`` (a recorder killed before it closed) the directory's only ``.mcap``
-    file. Split bags (several files) and non-MCAP storage are refused with the reason.
+    A directory's file is the one ``metadata.yaml`` lists (``relative_file_paths``, which
+    must stay inside the directory: :func:`bag_files`); without ``metadata.yaml`` (a
+    recorder killed before it closed) the directory's only ``.mcap`` file. Split bags
+    (several files) and non-MCAP storage are refused with the reason.
     """
     p = Path(path)
     if not p.is_dir():
@@ -568,15 +532,16 @@ def resolve_bag_file(path: str | os.PathLike[str]) -> Path:
     if meta is not None:
         storage = meta.get('storage_identifier', 'mcap')
         if storage != 'mcap':
-            raise BagError(f'{p}: storage {storage!r} is not supported (only mcap)')
-        files = [str(f) for f in meta.get('relative_file_paths') or []]
+            raise BagError(f'{p}: storage {strict_yaml.brief(storage)} is not supported '
+                           f'(only mcap)')
+        files = bag_files(p, meta)
         if len(files) != 1:
             raise BagError(f'{p}: metadata.yaml lists {len(files)} storage files; only '
                            f'one-file bags are supported')
-        target = p / files[0]
-        if not target.is_file():
-            raise BagError(f'{p}: metadata.yaml lists {files[0]}, which is missing')
-        return target
+        if not files[0].is_file():
+            raise BagError(f'{p}: metadata.yaml lists {files[0].relative_to(p)}, which is '
+                           f'missing')
+        return files[0]
     found = sorted(f for f in p.iterdir() if f.suffix == '.mcap' and f.is_file())
     if len(found) != 1:
         raise BagError(f'{p} is a directory without metadata.yaml and with {len(found)} '

@@ -7,9 +7,9 @@ Like ``ros2 bag play`` (Jazzy):
   measured on ``time.monotonic()``; waits are sliced (<= 50 ms) so stop/Ctrl-C is prompt;
 * publisher QoS = the recorded ``offered_qos_profiles`` when all offers agree on the
   compatibility-relevant policies (history reset to keep_last 10), else rclpy defaults;
-* ``clock_hz > 0``: ``/clock`` -- the recorded ``/clock`` topic is replayed if the bag has
-  one, otherwise ``rosgraph_msgs/Clock`` is synthesised at ``clock_hz`` from the playback
-  time (the log-time axis).
+* ``clock_hz > 0``: the clock topic (``clock_topic``, ``/clock`` by default) -- the recorded
+  one is replayed if the bag has it, otherwise ``rosgraph_msgs/Clock`` is synthesised at
+  ``clock_hz`` from the playback time (the log-time axis).
 """
 
 from __future__ import annotations
@@ -29,11 +29,10 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
                        ReliabilityPolicy)
 from rosgraph_msgs.msg import Clock
 
-from rover_common import graph
-
 from .qos import INFINITE_NS, QosProfile
 from .reader import BagError, BagMessage, BagReader, get_message_class
 from .recorder import destroy_own_node
+from .strict_yaml import one_line
 
 __all__ = [
     'CLOCK_TOPIC',
@@ -44,12 +43,15 @@ __all__ = [
     'profile_to_rclpy',
 ]
 
-CLOCK_TOPIC = graph.default_name('clock')  # the simulated clock (--clock)
+CLOCK_TOPIC = '/clock'  # the default clock topic (PlayOptions.clock_topic), as ros2 bag play
 _MAX_SLEEP_S = 0.05
 
 
 class PlayerError(Exception):
-    """Invalid playback options (bag problems are :class:`BagError`)."""
+    """Invalid playback options (bag problems are :class:`BagError`); one line."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(one_line(message))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -60,7 +62,8 @@ class PlayOptions:
     loop: bool = False
     topics: tuple[str, ...] | None = None  # None: all topics
     start_offset_s: float = 0.0
-    clock_hz: float = 0.0  # > 0: publish /clock (recorded, or synthesised at this rate)
+    clock_hz: float = 0.0  # > 0: publish the clock (recorded, or synthesised at this rate)
+    clock_topic: str = CLOCK_TOPIC  # the clock's topic, recorded and published
     wait_for_subscribers_s: float = 0.0  # bounded wait for every publisher to be matched
     ack_timeout_s: float = 1.0  # at the end, bounded wait for reliable subscribers' acks
     recover: bool = False  # read a bag without summary (killed recorder)
@@ -74,6 +77,8 @@ class PlayOptions:
             raise PlayerError(f'clock rate must be >= 0, got {self.clock_hz}')
         if self.wait_for_subscribers_s < 0 or self.ack_timeout_s < 0:
             raise PlayerError('wait_for_subscribers_s and ack_timeout_s must be >= 0')
+        if not self.clock_topic or self.clock_topic.endswith('/') or ' ' in self.clock_topic:
+            raise PlayerError(f'clock topic {self.clock_topic!r} is not a topic name')
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -81,7 +86,7 @@ class PlayStats:
     """What a playback did: messages per topic, loops, wall time."""
 
     published: dict[str, int]
-    clock_published: int  # synthesised /clock messages
+    clock_published: int  # synthesised clock messages
     loops: int
     wall_s: float
     stopped: bool  # True if stopped early (stop(), shutdown)
@@ -137,9 +142,10 @@ class Player:
         missing = selected - names
         if missing:
             node.get_logger().warning(f'topics not in the bag: {sorted(missing)}')
-        recorded_clock = CLOCK_TOPIC in names
+        clock_topic = options.clock_topic
+        recorded_clock = clock_topic in names
         if options.clock_hz > 0 and recorded_clock:
-            selected.add(CLOCK_TOPIC)
+            selected.add(clock_topic)
         for topic in info.topics:
             if topic.name not in selected:
                 continue
@@ -151,7 +157,7 @@ class Player:
             self._publishers[topic.name] = node.create_publisher(
                 msg_type, topic.name, _playback_qos(topic.offered_qos_profiles))
         if options.clock_hz > 0 and not recorded_clock:
-            self._clock_pub = node.create_publisher(Clock, CLOCK_TOPIC, QoSProfile(depth=10))
+            self._clock_pub = node.create_publisher(Clock, clock_topic, QoSProfile(depth=10))
 
     @classmethod
     def create(cls, bag: str | os.PathLike[str] | BagReader, *, context: Context | None = None,
@@ -227,7 +233,7 @@ class Player:
             next_clock = t0
             for message in self._messages(base_ns):
                 target = t0 + (message.log_time_ns - base_ns) / 1e9 / opts.rate
-                # Wait for the message's due time, publishing synthesised /clock meanwhile.
+                # Wait for the message's due time, publishing a synthesised clock meanwhile.
                 while True:
                     if not self._running():
                         stopped = True

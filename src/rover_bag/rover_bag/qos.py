@@ -1,7 +1,7 @@
 """QoS profiles as rosbag2 (Jazzy, bag metadata version 9) serialises them.
 
-Pure module (no rclpy); :mod:`rover_bringup.bag.recorder` and
-:mod:`rover_bringup.bag.player` convert to and from ``rclpy.qos.QoSProfile``.
+Pure module (no rclpy); :mod:`rover_bag.recorder` and
+:mod:`rover_bag.player` convert to and from ``rclpy.qos.QoSProfile``.
 
 Channel metadata ``offered_qos_profiles`` is a YAML *string* holding a sequence of::
 
@@ -25,6 +25,8 @@ from typing import Any, Mapping, Sequence
 
 import yaml
 
+from . import strict_yaml
+
 __all__ = [
     'INFINITE_NS',
     'QosError',
@@ -34,6 +36,7 @@ __all__ = [
 ]
 
 INFINITE_NS = 9223372036854775807  # RMW_DURATION_INFINITE
+MAX_QOS_BYTES = 64 * 1024  # one topic's offered profiles: about 400 bytes per publisher
 
 _HISTORY = ('system_default', 'keep_last', 'keep_all', 'unknown')
 _RELIABILITY = ('system_default', 'reliable', 'best_effort', 'unknown', 'best_available')
@@ -42,7 +45,10 @@ _LIVELINESS = ('system_default', 'automatic', '', 'manual_by_topic', 'unknown', 
 
 
 class QosError(Exception):
-    """A serialised QoS profile cannot be parsed."""
+    """A serialised QoS profile cannot be parsed (one line, of bounded length)."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(strict_yaml.one_line(message))
 
 
 @dataclass(frozen=True)
@@ -90,7 +96,7 @@ class QosProfile:
                 avoid_ros_namespace_conventions=bool(node['avoid_ros_namespace_conventions']),
             )
         except (KeyError, TypeError, ValueError) as exc:
-            raise QosError(f'malformed QoS profile {dict(node)!r}: {exc}') from exc
+            raise QosError(f'malformed QoS profile {strict_yaml.brief(node)}: {exc}') from exc
 
 
 def _duration_to_dict(ns: int) -> dict[str, int]:
@@ -131,11 +137,15 @@ def qos_profiles_from_yaml(text: str) -> tuple[QosProfile, ...]:
     if not text.strip():
         return ()
     try:
-        node = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise QosError(f'offered_qos_profiles is not valid YAML: {exc}') from exc
+        node = strict_yaml.load(text, source='offered_qos_profiles', max_bytes=MAX_QOS_BYTES)
+    except strict_yaml.StrictYamlError as exc:
+        raise QosError(f'not valid QoS YAML: {exc}') from exc
     if node is None:
         return ()
     if not isinstance(node, list):
         raise QosError(f'offered_qos_profiles is not a YAML sequence: {text[:80]!r}')
+    for item in node:
+        if not isinstance(item, Mapping):
+            raise QosError(f'offered_qos_profiles entry {strict_yaml.brief(item)} is not a '
+                           f'mapping')
     return tuple(QosProfile.from_dict(item) for item in node)

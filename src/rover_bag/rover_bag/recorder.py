@@ -18,8 +18,18 @@ thread)::
     rec = Recorder.create('bags/run.mcap', ['/odom', '/cmd_vel'], context=ctx)
     rec.spin_in_background()
     ...
-    counts = rec.counts()
     rec.close()
+    counts = rec.counts()                 # per topic: messages in the file
+    if rec.write_error:                   # 'cannot write to PATH: No space left on device'
+        lost = rec.lost_to_write_errors   # taken from DDS, not in the file
+
+A failure to start (an unwritable path, a full disk, bad options) raises
+:class:`RecorderError` (one line, naming the path) and leaves no file behind. A write error
+later does not raise: the first one is kept (:attr:`Recorder.write_error`), recording stops,
+and every message taken from then on -- and those of the chunk that could not be written --
+is counted in :attr:`Recorder.lost_to_write_errors`. It is logged twice in all: when it
+happens, and on :meth:`Recorder.close` with the count. The file keeps its complete chunks;
+``--recover`` reads exactly :meth:`Recorder.counts` messages from it.
 """
 
 from __future__ import annotations
@@ -44,6 +54,7 @@ from rclpy.topic_endpoint_info import TopicEndpointInfo
 from .qos import QosProfile
 from .reader import BagError, get_message_class
 from .schema import SchemaError, normalize_type_name
+from .strict_yaml import one_line
 from .writer import TopicInfo, WriterError, WriterOptions, open_writer
 
 __all__ = [
@@ -57,7 +68,6 @@ __all__ = [
 TopicSpec = Union[Mapping[str, Union[str, type, None]], Iterable[str]]
 
 
-
 def destroy_own_node(node: Node) -> None:
     """Detach a node from its executor and destroy it; quiet if the context is already gone."""
     try:
@@ -68,8 +78,12 @@ def destroy_own_node(node: Node) -> None:
     except Exception:  # noqa: BLE001 - teardown must not raise
         pass
 
+
 class RecorderError(Exception):
-    """The recorder cannot be configured or started."""
+    """The recorder cannot be configured or started (one line, of bounded length)."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(one_line(message))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -159,6 +173,8 @@ class Recorder:
         self._thread: threading.Thread | None = None
         self._executor: SingleThreadedExecutor | None = None
         self._stop = threading.Event()
+        self._error_logged = False
+        self._dropped_logged: set[str] = set()
         try:
             self._writer = open_writer(path, options=options.writer)  # x.mcap or a bag dir
         except WriterError as exc:
@@ -175,7 +191,7 @@ class Recorder:
             self._timer = node.create_timer(options.discovery_period_s, self._on_timer,
                                             clock=Clock(clock_type=ClockType.STEADY_TIME))
         except BaseException:
-            self._writer.close()
+            self._writer.discard()  # a recorder that did not start leaves no file
             for sub in self._subs.values():
                 node.destroy_subscription(sub)
             raise
@@ -194,9 +210,25 @@ class Recorder:
 
     # -- public ---------------------------------------------------------------------
     def counts(self) -> dict[str, int]:
-        """Messages written per subscribed topic."""
+        """Messages in the file (or its open chunk) per subscribed topic; not those lost."""
         with self._lock:
-            return dict(self._counts)
+            out = dict(self._counts)
+        out.update({k: v for k, v in self._writer.counts().items() if k in out})
+        return out
+
+    @property
+    def write_error(self) -> str | None:
+        """The first write error (``'cannot write to PATH: reason'``); None if there is none."""
+        return self._writer.write_error
+
+    @property
+    def lost_to_write_errors(self) -> int:
+        """Messages taken from DDS that are not in the file because of :attr:`write_error`."""
+        return self._writer.lost_messages
+
+    def lost_counts(self) -> dict[str, int]:
+        """:attr:`lost_to_write_errors` per topic (topics with losses only)."""
+        return {k: v for k, v in self._writer.lost_counts().items() if v}
 
     def unmatched(self) -> list[str]:
         """Wanted topics not yet subscribed, or subscribed without a matched publisher.
@@ -226,6 +258,7 @@ class Recorder:
             self._writer.add_metadata(name, data)
         except WriterError as exc:
             raise RecorderError(str(exc)) from exc
+        self._note_write_error()
 
     def spin_in_background(self) -> None:
         """Spin the recorder's node in a daemon thread with its own executor."""
@@ -278,6 +311,25 @@ class Recorder:
             self._writer.close()
         finally:
             self._teardown()
+        self._note_write_error()
+        if self.write_error is not None:
+            kept = sum(self.counts().values())
+            self._log_error(f'{self.write_error}: {self.lost_to_write_errors} messages lost, '
+                            f'{kept} in the file (read it with --recover)')
+
+    def _note_write_error(self) -> None:
+        """Log the first write error once, when it is first seen."""
+        if self._error_logged or self._writer.write_error is None:
+            return
+        self._error_logged = True
+        self._log_error(f'{self._writer.write_error}; recording stops, further messages are '
+                        f'counted as lost')
+
+    def _log_error(self, text: str) -> None:
+        try:
+            self.node.get_logger().error(text)
+        except Exception:  # noqa: BLE001 - the node may be destroyed already
+            pass
 
     def __enter__(self) -> Recorder:
         return self
@@ -340,10 +392,8 @@ class Recorder:
         if self._closed:
             return
         self._discover()
-        try:
-            self._writer.flush_if_due()
-        except WriterError as exc:
-            self.node.get_logger().error(str(exc))
+        self._writer.flush_if_due()
+        self._note_write_error()
 
     def _discover(self) -> None:
         for name, types in self.node.get_topic_names_and_types():
@@ -438,8 +488,9 @@ class Recorder:
                 self._register(name, type_name)
             self._writer.write(name, data, log_time_ns=log_time, publish_time_ns=publish_time)
         except (WriterError, RecorderError, SchemaError) as exc:
-            if not self._closed:
-                self.node.get_logger().error(f'dropping a message on {name}: {exc}')
+            if not self._closed and name not in self._dropped_logged:
+                self._dropped_logged.add(name)  # once per topic, not per message
+                self.node.get_logger().error(f'dropping messages on {name}: {exc}')
             return
-        with self._lock:
-            self._counts[name] = self._counts.get(name, 0) + 1
+        if not self._error_logged and self._writer.write_error is not None:
+            self._note_write_error()

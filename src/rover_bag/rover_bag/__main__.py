@@ -1,8 +1,13 @@
-"""``python -m rover_bringup.bag BAG [--recover] [--verify]``: print a bag summary.
+"""``bag``: what a bag holds, ``info`` as ``ros2 bag info`` prints it, ``play``, ``record``.
 
-``python -m rover_bringup.bag info PATH`` prints what ``ros2 bag info PATH`` (Jazzy) prints,
-for a bag directory (from its ``metadata.yaml``, like rosbag2) or a single ``.mcap`` file
-(from the file's summary, like rosbag2's MCAP storage plugin). BAG may be either, too.
+    bag BAG [--recover] [--verify]    a summary; --verify reads and checks every record
+    bag info BAG                      what ``ros2 bag info BAG`` (Jazzy) prints
+    bag play BAG [...]                replay (``ros2 bag play``; :mod:`rover_bag.play_cli`)
+    bag record -o OUT [...]           record (``ros2 bag record``; :mod:`rover_bag.record_cli`)
+
+BAG is a bag directory (with ``metadata.yaml``, as rosbag2 writes it) or a single ``.mcap``
+file. Also ``python -m rover_bag``. Exit codes: 0 fine, 1 the bag is unreadable or corrupt
+(one line on stderr), 2 bad arguments.
 """
 
 from __future__ import annotations
@@ -14,30 +19,43 @@ import time
 from pathlib import Path
 from typing import Any
 
-from .reader import BagError, BagReader, read_directory_metadata
+from .reader import BagError, BagReader, bag_files, read_directory_metadata
+from .strict_yaml import one_line
+
+PROG = 'bag'
+_COMMANDS = """commands:
+  bag BAG [--recover] [--verify]  what the bag holds (this command)
+  bag info BAG                    what `ros2 bag info BAG` prints
+  bag play BAG [...]              play it back (bag play --help)
+  bag record -o OUT [...]         record topics (bag record --help)"""
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run ``python -m rover_bringup.bag`` (record, play, info); the exit code."""
+    """Run ``bag`` (summary, ``info``, ``play``, ``record``); the exit code."""
     argv = sys.argv[1:] if argv is None else list(argv)
     if argv[:1] == ['info']:
         return info_main(argv[1:])
-    parser = argparse.ArgumentParser(prog='python -m rover_bringup.bag',
-                                     description='Show what an .mcap bag holds.')
-    parser.add_argument('bag', help='bag directory or .mcap file')
+    if argv[:1] == ['play']:
+        from .play_cli import main as play_main
+        return play_main(argv[1:], prog=f'{PROG} play')
+    if argv[:1] == ['record']:
+        from .record_cli import main as record_main
+        return record_main(argv[1:], prog=f'{PROG} record')
+    parser = argparse.ArgumentParser(
+        prog=PROG, description='Show what a bag holds (summary, topics, counts).',
+        epilog=_COMMANDS, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument('bag', help='bag directory (with metadata.yaml) or .mcap file')
     parser.add_argument('--recover', action='store_true',
                         help='ignore the summary; scan up to the last complete chunk')
     parser.add_argument('--verify', action='store_true',
-                        help='also read every message (checks chunk CRCs)')
+                        help='also read and check every record: lengths, chunk CRCs and '
+                             'sizes, message counts')
     args = parser.parse_args(argv)
     try:
         with BagReader(args.bag, recover=args.recover) as reader:
             info = reader.info
             if args.verify:
-                read = sum(1 for _ in reader.messages())
-                if read != info.message_count:
-                    raise BagError(f'{args.bag}: summary says {info.message_count} messages, '
-                                   f'read {read}')
+                reader.verify()
     except BagError as exc:
         print(f'{parser.prog}: error: {exc}', file=sys.stderr)
         return 1
@@ -137,6 +155,7 @@ def bag_metadata_of(path: str | os.PathLike[str]) -> tuple[dict[str, Any], int]:
         meta = read_directory_metadata(p)
         if meta is None:
             raise BagError(f'Could not find metadata in bag directory {p}')
+        bag_files(p, meta)  # every listed file inside the bag directory
         size = sum(f.stat().st_size for f in p.iterdir() if f.is_file())
         return meta, size
     with BagReader(p) as reader:
@@ -157,7 +176,7 @@ def bag_metadata_of(path: str | os.PathLike[str]) -> tuple[dict[str, Any], int]:
 
 def info_main(argv: list[str]) -> int:
     """Print a bag's summary as ``ros2 bag info`` does; the exit code."""
-    parser = argparse.ArgumentParser(prog='python -m rover_bringup.bag info',
+    parser = argparse.ArgumentParser(prog=f'{PROG} info',
                                      description='Print what `ros2 bag info PATH` prints.')
     parser.add_argument('bag', help='bag directory (with metadata.yaml) or .mcap file')
     args = parser.parse_args(argv)
@@ -165,7 +184,8 @@ def info_main(argv: list[str]) -> int:
         meta, size = bag_metadata_of(args.bag)
         text = format_ros2_info(meta, size)
     except (BagError, KeyError, TypeError, ValueError, OSError) as exc:
-        print(f'{parser.prog}: error: {exc}', file=sys.stderr)
+        text = str(exc) if isinstance(exc, BagError) else f'{args.bag}: bad metadata: {exc!r}'
+        print(f'{parser.prog}: error: {one_line(text)}', file=sys.stderr)
         return 1
     sys.stdout.write(text)
     return 0

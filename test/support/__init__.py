@@ -1,0 +1,1 @@
+"""Test harnesses shared by the test modules (not shipped in any package)."""
