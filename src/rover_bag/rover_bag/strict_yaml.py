@@ -178,8 +178,19 @@ def load_file(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> 
     if max_bytes is None:
         max_bytes = MAX_DOCUMENT_BYTES
     p = Path(path)
+    too_big = StrictYamlError(str(p), f'file is over the limit of {max_bytes} bytes')
     with open(p, 'rb') as f:
-        data = f.read(max_bytes + 1)
-    if len(data) > max_bytes:
-        raise StrictYamlError(str(p), f'file is over the limit of {max_bytes} bytes')
-    return load(data, source=str(p), max_bytes=max_bytes)
+        stated = os.fstat(f.fileno()).st_size
+        if stated > max_bytes:
+            raise too_big
+        step = max(stated + 1, 1 << 16)
+        pieces, size = [], 0
+        while size <= max_bytes:  # in pieces: a file that grows (or a pipe) is bounded too
+            piece = f.read(min(max_bytes + 1 - size, step))
+            if not piece:
+                break
+            pieces.append(piece)
+            size += len(piece)
+    if size > max_bytes:
+        raise too_big
+    return load(b''.join(pieces), source=str(p), max_bytes=max_bytes)

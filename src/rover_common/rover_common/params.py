@@ -109,6 +109,8 @@ def read_yaml(path: str | Path, error: type[ValueError], what: str) -> Any:
     try:
         return strict_yaml.load_file(p)
     except strict_yaml.StrictYamlError as exc:
+        if exc.problem.startswith('not UTF-8'):
+            raise error(f'{p}: {what} is {exc.problem}') from exc
         where = p if exc.line is None else f'{p}:{exc.line}:{exc.column}'
         raise error(f'{where}: {what} is not valid YAML: {exc.problem}') from exc
     except OSError as exc:
