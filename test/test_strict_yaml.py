@@ -25,7 +25,7 @@ PARAMS = default_config_path('params.yaml')
 
 
 def _laughs(key: str, indent: str = '', levels: int = 9) -> str:
-    """A "billion laughs" document: ``key`` expands to 10**levels items through aliases."""
+    """Return a "billion laughs" document: ``key`` expands to 10**levels items (aliases)."""
     lines = [f'{indent}a0: &a0 [x, x, x, x, x, x, x, x, x, x]']
     for i in range(1, levels):
         lines.append(f'{indent}a{i}: &a{i} [' + ', '.join([f'*a{i - 1}'] * 10) + ']')
