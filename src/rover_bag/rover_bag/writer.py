@@ -32,6 +32,7 @@ no file behind.
 from __future__ import annotations
 
 import contextlib
+import errno
 import io
 import os
 import threading
@@ -212,6 +213,12 @@ class BagWriter:
         created = False
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
+        except FileExistsError as exc:  # an ancestor is a file
+            raise WriterError(f'cannot create {self.path}: {os.strerror(errno.ENOTDIR)}') from exc
+        except OSError as exc:
+            _remove_dirs(made)
+            raise WriterError(f'cannot create {self.path}: {_os_error_text(exc)}') from exc
+        try:
             self._sink = _Sink(self.path, options.overwrite)
             created = True
             self._mcap = Writer(
@@ -574,7 +581,11 @@ class BagDirectoryWriter(BagWriter):
         self.directory = Path(directory)
         if self.directory.exists() and not self.directory.is_dir():
             raise WriterError(f'{self.directory} exists and is not a directory')
-        if self.directory.is_dir() and any(self.directory.iterdir()) and not options.overwrite:
+        try:
+            busy = self.directory.is_dir() and any(self.directory.iterdir())
+        except OSError as exc:
+            raise WriterError(f'cannot create {self.directory}: {_os_error_text(exc)}') from exc
+        if busy and not options.overwrite:
             raise WriterError(f'output directory {self.directory} already exists and is not '
                               f'empty (pass overwrite=True to replace the bag in it)')
         made = _missing_parents(self.directory / BAG_METADATA_FILE)
@@ -582,6 +593,9 @@ class BagDirectoryWriter(BagWriter):
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
             (self.directory / BAG_METADATA_FILE).unlink(missing_ok=True)
+        except FileExistsError as exc:  # an ancestor is a file
+            raise WriterError(
+                f'cannot create {self.directory}: {os.strerror(errno.ENOTDIR)}') from exc
         except OSError as exc:
             _remove_dirs(made)
             raise WriterError(f'cannot create {self.directory}: {_os_error_text(exc)}') from exc
