@@ -6,7 +6,6 @@ under its fully qualified names (``/rover1/slam/pose``...): :func:`namespaced`.
 """
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any, Collection
 
 from rclpy.context import Context
@@ -34,7 +33,6 @@ class GraphRecorder:
         self.path = str(path)
         self.namespace = namespace
         self.topics = namespaced(GRAPH_TOPICS, namespace)
-        Path(self.path).parent.mkdir(parents=True, exist_ok=True)
         wanted = {**self.topics, **namespaced(VIZ_TOPICS, namespace)}
         self.recorder = Recorder.create(self.path, wanted, context=context,
                                         options=RecorderOptions(
@@ -51,8 +49,21 @@ class GraphRecorder:
             add('rover_run', dict(texts))
 
     def counts(self) -> dict[str, int]:
-        """Messages recorded so far, per topic."""
+        """Messages recorded so far (in the file, not lost to a write error), per topic."""
         return dict(self.recorder.counts())
+
+    @property
+    def write_error(self) -> str | None:
+        """The first write error (``'cannot write to PATH: reason'``), None while there is none.
+
+        Set when the disk is full or the file cannot be written; the run should then fail.
+        """
+        return self.recorder.write_error
+
+    @property
+    def lost_to_write_errors(self) -> int:
+        """Messages the recorder took that are not in the file because of :attr:`write_error`."""
+        return self.recorder.lost_to_write_errors
 
     def close(self) -> None:
         """Finalise the bag (once)."""
@@ -69,7 +80,10 @@ class GraphRecorder:
         expected once per simulated step (``published_steps``), marked ``published_inferred``.
         ``failed`` are the topics of a node that died: a killed writer can deliver its last
         message to some readers and not to others, so what the bag misses of them is counted
-        apart, as ``lost_from_failed_node``; ``lost`` is what it misses of running nodes.
+        apart, as ``lost_from_failed_node``; ``lost`` is what it misses of running nodes
+        (including what a write error cost: ``lost_to_write_error`` of them, with
+        ``write_error`` its text; the file then reads with ``--recover`` and holds exactly
+        ``total_recorded`` messages).
         """
         counts = self.counts()
         per_topic: dict[str, dict[str, Any]] = {t: {'recorded': counts.get(t, 0)}
@@ -89,7 +103,9 @@ class GraphRecorder:
         known = any('published' in v for v in per_topic.values())
         return {'path': self.path, 'total_recorded': sum(counts.values()), 'topics': per_topic,
                 'lost': missing(False) if known else None,
-                'lost_from_failed_node': missing(True) if known else None}
+                'lost_from_failed_node': missing(True) if known else None,
+                'write_error': self.write_error,
+                'lost_to_write_error': self.lost_to_write_errors}
 
 
 def start_recorder(*, context: Context, path: str, namespace: str = '/') -> GraphRecorder:
