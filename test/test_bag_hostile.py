@@ -322,3 +322,27 @@ def test_metadata_yaml_billion_laughs_duplicates_and_size(tmp_path: Path,
     meta.write_text('rosbag2_bagfile_information:\n' + '  # padding\n' * 20)
     with pytest.raises(BagError, match='over the limit of 100 bytes'):
         BagReader(bag)
+
+
+def test_many_tiny_messages_are_streamed_not_held(tmp_path: Path) -> None:
+    # A few KiB of zstd can hold millions of valid 31-byte messages (with a good CRC): a
+    # reader that decodes a chunk into a list holds ~10 times its size in objects. Here the
+    # reader's peak is compared with that of such a list, for a chunk of 8000 messages.
+    import zlib
+    n = 8000
+    raw = b''.join(_message_record(i) for i in range(n))
+    chunk = _chunk(zstandard.compress(raw), compression='zstd', declared=len(raw),
+                   crc=zlib.crc32(raw))
+    chunk.message_end_time = 1000 + n
+    bag = _crafted_bag(tmp_path / 'many.mcap', chunk, message_count=n)
+    counted: list[int] = []
+
+    def read(recover: bool) -> None:
+        with BagReader(bag, recover=recover) as r:
+            counted.append(sum(1 for _ in r.messages()))
+            counted.append(r.verify())
+
+    as_list = _peak_mib(lambda: recover.chunk_records(chunk))
+    for recover_ in (False, True):
+        assert _peak_mib(lambda: read(recover_)) < min(1.0, as_list / 4)
+    assert counted == [n] * 4

@@ -291,13 +291,15 @@ class BagReader:
                           start_ns: int | None) -> Iterator[BagMessage]:
         """Messages in log-time order: chunks are decoded when the merge reaches them.
 
-        One heap holds the chunks not yet decoded (keyed by their first log time) and the
-        messages of those decoded (by log time, then file position), so a message is yielded
-        only when no chunk that could hold an earlier one is left; memory holds the chunks
-        whose time ranges overlap, as in mcap's own reader.
+        One heap holds the chunks not yet opened (keyed by their first log time) and the next
+        message of each opened chunk (by log time, then file position), so a message is
+        yielded only when no chunk that could hold an earlier one is left. A chunk whose
+        messages ascend in log time (as recorders write them) is decoded one message at a
+        time; another one is decoded whole into the heap (as mcap's own reader does).
         """
         channels = summary.channels
-        heap: list[tuple[int, int, int, int, Any]] = []
+        # (time, kind 0 = chunk / 1 = message, offset, index, payload, rest of the chunk)
+        heap: list[tuple[int, int, int, int, Any, Iterator[tuple[int, BagMessage]] | None]] = []
         for ci in summary.chunk_indexes:
             if start_ns is not None and ci.message_end_time < start_ns:
                 continue
@@ -305,14 +307,12 @@ class BagReader:
                     channels[c].topic in wanted for c in ci.message_index_offsets
                     if c in channels):
                 continue
-            heap.append((ci.message_start_time, 0, ci.chunk_start_offset, -1, ci))
+            heap.append((ci.message_start_time, 0, ci.chunk_start_offset, -1, ci, None))
         heapq.heapify(heap)
-        while heap:
-            _, kind, offset, _, item = heapq.heappop(heap)
-            if kind == 1:
-                yield item
-                continue
-            for index, record in enumerate(self._mcap.chunk_at(offset, item.chunk_length)):
+
+        def wanted_messages(offset: int,
+                            records: Iterator[Any]) -> Iterator[tuple[int, BagMessage]]:
+            for index, record in enumerate(records):
                 if not isinstance(record, Message):
                     continue
                 channel = channels.get(record.channel_id)
@@ -324,11 +324,30 @@ class BagReader:
                 if start_ns is not None and record.log_time < start_ns:
                     continue
                 schema = summary.schemas.get(channel.schema_id)
-                message = BagMessage(topic=channel.topic,
-                                     type=schema.name if schema is not None else '',
-                                     log_time_ns=record.log_time,
-                                     publish_time_ns=record.publish_time, data=record.data)
-                heapq.heappush(heap, (record.log_time, 1, offset, index, message))
+                yield index, BagMessage(topic=channel.topic,
+                                        type=schema.name if schema is not None else '',
+                                        log_time_ns=record.log_time,
+                                        publish_time_ns=record.publish_time, data=record.data)
+
+        def push_next(offset: int, rest: Iterator[tuple[int, BagMessage]]) -> None:
+            for index, message in rest:
+                heapq.heappush(heap, (message.log_time_ns, 1, offset, index, message, rest))
+                return
+
+        while heap:
+            _, kind, offset, _, item, rest = heapq.heappop(heap)
+            if kind == 1:
+                yield item
+                if rest is not None:
+                    push_next(offset, rest)
+                continue
+            found, records = self._mcap.open_chunk(offset, item.chunk_length)
+            stream = wanted_messages(offset, records)
+            if found.sorted:
+                push_next(offset, stream)
+            else:
+                for index, message in stream:
+                    heapq.heappush(heap, (message.log_time_ns, 1, offset, index, message, None))
 
     # -- scanning (recovery, or a file without chunk indexes) -----------------------
     def _records(self, *, recover: bool) -> Iterator[Schema | Channel | Message | Metadata | str]:

@@ -2,8 +2,8 @@
 
 The record layout, the opcodes (``mcap.opcode``) and chunk decompression live here only;
 :mod:`rover_bag.reader` reads the summary and metadata through mcap's public
-``SeekingReader`` and every chunk through :meth:`McapFile.chunk_at`. What a hostile file can
-make this module spend is bounded by the file and by named limits:
+``SeekingReader`` and every chunk through :meth:`McapFile.open_chunk`. What a hostile file
+can make this module spend is bounded by the file and by named limits:
 
 * every record length must fit in the file (top-level records) or in its chunk (records
   inside a chunk), and every field must fit in its record;
@@ -16,6 +16,9 @@ make this module spend is bounded by the file and by named limits:
   Channel or Message records (the MCAP specification allows no others there): a chunk of
   garbage whose CRC is 0 (no checksum to catch it) is refused at its first bad record, at a
   cost that does not grow with its claimed size;
+* a chunk is checked whole in a first pass that keeps no record, then its records are
+  decoded one at a time as they are consumed, so memory does not grow with their number
+  (a few KiB of zstd can hold millions of tiny valid messages);
 * the recovery scan looks for the next valid chunk in a memory map of the file, not a copy.
 
 Recovery (:meth:`McapFile.scan` with ``recover=True``) reads a file without its summary --
@@ -30,7 +33,7 @@ import io
 import mmap
 import struct
 import zlib
-from typing import Any, BinaryIO, Callable, Iterator, Union
+from typing import Any, BinaryIO, Callable, Iterator, NamedTuple, Union
 
 import zstandard
 from mcap.opcode import Opcode
@@ -48,7 +51,10 @@ __all__ = [
     'McapFile',
     'McapFormatError',
     'Record',
+    'ChunkCheck',
+    'check_chunk',
     'chunk_records',
+    'iter_chunk_records',
     'parse_chunk',
 ]
 
@@ -238,20 +244,19 @@ class _Inflater:
                 f'chunk data expands past the {self.declared} uncompressed bytes it declares')
 
 
-def chunk_records(chunk: Chunk, *, validate_crc: bool = True,
-                  max_bytes: int = MAX_CHUNK_BYTES) -> list[Schema | Channel | Message]:
-    """Return the records of a chunk, decompressed and parsed with bounded memory and work.
+def _walk(chunk: Chunk, max_bytes: int,
+          validate_crc: bool = True) -> Iterator[tuple[int, memoryview]]:
+    """Yield ``(opcode, body)`` of each record in a chunk as it is decompressed.
 
-    The records are parsed while the data is decompressed (at most
-    :data:`DECOMPRESS_STEP_BYTES` ahead), so a bad record stops the work at once; each must be
-    a Schema, Channel or Message record that fits in the declared size. Then the data must
-    end exactly at the declared size and, when the chunk has a CRC (not 0), match it.
+    Decompression runs at most :data:`DECOMPRESS_STEP_BYTES` ahead of the parser, so a bad
+    record stops the work at once; each must be a Schema, Channel or Message record that
+    fits in the declared size. At the end the data must stop exactly at the declared size
+    and, when the chunk has a CRC (not 0), match it. Memory: one step plus one record.
     """
     inflater = _Inflater(chunk, max_bytes)
     declared = inflater.declared
     buf = b''
     pos = 0  # read position in buf
-    records: list[Schema | Channel | Message] = []
 
     def need(n: int) -> None:
         nonlocal buf, pos
@@ -280,15 +285,58 @@ def chunk_records(chunk: Chunk, *, validate_crc: bool = True,
             raise McapFormatError(f'chunk: record of {length} bytes at byte {at} of its data '
                                   f'runs past its {declared} bytes')
         need(length)
-        body = memoryview(buf)[pos:pos + length]
+        yield opcode, memoryview(buf)[pos:pos + length]
         pos += length
         consumed += 9 + length
-        records.append(_PARSERS[opcode](body))
     inflater.check_end()
     if validate_crc and chunk.uncompressed_crc != 0 and inflater.crc != chunk.uncompressed_crc:
         raise McapFormatError(f'chunk CRC mismatch (stored {chunk.uncompressed_crc:#010x}, '
                               f'computed {inflater.crc:#010x})')
-    return records
+
+
+class ChunkCheck(NamedTuple):
+    """What checking a chunk found: its message count and whether their log times ascend."""
+
+    messages: int
+    sorted: bool
+
+
+def check_chunk(chunk: Chunk, *, max_bytes: int = MAX_CHUNK_BYTES) -> ChunkCheck:
+    """Check a whole chunk (every record, its size, its CRC) without keeping any record.
+
+    The first pass of reading a chunk: its records are then produced lazily, one at a time,
+    by :func:`iter_chunk_records`, so memory does not grow with their number.
+    """
+    count, last, ascending = 0, -1, True
+    for opcode, body in _walk(chunk, max_bytes):
+        if opcode == Opcode.MESSAGE:
+            if len(body) < _MESSAGE_HEADER.size:
+                _message(body)  # raises, saying why
+            log_time = int.from_bytes(body[6:14], 'little')
+            ascending = ascending and log_time >= last
+            last = log_time
+            count += 1
+        else:
+            _PARSERS[opcode](body)  # schemas and channels: few; parsed to check them
+    return ChunkCheck(messages=count, sorted=ascending)
+
+
+def iter_chunk_records(chunk: Chunk, *, max_bytes: int = MAX_CHUNK_BYTES,
+                       validate_crc: bool = True) -> Iterator[Schema | Channel | Message]:
+    """Yield the records of a chunk one at a time (after :func:`check_chunk` found it sound).
+
+    Without that check first, records before a problem are yielded before it raises.
+    """
+    for opcode, body in _walk(chunk, max_bytes, validate_crc):
+        yield _PARSERS[opcode](body)
+
+
+def chunk_records(chunk: Chunk, *, validate_crc: bool = True,
+                  max_bytes: int = MAX_CHUNK_BYTES) -> list[Schema | Channel | Message]:
+    """Return the records of a chunk (checked whole first: nothing of a bad chunk is kept)."""
+    if validate_crc:
+        check_chunk(chunk, max_bytes=max_bytes)
+    return list(iter_chunk_records(chunk, max_bytes=max_bytes, validate_crc=validate_crc))
 
 
 _CHUNK_FIXED = struct.Struct('<QQQII')  # start, end, uncompressed size, CRC, compression length
@@ -408,16 +456,22 @@ class McapFile:
         return found
 
     # -- chunks --------------------------------------------------------------------------
-    def chunk_at(self, offset: int, length: int) -> list[Schema | Channel | Message]:
-        """Return the records of the chunk an index points at (``length``: the whole record)."""
+    def open_chunk(self, offset: int,
+                   length: int) -> tuple[ChunkCheck, Iterator[Schema | Channel | Message]]:
+        """Check the chunk an index points at (``length``: the whole record); its records, lazily.
+
+        The chunk is checked whole first (:func:`check_chunk`), so the records come from a
+        sound chunk; they are decoded one at a time as the iterator is advanced.
+        """
         self.check_chunk_index(offset, length)
         try:
-            return chunk_records(parse_chunk(self.read_at(offset + 9, length - 9)),
-                                 max_bytes=self.max_chunk_bytes)
+            chunk = parse_chunk(self.read_at(offset + 9, length - 9))
+            found = check_chunk(chunk, max_bytes=self.max_chunk_bytes)
         except McapFormatError as exc:
             raise McapFormatError(f'chunk at byte {offset}: {exc}') from exc
         except _DECODE_ERRORS as exc:
             raise McapFormatError(f'chunk at byte {offset}: {describe(exc)}') from exc
+        return found, iter_chunk_records(chunk, max_bytes=self.max_chunk_bytes)
 
     def check_chunk_index(self, offset: int, length: int) -> None:
         """Raise unless a chunk record of ``length`` bytes (whole record) starts at ``offset``."""
@@ -429,13 +483,16 @@ class McapFile:
             raise McapFormatError(f'chunk at byte {offset}: record length {body_length} does '
                                   f'not match its index ({length} bytes) or the file')
 
-    def _records_of(self, opcode: int, body: bytes) -> list[Any]:
+    def _records_of(self, opcode: int, body: bytes) -> Iterator[Any]:
+        """Check one top-level record whole; then its records (a chunk's, lazily)."""
         if opcode == Opcode.CHUNK:
-            return chunk_records(parse_chunk(body), max_bytes=self.max_chunk_bytes)
+            chunk = parse_chunk(body)
+            check_chunk(chunk, max_bytes=self.max_chunk_bytes)
+            return iter_chunk_records(chunk, max_bytes=self.max_chunk_bytes)
         if opcode not in _KNOWN_OPCODES:
             raise McapFormatError(f'unknown opcode 0x{opcode:02x}')
         record = parse_record(opcode, body)
-        return [] if record is None else [record]
+        return iter(()) if record is None else iter((record,))
 
     def _next_chunk(self, start: int) -> int | None:
         """Offset of the next complete, valid chunk record at or after ``start``."""
@@ -493,7 +550,7 @@ class McapFile:
                 return
             opcode, length = struct.unpack('<BQ', head)
             bad: str | None = None
-            inner: list[Any] = []
+            inner: Iterator[Any] = iter(())
             if offset + 9 + length > limit:
                 bad = (f'record of {length} bytes at byte {offset} runs past the '
                        f'{"file" if end is None else "data section"} (truncated)')
