@@ -183,7 +183,7 @@ def info_main(argv: list[str]) -> int:
     try:
         meta, size = bag_metadata_of(args.bag)
         text = format_ros2_info(meta, size)
-    except (BagError, KeyError, TypeError, ValueError, OSError) as exc:
+    except (BagError, KeyError, TypeError, ValueError, OSError, ArithmeticError) as exc:
         text = str(exc) if isinstance(exc, BagError) else f'{args.bag}: bad metadata: {exc!r}'
         print(f'{parser.prog}: error: {one_line(text)}', file=sys.stderr)
         return 1

@@ -541,6 +541,12 @@ class McapFile:
             return f'{text}; {why}' if why else text
 
         while True:
+            if end is not None and offset >= end:
+                if not recover:
+                    raise McapFormatError(f'{self.name} is corrupt: the data section ends at '
+                                          f'byte {offset} without a DataEnd record')
+                yield done('')
+                return
             head = self.read_at(offset, 9)
             if len(head) < 9:
                 if not recover:
