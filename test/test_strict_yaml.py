@@ -170,3 +170,12 @@ def _scenario_with(text: str, key: str, value: str) -> str:
 def _specs() -> list:
     from rover_common.params import ParamSpec
     return [ParamSpec(name='landmarks', default=[0.0, 0.0], description='test')]
+
+
+def test_dump_writes_what_load_reads_even_with_shared_objects() -> None:
+    shared = {'sec': 1, 'nsec': 2}
+    doc = {'deadline': shared, 'lifespan': shared, 'list': [shared, shared]}
+    import yaml
+    assert '&id001' in yaml.safe_dump(doc)  # PyYAML writes an anchor, which load refuses
+    text = strict_yaml.dump(doc, sort_keys=False)
+    assert '&' not in text and load(text) == doc

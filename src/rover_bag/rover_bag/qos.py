@@ -23,8 +23,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
-import yaml
-
 from . import strict_yaml
 
 __all__ = [
@@ -128,7 +126,7 @@ def qos_profiles_to_yaml(profiles: Sequence[QosProfile]) -> str:
     """YAML text of the ``offered_qos_profiles`` channel metadata entry."""
     if not profiles:
         return '[]'
-    return yaml.safe_dump([p.to_dict() for p in profiles], sort_keys=False,
+    return strict_yaml.dump([p.to_dict() for p in profiles], sort_keys=False,
                           default_flow_style=False).rstrip('\n')
 
 

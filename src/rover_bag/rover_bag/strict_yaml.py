@@ -12,6 +12,8 @@ unknown tags such as ``!!python/object`` are refused) that also refuses
   (:data:`MAX_DOCUMENT_BYTES` by default) before parsing them.
 
 Every refusal is a :class:`StrictYamlError` of one line, ``source:line:column: problem``.
+:func:`dump` writes what :func:`load` reads back (never an anchor, even for an object
+that occurs twice).
 :func:`one_line` and :func:`brief` bound any text that a file's content can reach (an error
 message), so no message is longer than :data:`MAX_MESSAGE_CHARS`.
 """
@@ -32,6 +34,7 @@ __all__ = [
     'MAX_MESSAGE_CHARS',
     'StrictYamlError',
     'brief',
+    'dump',
     'load',
     'load_file',
     'one_line',
@@ -194,3 +197,18 @@ def load_file(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> 
     if size > max_bytes:
         raise too_big
     return load(b''.join(pieces), source=str(p), max_bytes=max_bytes)
+
+
+class _NoAliasDumper(yaml.SafeDumper):
+    """SafeDumper that writes a repeated object out again instead of as an alias."""
+
+    def ignore_aliases(self, data: Any) -> bool:
+        return True
+
+
+def dump(data: Any, **kwargs: Any) -> str:
+    """Return ``data`` as YAML that :func:`load` accepts (``yaml.safe_dump`` without aliases).
+
+    ``kwargs`` are ``yaml.dump``'s (``sort_keys``, ``default_flow_style``...).
+    """
+    return yaml.dump(data, Dumper=_NoAliasDumper, **kwargs)

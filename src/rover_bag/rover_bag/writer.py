@@ -42,7 +42,6 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import yaml
 from mcap.writer import CompressionType, Writer
 
 from .qos import QosProfile, qos_profiles_to_yaml
@@ -53,6 +52,7 @@ from .schema import (
     normalize_type_name,
     type_hash,
 )
+from . import strict_yaml
 from .strict_yaml import one_line
 
 __all__ = [
@@ -498,7 +498,7 @@ class BagWriter:
             self._closed = True
             try:
                 if self._flush_locked():
-                    serialized = yaml.safe_dump(self._bag_metadata_locked(), sort_keys=False,
+                    serialized = strict_yaml.dump(self._bag_metadata_locked(), sort_keys=False,
                                                 default_flow_style=False)
                     if self._run(self._mcap.add_metadata, METADATA_NAME,
                                  {METADATA_KEY: serialized}):
@@ -618,7 +618,7 @@ class BagDirectoryWriter(BagWriter):
         if was_closed or self.write_error is not None:
             return
         meta = self.bag_metadata()
-        text = yaml.safe_dump({'rosbag2_bagfile_information': meta}, sort_keys=False,
+        text = strict_yaml.dump({'rosbag2_bagfile_information': meta}, sort_keys=False,
                               default_flow_style=False)
         target = self.directory / BAG_METADATA_FILE
         tmp = target.with_suffix('.yaml.tmp')

@@ -37,8 +37,8 @@ from pathlib import Path
 from typing import Final
 
 import numpy as np
-import yaml
 
+from rover_bag import strict_yaml
 from rover_common.scenario import RegionSpec, Scenario, load_scenario
 
 PROFILES: Final[tuple[str, ...]] = ('standard', 'hard')
@@ -142,7 +142,7 @@ def write_scenario(s: Scenario, path: str | Path) -> Path:
     try:
         p.parent.mkdir(parents=True, exist_ok=True)
         p.write_text(f'# generated world {s.name} (rover_bringup.worlds)\n'
-                     + yaml.safe_dump(scenario_to_mapping(s), sort_keys=False))
+                     + strict_yaml.dump(scenario_to_mapping(s), sort_keys=False))
     except OSError as exc:
         raise WorldError(f'cannot write scenario {p}: {exc.strerror}') from exc
     if load_scenario(p) != s:
