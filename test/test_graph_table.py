@@ -78,9 +78,13 @@ def _offenders(paths: list[Path]) -> list[str]:
 
 
 def _sources() -> list[Path]:
-    """Every module of src/ (but the table) and bench/."""
+    """Every module of src/ (but the table, and rover_bag) and bench/.
+
+    rover_bag is a generic bag library that imports no rover package: its one topic name is
+    ROS's ``/clock``, the default of an option (``PlayOptions.clock_topic``).
+    """
     found = [p for p in sorted(SRC.rglob('*.py'))
-             if p != TABLE and 'build' not in p.relative_to(SRC).parts]
+             if p != TABLE and not {'build', 'rover_bag'} & set(p.relative_to(SRC).parts)]
     return found + sorted((ROOT / 'bench').glob('*.py'))
 
 
