@@ -112,6 +112,6 @@ def test_launch_file_runs_the_paper_scenario_to_the_goal(tmp_path: Path) -> None
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
     assert 'goal: goal reached at t=183.24 s' in out, out
-    from rover_bringup.bag import BagReader
+    from rover_bag import BagReader
     info = BagReader(bag).info
     assert len(info.topics) == 13 and all(t.message_count == 2060 for t in info.topics)
