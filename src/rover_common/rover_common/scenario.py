@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from rover_bag.strict_yaml import brief, one_line
+from rover_common import limits
 from rover_common.params import read_yaml
 
 
@@ -91,6 +92,14 @@ class Scenario:
             if r.radius_m <= 0.0 or r.sharpness_l_c <= 0.0 or r.strength_c_c < 0.0:
                 raise ScenarioError(f'rough region needs radius > 0, L_c > 0, C_c >= 0: '
                                     f'{brief(r, 200)}')
+        try:  # the run's bounds (rover_common.limits)
+            if self.duration_s > limits.MAX_DURATION_S:
+                raise limits.LimitError(f'duration_s must be in (0, {limits.MAX_DURATION_S:g}] '
+                                        f's, got {self.duration_s:.6g}')
+            limits.check_world(self.start, self.goal, self.landmarks,
+                               [(r.x_m, r.y_m, r.radius_m) for r in self.rough_regions])
+        except limits.LimitError as exc:
+            raise ScenarioError(str(exc)) from None
 
     # Flattened forms for ROS parameters (double arrays).
     @property

@@ -14,7 +14,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from rover_common import graph, paper
+from rover_common import graph, limits, paper
 from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import Scenario, load_scenario
 from rover_sim.dynamics import CrawlerDynamics, OdometryNoise, RoverParameters, RoverState
@@ -199,6 +199,13 @@ def build_sim(v: Mapping[str, Any]) -> SimCore:
     if v['dt_s'] <= 0.0:
         raise SettingsError('dt_s must be > 0')
     _check_node_values(v)
+    try:  # the run's bounds (rover_common.limits): a finite run in time and memory
+        limits.check_run_length(v['dt_s'], v['duration_s'])
+        regions = regions_from_flat(v['rough_regions'])
+        limits.check_world(v['start_pose'], v['start_pose'], [],
+                           [(r.x_m, r.y_m, r.radius_m) for r in regions])
+    except limits.LimitError as exc:
+        raise SettingsError(str(exc)) from None
     if len(v['start_pose']) != 3:
         raise SettingsError('start_pose needs [x, y, psi]')
     rover = rover_parameters(v)
@@ -217,6 +224,8 @@ def build_sensor(v: Mapping[str, Any]) -> RangeBearingSensor:
     flat = v['landmarks']
     if len(flat) % 2:
         raise SettingsError(f'landmarks needs [x, y] pairs, got {len(flat)} numbers')
+    if len(flat) // 2 > limits.MAX_LANDMARKS:
+        raise SettingsError(f'{len(flat) // 2} landmarks, more than {limits.MAX_LANDMARKS}')
     return RangeBearingSensor(config=sensor_config(v),
                               landmarks_xy=[flat[i:i + 2] for i in range(0, len(flat), 2)])
 
