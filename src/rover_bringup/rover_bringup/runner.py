@@ -21,13 +21,14 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, Mapping, Sequence
 
 from rover_bringup.metrics import scoring_context, summarize
+from rover_bringup.run.assembler import (COV_FIELDS, TRAJECTORY_FIELDS, StepLog, make_row,
+                                         row_from_values)
 from rover_common import graph, messages
-from rover_common.messages import (Disturbance, Pose2D, RoughTerrain, SlamPose, Thrust,
-                                   TruthTwist, Velocity)
-from rover_common.run_end import GOAL_SETTLE_S, RunEnd
+from rover_common.messages import Thrust
+from rover_common.run_end import GOAL_SETTLE_S
 
 __all__ = ['COV_FIELDS', 'GOAL_SETTLE_S', 'RunResult', 'TRAJECTORY_FIELDS', 'format_summary',
            'make_row', 'row_from_values', 'run', 'write_trajectory']
@@ -39,53 +40,6 @@ class RunResult:
 
     summary: dict[str, Any]
     rows: list[dict[str, float]] = field(default_factory=list)
-
-
-TRAJECTORY_FIELDS = ('t_s', 'x_m', 'y_m', 'psi_rad', 'v_mps', 'omega_radps', 'x_est_m', 'y_est_m',
-                     'psi_est_rad', 'z_t1_hat', 'z_r1_hat', 'detected', 'x_c_m', 'y_c_m',
-                     'psi_c_rad', 'v_x_mps', 'v_y_mps', 'u_c_n', 'm_c_nm', 'landmarks_mapped',
-                     'p_xx', 'p_xy', 'p_xpsi', 'p_yy', 'p_ypsi', 'p_psipsi')
-# The SLAM pose covariance entries of a row, in the order of make_row's ``est_cov``.
-COV_FIELDS = TRAJECTORY_FIELDS[-6:]
-
-
-def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat: float,
-             z_r1_hat: float, detected: bool, setpoint: tuple[float, float, float],
-             velocity: tuple[float, float],
-             thrust: tuple[float, float], landmarks: int,
-             est_cov: Sequence[float]) -> dict[str, float]:
-    """One trajectory row; the launcher builds the same rows from the graph's topics.
-
-    ``est_cov`` is the SLAM pose covariance as (xx, xy, xpsi, yy, ypsi, psipsi).
-    """
-    row = {'t_s': t, 'x_m': state.x_m, 'y_m': state.y_m, 'psi_rad': state.psi_rad,
-            'v_mps': state.v_mps, 'omega_radps': state.omega_radps,
-            'x_est_m': est[0], 'y_est_m': est[1], 'psi_est_rad': est[2],
-            'z_t1_hat': z_t1_hat, 'z_r1_hat': z_r1_hat, 'detected': float(detected),
-            'x_c_m': setpoint[0], 'y_c_m': setpoint[1], 'psi_c_rad': setpoint[2],
-            'v_x_mps': velocity[0], 'v_y_mps': velocity[1],
-            'u_c_n': thrust[0], 'm_c_nm': thrust[1],
-            'landmarks_mapped': float(landmarks)}
-    row.update(zip(COV_FIELDS, (float(c) for c in est_cov)))
-    return row
-
-
-def row_from_values(t_ns: int, *, truth: Pose2D, twist: TruthTwist, pose: SlamPose,
-                    disturbance: Disturbance, rough: RoughTerrain, setpoint: Pose2D,
-                    velocity: Velocity, thrust: Thrust, landmarks: int) -> dict[str, float]:
-    """Return the row of step ``t_ns`` from its topics' values (as the subscribers read them)."""
-    return make_row(t=t_ns * 1e-9, state=_Truth(*truth, *twist), est=tuple(pose.pose),
-                    z_t1_hat=disturbance.z_t1_hat, z_r1_hat=disturbance.z_r1_hat,
-                    detected=rough.detected, setpoint=tuple(setpoint), velocity=tuple(velocity),
-                    thrust=tuple(thrust), landmarks=landmarks, est_cov=pose.cov)
-
-
-class _Truth(NamedTuple):
-    x_m: float
-    y_m: float
-    psi_rad: float
-    v_mps: float
-    omega_radps: float
 
 
 def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
@@ -100,10 +54,9 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     slam, guidance, controller = (core['ekf_slam'], core['potential_guidance'],
                                   core['di_controller'])
     rt = messages.roundtrip
-    end = RunEnd(sim.duration_s, sim.dt_s)
+    log = StepLog(sim.duration_s, sim.dt_s)  # rows and the end rule, as the monitor's
     context = scoring_context(values, core)
     goal = context['goal']
-    rows: list[dict[str, float]] = []
     previous_thrust: Thrust | None = None
     wall0 = time.perf_counter()
     k = 0
@@ -125,20 +78,21 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         setpoint, velocity = rt('setpoint', t, g.setpoint), rt('velocity', t, g.velocity)
         thrust = rt('thrust', t, controller.step(t, pose.pose, setpoint, velocity, disturbance,
                                                  odom))  # 6.
-        rows.append(row_from_values(t, truth=truth, twist=twist, pose=pose,
-                                    disturbance=disturbance, rough=rough, setpoint=setpoint,
-                                    velocity=velocity, thrust=thrust, landmarks=len(landmarks)))
+        ended = log.take(t, {'ground_truth': truth, 'ground_truth_twist': twist,
+                             'slam_pose': pose, 'slam_landmarks': landmarks,
+                             'disturbance': disturbance, 'rough_terrain': rough,
+                             'setpoint': setpoint, 'velocity': velocity, 'thrust': thrust})
         if progress and k % 500 == 0:
             d = math.hypot(truth.x_m - goal[0], truth.y_m - goal[1])
             print(f'[headless] t={t * 1e-9:7.2f} s  goal distance={d:5.2f} m', file=sys.stderr)
         k += 1
-        if end.update(t, velocity.hold) or (max_steps is not None and k > max_steps):
+        if ended or (max_steps is not None and k > max_steps):
             break
         previous_thrust = thrust
         sim.advance(thrust)  # 7. integrate [t_k, t_k+1] holding the command
-    summary = summarize(rows, **context, wall_s=time.perf_counter() - wall0,
-                        final_landmarks=list(landmarks))
-    return RunResult(summary, rows if keep_rows else [])
+    summary = summarize(log.rows, **context, wall_s=time.perf_counter() - wall0,
+                        final_landmarks=log.final_landmarks)
+    return RunResult(summary, log.rows if keep_rows else [])
 
 
 def format_summary(s: Mapping[str, Any]) -> str:
