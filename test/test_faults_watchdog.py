@@ -110,6 +110,25 @@ def test_stale_inputs_command_zero_thrust_once_per_step_then_resume(rig: Rig) ->
     assert not rig.node.watchdog_tripped
 
 
+def test_a_step_the_watchdog_commanded_still_gets_its_own_command(rig: Rig) -> None:
+    """The zero command does not take the place of a late step's command (a paused node)."""
+    rig.clock(0)
+    rig.inputs(0)
+    assert rig.spin(lambda: len(rig.sent) == 1)
+    rig.clock(1)
+    assert rig.spin(lambda: len(rig.sent) == 2)  # step 1's inputs are late: the zero
+    rig.clock(2)
+    assert rig.spin(lambda: len(rig.sent) == 3)
+    assert rig.sent[1:] == [(DT_NS, 0.0, 0.0), (2 * DT_NS, 0.0, 0.0)]
+    rig.inputs(1)  # the paused node catches up: steps 1 and 2 get their own commands
+    rig.inputs(2)
+    assert rig.spin(lambda: len(rig.sent) == 5)
+    late = rig.sent[3:]
+    assert [t for t, _, _ in late] == [DT_NS, 2 * DT_NS]
+    assert all(u != 0.0 for _, u, _ in late), late
+    assert not rig.node.watchdog_tripped and rig.node.watchdog_commands == 2
+
+
 def test_watchdog_is_off_by_default() -> None:
     r = Rig([])
     try:

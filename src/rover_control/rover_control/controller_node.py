@@ -19,7 +19,10 @@ Safety watchdog (real time; parameter ``watchdog_periods`` N, 0 = off, the launc
 in real-time mode): when no complete input set has arrived for N control periods of wall
 time, the node warns once and commands zero thrust, stamped with the current /clock step,
 once per step; it resumes as soon as fresh inputs complete a step. (Holding a moving
-command is what the simulator would do otherwise.)
+command is what the simulator would do otherwise.) The zero command never takes the place
+of a step's own command: when the inputs of a step come late (a paused node catching up),
+its command is still computed and published, so every step's command reaches its readers
+(the simulator drops the ones for steps it has passed; the monitor completes the step).
 """
 from __future__ import annotations
 
@@ -82,11 +85,12 @@ class ControllerNode(RoverNode):
 
     def send(self, t_ns: int, thrust: Thrust) -> None:
         """Publish the command of step ``t_ns``."""
-        self.last_command_ns = t_ns
+        if self.last_command_ns is None or t_ns > self.last_command_ns:
+            self.last_command_ns = t_ns
         self.publish('thrust', CODECS['thrust'].encode(t_ns, thrust))
 
     def step(self, t_ns: int, group: Mapping[str, Any]) -> None:
-        """Step k with its matched inputs; publish the command unless the watchdog has."""
+        """Step k with its matched inputs; publish its command (also after the watchdog's)."""
         if self.stopped:
             return
         thrust = self.stepper.step(t_ns, group['slam_pose'].pose, group['setpoint'],
@@ -95,8 +99,6 @@ class ControllerNode(RoverNode):
         if self.watchdog_tripped:
             self.watchdog_tripped = False
             self.get_logger().info('watchdog: fresh inputs again; resuming control')
-        if self.last_command_ns is not None and t_ns <= self.last_command_ns:
-            return  # the watchdog already commanded this step
         self.send(t_ns, thrust)
 
     def stats(self) -> dict[str, Any]:
