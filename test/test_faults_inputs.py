@@ -51,9 +51,9 @@ def _pose_cov(step: int) -> PoseWithCovarianceStamped:
     return m
 
 
-def _pose(step: int) -> PoseStamped:
+def _pose(step: int, x: float = 5.0) -> PoseStamped:
     m = _stamp(PoseStamped(), step, 'map')
-    m.pose.position.x, m.pose.position.y, m.pose.orientation.w = 5.0, 5.0, 1.0
+    m.pose.position.x, m.pose.position.y, m.pose.orientation.w = x, 5.0, 1.0
     return m
 
 
@@ -205,7 +205,8 @@ def _clock(step: int) -> Clock:
     return m
 
 
-def test_a_stamp_ahead_of_the_clock_is_dropped_and_counted(ctx: Context) -> None:
+def test_a_stamp_ahead_of_the_clock_waits_for_its_step_and_the_one_in_time_wins(
+        ctx: Context) -> None:
     from rclpy.serialization import serialize_message
     from rover_sim.sensor_node import SensorNode
     node = SensorNode(context=ctx)
@@ -218,13 +219,23 @@ def test_a_stamp_ahead_of_the_clock_is_dropped_and_counted(ctx: Context) -> None
     try:
         cb(_pose(0))  # before any /clock tick: no step is known, accepted
         node._on_clock(_clock(10))
-        cb(_pose(11))  # one step ahead of the clock
-        cb(_pose(10 + 10**6))  # absurdly ahead
-        assert node.dropped == {'/rover/ground_truth': 2} and len(published) == 1
+        cb(_pose(11, x=9.0))  # one step ahead of the clock: held, not taken
+        cb(_pose(12))  # held too
+        cb(_pose(10 + 10**6))  # absurdly ahead: dropped
+        assert node.dropped == {'/rover/ground_truth': 1} and len(published) == 1
         cb(_pose(10))
-        assert len(published) == 2 and node.dropped['/rover/ground_truth'] == 2
-        node._on_clock(_clock(10 + 10**4))  # a /clock jump of 15 min is ignored
-        assert node.clock_ns == 10 * DT_NS and node.dropped['/clock'] == 1
+        assert len(published) == 2
+        node._on_clock(_clock(11))
+        assert len(published) == 2  # step 11's own message may still come in time
+        cb(_pose(11))  # it does: taken, and the early one (a fake, say) dropped
+        assert len(published) == 3 and node.dropped['/rover/ground_truth'] == 2
+        from rover_common.messages import CODECS
+        seen = [CODECS[key].decode(data) for key, data in published]
+        assert seen[2][0] == 11 * DT_NS and seen[2][1] == seen[1][1]  # from x = 5, not 9
+        node._on_clock(_clock(13))  # the clock passes step 12: its held message is taken
+        assert len(published) == 4 and node.dropped['/rover/ground_truth'] == 2
+        node._on_clock(_clock(13 + 10**4))  # a /clock jump of 15 min is ignored
+        assert node.clock_ns == 13 * DT_NS and node.dropped['/clock'] == 1
     finally:
         node.destroy_node()
 

@@ -87,6 +87,7 @@ QOS['ready'] = (READY_QOS, READY_SUB_QOS)
 # fresh-clone suite once stalled at step 0 that way (a volatile reader never got step 0).
 BARRIER_SETTLE_S = 0.5
 MAX_CLOCK_JUMP_NS = 60 * 1_000_000_000  # a /clock tick this far past the last one is ignored
+MAX_HELD = 1000  # ours: inputs stamped ahead of the clock a node holds (the subscription depth)
 PARENT_PID_ENV = 'ROVER_PARENT_PID'
 
 MAP_FRAME = graph.MAP
@@ -248,8 +249,13 @@ class RoverNode(Node):
     in ``dropped`` (keyed by the topic's default-namespace name), never killing the node.
 
     Every input is also checked against the step clock: once a /clock tick has been seen, a
-    message stamped after the newest tick is not the step being computed and is dropped, so
-    it cannot take the place of the real message of a later step; array inputs with an
+    message stamped after the newest tick is not (yet) the step being computed. It is held
+    (at most MAX_HELD, at most MAX_CLOCK_JUMP_NS ahead; beyond, dropped) and taken once the
+    clock has passed its step, unless a message of the same topic and stamp comes in its
+    step's time first: that one is taken and the held one dropped, so a future-stamped fake
+    cannot take the place of the real message of a later step, and a node that was paused
+    loses nothing when its backlog comes in another order than it was sent (a DDS repair of
+    what it missed can deliver a step's data before its clock tick). Array inputs with an
     ``array_limit`` in the table longer than that parameter are dropped.
     ``ANNOUNCE_READY`` nodes join the start barrier (ReadyAnnouncer).
     """
@@ -271,6 +277,8 @@ class RoverNode(Node):
         self.running = False
         self.stopped = False
         self.clock_ns: int | None = None
+        # inputs stamped ahead of the clock, in arrival order: (topic, stamp) -> take it
+        self._held: dict[tuple[str, int], Callable[[], None]] = {}
         if self.STAMP_HORIZON:
             self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS,
                                      raw=True)
@@ -363,10 +371,8 @@ class RoverNode(Node):
         # the table's array limit, when this node has that parameter (tools may not)
         limit = t.array_limit if t.array_limit in self.values else None
 
-        def callback(data: bytes) -> None:
+        def take(stamp_ns: int, value: Any) -> None:
             try:
-                stamp_ns, value = decode(data)
-                self.admit(stamp_ns)
                 if limit is not None:
                     n = self.values[limit]
                     if len(value) > n:
@@ -379,6 +385,19 @@ class RoverNode(Node):
                 self.drop(name, f'rejected by the core: {exc}')
                 return
             self.handled[name] = self.handled.get(name, 0) + 1
+
+        def callback(data: bytes) -> None:
+            try:
+                stamp_ns, value = decode(data)
+            except BadMessage as exc:
+                self.drop(name, str(exc))
+                return
+            if self._ahead_of_clock(name, stamp_ns, lambda: take(stamp_ns, value)):
+                return
+            if self._held.pop((name, stamp_ns), None) is not None:
+                self.drop(name, f'a message stamped {stamp_ns * 1e-9:.3f} s before its step '
+                                f'was replaced by the one in its step\'s time')
+            take(stamp_ns, value)
         return self.create_subscription(message_class(t.type), topic_name or t.name, callback,
                                         QOS[t.qos][1], raw=True)
 
@@ -424,12 +443,13 @@ class RoverNode(Node):
 
     # -- bad input --------------------------------------------------------------------
     def warn_limited(self, key: str, text: str, period_s: float = 2.0) -> None:
-        """Log a warning at most once per ``period_s`` for ``key``."""
+        """Log a warning at most once per ``period_s`` for ``key`` (with its drop count)."""
         now = time.monotonic()
         if now - self._warn_last.get(key, -math.inf) >= period_s:
             self._warn_last[key] = now
-            n = self.dropped.get(key, 0)
-            self.get_logger().warning(f'{text} (dropped {n} so far on {key})')
+            n = self.dropped.get(key)
+            self.get_logger().warning(
+                text if n is None else f'{text} (dropped {n} so far on {key})')
 
     def drop(self, key: str, reason: str) -> None:
         """Count a dropped message on ``key`` and warn (rate-limited)."""
@@ -452,13 +472,22 @@ class RoverNode(Node):
                                   f'{self.clock_ns * 1e-9:.3f} s')
             return
         self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
+        if self._held:  # what the clock has passed, in arrival order
+            passed = [k for k in self._held if k[1] < t]
+            for key in passed:
+                self._held.pop(key)()
 
-    def admit(self, stamp_ns: int | None) -> None:
-        """Raise BadMessage for a message of a step after the clock's."""
-        if self.STAMP_HORIZON and self.clock_ns is not None and stamp_ns is not None \
-                and stamp_ns > self.clock_ns:
-            raise BadMessage(f'stamp {stamp_ns * 1e-9:.3f} s is ahead of the clock '
-                             f'({self.clock_ns * 1e-9:.3f} s): not the current step')
+    def _ahead_of_clock(self, name: str, stamp_ns: int, take: Callable[[], None]) -> bool:
+        """Hold (or drop) an input stamped after the newest tick; whether it was."""
+        clock = self.clock_ns
+        if not self.STAMP_HORIZON or clock is None or stamp_ns <= clock:
+            return False
+        if stamp_ns > clock + MAX_CLOCK_JUMP_NS or len(self._held) >= MAX_HELD:
+            self.drop(name, f'stamp {stamp_ns * 1e-9:.3f} s is ahead of the clock '
+                            f'({clock * 1e-9:.3f} s): not the current step')
+        else:
+            self._held.setdefault((name, stamp_ns), take)  # the first one of its step
+        return True
 
 
 def make_executor(context: Any = None) -> Any:
