@@ -5,7 +5,9 @@
 Each row: the fault, the outcome, the launcher's exit code, and the messages lost (published
 minus recorded, summed over the graph topics, from the launcher's JSON; for a SIGKILLed
 launcher, what `--recover` reads back). Runs one fault at a time (2-core machine); the whole
-matrix takes a few minutes. The helpers (LaunchProcess, children_of, alive) are also used by
+matrix takes a few minutes. The real-time pauses (ekf_slam or the simulator SIGSTOPped 0.2,
+0.5, 1 or 2 s, then SIGCONTed) report the steps the monitor gave up, its longest wait for a
+step, the late commands and the simulator's overruns; test_faults_pauses.py runs the 2 s ones. The helpers (LaunchProcess, children_of, alive) are also used by
 test/test_faults_*.py.
 """
 from __future__ import annotations
@@ -463,6 +465,71 @@ def fault_realtime_watchdog(tmp: Path) -> Row:
             'exit_code': rc, 'lost': lost(s), 'summary': s}
 
 
+def wait_sim_time(t_s: float, timeout_s: float = 60.0) -> bool:
+    """Wait until the graph's /clock reaches ``t_s``; False after ``timeout_s`` of wall time."""
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from rosgraph_msgs.msg import Clock
+    from rover_common.ros import CLOCK_SUB_QOS
+    ctx = Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node('fault_clock_watch', context=ctx)
+    seen: list[float] = []
+    node.create_subscription(Clock, CLOCK, lambda m: seen.append(
+        m.clock.sec + m.clock.nanosec * 1e-9), CLOCK_SUB_QOS)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    deadline = time.monotonic() + timeout_s
+    try:
+        while not (seen and seen[-1] >= t_s) and time.monotonic() < deadline:
+            ex.spin_once(timeout_sec=0.05)
+        return bool(seen) and seen[-1] >= t_s
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
+
+
+def pause_node(lp: LaunchProcess, node: str, pause_s: float) -> None:
+    """SIGSTOP ``node`` of a running launcher for ``pause_s`` of wall time, then SIGCONT it."""
+    pid = node_pids(lp.proc.pid)[node]
+    os.kill(pid, signal.SIGSTOP)
+    try:
+        time.sleep(pause_s)  # the fault itself: the node is paused this long
+    finally:
+        os.kill(pid, signal.SIGCONT)
+
+
+def run_with_pause(tmp: Path, node: str, pause_s: float, duration_s: float = 12.0
+                   ) -> tuple[int | None, str, dict[str, Any] | None]:
+    """Pause ``node`` for ``pause_s`` at sim t = 2 s of a real-time, many-process run.
+
+    Returns the launcher's (exit code, output, summary) once the run has ended.
+    """
+    lp = LaunchProcess(['--processes', 'many', '--clock', 'realtime',
+                        '--scenario', str(scenario_file(tmp / 's.yaml', duration_s))], tmp)
+    try:
+        if not lp.wait_progress(120.0) or not wait_sim_time(2.0):
+            return None, ''.join(lp.lines), None
+        pause_node(lp, node, pause_s)
+        return lp.finish(duration_s + 120.0)
+    finally:
+        lp.kill()
+
+
+def fault_pause_realtime(tmp: Path, node: str, pause_s: float) -> Row:
+    """SIGSTOP ``node`` for ``pause_s`` in real time: the run goes on to its end, reported."""
+    rc, _out, s = run_with_pause(tmp, node, pause_s)
+    if not s:
+        return {'outcome': 'no summary', 'exit_code': rc, 'lost': None}
+    g, sim = s['graph'], s['graph'].get('simulator') or {}
+    return {'outcome': f"{g['end_reason']}; {g['steps_lost_by_monitor']} steps given up, "
+                       f"longest wait for a step {g['longest_step_wait_s']:.2f} s, "
+                       f"{sim.get('late_commands')} late commands, {sim.get('overruns')} "
+                       f"overruns (longest gap {sim.get('longest_gap_s', 0.0):.2f} s)",
+            'exit_code': rc, 'lost': None, 'summary': s}
+
+
 FAULTS: dict[str, Callable[[Path], Row]] = {
     'clean run (many processes, 30 s)': lambda t: fault_clean_run(t),
     'clean run next to 2 CPU hogs (many processes, 30 s)': fault_clean_run_loaded,
@@ -474,6 +541,9 @@ FAULTS: dict[str, Callable[[Path], Row]] = {
     'SIGINT launcher': lambda t: fault_signal_launcher(t, signal.SIGINT),
     'SIGTERM launcher': lambda t: fault_signal_launcher(t, signal.SIGTERM),
     'SIGSTOP ekf_slam in real time (watchdog)': fault_realtime_watchdog,
+    **{f'SIGSTOP {node} {pause_s} s in real time, then SIGCONT':
+       (lambda t, node=node, pause_s=pause_s: fault_pause_realtime(t, node, pause_s))
+       for node in ('ekf_slam', 'simulator') for pause_s in (0.2, 0.5, 1.0, 2.0)},
     f'future-stamped 10000-point PoseArray on {graph.default_name("landmark_detections")}':
         fault_future_detections,
     'landmarks invisible 20-60 s (scenario landmark_dropouts)': fault_landmark_dropout,

@@ -26,6 +26,18 @@ def test_profile_is_a_default_participant_profile_with_dense_initial_announcemen
     assert [c.tag.split('}')[1] for c in config] == ['initialAnnouncements']
 
 
+def test_profile_gives_reliable_writers_a_heartbeat_within_a_control_period() -> None:
+    root = ET.parse(dds.profile_path()).getroot()
+    writer = root.find('p:data_writer', NS)
+    assert writer is not None and writer.get('is_default_profile') == 'true'
+    hb = writer.find('p:times/p:heartbeatPeriod', NS)
+    assert hb is not None
+    period_s = (int(hb.findtext('p:sec', namespaces=NS))
+                + int(hb.findtext('p:nanosec', namespaces=NS)) * 1e-9)
+    assert period_s == pytest.approx(0.1)  # the paper's dT is 0.09 s
+    assert [c.tag.split('}')[1] for c in writer] == ['times']  # nothing else changed
+
+
 @pytest.mark.parametrize('env, applies', [
     ({}, True),
     ({'RMW_IMPLEMENTATION': 'rmw_fastrtps_cpp'}, True),

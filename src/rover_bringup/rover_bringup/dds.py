@@ -5,8 +5,10 @@ named by ``FASTRTPS_DEFAULT_PROFILES_FILE`` (Fast DDS 2.x; ``FASTDDS_DEFAULT_PRO
 in 3.x) when a process creates its first participant. ``config/fastdds_discovery.xml`` makes
 the initial discovery announcements denser, so that a graph of one process per node finds
 itself in about 1 s instead of waiting for the 3 s periodic announcement: the first step of
-``--processes many`` comes 2.9 s after the start instead of 5.9 s. A user's own profile file,
-or another middleware, is left alone.
+``--processes many`` comes 2.9 s after the start instead of 5.9 s. Its reliable writers also
+send a heartbeat every 100 ms instead of every 3 s, so that what a paused reader missed is
+repaired within a control period (real-time pauses, bench/faults.py). A user's own profile
+file, or another middleware, is left alone.
 """
 from __future__ import annotations
 

@@ -15,7 +15,9 @@ Clock modes (parameter ``clock_mode``):
               logged; for step 0, ``startup_timeout_s``, since discovery may take longer).
   realtime -- a wall timer steps every dT once the first command has arrived (or after
               ``startup_timeout_s``); a command that has not arrived by the next tick is
-              late: the last one is held and counted.
+              late: the last one is held and counted. A tick that comes more than
+              OVERRUN_PERIODS periods after the last one (the process was paused or starved)
+              is an overrun: counted (``overruns``), with the longest gap (``longest_gap_s``).
 
 Thin node: the step is ``rover_sim.stepper.SimulatorStepper``; the values cross the wire
 with ``rover_common.messages.CODECS``. This node keeps only the clock logic, the start
@@ -35,6 +37,7 @@ from rover_common.ros import (BARRIER_SETTLE_S, RoverNode, StartBarrier, parse_n
 from rover_sim.settings import build_sim_core
 
 MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
+OVERRUN_PERIODS = 1.5  # ours: real time, a tick this many periods after the last is an overrun
 
 
 class SimulatorNode(RoverNode):
@@ -56,7 +59,8 @@ class SimulatorNode(RoverNode):
         self._finished = False
         self.step_stats: dict[str, Any] = {
             'clock_mode': self.mode, 'steps': 0, 'published_steps': 0, 'late_commands': 0,
-            'timeouts': 0, 'latencies_s': []}
+            'timeouts': 0, 'overruns': 0, 'longest_gap_s': 0.0, 'latencies_s': []}
+        self._last_tick: float | None = None  # real time: wall time of the last stepping tick
         self._encode = {key: CODECS[key].encode for key in self.entry.outputs}
         self.advertise_outputs()
         self.thrust_sub = self.subscribe('thrust', self.on_thrust)
@@ -223,6 +227,7 @@ class SimulatorNode(RoverNode):
             # The wall clock starts with the first command: before it, the graph is still
             # discovering itself (multi-process), which is not a late command.
             return
+        self._count_overrun(now)
         if self.received_for_k is None:
             self.step_stats['late_commands'] += 1
             self.warn_limited('late', f'command for t={self.t_ns * 1e-9:.2f} s is late; '
@@ -231,6 +236,20 @@ class SimulatorNode(RoverNode):
             self.advance(self.command)
         else:
             self.advance(self.received_for_k)
+
+    def _count_overrun(self, now: float) -> None:
+        """Count a stepping tick that came more than OVERRUN_PERIODS periods after the last."""
+        last, self._last_tick = self._last_tick, now
+        if last is None:
+            return
+        gap = now - last
+        st = self.step_stats
+        st['longest_gap_s'] = max(st['longest_gap_s'], gap)
+        if gap > OVERRUN_PERIODS * self.stepper.dt_s:
+            st['overruns'] += 1
+            self.warn_limited('overrun', f'real-time step t={self.t_ns * 1e-9:.2f} s came '
+                                         f'{gap:.2f} s after the last one (period '
+                                         f'{self.stepper.dt_s} s; {st["overruns"]} overruns)')
 
     def write_stats(self) -> None:
         """Write ``stats()`` to ``stats_file`` (if set), as JSON."""

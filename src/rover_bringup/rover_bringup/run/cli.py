@@ -162,11 +162,33 @@ def main(argv: Sequence[str] | None = None) -> int:
     return code
 
 
+def hiccup_line(g: dict[str, Any]) -> str:
+    """Return the line on the run's pauses: given-up steps, late commands, overruns ('' none)."""
+    sim = g.get('simulator') or {}
+    parts = []
+    if g.get('steps_lost_by_monitor'):
+        times = ', '.join(f'{t:.2f}' for t in g.get('lost_step_times_s', [])[:5])
+        parts.append(f"{g['steps_lost_by_monitor']} steps given up by the monitor (t={times}"
+                     f"{' ...' if g['steps_lost_by_monitor'] > 5 else ''} s)")
+    if sim.get('late_commands'):
+        parts.append(f"{sim['late_commands']} late commands")
+    if sim.get('overruns'):
+        parts.append(f"{sim['overruns']} simulator overruns (longest gap "
+                     f"{sim.get('longest_gap_s', 0.0):.2f} s)")
+    if not parts:
+        return ''
+    return (f"  hiccups: {'; '.join(parts)}; longest wait for a step "
+            f"{g.get('longest_step_wait_s', 0.0):.2f} s")
+
+
 def report(summary: dict[str, Any], rows: list[dict[str, float]], json_path: str | None,
            trajectory_path: str | None) -> int:
     """Print one rover's summary, write its JSON/CSV; its exit code."""
     print(format_summary(summary))
     print(f"  ended by: {summary['graph']['end_reason']}")
+    hiccups = hiccup_line(summary['graph'])
+    if hiccups:
+        print(hiccups)
     if 'recording' in summary:
         rec = summary['recording']
         print(f"  recorded to {rec.get('path')}: {rec.get('total_recorded')} messages"

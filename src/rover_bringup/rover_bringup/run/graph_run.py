@@ -50,6 +50,7 @@ from rover_common.ros import ReadyAnnouncer, make_executor, normalize_namespace,
 EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
               'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
 SUPERVISE_PERIOD_S = 0.1  # ours: how often the supervision thread looks [s, steady clock]
+MAX_LISTED = 100  # the summary lists at most this many stamps of given-up steps
 # The simulator's topics (default-namespace names; a namespaced rover: resolve_topic(ns, ...)).
 SIM_TOPICS = tuple(graph.default_name(k) for k in graph.NODES['simulator'].outputs)
 
@@ -444,6 +445,8 @@ class GraphRun:
                       'end_reason': o.reason, 'end_kind': o.kind, 'exit_code': o.exit_code,
                       'failure': o.failure, 'stop_s': self.stop_s,
                       'steps_lost_by_monitor': m.lost_steps,
+                      'lost_step_times_s': m.lost_step_times_s[:MAX_LISTED],
+                      'longest_step_wait_s': m.longest_wait_s,
                       'refused_by_monitor': m.refused,
                       'topic_counts_seen_by_monitor': m.counts}
         st = self.sim_stats()
@@ -455,6 +458,7 @@ class GraphRun:
             s['graph']['simulator'] = {
                 'clock_mode': st.get('clock_mode'), 'published_steps': st.get('published_steps'),
                 'late_commands': st.get('late_commands'),
+                'overruns': st.get('overruns'), 'longest_gap_s': st.get('longest_gap_s'),
                 'command_timeouts': st.get('timeouts'), 'latency_p50_s': pct(0.50),
                 'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
                 'period_s': self.plan.dt_s, 'barrier_wait_s': st.get('barrier_wait_s'),
