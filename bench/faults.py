@@ -7,8 +7,8 @@ minus recorded, summed over the graph topics, from the launcher's JSON; for a SI
 launcher, what `--recover` reads back). Runs one fault at a time (2-core machine); the whole
 matrix takes a few minutes. The real-time pauses (ekf_slam or the simulator SIGSTOPped 0.2,
 0.5, 1 or 2 s, then SIGCONTed) report the steps the monitor gave up, its longest wait for a
-step, the late commands and the simulator's overruns; test_faults_pauses.py runs the 2 s ones. The helpers (LaunchProcess, children_of, alive) are also used by
-test/test_faults_*.py.
+step, the late commands and the simulator's overruns; test_faults_pauses.py runs the 2 s
+ones. The helpers (LaunchProcess, children_of, alive) are also used by test/test_faults_*.py.
 """
 from __future__ import annotations
 
