@@ -16,7 +16,9 @@ Clock modes (parameter ``clock_mode``):
               logged; for step 0, ``startup_timeout_s``, since discovery may take longer).
   realtime -- a wall timer steps every dT once the first command has arrived (or after
               ``startup_timeout_s``); a command that has not arrived by the next tick is
-              late: the last one is held and counted.
+              late: the last one is held and counted. A tick that comes more than
+              OVERRUN_PERIODS periods after the last one (the process was paused or starved)
+              is an overrun: counted (``overruns``), with the longest gap (``longest_gap_s``).
 
 The end of a run (parameter ``end_run``, on by default): the simulator ends the run as the
 launcher's monitor and the headless runner do (``rover_common.run_end.RunEnd``, fed with the
@@ -45,6 +47,7 @@ from rover_common.run_end import EXIT_CODES, RunEnd
 from rover_sim.stepper import build_sim_stepper
 
 MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
+OVERRUN_PERIODS = 1.5  # ours: real time, a tick this many periods after the last is an overrun
 
 
 class SimulatorNode(RoverNode):
@@ -66,7 +69,8 @@ class SimulatorNode(RoverNode):
         self._finished = False
         self.step_stats: dict[str, Any] = {
             'clock_mode': self.mode, 'steps': 0, 'published_steps': 0, 'late_commands': 0,
-            'timeouts': 0, 'latencies_s': []}
+            'timeouts': 0, 'overruns': 0, 'longest_gap_s': 0.0, 'latencies_s': []}
+        self._last_tick: float | None = None  # real time: wall time of the last stepping tick
         self._encode = {key: CODECS[key].encode for key in self.entry.outputs}
         self.advertise_outputs()
         self.thrust_sub = self.subscribe('thrust', self.on_thrust)
@@ -280,6 +284,7 @@ class SimulatorNode(RoverNode):
             # The wall clock starts with the first command: before it, the graph is still
             # discovering itself (multi-process), which is not a late command.
             return
+        self._count_overrun(now)
         if self.received_for_k is None:
             self.step_stats['late_commands'] += 1
             self.warn_limited('late', f'command for t={self.t_ns * 1e-9:.2f} s is late; '
@@ -288,6 +293,20 @@ class SimulatorNode(RoverNode):
             self.advance(self.command)
         else:
             self.advance(self.received_for_k)
+
+    def _count_overrun(self, now: float) -> None:
+        """Count a stepping tick that came more than OVERRUN_PERIODS periods after the last."""
+        last, self._last_tick = self._last_tick, now
+        if last is None:
+            return
+        gap = now - last
+        st = self.step_stats
+        st['longest_gap_s'] = max(st['longest_gap_s'], gap)
+        if gap > OVERRUN_PERIODS * self.stepper.dt_s:
+            st['overruns'] += 1
+            self.warn_limited('overrun', f'real-time step t={self.t_ns * 1e-9:.2f} s came '
+                                         f'{gap:.2f} s after the last one (period '
+                                         f'{self.stepper.dt_s} s; {st["overruns"]} overruns)')
 
     def write_stats(self) -> None:
         """Write ``stats()`` to ``stats_file`` (if set), as JSON."""
