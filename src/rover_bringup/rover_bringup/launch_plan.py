@@ -16,15 +16,14 @@ from pathlib import Path
 from typing import Any
 
 from rover_bringup.config import ROS_BUILTINS
+from rover_bringup.run.plan import RECORDER_NODE, WATCHDOG_PERIODS
 from rover_common import graph
 from rover_common.params import load_params_file, node_params, resolve
 from rover_common.ros import CLOCK_NAME, CLOCK_TOPIC, normalize_namespace, resolve_topic
 
 CLOCKS = ('lockstep', 'realtime')
-RECORDER_NODE = 'rover_recorder'  # the recorder executable's node name (it joins the barrier)
-# ours, as the launcher: in real time the controller zeroes thrust when its inputs are older
-# than this many periods (lockstep waits instead)
-REALTIME_WATCHDOG_PERIODS = 3
+# the recorder's node name (it joins the barrier) and the real-time watchdog, as the launcher
+REALTIME_WATCHDOG_PERIODS = WATCHDOG_PERIODS
 
 
 class PlanError(ValueError):

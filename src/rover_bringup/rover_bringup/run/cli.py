@@ -24,9 +24,16 @@ a step that does not complete within ``--stall-timeout`` seconds of wall time en
 (``PR_SET_PDEATHSIG``, rover_common.ros.die_with_parent). Step 0 waits for the start
 barrier: every node, the monitor and the recorder matched on all their topics.
 
-Exit codes (EXIT_CODES): 0 goal reached, 1 duration reached without the goal, 2 bad
-configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
-130 interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
+One run, one graph: the launcher runs on a ROS domain of its own (rover_bringup.domain):
+``--domain N``, else the ``ROS_DOMAIN_ID`` the environment sets, else a free one it claims
+(with localhost-only discovery unless ``ROS_AUTOMATIC_DISCOVERY_RANGE`` is set); the domain
+is printed and recorded in the summary (``graph.ros_domain``). Every node and the monitor
+also watch the graph's topics for foreign publishers (rover_common.intruders).
+
+Exit codes (rover_common.run_end.EXIT_CODES): 0 goal reached, 1 duration reached without
+the goal, 2 bad configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
+6 a foreign publisher on the graph's topics (lockstep), 130 interrupted by SIGINT (Ctrl-C),
+143 interrupted by SIGTERM.
 
 This module is the command line only: the run is :mod:`rover_bringup.run.graph_run`.
 """
@@ -36,12 +43,14 @@ import argparse
 import dataclasses
 import json
 import math
+import os
 import sys
 from pathlib import Path
 from typing import Any, Sequence
 
 from rover_bringup.config import RunError, default_config_path
 from rover_bringup.dds import use_fast_discovery
+from rover_bringup.domain import DomainError, claim_domain
 from rover_bringup.profiles import overrides_from_args
 from rover_bringup.run.graph_run import launch_rovers
 from rover_bringup.run.plan import STALL_TIMEOUT_S, LaunchConfig
@@ -85,6 +94,9 @@ def parser() -> argparse.ArgumentParser:
                     help='run one rover per --rover at once on this domain, in namespace NS on '
                          'SCENARIO; --record/--json/--trajectory get a _NS suffix per rover')
     ap.add_argument('--executor', choices=('events', 'single'), default='events')
+    ap.add_argument('--domain', type=int, metavar='N',
+                    help='ROS domain id of the run (default: ROS_DOMAIN_ID if set, else a '
+                         'free one is claimed and printed)')
     ap.add_argument('--quiet', action='store_true')
     return ap
 
@@ -144,11 +156,26 @@ def main(argv: Sequence[str] | None = None) -> int:
                   file=sys.stderr)
             return 2
     try:
+        claim = claim_domain(args.domain)
+    except DomainError as exc:
+        print(f'{PROG}: error: {exc}', file=sys.stderr)
+        return 2
+    try:
+        os.environ['ROS_DOMAIN_ID'] = str(claim.domain_id)  # this process and its children
+        if claim.source == 'auto':
+            os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+        if not args.quiet:
+            print(f'[launch] ROS domain {claim.domain_id} ({claim.source}); to look at the '
+                  f'graph: export ROS_DOMAIN_ID={claim.domain_id}', flush=True)
         cfgs = configs(args)
         results = launch_rovers(cfgs)
     except (ParamError, ScenarioError, RunError, ValueError) as exc:
         print(f'{PROG}: error: {exc}', file=sys.stderr)
         return 2
+    finally:
+        claim.release()
+    for summary, _rows in results:
+        summary['graph']['ros_domain'] = claim.summary()
     if not args.rover:
         (summary, rows), = results
         return report(summary, rows, args.json, args.trajectory)
