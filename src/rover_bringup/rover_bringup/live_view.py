@@ -28,14 +28,13 @@ from rclpy.context import Context
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from rover_bringup.run.plan import RunPlan
 from rover_common import graph
 
 
 class RunHost(Protocol):
     """What the live view uses of a run (``rover_bringup.run.graph_run.GraphRun``)."""
 
-    plan: RunPlan
+    plan: Any  # rover_bringup.run.plan.RunPlan: .values, .cfg (scenario, processes, ...)
     context: Context
 
     def add_node(self, node: Node) -> None:

@@ -7,7 +7,7 @@ under its fully qualified names (``/rover1/slam/pose``...): :func:`namespaced`.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Collection
+from typing import Any, Collection, Mapping
 
 from rclpy.context import Context
 
@@ -19,12 +19,22 @@ from rover_common import graph
 # own topics (published by its nodes) and the viewers' marker scenes (rover_bringup.markers).
 GRAPH_TOPICS = {name: typ for name, typ in graph.topics_of_type().items()
                 if graph.publishers_of(graph.topic_by_name(name).key)}
+# The simulator's topics (default-namespace names): published once per simulated step.
+SIM_TOPICS = tuple(graph.default_name(k) for k in graph.NODES['simulator'].outputs)
 
 
 def namespaced(topics: dict[str, str], namespace: str = '/') -> dict[str, str]:
     """Topic-table names (default namespace) -> the names the rover uses in ``namespace``."""
     from rover_common.ros import resolve_topic
     return {resolve_topic(namespace, t.lstrip('/')): typ for t, typ in topics.items()}
+
+
+def node_topics(node: str | None, namespace: str = '/') -> set[str]:
+    """Return the topics of graph node ``node`` as the rover in ``namespace`` names them."""
+    if node not in graph.NODES:
+        return set()
+    return set(namespaced({graph.default_name(k): '' for k in graph.NODES[node].outputs},
+                          namespace))
 
 
 class GraphRecorder:
@@ -59,6 +69,46 @@ class GraphRecorder:
         if not self.closed:
             self.closed = True
             self.recorder.close()
+
+    def behind(self, seen: Mapping[str, int], sim_steps: int | None,
+               failed: Collection[str] = ()) -> list[str]:
+        """Return the recorded topics of which the bag has fewer messages than are known sent.
+
+        Known to be sent: what ``seen`` (an independent subscriber's counts, the monitor's)
+        holds, and for the simulator's topics its ``sim_steps`` published steps (None: not
+        known). The ``failed`` node's topics are left out: what a killed writer had in
+        flight may never come.
+        """
+        rec = self.counts()
+        sim_topics = set(namespaced(dict.fromkeys(SIM_TOPICS, ''), self.namespace))
+        out = []
+        for t in self.topics:
+            want = seen.get(t, 0)
+            if sim_steps is not None and t in sim_topics:
+                want = max(want, sim_steps)
+            if t not in failed and rec.get(t, 0) < want:
+                out.append(t)
+        return out
+
+    def run_report(self, *, counted: Mapping[str, int], seen: Mapping[str, int],
+                   sim_steps: int | None, failed: Collection[str] = ()) -> dict[str, Any]:
+        """Return :meth:`report` with what the run knows was published.
+
+        ``counted``: the publish calls of every node (one process; empty when the nodes run
+        as processes of their own). Without them a topic was published at least as often as
+        any of two independent subscribers (the bag, ``seen``) saw it, and the simulator's
+        topics once per step (``sim_steps``).
+        """
+        published = dict(counted)
+        if not published:
+            rec = self.counts()
+            published = {t: max(rec.get(t, 0), seen.get(t, 0)) for t in self.topics}
+            if sim_steps is not None:
+                for t in namespaced(dict.fromkeys(SIM_TOPICS, ''), self.namespace):
+                    published[t] = max(published[t], sim_steps)
+        out = self.report(sim_steps, published, failed=failed)
+        out['published_counted'] = bool(counted)
+        return out
 
     def report(self, published_steps: int | None = None,
                published: dict[str, int] | None = None,

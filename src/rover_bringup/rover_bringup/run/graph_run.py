@@ -51,8 +51,6 @@ EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 
               'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
 SUPERVISE_PERIOD_S = 0.1  # ours: how often the supervision thread looks [s, steady clock]
 MAX_LISTED = 100  # the summary lists at most this many stamps of given-up steps
-# The simulator's topics (default-namespace names; a namespaced rover: resolve_topic(ns, ...)).
-SIM_TOPICS = tuple(graph.default_name(k) for k in graph.NODES['simulator'].outputs)
 
 
 @dataclass(frozen=True)
@@ -336,7 +334,7 @@ class GraphRun:
         """Spin until the graph is quiet and the recorder holds all that is known to be sent.
 
         Quiet: the simulator has exited and nothing new arrived for ``quiet_s``; known to be
-        sent: :meth:`recorder_behind`. The simulator process (it publishes nothing more) is
+        sent: ``GraphRecorder.behind``. The simulator process (it publishes nothing more) is
         waited for at most ``sim_wait_s``; at most ``limit_s`` in all (a message a reliable
         writer has to resend can take a heartbeat period to arrive).
         """
@@ -355,7 +353,8 @@ class GraphRun:
         def behind() -> bool:
             if not exited_steps:
                 exited_steps.append(self._published_steps())
-            return bool(self.recorder_behind(exited_steps[0]))
+            return self.recorder is not None and bool(self.recorder.behind(
+                monitor.counts, exited_steps[0], self.failed_topics()))
         end = time.monotonic() + limit_s
         last, last_change = seen(), time.monotonic()
         try:
@@ -385,32 +384,9 @@ class GraphRun:
 
     def failed_topics(self) -> set[str]:
         """Topics (this rover's names) whose publisher is the node that died, if one did."""
+        from rover_bringup.recording import node_topics
         failure = self.outcome.failure if self.outcome is not None else None
-        node = (failure or {}).get('node')
-        if node not in graph.NODES:
-            return set()
-        return {resolve_topic(self.namespace, graph.default_name(k)[1:])
-                for k in graph.NODES[node].outputs}
-
-    def recorder_behind(self, steps: int | None) -> list[str]:
-        """Return the recorded topics of which the bag has fewer messages than are known sent.
-
-        Known to be sent: what the monitor (an independent subscriber) saw, and for the
-        simulator's topics its ``steps`` published steps (None: not known). The failed
-        node's topics are left out: what a killed writer had in flight may never come.
-        """
-        if self.recorder is None or self.monitor is None:
-            return []
-        rec, failed = self.recorder.counts(), self.failed_topics()
-        sim_topics = {resolve_topic(self.namespace, t[1:]) for t in SIM_TOPICS}
-        out = []
-        for t in self.recorder.topics:
-            want = self.monitor.counts.get(t, 0)
-            if steps is not None and t in sim_topics:
-                want = max(want, steps)
-            if t not in failed and rec.get(t, 0) < want:
-                out.append(t)
-        return out
+        return node_topics((failure or {}).get('node'), self.namespace)
 
     def sim_stats(self) -> dict[str, Any] | None:
         """Return the simulator's step/latency statistics (in-process object or its stats file)."""
@@ -464,25 +440,10 @@ class GraphRun:
                 'period_s': self.plan.dt_s, 'barrier_wait_s': st.get('barrier_wait_s'),
                 'barrier_missing': st.get('barrier_missing')}
         if self.recorder is not None:
-            s['recording'] = self._recording_report(m)
+            s['recording'] = self.recorder.run_report(
+                counted=self.published_counts(), seen=m.counts, sim_steps=self.published_steps,
+                failed=self.failed_topics())
         return s
-
-    def _recording_report(self, m: MonitorNode) -> dict[str, Any]:
-        counted = self.published_counts()
-        published = counted or None
-        if published is None:
-            # many processes: a topic was published at least as often as any of our two
-            # independent subscribers saw it; the simulator's topics once per step
-            rec = self.recorder.counts()
-            published = {t: max(rec.get(t, 0), m.counts.get(t, 0)) for t in self.recorder.topics}
-            if self.published_steps is not None:
-                for t in SIM_TOPICS:
-                    t = resolve_topic(self.namespace, t[1:])
-                    published[t] = max(published[t], self.published_steps)
-        report = self.recorder.report(self.published_steps, published,
-                                      failed=self.failed_topics())
-        report['published_counted'] = bool(counted)
-        return dict(report)
 
 
 def launch_rovers(cfgs: Sequence[LaunchConfig]
