@@ -9,13 +9,13 @@ PYTHON ?= python3
 QUIET_PIP := 2>&1 | { grep -v "is ignored: it is neither a file nor a directory" || true; }
 VENV   := .venv
 PY     := $(VENV)/bin/python
-PKGS   := rover_common rover_sim rover_observer rover_guidance rover_slam rover_control rover_bringup
+PKGS   := rover_bag rover_common rover_sim rover_observer rover_guidance rover_slam rover_control rover_bringup
 SRCPATH := $(subst $(eval) ,:,$(addprefix $(CURDIR)/src/,$(PKGS)))
 export PYTHONPATH := $(SRCPATH)
 export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
 export PYTHONDONTWRITEBYTECODE := 1
 
-.PHONY: venv dask-extra build run headless lint test bench campaign clean
+.PHONY: venv dask-extra build run reference headless lint test bench campaign clean
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
@@ -39,6 +39,12 @@ install/.stamp: $(VENV)/.stamp $(shell find src -type f -not -path '*/__pycache_
 run: build
 	$(PY) -m rover_bringup.launcher --record bags/paper_run.mcap --json bags/paper_run.summary.json
 	$(PY) -m rover_bringup.figures bags/paper_run.mcap
+
+# The committed reference run (bags/reference/): regenerate it on purpose when behaviour changes;
+# `make run` writes bags/paper_run.* instead, which git ignores, so `git status` stays clean.
+reference: build
+	$(PY) -m rover_bringup.launcher --record bags/reference/paper_run.mcap --json bags/reference/paper_run.summary.json
+	$(PY) -m rover_bringup.figures bags/reference/paper_run.mcap
 
 headless: venv
 	$(PY) -m rover_bringup.headless --out bags/paper_run_headless

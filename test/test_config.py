@@ -14,7 +14,7 @@ from rover_common.params import ParamError, ParamSpec, load_params_file, node_pa
 from rover_common.scenario import ScenarioError, load_scenario, scenario_from_mapping
 from rover_control.di import ControlError
 from rover_control.settings import CONTROLLER_SPECS, build_controller
-from rover_guidance.potentials import AvoidanceMode, GuidanceError
+from rover_guidance.config import AvoidanceMode, GuidanceError
 from rover_guidance.settings import GUIDANCE_SPECS, build_guidance
 from rover_observer.dac import ObserverError
 from rover_observer.settings import OBSERVER_SPECS, build_observer
@@ -34,7 +34,7 @@ SCENARIO = CONFIG / 'scenario_paper.yaml'
 def test_params_file_sections_cover_every_node():
     params = load_params_file(PARAMS)
     assert set(params) == set(NODE_SPECS) | {'/**'}
-    assert params['/**'] == {'dt_s': 0.09, 'use_sim_time': True}
+    assert params['/**'] == {'dt_s': 0.09, 'use_sim_time': True, 'foreign_publishers': 'report'}
     # the wildcard is folded into each node
     for node in NODE_SPECS:
         assert params[node]['dt_s'] == 0.09

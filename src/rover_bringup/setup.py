@@ -14,13 +14,14 @@ setup(
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml') + glob('config/*.json')
          + glob('config/*.xml')),
+        ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='Rover team',
     maintainer_email='rover-team@example.com',
-    description=('Launcher, headless runner, MCAP recorder/player, figures, parameters and '
-                 'scenarios of the rough-terrain rover.'),
+    description=('Launcher, headless runner, recording (with rover_bag), figures, parameters '
+                 'and scenarios of the rough-terrain rover.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

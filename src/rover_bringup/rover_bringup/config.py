@@ -9,14 +9,16 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import yaml
-
+from rover_bag import strict_yaml
 from rover_common import graph
+from rover_common.intruders import GUARD_SPECS
 from rover_common.params import ParamSpec, load_params_file, node_params, resolve
 
 NODE_SPECS: dict[str, Sequence[ParamSpec]] = {
     name: entry.param_specs() for name, entry in graph.NODES.items()}
-ROS_BUILTINS = {'use_sim_time'}
+# parameters every node declares beside its specs: rclpy's clock, and the foreign-publisher
+# guard of rover_common.ros.RoverNode (rover_common.intruders)
+ROS_BUILTINS = {'use_sim_time'} | {s.name for s in GUARD_SPECS}
 CONFIG_DIR = Path(__file__).resolve().parent.parent / 'config'
 # Parameters that a scenario file sets; overriding them with --set while a scenario is in use
 # would be silently undone by the scenario, so it is refused with a clear message instead.
@@ -37,7 +39,10 @@ def default_config_path(name: str) -> Path:
 
 
 class RunError(ValueError):
-    """The run could not be configured."""
+    """The run could not be configured (one line, of bounded length)."""
+
+    def __init__(self, message: object) -> None:
+        super().__init__(strict_yaml.one_line(message))
 
 
 def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
@@ -47,12 +52,12 @@ def parse_overrides(items: Sequence[str]) -> dict[str, dict[str, Any]]:
         key, sep, raw = item.partition('=')
         node, dot, param = key.partition('.')
         if not sep or not dot or not node or not param:
-            raise RunError(f'override {item!r} must look like node.param=value')
+            raise RunError(f'override {strict_yaml.brief(item)} must look like node.param=value')
         try:
-            value = yaml.safe_load(raw)
-        except yaml.YAMLError as exc:
-            raise RunError(f'override {item!r}: value is not valid YAML '
-                           f'({exc.__class__.__name__})') from exc
+            value = strict_yaml.load(raw, source=f'override {key}')
+        except strict_yaml.StrictYamlError as exc:
+            raise RunError(f'override {strict_yaml.brief(item)}: value is not valid YAML '
+                           f'({exc.problem})') from exc
         if isinstance(value, str):
             try:
                 value = float(value)  # YAML 1.1 reads 1e3 as a string
@@ -90,4 +95,4 @@ def resolve_all(params_path: str | Path, scenario_path: str | Path | None,
 def validate_all(values: Mapping[str, Mapping[str, Any]]) -> None:
     """Build every node's core once from resolved values: raises the core's error."""
     for name, entry in graph.NODES.items():
-        entry.build_core(values[name])
+        entry.build_stepper(values[name])

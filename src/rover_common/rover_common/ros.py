@@ -26,7 +26,7 @@ from rclpy.clock import Clock as RosClock, ClockType
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from rover_common import graph, messages
+from rover_common import graph, intruders, messages
 from rover_common.codec import stamp_to_ns
 from rover_common.messages import ABSURD, BadMessage, finite_values
 from rover_common.params import ParamError, ParamSpec, resolve
@@ -277,11 +277,28 @@ class RoverNode(Node):
         self.running = False
         self.stopped = False
         self.clock_ns: int | None = None
+        # Foreign publishers on this node's topics (rover_common.intruders): resolved topic ->
+        # graph key of every topic watched, what is foreign there now, messages taken meanwhile
+        self._watched: dict[str, str] = {}
+        self.foreign: dict[str, list[str]] = {}
+        self.foreign_seen: dict[str, list[str]] = {}
+        self.foreign_messages: dict[str, int] = {}
+        for spec in intruders.GUARD_SPECS:
+            self.declare_parameter(spec.name, spec.default, ParameterDescriptor(
+                description=f'{spec.description} [{spec.source}]'))
+        self.foreign_mode = str(self.get_parameter('foreign_publishers').value)
+        if self.foreign_mode not in intruders.FOREIGN_MODES:
+            raise ParamError(f'foreign_publishers must be one of '
+                             f'{", ".join(intruders.FOREIGN_MODES)}, got {self.foreign_mode!r}')
+        self._guard_timer = self.create_timer(intruders.FOREIGN_CHECK_PERIOD_S,
+                                              self.check_foreign,
+                                              clock=RosClock(clock_type=ClockType.STEADY_TIME))
         # inputs stamped ahead of the clock, in arrival order: (topic, stamp) -> take it
         self._held: dict[tuple[str, int], Callable[[], None]] = {}
         if self.STAMP_HORIZON:
-            self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock, CLOCK_SUB_QOS,
-                                     raw=True)
+            self._clock_sub = self.create_subscription(Clock, CLOCK_TOPIC, self._on_clock,
+                                                       CLOCK_SUB_QOS, raw=True)
+            self._watched[self._clock_sub.topic_name] = 'clock'
         if self.ANNOUNCE_READY:
             self.ready = ReadyAnnouncer(self, self.entry.name, lambda: self.running
                                         and all_matched(self.subscriptions)
@@ -351,6 +368,7 @@ class RoverNode(Node):
         pub = self.create_publisher(message_class(t.type), t.name, QOS[t.qos][0])
         self._pubs[key] = (pub, t.default_name)
         self.published.setdefault(t.default_name, 0)
+        self._watched[pub.topic_name] = key
 
     def publish(self, key: str, data: bytes) -> None:
         """Publish serialized CDR ``data`` on topic ``key`` and count it."""
@@ -379,27 +397,37 @@ class RoverNode(Node):
                         raise BadMessage(f'{len(value)} entries, more than {limit} = {n}')
                 handler(stamp_ns, value)
             except BadMessage as exc:
-                self.drop(name, str(exc))
+                self.drop(name, str(exc), shown=resolved)
                 return
             except (ValueError, ArithmeticError) as exc:  # a core rejected the values
-                self.drop(name, f'rejected by the core: {exc}')
+                self.drop(name, f'rejected by the core: {exc}', shown=resolved)
                 return
             self.handled[name] = self.handled.get(name, 0) + 1
 
         def callback(data: bytes) -> None:
+            if resolved in self.foreign:  # taken while a foreign publisher is on the topic
+                self.foreign_messages[resolved] = self.foreign_messages.get(resolved, 0) + 1
+                if self.foreign_mode == 'refuse':
+                    self.drop(name, intruders.describe(resolved, self.foreign[resolved]) +
+                              ' (foreign_publishers: refuse)', shown=resolved)
+                    return
             try:
                 stamp_ns, value = decode(data)
             except BadMessage as exc:
-                self.drop(name, str(exc))
+                self.drop(name, str(exc), shown=resolved)
                 return
-            if self._ahead_of_clock(name, stamp_ns, lambda: take(stamp_ns, value)):
+            if self._ahead_of_clock(name, stamp_ns, lambda: take(stamp_ns, value),
+                                    shown=resolved):
                 return
             if self._held.pop((name, stamp_ns), None) is not None:
                 self.drop(name, f'a message stamped {stamp_ns * 1e-9:.3f} s before its step '
-                                f'was replaced by the one in its step\'s time')
+                                f'was replaced by the one in its step\'s time', shown=resolved)
             take(stamp_ns, value)
-        return self.create_subscription(message_class(t.type), topic_name or t.name, callback,
-                                        QOS[t.qos][1], raw=True)
+        sub = self.create_subscription(message_class(t.type), topic_name or t.name, callback,
+                                       QOS[t.qos][1], raw=True)
+        resolved = sub.topic_name  # after namespace and remapping, as the user sees it
+        self._watched[resolved] = key
+        return sub
 
     sync: Any = None  # an ExactTimeSynchronizer, for nodes that use offer()
 
@@ -433,28 +461,69 @@ class RoverNode(Node):
 
     # -- run state --------------------------------------------------------------------
     def stats(self) -> dict[str, Any]:
-        """Counters: messages published, handled and dropped per topic (default names)."""
+        """Counters: messages published, handled and dropped per topic (default names).
+
+        Also every foreign publisher seen on this node's topics (resolved names) and the
+        messages taken while one was there.
+        """
         return {'node': self.entry.name, 'published': dict(self.published),
-                'handled': dict(self.handled), 'dropped': dict(self.dropped)}
+                'handled': dict(self.handled), 'dropped': dict(self.dropped),
+                'foreign_publishers': {t: list(v) for t, v in self.foreign_seen.items()},
+                'foreign_messages': dict(self.foreign_messages)}
+
+    # -- foreign publishers -----------------------------------------------------------
+    def check_foreign(self) -> None:
+        """Look at the publishers of every topic this node reads or writes (steady timer).
+
+        A new foreign publisher is logged once as an error, naming the topic and the node,
+        and :meth:`on_foreign` is called; one that has gone is logged too.
+        """
+        ns = self.get_namespace()
+        for topic, key in self._watched.items():
+            try:
+                infos = self.get_publishers_info_by_topic(topic)
+            except Exception:  # noqa: BLE001 - the context is going down
+                return
+            found = intruders.foreign_publishers(
+                key, [intruders.Endpoint(i.node_name, i.node_namespace) for i in infos], ns)
+            before = self.foreign.get(topic, [])
+            if found and found != before:
+                self.foreign[topic] = found
+                seen = self.foreign_seen.setdefault(topic, [])
+                seen += [f for f in found if f not in seen]
+                self.get_logger().error(intruders.describe(topic, found) + (
+                    '; its messages are refused' if self.foreign_mode == 'refuse' else ''))
+                self.on_foreign(topic, found)
+            elif not found and before:
+                del self.foreign[topic]
+                self.get_logger().warning(f'the foreign publisher on {topic} has gone')
+
+    def on_foreign(self, topic: str, foreign: list[str]) -> None:
+        """React to a new foreign publisher (default: the log line and counters only)."""
 
     def stop(self) -> None:
         """Stop stepping: inputs are still received, nothing more is computed or published."""
         self.stopped = True
 
     # -- bad input --------------------------------------------------------------------
-    def warn_limited(self, key: str, text: str, period_s: float = 2.0) -> None:
-        """Log a warning at most once per ``period_s`` for ``key`` (with its drop count)."""
+    def warn_limited(self, key: str, text: str, period_s: float = 2.0, *,
+                     shown: str | None = None) -> None:
+        """Log a warning at most once per ``period_s`` for ``key`` (named ``shown``)."""
         now = time.monotonic()
         if now - self._warn_last.get(key, -math.inf) >= period_s:
             self._warn_last[key] = now
             n = self.dropped.get(key)
             self.get_logger().warning(
-                text if n is None else f'{text} (dropped {n} so far on {key})')
+                text if n is None else f'{text} (dropped {n} so far on {shown or key})')
 
-    def drop(self, key: str, reason: str) -> None:
-        """Count a dropped message on ``key`` and warn (rate-limited)."""
+    def drop(self, key: str, reason: str, *, shown: str | None = None) -> None:
+        """Count a dropped message on ``key`` and warn (rate-limited).
+
+        The counters keep the table's name (``key``); the warning names the topic as the
+        user sees it (``shown``: resolved after namespace and remapping).
+        """
         self.dropped[key] = self.dropped.get(key, 0) + 1
-        self.warn_limited(key, f'dropping message on {key}: {reason}')
+        self.warn_limited(key, f'dropping message on {shown or key}: {reason}', shown=shown)
 
     def _on_clock(self, msg: Any) -> None:
         """Take a /clock tick: serialized CDR (the subscription) or a Clock message."""
@@ -462,14 +531,15 @@ class RoverNode(Node):
             try:
                 t = messages.CODECS['clock'].decode(msg)[0]
             except BadMessage as exc:
-                self.drop(CLOCK_NAME, str(exc))
+                self.drop(CLOCK_NAME, str(exc), shown=self._clock_sub.topic_name)
                 return
         else:
             t = stamp_to_ns(msg.clock.sec, msg.clock.nanosec)
         if self.clock_ns is not None and t > self.clock_ns + MAX_CLOCK_JUMP_NS:
             self.drop(CLOCK_NAME, f'tick {t * 1e-9:.3f} s jumps more than '
                                   f'{MAX_CLOCK_JUMP_NS * 1e-9:.0f} s past '
-                                  f'{self.clock_ns * 1e-9:.3f} s')
+                                  f'{self.clock_ns * 1e-9:.3f} s',
+                      shown=self._clock_sub.topic_name)
             return
         self.clock_ns = t if self.clock_ns is None else max(self.clock_ns, t)
         if self._held:  # what the clock has passed, in arrival order
@@ -477,14 +547,15 @@ class RoverNode(Node):
             for key in passed:
                 self._held.pop(key)()
 
-    def _ahead_of_clock(self, name: str, stamp_ns: int, take: Callable[[], None]) -> bool:
+    def _ahead_of_clock(self, name: str, stamp_ns: int, take: Callable[[], None], *,
+                        shown: str | None = None) -> bool:
         """Hold (or drop) an input stamped after the newest tick; whether it was."""
         clock = self.clock_ns
         if not self.STAMP_HORIZON or clock is None or stamp_ns <= clock:
             return False
         if stamp_ns > clock + MAX_CLOCK_JUMP_NS or len(self._held) >= MAX_HELD:
             self.drop(name, f'stamp {stamp_ns * 1e-9:.3f} s is ahead of the clock '
-                            f'({clock * 1e-9:.3f} s): not the current step')
+                            f'({clock * 1e-9:.3f} s): not the current step', shown=shown)
         else:
             self._held.setdefault((name, stamp_ns), take)  # the first one of its step
         return True
@@ -526,7 +597,8 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
         # EventsExecutor.spin() does not return on shutdown in this rclpy; a never-completed
         # future with a timeout runs the native loop and still notices shutdown.
         never = Future()
-        while rclpy.ok() and not stop:
+        # a node that ends its run itself (the simulator's ``end_run``) sets ``run_over``
+        while rclpy.ok() and not stop and not getattr(node, 'run_over', False):
             executor.spin_until_future_complete(never, timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -534,4 +606,4 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
         executor.shutdown(timeout_sec=1.0) if hasattr(executor, 'shutdown') else None
         node.destroy_node()
         rclpy.try_shutdown()
-    return 0
+    return int(getattr(node, 'exit_code', 0))

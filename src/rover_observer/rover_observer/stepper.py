@@ -85,6 +85,11 @@ class ObserverStepper:
         self.core.detector.config = detector_config(values)
 
 
+def build_observer_stepper(values: Mapping[str, Any]) -> ObserverStepper:
+    """Build the graph entry's ObserverStepper from resolved values (no scenario)."""
+    return ObserverStepper(values)
+
+
 MAX_STAMP_JUMP_NS = 60 * 1_000_000_000  # a stamp this far past the newest one is absurd
 
 

@@ -1,26 +1,25 @@
 """Parameters of the simulator and sensor nodes, and the cores they build (no rclpy).
 
-Every default is defined once, in the ParamSpecs below: the core dataclasses
-(``RoverParameters`` excepted, whose defaults are derived from ``SIM_SPECS``) have required
-fields and are built from resolved values. :func:`default_values` gives tests the defaults.
+Every default is defined once, in the ParamSpecs below: the core dataclasses have required
+fields and are built from resolved values. :func:`default_values` and
+:func:`default_rover_parameters` give tests the defaults. The steppers are built in
+``rover_sim.stepper`` (``build_sim_stepper``, ``build_sensor_stepper``).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from rover_common import paper
+from rover_common import graph, limits, paper
 from rover_common.params import ParamSpec, resolve
 from rover_common.scenario import Scenario, load_scenario
 from rover_sim.dynamics import CrawlerDynamics, OdometryNoise, RoverParameters, RoverState
 from rover_sim.sensor import RangeBearingSensor, SensorConfig
 from rover_sim.terrain import ResistanceField, RoughRegion, SoilParameters, nominal_resistance
-
-if TYPE_CHECKING:
-    from rover_sim.stepper import SensorStepper, SimulatorStepper
 
 # Independent random streams spawned from the scenario seed (fixed index per consumer).
 ODOMETRY_STREAM = 0
@@ -30,8 +29,6 @@ SENSOR_STREAM = 1
 def rng_stream(seed: int, index: int) -> np.random.Generator:
     """Deterministic generator ``index`` of ``SeedSequence(seed).spawn``."""
     return np.random.default_rng(np.random.SeedSequence(seed).spawn(index + 1)[index])
-
-
 
 
 def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamSpec:
@@ -53,8 +50,13 @@ SIM_SPECS = COMMON_SPECS + (
       'the last one and warning [s]'),
     P('startup_timeout_s', 30.0, 'wall time to wait for the start barrier before step 0, '
       'and for the command of step 0 [s]'),
-    P('start_barrier_nodes', '', 'comma-separated node names that must announce ready '
-      '(inputs matched) before step 0; empty: wait only for a command publisher'),
+    P('start_barrier_nodes', ','.join(n for n in graph.NODES if n != 'simulator'),
+      'comma-separated node names that must announce ready (inputs matched) before step 0 '
+      '(default: the graph table\'s other nodes, so six `ros2 run`s start together); empty: '
+      'wait only for a command publisher'),
+    P('end_run', True, 'end the run here: at the goal plus the settle time (the guidance\'s '
+      'hold flag, rover_common.run_end) or at the duration, log the reason and exit 0; the '
+      'launcher sets it false (its monitor ends the run)'),
     P('stats_file', '', 'JSON file the step/latency statistics are written to on shutdown '
       '(empty: none)'),
     P('duration_s', 400.0, 'simulated time after which the simulator stops stepping [s]'),
@@ -153,6 +155,11 @@ def rover_parameters(v: Mapping[str, Any]) -> RoverParameters:
                            slip_nominal=v['slip_nominal'], slip_rough=v['slip_rough'])
 
 
+def default_rover_parameters(**changes: Any) -> RoverParameters:
+    """Return the rover of the default simulator values (``SIM_SPECS``) with ``changes``."""
+    return dataclasses.replace(rover_parameters(default_values(SIM_SPECS)), **changes)
+
+
 def soil_parameters(v: Mapping[str, Any]) -> SoilParameters:
     """Soil constants of eqs. (4)-(6) from resolved simulator values."""
     return SoilParameters(gravity_mps2=v['gravity_mps2'],
@@ -192,6 +199,13 @@ def build_sim(v: Mapping[str, Any]) -> SimCore:
     if v['dt_s'] <= 0.0:
         raise SettingsError('dt_s must be > 0')
     _check_node_values(v)
+    try:  # the run's bounds (rover_common.limits): a finite run in time and memory
+        limits.check_run_length(v['dt_s'], v['duration_s'])
+        regions = regions_from_flat(v['rough_regions'])
+        limits.check_world(v['start_pose'], v['start_pose'], [],
+                           [(r.x_m, r.y_m, r.radius_m) for r in regions])
+    except limits.LimitError as exc:
+        raise SettingsError(str(exc)) from None
     if len(v['start_pose']) != 3:
         raise SettingsError('start_pose needs [x, y, psi]')
     rover = rover_parameters(v)
@@ -210,17 +224,8 @@ def build_sensor(v: Mapping[str, Any]) -> RangeBearingSensor:
     flat = v['landmarks']
     if len(flat) % 2:
         raise SettingsError(f'landmarks needs [x, y] pairs, got {len(flat)} numbers')
+    if len(flat) // 2 > limits.MAX_LANDMARKS:
+        raise SettingsError(f'{len(flat) // 2} landmarks, more than {limits.MAX_LANDMARKS}')
     return RangeBearingSensor(config=sensor_config(v),
                               landmarks_xy=[flat[i:i + 2] for i in range(0, len(flat), 2)])
 
-
-def build_sim_core(values: Mapping[str, Any]) -> SimulatorStepper:
-    """Build the graph entry's core: resolved simulator values (before the scenario) -> stepper."""
-    from rover_sim.stepper import SimulatorStepper
-    return SimulatorStepper(apply_scenario(values)[0])
-
-
-def build_sensor_core(values: Mapping[str, Any]) -> SensorStepper:
-    """Build the graph entry's core: resolved sensor values (before the scenario) -> stepper."""
-    from rover_sim.stepper import SensorStepper
-    return SensorStepper(apply_scenario(values)[0])

@@ -45,10 +45,10 @@ from rover_bringup.run.plan import LaunchConfig, RunPlan, plan_run
 from rover_bringup.run.supervisor import ChildExit, Supervisor
 from rover_common import graph
 from rover_common.ros import ReadyAnnouncer, make_executor, normalize_namespace, resolve_topic
+from rover_common.run_end import EXIT_CODES
 
-# How a run ended -> the launcher's exit code (README: "Exit codes").
-EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
-              'wall_timeout': 5, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
+# How a run ended -> the launcher's exit code: rover_common.run_end.EXIT_CODES (shared with
+# a simulator that ends its own run).
 SUPERVISE_PERIOD_S = 0.1  # ours: how often the supervision thread looks [s, steady clock]
 MAX_LISTED = 100  # the summary lists at most this many stamps of given-up steps
 

@@ -107,6 +107,7 @@ def node_overrides(cfg: LaunchConfig, *, stats_file: str = '') -> dict[str, dict
     sim = wanted.setdefault('simulator', {})
     sim['clock_mode'] = cfg.clock
     sim['start_barrier_nodes'] = ','.join(barrier)
+    sim['end_run'] = False  # the monitor ends the run and stops every node
     if stats_file:
         sim['stats_file'] = stats_file
     if cfg.clock == 'realtime':  # the controller's safety watchdog (lockstep waits instead)
