@@ -142,9 +142,18 @@ def test_algorithm_packages_depend_one_way() -> None:
     assert not wrong, '\n'.join(wrong)
 
 
-def test_rover_common_imports_only_itself() -> None:
+def test_rover_common_imports_only_itself_and_the_generic_bag_library() -> None:
+    """rover_common sits under every rover package; below it only rover_bag (no rover_*)."""
     graph = import_graph()
     wrong = [f'{m} imports {o}' for m, imported in sorted(graph.items())
              if m.startswith('rover_common.') for o in sorted(imported)
-             if not o.startswith('rover_common')]
+             if not o.startswith(('rover_common', 'rover_bag.strict_yaml'))]
+    assert not wrong, '\n'.join(wrong)
+
+
+def test_rover_bag_imports_no_rover_package() -> None:
+    graph = import_graph()
+    wrong = [f'{m} imports {o}' for m, imported in sorted(graph.items())
+             if m.startswith('rover_bag') for o in sorted(imported)
+             if o.startswith('rover_') and not o.startswith('rover_bag')]
     assert not wrong, '\n'.join(wrong)
