@@ -176,18 +176,24 @@ def reference(tmp_path_factory: pytest.TempPathFactory) -> list[dict[str, float]
 
 @pytest.mark.parametrize('when', ['future', 'past'])
 @pytest.mark.parametrize('topic', sorted(FAKES))
-def test_a_fake_input_changes_nothing(tmp_path: Path, reference: list[dict[str, float]],
-                                      topic: str, when: str) -> None:
+def test_a_fake_input_ends_a_lockstep_run_naming_its_publisher(
+        tmp_path: Path, reference: list[dict[str, float]], topic: str, when: str) -> None:
+    """A second publisher on a graph topic ends a lockstep run at once (exit 6), named.
+
+    What its fakes would have done is the nodes' stamp checks' business, tested on one node
+    below; the run does not wait to find out (rover_common.intruders).
+    """
     inj = Injector(topic, past=when == 'past')
     try:
         summary, rows = _run(tmp_path, 'faked', wait_for=('fault_injector',))
     finally:
         inj.close()
-    assert inj.sent == len(FAKES[topic][1])
-    rec = summary['recording']['topics'][topic]
-    assert rec['recorded'] == 31 + inj.sent, rec  # the fakes did reach the graph
-    assert summary['graph']['end_reason'] == 'duration'
-    assert rows == reference  # bit for bit
+    g = summary['graph']
+    assert g['end_kind'] == 'foreign' and g['exit_code'] == 6, g['end_reason']
+    assert g['failure']['topic'] == topic and '/fault_injector' in g['failure']['publishers']
+    assert topic in g['end_reason'] and '/fault_injector' in g['end_reason']
+    assert g['foreign_publishers'][topic] == g['failure']['publishers']
+    assert rows == reference[:len(rows)]  # what ran before the end is the clean run's
 
 
 # -- the checks themselves, on one node without DDS traffic ----------------------------------

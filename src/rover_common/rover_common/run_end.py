@@ -15,7 +15,7 @@ GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long
 # How a run ended -> its exit code, for the launcher and for a simulator that ends the run
 # itself (``end_run``); docs/launcher.md lists them.
 EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
-              'wall_timeout': 5, 'foreign': 6, 'interrupted_sigint': 130,
+              'wall_timeout': 5, 'foreign': 6, 'recording_failed': 7, 'interrupted_sigint': 130,
               'interrupted_sigterm': 143}
 
 

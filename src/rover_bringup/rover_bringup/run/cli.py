@@ -32,8 +32,9 @@ also watch the graph's topics for foreign publishers (rover_common.intruders).
 
 Exit codes (rover_common.run_end.EXIT_CODES): 0 goal reached, 1 duration reached without
 the goal, 2 bad configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
-6 a foreign publisher on the graph's topics (lockstep), 130 interrupted by SIGINT (Ctrl-C),
-143 interrupted by SIGTERM.
+6 a foreign publisher on the graph's topics (lockstep), 7 the recording failed (a write
+error: full disk, I/O error; the bag is cut back to its last complete record), 130
+interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
 
 This module is the command line only: the run is :mod:`rover_bringup.run.graph_run`.
 """
@@ -49,6 +50,8 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from rover_bringup.config import RunError, default_config_path
+from rover_bag.recorder import RecorderError
+from rover_bag.writer import WriterError
 from rover_bringup.dds import use_fast_discovery
 from rover_bringup.domain import DomainError, claim_domain
 from rover_bringup.profiles import overrides_from_args
@@ -169,7 +172,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                   f'graph: export ROS_DOMAIN_ID={claim.domain_id}', flush=True)
         cfgs = configs(args)
         results = launch_rovers(cfgs)
-    except (ParamError, ScenarioError, RunError, ValueError) as exc:
+    except (ParamError, ScenarioError, RunError, ValueError, RecorderError,
+            WriterError) as exc:  # a recording that cannot start is a usage error too
         print(f'{PROG}: error: {exc}', file=sys.stderr)
         return 2
     finally:

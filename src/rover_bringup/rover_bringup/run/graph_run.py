@@ -22,6 +22,7 @@ configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
 from __future__ import annotations
 
 import json
+import math
 import signal
 import sys
 import threading
@@ -45,6 +46,7 @@ from rover_bringup.run.plan import LaunchConfig, RunPlan, plan_run
 from rover_bringup.run.supervisor import ChildExit, Supervisor
 from rover_common import graph
 from rover_common.ros import ReadyAnnouncer, make_executor, normalize_namespace, resolve_topic
+from rover_common.intruders import FOREIGN_CHECK_PERIOD_S, Endpoint, describe, foreign_publishers
 from rover_common.run_end import EXIT_CODES
 
 # How a run ended -> the launcher's exit code: rover_common.run_end.EXIT_CODES (shared with
@@ -111,6 +113,20 @@ class Outcome:
                        'waited_s': waited_s})
 
 
+    @classmethod
+    def foreign(cls, topic: str, foreign: list[str], sim_t_s: float) -> Outcome:
+        """Return the end by a foreign publisher on the graph's topics (lockstep)."""
+        return cls.of('foreign', f'{describe(topic, foreign)} at sim t={sim_t_s:.2f} s '
+                                 f'(another run or an intruder on this ROS domain)',
+                      {'topic': topic, 'publishers': foreign, 'sim_time_s': sim_t_s})
+
+    @classmethod
+    def recording_failed(cls, error: str, sim_t_s: float) -> Outcome:
+        """Return the end by a recording that could not be written (full disk, I/O error)."""
+        return cls.of('recording_failed', f'recording failed at sim t={sim_t_s:.2f} s: {error}',
+                      {'error': error, 'sim_time_s': sim_t_s})
+
+
 class GraphRun:
     """One rover's run: starts the graph, spins until its outcome, stops everything.
 
@@ -133,6 +149,10 @@ class GraphRun:
         self.supervisor: Supervisor | None = None
         self.executor: Any = None
         self.stop_s: float | None = None  # graph stopped and bag finalised, after the end [s]
+        # foreign publishers on the topics the graph publishes (rover_common.intruders)
+        self._owned = [k for k in graph.TOPICS if graph.publishers_of(k)]
+        self._foreign_checked = -math.inf
+        self.foreign_seen: dict[str, list[str]] = {}
         self.published_steps: int | None = None
         self.stats_file = ''
         self._final_sim_stats: dict[str, Any] | None = None
@@ -279,12 +299,42 @@ class GraphRun:
         dead = sup.first_exit()
         if dead is not None:
             return Outcome.node_died(dead, m.next_ns * 1e-9)
+        if self.recorder is not None and self.recorder.write_error:
+            return Outcome.recording_failed(self.recorder.write_error, m.next_ns * 1e-9)
+        intruder = self._foreign(now)
+        if intruder is not None and self.cfg.clock == 'lockstep':
+            return Outcome.foreign(*intruder, m.next_ns * 1e-9)
         m.poll(now)  # a step known lost is given up (counted, reported)
         limit = self.plan.first_step_limit_s if m.next_ns == 0 else self.cfg.stall_timeout_s
         waited = m.waited_s(now)
         if waited > limit:
             return Outcome.stalled(m.next_ns * 1e-9, m.missing_topics(), waited)
         return None
+
+    def _foreign(self, now: float) -> tuple[str, list[str]] | None:
+        """Look for foreign publishers on the graph's topics (every FOREIGN_CHECK_PERIOD_S).
+
+        Return the first topic with one and its publishers; every one seen is kept for the
+        summary (``graph.foreign_publishers``). Real time goes on (the nodes count and, with
+        ``foreign_publishers: refuse``, drop); lockstep ends at once.
+        """
+        if now - self._foreign_checked < FOREIGN_CHECK_PERIOD_S or self.monitor is None:
+            return None
+        self._foreign_checked = now
+        first = None
+        for key in self._owned:
+            topic = resolve_topic(self.namespace, graph.topic(key).name)
+            try:
+                infos = self.monitor.get_publishers_info_by_topic(topic)
+            except Exception:  # noqa: BLE001 - the context is going down
+                return None
+            found = foreign_publishers(
+                key, [Endpoint(i.node_name, i.node_namespace) for i in infos], self.namespace)
+            if found:
+                seen = self.foreign_seen.setdefault(topic, [])
+                seen += [f for f in found if f not in seen]
+                first = first or (topic, found)
+        return first
 
     # -- stop ---------------------------------------------------------------------------
     def stop(self) -> None:
@@ -424,6 +474,7 @@ class GraphRun:
                       'lost_step_times_s': m.lost_step_times_s[:MAX_LISTED],
                       'longest_step_wait_s': m.longest_wait_s,
                       'refused_by_monitor': m.refused,
+                      'foreign_publishers': dict(self.foreign_seen),
                       'topic_counts_seen_by_monitor': m.counts}
         st = self.sim_stats()
         if st is not None:

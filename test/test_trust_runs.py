@@ -1,0 +1,79 @@
+"""Whole launcher runs that must not look right when they are not (issue: trust).
+
+* a real-time run with an intruder on /control/thrust goes on and reports it;
+* a recording that hits a full disk (RLIMIT_FSIZE here) ends the run with exit 7, one line
+  naming the path and the error, and the bag holds what the summary says it holds.
+"""
+from __future__ import annotations
+
+import json
+import os
+import resource
+import signal
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import rclpy
+import yaml
+from geometry_msgs.msg import WrenchStamped
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+
+from rover_bringup.config import default_config_path
+from rover_bringup.launcher import LaunchConfig, launch
+
+RUN_TIMEOUT_S = 600  # a hang detector on a loaded machine, not a timing claim
+
+
+def _short(tmp_path: Path, duration_s: float) -> Path:
+    doc = yaml.safe_load(default_config_path('scenario_paper.yaml').read_text())
+    doc['scenario']['duration_s'] = duration_s
+    p = tmp_path / 'short.yaml'
+    p.write_text(yaml.safe_dump(doc))
+    return p
+
+
+def test_a_realtime_run_reports_an_intruder_and_goes_on(tmp_path: Path) -> None:
+    ctx = Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node('intruder', context=ctx)
+    node.create_publisher(WrenchStamped, '/control/thrust', 10)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    stop = threading.Event()
+    spinner = threading.Thread(target=lambda: [ex.spin_once(timeout_sec=0.05)
+                                               for _ in iter(stop.is_set, True)], daemon=True)
+    spinner.start()
+    try:
+        summary, _rows = launch(LaunchConfig(
+            params=str(default_config_path('params.yaml')), scenario=str(_short(tmp_path, 3.6)),
+            clock='realtime', quiet=True, wall_timeout_s=RUN_TIMEOUT_S))
+    finally:
+        stop.set()
+        spinner.join(timeout=5)
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
+    g = summary['graph']
+    assert g['end_kind'] == 'duration', g['end_reason']  # real time goes on
+    assert g['foreign_publishers'] == {'/control/thrust': ['/intruder']}
+
+
+def test_a_full_disk_during_recording_ends_the_run_with_its_own_code(tmp_path: Path) -> None:
+    def small_files() -> None:
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past the limit fails: EFBIG
+        resource.setrlimit(resource.RLIMIT_FSIZE, (300_000, 300_000))
+    bag, out = tmp_path / 'run.mcap', tmp_path / 'summary.json'
+    proc = subprocess.run(
+        [sys.executable, '-m', 'rover_bringup.launcher', '--scenario', str(_short(tmp_path, 60)),
+         '--record', str(bag), '--json', str(out)], preexec_fn=small_files,
+        env=dict(os.environ), capture_output=True, text=True, timeout=RUN_TIMEOUT_S)
+    assert proc.returncode == 7, proc.stdout[-2000:] + proc.stderr[-2000:]
+    lines = [x for x in proc.stderr.splitlines() if 'recording failed' in x]
+    assert len(lines) == 1 and f'cannot write to {bag}: File too large' in lines[0], lines
+    rec = json.loads(out.read_text())['recording']
+    assert rec['write_error'] == f'cannot write to {bag}: File too large'
+    recovered = subprocess.run([sys.executable, '-m', 'rover_bag', str(bag), '--recover'],
+                               capture_output=True, text=True, timeout=120)
+    assert f"Messages:     {rec['total_recorded']}" in recovered.stdout, recovered.stdout
