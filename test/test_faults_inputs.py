@@ -246,12 +246,13 @@ def test_a_stamp_ahead_of_the_clock_waits_for_its_step_and_the_one_in_time_wins(
         node.destroy_node()
 
 
-@pytest.mark.parametrize('n, dropped', [(64, 0), (65, 1), (10000, 1)])
-def test_more_detections_than_the_limit_are_dropped(ctx: Context, n: int, dropped: int) -> None:
+@pytest.mark.parametrize('n, dropped', [(64, 0), (65, 0), (20000, 0), (20001, 1)])
+def test_more_detections_than_the_message_bound_are_dropped(ctx: Context, n: int,
+                                                            dropped: int) -> None:
     from rover_slam.slam_node import SlamNode
     node = SlamNode(context=ctx)
     try:
-        assert node.get_parameter('max_detections_per_scan').value == 64
+        assert node.get_parameter('max_detections_in_message').value == 20000
         offered: list[Any] = []
         node.offer = lambda topic, t, value: offered.append(value)  # type: ignore[method-assign]
         node._on_clock(_clock(3))

@@ -75,7 +75,8 @@ ekf_slam:
     max_landmarks: 200               # ours
     confirm_sightings: 3             # ours (tentative until sighted 3 times)
     tentative_timeout_scans: 20      # ours (unconfirmed and unseen this long: removed)
-    max_detections_per_scan: 64      # ours (longer detection arrays are dropped)
+    max_detections_per_scan: 64      # ours (the nearest are used; the rest counted)
+    max_detections_in_message: 20000 # ours (longer detection arrays are dropped as bad input)
     merge_gate: 9.21                 # ours (chi2 2 dof, 99 %: two landmarks are one)
 
 potential_guidance:

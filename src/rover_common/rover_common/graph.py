@@ -69,7 +69,7 @@ TOPICS: dict[str, Topic] = {t.key: t for t in (
           'track odometry: noisy V [m/s] in linear.x, omega [rad/s] in angular.z'),
     Topic('landmark_detections', 'rover/landmark_detections', 'geometry_msgs/msg/PoseArray',
           BASE, 'one point (r cos phi, r sin phi) [m] per detection (eqs. 39-40)',
-          array_limit='max_detections_per_scan'),
+          array_limit='max_detections_in_message'),
     Topic('disturbance', 'observer/disturbance', 'geometry_msgs/msg/AccelStamped', BASE,
           'linear.x = z_t1_hat [m/s^2], angular.z = z_r1_hat [rad/s^2] (eqs. 29-31)'),
     Topic('rough_terrain', 'observer/rough_terrain', 'geometry_msgs/msg/Vector3Stamped', BASE,

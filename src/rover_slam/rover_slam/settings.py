@@ -60,8 +60,12 @@ SLAM_SPECS = (
                           'into one (chi2 2 dof 99%; 0 = never)'),
     ParamSpec(name='max_landmarks', default=200, description='map size limit'),
     ParamSpec(name='max_detections_per_scan', default=64,
-              description='a landmark_detections message with more detections than this is '
-                          'dropped as bad input (the node; not used by the core)'),
+              description='at most this many detections of a scan are used, the nearest '
+                          '(by range; the rest are counted, detections_truncated); 0 = all'),
+    ParamSpec(name='max_detections_in_message', default=20_000,
+              description='a landmark_detections message longer than this is dropped as bad '
+                          'input (the node: a bound on hostile input, as many as a world '
+                          'may hold, rover_common.limits)'),
 )
 
 
@@ -83,7 +87,8 @@ def slam_config(v: Mapping[str, Any]) -> EkfSlamConfig:
 
     Raises EkfSlamError naming the bad parameter.
     """
-    check_values(SLAM_SPECS, v, EkfSlamError, nonnegative_ints=('max_detections_per_scan',))
+    check_values(SLAM_SPECS, v, EkfSlamError,
+                 nonnegative_ints=('max_detections_per_scan', 'max_detections_in_message'))
     return EkfSlamConfig(
         process_noise_model=v['process_noise_model'],
         motion_discretization=v['motion_discretization'],

@@ -59,7 +59,9 @@ class SlamNode(RoverNode):
     def stats(self) -> dict[str, Any]:
         """Counters, with the synchroniser's and the non-finite steps."""
         return {**super().stats(), 'sync': dataclasses.asdict(self.sync.stats),
-                'nonfinite_steps': self.nonfinite_steps}
+                'nonfinite_steps': self.nonfinite_steps,
+                'truncated_scans': self.stepper.truncated_scans,
+                'detections_truncated': self.stepper.detections_truncated}
 
 
 def main(args: list[str] | None = None) -> int:

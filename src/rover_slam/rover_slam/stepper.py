@@ -49,6 +49,9 @@ class SlamStepper:
         self.slam = build_slam(values)
         self.previous: tuple[int, Odometry] | None = None  # step k-1's (stamp [ns], odometry)
         self.report: UpdateReport | None = None  # the last update's outcome
+        self.max_detections = int(values['max_detections_per_scan'])  # 0: all
+        self.truncated_scans = 0  # scans with more detections than that ...
+        self.detections_truncated = 0  # ... and the far ones left out
 
     def step(self, t_ns: int, odometry: Odometry,
              observations: Sequence[tuple[float, float]]) -> SlamOutput:
@@ -60,9 +63,25 @@ class SlamStepper:
                 raise EkfSlamError(f'step stamp {t_ns} ns is not after the previous {t_prev} ns')
             dt_s = (t_ns - t_prev) / 1e9
         self.report = slam_step(self.slam, previous_odometry=previous, dt_s=dt_s,
-                                observations=observations, odometry=odometry)
+                                observations=self.nearest(observations), odometry=odometry)
         self.previous = (t_ns, odometry)
         return self.output()
+
+    def nearest(self, observations: Sequence[tuple[float, float]]
+                ) -> Sequence[tuple[float, float]]:
+        """Return the ``max_detections_per_scan`` nearest detections, in their order.
+
+        More than that in view (a dense world) is not bad input: the nearest are used (ties
+        by order) and the rest counted (``truncated_scans``, ``detections_truncated``), the
+        same in the node and the headless runner.
+        """
+        n = self.max_detections
+        if n == 0 or len(observations) <= n:
+            return observations
+        keep = sorted(sorted(range(len(observations)), key=lambda i: (observations[i][0], i))[:n])
+        self.truncated_scans += 1
+        self.detections_truncated += len(observations) - n
+        return [observations[i] for i in keep]
 
     def output(self) -> SlamOutput:
         """Return the current estimate as step outputs."""
