@@ -1,5 +1,8 @@
-"""More landmarks in view than ``max_detections_per_scan``: the nearest are used, in the
-graph and the headless runner alike, with no stall (300 landmarks in view here)."""
+"""Dense worlds: more landmarks in view than ``max_detections_per_scan``.
+
+The nearest are used, in the graph and the headless runner alike, with no stall (300
+landmarks in view here).
+"""
 from __future__ import annotations
 
 import math
