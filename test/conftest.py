@@ -39,6 +39,6 @@ use_fast_discovery()
 
 @pytest.fixture(scope='session')
 def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """Record the short run (test/short_run.py) once per test session."""
-    from short_run import record_short_run
+    """Record the short run (test/support/short_run.py) once per test session."""
+    from support.short_run import record_short_run
     return record_short_run(tmp_path_factory.mktemp('shortrun'))

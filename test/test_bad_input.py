@@ -15,7 +15,7 @@ from typing import Any, Callable, Iterator
 
 import pytest
 
-from ros_harness import Driver, NodeCase, node_cases
+from support.ros_harness import Driver, NodeCase, node_cases
 
 CASES = node_cases()
 PREFIX_STEPS = 3  # good steps 0..2 before the first case

@@ -200,11 +200,11 @@ def test_recorded_graph_directory(tmp_path: Path) -> None:
     with metadata.yaml, decoded values agree with ours, and figures and the offline replay
     take the directory.
     """
-    from short_run import SHORT_SCENARIO
+    from support.short_run import SHORT_SCENARIO
 
     from rover_bringup.figures import make_figures
     from rover_bringup.config import default_config_path
-    from graph_helpers import record_graph_run
+    from support.graph_helpers import record_graph_run
     from rover_bringup.replay_offline import replay
     scenario = tmp_path / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO)

@@ -6,21 +6,18 @@ covariance and the run goes on; an odometry gap makes the observer skip, not div
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 
 from rclpy.serialization import deserialize_message
 from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
-from faults import scenario_file  # noqa: E402
-
-from rover_bag import open_bag  # noqa: E402
-from rover_bringup.config import default_config_path  # noqa: E402
-from rover_bringup.launcher import LaunchConfig, launch  # noqa: E402
-from rover_common.messages import CODECS, Odometry, SlamPose, Thrust  # noqa: E402
-from rover_observer.stepper import ObserverSequencer, ObserverStepper  # noqa: E402
-from rover_sim.sensor import in_dropout  # noqa: E402
+from rover_bag import open_bag
+from rover_bringup.config import default_config_path
+from rover_bringup.launcher import LaunchConfig, launch
+from rover_common.messages import CODECS, Odometry, SlamPose, Thrust
+from rover_observer.stepper import ObserverSequencer, ObserverStepper
+from rover_sim.sensor import in_dropout
+from support.processes import scenario_file
 
 
 def test_in_dropout_is_half_open() -> None:

@@ -23,7 +23,7 @@ PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
 SUFFIXES = ('fig5_trajectory', 'fig6_states', 'fig7_disturbance', 'fig8_control')
 REPO = Path(__file__).resolve().parent.parent
 
-from short_run import SHORT_SCENARIO  # noqa: E402,F401 - the run_bag fixture's scenario (conftest)
+from support.short_run import SHORT_SCENARIO  # noqa: E402,F401 - run_bag's scenario (conftest)
 
 
 def _env() -> dict[str, str]:

@@ -202,7 +202,7 @@ def test_launcher_live_view_and_recorded_scene(tmp_path: Path) -> None:
     the /slam/pose CDR it receives decodes to the poses the graph published (the monitor's
     trajectory rows and the recorded bytes), and the bag holds the same marker scenes.
     """
-    from short_run import SHORT_SCENARIO
+    from support.short_run import SHORT_SCENARIO
     scenario = tmp_path / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO.replace('duration_s: 18.0', 'duration_s: 40.0'))
     port = _free_port()

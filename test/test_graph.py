@@ -19,7 +19,7 @@ from typing import Any, Iterator
 
 import pytest
 
-from graph_helpers import PARAMS, write_scenario
+from support.graph_helpers import PARAMS, write_scenario
 from rover_bringup.runner import RunResult, run
 from rover_bringup.config import resolve_all
 from rover_bringup.launcher import LaunchConfig, launch

@@ -27,8 +27,8 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from rosgraph_msgs.msg import Clock
 
-from graph_helpers import PARAMS, write_scenario
-from ros_harness import Driver, Harness, node_cases
+from support.graph_helpers import PARAMS, write_scenario
+from support.ros_harness import Driver, Harness, node_cases
 from rover_bringup.config import resolve_all
 from rover_bringup.runner import run
 from rover_bringup.launcher import LaunchConfig, launch_rovers, parse_rover, per_rover_path

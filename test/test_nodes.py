@@ -18,7 +18,8 @@ from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from rosgraph_msgs.msg import Clock
 
-from ros_harness import Driver, Harness, clock_msg, node_cases, t_ns, thrust_payload, truth_payload
+from support.ros_harness import (Driver, Harness, clock_msg, node_cases, t_ns, thrust_payload,
+                                 truth_payload)
 from rover_common.params import ParamError
 from rover_common.ros import CLOCK_QOS
 
@@ -194,7 +195,7 @@ def test_invalid_set_rejected_with_reason_node_keeps_working(drivers: list[Drive
 
 
 def test_valid_live_set_accepted(drivers: list[Driver]) -> None:
-    from ros_harness import ControllerReference
+    from support.ros_harness import ControllerReference
     d = _driver(drivers, 'di_controller')
     d.step(0)
     results = set_params(d.h, 'di_controller', {'lqr_r': 2.0, 'max_track_thrust_n': 0.4})

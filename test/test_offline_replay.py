@@ -22,7 +22,7 @@ from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.replay_offline import NODES, replay  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
-from short_run import SHORT_SCENARIO  # noqa: E402,F401 - the run_bag fixture's scenario (conftest)
+from support.short_run import SHORT_SCENARIO  # noqa: E402,F401 - run_bag's scenario (conftest)
 
 
 def copy_bag(src: Path, dst: Path, *, keep_metadata: bool = True,

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from graph_helpers import scenario_text
+from support.graph_helpers import scenario_text
 
 # 1 m from the start to the centre of a rough disc on the way to the goal: detection ~12 s.
 SHORT_SCENARIO = scenario_text(
@@ -14,7 +14,7 @@ SHORT_SCENARIO = scenario_text(
 
 def record_short_run(directory: Path) -> Path:
     """Record the short scenario with the graph in one process; returns the bag path."""
-    from graph_helpers import record_graph_run
+    from support.graph_helpers import record_graph_run
     from rover_bringup.config import default_config_path
     from rover_common import graph
     scenario = directory / 'short.yaml'

@@ -1,9 +1,9 @@
 """Shared by the graph tests: the short scenarios, and a minimal recorded run of the graph.
 
 :func:`scenario_text` is the short scenario of test_graph.py, test_namespaces.py and
-short_run.py (a start just before a rough disc, a few landmarks in view). :func:`record_graph_run`
-runs the six nodes and a :class:`~rover_bag.Recorder` in one executor (the launcher
-without its monitor; a test fixture, not a tool).
+support/short_run.py (a start just before a rough disc, a few landmarks in view).
+:func:`record_graph_run` runs the six nodes and a :class:`~rover_bag.Recorder` in one executor (the
+launcher without its monitor; a test fixture, not a tool).
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from rover_bringup.run_context import (OVERRIDES_KEY, PARAMS_KEY, RUN_METADATA, 
                                        load_run_context)
 from rover_common import graph
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 PARAMS = ROOT / 'src' / 'rover_bringup' / 'config' / 'params.yaml'
 FOUR_LANDMARKS = ((1.6, 1.9), (2.6, 4.6), (3.6, 2.3), (4.4, 5.0))
 # The paper's rough disc moved near the start (detection after ~9 s from x0 = 1.3 m).
