@@ -7,18 +7,18 @@ from __future__ import annotations
 
 import os
 import signal
-import sys
-import time
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / 'bench'))
-from faults import LaunchProcess, alive, node_pids, scenario_file  # noqa: E402
+from rover_bag import BagError, open_bag
+from rover_bringup.launcher import EXIT_CODES
+from rover_bringup.recording import GRAPH_TOPICS
+from rover_common import graph
+from support.processes import LaunchProcess, alive, node_pids, scenario_file
+from support.waits import wait_until
 
-from rover_bag import open_bag  # noqa: E402
-from rover_bringup.launcher import EXIT_CODES  # noqa: E402
-from rover_bringup.recording import GRAPH_TOPICS  # noqa: E402
+CLOCK = graph.default_name('clock')
 
 
 def _start(tmp_path: Path, *extra: str) -> LaunchProcess:
@@ -31,10 +31,21 @@ def _start(tmp_path: Path, *extra: str) -> LaunchProcess:
     return lp
 
 
+def _flushed_steps(bag: Path) -> int:
+    """Count the steps (clock messages) the running recorder has flushed to ``bag`` so far."""
+    try:
+        with open_bag(bag, recover=True) as b:
+            return sum(t.message_count for t in b.info.topics if t.name == CLOCK)
+    except (BagError, OSError):  # not created yet, or no complete record yet
+        return 0
+
+
 def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path: Path) -> None:
     lp = _start(tmp_path)
+    path = tmp_path / 'run.mcap'
     try:
-        time.sleep(1.0)
+        # mid-run: some steps flushed to the bag (the recorder flushes a chunk every 1 s)
+        assert wait_until(lambda: _flushed_steps(path) >= 3, 60.0, poll_s=0.2), lp.lines
         os.kill(node_pids(lp.proc.pid)['ekf_slam'], signal.SIGKILL)
         rc, out, summary = lp.finish(60.0)
     finally:
@@ -88,10 +99,13 @@ def test_children_die_with_a_sigkilled_launcher(tmp_path: Path) -> None:
     pids = list(node_pids(lp.proc.pid).values())
     try:
         assert len(pids) == 6, pids
-        time.sleep(2.0)  # more than the recorder's flush interval (1 s)
+        # the recorder has flushed a chunk (every 1 s), which must survive the SIGKILL
+        path = tmp_path / 'run.mcap'
+        assert wait_until(lambda: _flushed_steps(path) > 0, 60.0, poll_s=0.2), lp.lines
         os.kill(lp.proc.pid, signal.SIGKILL)
         lp.proc.wait(timeout=10)
-        time.sleep(3.0)
+        # they notice the death (how soon: bench/faults.py --only 'SIGKILL launcher')
+        wait_until(lambda: not any(alive(p) for p in pids), 30.0)
         survivors = [p for p in pids if alive(p)]
         assert survivors == [], survivors
         with open_bag(tmp_path / 'run.mcap', recover=True) as bag:  # what the recorder flushed

@@ -215,16 +215,13 @@ def test_launcher_cli_stops_on_sigint(tmp_path: Path) -> None:
             )
         children = _children_of(proc.pid)
         assert len(children) == 6, children
-        t0 = time.monotonic()
         os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does to the foreground group
-        rc = proc.wait(timeout=30.0)
-        took = time.monotonic() - t0
+        rc = proc.wait(timeout=60.0)  # a hang guard (timed by bench/faults.py --only SIGINT)
         reader.join(timeout=5.0)
         while not queue.empty():
             lines.append(queue.get())
         out = ''.join(lines)
         assert rc == 130, f'exit code {rc}:\n{out}'
-        assert took < 15.0, f'took {took:.1f} s to stop'
         assert 'ended by: interrupted' in out, out
         assert 'Traceback' not in out, out
         assert all(_gone(p) for p in children), [p for p in children if not _gone(p)]
