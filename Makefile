@@ -1,6 +1,7 @@
 # Two commands do everything on a fresh machine:
 #   make run   - venv + pinned deps, colcon build, run the paper scenario
-#   make test  - same set-up, then ruff (make lint) and the pytest suite
+#   make test  - same set-up, then ruff (make lint) and the whole pytest suite
+# The fast loop while editing: make test-fast (the pure cores and codecs, no build; under 30 s).
 # Both are idempotent: the venv is rebuilt only when requirements.txt changes.
 
 SHELL := /bin/bash
@@ -15,7 +16,7 @@ export PYTHONPATH := $(SRCPATH)
 export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
 export PYTHONDONTWRITEBYTECODE := 1
 
-.PHONY: venv dask-extra build run reference headless lint test bench campaign clean
+.PHONY: venv dask-extra build run reference headless lint test test-fast test-ros bench campaign clean
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
@@ -53,8 +54,17 @@ headless: venv
 lint: venv
 	$(VENV)/bin/ruff check src test bench
 
+# Everything: lint, then every test (markers core, ros, process; test/support/kinds.py).
 test: build dask-extra lint
 	$(PY) -m pytest -q test
+
+# The pure cores and codecs without the slow tests (marker core): no DDS, no process, no build.
+test-fast: venv
+	$(PY) -m pytest -q -m 'core and not slow' test
+
+# The in-process rclpy/DDS tests (marker ros).
+test-ros: build
+	$(PY) -m pytest -q -m ros test
 
 # Random worlds (both ranges) on the headless runner, scored on the true state.
 CAMPAIGN_N ?= 300

@@ -36,6 +36,53 @@ from rover_bringup.dds import use_fast_discovery  # noqa: E402
 
 use_fast_discovery()
 
+from support import kinds  # noqa: E402
+from support.kind_guard import KindGuard  # noqa: E402
+
+_GUARD = KindGuard()
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Hold every test to its kind from now on (support/kind_guard.py)."""
+    _GUARD.install()
+
+
+@pytest.hookimpl(tryfirst=True)  # before -m selects by these markers
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Mark each test with its kind (core, ros or process) and slow, from support/kinds.py."""
+    for item in items:
+        module = item.path.name
+        if module not in kinds.MODULES:
+            continue  # test_kinds.py fails, naming the module
+        function = getattr(item, 'originalname', item.name)
+        kind = kinds.kind_of(module, function)
+        if kind == 'core' and any(kinds.FIXTURES.get(f) not in (None, 'core')
+                                  for f in item.fixturenames):
+            kind = 'ros'  # test_kinds.py fails, naming the test and its fixture
+        item.add_marker(getattr(pytest.mark, kind))
+        if kinds.is_slow(module, function):
+            item.add_marker(pytest.mark.slow)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item: pytest.Item, nextitem: pytest.Item | None) -> object:
+    """Hold the test, its fixtures included, to its kind while it runs."""
+    kind = next((k for k in kinds.KINDS if item.get_closest_marker(k)), None)
+    _GUARD.enter(item.nodeid, kind)
+    try:
+        yield
+    finally:
+        _GUARD.leave()
+
+
+@pytest.fixture(autouse=True)
+def _held_to_its_kind(request: pytest.FixtureRequest) -> object:
+    """Fail a test that did what its kind excludes, even if its code caught the KindError."""
+    yield
+    found = _GUARD.violations.pop(request.node.nodeid, [])
+    if found:
+        pytest.fail('\n'.join(found), pytrace=False)
+
 
 @pytest.fixture(scope='session')
 def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
