@@ -1,6 +1,6 @@
 # Two commands do everything on a fresh machine:
 #   make run   - venv + pinned deps, colcon build, run the paper scenario
-#   make test  - same set-up, then ruff (make lint) and the whole pytest suite
+#   make test  - same set-up, then ruff and mypy (make lint) and the whole pytest suite
 # The fast loop while editing: make test-fast (the pure cores and codecs, no build; under 30 s).
 # Both are idempotent: the venv is rebuilt only when requirements.txt changes.
 
@@ -50,9 +50,11 @@ reference: build
 headless: venv
 	$(PY) -m rover_bringup.headless --out bags/paper_run_headless
 
-# ruff (pyflakes, pycodestyle, pep257 docstrings; ruff.toml) at 0 findings, before the tests.
+# ruff (pyflakes, pycodestyle, pep257 docstrings; ruff.toml) and mypy on the pure cores
+# (mypy.ini) at 0 findings, before the tests.
 lint: venv
 	$(VENV)/bin/ruff check src test bench
+	$(VENV)/bin/mypy
 
 # Everything: lint, then every test (markers core, ros, process; test/support/kinds.py).
 test: build dask-extra lint

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import importlib
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence, cast
 
 __all__ = [
     'GraphError', 'MONITOR_INPUTS', 'NODES', 'NodeEntry', 'TOOLS', 'TOPICS', 'Topic',
@@ -124,7 +124,7 @@ class NodeEntry:
 
     def param_specs(self) -> Sequence[Any]:
         """Return the node's ParamSpecs."""
-        return _load(self.specs)
+        return cast(Sequence[Any], _load(self.specs))
 
     def build_stepper(self, values: Mapping[str, Any]) -> Any:
         """Return the node's stepper built from resolved values (raises the core's error)."""
@@ -132,7 +132,7 @@ class NodeEntry:
 
     def node_class(self) -> Callable[..., Any]:
         """Return the rclpy node class (imports rclpy)."""
-        return _load(f'{self.module}:{self.class_name}')
+        return cast(Callable[..., Any], _load(f'{self.module}:{self.class_name}'))
 
 
 def _load(ref: str) -> Any:

@@ -270,7 +270,7 @@ def _slam_pose_decode(data: bytes) -> tuple[int, SlamPose]:
     cov = tuple(m.covariance[i] for i in _COV_INDEX)
     finite_values('pose covariance', cov, limit=math.inf)
     pose = Pose2D(m.x, m.y, checked_yaw(m.qx, m.qy, m.qz, m.qw, 'pose'))
-    return m.stamp_ns, SlamPose(pose, cov)  # type: ignore[arg-type]
+    return m.stamp_ns, SlamPose(pose, cov)
 
 
 def _thrust_encode(stamp_ns: int, v: Thrust) -> bytes:

@@ -55,7 +55,7 @@ from __future__ import annotations
 import functools
 import operator
 import struct
-from typing import Callable, Iterable, NamedTuple, Sequence, TypeVar
+from typing import Any, Callable, Iterable, NamedTuple, Sequence, TypeVar
 
 __all__ = [
     'WireError', 'Clock', 'Pose', 'PoseStamped', 'TwistStamped', 'WrenchStamped',
@@ -200,7 +200,7 @@ _REPRESENTATIONS = {
 }
 _CACHE_MAX = 256                                     # ours: bound on every format cache
 _tuple_new = tuple.__new__
-T = TypeVar('T')
+T = TypeVar('T', bound=tuple[Any, ...])
 _CLOCK = struct.Struct('<4siI')                      # encapsulation, sec, nanosec
 _PREFIX = struct.Struct('<2s2xiII')                  # encapsulation id, sec, nanosec, L
 _STAMP = struct.Struct('<2s2xiI')
@@ -275,7 +275,7 @@ def _encode_error(what: str, exc: Exception) -> WireError:
     return WireError(f'cannot encode {what}: {exc}')
 
 
-def _bad_rep(data) -> WireError:
+def _bad_rep(data: bytes | memoryview) -> WireError:
     """Describe a rejected encapsulation header."""
     rep = bytes(data[:2])
     name = _REPRESENTATIONS.get(rep, 'unknown')
@@ -283,7 +283,7 @@ def _bad_rep(data) -> WireError:
                      'little-endian plain CDR (00 01) is accepted')
 
 
-def _header(data) -> tuple[int, str, int]:
+def _header(data: bytes | memoryview) -> tuple[int, str, int]:
     """Decode encapsulation + Header; return (stamp_ns, frame_id, end body offset)."""
     size = len(data)
     if size < 16:
@@ -329,7 +329,8 @@ def _check_end(size: int, body_end: int, typename: str) -> None:
         raise WireError(f'{typename}: {extra} trailing bytes after the message end')
 
 
-def _stamped_doubles(data, n: int, typename: str) -> tuple[int, str, tuple[float, ...]]:
+def _stamped_doubles(data: bytes | memoryview, n: int,
+                     typename: str) -> tuple[int, str, tuple[float, ...]]:
     """Decode a Header followed by n float64; return (stamp_ns, frame_id, doubles).
 
     Fast path: one cached Struct for the whole message of this frame_id length, used when
@@ -496,7 +497,8 @@ def decode_stamp(data: bytes | memoryview) -> int:
         raise _bad_rep(data)
     if nanosec >= _NS:
         raise WireError(f'stamp nanosec {nanosec} is out of range [0, 1e9)')
-    return sec * _NS + nanosec
+    stamp_ns: int = sec * _NS + nanosec
+    return stamp_ns
 
 
 def decode_clock(data: bytes | memoryview) -> Clock:
@@ -537,7 +539,7 @@ def decode_pose_with_covariance_stamped(data: bytes | memoryview) -> PoseWithCov
     return _tuple_new(PoseWithCovarianceStamped, (stamp_ns, frame_id) + v[:7] + (v[7:],))
 
 
-def _array_doubles(data) -> tuple[int, str, tuple[float, ...]]:
+def _array_doubles(data: bytes | memoryview) -> tuple[int, str, tuple[float, ...]]:
     """Decode a PoseArray into (stamp_ns, frame_id, 7 n doubles)."""
     stamp_ns, frame_id, body = _header(data)
     body += -body % 4
@@ -576,7 +578,7 @@ def decode_point_array(data: bytes | memoryview) -> PointArray:
 
 # ----------------------------------------------------------------------------- registry
 
-CODECS: dict[str, tuple[Callable[..., bytes], Callable[[bytes | memoryview], tuple]]] = {
+CODECS: dict[str, tuple[Callable[..., bytes], Callable[[bytes | memoryview], tuple[Any, ...]]]] = {
     'rosgraph_msgs/msg/Clock': (encode_clock, decode_clock),
     'geometry_msgs/msg/PoseStamped': (encode_pose_stamped, decode_pose_stamped),
     'geometry_msgs/msg/TwistStamped': (encode_twist_stamped, decode_twist_stamped),

@@ -52,7 +52,8 @@ def observer_gain_dual_lqr(a: np.ndarray, c: np.ndarray, q_diag: Sequence[float]
     c2 = c.reshape(1, 3)
     p = scipy.linalg.solve_discrete_are(a.T, c2.T, q, np.array([[r]]))
     s = float((c2 @ p @ c2.T)[0, 0]) + r
-    return (a @ p @ c2.T / s).reshape(3)
+    gain: np.ndarray = (a @ p @ c2.T / s).reshape(3)
+    return gain
 
 
 class DacEstimate(NamedTuple):

@@ -77,7 +77,9 @@ def compaction_resistance(*, mass_kg: float, gravity_mps2: float, half_length_l_
     """
     n = exponent_n
     load_per_length = mass_kg * gravity_mps2 / (2.0 * half_length_l_m)
-    return load_per_length ** ((n + 1.0) / n) / ((n + 1.0) * (k_c + b_w_m * k_phi) ** (1.0 / n))
+    r_cx: float = (load_per_length ** ((n + 1.0) / n)
+                   / ((n + 1.0) * (k_c + b_w_m * k_phi) ** (1.0 / n)))
+    return r_cx
 
 
 def bulldozing_resistance(*, u: float, q_a_n: float) -> float:
