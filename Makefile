@@ -61,8 +61,10 @@ test: build dask-extra lint
 	$(PY) -m pytest -q test
 
 # The pure cores and codecs without the slow tests (marker core): no DDS, no process, no build.
+# Bytecode is kept here (in the ignored __pycache__ dirs): pytest then rewrites each test
+# module's asserts once, not on every run.
 test-fast: venv
-	$(PY) -m pytest -q -m 'core and not slow' test
+	env -u PYTHONDONTWRITEBYTECODE $(PY) -m pytest -q -m 'core and not slow' test
 
 # The in-process rclpy/DDS tests (marker ros).
 test-ros: build
