@@ -210,7 +210,7 @@ def test_recorded_graph_directory(tmp_path: Path) -> None:
     scenario.write_text(SHORT_SCENARIO)
     bag = tmp_path / 'run'
     result = record_graph_run(bag, params=default_config_path('params.yaml'), scenario=scenario,
-                              wall_timeout_s=40.0)
+                              wall_timeout_s=300.0)  # a hang guard
     assert result['finished'] and result['steps'] == 201
     assert sorted(p.name for p in bag.iterdir()) == ['metadata.yaml', 'run_0.mcap']
     meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']

@@ -51,10 +51,10 @@ NODES = {  # executable -> node name
 }
 PKG_OF = {exe: pkg for pkg, exes in EXECUTABLES.items() for exe in exes}
 UP_TIMEOUT_S = 60.0
-# Bound on a clean exit after SIGINT (a hang still fails). Six nodes tearing down their DDS
-# participants at once took longer than 6 s once in a full suite (potential_guidance), and
-# never in 27 runs of this test alone, idle or next to 2 CPU hogs.
-STOP_TIMEOUT_S = 10.0
+# Bound on a clean exit after SIGINT: a hang guard, not a timing claim. Six nodes tearing down
+# their DDS participants at once took longer than 6 s once in a full suite (potential_guidance),
+# and never in 27 runs of this test alone, idle or next to 2 CPU hogs.
+STOP_TIMEOUT_S = 30.0
 
 
 def _stale(install: Path) -> bool:

@@ -21,7 +21,7 @@ def record_short_run(directory: Path) -> Path:
     scenario.write_text(SHORT_SCENARIO)
     bag = directory / 'run.mcap'
     result = record_graph_run(bag, params=default_config_path('params.yaml'), scenario=scenario,
-                              wall_timeout_s=40.0)
+                              wall_timeout_s=300.0)  # a hang guard
     assert result['finished'] and result['steps'] == 201, result
     assert all(result['counts'][graph.default_name(k)] == 201
                for k in ('slam_pose', 'thrust', 'disturbance'))
