@@ -1,6 +1,7 @@
 # Two commands do everything on a fresh machine:
 #   make run   - venv + pinned deps, colcon build, run the paper scenario
-#   make test  - same set-up, then ruff (make lint) and the pytest suite
+#   make test  - same set-up, then ruff and mypy (make lint) and the whole pytest suite
+# The fast loop while editing: make test-fast (the pure cores and codecs, no build; under 30 s).
 # Both are idempotent: the venv is rebuilt only when requirements.txt changes.
 
 SHELL := /bin/bash
@@ -15,7 +16,7 @@ export PYTHONPATH := $(SRCPATH)
 export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
 export PYTHONDONTWRITEBYTECODE := 1
 
-.PHONY: venv dask-extra build run reference headless lint test bench campaign clean
+.PHONY: venv dask-extra build run reference headless lint test test-fast test-ros bench campaign clean
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
@@ -49,12 +50,25 @@ reference: build
 headless: venv
 	$(PY) -m rover_bringup.headless --out bags/paper_run_headless
 
-# ruff (pyflakes, pycodestyle, pep257 docstrings; ruff.toml) at 0 findings, before the tests.
+# ruff (pyflakes, pycodestyle, pep257 docstrings; ruff.toml) and mypy on the pure cores
+# (mypy.ini) at 0 findings, before the tests.
 lint: venv
 	$(VENV)/bin/ruff check src test bench
+	$(VENV)/bin/mypy
 
+# Everything: lint, then every test (markers core, ros, process; test/support/kinds.py).
 test: build dask-extra lint
 	$(PY) -m pytest -q test
+
+# The pure cores and codecs without the slow tests (marker core): no DDS, no process, no build.
+# Bytecode is kept here (in the ignored __pycache__ dirs): pytest then rewrites each test
+# module's asserts once, not on every run.
+test-fast: venv
+	env -u PYTHONDONTWRITEBYTECODE $(PY) -m pytest -q -m 'core and not slow' test
+
+# The in-process rclpy/DDS tests (marker ros).
+test-ros: build
+	$(PY) -m pytest -q -m ros test
 
 # Random worlds (both ranges) on the headless runner, scored on the true state.
 CAMPAIGN_N ?= 300

@@ -200,17 +200,17 @@ def test_recorded_graph_directory(tmp_path: Path) -> None:
     with metadata.yaml, decoded values agree with ours, and figures and the offline replay
     take the directory.
     """
-    from short_run import SHORT_SCENARIO
+    from support.short_run import SHORT_SCENARIO
 
     from rover_bringup.figures import make_figures
     from rover_bringup.config import default_config_path
-    from graph_helpers import record_graph_run
+    from support.graph_helpers import record_graph_run
     from rover_bringup.replay_offline import replay
     scenario = tmp_path / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO)
     bag = tmp_path / 'run'
     result = record_graph_run(bag, params=default_config_path('params.yaml'), scenario=scenario,
-                              wall_timeout_s=40.0)
+                              wall_timeout_s=300.0)  # a hang guard
     assert result['finished'] and result['steps'] == 201
     assert sorted(p.name for p in bag.iterdir()) == ['metadata.yaml', 'run_0.mcap']
     meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']

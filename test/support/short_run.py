@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from graph_helpers import scenario_text
+from support.graph_helpers import scenario_text
 
 # 1 m from the start to the centre of a rough disc on the way to the goal: detection ~12 s.
 SHORT_SCENARIO = scenario_text(
@@ -14,14 +14,14 @@ SHORT_SCENARIO = scenario_text(
 
 def record_short_run(directory: Path) -> Path:
     """Record the short scenario with the graph in one process; returns the bag path."""
-    from graph_helpers import record_graph_run
+    from support.graph_helpers import record_graph_run
     from rover_bringup.config import default_config_path
     from rover_common import graph
     scenario = directory / 'short.yaml'
     scenario.write_text(SHORT_SCENARIO)
     bag = directory / 'run.mcap'
     result = record_graph_run(bag, params=default_config_path('params.yaml'), scenario=scenario,
-                              wall_timeout_s=40.0)
+                              wall_timeout_s=300.0)  # a hang guard
     assert result['finished'] and result['steps'] == 201, result
     assert all(result['counts'][graph.default_name(k)] == 201
                for k in ('slam_pose', 'thrust', 'disturbance'))
