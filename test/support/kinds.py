@@ -19,6 +19,7 @@ from __future__ import annotations
 KINDS = ('core', 'ros', 'process')
 
 MODULES: dict[str, str] = {
+    'test_assembler.py': 'core',
     'test_bad_input.py': 'ros',
     'test_bag_cli.py': 'process',
     'test_bag_dir.py': 'core',
@@ -71,6 +72,12 @@ MODULES: dict[str, str] = {
     'test_strict_yaml.py': 'core',
     'test_terrain_dynamics.py': 'core',
     'test_wire.py': 'core',
+    'test_dense_world.py': 'ros',
+    'test_faults_pauses.py': 'process',
+    'test_limits.py': 'core',
+    'test_supervisor.py': 'core',
+    'test_trust_runs.py': 'process',
+    'test_two_runs.py': 'process',
     'test_worlds_metrics.py': 'core',
 }
 
@@ -124,6 +131,12 @@ FIXTURES: dict[str, str] = {
 }
 
 SLOW: frozenset[str] = frozenset({
+    'test_dense_world.py::test_300_landmarks_in_view_graph_equals_headless',
+    'test_faults_pauses.py::test_a_paused_node_in_real_time_does_not_end_the_run',
+    'test_faults_pauses.py::test_the_wall_timeout_ends_a_run_in_every_executor_and_mode',
+    'test_trust_runs.py::test_a_full_disk_during_recording_ends_the_run_with_its_own_code',
+    'test_trust_runs.py::test_a_realtime_run_reports_an_intruder_and_goes_on',
+    'test_two_runs.py::test_two_lockstep_runs_at_once_get_two_domains_and_equal_results',
     'test_bag_dir.py::test_recorded_graph_directory',
     'test_bag_hostile.py::test_many_tiny_messages_are_streamed_not_held',
     'test_campaign.py::test_cli_writes_scenarios_rows_report_and_reruns',
