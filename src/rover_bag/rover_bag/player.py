@@ -5,6 +5,10 @@ Like ``ros2 bag play`` (Jazzy):
 * messages are published as recorded bytes (``Publisher.publish(bytes)`` is rclpy's
   ``publish_raw``), in log-time order, at ``bag start + offset + (wall elapsed * rate)``
   measured on ``time.monotonic()``; waits are sliced (<= 50 ms) so stop/Ctrl-C is prompt;
+* at equal log times the clock topic goes first, then the others in file order (ours;
+  rosbag2 leaves ties unordered): a bag whose log times are the messages' stamps
+  (``RecorderOptions(log_time='stamp')``) holds /clock tick k and step k's messages at one
+  log time, and a node on ``use_sim_time`` must see the tick before the step's data;
 * publisher QoS = the recorded ``offered_qos_profiles`` when all offers agree on the
   compatibility-relevant policies (history reset to keep_last 10), else rclpy defaults;
 * ``clock_hz > 0``: the clock topic (``clock_topic``, ``/clock`` by default) -- the recorded
@@ -18,7 +22,7 @@ import os
 import threading
 import time
 from dataclasses import dataclass
-from typing import Any, Iterator
+from typing import Any, Iterable, Iterator
 
 import rclpy
 from rclpy.context import Context
@@ -40,11 +44,13 @@ __all__ = [
     'PlayStats',
     'Player',
     'PlayerError',
+    'clock_first',
     'profile_to_rclpy',
 ]
 
 CLOCK_TOPIC = '/clock'  # the default clock topic (PlayOptions.clock_topic), as ros2 bag play
 _MAX_SLEEP_S = 0.05
+_MAX_TIED = 10_000  # messages of one log time that clock_first holds back at most
 
 
 class PlayerError(Exception):
@@ -120,6 +126,30 @@ def _playback_qos(profiles: tuple[QosProfile, ...]) -> QoSProfile:
     if all(key(p) == key(profiles[0]) for p in profiles):
         return profile_to_rclpy(profiles[0])
     return QoSProfile(depth=10)
+
+
+def clock_first(messages: Iterable[BagMessage], clock_topic: str,
+                limit: int = _MAX_TIED) -> Iterator[BagMessage]:
+    """Yield ``messages`` (in log-time order) with, at each log time, ``clock_topic``'s first.
+
+    The others keep their order. At most ``limit`` messages of one log time are held back;
+    beyond, they go out as they come.
+    """
+    held: list[BagMessage] = []
+    log_time: int | None = None
+    for message in messages:
+        if message.log_time_ns != log_time:
+            yield from held
+            held = []
+            log_time = message.log_time_ns
+        if message.topic == clock_topic:
+            yield message
+        elif len(held) < limit:
+            held.append(message)
+        else:
+            yield from held
+            held = [message]
+    yield from held
 
 
 class Player:
@@ -274,7 +304,8 @@ class Player:
     def _messages(self, base_ns: int) -> Iterator[BagMessage]:
         if not self._publishers:
             return iter(())
-        return self._reader.messages(self._publishers, start_ns=base_ns)
+        return clock_first(self._reader.messages(self._publishers, start_ns=base_ns),
+                           self._options.clock_topic)
 
     def _publish_clock(self, ns: int) -> None:
         assert self._clock_pub is not None

@@ -2,6 +2,7 @@
 
     record -o bags/x.mcap --topics /a /b:pkg/msg/T     # one .mcap file
     record -o bags/x --all [--ros-args ...]            # a bag directory (x/x_0.mcap + metadata)
+    record -o bags/x.mcap --all --log-time stamp       # log time = each message's stamp
 
 Ctrl-C / SIGINT / SIGTERM finalise the bag; after SIGKILL it is readable up to the last
 complete chunk (``bag x.mcap --recover``). Exit codes: 0 recorded; 1 a write error (one
@@ -23,7 +24,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.utilities import remove_ros_args
 
-from .recorder import Recorder, RecorderError, RecorderOptions
+from .recorder import LOG_TIME_POLICIES, Recorder, RecorderError, RecorderOptions
 from .writer import WriterError, WriterOptions
 
 PROG = 'record'
@@ -47,6 +48,10 @@ def _parser(prog: str = PROG) -> argparse.ArgumentParser:
     p.add_argument('--no-compression', action='store_true', help='no zstd chunk compression')
     p.add_argument('--discovery-period', type=float, default=0.25, metavar='S')
     p.add_argument('--overwrite', action='store_true', help='replace an existing output')
+    p.add_argument('--log-time', choices=LOG_TIME_POLICIES, default='receive',
+                   help="each message's log time: 'receive' (when it reached the recorder, as "
+                        "ros2 bag record) or 'stamp' (its header stamp / Clock value, kept "
+                        "monotone: a graph's causal order) (default %(default)s)")
     return p
 
 
@@ -65,6 +70,7 @@ def main(args: list[str] | None = None, *, prog: str = PROG,
         options = RecorderOptions(
             all_topics=opts.all, include_hidden=opts.include_hidden_topics,
             exclude=tuple(opts.exclude), discovery_period_s=opts.discovery_period,
+            log_time=opts.log_time,
             writer=WriterOptions(chunk_size=opts.chunk_size, flush_interval_s=opts.flush_interval,
                                  compression='none' if opts.no_compression else 'zstd',
                                  overwrite=opts.overwrite))

@@ -4,7 +4,8 @@ Like ``ros2 bag record`` (Jazzy):
 
 * subscriptions are ``raw=True``: the CDR bytes go to the file untouched;
 * log time = ``received_timestamp`` of the rmw message info (node clock when
-  ``use_sim_time`` is true), publish time = ``source_timestamp``;
+  ``use_sim_time`` is true), publish time = ``source_timestamp`` -- the default log-time
+  policy, ``RecorderOptions(log_time='receive')``; ``log_time='stamp'`` is ours (below);
 * subscription QoS adapts to the publishers' offers (reliable / transient_local only if
   every publisher offers it); ``offered_qos_profiles`` = the publishers' QoS, and
   ``topic_type_hash`` = the publishers' ``TopicEndpointInfo.topic_type_hash`` when they
@@ -22,6 +23,27 @@ thread)::
     counts = rec.counts()                 # per topic: messages in the file
     if rec.write_error:                   # 'cannot write to PATH: No space left on device'
         lost = rec.lost_to_write_errors   # taken from DDS, not in the file
+
+Log-time policies (:data:`LOG_TIME_POLICIES`):
+
+* ``'receive'`` (rosbag2's convention): when the message reached the recorder. With
+  ``use_sim_time`` that is the recorder's own /clock, which lags the graph by however many
+  ticks its executor has not taken yet, so a message of step k can get the time of step
+  k-3 or k+4, consecutive steps can share one log time, and a player's gaps follow the
+  recorder's load instead of the run.
+* ``'stamp'`` (ours): the message's own time -- ``header.stamp`` of a type whose first
+  field is a ``std_msgs/Header``, the value of a type whose first field is a
+  ``builtin_interfaces/Time`` (``rosgraph_msgs/Clock``) -- kept monotone per bag: a message
+  whose stamp is older than the newest log time written so far (it came late) gets that
+  newest time. A message without a stamp (another type, a zero stamp) gets the newest log
+  time too (its receive time while nothing has been written yet); a stamp more than
+  ``stamp_jump_limit_s`` past the newest log time is not trusted (logged once per topic,
+  written at the newest time). In a graph whose messages carry their step's time this
+  puts every message at its step's sim time: the log times follow the graph's causal
+  order and a player reproduces the steps' timing exactly. The bag stays rosbag2-readable
+  (a log time is any nanosecond count); at equal log times messages keep the order they
+  were received in, and :class:`~rover_bag.player.Player` plays the clock topic first.
+  Stamps must all be on one time axis (a sim-time graph, or a wall-clock one).
 
 A failure to start (an unwritable path, a full disk, bad options) raises
 :class:`RecorderError` (one line, naming the path) and leaves no file behind. A write error
@@ -58,12 +80,19 @@ from .strict_yaml import one_line
 from .writer import TopicInfo, WriterError, WriterOptions, open_writer
 
 __all__ = [
+    'LOG_TIME_POLICIES',
     'Recorder',
     'RecorderError',
     'RecorderOptions',
     'TopicSpec',
     'profile_from_rclpy',
+    'stamp_ns_of',
 ]
+
+LOG_TIME_POLICIES = ('receive', 'stamp')  # RecorderOptions.log_time
+# First field types whose CDR bytes start with a builtin_interfaces/Time (int32 sec,
+# uint32 nanosec right after the 4-byte encapsulation header): the 'stamp' policy's stamps.
+_STAMP_FIELD_TYPES = ('std_msgs/Header', 'builtin_interfaces/Time')
 
 TopicSpec = Union[Mapping[str, Union[str, type, None]], Iterable[str]]
 
@@ -96,9 +125,16 @@ class RecorderOptions:
     discovery_period_s: float = 0.25
     qos_depth: int = 100
     wait_for_publishers: bool = False  # subscribe a topic only when a publisher is known
+    log_time: str = 'receive'  # LOG_TIME_POLICIES: rosbag2's receive time, or the stamp (ours)
+    stamp_jump_limit_s: float = 60.0  # 'stamp': a stamp this far past the newest is not used
     writer: WriterOptions = field(default_factory=WriterOptions)
 
     def __post_init__(self) -> None:
+        if self.log_time not in LOG_TIME_POLICIES:
+            raise RecorderError(f'log_time must be one of {", ".join(LOG_TIME_POLICIES)}, '
+                                f'got {self.log_time!r}')
+        if not self.stamp_jump_limit_s > 0:
+            raise RecorderError(f'stamp_jump_limit_s must be > 0, got {self.stamp_jump_limit_s}')
         if self.discovery_period_s <= 0:
             raise RecorderError(f'discovery_period_s must be > 0, got {self.discovery_period_s}')
         if self.qos_depth <= 0:
@@ -118,6 +154,34 @@ def profile_from_rclpy(qos: QoSProfile) -> QosProfile:
         liveliness_lease_duration_ns=qos.liveliness_lease_duration.nanoseconds,
         avoid_ros_namespace_conventions=bool(qos.avoid_ros_namespace_conventions),
     )
+
+
+def stamp_ns_of(data: bytes) -> int | None:
+    """Return the time at the start of a CDR message (``header.stamp``, a Clock's value), ns.
+
+    For types whose first field is a ``std_msgs/Header`` or a ``builtin_interfaces/Time``:
+    sec (int32) and nanosec (uint32) follow the 4-byte encapsulation header, in its byte
+    order. None when the bytes are too short, the time is zero or negative, or nanosec is
+    not below 1e9 (not a time).
+    """
+    if len(data) < 12:
+        return None
+    order = 'little' if data[1] & 1 else 'big'
+    sec = int.from_bytes(data[4:8], order, signed=True)
+    nanosec = int.from_bytes(data[8:12], order)
+    if sec < 0 or nanosec >= 1_000_000_000 or (sec == 0 and nanosec == 0):
+        return None
+    return sec * 1_000_000_000 + nanosec
+
+
+def _is_stamped(msg_type: type) -> bool:
+    """Tell whether a message class starts with a Header or a Time (see stamp_ns_of)."""
+    try:
+        fields = msg_type.get_fields_and_field_types()  # type: ignore[attr-defined]
+    except AttributeError:
+        return False
+    first = next(iter(fields.values()), '')
+    return first in _STAMP_FIELD_TYPES
 
 
 def _type_name_of(value: str | type | None) -> str | None:
@@ -175,6 +239,11 @@ class Recorder:
         self._stop = threading.Event()
         self._error_logged = False
         self._dropped_logged: set[str] = set()
+        self._stamped: dict[str, bool] = {}  # topic -> its type starts with a stamp
+        self._batching = False  # take_pending() has been called: callbacks hold (see there)
+        self._held: list[tuple[int, str, str, bytes, Any]] = []
+        self._newest_log_ns: int | None = None  # 'stamp': the newest log time written
+        self._jump_logged: set[str] = set()
         try:
             self._writer = open_writer(path, options=options.writer)  # x.mcap or a bag dir
         except WriterError as exc:
@@ -346,10 +415,18 @@ class Recorder:
         the executor's per-message cost alone lets a fast lockstep graph outrun the recorder
         until its queues overflow. :meth:`close` calls it too, so close a recorder that a
         caller's executor spins from that executor's thread, or after it has stopped.
+
+        Once it has been called, a message the executor hands to the subscription's callback
+        is held until the next call and written in the same merge: the executor picks the
+        first message by subscription, not by reception, so written at once it could come
+        before older messages still queued on other topics.
         """
-        per_topic: list[list[tuple[int, Subscription, Any]]] = []
-        for sub in list(self._subs.values()):
-            queue: list[tuple[int, Subscription, Any]] = []
+        self._batching = True
+        held, self._held = self._held, []
+        per_topic: list[list[tuple[int, str, str, bytes, Any]]] = [held]
+        for name, sub in list(self._subs.items()):
+            type_name = self._types.get(name, '')
+            queue: list[tuple[int, str, str, bytes, Any]] = []
             for _ in range(limit):
                 try:
                     with sub.handle:
@@ -358,17 +435,39 @@ class Recorder:
                     break
                 if taken is None:
                     break
-                queue.append((int(taken[1].get('received_timestamp') or 0), sub, taken))
+                data, info = taken
+                queue.append((int(info.get('received_timestamp') or 0), name, type_name,
+                              data, info))
             per_topic.append(queue)
         # merged by reception time; each topic's messages keep the order DDS handed them over
         # in (a resent sample can carry a later reception time than the one after it)
         count = 0
-        for _, sub, taken in heapq.merge(*per_topic, key=lambda item: item[0]):
-            sub.callback(*taken)
+        for _, name, type_name, data, info in heapq.merge(*per_topic, key=lambda m: m[0]):
+            self._on_message(name, type_name, data, info)
             count += 1
-        return count
+        return count - len(held)
 
     # -- internals ------------------------------------------------------------------
+    def _stamp_log_time(self, name: str, data: bytes, received_ns: int) -> int:
+        """Return the 'stamp' policy's log time of one message (monotone per bag)."""
+        newest = self._newest_log_ns
+        stamp = stamp_ns_of(data) if self._stamped.get(name) else None
+        if stamp is not None and newest is not None and \
+                stamp > newest + int(self._options.stamp_jump_limit_s * 1e9):
+            if name not in self._jump_logged:
+                self._jump_logged.add(name)
+                self.node.get_logger().warning(
+                    f'{name}: stamp {stamp * 1e-9:.3f} s is more than '
+                    f'{self._options.stamp_jump_limit_s:g} s past the bag\'s newest log time '
+                    f'{newest * 1e-9:.3f} s; writing it at that time (once per topic)')
+            stamp = None
+        if stamp is None:
+            log_time = received_ns if newest is None else newest
+        else:
+            log_time = stamp if newest is None else max(stamp, newest)
+        self._newest_log_ns = log_time
+        return log_time
+
     def _teardown(self) -> None:
         if self._executor is not None:
             try:
@@ -458,8 +557,14 @@ class Recorder:
                 self._skip(name, str(exc))
                 return
 
+        self._stamped[name] = _is_stamped(msg_type)
+
         def callback(data: bytes, info: Mapping[str, Any]) -> None:
-            self._on_message(name, type_name, data, info)
+            if self._batching:
+                self._held.append((int(info.get('received_timestamp') or 0), name, type_name,
+                                   data, info))
+            else:
+                self._on_message(name, type_name, data, info)
 
         self._subs[name] = self.node.create_subscription(msg_type, name, callback, qos, raw=True)
         self.node.get_logger().info(f'recording {name} [{type_name}]')
@@ -483,6 +588,8 @@ class Recorder:
         else:
             log_time = int(info.get('received_timestamp') or 0) or time.time_ns()
         publish_time = int(info.get('source_timestamp') or 0) or log_time
+        if self._options.log_time == 'stamp':
+            log_time = self._stamp_log_time(name, data, log_time)
         try:
             if not self._writer.has_topic(name):
                 self._register(name, type_name)

@@ -59,6 +59,7 @@ dac_observer:
     threshold_off_mps2: 0.35         # ours (hysteresis)
     samples_on: 2                    # ours
     samples_off: 5                   # ours
+    reorder_window_steps: 10         # ours: steps thrust(k-1) may come after odometry(k)
 
 ekf_slam:
   ros__parameters:

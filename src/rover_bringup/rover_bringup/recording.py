@@ -3,6 +3,12 @@
 GRAPH_TOPICS are the graph table's topics (``rover_common.graph``) under their names in the
 default namespace '/'. A rover launched in a namespace (``--namespace /rover1``) is recorded
 under its fully qualified names (``/rover1/slam/pose``...): :func:`namespaced`.
+
+Log times follow the graph's causal order (:data:`LOG_TIME`, the bag layer's ``'stamp'``
+policy): every graph message carries its step's time t_k, so each one is logged at its
+step's sim time (monotone; a late one at the newest time), /clock tick k at t_k too, and a
+player at equal log times plays the clock first. rosbag2's convention (receive time on the
+recorder's own lagging /clock) is the bag layer's default; docs/recording.md compares them.
 """
 from __future__ import annotations
 
@@ -13,6 +19,8 @@ from rclpy.context import Context
 from rover_bag import Recorder, RecorderOptions, WriterOptions
 from rover_bringup.markers import VIZ_TOPICS
 from rover_common import graph
+
+LOG_TIME = 'stamp'  # the graph recorder's log-time policy (rover_bag.recorder.LOG_TIME_POLICIES)
 
 # Default-namespace name -> type of every recorded topic, from the graph table: the graph's
 # own topics (published by its nodes) and the viewers' marker scenes (rover_bringup.markers).
@@ -37,7 +45,7 @@ class GraphRecorder:
         self.recorder = Recorder.create(self.path, wanted, context=context,
                                         options=RecorderOptions(
                                             qos_depth=1000, wait_for_publishers=True,
-                                            discovery_period_s=0.05,
+                                            discovery_period_s=0.05, log_time=LOG_TIME,
                                             writer=WriterOptions(overwrite=True)))
         self.node = self.recorder.node
         self.closed = False

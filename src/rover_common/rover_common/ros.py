@@ -418,8 +418,13 @@ class RoverNode(Node):
             self.advertise(key)
 
     def match_inputs(self) -> None:
-        """Subscribe to every input of the graph entry, matched by exact stamp (:meth:`offer`)."""
-        self.sync = ExactTimeSynchronizer(self.entry.inputs)
+        """Subscribe to every input of the graph entry, matched by exact stamp (:meth:`offer`).
+
+        The synchroniser keeps as many incomplete steps as a subscription keeps messages
+        (``STEP_SUB_QOS.depth``): one input may lag the others by that many steps (a bag
+        played faster than the graph computes, a loaded machine) without a step being lost.
+        """
+        self.sync = ExactTimeSynchronizer(self.entry.inputs, queue_size=STEP_SUB_QOS.depth)
         for key in self.entry.inputs:
             self.subscribe(key, lambda t_ns, value, key=key: self.offer(key, t_ns, value))
 

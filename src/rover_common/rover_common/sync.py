@@ -5,6 +5,12 @@ emitted when every topic has a message with that stamp. Emitted groups come out 
 order; when a group completes, older incomplete groups are dropped (and counted), as
 ``message_filters.TimeSynchronizer`` does. A message whose stamp is not newer than the
 last emitted group is stale and rejected.
+
+Reordering between topics is tolerated up to ``queue_size`` incomplete groups (the
+reordering window of these inputs, in steps): each topic arrives in stamp order (one
+reliable publisher), so once a newer group is complete every topic has moved past the
+older ones, and an older group still incomplete can only have lost its message -- it was
+not merely late. Beyond ``queue_size`` pending groups the oldest is dropped (``overflow``).
 """
 from __future__ import annotations
 

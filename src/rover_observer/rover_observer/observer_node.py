@@ -31,7 +31,7 @@ class ObserverNode(RoverNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.stepper = build_observer_stepper(self.values)
-        self.sequencer = ObserverSequencer(self.stepper)
+        self.sequencer = ObserverSequencer(self.stepper, self.values['reorder_window_steps'])
         self._encode_z = CODECS['disturbance'].encode
         self._encode_rough = CODECS['rough_terrain'].encode
         self.advertise_outputs()
@@ -68,8 +68,13 @@ class ObserverNode(RoverNode):
             self.publish('rough_terrain', self._encode_rough(t_ns, o.rough_terrain))
 
     def stats(self) -> dict[str, Any]:
-        """Counters, plus the steps computed with a held command."""
-        return {**super().stats(), 'late_steps': self.late_steps}
+        """Counters, the steps computed with a held command, the longest wait for one.
+
+        ``max_wait_steps``: the most odometries beyond step k that were here when step k got
+        its own command (at most ``reorder_window_steps``).
+        """
+        return {**super().stats(), 'late_steps': self.late_steps,
+                'max_wait_steps': self.sequencer.max_wait_steps}
 
 
 def main(args: list[str] | None = None) -> int:

@@ -20,6 +20,10 @@ def P(name: str, default: Any, description: str, source: str = 'ours') -> ParamS
     return ParamSpec(name=name, default=default, description=description, source=source)
 
 
+# ours: how many steps the command of step k-1 may come after odometry(k) before step k is
+# computed with the last command seen (rover_observer.stepper.ObserverSequencer)
+REORDER_WINDOW_STEPS = 10
+
 OBSERVER_SPECS = (
     P('dt_s', paper.DT_S, 'sampling time dT [s] (Table II)', 'paper'),
     P('scenario_file', '',
@@ -33,6 +37,9 @@ OBSERVER_SPECS = (
     P('threshold_off_mps2', 0.35, 'release threshold on |z_t1_hat| (hysteresis) [m/s^2]'),
     P('samples_on', 2, 'consecutive samples above threshold to raise detection'),
     P('samples_off', 5, 'consecutive samples below release threshold to clear'),
+    P('reorder_window_steps', REORDER_WINDOW_STEPS,
+      'steps the command of step k-1 may come after odometry(k) (a replay, a loaded machine, '
+      'a robot); beyond, step k holds the last command (counted as late)'),
 )
 del P
 
@@ -66,6 +73,9 @@ def build_observer(v: Mapping[str, Any]) -> ObserverCore:
     """Build the observer cores from resolved values (raises ObserverError)."""
     if len(v['observer_q']) != 3:
         raise ObserverError('observer_q needs 3 weights')
+    if v.get('reorder_window_steps', 0) < 0:
+        raise ObserverError(f"reorder_window_steps must be an integer >= 0, "
+                            f"got {v['reorder_window_steps']!r}")
     q, r = v['observer_q'], v['observer_r']
     return ObserverCore(
         translational_observer(dt_s=v['dt_s'], mass_kg=v['mass_kg'], q_diag=q, r=r),

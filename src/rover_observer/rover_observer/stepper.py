@@ -10,7 +10,8 @@ import math
 from typing import Any, Mapping, NamedTuple
 
 from rover_common.messages import Disturbance, Odometry, RoughTerrain, Thrust
-from rover_observer.settings import ObserverCore, build_observer, detector_config
+from rover_observer.settings import (REORDER_WINDOW_STEPS, ObserverCore, build_observer,
+                                     detector_config)
 
 
 class ObserverOutput(NamedTuple):
@@ -97,18 +98,34 @@ class ObserverSequencer:
     """Orders odometry and thrust messages by stamp for the observer node (no rclpy).
 
     Step k is computed when odometry(k) is known and so is the pair (odometry(k-1),
-    thrust(k-1)) that advances eqs. (30)-(31). If thrust(k-1) never comes (real-time mode,
-    late command) and odometry(k+1) is already waiting, step k uses the last thrust seen
-    (the simulator held it too) and the step is counted as late.
+    thrust(k-1)) that advances eqs. (30)-(31). The command of step k-1 comes back through the
+    whole graph (SLAM, guidance, controller) while the odometry of the next steps may already
+    be here: a bag played faster than the graph computes, a loaded machine, a robot driver
+    that does not wait for the controller. So thrust(k-1) is waited for while at most
+    ``reorder_window_steps`` (W) odometries beyond odometry(k) are waiting -- the reordering
+    window between the two topics, in steps. Only when odometry(k+1+W) is here, or a command
+    stamped after t_k-1 has come (each topic arrives in order, so thrust(k-1) never will),
+    step k uses the last thrust seen (the simulator held it too) and is counted as late; a
+    thrust(k-1) that comes after that is stale. W = 0 gives up as soon as odometry(k+1)
+    waits. In lockstep the simulator publishes odometry(k+1) only after thrust(k), so the
+    window never fills and nothing changes.
     """
 
-    def __init__(self, stepper: ObserverStepper) -> None:
+    def __init__(self, stepper: ObserverStepper,
+                 reorder_window_steps: int = REORDER_WINDOW_STEPS) -> None:
+        if isinstance(reorder_window_steps, bool) or not isinstance(reorder_window_steps, int) \
+                or reorder_window_steps < 0:
+            raise ValueError(f'reorder_window_steps must be an integer >= 0, '
+                             f'got {reorder_window_steps!r}')
         self.stepper = stepper
+        self.reorder_window_steps = reorder_window_steps
         self.odometry: dict[int, Odometry] = {}
         self.thrust: dict[int, Thrust] = {}
         self.last_ns: int | None = None
+        self.newest_thrust_ns: int | None = None
         self.last_thrust = Thrust(0.0, 0.0)
         self.late_steps = 0
+        self.max_wait_steps = 0  # the most odometries beyond step k that waited for thrust(k-1)
 
     def add_odometry(self, t_ns: int, odometry: Odometry) -> list[tuple[int, ObserverOutput]]:
         """Take odometry(t_ns); the steps that became computable, in stamp order."""
@@ -129,6 +146,7 @@ class ObserverSequencer:
             raise ValueError(f'thrust stamp jumps {(t_ns - self.last_ns) * 1e-9:.1f} s ahead: '
                              'absurd')
         self.thrust[t_ns] = Thrust(*thrust)
+        self.newest_thrust_ns = max(t_ns, self.newest_thrust_ns or t_ns)
         return self._drain()
 
     def _drain(self) -> list[tuple[int, ObserverOutput]]:
@@ -140,9 +158,13 @@ class ObserverSequencer:
             nxt = newer[0]
             previous: Thrust | None = None
             if self.last_ns is not None:
+                beyond = len(newer) - 1  # odometries after odometry(k) that are here
                 if self.last_ns in self.thrust:
                     self.last_thrust = self.thrust[self.last_ns]
-                elif len(newer) >= 2:
+                    self.max_wait_steps = max(self.max_wait_steps, beyond)
+                elif beyond > self.reorder_window_steps or (
+                        self.newest_thrust_ns is not None
+                        and self.newest_thrust_ns > self.last_ns):
                     self.late_steps += 1  # hold the last thrust seen
                 else:
                     break
