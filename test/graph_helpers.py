@@ -14,7 +14,7 @@ from typing import Any, Mapping, Sequence
 import yaml
 
 from rover_bag import Recorder, RecorderOptions, WriterOptions
-from rover_bringup.recording import GRAPH_TOPICS
+from rover_bringup.recording import GRAPH_TOPICS, LOG_TIME
 from rover_bringup.replay_offline import (discovery_env, init_context, shutdown, spin_until,
                                           typed_params)
 from rover_bringup.run_context import (OVERRIDES_KEY, PARAMS_KEY, RUN_METADATA, SCENARIO_KEY,
@@ -85,7 +85,7 @@ def record_graph_run(path: str | Path, *, params: str | Path, scenario: str | Pa
                     nodes.append(built[name])
                 recorder = Recorder.create(path, dict(GRAPH_TOPICS), context=ctx,
                                            options=RecorderOptions(
-                                               qos_depth=1000,
+                                               qos_depth=1000, log_time=LOG_TIME,
                                                writer=WriterOptions(overwrite=True)))
                 recorder.add_metadata(RUN_METADATA, meta)
             # Not the EventsExecutor: in this rclpy it fails (SystemError) on subscriptions
