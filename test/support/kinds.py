@@ -30,6 +30,7 @@ MODULES: dict[str, str] = {
     'test_bag_record.py': 'ros',
     'test_bag_write_errors.py': 'core',
     'test_campaign.py': 'process',
+    'test_causal_order.py': 'core',
     'test_closed_loop.py': 'core',
     'test_config.py': 'core',
     'test_control.py': 'core',
@@ -75,6 +76,7 @@ MODULES: dict[str, str] = {
     'test_dense_world.py': 'ros',
     'test_faults_pauses.py': 'process',
     'test_limits.py': 'core',
+    'test_live_replay.py': 'ros',
     'test_supervisor.py': 'core',
     'test_trust_runs.py': 'process',
     'test_two_runs.py': 'process',
@@ -82,6 +84,10 @@ MODULES: dict[str, str] = {
 }
 
 TESTS: dict[str, str] = {
+    'test_causal_order.py::test_stamp_policy_logs_each_message_at_its_stamp_monotone': 'ros',
+    'test_causal_order.py::test_recorder_merges_what_the_executor_took_with_the_queues': 'ros',
+    ('test_causal_order.py::'
+     'test_rover_nodes_keep_as_many_incomplete_steps_as_a_subscription_keeps'): 'ros',
     'test_bad_input.py::test_far_future_stamp_does_not_poison_the_observer_sequencer': 'core',
     'test_bag_dir.py::test_info_cli_on_directory_and_file': 'process',
     'test_bag_dir.py::test_recorded_graph_directory': 'ros',
