@@ -33,18 +33,35 @@ def segment_distance(px: float, py: float, ax: float, ay: float, bx: float, by: 
     return math.hypot(px - ax - t * dx, py - ay - t * dy)
 
 
+CAPTURE_GOAL_SCALE_M = 1.0   # ours: a hazard point nearer the goal than this blocks the line of
+#                              sight only within a cone: its clearances scale with its distance
+#                              from the goal (issue 17: a point just before the goal blocked
+#                              every approach, and the rover orbited the goal)
+
+
 def line_of_sight_weight(x_m: float, y_m: float, goal_x_m: float, goal_y_m: float,
                          points: Sequence[tuple[float, float]], *,
-                         clear_m: tuple[float, float] = CAPTURE_CLEAR_M) -> float:
+                         clear_m: tuple[float, float] = CAPTURE_CLEAR_M,
+                         goal_scale_m: float = CAPTURE_GOAL_SCALE_M) -> float:
     """Ours: the line-of-sight weight of the goal capture.
 
     1 when the straight path to the goal keeps ``clear_m[1]`` from every hazard point,
     0 when it passes within ``clear_m[0]`` of one (smoothstep between; 1 with no points).
+    A point at ``c < goal_scale_m`` from the goal uses clearances scaled by ``c /
+    goal_scale_m``: every path to the goal ends within c of it, so fixed clearances would
+    block every approach; scaled, it blocks the approaches within about 27-44 degrees of
+    the direction from the goal to the point, and none from the other side of the goal.
     """
-    if not points:
-        return 1.0
-    d = min(segment_distance(px, py, x_m, y_m, goal_x_m, goal_y_m) for px, py in points)
-    return smoothstep((d - clear_m[0]) / (clear_m[1] - clear_m[0]))
+    w = 1.0
+    for px, py in points:
+        k = 1.0 if goal_scale_m <= 0.0 else min(1.0, math.hypot(px - goal_x_m, py - goal_y_m)
+                                                 / goal_scale_m)
+        lo, hi = clear_m[0] * k, clear_m[1] * k
+        if hi <= 0.0:
+            continue   # a point on the goal: the capture itself bounds its field there
+        d = segment_distance(px, py, x_m, y_m, goal_x_m, goal_y_m)
+        w = min(w, smoothstep((d - lo) / (hi - lo)))
+    return w
 
 
 def goal_capture(h_x: float, h_y: float, goal_dx: float, goal_dy: float, steer_mps: float, *,
