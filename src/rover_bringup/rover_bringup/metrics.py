@@ -21,12 +21,20 @@ it is chi^2 with 3 dof for a consistent filter. A run reports its time-averaged 
 whether it lies inside the 95 % interval of one chi^2(3) draw, which is conservative,
 because successive samples are correlated. A campaign of M runs checks the mean of the
 run averages against chi^2(3M)/M (:func:`nees_band`).
+
+**Calibration** (issue 17). A run also reports whether its true final position lies inside
+the final estimate's 95 % position ellipse (2-dof NEES <= chi^2_2(0.95) = 5.99,
+:func:`position_nees`) and the 95 % position radius (:func:`radius95_m`). For a consistent
+filter the fraction of runs inside is 95 %; a campaign of M runs reports it with its
+binomial band (:func:`calibration_band`).
 """
 from __future__ import annotations
 
 import math
 import statistics
 from typing import Any, Final, Mapping, Sequence
+
+from rover_common.run_end import longest_without_progress_s
 
 SUCCESS_MARGIN_M: Final[float] = 0.05      # ours (issue 8): true final distance <= tol + this
 MAX_PENETRATION_M: Final[float] = 0.15     # ours (issue 8)
@@ -38,6 +46,7 @@ LANDMARK_MATCH_M: Final[float] = 0.5       # ours: a mapped landmark further fro
 #                                            one than this is spurious
 OPEN_GROUND_GOAL_M: Final[float] = 2.0     # ours: "open ground" for the cruise speed: this far
 OPEN_GROUND_EDGE_M: Final[float] = 1.0     # from the goal and from every region edge
+CHI2_2_95: Final[float] = 5.991464547107979  # chi^2(2) 95 % quantile: the position ellipse
 
 
 def nees_band(dof: int, samples: int, confidence: float = 0.95) -> tuple[float, float]:
@@ -46,6 +55,14 @@ def nees_band(dof: int, samples: int, confidence: float = 0.95) -> tuple[float, 
     lo = (1.0 - confidence) / 2.0
     n = dof * samples
     return float(chi2.ppf(lo, n)) / samples, float(chi2.ppf(1.0 - lo, n)) / samples
+
+
+def calibration_band(runs: int, p: float = 0.95,
+                     confidence: float = 0.95) -> tuple[float, float]:
+    """Two-sided ``confidence`` interval of the inside-fraction of ``runs`` Bernoulli(p) runs."""
+    from scipy.stats import binom
+    lo = (1.0 - confidence) / 2.0
+    return float(binom.ppf(lo, runs, p)) / runs, float(binom.ppf(1.0 - lo, runs, p)) / runs
 
 
 def pose_nees(row: Mapping[str, float]) -> float | None:
@@ -64,6 +81,30 @@ def pose_nees(row: Mapping[str, float]) -> float | None:
     q = (ex * (c00 * ex + c01 * ey + c02 * ep) + ey * (c01 * ex + c11 * ey + c12 * ep)
          + ep * (c02 * ex + c12 * ey + c22 * ep))
     return q / det
+
+
+def position_nees(row: Mapping[str, float]) -> float | None:
+    """2-dof NEES ``e^T P_xy^-1 e`` of the row's position; None if P_xy is not positive definite.
+
+    The true position lies inside the estimate's 95 % ellipse iff this is <= ``CHI2_2_95``.
+    """
+    ex, ey = row['x_est_m'] - row['x_m'], row['y_est_m'] - row['y_m']
+    a, b, d = row['p_xx'], row['p_xy'], row['p_yy']
+    det = a * d - b * b
+    if not (a > 0.0 and det > 0.0):
+        return None
+    return (d * ex * ex - 2.0 * b * ex * ey + a * ey * ey) / det
+
+
+def radius95_m(p_xx: float, p_xy: float, p_yy: float) -> float:
+    """95 % position radius: ``sqrt(chi2_2(0.95) lambda_max(P_xy))`` [m].
+
+    The circle of this radius contains the 95 % ellipse, so the true position is within it
+    with probability >= 95 % for a consistent filter.
+    """
+    half_tr, half_diff = 0.5 * (p_xx + p_yy), 0.5 * (p_xx - p_yy)
+    lam = half_tr + math.sqrt(half_diff * half_diff + p_xy * p_xy)
+    return math.sqrt(CHI2_2_95 * max(0.0, lam))
 
 
 def landmark_duplicates(mapped: Sequence[tuple[float, float]],
@@ -111,11 +152,13 @@ def scoring_context(values: Mapping[str, Mapping[str, Any]],
 def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[float, float],
               tolerance_m: float, scenario: str, seed: int, mode: str, landmarks_true: int,
               wall_s: float, sensor: Any = None,
-              final_landmarks: Sequence[tuple[float, float]] | None = None) -> dict[str, Any]:
+              final_landmarks: Sequence[tuple[float, float]] | None = None,
+              end_reason: str | None = None) -> dict[str, Any]:
     """Run summary from trajectory rows.
 
     ``sim`` is the simulator core (terrain and geometry), ``sensor`` the range/bearing core
-    (which landmarks the rover saw), ``final_landmarks`` the last published map.
+    (which landmarks the rover saw), ``final_landmarks`` the last published map,
+    ``end_reason`` how the run ended (``rover_common.run_end.RunEnd.reason``; None: not told).
     """
     field_ = sim.dynamics.field
     regions = field_.regions
@@ -225,9 +268,15 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
     cruise = statistics.median(open_speeds) if open_speeds else None
     ratio = (goal_t / (straight / cruise) if goal_t is not None and cruise and straight
              else None)
+    final_nees = position_nees(last) if 'p_xx' in last else None
+    stall = longest_without_progress_s(
+        [round(r['t_s'] * 1e9) for r in rows if goal_t is None or r['t_s'] < goal_t],
+        [math.hypot(r['x_est_m'] - goal[0], r['y_est_m'] - goal[1]) for r in rows
+         if goal_t is None or r['t_s'] < goal_t])
     return {
         'scenario': scenario, 'seed': seed, 'avoidance_mode': mode, 'steps': len(rows),
-        'sim_time_s': round(sim_t, 6),
+        'sim_time_s': round(sim_t, 6), 'end_reason': end_reason,
+        'longest_without_progress_s': round(stall, 6),
         'success': all(checks.values()), 'success_checks': checks,
         'goal_reached': goal_t is not None, 'goal_reached_time_s': goal_t,
         'goal_tolerance_m': tolerance_m,
@@ -248,6 +297,10 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
                                                            2.0 * math.pi)),
         'nees_mean': nees_mean, 'nees_band_95': [lo, hi],
         'nees_in_band': None if nees_mean is None else lo <= nees_mean <= hi,
+        'final_position_nees': final_nees,
+        'final_inside_ellipse_95': None if final_nees is None else final_nees <= CHI2_2_95,
+        'final_radius95_m': (radius95_m(last['p_xx'], last['p_xy'], last['p_yy'])
+                             if 'p_xx' in last else None),
         'landmarks_mapped': int(last['landmarks_mapped']), 'landmarks_true': landmarks_true,
         'landmarks_seen': len(seen) if sensor is not None else None,
         'landmarks_matched': matched, 'duplicate_landmarks': dup,

@@ -54,9 +54,10 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     slam, guidance, controller = (core['ekf_slam'], core['potential_guidance'],
                                   core['di_controller'])
     rt = messages.roundtrip
-    log = StepLog(sim.duration_s, sim.dt_s)  # rows and the end rule, as the monitor's
     context = scoring_context(values, core)
     goal = context['goal']
+    # rows and the end rule, as the monitor's
+    log = StepLog(sim.duration_s, sim.dt_s, goal=goal, no_progress_s=sim.no_progress_s)
     previous_thrust: Thrust | None = None
     wall0 = time.perf_counter()
     k = 0
@@ -91,7 +92,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
         previous_thrust = thrust
         sim.advance(thrust)  # 7. integrate [t_k, t_k+1] holding the command
     summary = summarize(log.rows, **context, wall_s=time.perf_counter() - wall0,
-                        final_landmarks=log.final_landmarks)
+                        final_landmarks=log.final_landmarks, end_reason=log.reason)
     return RunResult(summary, log.rows if keep_rows else [])
 
 

@@ -1,7 +1,12 @@
-"""When a run is over: the scenario's duration, or the goal plus a settle time (pure).
+"""When a run is over: the goal plus a settle time, no progress, or the duration (pure).
 
-One object, used by the headless runner, the launcher's monitor and the simulator, so the
-three end a run on the same step.
+One object, used by the headless runner and the launcher's monitor (the simulator uses
+:func:`last_step`), so they end a run on the same step.
+
+**No progress** (ours, issue 17): a run whose estimated distance to the goal has not come
+``PROGRESS_M`` below its best for ``no_progress_s`` (the simulator's ``no_progress_s``
+parameter; 0 = never) ends with the reason ``'no progress for N s'`` instead of circling
+until the duration runs out. The distance is the SLAM estimate's (what the rover knows).
 """
 from __future__ import annotations
 
@@ -11,11 +16,39 @@ from dataclasses import dataclass, field
 from rover_common.codec import step_time_ns
 
 GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long (at rest)
+PROGRESS_M = 0.05    # ours: progress = the distance to the goal comes this far below its best
+NO_PROGRESS_KIND = 'no_progress'
+
+
+class ProgressClock:
+    """Time since the distance to the goal last came ``progress_m`` below its best [s]."""
+
+    def __init__(self, progress_m: float = PROGRESS_M) -> None:
+        self.progress_m = progress_m
+        self.best_m: float | None = None
+        self.best_ns = 0
+
+    def update(self, stamp_ns: int, distance_m: float) -> float:
+        """Take the step's distance; return the time without progress up to it [s]."""
+        if self.best_m is None or distance_m <= self.best_m - self.progress_m:
+            self.best_m, self.best_ns = distance_m, stamp_ns
+        return (stamp_ns - self.best_ns) * 1e-9
+
+
+def longest_without_progress_s(stamps_ns: list[int], distances_m: list[float],
+                               progress_m: float = PROGRESS_M) -> float:
+    """Return the longest stretch without progress of a run (:class:`ProgressClock`) [s]."""
+    clock, worst = ProgressClock(progress_m), 0.0
+    for t, d in zip(stamps_ns, distances_m):
+        worst = max(worst, clock.update(t, d))
+    return worst
+
 
 # How a run ended -> its exit code, for the launcher and for a simulator that ends the run
 # itself (``end_run``); docs/launcher.md lists them.
 EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
-              'wall_timeout': 5, 'foreign': 6, 'recording_failed': 7, 'interrupted_sigint': 130,
+              'wall_timeout': 5, 'foreign': 6, 'recording_failed': 7, NO_PROGRESS_KIND: 8,
+              'interrupted_sigint': 130,
               'interrupted_sigterm': 143}
 
 
@@ -33,16 +66,22 @@ def last_step_ns(duration_s: float, dt_s: float) -> int:
 class RunEnd:
     """Decides, step by step, whether the run is over.
 
-    ``update(stamp_ns, hold)`` is called once per step in stamp order with the guidance's
-    hold flag (``Velocity.hold``: the goal is reached); it returns ``'goal'`` once the goal
-    was reached ``settle_s`` ago, ``'duration'`` at the last step, else None.
+    ``update(stamp_ns, hold, distance_m)`` is called once per step in stamp order with the
+    guidance's hold flag (``Velocity.hold``: the goal is reached) and the estimated distance
+    to the goal; it returns ``'goal'`` once the goal was reached ``settle_s`` ago,
+    ``'no progress for N s'`` (:attr:`kind` ``'no_progress'``) once the distance has not
+    progressed for ``no_progress_s`` (0, or no distance given: never), ``'duration'`` at
+    the last step, else None.
     """
 
     duration_s: float
     dt_s: float
     settle_s: float = GOAL_SETTLE_S
+    no_progress_s: float = 0.0
     goal_ns: int | None = field(default=None, init=False)
     reason: str | None = field(default=None, init=False)
+    kind: str | None = field(default=None, init=False)
+    _progress: ProgressClock = field(default_factory=ProgressClock, init=False, repr=False)
 
     @property
     def last_ns(self) -> int:
@@ -54,14 +93,19 @@ class RunEnd:
         """When the goal was first reached [s], None before."""
         return None if self.goal_ns is None else self.goal_ns * 1e-9
 
-    def update(self, stamp_ns: int, hold: bool) -> str | None:
+    def update(self, stamp_ns: int, hold: bool, distance_m: float | None = None) -> str | None:
         """Take step ``stamp_ns``; the reason the run ends with it, or None."""
         if self.reason is not None:
             return self.reason
         if hold and self.goal_ns is None:
             self.goal_ns = stamp_ns
+        stalled = 0.0
+        if distance_m is not None and self.goal_ns is None:
+            stalled = self._progress.update(stamp_ns, distance_m)
         if self.goal_ns is not None and stamp_ns * 1e-9 - self.goal_ns * 1e-9 >= self.settle_s:
-            self.reason = 'goal'
+            self.reason = self.kind = 'goal'
+        elif self.no_progress_s > 0.0 and stalled >= self.no_progress_s:
+            self.reason, self.kind = f'no progress for {self.no_progress_s:g} s', NO_PROGRESS_KIND
         elif stamp_ns >= self.last_ns:
-            self.reason = 'duration'
+            self.reason = self.kind = 'duration'
         return self.reason

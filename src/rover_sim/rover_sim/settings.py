@@ -60,6 +60,9 @@ SIM_SPECS = COMMON_SPECS + (
     P('stats_file', '', 'JSON file the step/latency statistics are written to on shutdown '
       '(empty: none)'),
     P('duration_s', 400.0, 'simulated time after which the simulator stops stepping [s]'),
+    P('no_progress_s', 150.0, "the run ends as 'no progress for N s' when the SLAM estimate's "
+      'distance to the goal has not come 0.05 m below its best for this long [s] (the '
+      'headless runner and the launcher; 0 = never)'),
     P('substeps', 9, 'internal integration steps per control period'),
     P('start_pose', [1.0, 3.0, 0.0], 'start x [m], y [m] (Table II), psi [rad] (ours)'),
     P('rough_regions', [2.15, 3.1917, 0.5, 1.5, 40.0],
@@ -192,6 +195,8 @@ def _check_node_values(v: Mapping[str, Any]) -> None:
         raise SettingsError('command_timeout_s and duration_s must be > 0')
     if v['startup_timeout_s'] <= 0.0:
         raise SettingsError('startup_timeout_s must be > 0')
+    if not v['no_progress_s'] >= 0.0:
+        raise SettingsError('no_progress_s must be >= 0 (0 = never)')
 
 
 def build_sim(v: Mapping[str, Any]) -> SimCore:

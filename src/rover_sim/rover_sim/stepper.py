@@ -42,6 +42,7 @@ class SimulatorStepper:
         self.core = build_sim(values)
         self.dt_s: float = self.core.dt_s
         self.duration_s: float = values['duration_s']
+        self.no_progress_s: float = values['no_progress_s']  # for RunEnd (not used here)
         self.seed: int = values['seed']
         self.last_k = last_step(self.duration_s, self.dt_s)
         self.k = 0

@@ -24,6 +24,7 @@ order, so it logs them straight into a :class:`StepLog`.
 """
 from __future__ import annotations
 
+import math
 from typing import Any, Mapping, NamedTuple, Sequence
 
 from rover_common.messages import (Disturbance, Pose2D, RoughTerrain, SlamPose, Thrust,
@@ -86,11 +87,15 @@ class StepLog:
 
     ``take(t_ns, values)`` logs one step from the values of its ``MONITOR_INPUTS`` topics and
     returns why the run ends with it ('goal' once the goal was reached the settle time ago,
-    'duration' at the last step; ``RunEnd``), else None. Steps after the end are not logged.
+    'no progress for N s' when ``goal`` is given and the SLAM estimate's distance to it has not
+    progressed for ``no_progress_s``, 'duration' at the last step; ``RunEnd``), else None.
+    Steps after the end are not logged.
     """
 
-    def __init__(self, duration_s: float, dt_s: float) -> None:
-        self.end = RunEnd(duration_s, dt_s)
+    def __init__(self, duration_s: float, dt_s: float, *,
+                 goal: tuple[float, float] | None = None, no_progress_s: float = 0.0) -> None:
+        self.end = RunEnd(duration_s, dt_s, no_progress_s=no_progress_s)
+        self.goal = goal
         self.rows: list[dict[str, float]] = []
         self.detections = 0  # onsets of the observer's detection flag
         self.final_landmarks: list[tuple[float, float]] = []  # the map of the last step
@@ -121,7 +126,11 @@ class StepLog:
         if detected and not self._was_detected:
             self.detections += 1
         self._was_detected = detected
-        return self.end.update(t_ns, values['velocity'].hold)
+        pose = values['slam_pose'].pose
+        distance = None
+        if self.goal is not None:
+            distance = math.hypot(pose.x_m - self.goal[0], pose.y_m - self.goal[1])
+        return self.end.update(t_ns, values['velocity'].hold, distance)
 
 
 class StepAssembler:
