@@ -1,7 +1,7 @@
 """Campaigns: many headless runs on random worlds, scored on the true state.
 
     python -m rover_bringup.campaign --n N --seed S [--jobs J] [--engine local|dask]
-        [--scheduler ADDR] [--worlds standard|hard|mixed] [--profile NAME]
+        [--scheduler ADDR] [--worlds standard|hard|long|goalside|mixed] [--profile NAME]
         [--set node.param=v ...] [--scenarios DIR] [--params P] --out DIR
 
 Writes, under ``--out DIR``:
@@ -37,15 +37,18 @@ from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
 from rover_bringup.config import RunError, default_config_path, resolve_all
 from rover_bringup.runner import run
-from rover_bringup.metrics import nees_band
+from rover_bringup.metrics import calibration_band, nees_band
 from rover_bringup.profiles import overrides_from_args
-from rover_bringup.worlds import WorldError, generate_world, profile_for, write_scenario
+from rover_bringup.worlds import (PROFILES, WorldError, generate_world, profile_for,
+                                  write_scenario)
 from rover_common.params import ParamError
 from rover_common.scenario import ScenarioError, load_scenario
 
 WALL_FIELDS = ('wall_time_s', 'realtime_factor')
 # Targets of issue 8 (ours): name -> (description, test on the aggregate)
 SLAM_FINAL_ERROR_M = 0.10
+CALIBRATION_MIN = 0.93   # issue 17: true final position inside the 95 % ellipse
+RUN_NEES_MAX = 9.35      # issue 17: upper end of the 95 % band of one chi2(3) draw
 
 
 class CampaignError(ValueError):
@@ -164,6 +167,9 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     entered = [e for r in rows for e in r['entered_regions']]
     late = sum(r['regions_detected_late'] for r in rows)
     dups = [r['duplicate_landmarks'] for r in rows if r.get('duplicate_landmarks') is not None]
+    inside = [r['final_inside_ellipse_95'] for r in rows
+              if r.get('final_inside_ellipse_95') is not None]
+    cal_lo, cal_hi = calibration_band(len(inside)) if inside else (math.nan, math.nan)
     figures = {
         'runs': len(rows),
         'success': _frac(rows, lambda r: r['success']),
@@ -182,6 +188,11 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         'max_duplicates': max(dups) if dups else None,
         'nees_mean': nees_mean, 'nees_band_95': [lo, hi],
         'nees_in_band': bool(lo <= nees_mean <= hi) if nees else None,
+        'nees_run_median': _quantile(nees, 0.5), 'nees_run_p99': _quantile(nees, 0.99),
+        'nees_run_max': max(nees) if nees else math.nan,
+        'nees_run_ok': (sum(v <= RUN_NEES_MAX for v in nees) / len(nees)) if nees else math.nan,
+        'calibration': (sum(inside) / len(inside)) if inside else math.nan,
+        'calibration_band_95': [cal_lo, cal_hi],
         'goal_time_ratio_mean': statistics.fmean(ratios) if ratios else None,
     }
     figures['targets'] = {
@@ -192,6 +203,8 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         'SLAM final error <= 0.10 m in >= 95 % of runs': figures['slam_final_error_ok'] >= 0.95,
         'no duplicate landmarks in >= 99 % of runs': figures['no_duplicates'] >= 0.99,
         'mean NEES inside its 95 % band': bool(figures['nees_in_band']),
+        'calibration >= 93 %': figures['calibration'] >= CALIBRATION_MIN,
+        'run mean NEES <= 9.35 in >= 99 % of runs': figures['nees_run_ok'] >= 0.99,
         'mean goal time <= 1.5 x straight line / cruise speed':
             figures['goal_time_ratio_mean'] is not None and figures['goal_time_ratio_mean'] <= 1.5,
     }
@@ -217,8 +230,9 @@ def success_table(groups: Mapping[str, Mapping[str, Any]]) -> str:
     """Markdown table: one row per group of runs (all, standard, hard)."""
     head = ('| worlds | runs | success (truth) | "goal reached" (estimate) | false det. | '
             'max penetration | entered / late | SLAM final err <= 0.10 m | p95 final err | '
-            'no duplicates | mean NEES (band) | goal time / ideal |')
-    lines = [head, '|' + '---|' * 12]
+            'no duplicates | mean NEES (band) | run NEES <= 9.35 (p99) | calibration (band) | '
+            'goal time / ideal |')
+    lines = [head, '|' + '---|' * 14]
     for name, a in groups.items():
         if not a.get('runs'):
             continue
@@ -231,6 +245,9 @@ def success_table(groups: Mapping[str, Mapping[str, Any]]) -> str:
             f"{_pct(a['slam_final_error_ok'])} | {_num(a['slam_final_error_p95_m'])} m | "
             f"{_pct(a['no_duplicates'])} | {_num(a['nees_mean'], '.2f')} "
             f"({_num(band[0], '.2f')}-{_num(band[1], '.2f')}) | "
+            f"{_pct(a['nees_run_ok'])} ({_num(a['nees_run_p99'], '.2f')}) | "
+            f"{_pct(a['calibration'])} ({_pct(a['calibration_band_95'][0])}-"
+            f"{_pct(a['calibration_band_95'][1])}) | "
             f"{_num(a['goal_time_ratio_mean'], '.2f')} |")
     return '\n'.join(lines)
 
@@ -359,7 +376,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
     ap.add_argument('--engine', choices=('local', 'dask'), default='local')
     ap.add_argument('--scheduler', help='address of a running Dask scheduler (engine dask)')
-    ap.add_argument('--worlds', choices=('standard', 'hard', 'mixed'), default='mixed',
+    ap.add_argument('--worlds', choices=(*PROFILES, 'mixed'), default='mixed',
                     help='range of the generated worlds '
                          '(mixed alternates; see rover_bringup.worlds)')
     ap.add_argument('--profile', action='append', default=[],
