@@ -13,6 +13,8 @@ paper_guidance:           # the whole guidance as printed (eqs. 21-28, 32-36), n
     goal_stop_radius_m: 0.3
     goal_capture_radius_m: 0.0
     approach_speed_floor_mps: 0.0
+    claim_radius_m: 0.0
+    relocalise_attempts: 0
 point_hazards:            # landed main before issue 8: one origin-free point per detection
   potential_guidance:
     avoidance_mode: origin_free
@@ -38,6 +40,8 @@ paper:                    # every printed choice of the paper at once
     goal_stop_radius_m: 0.3
     goal_capture_radius_m: 0.0
     approach_speed_floor_mps: 0.0
+    claim_radius_m: 0.0
+    relocalise_attempts: 0
   ekf_slam:
     process_noise_model: table3
     motion_discretization: euler

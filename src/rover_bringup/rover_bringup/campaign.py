@@ -163,7 +163,9 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     lo, hi = nees_band(3, len(nees)) if nees else (math.nan, math.nan)
     nees_mean = statistics.fmean(nees) if nees else math.nan
     ratios = [r['goal_time_over_straight_line_time'] for r in rows
-              if r['success'] and r.get('goal_time_over_straight_line_time') is not None]
+              if r['success'] and r.get('goal_time_over_straight_line_time') is not None
+              and not r.get('relocalisations')]   # detours are reported apart
+    relocated = [r for r in rows if r.get('relocalisations')]
     entered = [e for r in rows for e in r['entered_regions']]
     late = sum(r['regions_detected_late'] for r in rows)
     dups = [r['duplicate_landmarks'] for r in rows if r.get('duplicate_landmarks') is not None]
@@ -174,6 +176,14 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         'runs': len(rows),
         'success': _frac(rows, lambda r: r['success']),
         'goal_reached_estimate': _frac(rows, lambda r: r['goal_reached']),
+        'false_claims': sum(bool(r.get('false_claim')) for r in rows),
+        'goal_uncertain': _frac(rows, lambda r: r.get('goal_claim') == 'uncertain'),
+        'no_progress': sum(1 for r in rows
+                           if (r.get('end_reason') or '').startswith('no progress')),
+        'relocalised_runs': len(relocated),
+        'relocalisation_time_mean_s': (statistics.fmean(r['relocalisation_time_s']
+                                                        for r in relocated)
+                                       if relocated else None),
         'false_detections': sum(r['false_detections_on_normal_ground'] for r in rows),
         'max_penetration_m': max(r['max_depth_in_rough_m'] for r in rows),
         'regions_entered': len(entered),
@@ -198,6 +208,7 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     figures['targets'] = {
         'success >= 98 %': figures['success'] >= 0.98,
         '0 false detections': figures['false_detections'] == 0,
+        '0 false claims': figures['false_claims'] == 0,
         'max penetration <= 0.15 m': figures['max_penetration_m'] <= 0.15,
         'every entered region detected within 2 s': late == 0,
         'SLAM final error <= 0.10 m in >= 95 % of runs': figures['slam_final_error_ok'] >= 0.95,
@@ -228,18 +239,20 @@ def _num(v: Any, fmt: str = '.3f') -> str:
 
 def success_table(groups: Mapping[str, Mapping[str, Any]]) -> str:
     """Markdown table: one row per group of runs (all, standard, hard)."""
-    head = ('| worlds | runs | success (truth) | "goal reached" (estimate) | false det. | '
+    head = ('| worlds | runs | success (truth) | "goal reached" (estimate) | false claims | '
+            'uncertain / no progress | relocalised | false det. | '
             'max penetration | entered / late | SLAM final err <= 0.10 m | p95 final err | '
             'no duplicates | mean NEES (band) | run NEES <= 9.35 (p99) | calibration (band) | '
             'goal time / ideal |')
-    lines = [head, '|' + '---|' * 14]
+    lines = [head, '|' + '---|' * 17]
     for name, a in groups.items():
         if not a.get('runs'):
             continue
         band = a['nees_band_95']
         lines.append(
             f"| {name} | {a['runs']} | {_pct(a['success'])} | "
-            f"{_pct(a['goal_reached_estimate'])} | "
+            f"{_pct(a['goal_reached_estimate'])} | {a['false_claims']} | "
+            f"{_pct(a['goal_uncertain'])} / {a['no_progress']} | {a['relocalised_runs']} | "
             f"{a['false_detections']} | {_num(a['max_penetration_m'])} m | "
             f"{a['regions_entered']} / {a['regions_detected_late']} | "
             f"{_pct(a['slam_final_error_ok'])} | {_num(a['slam_final_error_p95_m'])} m | "

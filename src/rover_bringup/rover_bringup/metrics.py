@@ -13,7 +13,11 @@ is used here only, never in the estimators.
   edge) was detected within ``DETECTION_DEADLINE_S`` of the entry.
 
 "Goal reached" (``goal_reached``) stays what the rover itself knows: the guidance said so
-from the SLAM estimate. It is reported, and it is not success.
+from the SLAM estimate and its covariance (a certain claim, ``Velocity.goal_status`` 1 at the
+hold; ``rover_guidance.goal_claim``). It is reported, and it is not success. A hold with
+status 3 is ``goal_claim: 'uncertain'``: never a claim. A **false claim** (issue 17) is
+"goal reached" with the true final distance above ``goal_tolerance_m + SUCCESS_MARGIN_M``.
+Re-localisation detours (status 2) are counted (``relocalisations``) and timed.
 
 **Consistency.** The pose NEES of a row is ``e^T P^-1 e`` with the true error
 ``e = (x, y, psi)_est - (x, y, psi)_true`` (heading wrapped) and the SLAM pose covariance P;
@@ -35,6 +39,7 @@ import statistics
 from typing import Any, Final, Mapping, Sequence
 
 from rover_common.run_end import longest_without_progress_s
+from rover_guidance.goal_claim import CHI2_2_95, GoalStatus, radius95_m
 
 SUCCESS_MARGIN_M: Final[float] = 0.05      # ours (issue 8): true final distance <= tol + this
 MAX_PENETRATION_M: Final[float] = 0.15     # ours (issue 8)
@@ -46,7 +51,6 @@ LANDMARK_MATCH_M: Final[float] = 0.5       # ours: a mapped landmark further fro
 #                                            one than this is spurious
 OPEN_GROUND_GOAL_M: Final[float] = 2.0     # ours: "open ground" for the cruise speed: this far
 OPEN_GROUND_EDGE_M: Final[float] = 1.0     # from the goal and from every region edge
-CHI2_2_95: Final[float] = 5.991464547107979  # chi^2(2) 95 % quantile: the position ellipse
 
 
 def nees_band(dof: int, samples: int, confidence: float = 0.95) -> tuple[float, float]:
@@ -94,17 +98,6 @@ def position_nees(row: Mapping[str, float]) -> float | None:
     if not (a > 0.0 and det > 0.0):
         return None
     return (d * ex * ex - 2.0 * b * ex * ey + a * ey * ey) / det
-
-
-def radius95_m(p_xx: float, p_xy: float, p_yy: float) -> float:
-    """95 % position radius: ``sqrt(chi2_2(0.95) lambda_max(P_xy))`` [m].
-
-    The circle of this radius contains the 95 % ellipse, so the true position is within it
-    with probability >= 95 % for a consistent filter.
-    """
-    half_tr, half_diff = 0.5 * (p_xx + p_yy), 0.5 * (p_xx - p_yy)
-    lam = half_tr + math.sqrt(half_diff * half_diff + p_xy * p_xy)
-    return math.sqrt(CHI2_2_95 * max(0.0, lam))
 
 
 def landmark_duplicates(mapped: Sequence[tuple[float, float]],
@@ -167,6 +160,10 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
     onsets: list[dict[str, Any]] = []
     was = False
     goal_t = None
+    claim: str | None = None          # 'reached' (a certain claim) or 'uncertain', at the hold
+    claim_r95: float | None = None
+    reloc_steps = reloc_count = 0
+    was_reloc = False
     time_in_rough = 0.0
     max_depth = 0.0
     sq_pos = sq_yaw = 0.0
@@ -213,8 +210,15 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
         if (not det and edge > OPEN_GROUND_EDGE_M and r['t_s'] > 10.0
                 and math.hypot(x - goal[0], y - goal[1]) > OPEN_GROUND_GOAL_M):
             open_speeds.append(abs(r['v_mps']))
+        status = int(r.get('goal_status', 0.0))
+        if status == GoalStatus.RELOCALISING:
+            reloc_steps += 1
+            reloc_count += not was_reloc
+        was_reloc = status == GoalStatus.RELOCALISING
         if goal_t is None and r['v_x_mps'] == 0.0 and r['v_y_mps'] == 0.0:
             goal_t = r['t_s']
+            claim = 'uncertain' if status == GoalStatus.UNCERTAIN else 'reached'
+            claim_r95 = radius95_m(r['p_xx'], r['p_xy'], r['p_yy']) if 'p_xx' in r else None
     # Avoidance time (cf. Fig. 6(c)): from the first detection until the rover has passed the
     # region it detected, i.e. its progress along the start->goal line is beyond that disc.
     avoid_t = None
@@ -269,16 +273,20 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
     ratio = (goal_t / (straight / cruise) if goal_t is not None and cruise and straight
              else None)
     final_nees = position_nees(last) if 'p_xx' in last else None
+    moving = [r for r in rows if goal_t is None or r['t_s'] < goal_t]
     stall = longest_without_progress_s(
-        [round(r['t_s'] * 1e9) for r in rows if goal_t is None or r['t_s'] < goal_t],
-        [math.hypot(r['x_est_m'] - goal[0], r['y_est_m'] - goal[1]) for r in rows
-         if goal_t is None or r['t_s'] < goal_t])
+        [round(r['t_s'] * 1e9) for r in moving],
+        [math.hypot(r['x_est_m'] - goal[0], r['y_est_m'] - goal[1]) for r in moving],
+        [int(r.get('goal_status', 0.0)) == GoalStatus.RELOCALISING for r in moving])
     return {
         'scenario': scenario, 'seed': seed, 'avoidance_mode': mode, 'steps': len(rows),
         'sim_time_s': round(sim_t, 6), 'end_reason': end_reason,
         'longest_without_progress_s': round(stall, 6),
         'success': all(checks.values()), 'success_checks': checks,
-        'goal_reached': goal_t is not None, 'goal_reached_time_s': goal_t,
+        'goal_reached': claim == 'reached', 'goal_reached_time_s': goal_t,
+        'goal_claim': claim, 'goal_claim_radius95_m': claim_r95,
+        'false_claim': claim == 'reached' and final_true > tolerance_m + SUCCESS_MARGIN_M,
+        'relocalisations': reloc_count, 'relocalisation_time_s': round(reloc_steps * dt, 6),
         'goal_tolerance_m': tolerance_m,
         'final_true_distance_to_goal_m': final_true,
         'straight_line_distance_m': straight, 'cruise_speed_mps': cruise,

@@ -75,7 +75,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
             raise ValueError(f'EKF-SLAM estimate became non-finite at t={t * 1e-9:.2f} s')
         pose = rt('slam_pose', t, s.pose)
         landmarks = rt('slam_landmarks', t, s.landmarks)
-        g = guidance.step(t, pose.pose, landmarks, disturbance, rough)  # 5.
+        g = guidance.step(t, pose, landmarks, disturbance, rough)  # 5.
         setpoint, velocity = rt('setpoint', t, g.setpoint), rt('velocity', t, g.velocity)
         thrust = rt('thrust', t, controller.step(t, pose.pose, setpoint, velocity, disturbance,
                                                  odom))  # 6.

@@ -18,7 +18,8 @@ from rover_common import codec, wire
 from rover_common.graph import BASE, MAP, TOPICS
 
 __all__ = [
-    'ABSURD', 'BadMessage', 'CODECS', 'Disturbance', 'Odometry', 'Pose2D', 'RoughTerrain',
+    'ABSURD', 'BadMessage', 'CODECS', 'Disturbance', 'GOAL_STATUSES', 'Odometry', 'Pose2D',
+    'RoughTerrain',
     'SlamPose', 'Thrust', 'TopicCodec', 'TruthTwist', 'Velocity', 'codec_for', 'roundtrip',
 ]
 
@@ -76,11 +77,21 @@ class SlamPose(NamedTuple):
     cov: tuple[float, float, float, float, float, float]
 
 
+GOAL_STATUSES = ('driving', 'reached', 'relocalising', 'uncertain')  # Velocity.goal_status codes
+
+
 class Velocity(NamedTuple):
-    """The guidance velocity (v_x, v_y) of eqs. 23-24 [m/s]; exactly zero = hold."""
+    """The guidance velocity (v_x, v_y) of eqs. 23-24 [m/s]; exactly zero = hold.
+
+    ``goal_status`` (issue 17) is the guidance's goal claim, an index into
+    :data:`GOAL_STATUSES`: 0 driving, 1 reached (a certain claim), 2 re-localising (a detour to
+    re-observe a landmark), 3 uncertain (holding at the goal by the estimate, the claim not
+    certain). It travels in ``linear.z`` of the TwistStamped.
+    """
 
     v_x_mps: float
     v_y_mps: float
+    goal_status: int = 0
 
     @property
     def hold(self) -> bool:
@@ -181,6 +192,27 @@ def _twist_codec(key: str, label: str, make: Callable[[float, float], Any], *,
         pair = (m.linear_x, m.angular_z) if angular else (m.linear_x, m.linear_y)
         finite_values(label, pair, limit=limit)
         return m.stamp_ns, make(*pair)
+    return TopicCodec(encode, decode)
+
+
+def _velocity_codec() -> TopicCodec:
+    """Return the velocity codec: (v_x, v_y) in linear.x, .y, the goal status in linear.z."""
+    frame = TOPICS['velocity'].frame_id
+    assert frame is not None
+
+    def encode(stamp_ns: int, v: Sequence[float]) -> bytes:
+        status = float(v[2]) if len(v) > 2 else 0.0
+        return wire.encode_twist_stamped(stamp_ns, frame, v[0], v[1], status, 0.0, 0.0, 0.0)
+
+    def decode(data: bytes) -> tuple[int, Any]:
+        m = _wire('velocity', wire.decode_twist_stamped, data)
+        _frame('velocity', m.frame_id, frame)
+        finite_values('velocity', (m.linear_x, m.linear_y))
+        status = m.linear_z
+        if status not in range(len(GOAL_STATUSES)):
+            raise BadMessage(f'velocity: goal status linear.z must be one of '
+                             f'0..{len(GOAL_STATUSES) - 1}, got {status!r}')
+        return m.stamp_ns, Velocity(m.linear_x, m.linear_y, int(status))
     return TopicCodec(encode, decode)
 
 
@@ -298,7 +330,7 @@ CODECS: dict[str, TopicCodec] = {
     'slam_pose': TopicCodec(_slam_pose_encode, _slam_pose_decode),
     'slam_landmarks': _points_codec('slam_landmarks', 'landmarks'),
     'setpoint': _pose_codec('setpoint', 'setpoint'),
-    'velocity': _twist_codec('velocity', 'velocity', Velocity, angular=False),
+    'velocity': _velocity_codec(),
     'hazards': _points_codec('hazards', 'hazards'),
     'thrust': TopicCodec(_thrust_encode, _thrust_decode),
 }

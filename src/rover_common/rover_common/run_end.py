@@ -18,6 +18,8 @@ from rover_common.codec import step_time_ns
 GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long (at rest)
 PROGRESS_M = 0.05    # ours: progress = the distance to the goal comes this far below its best
 NO_PROGRESS_KIND = 'no_progress'
+UNCERTAIN_KIND = 'goal_uncertain'
+RELOCALISING, UNCERTAIN = 2, 3   # Velocity.goal_status codes (rover_common.messages.GOAL_STATUSES)
 
 
 class ProgressClock:
@@ -36,10 +38,17 @@ class ProgressClock:
 
 
 def longest_without_progress_s(stamps_ns: list[int], distances_m: list[float],
+                               relocalising: list[bool] | None = None,
                                progress_m: float = PROGRESS_M) -> float:
-    """Return the longest stretch without progress of a run (:class:`ProgressClock`) [s]."""
+    """Return the longest stretch without progress of a run [s], as :class:`RunEnd` times it.
+
+    (:class:`ProgressClock`, restarted at every step flagged ``relocalising``.)
+    """
     clock, worst = ProgressClock(progress_m), 0.0
-    for t, d in zip(stamps_ns, distances_m):
+    for i, (t, d) in enumerate(zip(stamps_ns, distances_m)):
+        if relocalising is not None and relocalising[i]:
+            clock = ProgressClock(progress_m)
+            continue
         worst = max(worst, clock.update(t, d))
     return worst
 
@@ -48,8 +57,7 @@ def longest_without_progress_s(stamps_ns: list[int], distances_m: list[float],
 # itself (``end_run``); docs/launcher.md lists them.
 EXIT_CODES = {'goal': 0, 'duration': 1, 'config': 2, 'node_died': 3, 'stalled': 4,
               'wall_timeout': 5, 'foreign': 6, 'recording_failed': 7, NO_PROGRESS_KIND: 8,
-              'interrupted_sigint': 130,
-              'interrupted_sigterm': 143}
+              UNCERTAIN_KIND: 9, 'interrupted_sigint': 130, 'interrupted_sigterm': 143}
 
 
 def last_step(duration_s: float, dt_s: float) -> int:
@@ -81,6 +89,8 @@ class RunEnd:
     goal_ns: int | None = field(default=None, init=False)
     reason: str | None = field(default=None, init=False)
     kind: str | None = field(default=None, init=False)
+    goal_status: int = field(default=0, init=False)   # the status at the hold
+    radius95_m: float | None = field(default=None, init=False)
     _progress: ProgressClock = field(default_factory=ProgressClock, init=False, repr=False)
 
     @property
@@ -93,17 +103,33 @@ class RunEnd:
         """When the goal was first reached [s], None before."""
         return None if self.goal_ns is None else self.goal_ns * 1e-9
 
-    def update(self, stamp_ns: int, hold: bool, distance_m: float | None = None) -> str | None:
-        """Take step ``stamp_ns``; the reason the run ends with it, or None."""
+    def update(self, stamp_ns: int, hold: bool, distance_m: float | None = None, *,
+               goal_status: int = 0, radius95_m: float | None = None) -> str | None:
+        """Take step ``stamp_ns``; the reason the run ends with it, or None.
+
+        ``goal_status`` is ``Velocity.goal_status`` (``messages.GOAL_STATUSES``): a hold with
+        status 3 (uncertain) ends as ``'goal reached, uncertain (95 % radius X m)'`` (kind
+        ``'goal_uncertain'``, X = ``radius95_m``); while re-localising (2) the rover is
+        progressing by definition (its detour is bounded by the guidance).
+        """
         if self.reason is not None:
             return self.reason
         if hold and self.goal_ns is None:
             self.goal_ns = stamp_ns
+            self.goal_status = goal_status
+            self.radius95_m = radius95_m
         stalled = 0.0
-        if distance_m is not None and self.goal_ns is None:
+        if goal_status == RELOCALISING:
+            self._progress = ProgressClock(self._progress.progress_m)
+        elif distance_m is not None and self.goal_ns is None:
             stalled = self._progress.update(stamp_ns, distance_m)
         if self.goal_ns is not None and stamp_ns * 1e-9 - self.goal_ns * 1e-9 >= self.settle_s:
-            self.reason = self.kind = 'goal'
+            if self.goal_status == UNCERTAIN:
+                r = 'n/a' if self.radius95_m is None else f'{self.radius95_m:.2f}'
+                self.reason = f'goal reached, uncertain (95 % radius {r} m)'
+                self.kind = UNCERTAIN_KIND
+            else:
+                self.reason = self.kind = 'goal'
         elif self.no_progress_s > 0.0 and stalled >= self.no_progress_s:
             self.reason, self.kind = f'no progress for {self.no_progress_s:g} s', NO_PROGRESS_KIND
         elif stamp_ns >= self.last_ns:

@@ -63,7 +63,7 @@ class GuidanceNode(RoverNode):
         """Step k with its matched inputs; publish its outputs."""
         if self.stopped:
             return
-        out = self.stepper.step(t_ns, group['slam_pose'].pose, group['slam_landmarks'],
+        out = self.stepper.step(t_ns, group['slam_pose'], group['slam_landmarks'],
                                 group['disturbance'], group['rough_terrain'])
         self.publish('setpoint', CODECS['setpoint'].encode(t_ns, out.setpoint))
         self.publish('velocity', CODECS['velocity'].encode(t_ns, out.velocity))

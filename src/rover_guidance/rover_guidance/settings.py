@@ -15,6 +15,7 @@ from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.config import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                    LookaheadNorm)
+from rover_guidance.goal_claim import ClaimConfig
 from rover_guidance.guidance import PotentialGuidance
 
 GUIDANCE_SPECS = (
@@ -64,6 +65,20 @@ GUIDANCE_SPECS = (
               description="'goal reached': the rover holds once the SLAM estimate is this "
                           'close to the goal [m]; <= goal_tolerance_m (= it: the earlier '
                           'behaviour)'),
+    ParamSpec(name='claim_radius_m', default=0.35,
+              description="'goal reached' needs the estimate within goal_stop_radius_m and its "
+                          'distance plus the 95 % position radius <= this [m] (ours, issue 17: '
+                          'the truth within it at 95 %; = goal_tolerance_m + 0.05); 0 = the '
+                          "paper's claim by the estimate alone"),
+    ParamSpec(name='relocalise_attempts', default=1,
+              description='re-localisation detours (drive to within relocalise_range_m of the '
+                          'nearest mapped landmark, then back) before the claim is '
+                          "'uncertain' (ours); 0 = none"),
+    ParamSpec(name='relocalise_range_m', default=1.5,
+              description='a re-localisation detour turns back this close to its landmark (by '
+                          'the estimate) [m] (ours; the sensor range is 3 m)'),
+    ParamSpec(name='relocalise_timeout_s', default=400.0,
+              description='a re-localisation detour turns back after this long [s] (ours)'),
     ParamSpec(name='goal_capture_radius_m', default=1.0,
               description='within this distance of the goal, where the straight path to the '
                           'goal is clear of hazard points, the hazard field is limited to 2 '
@@ -149,6 +164,21 @@ def guidance_config(v: Mapping[str, Any]) -> GuidanceConfig:
 def default_config(**changes: Any) -> GuidanceConfig:
     """Return the default configuration (:func:`default_values`) with ``changes``."""
     return dataclasses.replace(guidance_config(default_values()), **changes)
+
+
+def claim_config(v: Mapping[str, Any]) -> ClaimConfig:
+    """Build the goal claim's configuration from resolved values (scenario applied)."""
+    for name in ('claim_radius_m', 'relocalise_range_m', 'relocalise_timeout_s'):
+        if not v[name] >= 0.0:
+            raise GuidanceError(f'{name} must be >= 0, got {v[name]!r}')
+    attempts = v['relocalise_attempts']
+    if isinstance(attempts, bool) or not isinstance(attempts, int) or attempts < 0:
+        raise GuidanceError(f'relocalise_attempts must be an integer >= 0, got {attempts!r}')
+    return ClaimConfig(goal_x_m=v['goal'][0], goal_y_m=v['goal'][1],
+                       goal_stop_radius_m=v['goal_stop_radius_m'],
+                       claim_radius_m=v['claim_radius_m'], relocalise_attempts=attempts,
+                       relocalise_range_m=v['relocalise_range_m'],
+                       relocalise_timeout_s=v['relocalise_timeout_s'], dt_s=v['dt_s'])
 
 
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:

@@ -30,13 +30,14 @@ from typing import Any, Mapping, NamedTuple, Sequence
 from rover_common.messages import (Disturbance, Pose2D, RoughTerrain, SlamPose, Thrust,
                                    TruthTwist, Velocity)
 from rover_common.run_end import RunEnd
+from rover_guidance.goal_claim import radius95_m
 
 TRAJECTORY_FIELDS = ('t_s', 'x_m', 'y_m', 'psi_rad', 'v_mps', 'omega_radps', 'x_est_m', 'y_est_m',
                      'psi_est_rad', 'z_t1_hat', 'z_r1_hat', 'detected', 'x_c_m', 'y_c_m',
                      'psi_c_rad', 'v_x_mps', 'v_y_mps', 'u_c_n', 'm_c_nm', 'landmarks_mapped',
-                     'p_xx', 'p_xy', 'p_xpsi', 'p_yy', 'p_ypsi', 'p_psipsi')
+                     'p_xx', 'p_xy', 'p_xpsi', 'p_yy', 'p_ypsi', 'p_psipsi', 'goal_status')
 # The SLAM pose covariance entries of a row, in the order of make_row's ``est_cov``.
-COV_FIELDS = TRAJECTORY_FIELDS[-6:]
+COV_FIELDS = TRAJECTORY_FIELDS[-7:-1]
 # ours: wall time a step known to be lost (a later step is complete) is still waited for
 LOST_STEP_GRACE_S = 1.0
 
@@ -45,12 +46,13 @@ Step = tuple[int, dict[str, Any]]  # (stamp [ns], topic key -> value)
 
 def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat: float,
              z_r1_hat: float, detected: bool, setpoint: tuple[float, float, float],
-             velocity: tuple[float, float],
+             velocity: tuple[float, ...],
              thrust: tuple[float, float], landmarks: int,
              est_cov: Sequence[float]) -> dict[str, float]:
     """One trajectory row; the launcher builds the same rows from the graph's topics.
 
-    ``est_cov`` is the SLAM pose covariance as (xx, xy, xpsi, yy, ypsi, psipsi).
+    ``est_cov`` is the SLAM pose covariance as (xx, xy, xpsi, yy, ypsi, psipsi); ``velocity``
+    may carry the goal status third (``Velocity.goal_status``; 0 when absent).
     """
     row = {'t_s': t, 'x_m': state.x_m, 'y_m': state.y_m, 'psi_rad': state.psi_rad,
            'v_mps': state.v_mps, 'omega_radps': state.omega_radps,
@@ -61,6 +63,7 @@ def make_row(*, t: float, state: Any, est: tuple[float, float, float], z_t1_hat:
            'u_c_n': thrust[0], 'm_c_nm': thrust[1],
            'landmarks_mapped': float(landmarks)}
     row.update(zip(COV_FIELDS, (float(c) for c in est_cov)))
+    row['goal_status'] = float(velocity[2]) if len(velocity) > 2 else 0.0
     return row
 
 
@@ -126,11 +129,13 @@ class StepLog:
         if detected and not self._was_detected:
             self.detections += 1
         self._was_detected = detected
-        pose = values['slam_pose'].pose
+        velocity, pose = values['velocity'], values['slam_pose']
         distance = None
         if self.goal is not None:
-            distance = math.hypot(pose.x_m - self.goal[0], pose.y_m - self.goal[1])
-        return self.end.update(t_ns, values['velocity'].hold, distance)
+            distance = math.hypot(pose.pose.x_m - self.goal[0], pose.pose.y_m - self.goal[1])
+        c = pose.cov
+        return self.end.update(t_ns, velocity.hold, distance, goal_status=velocity.goal_status,
+                               radius95_m=radius95_m(c[0], c[1], c[3]))
 
 
 class StepAssembler:
