@@ -395,7 +395,7 @@ def test_stepper_outputs_the_core_command_and_keeps_hazards_on_reconfigure() -> 
         cmd = core.step(x_m=pose.x_m, y_m=pose.y_m, psi_rad=0.2, landmarks_xy=lms,
                         z_t1_hat=0.6 if detected else 0.0, detected=detected)
         assert out.setpoint == (cmd.x_c_m, cmd.y_c_m, cmd.psi_c_rad)
-        assert out.velocity == (cmd.v_x_mps, cmd.v_y_mps) and not out.velocity.hold
+        assert out.velocity == (cmd.v_x_mps, cmd.v_y_mps, 0) and not out.velocity.hold
         assert out.hazards == tuple(core.hazard_points())
     assert out.hazards
     stepper.reconfigure({**values, 'c_s': 0.1})

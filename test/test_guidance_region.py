@@ -353,6 +353,39 @@ def test_segment_distance_and_line_of_sight_hand_values():
     assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, []) == 1.0
 
 
+def test_line_of_sight_near_the_goal_blocks_only_a_cone():
+    """Issue 17: a point 0.5 m before the goal uses 0.5 x (0.45, 0.7) = (0.225, 0.35) m."""
+    pt = [(1.5, 0.0)]  # goal (2, 0)
+    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, pt) == 0.0   # straight through it
+    assert line_of_sight_weight(3.0, 0.0, 2.0, 0.0, pt) == 1.0   # from beyond the goal
+    assert line_of_sight_weight(2.0, 2.0, 2.0, 0.0, pt) == 1.0   # from the side: 0.5 m > 0.35
+    # 30 deg off the goal->point direction: the path passes 0.5 sin 30 = 0.25 m from it
+    c, s = math.cos(math.radians(30.0)), math.sin(math.radians(30.0))
+    w = line_of_sight_weight(2.0 - 2.0 * c, 2.0 * s, 2.0, 0.0, pt)
+    assert w == pytest.approx(smoothstep((0.25 - 0.225) / 0.125))
+    # unscaled (goal_scale_m = 0, the rule before issue 17): every approach ends 0.5 m from it
+    assert line_of_sight_weight(3.0, 0.0, 2.0, 0.0, pt, goal_scale_m=0.0) == pytest.approx(
+        smoothstep((0.5 - 0.45) / 0.25))
+    assert line_of_sight_weight(0.0, 0.0, 2.0, 0.0, [(2.0, 0.0)]) == 1.0  # a point on the goal
+
+
+def test_hazard_point_by_the_goal_no_longer_holds_the_rover_off():
+    """Issue 17's orbit: a point 0.5 m before the goal, the rover 0.3 m beyond it.
+
+    Without the capture the point's push (f = 0.5: exp(-0.8 / 0.3) = 0.069 m/s) beats the
+    steering there (0.06 x 0.3 / sqrt(0.39) = 0.029 m/s): the field's zero lies ~0.45 m
+    beyond the goal, outside the tolerance. With the cone rule the capture holds and the
+    field points to the goal.
+    """
+    g = PotentialGuidance(config=_cfg(circulation_gain=0.0))
+    g.hazards.append(Hazard(9.0, 0.0, 0.0, 0.5, 1, points=[HazardPoint(9.5, 0.0, 0.5)]))
+    out = _quiet(g, 10.3, 0.0)
+    assert out.v_x_mps <= -0.5 * 0.06 * 0.3 / math.sqrt(0.39) + 1e-12   # toward the goal
+    bare = PotentialGuidance(config=_cfg(circulation_gain=0.0, goal_capture_radius_m=0.0))
+    bare.hazards.append(Hazard(9.0, 0.0, 0.0, 0.5, 1, points=[HazardPoint(9.5, 0.0, 0.5)]))
+    assert _quiet(bare, 10.3, 0.0).v_x_mps > 0.0   # the plain field pushes it away
+
+
 def test_goal_capture_needs_a_clear_path_to_the_goal():
     """A region between the rover and a near goal keeps its full field (it is skirted)."""
     g = PotentialGuidance(config=_cfg(circulation_gain=0.0))

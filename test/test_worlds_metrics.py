@@ -21,7 +21,7 @@ PARAMS = CONFIG / 'params.yaml'
 
 # ----------------------------------------------------------------------------- worlds
 
-@pytest.mark.parametrize('profile', worlds.PROFILES)
+@pytest.mark.parametrize('profile', ('standard', 'hard'))
 def test_worlds_respect_their_documented_ranges(profile):
     rg = worlds._RANGES[profile]
     n_discs, n_lm = set(), set()

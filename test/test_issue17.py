@@ -1,0 +1,232 @@
+"""Issue 17: honest goal claims, no progress, calibration figures, the long/goalside worlds.
+
+Hand values and closed forms for the pure parts (goal claim, run end, velocity codec, metrics,
+world ranges); one fixed-seed mini campaign of the new profiles, judged on the true state.
+"""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy.stats import binom
+
+from rover_bringup import campaign, metrics, worlds
+from rover_bringup.runner import make_row
+from rover_common.messages import CODECS, BadMessage, Velocity
+from rover_common.run_end import RunEnd, longest_without_progress_s
+from rover_guidance.goal_claim import ClaimConfig, GoalClaim, GoalStatus, radius95_m
+
+DT = 0.09
+NS = 10 ** 9
+
+
+def _claim(**kw):
+    base = dict(goal_x_m=0.0, goal_y_m=0.0, goal_stop_radius_m=0.15, claim_radius_m=0.35,
+                relocalise_attempts=1, relocalise_range_m=1.5, relocalise_timeout_s=10.0,
+                dt_s=DT)
+    base.update(kw)
+    return GoalClaim(ClaimConfig(**base))
+
+
+# ----------------------------------------------------------------------------- goal claim
+
+def test_radius95_hand_values():
+    assert radius95_m(0.01, 0.0, 0.01) == pytest.approx(math.sqrt(5.991464547107979) * 0.1)
+    # the larger eigenvalue of [[0.02, 0.01], [0.01, 0.02]] is 0.03
+    assert radius95_m(0.02, 0.01, 0.02) == pytest.approx(math.sqrt(5.991464547107979 * 0.03))
+
+
+def test_claim_is_certain_only_with_a_small_enough_radius():
+    # d = 0.1 and r95 = 0.245 sigma/0.1: sigma 0.1 -> 0.1 + 0.245 = 0.345 <= 0.35: reached
+    c = _claim()
+    assert c.update(0.1, 0.0, (0.01, 0.0, 0.01), []) == (0.0, 0.0)
+    assert c.status is GoalStatus.REACHED and c.holding
+    assert c.radius95_m == pytest.approx(0.2448, abs=1e-4)
+    # sigma 0.11: 0.1 + 0.269 > 0.35, no landmark to re-observe: uncertain
+    c = _claim()
+    c.update(0.1, 0.0, (0.0121, 0.0, 0.0121), [])
+    assert c.status is GoalStatus.UNCERTAIN and c.holding
+    # outside the stop radius nothing is claimed; claim_radius_m = 0: by the estimate alone
+    c = _claim()
+    c.update(0.2, 0.0, (1e-6, 0.0, 1e-6), [])
+    assert c.status is GoalStatus.DRIVING
+    c = _claim(claim_radius_m=0.0)
+    c.update(0.1, 0.0, (1.0, 0.0, 1.0), [])
+    assert c.status is GoalStatus.REACHED
+
+
+def test_relocalisation_detour_to_the_nearest_landmark_and_back():
+    c = _claim()
+    big = (0.04, 0.0, 0.04)   # r95 = 0.49 m
+    lms = [(5.0, 0.0), (-3.0, 1.0), (0.5, 4.0)]
+    assert c.update(0.1, 0.0, big, lms) == (-3.0, 1.0)   # nearest to the rover: 3.3 m
+    assert c.status is GoalStatus.RELOCALISING and not c.holding
+    assert c.update(-1.0, 0.5, big, lms) == (-3.0, 1.0)   # 2.06 m from it: still going
+    assert c.update(-1.6, 0.6, big, lms) == (0.0, 0.0)    # 1.46 m: turn back to the goal
+    assert c.status is GoalStatus.DRIVING
+    # back at the goal, the one attempt used: uncertain if still too large, reached if not
+    c.update(0.1, 0.0, big, lms)
+    assert c.status is GoalStatus.UNCERTAIN
+    c2 = _claim()
+    c2.update(0.1, 0.0, big, lms)
+    c2.update(-1.6, 0.6, big, lms)
+    c2.update(0.05, 0.0, (1e-4, 0.0, 1e-4), lms)
+    assert c2.status is GoalStatus.REACHED
+
+
+def test_relocalisation_detour_times_out():
+    c = _claim(relocalise_timeout_s=0.85)
+    c.update(0.0, 0.0, (0.04, 0.0, 0.04), [(10.0, 0.0)])
+    targets = [c.update(1.0, 0.0, (0.04, 0.0, 0.04), [(10.0, 0.0)]) for _ in range(10)]
+    assert targets[8] == (10.0, 0.0) and targets[9] == (0.0, 0.0)   # 10 x 0.09 s >= 0.85 s
+
+
+def test_stepper_publishes_the_status_and_steers_to_the_landmark():
+    from rover_common.messages import Disturbance, Pose2D, RoughTerrain, SlamPose
+    from rover_guidance.settings import default_values
+    from rover_guidance.stepper import GuidanceStepper
+    v = dict(default_values(), goal=[0.0, 0.0])
+    st = GuidanceStepper(v)
+    quiet, flat = Disturbance(0.0, 0.0), RoughTerrain(False, 0.0, 0.4)
+    big = SlamPose(Pose2D(0.1, 0.0, 0.0), (0.04, 0.0, 0.0, 0.04, 0.0, 1e-4))
+    out = st.step(NS, big, [(-3.0, 0.0)], quiet, flat)
+    assert out.velocity.goal_status == GoalStatus.RELOCALISING and not out.velocity.hold
+    assert out.velocity.v_x_mps < 0.0   # toward the landmark at (-3, 0)
+    sure = SlamPose(Pose2D(0.1, 0.0, 0.0), (1e-4, 0.0, 0.0, 1e-4, 0.0, 1e-4))
+    st2 = GuidanceStepper(v)
+    out = st2.step(NS, sure, [(-3.0, 0.0)], quiet, flat)
+    assert out.velocity.goal_status == GoalStatus.REACHED and out.velocity.hold
+
+
+def test_velocity_codec_carries_the_goal_status():
+    c = CODECS['velocity']
+    for status in range(4):
+        t, v = c.decode(c.encode(5, Velocity(0.01, -0.02, status)))
+        assert (t, v) == (5, Velocity(0.01, -0.02, status))
+    assert c.decode(c.encode(5, (0.01, 0.02)))[1] == Velocity(0.01, 0.02, 0)  # old 2-tuples
+    with pytest.raises(BadMessage, match='goal status'):
+        c.decode(c.encode(5, (0.0, 0.0, 7)))
+    with pytest.raises(BadMessage, match='goal status'):
+        c.decode(c.encode(5, (0.0, 0.0, 1.5)))
+
+
+# ----------------------------------------------------------------------------- run end
+
+def test_no_progress_ends_the_run_after_n_seconds():
+    end = RunEnd(1000.0, DT, no_progress_s=10.0)
+    reasons = [end.update(round(k * DT * NS), False, 1.0 - 0.001 * k) for k in range(200)]
+    # 0.05 m of progress every 50 steps (4.5 s): never stalls
+    assert set(reasons) == {None}
+    end = RunEnd(1000.0, DT, no_progress_s=10.0)
+    k = 0
+    while end.update(round(k * DT * NS), False, 1.0 + 0.2 * math.sin(0.05 * k)) is None:
+        k += 1
+    # circling at 0.8-1.2 m: the best (0.8 at k = 94) ... the last progress is the best 0.05
+    # below the one before, then 10 s: the run ends with its own reason
+    assert end.kind == 'no_progress' and end.reason == 'no progress for 10 s'
+    assert k * DT < 60.0
+    # off (0), or no distance given (the launcher's old call): never
+    end = RunEnd(5.0, DT, no_progress_s=0.0)
+    assert [end.update(round(k * DT * NS), False, 1.0) for k in range(56)][-1] == 'duration'
+
+
+def test_relocalising_counts_as_progress_and_uncertain_has_its_own_end():
+    end = RunEnd(1000.0, DT, no_progress_s=5.0)
+    for k in range(200):   # a detour of 18 s away from the goal
+        assert end.update(round(k * DT * NS), False, 1.0 + 0.01 * k, goal_status=2) is None
+    end = RunEnd(1000.0, DT, settle_s=2.0)
+    reason = None
+    for k in range(40):
+        reason = end.update(round(k * DT * NS), True, 0.1, goal_status=3, radius95_m=0.4321)
+    assert reason == 'goal reached, uncertain (95 % radius 0.43 m)'
+    assert end.kind == 'goal_uncertain'
+    stamps = [round(k * DT * NS) for k in range(300)]
+    assert longest_without_progress_s(stamps, [1.0] * 300) == pytest.approx(299 * DT)
+    assert longest_without_progress_s(stamps, [1.0] * 300,
+                                      [k == 150 for k in range(300)]) == pytest.approx(149 * DT)
+
+
+# ----------------------------------------------------------------------------- metrics
+
+def _row(x, y, est, cov, *, hold=False, status=0):
+    class S:
+        x_m, y_m, psi_rad, v_mps, omega_radps = x, y, 0.0, 0.05, 0.0
+    v = (0.0, 0.0, status) if hold else (0.05, 0.0, status)
+    return make_row(t=0.0, state=S, est=est, z_t1_hat=0.0, z_r1_hat=0.0, detected=False,
+                    setpoint=(x, y, 0.0), velocity=v, thrust=(0.0, 0.0), landmarks=0,
+                    est_cov=cov)
+
+
+def test_position_nees_and_calibration_band_closed_forms():
+    r = _row(1.0, 2.0, (1.1, 1.8, 0.0), (0.01, 0.0, 0.0, 0.04, 0.0, 1e-4))
+    assert metrics.position_nees(r) == pytest.approx(0.1 ** 2 / 0.01 + 0.2 ** 2 / 0.04)
+    cov = np.array([[0.02, 0.005], [0.005, 0.03]])
+    e = np.array([0.05, -0.1])
+    r = _row(0.0, 0.0, (0.05, -0.1, 0.0), (0.02, 0.005, 0.0, 0.03, 0.0, 1e-4))
+    assert metrics.position_nees(r) == pytest.approx(e @ np.linalg.solve(cov, e))
+    assert metrics.calibration_band(200) == pytest.approx(
+        (binom.ppf(0.025, 200, 0.95) / 200, binom.ppf(0.975, 200, 0.95) / 200))
+    # the chi2_2 95 % ellipse holds 95 % of Gaussian draws (binomial bound, 4000 draws)
+    rng = np.random.default_rng(1)
+    pts = rng.multivariate_normal([0.0, 0.0], cov, size=4000)
+    inside = np.mean([metrics.position_nees(_row(0.0, 0.0, (a, b, 0.0),
+                                                 (0.02, 0.005, 0.0, 0.03, 0.0, 1e-4)))
+                      <= metrics.CHI2_2_95 for a, b in pts])
+    assert abs(inside - 0.95) < 4 * math.sqrt(0.95 * 0.05 / 4000)
+
+
+# ----------------------------------------------------------------------------- worlds
+
+def test_long_and_goalside_worlds_respect_their_documented_ranges():
+    for i in range(60):
+        s = worlds.generate_world(7, i, 'long')
+        (sx, sy, _), (gx, gy) = s.start, s.goal
+        d = math.hypot(gx - sx, gy - sy)
+        assert 12.0 - 1e-3 <= d <= 20.0 + 1e-3 and 4 <= len(s.landmarks) <= 10
+        ux, uy = (gx - sx) / d, (gy - sy) / d
+        for lx, ly in s.landmarks:   # along the route only: from -1 m to the reach (<= D)
+            along = (lx - sx) * ux + (ly - sy) * uy
+            assert -1.0 - 1e-3 <= along <= d + 1e-3
+        g = worlds.generate_world(7, i, 'goalside')
+        gx, gy = g.goal
+        gaps = [math.hypot(gx - r.x_m, gy - r.y_m) - r.radius_m for r in g.rough_regions]
+        assert 0.3 - 1e-3 <= min(gaps) <= 0.7 + 1e-3   # a disc edge 0.3-0.7 m before the goal
+    assert worlds.generate_world(7, 3, 'long') == worlds.generate_world(7, 3, 'long')
+
+
+def test_goalside_grid_geometry():
+    grid = worlds.goalside_grid()
+    assert len(grid) == 3 * 3 * (5 + 2)
+    for s in grid:
+        gx, gy = s.goal
+        for r in s.rough_regions:
+            gap = math.hypot(gx - r.x_m, gy - r.y_m) - r.radius_m
+            assert min(abs(gap - g) for g in worlds.GOALSIDE_GAPS_M) < 1e-3
+            assert abs(r.y_m - gy) <= r.radius_m + 1.2   # on the line or off it by <= 1 radius
+
+
+# ----------------------------------------------------------------------------- campaign
+
+@pytest.fixture(scope='module')
+def new_profiles(tmp_path_factory):
+    rows = []
+    for prof, n in (('goalside', 4), ('long', 2)):
+        out = tmp_path_factory.mktemp(prof)
+        assert campaign.main(['--n', str(n), '--seed', '17', '--worlds', prof, '--jobs', '2',
+                              '--no-progress', '--out', str(out)]) == 0
+        rows += [json.loads(line) for line in (out / 'results.jsonl').read_text().splitlines()]
+    return rows
+
+
+def test_new_profiles_mini_campaign(new_profiles):
+    rows = new_profiles
+    agg = campaign.aggregate(rows)
+    fails = [(r['world_file'], r['worlds'], r['end_reason']) for r in rows if not r['success']]
+    assert not fails
+    assert agg['false_claims'] == 0 and agg['false_detections'] == 0
+    lo, _ = metrics.calibration_band(len(rows))
+    assert agg['calibration'] >= lo, [r['final_position_nees'] for r in rows]
+    assert all(r['end_reason'] in ('goal', ) or r['end_reason'].startswith('goal reached, unc')
+               for r in rows)
