@@ -109,10 +109,15 @@ def mahalanobis_sq(
     *,
     r_range_m2: float,
     r_bearing_rad2: float,
+    linearize_at: tuple[float, float, float, float] | None = None,
 ) -> float | None:
-    """Return the d^2 (NIS) of observation (z_r, z_b) to landmark j; None if unobservable."""
+    """Return the d^2 (NIS) of observation (z_r, z_b) to landmark j; None if unobservable.
+
+    ``linearize_at``: where H is evaluated (``models.sparse_innovation``; None: the estimate).
+    """
     terms = sparse_innovation(
-        x, P, z_r, z_b, j, r_range_m2=r_range_m2, r_bearing_rad2=r_bearing_rad2
+        x, P, z_r, z_b, j, r_range_m2=r_range_m2, r_bearing_rad2=r_bearing_rad2,
+        linearize_at=linearize_at,
     )
     return None if terms is None else nis(terms[0], terms[2])
 

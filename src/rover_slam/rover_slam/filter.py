@@ -35,6 +35,7 @@ from rover_slam.models import (
     POSE_DIM,
     EkfSlamError,
     FloatArray,
+    Linearization,
     MotionDiscretization,
     ProcessNoiseModel,
     RangeBearing,
@@ -66,6 +67,8 @@ class EkfSlamConfig:
     process_noise_model: ProcessNoiseModel
     # How eq. 38 integrates the odometry over an interval: MIDPOINT (ours) or EULER (paper).
     motion_discretization: MotionDiscretization
+    # Where F and H are evaluated: FIRST_ESTIMATES (ours, FEJ) or CURRENT (standard EKF).
+    linearization: Linearization
     # TABLE3 profile: per-step pose noise Q_sys diag (m^2, m^2, rad^2), paper Table III.
     system_noise_cov_diag: tuple[float, float, float]
     # ODOMETRY profile (ours): the filter's model of the odometry noise, sigma_V (m/s) and
@@ -103,6 +106,13 @@ class EkfSlamConfig:
         )
         for name, value in noise.items():
             set_field(self, name, value)
+        try:
+            set_field(self, "linearization", Linearization(self.linearization))
+        except ValueError as exc:
+            known = ", ".join(repr(m.value) for m in Linearization)
+            raise EkfSlamError(
+                f"linearization must be one of {known}, got {self.linearization!r}"
+            ) from exc
         set_field(
             self,
             "initial_pose_cov_diag",
@@ -161,6 +171,11 @@ class EkfSlam:
         )
         self._r_range_m2, self._r_bearing_rad2 = config.observation_noise_cov_diag
         self._midpoint = config.motion_discretization is MotionDiscretization.MIDPOINT
+        # FIRST_ESTIMATES (FEJ): the Jacobians' linearisation points -- each landmark's position
+        # at its initialisation, and the position predicted for this step (p_k|k-1)
+        self._fej = config.linearization is Linearization.FIRST_ESTIMATES
+        self._first_landmarks: list[tuple[float, float]] = []
+        self._predicted_xy: tuple[float, float] | None = None
         self._book = LandmarkBook(
             confirm_sightings=config.confirm_sightings,
             tentative_timeout_scans=config.tentative_timeout_scans,
@@ -273,13 +288,21 @@ class EkfSlam:
         q = self._process_noise(psi, speed, yaw_rate, float(dt_s))
         h = travel_heading(psi, turn_rad, self._midpoint)
         cos_h, sin_h = math.cos(h), math.sin(h)
-        x[0] += step_m * cos_h
-        x[1] += step_m * sin_h
-        x[2] = wrap_angle_slam(psi + turn_rad)
         # F = I + f02 e0 e2^T + f12 e1 e2^T (motion_jacobian).  F P: two row operations on the
         # pose rows; (F P) F^T: two column operations on the pose columns.  Landmark-landmark
         # blocks are untouched, so this is O(n); P_rm <- F P_rm comes out of the row operations.
         f02, f12 = -step_m * sin_h, step_m * cos_h
+        if self._fej:
+            # FEJ: F's position column is J (p_k+1|k - p_k|k-1), the step from the previous
+            # *prediction* (not from the updated p_k|k): Huang, Mourikis, Roumeliotis (2010)
+            start_x, start_y = self._predicted_xy or (float(x[0]), float(x[1]))
+            f02 = -(float(x[1]) + step_m * sin_h - start_y)
+            f12 = float(x[0]) + step_m * cos_h - start_x
+        x[0] += step_m * cos_h
+        x[1] += step_m * sin_h
+        x[2] = wrap_angle_slam(psi + turn_rad)
+        if self._fej:
+            self._predicted_xy = (float(x[0]), float(x[1]))
         P[0] += f02 * P[2]
         P[1] += f12 * P[2]
         P[:, 0] += f02 * P[:, 2]
@@ -467,6 +490,7 @@ class EkfSlam:
         """Fuse landmark ``drop`` into ``keep`` (``landmark_map.fuse``), counts included."""
         self._x, self._P = fuse(self._x, self._P, keep, drop)
         self._book.fused(keep, drop)
+        del self._first_landmarks[drop]
 
     def _prune_tentative(self) -> tuple[int, ...]:
         """Remove tentative landmarks not sighted for more than tentative_timeout_scans."""
@@ -479,20 +503,28 @@ class EkfSlam:
         """Marginalise landmark j out of the state (drop its rows and columns); re-index."""
         self._x, self._P = remove(self._x, self._P, j)
         self._book.removed(j)
+        del self._first_landmarks[j]
 
     # ------------------------------------------------------------------ internals
+
+    def _linearize_at(self, j: int) -> tuple[float, float, float, float] | None:
+        """FEJ: H's point for landmark j (predicted position, first estimate); else None."""
+        if not self._fej:
+            return None
+        ox, oy = self._predicted_xy or (float(self._x[0]), float(self._x[1]))
+        return (ox, oy, *self._first_landmarks[j])
 
     def _mahalanobis_sq(self, z_r: float, z_b: float, j: int) -> float | None:
         return mahalanobis_sq(
             self._x, self._P, z_r, z_b, j, r_range_m2=self._r_range_m2,
-            r_bearing_rad2=self._r_bearing_rad2,
+            r_bearing_rad2=self._r_bearing_rad2, linearize_at=self._linearize_at(j),
         )
 
     def _update_one(self, z_r: float, z_b: float, j: int) -> float | None:
         """Make one sequential EKF update with landmark j; return its NIS. O(n^2)."""
         terms = sparse_innovation(
             self._x, self._P, z_r, z_b, j, r_range_m2=self._r_range_m2,
-            r_bearing_rad2=self._r_bearing_rad2,
+            r_bearing_rad2=self._r_bearing_rad2, linearize_at=self._linearize_at(j),
         )
         if terms is None:
             return None
@@ -503,5 +535,6 @@ class EkfSlam:
     def _add_landmark(self, z_r: float, z_b: float) -> int:
         """Append landmark g(pose, z) with its full cross-covariance; return its index."""
         self._x, self._P = augment(self._x, self._P, self._r_obs, z_r, z_b)
+        self._first_landmarks.append((float(self._x[-2]), float(self._x[-1])))
         self._book.added()
         return self.num_landmarks - 1

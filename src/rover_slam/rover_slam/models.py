@@ -41,6 +41,13 @@ class ProcessNoiseModel(str, Enum):
     TABLE3 = "table3"  # paper: fixed Q_sys = Table III's diag, added once per step
 
 
+class Linearization(str, Enum):
+    """Where the Jacobians of the prediction (F) and of the update (H) are evaluated."""
+
+    CURRENT = "current"  # paper (standard EKF): at the current estimate
+    FIRST_ESTIMATES = "first_estimates"  # ours (default): FEJ-EKF, Huang et al. 2008/2010
+
+
 class MotionDiscretization(str, Enum):
     """How eq. 38 integrates the odometry over one sampling interval [t_k-1, t_k]."""
 
@@ -371,6 +378,7 @@ def sparse_innovation(
     *,
     r_range_m2: float,
     r_bearing_rad2: float,
+    linearize_at: tuple[float, float, float, float] | None = None,
 ) -> tuple[FloatArray, FloatArray, tuple[float, float, float]] | None:
     """Innovation nu (eqs. 39-40, bearing wrapped), H P (2, dim) and S^-1 for landmark j.
 
@@ -378,7 +386,9 @@ def sparse_innovation(
     H P = H_sparse (2, 5) @ P[those 5 rows] -- O(n), never a (2, dim) H.
     S = H P H^T + R_obs (diagonal ``r_range_m2``, ``r_bearing_rad2``) then needs only the
     5 matching columns of H P. Returns None if the landmark sits on the pose (eqs. 39-40
-    singular).
+    singular). ``linearize_at`` = (x, y, x_j, y_j): H is evaluated there (FEJ: the predicted
+    position and the landmark's first estimate) instead of at the current estimate; the
+    innovation always uses the current estimate.
     """
     col = POSE_DIM + LANDMARK_DIM * j
     px, py, psi = x[:POSE_DIM].tolist()
@@ -388,8 +398,16 @@ def sparse_innovation(
     r = math.sqrt(q)
     if r < MIN_PREDICTED_RANGE_M:
         return None
+    hx, hy, hq, hr = dx, dy, q, r
+    if linearize_at is not None:
+        ox, oy, fx, fy = linearize_at
+        hx, hy = fx - ox, fy - oy
+        hq = hx * hx + hy * hy
+        hr = math.sqrt(hq)
+        if hr < MIN_PREDICTED_RANGE_M:
+            return None
     # H = [[-a0, -a1, 0, a0, a1], [-b0, -b1, -1, b0, b1]] on columns (x, y, psi, x_j, y_j)
-    a0, a1, b0, b1 = dx / r, dy / r, -dy / q, dx / q
+    a0, a1, b0, b1 = hx / hr, hy / hr, -hy / hq, hx / hq
     h = np.array(((-a0, -a1, 0.0, a0, a1), (-b0, -b1, -1.0, b0, b1)))
     hp = h @ P[(0, 1, 2, col, col + 1), :]
     (hp0x, hp0y, hp0p), (hp1x, hp1y, hp1p) = hp[:, :POSE_DIM].tolist()

@@ -32,6 +32,12 @@ SLAM_SPECS = (
               description="eq. 38 over [t_k-1, t_k]: 'midpoint' (ours: mean of the odometry at "
                           "t_k-1 and t_k, mid-interval heading) or 'euler' (paper: odometry and "
                           "heading at t_k-1)"),
+    ParamSpec(name='linearization', default='current',
+              description="where the Jacobians F (eq. 38) and H (eqs. 39-40) are evaluated: "
+                          "'first_estimates' (ours: FEJ-EKF, Huang, Mourikis and Roumeliotis; "
+                          "F from the previous prediction, H at each landmark's first estimate "
+                          "and the predicted position) or 'current' (paper: standard EKF, at "
+                          "the current estimate)"),
     ParamSpec(name='system_noise_var', default=[0.01 ** 2, 0.01 ** 2, (math.pi / 180.0) ** 2],
               source='paper',
               description="system noise variances per step [m^2, m^2, rad^2] (Table III); used "
@@ -92,6 +98,7 @@ def slam_config(v: Mapping[str, Any]) -> EkfSlamConfig:
     return EkfSlamConfig(
         process_noise_model=v['process_noise_model'],
         motion_discretization=v['motion_discretization'],
+        linearization=v['linearization'],
         system_noise_cov_diag=tuple(v['system_noise_var']),
         odometry_noise_std=tuple(v['odometry_noise_std']),
         model_error_std=tuple(v['model_error_std']),
