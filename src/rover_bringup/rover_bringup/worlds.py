@@ -26,6 +26,34 @@ start heading     0.3: on the goal line; else    same
                   uniform +-90 deg off it
 ================  =============================  =============================
 
+Two more profiles (issue 17; ours), worlds a user will meet:
+
+================  =============================  =============================
+item              ``long``                       ``goalside``
+================  =============================  =============================
+start->goal D     12-20 m                        4.5-9 m
+rough discs       0-3, radius 0.3-0.9 m, along   one disc (radius 0.3-0.8 m) whose
+                  1.2..D-1.0 m, across within    edge is 0.3-0.7 m before the goal,
+                  +-(0.6 * radius)               across within +-radius; with
+                                                 probability 0.25 instead two such
+                                                 discs at +-(40-90) deg off the
+                                                 line (one each side of the goal);
+                                                 0.5: one more disc on the way
+                                                 (along 1.2..D-2.5 m)
+disc C_c / L_c    1.2-2.5 / 40                   1.2-2.5 / 40
+landmarks         4-10, along the route only:    3-9, along -1..D+1 m
+                  along -1 m .. reach, reach =
+                  D * U(0.6, 1.0) (often none
+                  within sensor range of the
+                  last metres)
+landmark across   0.6-2.5 m either side          0.6-2.5 m either side
+start heading     as ``standard``                as ``standard``
+================  =============================  =============================
+
+:func:`goalside_grid` is a fixed grid of 63 such worlds (issue 17's test worlds): radius
+0.3/0.55/0.8 m, edge 0.3/0.5/0.7 m before the goal, on the line or off it by 0.5 or 1
+radius either side, and two discs one each side of the goal (90 deg) or at 60 deg.
+
 Every world also keeps (ours): the start and the goal at least 0.3 m outside every disc;
 discs at least 0.3 m apart (edge to edge); the start drawn uniformly in [0, 10] x [0, 10] m
 and the goal line in any direction. The duration is ``120 + 60 * D`` s.
