@@ -105,6 +105,7 @@ potential_guidance:
     relocalise_range_m: 1.5          # ours: a detour turns back this close to its landmark
     relocalise_timeout_s: 400.0      # ours: ... or after this long
     goal_capture_radius_m: 1.0       # ours (0 = off)
+    capture_goal_scale_m: 1.0        # ours (issue 17): cone rule of the capture's line of sight (0 = earlier)
     approach_speed_floor_mps: 0.03   # ours (0 = eqs. 27-28 as printed)
     hazard_merge_radius_m: 0.8       # ours
     hazard_point_spacing_m: 0.05     # ours

@@ -48,3 +48,12 @@ paper:                    # every printed choice of the paper at once
     new_landmark_gate: 13.82
     confirm_sightings: 1
     merge_gate: 0.0
+before_issue17:           # main before issue 17: no cone rule, claim by the estimate, no end
+  potential_guidance:     # for want of progress, the standard EKF's Jacobians
+    capture_goal_scale_m: 0.0
+    claim_radius_m: 0.0
+    relocalise_attempts: 0
+  simulator:
+    no_progress_s: 0.0
+  ekf_slam:
+    linearization: current

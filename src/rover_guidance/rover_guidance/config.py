@@ -65,6 +65,7 @@ class GuidanceConfig:
     goal_tolerance_m: float         # ours: success radius (judged on the truth)
     goal_stop_radius_m: float       # ours: hold once the estimate is this close (<= tol.)
     goal_capture_radius_m: float    # ours: hazard field cannot stop progress this close
+    capture_goal_scale_m: float     # ours (issue 17): line-of-sight cone rule near the goal
     approach_speed_floor_mps: float  # ours: floor on |v| exp(-1/d) of (27)-(28); 0: printed
     hazard_merge_radius_m: float    # ours: an onset this close to a known hazard re-arms it
     hazard_point_spacing_m: float   # ours: REGION: a new point this far from the others
@@ -88,6 +89,7 @@ class GuidanceConfig:
                 raise GuidanceError(f'{name} must be a finite number > 0, got {v!r}')
         for name in ('obstacle_c_r', 'hazard_c_r', 'sigmoid_z_bar', 'circulation_gain',
                      'hazard_merge_radius_m', 'max_speed_mps', 'goal_capture_radius_m',
+                     'capture_goal_scale_m',
                      'approach_speed_floor_mps', 'hazard_inflation_m', 'hazard_episode_gap_s'):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0.0:

@@ -67,7 +67,8 @@ class PotentialGuidance(HazardMemory):
         hx, hy = self.hazard_field(x_m, y_m, detected)
         if cfg.goal_capture_radius_m > 0.0 and dist < 2.0 * cfg.goal_capture_radius_m:
             sight = line_of_sight_weight(x_m, y_m, cfg.goal_x_m, cfg.goal_y_m,
-                                         self.hazard_points())
+                                         self.hazard_points(),
+                                         goal_scale_m=cfg.capture_goal_scale_m)
             hx, hy = goal_capture(hx, hy, cfg.goal_x_m - x_m, cfg.goal_y_m - y_m,
                                   math.hypot(gx, gy), radius_m=cfg.goal_capture_radius_m,
                                   weight=sight)

@@ -85,6 +85,12 @@ GUIDANCE_SPECS = (
                           '(d / radius) times the steering field and may oppose the goal '
                           'direction by at most half of it (relaxed smoothly up to twice the '
                           'distance) [m]; 0 = off'),
+    ParamSpec(name='capture_goal_scale_m', default=1.0,
+              description='a hazard point nearer the goal than this blocks the goal capture '
+                          "only for approaches within a cone toward it: its line-of-sight "
+                          'clearances (0.45, 0.7) m scale with its distance from the goal / '
+                          'this [m] (ours, issue 17: without it a point just before the goal '
+                          'blocked every approach and the rover orbited); 0 = unscaled'),
     ParamSpec(name='approach_speed_floor_mps', default=0.03,
               description='floor on the look-ahead length (size of v) exp(-1/d) of eqs. '
                           '(27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed'),
@@ -141,6 +147,7 @@ def default_values() -> dict[str, Any]:
 _SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r',
          'sigmoid_gamma', 'sigmoid_z_bar', 'hazard_distance_r_m', 'circulation_gain',
          'default_side', 'goal_tolerance_m', 'goal_stop_radius_m', 'goal_capture_radius_m',
+         'capture_goal_scale_m',
          'approach_speed_floor_mps', 'hazard_merge_radius_m', 'hazard_point_spacing_m',
          'hazard_inflation_m', 'hazard_max_points', 'hazard_episode_gap_s', 'dt_s',
          'max_speed_mps', 'reverse_while_detected')
