@@ -1,7 +1,8 @@
 """Campaigns: many headless runs on random worlds, scored on the true state.
 
     python -m rover_bringup.campaign --n N --seed S [--jobs J] [--engine local|dask]
-        [--scheduler ADDR] [--worlds standard|hard|long|goalside|mixed] [--profile NAME]
+        [--scheduler ADDR] [--worlds standard|hard|long|goalside|mixed|goalside_grid]
+        [--profile NAME]
         [--set node.param=v ...] [--scenarios DIR] [--params P] --out DIR
 
 Writes, under ``--out DIR``:
@@ -39,12 +40,13 @@ from rover_bringup.config import RunError, default_config_path, resolve_all
 from rover_bringup.runner import run
 from rover_bringup.metrics import calibration_band, nees_band
 from rover_bringup.profiles import overrides_from_args
-from rover_bringup.worlds import (PROFILES, WorldError, generate_world, profile_for,
-                                  write_scenario)
+from rover_bringup.worlds import (PROFILES, WorldError, generate_world, goalside_grid,
+                                  profile_for, write_scenario)
 from rover_common.params import ParamError
 from rover_common.scenario import ScenarioError, load_scenario
 
 WALL_FIELDS = ('wall_time_s', 'realtime_factor')
+GRID = 'goalside_grid'   # --worlds: the fixed grid of issue 17's hazard-by-the-goal worlds
 # Targets of issue 8 (ours): name -> (description, test on the aggregate)
 SLAM_FINAL_ERROR_M = 0.10
 CALIBRATION_MIN = 0.93   # issue 17: true final position inside the 95 % ellipse
@@ -368,6 +370,11 @@ def build_tasks(*, n: int, seed: int, worlds: str, out: Path, scenarios: str | N
             load_scenario(f)  # fail early, naming the file
         files = files[:n] if n else files
         return [Task(i, str(f), 'given', params, overrides) for i, f in enumerate(files)]
+    if worlds == GRID:
+        grid = goalside_grid()
+        grid = grid[:n] if n else grid
+        return [Task(i, str(write_scenario(s, out / 'scenarios' / f'world_{i:04d}.yaml')),
+                     GRID, params, overrides) for i, s in enumerate(grid)]
     if n <= 0:
         raise CampaignError(f'--n must be > 0, got {n}')
     tasks = []
@@ -389,9 +396,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
     ap.add_argument('--engine', choices=('local', 'dask'), default='local')
     ap.add_argument('--scheduler', help='address of a running Dask scheduler (engine dask)')
-    ap.add_argument('--worlds', choices=(*PROFILES, 'mixed'), default='mixed',
-                    help='range of the generated worlds '
-                         '(mixed alternates; see rover_bringup.worlds)')
+    ap.add_argument('--worlds', choices=(*PROFILES, 'mixed', GRID), default='mixed',
+                    help='range of the generated worlds (mixed alternates standard and hard; '
+                         f'{GRID}: the fixed grid of 63 worlds, --n the first n; see '
+                         'rover_bringup.worlds)')
     ap.add_argument('--profile', action='append', default=[],
                     help='named parameter profile from config/profiles.yaml (e.g. paper)')
     ap.add_argument('--set', action='append', default=[], metavar='NODE.PARAM=VALUE')
