@@ -225,7 +225,8 @@ def test_inverse_observation_jacobians_and_round_trip(pose: np.ndarray, z: np.nd
 
 
 def test_sparse_sequential_update_equals_filterpy_dense_update() -> None:
-    slam = mapped_slam()
+    """The standard EKF (H at the current estimate) is filterpy's update."""
+    slam = mapped_slam(default_config(linearization="current"))
     dim = slam.state.size
     ekf = ExtendedKalmanFilter(dim_x=dim, dim_z=2)
     ekf.x, ekf.P, ekf.R = slam.state, slam.covariance, R_OBS.copy()
@@ -259,6 +260,47 @@ def test_sparse_sequential_update_equals_filterpy_dense_update() -> None:
     np.testing.assert_allclose(slam.state, ekf.x, rtol=0, atol=1e-12)
     np.testing.assert_allclose(slam.covariance, ekf.P, rtol=0, atol=1e-13)
     assert np.abs(slam.state - mapped_slam().state).max() > 1e-4  # the update did move the state
+
+
+def test_first_estimates_jacobians_hand_values() -> None:
+    """FEJ (the default): F from the previous prediction, H at the first estimates.
+
+    After an update has moved the pose (p_k|k != p_k|k-1), the next prediction's F has the
+    position column J (p_k+1|k - p_k|k-1); the next update's S = H P H^T + R has H at the
+    landmark's first estimate and the predicted position, its innovation the current estimate.
+    Both are recomputed densely; the standard EKF's differ.
+    """
+    fej, std = mapped_slam(), mapped_slam(default_config(linearization="current"))
+    assert fej.config.linearization.value == "first_estimates"
+    first = fej.landmarks.copy()
+    prior = fej.pose.copy()   # p_k|k-1
+    rng = np.random.default_rng(3)
+    truth = fej.pose + np.array([0.01, -0.01, 0.01])
+    z0 = scan(truth, LANDMARKS[[1]], rng)
+    for f in (fej, std):
+        f.update(z0, landmark_ids=[11])   # moves the pose and landmark 1
+    assert np.abs(fej.pose - prior).max() > 1e-5   # the update moved p_k|k off p_k|k-1
+    u = {"speed_mps": 0.2, "yaw_rate_radps": 0.3, "dt_s": 0.09}
+    q = fej.process_noise(**u)
+    p_before = fej.covariance
+    fej.predict(**u)
+    d = fej.pose[:2] - prior[:2]   # p_k+1|k - p_k|k-1
+    f_mat = np.eye(3)
+    f_mat[0, 2], f_mat[1, 2] = -d[1], d[0]
+    np.testing.assert_allclose(fej.covariance[:3, :3], f_mat @ p_before[:3, :3] @ f_mat.T + q,
+                               rtol=0, atol=1e-15)
+    std.predict(**u)
+    assert not np.allclose(fej.covariance[:3, :3], std.covariance[:3, :3], rtol=0, atol=1e-12)
+    x, p = fej.state, fej.covariance
+    z = scan(truth, LANDMARKS[[1]], rng)[0]
+    h_pose, h_lm = observation_jacobian(fej.pose, first[1])   # p_k+1|k, first estimate
+    h = np.zeros((2, x.size))
+    h[:, :3], h[:, 5:7] = h_pose, h_lm
+    nu = np.array([z.range_m, z.bearing_rad]) - observation_model(x[:3], x[5:7])
+    nu[1] = wrap_angle(float(nu[1]))
+    expected = nu @ np.linalg.solve(h @ p @ h.T + R_OBS, nu)
+    assert fej.update([z], landmark_ids=[11]).nis[0] == pytest.approx(expected, rel=1e-9)
+    assert np.abs(x[5:7] - first[1]).max() > 1e-4   # the landmark had moved: H differs
 
 
 @pytest.mark.parametrize("config", [CFG, CFG_T3], ids=["odometry_midpoint", "table3_euler"])

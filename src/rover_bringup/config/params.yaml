@@ -18,7 +18,7 @@ simulator:
     end_run: true                    # ours: end at goal + settle or duration, then exit 0 (the launcher sets false)
     stats_file: ''                   # ours: the launcher sets it (child processes)
     duration_s: 400.0                # ours
-    no_progress_s: 150.0             # ours: end as 'no progress for N s' (0 = never)
+    no_progress_s: 200.0             # ours: end as 'no progress for N s' (0 = never)
     substeps: 9                      # ours: 10 ms internal integration step
     seed: 1                          # ours
     start_pose: [1.0, 3.0, 0.0]      # paper (x, y); ours (psi)
@@ -67,6 +67,7 @@ ekf_slam:
     initial_pose_std: [0.001, 0.001, 0.001]   # ours
     process_noise_model: odometry    # ours (table3 = paper: system_noise_var per step)
     motion_discretization: midpoint  # ours (euler = eq. 38 as printed)
+    linearization: first_estimates   # ours (issue 17: FEJ-EKF; current = the standard EKF)
     system_noise_var: [0.0001, 0.0001, 0.00030461741978670857]   # paper Table III (table3)
     odometry_noise_std: [0.002, 0.005]        # ours (= simulator odom_speed/yaw_rate_std)
     model_error_std: [0.0001, 0.00003, 0.00003]  # ours (floor, per sqrt(s): along, cross, yaw)

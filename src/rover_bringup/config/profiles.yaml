@@ -29,6 +29,7 @@ paper_slam:               # the EKF-SLAM as printed (eq. 38 Euler, Table III noi
   ekf_slam:               # earlier association (gate 13.82, no confirmation, no merge)
     process_noise_model: table3
     motion_discretization: euler
+    linearization: current
     new_landmark_gate: 13.82
     confirm_sightings: 1
     merge_gate: 0.0
@@ -45,6 +46,7 @@ paper:                    # every printed choice of the paper at once
   ekf_slam:
     process_noise_model: table3
     motion_discretization: euler
+    linearization: current
     new_landmark_gate: 13.82
     confirm_sightings: 1
     merge_gate: 0.0

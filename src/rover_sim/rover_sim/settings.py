@@ -60,7 +60,7 @@ SIM_SPECS = COMMON_SPECS + (
     P('stats_file', '', 'JSON file the step/latency statistics are written to on shutdown '
       '(empty: none)'),
     P('duration_s', 400.0, 'simulated time after which the simulator stops stepping [s]'),
-    P('no_progress_s', 150.0, "the run ends as 'no progress for N s' when the SLAM estimate's "
+    P('no_progress_s', 200.0, "the run ends as 'no progress for N s' when the SLAM estimate's "
       'distance to the goal has not come 0.05 m below its best for this long [s] (the '
       'headless runner and the launcher; 0 = never)'),
     P('substeps', 9, 'internal integration steps per control period'),

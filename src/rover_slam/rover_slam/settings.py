@@ -32,7 +32,7 @@ SLAM_SPECS = (
               description="eq. 38 over [t_k-1, t_k]: 'midpoint' (ours: mean of the odometry at "
                           "t_k-1 and t_k, mid-interval heading) or 'euler' (paper: odometry and "
                           "heading at t_k-1)"),
-    ParamSpec(name='linearization', default='current',
+    ParamSpec(name='linearization', default='first_estimates',
               description="where the Jacobians F (eq. 38) and H (eqs. 39-40) are evaluated: "
                           "'first_estimates' (ours: FEJ-EKF, Huang, Mourikis and Roumeliotis; "
                           "F from the previous prediction, H at each landmark's first estimate "
