@@ -23,7 +23,8 @@ NS = 10 ** 9
 
 
 def _claim(**kw):
-    base = dict(goal_x_m=0.0, goal_y_m=0.0, goal_stop_radius_m=0.15, claim_radius_m=0.35,
+    base = dict(goal_x_m=0.0, goal_y_m=0.0, goal_stop_radius_m=0.15, min_stop_radius_m=0.05,
+                claim_radius_m=0.35,
                 relocalise_attempts=1, relocalise_range_m=1.5, relocalise_timeout_s=10.0,
                 dt_s=DT)
     base.update(kw)
@@ -44,10 +45,17 @@ def test_claim_is_certain_only_with_a_small_enough_radius():
     assert c.update(0.1, 0.0, (0.01, 0.0, 0.01), []) == (0.0, 0.0)
     assert c.status is GoalStatus.REACHED and c.holding
     assert c.radius95_m == pytest.approx(0.2448, abs=1e-4)
-    # sigma 0.11: 0.1 + 0.269 > 0.35, no landmark to re-observe: uncertain
+    # sigma 0.11: r95 0.269 leaves 0.081 m: the stop radius shrinks to it, then reached
     c = _claim()
     c.update(0.1, 0.0, (0.0121, 0.0, 0.0121), [])
-    assert c.status is GoalStatus.UNCERTAIN and c.holding
+    assert c.status is GoalStatus.DRIVING and c.stop_radius_m == pytest.approx(0.35 - 0.2692,
+                                                                            abs=1e-4)
+    c.update(0.07, 0.0, (0.0121, 0.0, 0.0121), [])
+    assert c.status is GoalStatus.REACHED
+    # sigma 0.125: r95 0.306 leaves 0.044 < 0.05 m; no landmark to re-observe: uncertain
+    c = _claim()
+    c.update(0.1, 0.0, (0.015625, 0.0, 0.015625), [])
+    assert c.status is GoalStatus.UNCERTAIN and c.holding and c.stop_radius_m == 0.15
     # outside the stop radius nothing is claimed; claim_radius_m = 0: by the estimate alone
     c = _claim()
     c.update(0.2, 0.0, (1e-6, 0.0, 1e-6), [])

@@ -102,6 +102,7 @@ potential_guidance:
     goal_tolerance_m: 0.3            # ours: success radius (truth)
     goal_stop_radius_m: 0.15         # ours: hold when the estimate is this close (0.3 = earlier)
     claim_radius_m: 0.35             # ours (issue 17): 'reached' needs d + 95 % radius <= this (0 = paper)
+    claim_min_stop_radius_m: 0.05    # ours (issue 17): drive this close for a certain claim
     relocalise_attempts: 1           # ours (issue 17): detours to the nearest landmark (0 = none)
     relocalise_range_m: 1.5          # ours: a detour turns back this close to its landmark
     relocalise_timeout_s: 400.0      # ours: ... or after this long

@@ -6,7 +6,10 @@ radius (:func:`radius95_m`: ``sqrt(chi2_2(0.95) lambda_max(P_xy))``, the circle 
 the 95 % ellipse), the goal is **reached** when ``d <= goal_stop_radius_m`` and
 ``d + r95 <= claim_radius_m``; the true position is then within ``claim_radius_m`` of the
 goal with probability >= 95 % for a consistent filter. ``claim_radius_m`` = 0.35 m is the
-success radius of the metrics (tolerance 0.3 m + 0.05 m).
+success radius of the metrics (tolerance 0.3 m + 0.05 m). When ``r95`` leaves less than
+``goal_stop_radius_m`` but at least ``min_stop_radius_m`` of slack, the rover drives closer:
+its stop radius (:attr:`GoalClaim.stop_radius_m`, which the guidance holds at) shrinks to
+``claim_radius_m - r95``.
 
 **Re-localisation** (a named behaviour): when the estimate is at the goal but ``r95`` is too
 large, the rover drives toward the mapped landmark nearest to it until its estimate is within
@@ -49,6 +52,7 @@ class ClaimConfig:
     goal_x_m: float
     goal_y_m: float
     goal_stop_radius_m: float     # the estimate holds this close to the goal
+    min_stop_radius_m: float      # ... or closer, down to this, for a certain claim
     claim_radius_m: float         # d + r95 <= this for a certain claim; 0 = the paper's claim
     relocalise_attempts: int      # detours to a landmark before "uncertain"; 0 = none
     relocalise_range_m: float     # a detour ends this close (by the estimate) to its landmark
@@ -68,6 +72,7 @@ class GoalClaim:
         self.target: tuple[float, float] = (config.goal_x_m, config.goal_y_m)
         self.attempts = 0
         self.radius95_m: float | None = None   # at the claim (reached or uncertain)
+        self.stop_radius_m = config.goal_stop_radius_m   # where the guidance holds
         self._leg_steps = 0
 
     @property
@@ -89,9 +94,13 @@ class GoalClaim:
                 self.status, self.target = GoalStatus.DRIVING, (cfg.goal_x_m, cfg.goal_y_m)
             return self.target
         d = math.hypot(x_m - cfg.goal_x_m, y_m - cfg.goal_y_m)
-        if d > cfg.goal_stop_radius_m:
-            return self.target
         r95 = 0.0 if cov_xy is None else radius95_m(*cov_xy)
+        slack = cfg.claim_radius_m - r95
+        self.stop_radius_m = cfg.goal_stop_radius_m
+        if cfg.claim_radius_m > 0.0 and cfg.min_stop_radius_m <= slack:
+            self.stop_radius_m = min(cfg.goal_stop_radius_m, slack)
+        if d > self.stop_radius_m:
+            return self.target
         if cfg.claim_radius_m <= 0.0 or d + r95 <= cfg.claim_radius_m:
             self.status, self.radius95_m = GoalStatus.REACHED, r95
         elif self.attempts < cfg.relocalise_attempts and landmarks_xy:

@@ -70,6 +70,10 @@ GUIDANCE_SPECS = (
                           'distance plus the 95 % position radius <= this [m] (ours, issue 17: '
                           'the truth within it at 95 %; = goal_tolerance_m + 0.05); 0 = the '
                           "paper's claim by the estimate alone"),
+    ParamSpec(name='claim_min_stop_radius_m', default=0.05,
+              description='when the 95 % radius leaves less slack than goal_stop_radius_m, the '
+                          'rover drives closer, down to this distance, to make a certain claim '
+                          '[m] (ours)'),
     ParamSpec(name='relocalise_attempts', default=1,
               description='re-localisation detours (drive to within relocalise_range_m of the '
                           'nearest mapped landmark, then back) before the claim is '
@@ -178,11 +182,15 @@ def claim_config(v: Mapping[str, Any]) -> ClaimConfig:
     for name in ('claim_radius_m', 'relocalise_range_m', 'relocalise_timeout_s'):
         if not v[name] >= 0.0:
             raise GuidanceError(f'{name} must be >= 0, got {v[name]!r}')
+    if not 0.0 < v['claim_min_stop_radius_m'] <= v['goal_stop_radius_m']:
+        raise GuidanceError('claim_min_stop_radius_m must be in (0, goal_stop_radius_m], got '
+                            f"{v['claim_min_stop_radius_m']!r}")
     attempts = v['relocalise_attempts']
     if isinstance(attempts, bool) or not isinstance(attempts, int) or attempts < 0:
         raise GuidanceError(f'relocalise_attempts must be an integer >= 0, got {attempts!r}')
     return ClaimConfig(goal_x_m=v['goal'][0], goal_y_m=v['goal'][1],
                        goal_stop_radius_m=v['goal_stop_radius_m'],
+                       min_stop_radius_m=v['claim_min_stop_radius_m'],
                        claim_radius_m=v['claim_radius_m'], relocalise_attempts=attempts,
                        relocalise_range_m=v['relocalise_range_m'],
                        relocalise_timeout_s=v['relocalise_timeout_s'], dt_s=v['dt_s'])

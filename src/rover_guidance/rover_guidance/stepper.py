@@ -50,7 +50,8 @@ class GuidanceStepper:
             pose = pose.pose
         if not all(math.isfinite(v) for v in (*pose, *(cov or ()))):
             raise GuidanceError(f'guidance pose must be finite, got {pose!r}, cov {cov!r}')
-        self._retarget(self.claim.update(pose.x_m, pose.y_m, cov, landmarks))
+        self._retarget(self.claim.update(pose.x_m, pose.y_m, cov, landmarks),
+                       self.claim.stop_radius_m)
         cmd = self.guidance.step(x_m=pose.x_m, y_m=pose.y_m, psi_rad=pose.psi_rad,
                                  landmarks_xy=landmarks, z_t1_hat=disturbance.z_t1_hat,
                                  detected=rough_terrain.detected)
@@ -61,18 +62,22 @@ class GuidanceStepper:
                               Velocity(cmd.v_x_mps, cmd.v_y_mps, int(self.claim.status)),
                               tuple(self.guidance.hazard_points()))
 
-    def _retarget(self, target: tuple[float, float]) -> None:
-        """Steer the potentials to ``target`` (the goal, or a re-localisation landmark)."""
+    def _retarget(self, target: tuple[float, float], stop_radius_m: float) -> None:
+        """Steer the potentials to ``target`` (the goal, or a re-localisation landmark).
+
+        They hold within ``stop_radius_m`` of it (the claim's, <= goal_stop_radius_m).
+        """
         cfg = self.guidance.config
-        if (cfg.goal_x_m, cfg.goal_y_m) != target:
+        if (cfg.goal_x_m, cfg.goal_y_m, cfg.goal_stop_radius_m) != (*target, stop_radius_m):
             self.guidance.config = dataclasses.replace(cfg, goal_x_m=target[0],
-                                                       goal_y_m=target[1])
+                                                       goal_y_m=target[1],
+                                                       goal_stop_radius_m=stop_radius_m)
 
     def reconfigure(self, values: Mapping[str, Any]) -> None:
         """Apply live parameter changes: a new configuration, the remembered hazards kept."""
         self.guidance.config = guidance_config(values)
         self.claim.config = claim_config(values)
-        self._retarget(self.claim.target)
+        self._retarget(self.claim.target, self.claim.stop_radius_m)
 
 
 def build_guidance_stepper(values: Mapping[str, Any]) -> GuidanceStepper:
