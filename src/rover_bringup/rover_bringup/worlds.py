@@ -281,6 +281,7 @@ def goalside_grid() -> list[Scenario]:
     centre r + g from the goal and o * r across the line (o in :data:`GOALSIDE_OFFSETS`); and
     two discs of radius r with edges g from the goal, at +-a off the line behind the goal's
     approach (a in :data:`GOALSIDE_PAIR_DEG`; 90 deg: one each side of the goal), C_c 2.0.
+    World i has seed i + 1: independent noise, so the grid's SLAM figures are 63 draws.
     """
     sx, sy, gx, gy = 1.0, 3.0, 6.0, 3.0
     d = gx - sx
@@ -298,13 +299,13 @@ def goalside_grid() -> list[Scenario]:
                 across = o * r
                 along = math.sqrt(c * c - across * across)
                 out.append(Scenario(
-                    name=f'goalside-r{r:g}-g{g:g}-o{o:+g}', seed=1,
+                    name=f'goalside-r{r:g}-g{g:g}-o{o:+g}', seed=len(out) + 1,
                     start=(sx, sy, 0.0), goal=(gx, gy), duration_s=round(120.0 + 60.0 * d, 1),
                     rough_regions=(disc(gx - along, gy + across, r),), landmarks=lms))
             for a in GOALSIDE_PAIR_DEG:
                 t = math.radians(a)
                 out.append(Scenario(
-                    name=f'goalside-pair-r{r:g}-g{g:g}-a{a:g}', seed=1,
+                    name=f'goalside-pair-r{r:g}-g{g:g}-a{a:g}', seed=len(out) + 1,
                     start=(sx, sy, 0.0), goal=(gx, gy), duration_s=round(120.0 + 60.0 * d, 1),
                     rough_regions=(disc(gx - c * math.cos(t), gy + c * math.sin(t), r),
                                    disc(gx - c * math.cos(t), gy - c * math.sin(t), r)),
