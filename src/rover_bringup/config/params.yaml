@@ -18,6 +18,7 @@ simulator:
     end_run: true                    # ours: end at goal + settle or duration, then exit 0 (the launcher sets false)
     stats_file: ''                   # ours: the launcher sets it (child processes)
     duration_s: 400.0                # ours
+    no_progress_s: 200.0             # ours: end as 'no progress for N s' (0 = never)
     substeps: 9                      # ours: 10 ms internal integration step
     seed: 1                          # ours
     start_pose: [1.0, 3.0, 0.0]      # paper (x, y); ours (psi)
@@ -67,6 +68,7 @@ ekf_slam:
     initial_pose_std: [0.001, 0.001, 0.001]   # ours
     process_noise_model: odometry    # ours (table3 = paper: system_noise_var per step)
     motion_discretization: midpoint  # ours (euler = eq. 38 as printed)
+    linearization: first_estimates   # ours (issue 17: FEJ-EKF; current = the standard EKF)
     system_noise_var: [0.0001, 0.0001, 0.00030461741978670857]   # paper Table III (table3)
     odometry_noise_std: [0.002, 0.005]        # ours (= simulator odom_speed/yaw_rate_std)
     model_error_std: [0.0001, 0.00003, 0.00003]  # ours (floor, per sqrt(s): along, cross, yaw)
@@ -100,7 +102,13 @@ potential_guidance:
     lookahead_norm: euclidean        # ours (per_axis = printed)
     goal_tolerance_m: 0.3            # ours: success radius (truth)
     goal_stop_radius_m: 0.15         # ours: hold when the estimate is this close (0.3 = earlier)
+    claim_radius_m: 0.35             # ours (issue 17): 'reached' needs d + 95 % radius <= this (0 = paper)
+    claim_min_stop_radius_m: 0.05    # ours (issue 17): drive this close for a certain claim
+    relocalise_attempts: 1           # ours (issue 17): detours to the nearest landmark (0 = none)
+    relocalise_range_m: 1.5          # ours: a detour turns back this close to its landmark
+    relocalise_timeout_s: 400.0      # ours: ... or after this long
     goal_capture_radius_m: 1.0       # ours (0 = off)
+    capture_goal_scale_m: 1.0        # ours (issue 17): cone rule of the capture's line of sight (0 = earlier)
     approach_speed_floor_mps: 0.03   # ours (0 = eqs. 27-28 as printed)
     hazard_merge_radius_m: 0.8       # ours
     hazard_point_spacing_m: 0.05     # ours

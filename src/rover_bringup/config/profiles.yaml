@@ -13,6 +13,8 @@ paper_guidance:           # the whole guidance as printed (eqs. 21-28, 32-36), n
     goal_stop_radius_m: 0.3
     goal_capture_radius_m: 0.0
     approach_speed_floor_mps: 0.0
+    claim_radius_m: 0.0
+    relocalise_attempts: 0
 point_hazards:            # landed main before issue 8: one origin-free point per detection
   potential_guidance:
     avoidance_mode: origin_free
@@ -27,6 +29,7 @@ paper_slam:               # the EKF-SLAM as printed (eq. 38 Euler, Table III noi
   ekf_slam:               # earlier association (gate 13.82, no confirmation, no merge)
     process_noise_model: table3
     motion_discretization: euler
+    linearization: current
     new_landmark_gate: 13.82
     confirm_sightings: 1
     merge_gate: 0.0
@@ -38,9 +41,21 @@ paper:                    # every printed choice of the paper at once
     goal_stop_radius_m: 0.3
     goal_capture_radius_m: 0.0
     approach_speed_floor_mps: 0.0
+    claim_radius_m: 0.0
+    relocalise_attempts: 0
   ekf_slam:
     process_noise_model: table3
     motion_discretization: euler
+    linearization: current
     new_landmark_gate: 13.82
     confirm_sightings: 1
     merge_gate: 0.0
+before_issue17:           # main before issue 17: no cone rule, claim by the estimate, no end
+  potential_guidance:     # for want of progress, the standard EKF's Jacobians
+    capture_goal_scale_m: 0.0
+    claim_radius_m: 0.0
+    relocalise_attempts: 0
+  simulator:
+    no_progress_s: 0.0
+  ekf_slam:
+    linearization: current

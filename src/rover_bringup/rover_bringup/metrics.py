@@ -13,7 +13,11 @@ is used here only, never in the estimators.
   edge) was detected within ``DETECTION_DEADLINE_S`` of the entry.
 
 "Goal reached" (``goal_reached``) stays what the rover itself knows: the guidance said so
-from the SLAM estimate. It is reported, and it is not success.
+from the SLAM estimate and its covariance (a certain claim, ``Velocity.goal_status`` 1 at the
+hold; ``rover_guidance.goal_claim``). It is reported, and it is not success. A hold with
+status 3 is ``goal_claim: 'uncertain'``: never a claim. A **false claim** (issue 17) is
+"goal reached" with the true final distance above ``goal_tolerance_m + SUCCESS_MARGIN_M``.
+Re-localisation detours (status 2) are counted (``relocalisations``) and timed.
 
 **Consistency.** The pose NEES of a row is ``e^T P^-1 e`` with the true error
 ``e = (x, y, psi)_est - (x, y, psi)_true`` (heading wrapped) and the SLAM pose covariance P;
@@ -21,12 +25,21 @@ it is chi^2 with 3 dof for a consistent filter. A run reports its time-averaged 
 whether it lies inside the 95 % interval of one chi^2(3) draw, which is conservative,
 because successive samples are correlated. A campaign of M runs checks the mean of the
 run averages against chi^2(3M)/M (:func:`nees_band`).
+
+**Calibration** (issue 17). A run also reports whether its true final position lies inside
+the final estimate's 95 % position ellipse (2-dof NEES <= chi^2_2(0.95) = 5.99,
+:func:`position_nees`) and the 95 % position radius (:func:`radius95_m`). For a consistent
+filter the fraction of runs inside is 95 %; a campaign of M runs reports it with its
+binomial band (:func:`calibration_band`).
 """
 from __future__ import annotations
 
 import math
 import statistics
 from typing import Any, Final, Mapping, Sequence
+
+from rover_common.run_end import longest_without_progress_s
+from rover_guidance.goal_claim import CHI2_2_95, GoalStatus, radius95_m
 
 SUCCESS_MARGIN_M: Final[float] = 0.05      # ours (issue 8): true final distance <= tol + this
 MAX_PENETRATION_M: Final[float] = 0.15     # ours (issue 8)
@@ -48,6 +61,14 @@ def nees_band(dof: int, samples: int, confidence: float = 0.95) -> tuple[float, 
     return float(chi2.ppf(lo, n)) / samples, float(chi2.ppf(1.0 - lo, n)) / samples
 
 
+def calibration_band(runs: int, p: float = 0.95,
+                     confidence: float = 0.95) -> tuple[float, float]:
+    """Two-sided ``confidence`` interval of the inside-fraction of ``runs`` Bernoulli(p) runs."""
+    from scipy.stats import binom
+    lo = (1.0 - confidence) / 2.0
+    return float(binom.ppf(lo, runs, p)) / runs, float(binom.ppf(1.0 - lo, runs, p)) / runs
+
+
 def pose_nees(row: Mapping[str, float]) -> float | None:
     """NEES of the row's SLAM pose against the true pose; None if P is not positive definite."""
     ex = row['x_est_m'] - row['x_m']
@@ -64,6 +85,19 @@ def pose_nees(row: Mapping[str, float]) -> float | None:
     q = (ex * (c00 * ex + c01 * ey + c02 * ep) + ey * (c01 * ex + c11 * ey + c12 * ep)
          + ep * (c02 * ex + c12 * ey + c22 * ep))
     return q / det
+
+
+def position_nees(row: Mapping[str, float]) -> float | None:
+    """2-dof NEES ``e^T P_xy^-1 e`` of the row's position; None if P_xy is not positive definite.
+
+    The true position lies inside the estimate's 95 % ellipse iff this is <= ``CHI2_2_95``.
+    """
+    ex, ey = row['x_est_m'] - row['x_m'], row['y_est_m'] - row['y_m']
+    a, b, d = row['p_xx'], row['p_xy'], row['p_yy']
+    det = a * d - b * b
+    if not (a > 0.0 and det > 0.0):
+        return None
+    return (d * ex * ex - 2.0 * b * ex * ey + a * ey * ey) / det
 
 
 def landmark_duplicates(mapped: Sequence[tuple[float, float]],
@@ -111,11 +145,13 @@ def scoring_context(values: Mapping[str, Mapping[str, Any]],
 def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[float, float],
               tolerance_m: float, scenario: str, seed: int, mode: str, landmarks_true: int,
               wall_s: float, sensor: Any = None,
-              final_landmarks: Sequence[tuple[float, float]] | None = None) -> dict[str, Any]:
+              final_landmarks: Sequence[tuple[float, float]] | None = None,
+              end_reason: str | None = None) -> dict[str, Any]:
     """Run summary from trajectory rows.
 
     ``sim`` is the simulator core (terrain and geometry), ``sensor`` the range/bearing core
-    (which landmarks the rover saw), ``final_landmarks`` the last published map.
+    (which landmarks the rover saw), ``final_landmarks`` the last published map,
+    ``end_reason`` how the run ended (``rover_common.run_end.RunEnd.reason``; None: not told).
     """
     field_ = sim.dynamics.field
     regions = field_.regions
@@ -124,6 +160,10 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
     onsets: list[dict[str, Any]] = []
     was = False
     goal_t = None
+    claim: str | None = None          # 'reached' (a certain claim) or 'uncertain', at the hold
+    claim_r95: float | None = None
+    reloc_steps = reloc_count = 0
+    was_reloc = False
     time_in_rough = 0.0
     max_depth = 0.0
     sq_pos = sq_yaw = 0.0
@@ -170,8 +210,15 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
         if (not det and edge > OPEN_GROUND_EDGE_M and r['t_s'] > 10.0
                 and math.hypot(x - goal[0], y - goal[1]) > OPEN_GROUND_GOAL_M):
             open_speeds.append(abs(r['v_mps']))
+        status = int(r.get('goal_status', 0.0))
+        if status == GoalStatus.RELOCALISING:
+            reloc_steps += 1
+            reloc_count += not was_reloc
+        was_reloc = status == GoalStatus.RELOCALISING
         if goal_t is None and r['v_x_mps'] == 0.0 and r['v_y_mps'] == 0.0:
             goal_t = r['t_s']
+            claim = 'uncertain' if status == GoalStatus.UNCERTAIN else 'reached'
+            claim_r95 = radius95_m(r['p_xx'], r['p_xy'], r['p_yy']) if 'p_xx' in r else None
     # Avoidance time (cf. Fig. 6(c)): from the first detection until the rover has passed the
     # region it detected, i.e. its progress along the start->goal line is beyond that disc.
     avoid_t = None
@@ -225,11 +272,21 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
     cruise = statistics.median(open_speeds) if open_speeds else None
     ratio = (goal_t / (straight / cruise) if goal_t is not None and cruise and straight
              else None)
+    final_nees = position_nees(last) if 'p_xx' in last else None
+    moving = [r for r in rows if goal_t is None or r['t_s'] < goal_t]
+    stall = longest_without_progress_s(
+        [round(r['t_s'] * 1e9) for r in moving],
+        [math.hypot(r['x_est_m'] - goal[0], r['y_est_m'] - goal[1]) for r in moving],
+        [int(r.get('goal_status', 0.0)) == GoalStatus.RELOCALISING for r in moving])
     return {
         'scenario': scenario, 'seed': seed, 'avoidance_mode': mode, 'steps': len(rows),
-        'sim_time_s': round(sim_t, 6),
+        'sim_time_s': round(sim_t, 6), 'end_reason': end_reason,
+        'longest_without_progress_s': round(stall, 6),
         'success': all(checks.values()), 'success_checks': checks,
-        'goal_reached': goal_t is not None, 'goal_reached_time_s': goal_t,
+        'goal_reached': claim == 'reached', 'goal_reached_time_s': goal_t,
+        'goal_claim': claim, 'goal_claim_radius95_m': claim_r95,
+        'false_claim': claim == 'reached' and final_true > tolerance_m + SUCCESS_MARGIN_M,
+        'relocalisations': reloc_count, 'relocalisation_time_s': round(reloc_steps * dt, 6),
         'goal_tolerance_m': tolerance_m,
         'final_true_distance_to_goal_m': final_true,
         'straight_line_distance_m': straight, 'cruise_speed_mps': cruise,
@@ -248,6 +305,10 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
                                                            2.0 * math.pi)),
         'nees_mean': nees_mean, 'nees_band_95': [lo, hi],
         'nees_in_band': None if nees_mean is None else lo <= nees_mean <= hi,
+        'final_position_nees': final_nees,
+        'final_inside_ellipse_95': None if final_nees is None else final_nees <= CHI2_2_95,
+        'final_radius95_m': (radius95_m(last['p_xx'], last['p_xy'], last['p_yy'])
+                             if 'p_xx' in last else None),
         'landmarks_mapped': int(last['landmarks_mapped']), 'landmarks_true': landmarks_true,
         'landmarks_seen': len(seen) if sensor is not None else None,
         'landmarks_matched': matched, 'duplicate_landmarks': dup,

@@ -15,6 +15,7 @@ from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.config import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                    LookaheadNorm)
+from rover_guidance.goal_claim import ClaimConfig
 from rover_guidance.guidance import PotentialGuidance
 
 GUIDANCE_SPECS = (
@@ -64,12 +65,36 @@ GUIDANCE_SPECS = (
               description="'goal reached': the rover holds once the SLAM estimate is this "
                           'close to the goal [m]; <= goal_tolerance_m (= it: the earlier '
                           'behaviour)'),
+    ParamSpec(name='claim_radius_m', default=0.35,
+              description="'goal reached' needs the estimate within goal_stop_radius_m and its "
+                          'distance plus the 95 % position radius <= this [m] (ours, issue 17: '
+                          'the truth within it at 95 %; = goal_tolerance_m + 0.05); 0 = the '
+                          "paper's claim by the estimate alone"),
+    ParamSpec(name='claim_min_stop_radius_m', default=0.05,
+              description='when the 95 % radius leaves less slack than goal_stop_radius_m, the '
+                          'rover drives closer, down to this distance, to make a certain claim '
+                          '[m] (ours)'),
+    ParamSpec(name='relocalise_attempts', default=1,
+              description='re-localisation detours (drive to within relocalise_range_m of the '
+                          'nearest mapped landmark, then back) before the claim is '
+                          "'uncertain' (ours); 0 = none"),
+    ParamSpec(name='relocalise_range_m', default=1.5,
+              description='a re-localisation detour turns back this close to its landmark (by '
+                          'the estimate) [m] (ours; the sensor range is 3 m)'),
+    ParamSpec(name='relocalise_timeout_s', default=400.0,
+              description='a re-localisation detour turns back after this long [s] (ours)'),
     ParamSpec(name='goal_capture_radius_m', default=1.0,
               description='within this distance of the goal, where the straight path to the '
                           'goal is clear of hazard points, the hazard field is limited to 2 '
                           '(d / radius) times the steering field and may oppose the goal '
                           'direction by at most half of it (relaxed smoothly up to twice the '
                           'distance) [m]; 0 = off'),
+    ParamSpec(name='capture_goal_scale_m', default=1.0,
+              description='a hazard point nearer the goal than this blocks the goal capture '
+                          "only for approaches within a cone toward it: its line-of-sight "
+                          'clearances (0.45, 0.7) m scale with its distance from the goal / '
+                          'this [m] (ours, issue 17: without it a point just before the goal '
+                          'blocked every approach and the rover orbited); 0 = unscaled'),
     ParamSpec(name='approach_speed_floor_mps', default=0.03,
               description='floor on the look-ahead length (size of v) exp(-1/d) of eqs. '
                           '(27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed'),
@@ -126,6 +151,7 @@ def default_values() -> dict[str, Any]:
 _SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r',
          'sigmoid_gamma', 'sigmoid_z_bar', 'hazard_distance_r_m', 'circulation_gain',
          'default_side', 'goal_tolerance_m', 'goal_stop_radius_m', 'goal_capture_radius_m',
+         'capture_goal_scale_m',
          'approach_speed_floor_mps', 'hazard_merge_radius_m', 'hazard_point_spacing_m',
          'hazard_inflation_m', 'hazard_max_points', 'hazard_episode_gap_s', 'dt_s',
          'max_speed_mps', 'reverse_while_detected')
@@ -149,6 +175,25 @@ def guidance_config(v: Mapping[str, Any]) -> GuidanceConfig:
 def default_config(**changes: Any) -> GuidanceConfig:
     """Return the default configuration (:func:`default_values`) with ``changes``."""
     return dataclasses.replace(guidance_config(default_values()), **changes)
+
+
+def claim_config(v: Mapping[str, Any]) -> ClaimConfig:
+    """Build the goal claim's configuration from resolved values (scenario applied)."""
+    for name in ('claim_radius_m', 'relocalise_range_m', 'relocalise_timeout_s'):
+        if not v[name] >= 0.0:
+            raise GuidanceError(f'{name} must be >= 0, got {v[name]!r}')
+    if not 0.0 < v['claim_min_stop_radius_m'] <= v['goal_stop_radius_m']:
+        raise GuidanceError('claim_min_stop_radius_m must be in (0, goal_stop_radius_m], got '
+                            f"{v['claim_min_stop_radius_m']!r}")
+    attempts = v['relocalise_attempts']
+    if isinstance(attempts, bool) or not isinstance(attempts, int) or attempts < 0:
+        raise GuidanceError(f'relocalise_attempts must be an integer >= 0, got {attempts!r}')
+    return ClaimConfig(goal_x_m=v['goal'][0], goal_y_m=v['goal'][1],
+                       goal_stop_radius_m=v['goal_stop_radius_m'],
+                       min_stop_radius_m=v['claim_min_stop_radius_m'],
+                       claim_radius_m=v['claim_radius_m'], relocalise_attempts=attempts,
+                       relocalise_range_m=v['relocalise_range_m'],
+                       relocalise_timeout_s=v['relocalise_timeout_s'], dt_s=v['dt_s'])
 
 
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
