@@ -54,6 +54,7 @@ MODULES: dict[str, str] = {
     'test_guidance.py': 'core',
     'test_guidance_region.py': 'core',
     'test_import_graph.py': 'core',
+    'test_issue17.py': 'core',
     'test_intruders.py': 'ros',
     'test_kinds.py': 'core',
     'test_launch_file.py': 'core',
@@ -84,6 +85,7 @@ MODULES: dict[str, str] = {
 }
 
 TESTS: dict[str, str] = {
+    'test_issue17.py::test_new_profiles_mini_campaign': 'process',
     'test_causal_order.py::test_stamp_policy_logs_each_message_at_its_stamp_monotone': 'ros',
     'test_causal_order.py::test_recorder_merges_what_the_executor_took_with_the_queues': 'ros',
     ('test_causal_order.py::'
@@ -137,6 +139,7 @@ FIXTURES: dict[str, str] = {
 }
 
 SLOW: frozenset[str] = frozenset({
+    'test_issue17.py::test_new_profiles_mini_campaign',
     'test_dense_world.py::test_300_landmarks_in_view_graph_equals_headless',
     'test_faults_pauses.py::test_a_paused_node_in_real_time_does_not_end_the_run',
     'test_faults_pauses.py::test_the_wall_timeout_ends_a_run_in_every_executor_and_mode',

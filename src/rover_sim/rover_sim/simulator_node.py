@@ -171,9 +171,9 @@ class SimulatorNode(RoverNode):
         if self.run_end is None or stamp_ns <= self._end_stamp_ns or stamp_ns > self.t_ns:
             return  # a repeated, stale or not yet stepped stamp: RunEnd takes each step once
         self._end_stamp_ns = stamp_ns
-        reason = self.run_end.update(stamp_ns, velocity.hold)
+        reason = self.run_end.update(stamp_ns, velocity.hold, goal_status=velocity.goal_status)
         if reason is not None:
-            self.end_run(reason)
+            self.end_run(self.run_end.kind or reason, reason)
 
     def end_run(self, reason: str, detail: str = '') -> None:
         """Stop stepping, log why the run ended and let ``run_node`` return.
@@ -191,9 +191,9 @@ class SimulatorNode(RoverNode):
                     f'(+{self.run_end.settle_s:.1f} s settle)')
         elif reason == 'duration':
             what = f'duration {self.stepper.duration_s} s reached'
-        else:
+        else:  # a foreign publisher, or the goal reached without certainty
             what = detail
-            self.exit_code = EXIT_CODES['foreign']
+            self.exit_code = EXIT_CODES.get(reason, 1)
         log = self.get_logger().info if self.exit_code == 0 else self.get_logger().error
         log(f'simulator: run ended at t={t:.2f} s, {reason}: {what}; exiting')
 
