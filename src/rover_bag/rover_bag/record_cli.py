@@ -92,7 +92,12 @@ def main(args: list[str] | None = None, *, prog: str = PROG,
     executor.add_node(node)
     try:
         while rclpy.ok():
-            executor.spin_once(timeout_sec=0.05)
+            try:
+                executor.spin_once(timeout_sec=0.05)
+            except Exception:  # noqa: BLE001 - a signal shut the context down mid-spin
+                if rclpy.ok():
+                    raise
+                break  # SIGINT/SIGTERM between ok() and the wait: finalise as usual
             recorder.take_pending()  # the rest of what is queued, in one batch
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
