@@ -140,6 +140,27 @@ def test_no_progress_ends_the_run_after_n_seconds():
     assert [end.update(round(k * DT * NS), False, 1.0) for k in range(56)][-1] == 'duration'
 
 
+def test_new_ground_is_progress_an_orbit_is_not():
+    """A detour away from the goal onto new ground goes on; circling the same ground ends."""
+    # 0.01 m per step straight away from the goal: a new 0.25 m square every 25 steps (2.25 s)
+    end = RunEnd(1000.0, DT, no_progress_s=10.0)
+    for k in range(500):
+        x = 1.0 + 0.01 * k
+        assert end.update(round(k * DT * NS), False, x, position=(x, 0.0)) is None
+    # a circle of radius 0.3 m around (5, 5), 4 m from the goal at (1, 5): within the first lap
+    # (126 steps) it has seen every square it will, the distance never improves: 10 s later
+    # it ends
+    end, k = RunEnd(1000.0, DT, no_progress_s=10.0), 0
+    while True:
+        a = 0.05 * k
+        p = (5.0 + 0.3 * math.cos(a), 5.0 + 0.3 * math.sin(a))
+        if end.update(round(k * DT * NS), False, math.hypot(p[0] - 1.0, p[1] - 5.0),
+                      position=p) is not None:
+            break
+        k += 1
+    assert end.kind == 'no_progress' and 10.0 < k * DT <= 126 * DT + 10.0 + DT
+
+
 def test_relocalising_counts_as_progress_and_uncertain_has_its_own_end():
     end = RunEnd(1000.0, DT, no_progress_s=5.0)
     for k in range(200):   # a detour of 18 s away from the goal

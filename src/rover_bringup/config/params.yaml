@@ -18,7 +18,7 @@ simulator:
     end_run: true                    # ours: end at goal + settle or duration, then exit 0 (the launcher sets false)
     stats_file: ''                   # ours: the launcher sets it (child processes)
     duration_s: 400.0                # ours
-    no_progress_s: 200.0             # ours: end as 'no progress for N s' (0 = never)
+    no_progress_s: 120.0             # ours: end as 'no progress for N s' (0 = never)
     substeps: 9                      # ours: 10 ms internal integration step
     seed: 1                          # ours
     start_pose: [1.0, 3.0, 0.0]      # paper (x, y); ours (psi)

@@ -277,7 +277,8 @@ def summarize(rows: Sequence[Mapping[str, float]], *, sim: Any, goal: tuple[floa
     stall = longest_without_progress_s(
         [round(r['t_s'] * 1e9) for r in moving],
         [math.hypot(r['x_est_m'] - goal[0], r['y_est_m'] - goal[1]) for r in moving],
-        [int(r.get('goal_status', 0.0)) == GoalStatus.RELOCALISING for r in moving])
+        [int(r.get('goal_status', 0.0)) == GoalStatus.RELOCALISING for r in moving],
+        [(r['x_est_m'], r['y_est_m']) for r in moving])
     return {
         'scenario': scenario, 'seed': seed, 'avoidance_mode': mode, 'steps': len(rows),
         'sim_time_s': round(sim_t, 6), 'end_reason': end_reason,

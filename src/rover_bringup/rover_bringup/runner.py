@@ -115,6 +115,8 @@ def format_summary(s: Mapping[str, Any]) -> str:
         f" mean NEES {f(nees)}"
         f" (95 % band {s['nees_band_95'][0]:.2f}-{s['nees_band_95'][1]:.2f})"
         if 'nees_band_95' in s else '  SLAM final error:        n/a',
+        f"  ended by:                {s.get('end_reason') or 'n/a'}"
+        f" (longest without progress {f(s.get('longest_without_progress_s'), ' s')})",
         f"  first detection:         {f(s['first_detection_time_s'], ' s')}",
         f"  detections (onsets):     {s['detections']},"
         f" false on normal ground: {s['false_detections_on_normal_ground']}",

@@ -3,10 +3,12 @@
 One object, used by the headless runner and the launcher's monitor (the simulator uses
 :func:`last_step`), so they end a run on the same step.
 
-**No progress** (ours, issue 17): a run whose estimated distance to the goal has not come
-``PROGRESS_M`` below its best for ``no_progress_s`` (the simulator's ``no_progress_s``
-parameter; 0 = never) ends with the reason ``'no progress for N s'`` instead of circling
-until the duration runs out. The distance is the SLAM estimate's (what the rover knows).
+**No progress** (ours, issue 17): a run that for ``no_progress_s`` (the simulator's
+``no_progress_s`` parameter; 0 = never) has neither come ``PROGRESS_M`` closer to the goal
+than ever before nor entered ground it had not been on (a square of ``PROGRESS_CELL_M`` not
+visited before) ends with the reason ``'no progress for N s'`` instead of circling until the
+duration runs out. Both use the SLAM estimate (what the rover knows). New ground counts so
+that a long detour around a hazard is progress; an orbit or a stall revisits its ground.
 """
 from __future__ import annotations
 
@@ -16,40 +18,58 @@ from dataclasses import dataclass, field
 from rover_common.codec import step_time_ns
 
 GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long (at rest)
-PROGRESS_M = 0.05    # ours: progress = the distance to the goal comes this far below its best
+PROGRESS_M = 0.05    # ours: progress = the distance to the goal comes this far below its best,
+PROGRESS_CELL_M = 0.25  # ours: ... or the rover enters a square of this side not visited before
 NO_PROGRESS_KIND = 'no_progress'
 UNCERTAIN_KIND = 'goal_uncertain'
 RELOCALISING, UNCERTAIN = 2, 3   # Velocity.goal_status codes (rover_common.messages.GOAL_STATUSES)
 
 
 class ProgressClock:
-    """Time since the distance to the goal last came ``progress_m`` below its best [s]."""
+    """Time since the rover last progressed [s]: closer to the goal than ever, or new ground.
 
-    def __init__(self, progress_m: float = PROGRESS_M) -> None:
+    Progress: the distance to the goal comes ``progress_m`` below its best, or the position
+    (when given) enters a ``cell_m`` square never visited before.
+    """
+
+    def __init__(self, progress_m: float = PROGRESS_M, cell_m: float = PROGRESS_CELL_M) -> None:
         self.progress_m = progress_m
+        self.cell_m = cell_m
         self.best_m: float | None = None
-        self.best_ns = 0
+        self.last_ns = 0
+        self._visited: set[tuple[int, int]] = set()
 
-    def update(self, stamp_ns: int, distance_m: float) -> float:
-        """Take the step's distance; return the time without progress up to it [s]."""
+    def update(self, stamp_ns: int, distance_m: float,
+               position: tuple[float, float] | None = None) -> float:
+        """Take the step's distance (and position); return the time without progress [s]."""
+        progressed = False
         if self.best_m is None or distance_m <= self.best_m - self.progress_m:
-            self.best_m, self.best_ns = distance_m, stamp_ns
-        return (stamp_ns - self.best_ns) * 1e-9
+            self.best_m, progressed = distance_m, True
+        if position is not None:
+            cell = (math.floor(position[0] / self.cell_m), math.floor(position[1] / self.cell_m))
+            if cell not in self._visited:
+                self._visited.add(cell)
+                progressed = True
+        if progressed:
+            self.last_ns = stamp_ns
+        return (stamp_ns - self.last_ns) * 1e-9
 
 
 def longest_without_progress_s(stamps_ns: list[int], distances_m: list[float],
                                relocalising: list[bool] | None = None,
-                               progress_m: float = PROGRESS_M) -> float:
+                               positions: list[tuple[float, float]] | None = None,
+                               progress_m: float = PROGRESS_M,
+                               cell_m: float = PROGRESS_CELL_M) -> float:
     """Return the longest stretch without progress of a run [s], as :class:`RunEnd` times it.
 
-    (:class:`ProgressClock`, restarted at every step flagged ``relocalising``.)
+    (:class:`ProgressClock` over the steps, restarted at every step flagged ``relocalising``.)
     """
-    clock, worst = ProgressClock(progress_m), 0.0
+    clock, worst = ProgressClock(progress_m, cell_m), 0.0
     for i, (t, d) in enumerate(zip(stamps_ns, distances_m)):
         if relocalising is not None and relocalising[i]:
-            clock = ProgressClock(progress_m)
+            clock = ProgressClock(progress_m, cell_m)
             continue
-        worst = max(worst, clock.update(t, d))
+        worst = max(worst, clock.update(t, d, None if positions is None else positions[i]))
     return worst
 
 
@@ -104,8 +124,12 @@ class RunEnd:
         return None if self.goal_ns is None else self.goal_ns * 1e-9
 
     def update(self, stamp_ns: int, hold: bool, distance_m: float | None = None, *,
-               goal_status: int = 0, radius95_m: float | None = None) -> str | None:
+               position: tuple[float, float] | None = None, goal_status: int = 0,
+               radius95_m: float | None = None) -> str | None:
         """Take step ``stamp_ns``; the reason the run ends with it, or None.
+
+        ``distance_m`` and ``position`` are the SLAM estimate's distance to the goal and
+        position (:class:`ProgressClock`; no distance: no 'no progress' end).
 
         ``goal_status`` is ``Velocity.goal_status`` (``messages.GOAL_STATUSES``): a hold with
         status 3 (uncertain) ends as ``'goal reached, uncertain (95 % radius X m)'`` (kind
@@ -120,9 +144,9 @@ class RunEnd:
             self.radius95_m = radius95_m
         stalled = 0.0
         if goal_status == RELOCALISING:
-            self._progress = ProgressClock(self._progress.progress_m)
+            self._progress = ProgressClock(self._progress.progress_m, self._progress.cell_m)
         elif distance_m is not None and self.goal_ns is None:
-            stalled = self._progress.update(stamp_ns, distance_m)
+            stalled = self._progress.update(stamp_ns, distance_m, position)
         if self.goal_ns is not None and stamp_ns * 1e-9 - self.goal_ns * 1e-9 >= self.settle_s:
             if self.goal_status == UNCERTAIN:
                 r = 'n/a' if self.radius95_m is None else f'{self.radius95_m:.2f}'

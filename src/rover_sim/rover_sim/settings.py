@@ -60,9 +60,10 @@ SIM_SPECS = COMMON_SPECS + (
     P('stats_file', '', 'JSON file the step/latency statistics are written to on shutdown '
       '(empty: none)'),
     P('duration_s', 400.0, 'simulated time after which the simulator stops stepping [s]'),
-    P('no_progress_s', 200.0, "the run ends as 'no progress for N s' when the SLAM estimate's "
-      'distance to the goal has not come 0.05 m below its best for this long [s] (the '
-      'headless runner and the launcher; 0 = never)'),
+    P('no_progress_s', 120.0, "the run ends as 'no progress for N s' when for this long the "
+      "SLAM estimate has neither come 0.05 m closer to the goal than ever before nor entered "
+      'a 0.25 m square it had not visited [s] (rover_common.run_end; the headless runner and '
+      'the launcher; 0 = never)'),
     P('substeps', 9, 'internal integration steps per control period'),
     P('start_pose', [1.0, 3.0, 0.0], 'start x [m], y [m] (Table II), psi [rad] (ours)'),
     P('rough_regions', [2.15, 3.1917, 0.5, 1.5, 40.0],

@@ -134,7 +134,9 @@ class StepLog:
         if self.goal is not None:
             distance = math.hypot(pose.pose.x_m - self.goal[0], pose.pose.y_m - self.goal[1])
         c = pose.cov
-        return self.end.update(t_ns, velocity.hold, distance, goal_status=velocity.goal_status,
+        return self.end.update(t_ns, velocity.hold, distance,
+                               position=(pose.pose.x_m, pose.pose.y_m),
+                               goal_status=velocity.goal_status,
                                radius95_m=radius95_m(c[0], c[1], c[3]))
 
 
