@@ -16,7 +16,8 @@ from rover_bringup import campaign, metrics, worlds
 from rover_bringup.runner import make_row
 from rover_common.messages import CODECS, BadMessage, Velocity
 from rover_common.run_end import RunEnd, longest_without_progress_s
-from rover_guidance.goal_claim import ClaimConfig, GoalClaim, GoalStatus, radius95_m
+from rover_guidance.goal_claim import (ClaimConfig, GoalClaim, GoalStatus, probability_within_m,
+                                       radius95_m)
 
 DT = 0.09
 NS = 10 ** 9
@@ -24,7 +25,7 @@ NS = 10 ** 9
 
 def _claim(**kw):
     base = dict(goal_x_m=0.0, goal_y_m=0.0, goal_stop_radius_m=0.15, min_stop_radius_m=0.05,
-                claim_radius_m=0.35,
+                claim_radius_m=0.35, claim_rule='radius',
                 relocalise_attempts=1, relocalise_range_m=1.5, relocalise_timeout_s=10.0,
                 dt_s=DT)
     base.update(kw)
@@ -62,6 +63,66 @@ def test_claim_is_certain_only_with_a_small_enough_radius():
     assert c.status is GoalStatus.DRIVING
     c = _claim(claim_radius_m=0.0)
     c.update(0.1, 0.0, (1.0, 0.0, 1.0), [])
+    assert c.status is GoalStatus.REACHED
+
+
+def _phi(z):
+    return 0.5 * math.erfc(-z / math.sqrt(2.0))
+
+
+@pytest.mark.parametrize('sigma', [0.01, 0.1, 0.143, 0.3])
+def test_probability_within_isotropic_centred_closed_form(sigma):
+    # |p - g| is Rayleigh: P(<= R) = 1 - exp(-R^2 / 2 sigma^2)
+    want = 1.0 - math.exp(-0.35 ** 2 / (2 * sigma ** 2))
+    assert probability_within_m(0.0, 0.0, sigma ** 2, 0.0, sigma ** 2, 0.35) == pytest.approx(
+        want, abs=1e-6)
+
+
+@pytest.mark.parametrize('angle', [0.0, 0.7, math.pi / 2, 2.5])
+def test_probability_within_a_segment_closed_form(angle):
+    # sigma_2 = 0 along the axis at ``angle``, offset m along it: Phi((R-m)/s) - Phi((-R-m)/s)
+    s, m, c, sn = 0.17, 0.05, math.cos(angle), math.sin(angle)
+    cov = (s * s * c * c, s * s * c * sn, s * s * sn * sn)
+    want = _phi((0.35 - m) / s) - _phi((-0.35 - m) / s)
+    assert probability_within_m(m * c, m * sn, *cov, 0.35) == pytest.approx(want, abs=1e-4)
+
+
+def test_probability_within_matches_monte_carlo():
+    rng = np.random.default_rng(17)
+    cov = np.array([[0.012, 0.007], [0.007, 0.006]])
+    off = np.array([0.08, -0.03])
+    pts = rng.multivariate_normal(off, cov, size=200_000)
+    mc = float(np.mean(np.hypot(pts[:, 0], pts[:, 1]) <= 0.35))
+    got = probability_within_m(*off, cov[0, 0], cov[0, 1], cov[1, 1], 0.35)
+    assert abs(got - mc) <= 4 * math.sqrt(mc * (1 - mc) / 200_000) + 1e-4
+    # far away: nothing; a point covariance: an indicator
+    assert probability_within_m(5.0, 0.0, 1e-4, 0.0, 1e-4, 0.35) == 0.0
+    assert probability_within_m(0.3, 0.0, 0.0, 0.0, 0.0, 0.35) == 1.0
+
+
+def test_probability_rule_claims_a_thin_ellipse_the_radius_rule_refuses():
+    # dead reckoning leaves a thin ellipse across the track: sigma 0.16 m across, 0.02 along.
+    # r95 = 0.39 m > 0.35 (radius rule: uncertain), but the mass of the claim disc is 97 %.
+    cov = (0.02 ** 2, 0.0, 0.16 ** 2)
+    assert radius95_m(*cov) > 0.35
+    assert probability_within_m(0.0, 0.0, *cov, 0.35) > 0.95
+    strict, exact = _claim(), _claim(claim_rule='probability')
+    strict.update(0.04, 0.0, cov, [])
+    exact.update(0.04, 0.0, cov, [])
+    assert strict.status is GoalStatus.UNCERTAIN
+    assert exact.status is GoalStatus.REACHED
+    # isotropic sigma 0.15: 0.934 at the goal itself: uncertain under either rule
+    iso = _claim(claim_rule='probability')
+    iso.update(0.0, 0.0, (0.0225, 0.0, 0.0225), [])
+    assert iso.status is GoalStatus.UNCERTAIN
+    # sigma 0.13 (r95 0.318): the stop radius shrinks until the worst offset holds 95 %
+    c = _claim(claim_rule='probability')
+    c.update(0.14, 0.0, (0.0169, 0.0, 0.0169), [])
+    assert c.status is GoalStatus.DRIVING and 0.05 < c.stop_radius_m < 0.14
+    r = c.stop_radius_m
+    assert probability_within_m(r, 0.0, 0.0169, 0.0, 0.0169, 0.35) == pytest.approx(0.95,
+                                                                                  abs=1e-4)
+    c.update(r - 0.01, 0.0, (0.0169, 0.0, 0.0169), [])
     assert c.status is GoalStatus.REACHED
 
 

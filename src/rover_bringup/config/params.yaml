@@ -102,7 +102,8 @@ potential_guidance:
     lookahead_norm: euclidean        # ours (per_axis = printed)
     goal_tolerance_m: 0.3            # ours: success radius (truth)
     goal_stop_radius_m: 0.15         # ours: hold when the estimate is this close (0.3 = earlier)
-    claim_radius_m: 0.35             # ours (issue 17): 'reached' needs d + 95 % radius <= this (0 = paper)
+    claim_radius_m: 0.35             # ours (issue 17): 'reached' needs the truth within this at 95 % (0 = paper)
+    claim_rule: probability          # ours (issue 17): exact Gaussian mass (radius = d + 95 % radius <= claim_radius_m)
     claim_min_stop_radius_m: 0.05    # ours (issue 17): drive this close for a certain claim
     relocalise_attempts: 1           # ours (issue 17): detours to the nearest landmark (0 = none)
     relocalise_range_m: 1.5          # ours: a detour turns back this close to its landmark

@@ -1,18 +1,27 @@
 """The honest goal claim and re-localisation (ours, beyond the paper; issue 17). Pure: no rclpy.
 
 The paper's "goal reached" is the estimate within the tolerance. Here the claim also needs the
-SLAM covariance: with ``d`` the estimated distance to the goal and ``r95`` the 95 % position
-radius (:func:`radius95_m`: ``sqrt(chi2_2(0.95) lambda_max(P_xy))``, the circle that holds
-the 95 % ellipse), the goal is **reached** when ``d <= goal_stop_radius_m`` and
-``d + r95 <= claim_radius_m``; the true position is then within ``claim_radius_m`` of the
-goal with probability >= 95 % for a consistent filter. ``claim_radius_m`` = 0.35 m is the
-success radius of the metrics (tolerance 0.3 m + 0.05 m). When ``r95`` leaves less than
-``goal_stop_radius_m`` but at least ``min_stop_radius_m`` of slack, the rover drives closer:
-its stop radius (:attr:`GoalClaim.stop_radius_m`, which the guidance holds at) shrinks to
-``claim_radius_m - r95``.
+SLAM covariance ``P_xy``: the goal is **reached** when the estimate is within the stop radius
+and the true position is within ``claim_radius_m`` of the goal with probability >= 95 % under
+the estimate's Gaussian N(p_hat, P_xy). ``claim_radius_m`` = 0.35 m is the success radius of
+the metrics (tolerance 0.3 m + 0.05 m). Two rules compute that (``claim_rule``):
 
-**Re-localisation** (a named behaviour): when the estimate is at the goal but ``r95`` is too
-large, the rover drives toward the mapped landmark nearest to it until its estimate is within
+* ``probability`` (ours, the default): :func:`probability_within_m`, the Gaussian mass of the
+  disc of radius ``claim_radius_m`` around the goal, computed exactly (a 1-D quadrature along
+  the ellipse's major axis of the exact normal CDF across it), >= :data:`CLAIM_CONFIDENCE`;
+* ``radius`` (ours, the first cut): ``d + r95 <= claim_radius_m`` with ``r95`` the 95 %
+  position radius (:func:`radius95_m`: ``sqrt(chi2_2(0.95) lambda_max(P_xy))``, the circle that
+  holds the 95 % ellipse). It implies the first (the disc of radius r95 around the estimate
+  holds >= 95 % and lies inside the goal disc) but is stricter: a thin ellipse, as dead
+  reckoning leaves across the track, holds 95 % in a 1.96-sigma strip, not 2.45 sigma.
+
+When the rule fails at ``goal_stop_radius_m`` but holds nearer the goal, down to
+``min_stop_radius_m`` (with the estimate's offset along either axis of the ellipse, the worse
+of the two), the rover drives closer: its stop radius (:attr:`GoalClaim.stop_radius_m`, which
+the guidance holds at) shrinks to the largest radius at which the rule holds.
+
+**Re-localisation** (a named behaviour): when the estimate is at the goal but the claim fails,
+the rover drives toward the mapped landmark nearest to it until its estimate is within
 ``relocalise_range_m`` of it (the landmark is then ahead, in range and in the field of view,
 and re-observed all the way), then returns to the goal; at most ``relocalise_attempts``
 detours, each bounded by ``relocalise_timeout_s``. If the claim is still not certain, the
@@ -26,7 +35,12 @@ import math
 from dataclasses import dataclass
 from typing import Sequence
 
+import numpy as np
+
 CHI2_2_95 = 5.991464547107979   # chi^2(2) 95 % quantile
+CLAIM_CONFIDENCE = 0.95         # the issue's 95 %: P(true position within claim_radius_m)
+CLAIM_RULES = ('probability', 'radius')
+_GL_NODES, _GL_WEIGHTS = (tuple(float(x) for x in a) for a in np.polynomial.legendre.leggauss(64))
 
 
 class GoalStatus(enum.IntEnum):
@@ -45,6 +59,62 @@ def radius95_m(p_xx: float, p_xy: float, p_yy: float) -> float:
     return math.sqrt(CHI2_2_95 * max(0.0, lam))
 
 
+def _phi(z: float) -> float:
+    """Return the standard normal CDF at ``z``."""
+    return 0.5 * math.erfc(-z / math.sqrt(2.0))
+
+
+def probability_within_m(dx_m: float, dy_m: float, p_xx: float, p_xy: float, p_yy: float,
+                         radius_m: float) -> float:
+    """P(|p - g| <= radius_m) for p ~ N(g + (dx, dy), [[p_xx, p_xy], [p_xy, p_yy]]) (ours).
+
+    In the ellipse's principal axes (sigma_1 >= sigma_2, offset (m_1, m_2)) the mass of the disc
+    is ``int phi((u - m_1) / s_1) / s_1 [Phi((h - m_2) / s_2) - Phi((-h - m_2) / s_2)] du`` with
+    ``h = sqrt(R^2 - u^2)``, over the part of [-R, R] within 9 sigma_1 of m_1 (64-point
+    Gauss-Legendre). Closed forms it meets: ``1 - exp(-R^2 / 2 s^2)`` when isotropic and centred,
+    ``Phi((R - m) / s) - Phi((-R - m) / s)`` when the ellipse is a segment (sigma_2 = 0).
+    """
+    r = float(radius_m)
+    if not r > 0.0:
+        return 0.0
+    half_tr, half_diff = 0.5 * (p_xx + p_yy), 0.5 * (p_xx - p_yy)
+    root = math.hypot(half_diff, p_xy)
+    lam1, lam2 = max(0.0, half_tr + root), max(0.0, half_tr - root)
+    theta = 0.5 * math.atan2(2.0 * p_xy, p_xx - p_yy)   # the major axis
+    c, s = math.cos(theta), math.sin(theta)
+    m1, m2 = c * dx_m + s * dy_m, -s * dx_m + c * dy_m
+    s1, s2 = math.sqrt(lam1), math.sqrt(lam2)
+    if s1 <= 1e-12 * r:   # a point
+        return 1.0 if math.hypot(m1, m2) <= r else 0.0
+    lo, hi = max(-r, m1 - 9.0 * s1), min(r, m1 + 9.0 * s1)
+    if lo >= hi:
+        return 0.0
+    half, mid = 0.5 * (hi - lo), 0.5 * (hi + lo)
+    total = 0.0
+    for x, w in zip(_GL_NODES, _GL_WEIGHTS):
+        u = mid + half * x
+        h = math.sqrt(max(0.0, r * r - u * u))
+        if s2 <= 1e-12 * r:
+            across = 1.0 if abs(m2) <= h else 0.0
+        else:
+            across = _phi((h - m2) / s2) - _phi((-h - m2) / s2)
+        z = (u - m1) / s1
+        total += w * math.exp(-0.5 * z * z) * across
+    return min(1.0, max(0.0, total * half / (s1 * math.sqrt(2.0 * math.pi))))
+
+
+def _worst_at(distance_m: float, cov: tuple[float, float, float], radius_m: float) -> float:
+    """Return the claim's probability with the estimate ``distance_m`` off the goal.
+
+    The offset lies along either axis of the ellipse; the smaller of the two.
+    """
+    p_xx, p_xy, p_yy = cov
+    theta = 0.5 * math.atan2(2.0 * p_xy, p_xx - p_yy)
+    c, s = math.cos(theta), math.sin(theta)
+    return min(probability_within_m(distance_m * c, distance_m * s, *cov, radius_m),
+               probability_within_m(-distance_m * s, distance_m * c, *cov, radius_m))
+
+
 @dataclass(frozen=True, kw_only=True)
 class ClaimConfig:
     """Parameters of the goal claim (defaults in ``rover_guidance.settings.GUIDANCE_SPECS``)."""
@@ -53,11 +123,16 @@ class ClaimConfig:
     goal_y_m: float
     goal_stop_radius_m: float     # the estimate holds this close to the goal
     min_stop_radius_m: float      # ... or closer, down to this, for a certain claim
-    claim_radius_m: float         # d + r95 <= this for a certain claim; 0 = the paper's claim
+    claim_radius_m: float         # truth within this at 95 % for a certain claim; 0 = the paper's
     relocalise_attempts: int      # detours to a landmark before "uncertain"; 0 = none
     relocalise_range_m: float     # a detour ends this close (by the estimate) to its landmark
     relocalise_timeout_s: float   # ... or after this long
     dt_s: float
+    claim_rule: str = 'probability'   # 'probability' (exact Gaussian mass) | 'radius' (d + r95)
+
+    def __post_init__(self) -> None:
+        if self.claim_rule not in CLAIM_RULES:
+            raise ValueError(f'claim_rule must be one of {CLAIM_RULES}, got {self.claim_rule!r}')
 
 
 class GoalClaim:
@@ -93,15 +168,16 @@ class GoalClaim:
                     or self._leg_steps * cfg.dt_s >= cfg.relocalise_timeout_s):
                 self.status, self.target = GoalStatus.DRIVING, (cfg.goal_x_m, cfg.goal_y_m)
             return self.target
-        d = math.hypot(x_m - cfg.goal_x_m, y_m - cfg.goal_y_m)
+        dx, dy = x_m - cfg.goal_x_m, y_m - cfg.goal_y_m
+        d = math.hypot(dx, dy)
         r95 = 0.0 if cov_xy is None else radius95_m(*cov_xy)
-        slack = cfg.claim_radius_m - r95
         self.stop_radius_m = cfg.goal_stop_radius_m
-        if cfg.claim_radius_m > 0.0 and cfg.min_stop_radius_m <= slack:
-            self.stop_radius_m = min(cfg.goal_stop_radius_m, slack)
+        if cfg.claim_radius_m > 0.0 and d <= cfg.goal_stop_radius_m:
+            # beyond goal_stop_radius_m the stop radius (<= it) changes nothing
+            self.stop_radius_m = self._stop_radius(r95, cov_xy)
         if d > self.stop_radius_m:
             return self.target
-        if cfg.claim_radius_m <= 0.0 or d + r95 <= cfg.claim_radius_m:
+        if cfg.claim_radius_m <= 0.0 or self._certain(dx, dy, d, r95, cov_xy):
             self.status, self.radius95_m = GoalStatus.REACHED, r95
         elif self.attempts < cfg.relocalise_attempts and landmarks_xy:
             self.attempts += 1
@@ -111,3 +187,34 @@ class GoalClaim:
         else:
             self.status, self.radius95_m = GoalStatus.UNCERTAIN, r95
         return self.target
+
+    def _certain(self, dx: float, dy: float, d: float, r95: float,
+                 cov_xy: tuple[float, float, float] | None) -> bool:
+        cfg = self.config
+        if cov_xy is None:
+            return d <= cfg.claim_radius_m
+        if cfg.claim_rule == 'radius':
+            return d + r95 <= cfg.claim_radius_m
+        return probability_within_m(dx, dy, *cov_xy, cfg.claim_radius_m) >= CLAIM_CONFIDENCE
+
+    def _stop_radius(self, r95: float, cov_xy: tuple[float, float, float] | None) -> float:
+        """Return the largest stop radius in [min_stop, goal_stop] at which the claim holds.
+
+        Else goal_stop: the claim then fails there (re-localise, or uncertain).
+        """
+        cfg = self.config
+        lo_r, hi_r = cfg.min_stop_radius_m, cfg.goal_stop_radius_m
+        if cov_xy is None:
+            return hi_r
+        if cfg.claim_rule == 'radius':
+            slack = cfg.claim_radius_m - r95
+            return min(hi_r, slack) if lo_r <= slack else hi_r
+
+        def ok(dist: float) -> bool:
+            return _worst_at(dist, cov_xy, cfg.claim_radius_m) >= CLAIM_CONFIDENCE
+        if ok(hi_r) or not ok(lo_r):
+            return hi_r
+        for _ in range(20):   # bisection to 1e-7 of the 0.1 m interval
+            mid = 0.5 * (lo_r + hi_r)
+            lo_r, hi_r = (mid, hi_r) if ok(mid) else (lo_r, mid)
+        return lo_r

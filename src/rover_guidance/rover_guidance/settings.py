@@ -15,7 +15,7 @@ from rover_common.params import ParamSpec, check_values, resolve
 from rover_common.scenario import load_scenario
 from rover_guidance.config import (AvoidanceMode, Circulation, GuidanceConfig, GuidanceError,
                                    LookaheadNorm)
-from rover_guidance.goal_claim import ClaimConfig
+from rover_guidance.goal_claim import CLAIM_RULES, ClaimConfig
 from rover_guidance.guidance import PotentialGuidance
 
 GUIDANCE_SPECS = (
@@ -66,12 +66,16 @@ GUIDANCE_SPECS = (
                           'close to the goal [m]; <= goal_tolerance_m (= it: the earlier '
                           'behaviour)'),
     ParamSpec(name='claim_radius_m', default=0.35,
-              description="'goal reached' needs the estimate within goal_stop_radius_m and its "
-                          'distance plus the 95 % position radius <= this [m] (ours, issue 17: '
-                          'the truth within it at 95 %; = goal_tolerance_m + 0.05); 0 = the '
-                          "paper's claim by the estimate alone"),
+              description="'goal reached' needs the estimate within goal_stop_radius_m and the "
+                          'true position within this of the goal at 95 % by claim_rule [m] (ours, '
+                          'issue 17: = goal_tolerance_m + 0.05); 0 = the paper\'s claim by the '
+                          'estimate alone'),
+    ParamSpec(name='claim_rule', default='probability',
+              description="how the 95 % is judged: 'probability' (ours: the Gaussian mass of "
+                          'the claim disc, exact) or \'radius\' (ours, stricter: distance + 95 % '
+                          'position radius <= claim_radius_m)'),
     ParamSpec(name='claim_min_stop_radius_m', default=0.05,
-              description='when the 95 % radius leaves less slack than goal_stop_radius_m, the '
+              description='when the claim fails at goal_stop_radius_m but holds nearer, the '
                           'rover drives closer, down to this distance, to make a certain claim '
                           '[m] (ours)'),
     ParamSpec(name='relocalise_attempts', default=1,
@@ -185,6 +189,9 @@ def claim_config(v: Mapping[str, Any]) -> ClaimConfig:
     if not 0.0 < v['claim_min_stop_radius_m'] <= v['goal_stop_radius_m']:
         raise GuidanceError('claim_min_stop_radius_m must be in (0, goal_stop_radius_m], got '
                             f"{v['claim_min_stop_radius_m']!r}")
+    if v['claim_rule'] not in CLAIM_RULES:
+        raise GuidanceError(f"claim_rule must be one of {', '.join(CLAIM_RULES)}, got "
+                            f"{v['claim_rule']!r}")
     attempts = v['relocalise_attempts']
     if isinstance(attempts, bool) or not isinstance(attempts, int) or attempts < 0:
         raise GuidanceError(f'relocalise_attempts must be an integer >= 0, got {attempts!r}')
@@ -193,7 +200,8 @@ def claim_config(v: Mapping[str, Any]) -> ClaimConfig:
                        min_stop_radius_m=v['claim_min_stop_radius_m'],
                        claim_radius_m=v['claim_radius_m'], relocalise_attempts=attempts,
                        relocalise_range_m=v['relocalise_range_m'],
-                       relocalise_timeout_s=v['relocalise_timeout_s'], dt_s=v['dt_s'])
+                       relocalise_timeout_s=v['relocalise_timeout_s'], dt_s=v['dt_s'],
+                       claim_rule=v['claim_rule'])
 
 
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
