@@ -56,7 +56,13 @@ def test_cli_writes_scenarios_rows_report_and_reruns(tmp_path, capsys):
     assert files == ['world_0000.yaml', 'world_0001.yaml']
     report = (out / 'report.md').read_text()
     assert '| all | 2 |' in report and 'cdf_final_distance.png' in report
-    assert (out / 'cdf_penetration.png').stat().st_size > 1000
+    assert '## Runs that miss a target (' in report and '## Re-localised runs (' in report
+    for png in ('cdf_penetration.png', 'cdf_slam_final_error.png', 'goal_time_ratio.png'):
+        assert (out / png).stat().st_size > 1000 and f'({png})' in report
+    # every listed run re-runs with the campaign's --set
+    if '| scenarios/world_' in report:
+        assert f'--scenario {out}/scenarios/world_' in report
+        assert '--set simulator.substeps=9`' in report
     # --scenarios re-runs the written worlds and gives the same rows
     again = tmp_path / 'again'
     assert campaign.main(['--scenarios', str(out / 'scenarios'), '--jobs', '1', '--no-progress',
@@ -107,3 +113,142 @@ def test_fixed_seed_campaign_slam_is_consistent_without_duplicates(fixed_campaig
     agg, rows = fixed_campaign
     assert agg['nees_in_band'], (agg['nees_mean'], agg['nees_band_95'])
     assert agg['no_duplicates'] == 1.0, [(r['world_file'], r['duplicate_landmarks']) for r in rows]
+
+
+# ----------------------------------------------------------------------------- the report
+
+
+def _row(index: int, **changes):
+    """Return a hand-made campaign row of a run that meets every target (tolerance 0.3 m)."""
+    row = {
+        'index': index, 'world_file': f'world_{index:04d}.yaml', 'worlds': 'standard',
+        'scenario': f'standard-7-{index}', 'seed': 1000 + index, 'sim_time_s': 300.0,
+        'success': True, 'success_checks': {'true_goal': True, 'no_false_detection': True,
+                                            'penetration': True,
+                                            'entered_regions_detected': True},
+        'goal_tolerance_m': 0.3, 'final_true_distance_to_goal_m': 0.1,
+        'goal_reached': True, 'goal_claim': 'reached', 'end_reason': 'goal',
+        'false_claim': False, 'goal_reached_time_s': 220.0, 'relocalisations': 0,
+        'relocalisation_time_s': 0.0, 'straight_line_distance_m': 8.0,
+        'cruise_speed_mps': 0.04, 'goal_time_over_straight_line_time': 1.1,
+        'false_detections_on_normal_ground': 0, 'detection_onsets': [],
+        'max_depth_in_rough_m': 0.02, 'entered_regions': [], 'regions_detected_late': 0,
+        'slam_final_position_error_m': 0.03, 'duplicate_landmarks': 0,
+        'landmarks_mapped': 5, 'landmarks_true': 5, 'nees_mean': 2.9,
+        'nees_band_95': [0.2158, 9.3484], 'final_position_nees': 1.2,
+        'final_inside_ellipse_95': True, 'final_radius95_m': 0.08,
+    }
+    row.update(changes)
+    return row
+
+
+def _report_rows():
+    bad = _row(1, success=False, final_true_distance_to_goal_m=0.62,
+               success_checks={'true_goal': False, 'no_false_detection': False,
+                               'penetration': False, 'entered_regions_detected': False},
+               false_claim=True, false_detections_on_normal_ground=1,
+               detection_onsets=[{'t_s': 12.34, 'x_m': 1.0, 'y_m': 1.0,
+                                  'on_rough_ground': False}],
+               max_depth_in_rough_m=0.21, regions_detected_late=1,
+               entered_regions=[{'region': 0, 'entry_time_s': 40.0,
+                                 'detection_latency_s': None, 'max_depth_m': 0.21}],
+               slam_final_position_error_m=0.46, duplicate_landmarks=2, landmarks_mapped=7,
+               nees_mean=11.7, final_position_nees=30.1, final_inside_ellipse_95=False,
+               final_radius95_m=0.2, goal_time_over_straight_line_time=1.62)
+    uncertain = _row(2, worlds='long', goal_reached=False, goal_claim='uncertain',
+                     end_reason='goal reached, uncertain (95 % radius 0.34 m)',
+                     relocalisations=1, relocalisation_time_s=50.0,
+                     goal_reached_time_s=330.0, goal_time_over_straight_line_time=1.65)
+    stuck = _row(3, goal_reached=False, goal_claim=None, end_reason='no progress for 120 s',
+                 goal_reached_time_s=None, goal_time_over_straight_line_time=None)
+    slow = _row(4, goal_reached_time_s=290.0, goal_time_over_straight_line_time=1.45)
+    return [_row(0), bad, uncertain, stuck, slow]
+
+
+def _line_of(report: str, world_file: str) -> str:
+    """Return the line of ``world_file`` in the misses section."""
+    misses = report[report.index('## Runs that miss'):report.index('## Re-localised runs')]
+    lines = [ln for ln in misses.splitlines() if ln.startswith(f'| scenarios/{world_file} ')]
+    assert len(lines) == 1, (world_file, lines)
+    return lines[0]
+
+
+@pytest.fixture(scope='module')
+def hand_report(tmp_path_factory):
+    """Write the report of the hand-made rows; keep its plots' figures open to look at."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    out = tmp_path_factory.mktemp('report')
+    kept = []
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(plt, 'close', kept.append)
+        campaign.write_report(_report_rows(), out, command='test', rerun_args=['--set', 'a.b=1'])
+    yield out, (out / 'report.md').read_text(), kept
+    for fig in kept:
+        plt.close(fig)
+
+
+def test_report_lists_every_run_that_misses_a_target_with_what_it_missed(hand_report):
+    tmp_path, report, _ = hand_report
+    assert '## Runs that miss a target (4 of 5)' in report
+    assert '1 runs that miss only goal time / ideal <= 1.3' in report
+    assert '| scenarios/world_0000.yaml ' not in report          # meets every target
+    bad = _line_of(report, 'world_0001.yaml')
+    assert '| standard-7-1 | 1001 |' in bad                      # scenario and seed
+    for target, measured in [
+            ('success: true final distance <= tol + 0.05 m', '0.620 m > 0.35 m'),
+            ('success: no false detection', '1 onset(s) on normal ground at t = 12.34 s'),
+            ('success: penetration <= 0.15 m', '0.210 m'),
+            ('success: entered region detected within 2 s',
+             'region 0 entered at 40.00 s, never detected'),
+            ('SLAM final error <= 0.10 m', '0.460 m'),
+            ('no duplicate landmarks', '2 (7 mapped for 5 true)'),
+            ('run mean NEES <= 9.35', '11.70'),
+            ('true final position inside the 95 % ellipse',
+             'position NEES 30.10 > 5.99 (error 0.460 m, 95 % radius 0.200 m)'),
+            ('no false claim', '"goal reached" 0.620 m from the goal by truth'),
+            ('goal time / ideal <= 1.3', '1.62 (goal 220.0 s, ideal 200.0 s)')]:
+        assert f'{target}: {measured}' in bad, (target, bad)
+    assert 'ends with a certain goal claim' not in bad           # it claimed (falsely)
+    assert bad.count('; ') == 9                                  # ten targets missed
+    assert _line_of(report, 'world_0002.yaml').endswith(
+        '| ends with a certain goal claim: goal reached, uncertain (95 % radius 0.34 m) |')
+    assert _line_of(report, 'world_0003.yaml').endswith(
+        '| ends with a certain goal claim: no progress for 120 s |')
+    assert _line_of(report, 'world_0004.yaml').endswith(
+        '| goal time / ideal <= 1.3: 1.45 (goal 290.0 s, ideal 200.0 s) |')
+    # how many runs miss each target
+    assert '| SLAM final error <= 0.10 m | >= 95 % of runs | **1** |' in report
+    assert ('| ends with a certain goal claim | counted: uncertain / no progress | **2** |'
+            in report)
+    assert '| goal time / ideal <= 1.3 | mean <= 1.3 on standard worlds | **2** |' in report
+    # the re-run command of the first listed run, with the campaign's --set
+    assert (f'`python -m rover_bringup.headless --scenario '
+            f'{tmp_path}/scenarios/world_0001.yaml --set a.b=1`') in report
+    # the re-localised run apart: 1.65 with its detour, (330 - 50) s / 200 s = 1.40 without
+    assert ('| scenarios/world_0002.yaml | standard-7-2 | 1002 | 1 | 50.0 s | 1.65 | 1.40 |'
+            in report)
+    # per-profile targets; the standard runs that succeeded without a detour: (1.1 + 1.45) / 2
+    assert '| target | all | long | standard |' in report
+    assert '| mean goal time / ideal <= 1.3 on standard worlds | yes | n/a | yes |' in report
+
+
+def test_report_plots_exist_with_integer_count_axes(hand_report):
+    tmp_path, report, kept = hand_report
+    names = ['cdf_final_distance.png', 'cdf_penetration.png', 'cdf_slam_final_error.png',
+             'nees.png', 'goal_time_ratio.png']
+    for name in names:
+        assert (tmp_path / name).stat().st_size > 1000 and f'![{name}]({name})' in report
+    assert 'goal_time_hist.png' not in report
+    figs = dict(zip(names, kept))
+    slam = figs['cdf_slam_final_error.png'].axes[0]
+    assert [tuple(line.get_xdata()) for line in slam.lines[1:2]] == [(0.10, 0.10)]   # target
+    ratio = figs['goal_time_ratio.png'].axes[0]
+    assert ratio.get_ylabel() == 'runs' and 'ideal' in ratio.get_xlabel()
+    assert tuple(ratio.lines[0].get_xdata()) == (1.3, 1.3)
+    assert {'3 runs without a detour', '1 re-localised runs, re-localising time taken out'} <= {
+        t.get_text() for t in ratio.get_legend().get_texts()}
+    nees = figs['nees.png'].axes[0]
+    for axis_ticks in (ratio.get_yticks(), nees.get_xticks()):
+        assert len(axis_ticks) >= 2 and all(float(v).is_integer() for v in axis_ticks)

@@ -188,3 +188,44 @@ def test_bag_metadata_api(tmp_path: Path) -> None:
         assert r.info.rosbag2_metadata is not None and r.info.message_count == 1
     with BagReader(path, recover=True) as r:
         assert r.metadata('rover_run') == {'params_yaml': 'a: 2\n', 'scenario_yaml': ''}
+
+
+def _two_onset_run() -> figures.RunData:
+    """Return a hand-made run whose detection switches on twice, at 15.75 s and 27.50 s."""
+    import numpy as np
+    t = np.arange(160) * 0.25
+    detected = (((t >= 15.75) & (t < 17.0)) | ((t >= 27.5) & (t < 28.5))).astype(float)
+    s = figures.Series
+    series = {
+        figures.TRUTH: s(t, {'x': 0.05 * t, 'y': 0.0 * t, 'psi': 0.0 * t}),
+        figures.SLAM_POSE: s(t, {'x': 0.05 * t, 'y': 0.01 + 0.0 * t, 'psi': 0.0 * t}),
+        figures.TRUTH_TWIST: s(t, {'v': 0.05 + 0.0 * t, 'omega': 0.0 * t}),
+        figures.ROUGH: s(t, {'detected': detected, 'abs_z': detected,
+                             'threshold': 0.4 + 0.0 * t}),
+        figures.DISTURBANCE: s(t, {'z_t1': 0.6 * detected, 'z_r1': 0.0 * t}),
+        figures.THRUST: s(t, {'u_c': 0.1 + 0.0 * t, 'm_c': 0.0 * t}),
+    }
+    return figures.RunData(series=series, landmarks_est=np.zeros((0, 2)), bag=Path('x.mcap'))
+
+
+def test_legends_name_every_detection_onset() -> None:
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from rover_bringup.config import resolve_all
+    data = _two_onset_run()
+    assert figures._onset_times(data) == [15.75, 27.5]
+    assert figures.onset_label([15.75]) == 'detection onset 15.75 s'
+    values = resolve_all(default_config_path('params.yaml'),
+                         default_config_path('scenario_paper.yaml'))
+    want = 'detection onsets 15.75 s, 27.50 s'
+    for key in ('fig5', 'fig6', 'fig7', 'fig8'):
+        fig = figures._DRAW[key](data, values, plt)
+        try:
+            legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+            texts = [[t.get_text() for t in leg.get_texts()] for leg in legends]
+            assert legends, key
+            for entries in texts:
+                assert [e for e in entries if 'onset' in e] == [want], (key, entries)
+        finally:
+            plt.close(fig)

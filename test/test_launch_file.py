@@ -7,6 +7,7 @@ that reason, where they do not import, and runs the paper scenario where they do
 from __future__ import annotations
 
 import importlib.util
+import json
 import os
 import subprocess
 import sys
@@ -111,7 +112,9 @@ def test_launch_file_runs_the_paper_scenario_to_the_goal(tmp_path: Path) -> None
          str(bag)], env=env, capture_output=True, text=True, timeout=600)
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
-    assert 'goal: goal reached at t=183.24 s' in out, out
+    # the committed reference run of the paper scenario (make reference), not literals
+    ref = json.loads((ROOT / 'bags' / 'reference' / 'paper_run.summary.json').read_text())
+    assert f"goal: goal reached at t={ref['goal_reached_time_s']:.2f} s" in out, out
     from rover_bag import BagReader
     info = BagReader(bag).info
-    assert len(info.topics) == 13 and all(t.message_count == 2060 for t in info.topics)
+    assert len(info.topics) == 13 and all(t.message_count == ref['steps'] for t in info.topics)

@@ -105,6 +105,9 @@ TESTS: dict[str, str] = {
     'test_campaign.py::test_cli_writes_scenarios_rows_report_and_reruns': 'core',
     'test_campaign.py::test_cli_errors_are_one_line': 'core',
     'test_campaign.py::test_scenarios_dir_errors_name_the_file': 'core',
+    'test_campaign.py::test_report_lists_every_run_that_misses_a_target_with_what_it_missed':
+        'core',
+    'test_campaign.py::test_report_plots_exist_with_integer_count_axes': 'core',
     'test_ekf_slam.py::test_core_imports_neither_rclpy_nor_filterpy': 'process',
     'test_faults_barrier.py::test_parse_names': 'core',
     'test_faults_dropouts.py::test_in_dropout_is_half_open': 'core',
@@ -115,6 +118,7 @@ TESTS: dict[str, str] = {
     'test_figures.py::test_cli_prints_paths_and_writes_beside_the_bag': 'process',
     'test_figures.py::test_cli_error_in_a_fresh_process_has_no_traceback': 'process',
     'test_figures.py::test_bag_metadata_api': 'core',
+    'test_figures.py::test_legends_name_every_detection_onset': 'core',
     'test_foxglove_bridge.py::test_bridge_relays_the_published_cdr_bytes': 'ros',
     'test_foxglove_bridge.py::test_bridge_refuses_a_busy_port': 'ros',
     'test_foxglove_markers.py::test_marker_core_does_not_import_rclpy': 'process',

@@ -233,7 +233,7 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         'calibration >= 93 %': figures['calibration'] >= CALIBRATION_MIN if inside else None,
         'run mean NEES <= 9.35 in >= 99 % of runs': figures['nees_run_ok'] >= 0.99,
         'mean goal time <= 1.5 x straight line / cruise speed':
-            figures['goal_time_ratio_mean'] is not None and figures['goal_time_ratio_mean'] <= 1.5,
+            None if not ratios else figures['goal_time_ratio_mean'] <= 1.5,
         # issue 17: on the standard profile (None: no standard world here)
         f'mean goal time / ideal <= {GOAL_TIME_RATIO_MAX:g} on standard worlds':
             None if standard is None else standard <= GOAL_TIME_RATIO_MAX,
@@ -532,15 +532,14 @@ def misses_section(rows: Sequence[Mapping[str, Any]], *, scenarios: str,
     apart = {t.name for t in RUN_TARGETS if t.apart}
     missed = [(r, m) for r, m in ((r, run_misses(r)) for r in rows) if m]
     main = [(r, m) for r, m in missed if any(name not in apart for name, _ in m)]
-    slow = [(r, m) for r, m in missed if any(name in apart for name, _ in m)]
+    slow = [(r, m) for r, m in missed if all(name in apart for name, _ in m)]
     slow.sort(key=lambda rm: -rm[0]['goal_time_over_straight_line_time'])
-    lines = [f'## Runs that miss a target ({len(main)} of {len(rows)}, and {len(slow)} '
-             f'slower than {GOAL_TIME_RATIO_MAX:g} x ideal)', '',
+    lines = [f'## Runs that miss a target ({len(missed)} of {len(rows)})', '',
              'Every run is held to each target below, on the true state. A run that misses '
-             'any is listed with every target it missed and the measured value. The '
+             'any is listed once, with every target it missed and the measured value. The '
              '"success:" targets together are success by truth. Goal time / ideal is a '
-             'target on the mean, so the runs above it are listed apart, slowest first; '
-             're-localised runs are left out of it (next section).', '',
+             'target on the mean, so the runs that miss only it are listed apart, slowest '
+             'first; re-localised runs are left out of it (next section).', '',
              '| target | campaign target | runs missing |', '|---|---|---|']
     for target in RUN_TARGETS:
         n = sum(1 for _, m in missed if any(name == target.name for name, _ in m))
@@ -558,8 +557,8 @@ def misses_section(rows: Sequence[Mapping[str, Any]], *, scenarios: str,
     if main:
         lines += ['', *table(main)]
     if slow:
-        lines += ['', f'<details><summary>{len(slow)} runs slower than '
-                  f'{GOAL_TIME_RATIO_MAX:g} x ideal</summary>', '', *table(slow), '',
+        lines += ['', f'<details><summary>{len(slow)} runs that miss only goal time / ideal '
+                  f'<= {GOAL_TIME_RATIO_MAX:g}, slowest first</summary>', '', *table(slow), '',
                   '</details>']
     if missed:
         rerun = shlex.join(['python', '-m', 'rover_bringup.headless', '--scenario',

@@ -35,7 +35,7 @@ from rover_bag import BagError, BagReader, decode
 from rover_bringup.run_context import load_run_context
 from rover_common import graph
 
-__all__ = ['FIGURES', 'FigureError', 'RunData', 'main', 'make_figures']
+__all__ = ['FIGURES', 'FigureError', 'RunData', 'main', 'make_figures', 'onset_label']
 
 PROG = 'figures'
 
@@ -186,10 +186,18 @@ def _onset_times(data: RunData) -> list[float]:
     return [float(data.series[ROUGH].t[i]) for i in _onsets(data)]
 
 
+def onset_label(times: Sequence[float]) -> str:
+    """Legend text naming every detection onset: 'detection onsets 15.75 s, 16.65 s'."""
+    return (f'detection onset{"s" if len(times) > 1 else ""} '
+            + ', '.join(f'{t:.2f} s' for t in times))
+
+
 def _mark_onsets(ax: Any, times: Iterable[float], label: bool = True) -> None:
+    """Draw a line at every onset; one legend entry names them all."""
+    times = list(times)
     for k, t in enumerate(times):
         ax.axvline(t, color='tab:red', ls=':', lw=1.2,
-                   label=f'detection onset {t:.2f} s' if (label and k == 0) else None)
+                   label=onset_label(times) if (label and k == 0) else None)
 
 
 def _positions_at(truth: Series, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -275,10 +283,11 @@ def _fig5(data: RunData, values: Mapping[str, Mapping[str, Any]], plt: Any) -> A
         if on.any():
             px, py = _positions_at(truth, rt.t[on])
             ax_b.plot(px, py, '.', color='tab:red', ms=5, label='rough terrain detected')
-            for k, i in enumerate(_onsets(data)):
+            idx = _onsets(data)
+            for k, i in enumerate(idx):
                 ox, oy = _positions_at(truth, rt.t[i:i + 1])
                 ax_b.plot(ox, oy, 'D', color='tab:red', mec='k', ms=10,
-                          label=f'detection onset ({rt.t[i]:.2f} s)' if k == 0 else None)
+                          label=onset_label([float(rt.t[j]) for j in idx]) if k == 0 else None)
     for ax in (ax_a, ax_b):
         ax.set_xlabel('x [m]')
         ax.set_ylabel('y [m]')
