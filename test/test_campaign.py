@@ -78,6 +78,7 @@ def test_cli_writes_scenarios_rows_report_and_reruns(tmp_path, capsys):
     (['--n', '2', '--set', 'ekf_slam.nope=1'], 'unknown parameter'),
     (['--n', '2', '--profile', 'nope'], 'unknown profile'),
     (['--n', '2', '--scheduler', 'tcp://127.0.0.1:1'], '--scheduler needs --engine dask'),
+    (['--report-only'], 'cannot read'),
 ])
 def test_cli_errors_are_one_line(tmp_path, capsys, argv, message):
     assert campaign.main([*argv, '--no-progress', '--out', str(tmp_path / 'x')]) == 2
@@ -180,10 +181,13 @@ def hand_report(tmp_path_factory):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     out = tmp_path_factory.mktemp('report')
+    (out / 'results.jsonl').write_text(''.join(json.dumps(r) + '\n' for r in _report_rows()))
+    (out / 'report.md').write_text('# Campaign report\n\nCommand: `the campaign`\n')
     kept = []
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(plt, 'close', kept.append)
-        campaign.write_report(_report_rows(), out, command='test', rerun_args=['--set', 'a.b=1'])
+        assert campaign.main(['--report-only', '--out', str(out),
+                              '--set', 'simulator.substeps=9']) == 0
     yield out, (out / 'report.md').read_text(), kept
     for fig in kept:
         plt.close(fig)
@@ -191,6 +195,7 @@ def hand_report(tmp_path_factory):
 
 def test_report_lists_every_run_that_misses_a_target_with_what_it_missed(hand_report):
     tmp_path, report, _ = hand_report
+    assert 'Command: `the campaign`' in report     # kept from the report it rewrote
     assert '## Runs that miss a target (4 of 5)' in report
     assert '1 runs that miss only goal time / ideal <= 1.3' in report
     assert '| scenarios/world_0000.yaml ' not in report          # meets every target
@@ -225,7 +230,7 @@ def test_report_lists_every_run_that_misses_a_target_with_what_it_missed(hand_re
     assert '| goal time / ideal <= 1.3 | mean <= 1.3 on standard worlds | **2** |' in report
     # the re-run command of the first listed run, with the campaign's --set
     assert (f'`python -m rover_bringup.headless --scenario '
-            f'{tmp_path}/scenarios/world_0001.yaml --set a.b=1`') in report
+            f'{tmp_path}/scenarios/world_0001.yaml --set simulator.substeps=9`') in report
     # the re-localised run apart: 1.65 with its detour, (330 - 50) s / 200 s = 1.40 without
     assert ('| scenarios/world_0002.yaml | standard-7-2 | 1002 | 1 | 50.0 s | 1.65 | 1.40 |'
             in report)

@@ -3,7 +3,7 @@
     python -m rover_bringup.campaign --n N --seed S [--jobs J] [--engine local|dask]
         [--scheduler ADDR] [--worlds standard|hard|long|goalside|mixed|goalside_grid]
         [--profile NAME]
-        [--set node.param=v ...] [--scenarios DIR] [--params P] --out DIR
+        [--set node.param=v ...] [--scenarios DIR] [--params P] [--report-only] --out DIR
 
 Writes, under ``--out DIR``:
 
@@ -657,6 +657,32 @@ def build_tasks(*, n: int, seed: int, worlds: str, out: Path, scenarios: str | N
     return tasks
 
 
+def _report_only(out: Path, *, scenarios: str | None, rerun_args: Sequence[str]) -> int:
+    """Rewrite ``out/report.md`` and its plots from ``out/results.jsonl``; the exit status."""
+    results = out / 'results.jsonl'
+    try:
+        rows = [json.loads(line) for line in results.read_text().splitlines() if line.strip()]
+    except OSError as exc:
+        print(f'campaign: error: cannot read {results}: {exc.strerror or exc}', file=sys.stderr)
+        return 2
+    except ValueError as exc:
+        print(f'campaign: error: {results}: not JSON lines ({exc})', file=sys.stderr)
+        return 2
+    if not rows:
+        print(f'campaign: error: {results} has no rows', file=sys.stderr)
+        return 2
+    command = 'unknown (report rewritten with --report-only)'
+    old = out / 'report.md'
+    if old.is_file():
+        for line in old.read_text().splitlines():
+            if line.startswith('Command: `') and line.endswith('`'):
+                command = line[len('Command: `'):-1]
+                break
+    write_report(rows, out, command=command, scenarios_dir=scenarios, rerun_args=rerun_args)
+    print(f'{len(rows)} rows; report {old}')
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the campaign from the command line; return the exit status."""
     ap = argparse.ArgumentParser(prog='campaign', description=__doc__.split('\n\n')[0])
@@ -678,10 +704,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--params', default=str(default_config_path('params.yaml')))
     ap.add_argument('--out', required=True, help='output directory')
     ap.add_argument('--no-progress', action='store_true')
+    ap.add_argument('--report-only', action='store_true',
+                    help='run nothing: rewrite report.md and its plots from '
+                         '--out DIR/results.jsonl (--scenarios, --params, --profile and --set '
+                         'only go into the re-run command)')
     args = ap.parse_args(argv)
     if hasattr(signal, 'SIGPIPE'):
         signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     out = Path(args.out)
+    rerun_args = [*(['--params', args.params]
+                    if args.params != str(default_config_path('params.yaml')) else []),
+                  *(a for p in args.profile for a in ('--profile', p)),
+                  *(a for v in args.set for a in ('--set', v))]
+    if args.report_only:
+        return _report_only(out, scenarios=args.scenarios, rerun_args=rerun_args)
     try:
         if args.scheduler and args.engine != 'dask':
             raise CampaignError('--scheduler needs --engine dask')
@@ -708,10 +744,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         {'engine': args.engine, 'jobs': args.jobs, 'wall_s': wall, 'run_wall_s': walls}) + '\n')
     command = 'python -m rover_bringup.campaign ' + ' '.join(
         sys.argv[1:] if argv is None else list(argv))
-    rerun_args = [*(['--params', args.params]
-                    if args.params != str(default_config_path('params.yaml')) else []),
-                  *(a for p in args.profile for a in ('--profile', p)),
-                  *(a for v in args.set for a in ('--set', v))]
     groups = write_report(rows, out, command=command, scenarios_dir=args.scenarios,
                           rerun_args=rerun_args)
     print(success_table(groups))
