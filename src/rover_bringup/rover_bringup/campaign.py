@@ -221,8 +221,10 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         'goal_time_ratio_mean': statistics.fmean(ratios) if ratios else None,
         'goal_time_ratio_mean_standard': standard,
     }
+    # issue 17: success by truth >= 99 % on every profile, >= 97 % on `long` (physics may forbid)
+    success_min = 0.97 if all(r.get('worlds') == 'long' for r in rows) else 0.99
     figures['targets'] = {
-        'success >= 98 %': figures['success'] >= 0.98,
+        'success >= 99 % (long: 97 %)': figures['success'] >= success_min,
         '0 false detections': figures['false_detections'] == 0,
         '0 false claims': figures['false_claims'] == 0,
         'max penetration <= 0.15 m': figures['max_penetration_m'] <= 0.15,
@@ -393,7 +395,7 @@ def _miss_ratio(r: Mapping[str, Any]) -> str | None:
 
 
 RUN_TARGETS: tuple[RunTarget, ...] = (
-    RunTarget('success: true final distance <= tol + 0.05 m', 'success >= 98 %',
+    RunTarget('success: true final distance <= tol + 0.05 m', 'success >= 99 % (long: 97 %)',
               'success_checks', _miss_distance),
     RunTarget('success: no false detection', '0', 'false_detections_on_normal_ground',
               _miss_false_detection),
