@@ -106,17 +106,17 @@ def test_probability_rule_claims_a_thin_ellipse_the_radius_rule_refuses():
     cov = (0.02 ** 2, 0.0, 0.16 ** 2)
     assert radius95_m(*cov) > 0.35
     assert probability_within_m(0.0, 0.0, *cov, 0.35) > 0.95
-    strict, exact = _claim(), _claim(claim_rule='probability')
+    strict, exact = _claim(), _claim(claim_rule='probability', confidence=0.95)
     strict.update(0.04, 0.0, cov, [])
     exact.update(0.04, 0.0, cov, [])
     assert strict.status is GoalStatus.UNCERTAIN
     assert exact.status is GoalStatus.REACHED
     # isotropic sigma 0.15: 0.934 at the goal itself: uncertain under either rule
-    iso = _claim(claim_rule='probability')
+    iso = _claim(claim_rule='probability', confidence=0.95)
     iso.update(0.0, 0.0, (0.0225, 0.0, 0.0225), [])
     assert iso.status is GoalStatus.UNCERTAIN
     # sigma 0.13 (r95 0.318): the stop radius shrinks until the worst offset holds 95 %
-    c = _claim(claim_rule='probability')
+    c = _claim(claim_rule='probability', confidence=0.95)
     c.update(0.14, 0.0, (0.0169, 0.0, 0.0169), [])
     assert c.status is GoalStatus.DRIVING and 0.05 < c.stop_radius_m < 0.14
     r = c.stop_radius_m
@@ -124,6 +124,11 @@ def test_probability_rule_claims_a_thin_ellipse_the_radius_rule_refuses():
                                                                                   abs=1e-4)
     c.update(r - 0.01, 0.0, (0.0169, 0.0, 0.0169), [])
     assert c.status is GoalStatus.REACHED
+    # at 0.99 (the default) sigma 0.13 holds nowhere (0.973 at the goal itself): uncertain
+    assert probability_within_m(0.0, 0.0, 0.0169, 0.0, 0.0169, 0.35) < 0.99
+    c99 = _claim(claim_rule='probability', confidence=0.99)
+    c99.update(0.04, 0.0, (0.0169, 0.0, 0.0169), [])
+    assert c99.status is GoalStatus.UNCERTAIN and c99.stop_radius_m == 0.15
 
 
 def test_relocalisation_detour_to_the_nearest_landmark_and_back():

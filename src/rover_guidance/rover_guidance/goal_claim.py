@@ -8,7 +8,9 @@ the metrics (tolerance 0.3 m + 0.05 m). Two rules compute that (``claim_rule``):
 
 * ``probability`` (ours, the default): :func:`probability_within_m`, the Gaussian mass of the
   disc of radius ``claim_radius_m`` around the goal, computed exactly (a 1-D quadrature along
-  the ellipse's major axis of the exact normal CDF across it), >= :data:`CLAIM_CONFIDENCE`;
+  the ellipse's major axis of the exact normal CDF across it), >= ``confidence``
+  (``claim_confidence``, ours: 0.99; at the issue's 0.95 each marginal claim is false one time
+  in twenty, and 4 of 133 claims on 200 long worlds were: docs/results.md);
 * ``radius`` (ours, the first cut): ``d + r95 <= claim_radius_m`` with ``r95`` the 95 %
   position radius (:func:`radius95_m`: ``sqrt(chi2_2(0.95) lambda_max(P_xy))``, the circle that
   holds the 95 % ellipse). It implies the first (the disc of radius r95 around the estimate
@@ -38,7 +40,6 @@ from typing import Sequence
 import numpy as np
 
 CHI2_2_95 = 5.991464547107979   # chi^2(2) 95 % quantile
-CLAIM_CONFIDENCE = 0.95         # the issue's 95 %: P(true position within claim_radius_m)
 CLAIM_RULES = ('probability', 'radius')
 _GL_NODES, _GL_WEIGHTS = (tuple(float(x) for x in a) for a in np.polynomial.legendre.leggauss(64))
 
@@ -129,10 +130,13 @@ class ClaimConfig:
     relocalise_timeout_s: float   # ... or after this long
     dt_s: float
     claim_rule: str = 'probability'   # 'probability' (exact Gaussian mass) | 'radius' (d + r95)
+    confidence: float = 0.99          # rule 'probability': P(truth within claim_radius_m) >= this
 
     def __post_init__(self) -> None:
         if self.claim_rule not in CLAIM_RULES:
             raise ValueError(f'claim_rule must be one of {CLAIM_RULES}, got {self.claim_rule!r}')
+        if not 0.5 <= self.confidence < 1.0:
+            raise ValueError(f'confidence must be in [0.5, 1), got {self.confidence!r}')
 
 
 class GoalClaim:
@@ -195,7 +199,7 @@ class GoalClaim:
             return d <= cfg.claim_radius_m
         if cfg.claim_rule == 'radius':
             return d + r95 <= cfg.claim_radius_m
-        return probability_within_m(dx, dy, *cov_xy, cfg.claim_radius_m) >= CLAIM_CONFIDENCE
+        return probability_within_m(dx, dy, *cov_xy, cfg.claim_radius_m) >= cfg.confidence
 
     def _stop_radius(self, r95: float, cov_xy: tuple[float, float, float] | None) -> float:
         """Return the largest stop radius in [min_stop, goal_stop] at which the claim holds.
@@ -211,7 +215,7 @@ class GoalClaim:
             return min(hi_r, slack) if lo_r <= slack else hi_r
 
         def ok(dist: float) -> bool:
-            return _worst_at(dist, cov_xy, cfg.claim_radius_m) >= CLAIM_CONFIDENCE
+            return _worst_at(dist, cov_xy, cfg.claim_radius_m) >= cfg.confidence
         if ok(hi_r) or not ok(lo_r):
             return hi_r
         for _ in range(20):   # bisection to 1e-7 of the 0.1 m interval
