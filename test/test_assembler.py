@@ -113,3 +113,16 @@ def test_the_step_log_ends_the_settle_time_after_the_goal() -> None:
     reasons = [log.take(k * 1_000_000_000, _values(k, moving=k == 0)) for k in range(5)]
     assert reasons == [None, None, None, 'goal', 'goal'] and log.goal_time_s == 1.0
     assert len(log.rows) == 4
+
+
+def test_the_step_log_without_keep_rows_holds_no_row_and_gives_each_to_its_sinks() -> None:
+    given: list[dict[str, float]] = []
+    log = StepLog(duration_s=0.27, dt_s=0.09, keep_rows=False, sinks=(given.append,))
+    for k in range(5):
+        log.take(k * STEP, _values(k))
+    assert log.rows == [] and log.steps == 4  # steps 0..3; the one after the end is not logged
+    assert [r['t_s'] for r in given] == [k * STEP * 1e-9 for k in range(4)]
+    kept = StepLog(duration_s=0.27, dt_s=0.09)
+    for k in range(4):
+        kept.take(k * STEP, _values(k))
+    assert kept.rows == given  # the same rows, kept or streamed

@@ -52,6 +52,7 @@ MODULES: dict[str, str] = {
     'test_graph.py': 'process',
     'test_graph_table.py': 'core',
     'test_guidance.py': 'core',
+    'test_headless_stream.py': 'core',
     'test_guidance_region.py': 'core',
     'test_import_graph.py': 'core',
     'test_issue17.py': 'core',

@@ -17,37 +17,52 @@ from __future__ import annotations
 
 import csv
 import math
+import os
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Iterable, Mapping, TextIO
 
-from rover_bringup.metrics import scoring_context, summarize
+from rover_bringup.metrics import RunMetrics, scoring_context
 from rover_bringup.run.assembler import (COV_FIELDS, TRAJECTORY_FIELDS, StepLog, make_row,
                                          row_from_values)
 from rover_common import graph, messages
 from rover_common.messages import Thrust
 from rover_common.run_end import GOAL_SETTLE_S
 
-__all__ = ['COV_FIELDS', 'GOAL_SETTLE_S', 'RunResult', 'TRAJECTORY_FIELDS', 'format_summary',
-           'make_row', 'row_from_values', 'run', 'write_trajectory']
+__all__ = ['COV_FIELDS', 'GOAL_SETTLE_S', 'PROGRESS_EVERY_S', 'RunResult', 'TRAJECTORY_FIELDS',
+           'TrajectoryWriter', 'format_summary', 'make_row', 'progress_line', 'row_from_values',
+           'run', 'write_trajectory']
+
+
+PROGRESS_EVERY_S = 5.0  # ours: wall time between two progress lines of a long run [s]
 
 
 @dataclass
 class RunResult:
-    """A run's summary (``metrics.summarize``) and its trajectory rows."""
+    """A run's summary (``metrics.summarize``) and its trajectory rows (if kept)."""
 
     summary: dict[str, Any]
     rows: list[dict[str, float]] = field(default_factory=list)
 
 
 def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
-        keep_rows: bool = True, progress: bool = False) -> RunResult:
+        keep_rows: bool = True, progress: bool = False,
+        progress_every_s: float = PROGRESS_EVERY_S, progress_file: TextIO | None = None,
+        on_row: Callable[[dict[str, float]], None] | None = None) -> RunResult:
     """Run one scenario headless: the graph's steppers chained per step.
 
     ``values`` come from :func:`rover_bringup.config.resolve_all`.
     Every value crosses its topic's codec (``messages.roundtrip``), as it does in the graph.
+
+    Memory: the summary is computed as the rows come (``metrics.RunMetrics``), so with
+    ``keep_rows=False`` no row is held and a run's memory does not grow with its steps;
+    ``on_row`` takes every row as it is made (e.g. :meth:`TrajectoryWriter.write`). With
+    ``keep_rows`` (the default, for tests and callers that want them) the rows are returned.
+    ``progress``: a line to ``progress_file`` (stderr) every ``progress_every_s`` of wall time
+    (sim time, steps, distance to the goal); a run shorter than that prints none.
+    ``max_steps``: stop after step ``max_steps`` (``max_steps + 1`` rows).
     """
     core = {name: entry.build_stepper(values[name]) for name, entry in graph.NODES.items()}
     sim, sensor, observer = core['simulator'], core['range_bearing_sensor'], core['dac_observer']
@@ -56,44 +71,62 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
     rt = messages.roundtrip
     context = scoring_context(values, core)
     goal = context['goal']
+    metrics = RunMetrics(**context)
     # rows and the end rule, as the monitor's
-    log = StepLog(sim.duration_s, sim.dt_s, goal=goal, no_progress_s=sim.no_progress_s)
+    log = StepLog(sim.duration_s, sim.dt_s, goal=goal, no_progress_s=sim.no_progress_s,
+                  keep_rows=keep_rows,
+                  sinks=(metrics.add,) if on_row is None else (metrics.add, on_row))
     previous_thrust: Thrust | None = None
     wall0 = time.perf_counter()
+    next_progress = wall0 + progress_every_s
     k = 0
-    while True:
-        out = sim.outputs()  # 1. the simulator at t_k
-        t = out.t_ns
-        truth, odom = rt('ground_truth', t, out.truth), rt('odometry', t, out.odometry)
-        twist = rt('ground_truth_twist', t, out.truth_twist)
-        detections = rt('landmark_detections', t, sensor.step(t, truth))  # 2.
-        o = observer.step(t, odom, previous_thrust)  # 3.
-        disturbance = rt('disturbance', t, o.disturbance)
-        rough = rt('rough_terrain', t, o.rough_terrain)
-        s = slam.step(t, odom, detections)  # 4.
-        if not s.finite:  # the node would stop publishing: the graph stalls there
-            raise ValueError(f'EKF-SLAM estimate became non-finite at t={t * 1e-9:.2f} s')
-        pose = rt('slam_pose', t, s.pose)
-        landmarks = rt('slam_landmarks', t, s.landmarks)
-        g = guidance.step(t, pose, landmarks, disturbance, rough)  # 5.
-        setpoint, velocity = rt('setpoint', t, g.setpoint), rt('velocity', t, g.velocity)
-        thrust = rt('thrust', t, controller.step(t, pose.pose, setpoint, velocity, disturbance,
-                                                 odom))  # 6.
-        ended = log.take(t, {'ground_truth': truth, 'ground_truth_twist': twist,
-                             'slam_pose': pose, 'slam_landmarks': landmarks,
-                             'disturbance': disturbance, 'rough_terrain': rough,
-                             'setpoint': setpoint, 'velocity': velocity, 'thrust': thrust})
-        if progress and k % 500 == 0:
-            d = math.hypot(truth.x_m - goal[0], truth.y_m - goal[1])
-            print(f'[headless] t={t * 1e-9:7.2f} s  goal distance={d:5.2f} m', file=sys.stderr)
-        k += 1
-        if ended or (max_steps is not None and k > max_steps):
-            break
-        previous_thrust = thrust
-        sim.advance(thrust)  # 7. integrate [t_k, t_k+1] holding the command
-    summary = summarize(log.rows, **context, wall_s=time.perf_counter() - wall0,
-                        final_landmarks=log.final_landmarks, end_reason=log.reason)
+    try:
+        while True:
+            out = sim.outputs()  # 1. the simulator at t_k
+            t = out.t_ns
+            truth, odom = rt('ground_truth', t, out.truth), rt('odometry', t, out.odometry)
+            twist = rt('ground_truth_twist', t, out.truth_twist)
+            detections = rt('landmark_detections', t, sensor.step(t, truth))  # 2.
+            o = observer.step(t, odom, previous_thrust)  # 3.
+            disturbance = rt('disturbance', t, o.disturbance)
+            rough = rt('rough_terrain', t, o.rough_terrain)
+            s = slam.step(t, odom, detections)  # 4.
+            if not s.finite:  # the node would stop publishing: the graph stalls there
+                raise ValueError(f'EKF-SLAM estimate became non-finite at t={t * 1e-9:.2f} s')
+            pose = rt('slam_pose', t, s.pose)
+            landmarks = rt('slam_landmarks', t, s.landmarks)
+            g = guidance.step(t, pose, landmarks, disturbance, rough)  # 5.
+            setpoint, velocity = rt('setpoint', t, g.setpoint), rt('velocity', t, g.velocity)
+            thrust = rt('thrust', t, controller.step(t, pose.pose, setpoint, velocity,
+                                                     disturbance, odom))  # 6.
+            ended = log.take(t, {'ground_truth': truth, 'ground_truth_twist': twist,
+                                 'slam_pose': pose, 'slam_landmarks': landmarks,
+                                 'disturbance': disturbance, 'rough_terrain': rough,
+                                 'setpoint': setpoint, 'velocity': velocity, 'thrust': thrust})
+            k += 1
+            if progress and (now := time.perf_counter()) >= next_progress:
+                next_progress = now + progress_every_s
+                print(progress_line(t, k, math.hypot(truth.x_m - goal[0], truth.y_m - goal[1]),
+                                    sim.duration_s, now - wall0),
+                      file=progress_file or sys.stderr, flush=True)
+            if ended or (max_steps is not None and k > max_steps):
+                break
+            previous_thrust = thrust
+            sim.advance(thrust)  # 7. integrate [t_k, t_k+1] holding the command
+        summary = metrics.summary(wall_s=time.perf_counter() - wall0,
+                                  final_landmarks=log.final_landmarks, end_reason=log.reason)
+    finally:
+        metrics.open_speeds.close()
     return RunResult(summary, log.rows if keep_rows else [])
+
+
+def progress_line(t_ns: int, steps: int, goal_distance_m: float, duration_s: float,
+                  wall_s: float) -> str:
+    """Return one progress line of a headless run: sim time, steps, true distance to the goal."""
+    t = t_ns * 1e-9
+    rate = f', {steps / wall_s:.0f} steps/s' if wall_s > 0 else ''
+    return (f'[headless] t={t:.2f} s of {duration_s:.2f} s ({100.0 * t / duration_s:.0f} %),'
+            f' {steps} steps, goal distance {goal_distance_m:.2f} m{rate}')
 
 
 def format_summary(s: Mapping[str, Any]) -> str:
@@ -133,12 +166,53 @@ def format_summary(s: Mapping[str, Any]) -> str:
     return '\n'.join(lines)
 
 
-def write_trajectory(path: str | Path, rows: Sequence[Mapping[str, float]]) -> None:
+class TrajectoryWriter:
+    """Streams trajectory rows to the CSV file ``path`` (TRAJECTORY_FIELDS header), row by row.
+
+    Rows go to ``PATH.part``; :meth:`close` renames it to ``path``, :meth:`discard` removes
+    it, so a run that fails leaves no trajectory (as before streaming). As a context manager
+    it closes on success and discards on an exception.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.part = self.path.with_name(self.path.name + '.part')
+        self._fh: TextIO | None = open(self.part, 'w', newline='')
+        self._writer = csv.DictWriter(self._fh, fieldnames=TRAJECTORY_FIELDS)
+        self._writer.writeheader()
+        self.rows = 0  # rows written
+
+    def write(self, row: Mapping[str, float]) -> None:
+        """Append one row."""
+        self._writer.writerow({k: repr(float(row[k])) for k in TRAJECTORY_FIELDS})
+        self.rows += 1
+
+    def close(self) -> None:
+        """Finish the file: flush, close, rename ``PATH.part`` to ``path``."""
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+            os.replace(self.part, self.path)
+
+    def discard(self) -> None:
+        """Drop the partial file."""
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+            self.part.unlink(missing_ok=True)
+
+    def __enter__(self) -> TrajectoryWriter:
+        return self
+
+    def __exit__(self, exc_type: Any, *_: Any) -> None:
+        if exc_type is None:
+            self.close()
+        else:
+            self.discard()
+
+
+def write_trajectory(path: str | Path, rows: Iterable[Mapping[str, float]]) -> None:
     """Write ``rows`` to the CSV file ``path`` with the TRAJECTORY_FIELDS header."""
-    with open(path, 'w', newline='') as fh:
-        w = csv.DictWriter(fh, fieldnames=TRAJECTORY_FIELDS)
-        w.writeheader()
+    with TrajectoryWriter(path) as w:
         for r in rows:
-            w.writerow({k: repr(float(r[k])) for k in TRAJECTORY_FIELDS})
-
-
+            w.write(r)

@@ -25,7 +25,7 @@ order, so it logs them straight into a :class:`StepLog`.
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, Callable, Mapping, NamedTuple, Sequence
 
 from rover_common.messages import (Disturbance, Pose2D, RoughTerrain, SlamPose, Thrust,
                                    TruthTwist, Velocity)
@@ -93,13 +93,22 @@ class StepLog:
     'no progress for N s' when ``goal`` is given and the SLAM estimate's distance to it has not
     progressed for ``no_progress_s``, 'duration' at the last step; ``RunEnd``), else None.
     Steps after the end are not logged.
+
+    Each row goes to every callable of ``sinks`` (a streaming summary, a CSV writer), and is
+    kept in :attr:`rows` only with ``keep_rows`` (the default); without it the log holds no
+    row (:attr:`steps` counts them), so a long run's memory does not grow with its steps.
     """
 
     def __init__(self, duration_s: float, dt_s: float, *,
-                 goal: tuple[float, float] | None = None, no_progress_s: float = 0.0) -> None:
+                 goal: tuple[float, float] | None = None, no_progress_s: float = 0.0,
+                 keep_rows: bool = True,
+                 sinks: Sequence[Callable[[dict[str, float]], None]] = ()) -> None:
         self.end = RunEnd(duration_s, dt_s, no_progress_s=no_progress_s)
         self.goal = goal
-        self.rows: list[dict[str, float]] = []
+        self.keep_rows = keep_rows
+        self.sinks = tuple(sinks)
+        self.rows: list[dict[str, float]] = []  # the rows logged (only with keep_rows)
+        self.steps = 0  # the steps logged
         self.detections = 0  # onsets of the observer's detection flag
         self.final_landmarks: list[tuple[float, float]] = []  # the map of the last step
         self._was_detected = False
@@ -119,11 +128,16 @@ class StepLog:
         if self.end.reason is not None:
             return self.end.reason
         landmarks = values['slam_landmarks']
-        self.rows.append(row_from_values(
+        row = row_from_values(
             t_ns, truth=values['ground_truth'], twist=values['ground_truth_twist'],
             pose=values['slam_pose'], disturbance=values['disturbance'],
             rough=values['rough_terrain'], setpoint=values['setpoint'],
-            velocity=values['velocity'], thrust=values['thrust'], landmarks=len(landmarks)))
+            velocity=values['velocity'], thrust=values['thrust'], landmarks=len(landmarks))
+        self.steps += 1
+        if self.keep_rows:
+            self.rows.append(row)
+        for sink in self.sinks:
+            sink(row)
         self.final_landmarks = list(landmarks)
         detected = values['rough_terrain'].detected
         if detected and not self._was_detected:

@@ -189,7 +189,7 @@ class MonitorNode(Node):
         if not steps:
             return
         now = time.monotonic()
-        if self.log.rows:  # step 0 waits for the start barrier: not a pause
+        if self.log.steps:  # step 0 waits for the start barrier: not a pause
             self.longest_wait_s = max(self.longest_wait_s, now - self.last_progress)
         self.last_progress = now
         for t_ns, group in steps:
