@@ -3,7 +3,17 @@
 A :class:`GraphRun` starts the monitor (:mod:`.monitor`), the recorder, the six nodes (in
 this process, or as children of a :class:`~.supervisor.Supervisor`) and the live view; it
 spins the executor until the run has an outcome, then stops the graph in order (the
-simulator first, a drain, the others, the bag) and summarises it as the headless runner does.
+simulator first, a drain, the others, the bag, then the viewers) and summarises it as the
+headless runner does.
+
+**The stop** (:meth:`GraphRun.stop`) runs in phases, logged in ``stop_log`` and in the
+summary (``graph.stop_phases``): stop the simulator, drain, interrupt the other nodes, close
+the bag, close the viewers (the Foxglove bridge: at most ``foxglove_bridge.STOP_TIMEOUT_S``,
+whatever a client does), stop and reap the children, destroy the nodes, shut down. The bag
+is always closed before the bridge is stopped, so a viewer can never keep it open. A signal
+during the stop hurries it (:class:`StopSignals`): the children are killed at once, the
+phase in progress is cut short (never the bag's close) and the drain is skipped; a signal
+while hurried exits the process at once with the signal's exit code. So SIGINT always works.
 
 The outcome is decided in one place, :meth:`GraphRun.end`, first come first served, by
 whoever sees the end first:
@@ -23,6 +33,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import signal
 import sys
 import threading
@@ -52,6 +63,16 @@ from rover_common.run_end import EXIT_CODES
 # How a run ended -> the launcher's exit code: rover_common.run_end.EXIT_CODES (shared with
 # a simulator that ends its own run).
 SUPERVISE_PERIOD_S = 0.1  # ours: how often the supervision thread looks [s, steady clock]
+# the phases of a stop, in order (GraphRun.stop; 'close bag' is never cut short)
+STOP_PHASES = ('stop simulator', 'drain', 'interrupt nodes', 'close bag', 'close viewers',
+               'stop children', 'destroy nodes', 'shutdown')
+
+
+class StopInterrupted(BaseException):
+    """A signal during a stop phase: the phase is cut short.
+
+    A BaseException, so that no ``except Exception`` in the phase swallows it.
+    """
 MAX_LISTED = 100  # the summary lists at most this many stamps of given-up steps
 
 
@@ -149,6 +170,10 @@ class GraphRun:
         self.supervisor: Supervisor | None = None
         self.executor: Any = None
         self.stop_s: float | None = None  # graph stopped and bag finalised, after the end [s]
+        self.stopping = False  # stop() has begun
+        self.hurried: int | None = None  # the signal that hurried the stop (None: not hurried)
+        self.stop_log: list[str] = []  # the stop's phases as they begin ('... cut short')
+        self.interruptible = False  # the phase in progress may be cut short (StopSignals)
         # foreign publishers on the topics the graph publishes (rover_common.intruders)
         self._owned = [k for k in graph.TOPICS if graph.publishers_of(k)]
         self._foreign_checked = -math.inf
@@ -338,47 +363,94 @@ class GraphRun:
 
     # -- stop ---------------------------------------------------------------------------
     def stop(self) -> None:
-        """Stop the graph: the simulator first, drain, the others, the bag; reap children."""
-        # Stop the source first, then let the recorder and monitor drain what is in flight.
+        """Stop the graph in STOP_PHASES order: simulator, drain, nodes, bag, viewers, children.
+
+        The bag is closed before any viewer (the Foxglove bridge) is stopped. A signal during
+        the stop (:class:`StopSignals`, :meth:`hurry`) cuts the phase in progress short, but
+        never the bag's close, and skips the drain.
+        """
         t_stop = time.monotonic()
+        self.stopping = True
         sup = self.supervisor
-        if self.sim_node is not None:
-            self.sim_node.stop()
-        if sup is not None:
-            # the simulator first: a node stopping before it would make its last step count
-            # as a late command in real-time mode. It stops stepping within one loop of
-            # run_node (0.1 s).
-            sup.interrupt(['simulator'])
+
+        def stop_simulator() -> None:
+            if self.sim_node is not None:
+                self.sim_node.stop()
+            if sup is not None:
+                # the simulator first: a node stopping before it would make its last step
+                # count as a late command in real-time mode. It stops stepping within one
+                # loop of run_node (0.1 s).
+                sup.interrupt(['simulator'])
+        self._phase('stop simulator', stop_simulator)
         # The other nodes finish the step in flight while the monitor and recorder drain it;
         # then they are signalled and the bag is finalised before their exits are awaited.
-        self._drain()
+        if self.hurried is None:
+            self._phase('drain', self._drain)
         if sup is not None:
-            sup.interrupt([n for n, _ in sup.children if n != 'simulator'])
-        for viewer in self._viewers:
-            viewer.close()
+            self._phase('interrupt nodes', lambda: sup.interrupt(
+                [n for n, _ in sup.children if n != 'simulator']))
         if self.recorder is not None:
-            try:
-                self.recorder.close()
-            except Exception as exc:  # noqa: BLE001 - report, keep stopping
-                print(f'[launch] recorder close failed: {exc}', file=sys.stderr)
+            self._phase('close bag', self._close_bag, interruptible=False)
+        if self._viewers:  # after the bag: a stuck viewer never keeps the bag open
+            self._phase('close viewers', self._close_viewers)
         self.stop_s = time.monotonic() - t_stop  # graph stopped, bag finalised
-        if sup is not None:
-            sup.stop()  # escalate (SIGTERM, SIGKILL) and reap every child
+        if sup is not None:  # escalate (SIGTERM, SIGKILL) and reap every child
+            self._phase('stop children', lambda: sup.stop(0.2 if self.hurried else 3.0))
         self.published_steps = self._published_steps()  # the simulator's stats file (exited)
         self._final_sim_stats = self.sim_stats()
+        self._phase('destroy nodes', self._destroy_nodes)
+        if sup is not None:
+            sup.close()
+
+        def shutdown() -> None:
+            if self.executor is not None:
+                try:
+                    self.executor.shutdown(timeout_sec=0.1 if self.hurried else 1.0)
+                except Exception:  # noqa: BLE001
+                    pass
+            rclpy.try_shutdown(context=self.context)
+        self._phase('shutdown', shutdown)
+
+    def _phase(self, name: str, run: Callable[[], None], interruptible: bool = True) -> None:
+        """Run the stop phase ``name``; a signal (StopInterrupted) may cut it short."""
+        self.stop_log.append(name)
+        try:
+            self.interruptible = interruptible
+            run()
+        except StopInterrupted:
+            self.stop_log.append(f'{name} cut short')
+        finally:
+            self.interruptible = False
+
+    def _close_bag(self) -> None:
+        try:
+            self.recorder.close()
+        except Exception as exc:  # noqa: BLE001 - report, keep stopping
+            print(f'[launch] recorder close failed: {exc}', file=sys.stderr)
+
+    def _close_viewers(self) -> None:
+        for viewer in self._viewers:
+            try:
+                viewer.close()
+            except Exception as exc:  # noqa: BLE001 - report, keep stopping
+                print(f'[launch] viewer close failed: {exc}', file=sys.stderr)
+
+    def _destroy_nodes(self) -> None:
         for n in self._nodes:  # before the tmpdir goes: a simulator writes its stats file there
             try:
                 n.destroy_node()
             except Exception:  # noqa: BLE001
                 pass
-        if sup is not None:
-            sup.close()
-        if self.executor is not None:
-            try:
-                self.executor.shutdown(timeout_sec=1.0)
-            except Exception:  # noqa: BLE001
-                pass
-        rclpy.try_shutdown(context=self.context)
+
+    def hurry(self, signum: int) -> None:
+        """Hurry the stop (a signal came during it): kill the children now, wait no more.
+
+        Called from the signal handler (:class:`StopSignals`); the stop goes on, hurried.
+        """
+        if self.hurried is None:
+            self.hurried = signum
+        if self.supervisor is not None:
+            self.supervisor.kill()
 
     def _drain(self, quiet_s: float = 0.3, limit_s: float = 5.0, sim_wait_s: float = 1.5) -> None:
         """Spin until the graph is quiet and the recorder holds all that is known to be sent.
@@ -470,6 +542,9 @@ class GraphRun:
                       'namespace': self.namespace,
                       'end_reason': o.reason, 'end_kind': o.kind, 'exit_code': o.exit_code,
                       'failure': o.failure, 'stop_s': self.stop_s,
+                      'stop_phases': list(self.stop_log),
+                      'stop_hurried_by': (None if self.hurried is None
+                                          else signal.Signals(self.hurried).name),
                       'steps_lost_by_monitor': m.lost_steps,
                       'lost_step_times_s': m.lost_step_times_s[:MAX_LISTED],
                       'longest_step_wait_s': m.longest_wait_s,
@@ -497,6 +572,57 @@ class GraphRun:
         return s
 
 
+class StopSignals:
+    """SIGINT/SIGTERM for the runs of one process (main thread): the run always ends.
+
+    * While the runs go on, a signal ends each of them (``stop_signal``: exit 130 or 143),
+      cleanly: children stopped, bag closed, summary written.
+    * During a stop, a signal hurries it (:meth:`GraphRun.hurry`): the children are killed,
+      the phase in progress is cut short (:class:`StopInterrupted`; never the bag's close),
+      nothing more is waited for.
+    * A signal while hurried exits the process at once (``os._exit``) with the signal's code.
+    """
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self, runs: Sequence[GraphRun]) -> None:
+        self.runs = list(runs)
+        self.old: dict[int, Any] = {}
+
+    def install(self) -> None:
+        """Take SIGINT and SIGTERM (the previous handlers are kept for :meth:`restore`)."""
+        for sig in self.SIGNALS:
+            self.old[sig] = signal.getsignal(sig)
+            signal.signal(sig, self)
+
+    def restore(self) -> None:
+        """Give the signals back to their previous handlers."""
+        for sig, handler in self.old.items():
+            signal.signal(sig, handler)
+        self.old.clear()
+
+    def __call__(self, signum: int, _frame: Any) -> None:
+        """Handle SIGINT/SIGTERM (see the class docstring)."""
+        stopping = [r for r in self.runs if r.stopping]
+        if not stopping:
+            for run in self.runs:
+                run.stop_signal.append(signum)
+            return
+        name = signal.Signals(signum).name
+        if any(r.hurried is not None for r in self.runs):
+            print(f'[launch] {name} again during the stop: exiting now', file=sys.stderr,
+                  flush=True)
+            os._exit(EXIT_CODES[Outcome.interrupted(signum).kind])
+        print(f'[launch] {name} during the stop: children killed, nothing more waited for '
+              f'({name} again exits at once)', file=sys.stderr, flush=True)
+        for run in self.runs:
+            run.hurry(signum)
+        for run in stopping:
+            if run.interruptible:
+                run.interruptible = False  # once per phase
+                raise StopInterrupted(name)
+
+
 def launch_rovers(cfgs: Sequence[LaunchConfig]
                   ) -> list[tuple[dict[str, Any], list[dict[str, float]]]]:
     """Run rovers at once on one domain, one namespace each, in this process.
@@ -510,14 +636,8 @@ def launch_rovers(cfgs: Sequence[LaunchConfig]
         raise RunError(f'two rovers in one namespace: {spaces} (give each its own)')
     runs = [GraphRun(c) for c in cfgs]
     wall0 = time.monotonic()
-    old = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
-
-    def on_signal(signum: int, _frame: Any) -> None:
-        for run in runs:
-            run.stop_signal.append(signum)
-
-    for sig in old:
-        signal.signal(sig, on_signal)
+    signals = StopSignals(runs)
+    signals.install()
     walls: dict[int, float] = {}
     try:
         for run in runs:
@@ -536,8 +656,7 @@ def launch_rovers(cfgs: Sequence[LaunchConfig]
     finally:
         for run in runs:
             run.stop()
-        for sig, handler in old.items():
-            signal.signal(sig, handler)
+        signals.restore()
     wall = time.monotonic() - wall0
     return [(run.summary(walls.get(i, wall)), run.rows) for i, run in enumerate(runs)]
 

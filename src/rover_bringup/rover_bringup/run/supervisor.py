@@ -176,6 +176,15 @@ class Supervisor:
                 except ProcessLookupError:
                     pass
 
+    def kill(self) -> None:
+        """SIGKILL every running child now, without waiting (a hurried stop; reaped by stop)."""
+        for _name, child in self.children:
+            if child.poll() is None:
+                try:
+                    child.kill()
+                except ProcessLookupError:
+                    pass
+
     def stop(self, grace_s: float = 3.0) -> None:
         """Stop every child (:func:`stop_children`) and reap it."""
         stop_children([c for _, c in self.children], grace_s)
