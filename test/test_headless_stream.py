@@ -127,3 +127,11 @@ def test_a_failed_run_leaves_no_trajectory(tmp_path) -> None:
     assert list(tmp_path.iterdir()) == []
     write_trajectory(path, [dict.fromkeys(TRAJECTORY_FIELDS, 0.5)])
     assert path.read_text().splitlines()[1] == ','.join(['0.5'] * len(TRAJECTORY_FIELDS))
+
+
+def test_cli_unwritable_trajectory_is_one_line_exit_2(tmp_path, capsys) -> None:
+    (tmp_path / 'f').write_text('a file, not a directory')
+    assert headless.main(['--trajectory', str(tmp_path / 'f' / 't.csv'), '--max-steps', '1']) == 2
+    err = capsys.readouterr().err
+    assert err.startswith('headless_run: error: ') and err.count('\n') == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ['f']

@@ -170,13 +170,15 @@ class TrajectoryWriter:
     """Streams trajectory rows to the CSV file ``path`` (TRAJECTORY_FIELDS header), row by row.
 
     Rows go to ``PATH.part``; :meth:`close` renames it to ``path``, :meth:`discard` removes
-    it, so a run that fails leaves no trajectory (as before streaming). As a context manager
-    it closes on success and discards on an exception.
+    it, so a run that fails leaves no trajectory (as before streaming). A ``path`` that exists
+    and is not a regular file (``/dev/stdout``, a FIFO) is written directly. As a context
+    manager it closes on success and discards on an exception.
     """
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
-        self.part = self.path.with_name(self.path.name + '.part')
+        direct = self.path.exists() and not self.path.is_file()
+        self.part = self.path if direct else self.path.with_name(self.path.name + '.part')
         self._fh: TextIO | None = open(self.part, 'w', newline='')
         self._writer = csv.DictWriter(self._fh, fieldnames=TRAJECTORY_FIELDS)
         self._writer.writeheader()
@@ -192,14 +194,16 @@ class TrajectoryWriter:
         if self._fh is not None:
             self._fh.close()
             self._fh = None
-            os.replace(self.part, self.path)
+            if self.part != self.path:
+                os.replace(self.part, self.path)
 
     def discard(self) -> None:
         """Drop the partial file."""
         if self._fh is not None:
             self._fh.close()
             self._fh = None
-            self.part.unlink(missing_ok=True)
+            if self.part != self.path:
+                self.part.unlink(missing_ok=True)
 
     def __enter__(self) -> TrajectoryWriter:
         return self
