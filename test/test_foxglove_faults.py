@@ -175,13 +175,13 @@ def test_the_stop_closes_the_bag_before_the_bridge_with_a_stuck_client(graph: An
 # A process whose stop never ends by itself: a viewer whose close() blocks for ever (and, with
 # IGNORE, also ignores being cut short, as native code could). It prints where it is.
 _STUCK_STOP = textwrap.dedent('''
-    import signal, sys, threading
+    import sys, threading, time
     from pathlib import Path
     from rover_bag.writer import BagWriter
     from rover_bringup.config import default_config_path
     from rover_bringup.run.graph_run import (GraphRun, LaunchConfig, Outcome, StopInterrupted,
                                              StopSignals)
-    IGNORE = sys.argv[2] == 'ignore'
+    IGNORE, SLOW_BAG = sys.argv[2] == 'ignore', sys.argv[2] == 'slow_bag'
     run = GraphRun(LaunchConfig(params=str(default_config_path('params.yaml')),
                                 scenario=str(default_config_path('scenario_paper.yaml')),
                                 quiet=True))
@@ -190,14 +190,21 @@ _STUCK_STOP = textwrap.dedent('''
         writer = BagWriter(Path(sys.argv[1]))
 
         def close(self):
+            if SLOW_BAG:  # a close that lasts until the last signal came (a slow disk)
+                print('bag closing', flush=True)
+                while run.exit_after_phase is None:
+                    time.sleep(0.01)
             self.writer.close()
             print('bag closed', flush=True)
 
     class Stuck:
         def close(self):
-            print('viewer close begins', flush=True)
+            begun = False
             while True:
-                try:
+                try:  # a signal from the first print on is caught here
+                    if not begun:
+                        begun = True
+                        print('viewer close begins', flush=True)
                     threading.Event().wait()
                 except StopInterrupted:
                     print('viewer close cut short', flush=True)
@@ -209,8 +216,8 @@ _STUCK_STOP = textwrap.dedent('''
     signals = StopSignals([run])
     signals.install()
     print('running', flush=True)
-    while not run.stop_signal:
-        signal.pause()  # the first SIGINT ends the run (as the supervision thread would see)
+    while not run.stop_signal:  # the first SIGINT ends the run (the supervision thread's look)
+        time.sleep(0.01)
     run.end(Outcome.interrupted(run.stop_signal[0]))
     run.stop()
     signals.restore()
@@ -219,11 +226,14 @@ _STUCK_STOP = textwrap.dedent('''
 ''')
 
 
+def _stuck_stop(bag: Path, mode: str) -> subprocess.Popen[str]:
+    return subprocess.Popen([sys.executable, '-c', _STUCK_STOP, str(bag), mode],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
 @pytest.mark.parametrize('ignore', [False, True], ids=['second_sigint', 'third_sigint'])
 def test_sigint_always_ends_a_stuck_stop(tmp_path: Path, ignore: bool) -> None:
-    proc = subprocess.Popen([sys.executable, '-c', _STUCK_STOP, str(tmp_path / 'b.mcap'),
-                             'ignore' if ignore else 'raise'],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = _stuck_stop(tmp_path / 'b.mcap', 'ignore' if ignore else 'raise')
     assert proc.stdout is not None
     lines: list[str] = []
 
@@ -251,4 +261,25 @@ def test_sigint_always_ends_a_stuck_stop(tmp_path: Path, ignore: bool) -> None:
         assert 'SIGINT again during the stop: exiting now' in err and 'stopped' not in out
     else:
         assert out.startswith('stopped') and "'close viewers cut short'" in out
+    assert _finalised(tmp_path / 'b.mcap')
+
+
+def test_the_last_sigint_during_the_bag_close_exits_once_the_bag_is_closed(tmp_path: Path) -> None:
+    proc = _stuck_stop(tmp_path / 'b.mcap', 'slow_bag')
+    assert proc.stdout is not None and proc.stderr is not None
+    try:
+        assert proc.stdout.readline().strip() == 'running'
+        proc.send_signal(signal.SIGINT)  # 1: ends the run
+        assert proc.stdout.readline().strip() == 'bag closing'
+        proc.send_signal(signal.SIGINT)  # 2: hurries the stop (the bag's close goes on)
+        assert 'SIGINT during the stop' in proc.stderr.readline()
+        proc.send_signal(signal.SIGINT)  # 3: exits, once the bag is closed
+        proc.wait(timeout=WAIT_S)  # a hang detector, not a timing claim
+        out, err = proc.stdout.read(), proc.stderr.read()
+    finally:
+        proc.kill()
+        proc.wait()
+    assert proc.returncode == 130, (out, err)
+    assert 'exiting once the bag is closed' in err
+    assert out.strip() == 'bag closed'  # and nothing after it: no viewer close, no 'stopped'
     assert _finalised(tmp_path / 'b.mcap')

@@ -120,6 +120,8 @@ TESTS: dict[str, str] = {
     'test_foxglove_bridge.py::test_bridge_refuses_a_busy_port': 'ros',
     'test_foxglove_markers.py::test_marker_core_does_not_import_rclpy': 'process',
     'test_foxglove_faults.py::test_sigint_always_ends_a_stuck_stop': 'process',
+    'test_foxglove_faults.py::test_the_last_sigint_during_the_bag_close_exits_once_the_bag_is_closed':
+        'process',
     'test_foxglove_markers.py::test_marker_node_draws_ellipses_only_while_its_ekf_copy_agrees':
         'ros',
     'test_graph.py::test_headless_detects': 'core',

@@ -31,6 +31,7 @@ configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
 """
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import os
@@ -174,6 +175,8 @@ class GraphRun:
         self.hurried: int | None = None  # the signal that hurried the stop (None: not hurried)
         self.stop_log: list[str] = []  # the stop's phases as they begin ('... cut short')
         self.interruptible = False  # the phase in progress may be cut short (StopSignals)
+        self.phase: str | None = None  # the stop phase in progress
+        self.exit_after_phase: int | None = None  # exit with this code once the phase is done
         # foreign publishers on the topics the graph publishes (rover_common.intruders)
         self._owned = [k for k in graph.TOPICS if graph.publishers_of(k)]
         self._foreign_checked = -math.inf
@@ -414,6 +417,7 @@ class GraphRun:
     def _phase(self, name: str, run: Callable[[], None], interruptible: bool = True) -> None:
         """Run the stop phase ``name``; a signal (StopInterrupted) may cut it short."""
         self.stop_log.append(name)
+        self.phase = name
         try:
             self.interruptible = interruptible
             run()
@@ -421,6 +425,9 @@ class GraphRun:
             self.stop_log.append(f'{name} cut short')
         finally:
             self.interruptible = False
+            self.phase = None
+        if self.exit_after_phase is not None:  # a last signal came during the bag's close
+            os._exit(self.exit_after_phase)
 
     def _close_bag(self) -> None:
         try:
@@ -580,7 +587,8 @@ class StopSignals:
     * During a stop, a signal hurries it (:meth:`GraphRun.hurry`): the children are killed,
       the phase in progress is cut short (:class:`StopInterrupted`; never the bag's close),
       nothing more is waited for.
-    * A signal while hurried exits the process at once (``os._exit``) with the signal's code.
+    * A signal while hurried exits the process at once (``os._exit``) with the signal's code
+      (during the bag's close: as soon as the bag is closed).
     """
 
     SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -588,6 +596,9 @@ class StopSignals:
     def __init__(self, runs: Sequence[GraphRun]) -> None:
         self.runs = list(runs)
         self.old: dict[int, Any] = {}
+        # numbers the signals that come during a stop; next() is atomic, so a handler that
+        # runs nested in another (a signal right after a signal) still gets its own number
+        self._in_stop = itertools.count(1)
 
     def install(self) -> None:
         """Take SIGINT and SIGTERM (the previous handlers are kept for :meth:`restore`)."""
@@ -608,15 +619,24 @@ class StopSignals:
             for run in self.runs:
                 run.stop_signal.append(signum)
             return
+        nth = next(self._in_stop)
         name = signal.Signals(signum).name
-        if any(r.hurried is not None for r in self.runs):
+        if nth > 1:
+            code = EXIT_CODES[Outcome.interrupted(signum).kind]
+            closing = [r for r in stopping if r.phase == 'close bag']
+            if closing:  # the bag's close is never cut: exit as soon as it is done
+                print(f'[launch] {name} again during the stop: exiting once the bag is closed',
+                      file=sys.stderr, flush=True)
+                closing[0].exit_after_phase = code
+                if closing[0].phase == 'close bag':
+                    return
             print(f'[launch] {name} again during the stop: exiting now', file=sys.stderr,
                   flush=True)
-            os._exit(EXIT_CODES[Outcome.interrupted(signum).kind])
+            os._exit(code)
+        for run in self.runs:  # the state first, then the words
+            run.hurry(signum)
         print(f'[launch] {name} during the stop: children killed, nothing more waited for '
               f'({name} again exits at once)', file=sys.stderr, flush=True)
-        for run in self.runs:
-            run.hurry(signum)
         for run in stopping:
             if run.interruptible:
                 run.interruptible = False  # once per phase
