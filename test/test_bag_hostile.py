@@ -18,68 +18,15 @@ from typing import Callable
 
 import lz4.frame
 import pytest
-import yaml
 import zstandard
-from mcap.data_stream import RecordBuilder
-from mcap.records import (Channel, Chunk, ChunkIndex, DataEnd, Footer, Header, Message, Schema,
-                          Statistics)
+from support.hostile import MIB, bag_dir, chunk, crafted_bag, laughs, message_record, set_files
 
 from rover_bag import reader as reader_mod
 from rover_bag import recover
 from rover_bag.reader import BagError, BagReader
-from rover_bag.recover import MAGIC, MAX_CHUNK_BYTES, McapFormatError
-from rover_bag.writer import BagDirectoryWriter, TopicInfo
+from rover_bag.recover import MAX_CHUNK_BYTES, McapFormatError
 
-MIB = 1024 * 1024
 ZEROS = bytes(64 * MIB)  # 64 MiB of zeros: 2 KiB as zstd
-
-
-def _message_record(i: int) -> bytes:
-    rb = RecordBuilder()
-    Message(channel_id=1, sequence=i, log_time=1000 + i, publish_time=1000 + i,
-            data=b'\x00\x01\x00\x00' + bytes([i % 256]) * 8).write(rb)
-    return rb.end()
-
-
-def _crafted_bag(path: Path, chunk: Chunk, *, extra_record: bytes = b'',
-                 message_count: int = 1) -> Path:
-    """Write an MCAP file with one schema, one channel, ``chunk`` and a summary indexing it."""
-    rb = RecordBuilder()
-    Header(profile='ros2', library='crafted').write(rb)
-    head = rb.end()
-    schema = Schema(id=1, name='std_msgs/msg/Empty', encoding='ros2msg', data=b'')
-    channel = Channel(id=1, schema_id=1, topic='/x', message_encoding='cdr', metadata={})
-    Schema.write(schema, rb)
-    Channel.write(channel, rb)
-    records = rb.end()
-    chunk_start = len(MAGIC) + len(head) + len(records)
-    chunk.write(rb)
-    chunk_bytes = rb.end()
-    DataEnd(data_section_crc=0).write(rb)
-    data_end = rb.end()
-    summary_start = chunk_start + len(chunk_bytes) + len(extra_record) + len(data_end)
-    schema.write(rb)
-    channel.write(rb)
-    Statistics(message_count=message_count, schema_count=1, channel_count=1,
-               attachment_count=0, metadata_count=0, chunk_count=1,
-               message_start_time=chunk.message_start_time,
-               message_end_time=chunk.message_end_time,
-               channel_message_counts={1: message_count}).write(rb)
-    ChunkIndex(message_start_time=chunk.message_start_time,
-               message_end_time=chunk.message_end_time, chunk_start_offset=chunk_start,
-               chunk_length=len(chunk_bytes), message_index_offsets={},
-               message_index_length=0, compression=chunk.compression,
-               compressed_size=len(chunk.data),
-               uncompressed_size=chunk.uncompressed_size).write(rb)
-    Footer(summary_start=summary_start, summary_offset_start=0, summary_crc=0).write(rb)
-    path.write_bytes(MAGIC + head + records + chunk_bytes + extra_record + data_end + rb.end()
-                     + MAGIC)
-    return path
-
-
-def _chunk(data: bytes, *, compression: str, declared: int, crc: int = 0) -> Chunk:
-    return Chunk(compression=compression, data=data, message_start_time=1000,
-                 message_end_time=1000, uncompressed_crc=crc, uncompressed_size=declared)
 
 
 def _peak_mib(action: Callable[[], object]) -> float:
@@ -106,7 +53,7 @@ def zstd_zeros() -> bytes:
 
 def test_zstd_bomb_over_the_cap_is_refused_before_decompressing(tmp_path: Path,
                                                                 zstd_zeros: bytes) -> None:
-    bag = _crafted_bag(tmp_path / 'bomb.mcap', _chunk(zstd_zeros, compression='zstd',
+    bag = crafted_bag(tmp_path / 'bomb.mcap', chunk(zstd_zeros, compression='zstd',
                                                       declared=64 * MIB))
     errors: list[str] = []
 
@@ -123,7 +70,7 @@ def test_zstd_bomb_over_the_cap_is_refused_before_decompressing(tmp_path: Path,
 def test_zstd_bomb_that_lies_about_its_size_stops_at_the_declared_size(tmp_path: Path,
                                                                        zstd_zeros: bytes) -> None:
     # declares 1000 bytes, expands to 64 MiB: decompression stops at 1000 (+ 1 byte to tell)
-    bag = _crafted_bag(tmp_path / 'liar.mcap', _chunk(zstd_zeros, compression='zstd',
+    bag = crafted_bag(tmp_path / 'liar.mcap', chunk(zstd_zeros, compression='zstd',
                                                       declared=1000))
     errors: list[str] = []
 
@@ -138,10 +85,10 @@ def test_zstd_bomb_that_lies_about_its_size_stops_at_the_declared_size(tmp_path:
 
 
 def test_valid_records_then_expansion_past_the_declared_size(tmp_path: Path) -> None:
-    body = _message_record(1)
+    body = message_record(1)
     data = zstandard.compress(body + ZEROS[:8 * MIB])
-    bag = _crafted_bag(tmp_path / 'tail.mcap',
-                       _chunk(data, compression='zstd', declared=len(body)))
+    bag = crafted_bag(tmp_path / 'tail.mcap',
+                       chunk(data, compression='zstd', declared=len(body)))
     errors: list[str] = []
 
     def read() -> None:
@@ -155,7 +102,7 @@ def test_valid_records_then_expansion_past_the_declared_size(tmp_path: Path) -> 
 
 def test_lz4_bomb_is_bounded_too(tmp_path: Path) -> None:
     data = lz4.frame.compress(ZEROS)
-    bag = _crafted_bag(tmp_path / 'lz4.mcap', _chunk(data, compression='lz4', declared=1000))
+    bag = crafted_bag(tmp_path / 'lz4.mcap', chunk(data, compression='lz4', declared=1000))
     errors: list[str] = []
 
     def read() -> None:
@@ -169,7 +116,7 @@ def test_lz4_bomb_is_bounded_too(tmp_path: Path) -> None:
 
 def test_crc0_chunk_claiming_4_gib_is_refused_at_once(tmp_path: Path, zstd_zeros: bytes) -> None:
     # CRC 0: no checksum to stop a scan of garbage; the claimed size alone must not cost work
-    bag = _crafted_bag(tmp_path / 'claim.mcap', _chunk(zstd_zeros, compression='zstd',
+    bag = crafted_bag(tmp_path / 'claim.mcap', chunk(zstd_zeros, compression='zstd',
                                                        declared=4 * 1024 * MIB))
     with pytest.raises(BagError, match=f'over the limit of {MAX_CHUNK_BYTES} bytes'):
         _read_all(bag)
@@ -184,7 +131,7 @@ def test_crc0_garbage_chunk_under_the_cap_costs_one_step_not_its_claim(
     # 64 MiB declared (under the cap) of zeros, CRC 0: every 9 bytes parse as an empty record
     # of opcode 0, which a permissive reader walks through 7.5 million times. Refused at its
     # first record, after decompressing one step (DECOMPRESS_STEP_BYTES), not 64 MiB.
-    bag = _crafted_bag(tmp_path / 'crc0.mcap', _chunk(zstd_zeros, compression='zstd',
+    bag = crafted_bag(tmp_path / 'crc0.mcap', chunk(zstd_zeros, compression='zstd',
                                                       declared=64 * MIB))
     errors: list[str] = []
 
@@ -198,30 +145,30 @@ def test_crc0_garbage_chunk_under_the_cap_costs_one_step_not_its_claim(
 
 
 def test_chunk_records_must_fit_their_chunk() -> None:
-    body = _message_record(3)
+    body = message_record(3)
     # the message claims 1000 bytes more than the chunk holds
     bad = body[:1] + (len(body) - 9 + 1000).to_bytes(8, 'little') + body[9:]
     with pytest.raises(McapFormatError, match='runs past'):
-        recover.chunk_records(_chunk(bad, compression='', declared=len(bad)))
+        recover.chunk_records(chunk(bad, compression='', declared=len(bad)))
     # a chunk whose data is shorter than it declares
     with pytest.raises(McapFormatError, match='ends after'):
-        recover.chunk_records(_chunk(body, compression='', declared=len(body) + 20))
+        recover.chunk_records(chunk(body, compression='', declared=len(body) + 20))
     # CRC checked when it is not 0
     with pytest.raises(McapFormatError, match='CRC mismatch'):
-        recover.chunk_records(_chunk(body, compression='', declared=len(body), crc=12345))
-    assert len(recover.chunk_records(_chunk(body, compression='', declared=len(body)))) == 1
+        recover.chunk_records(chunk(body, compression='', declared=len(body), crc=12345))
+    assert len(recover.chunk_records(chunk(body, compression='', declared=len(body)))) == 1
 
 
 def test_verify_checks_record_lengths(tmp_path: Path) -> None:
-    good = _message_record(1)
-    chunk = _chunk(good, compression='', declared=len(good))
-    ok = _crafted_bag(tmp_path / 'ok.mcap', chunk)
+    good = message_record(1)
+    ch = chunk(good, compression='', declared=len(good))
+    ok = crafted_bag(tmp_path / 'ok.mcap', ch)
     with BagReader(ok) as r:
         assert r.verify() == 1
     # a top-level record whose length runs into the summary: the chunk indexes never see it,
     # and a reader going by them alone reads the file as fine
     overlong = bytes([0x0C]) + (10_000).to_bytes(8, 'little') + b'\x00' * 16
-    bad = _crafted_bag(tmp_path / 'bad.mcap', chunk, extra_record=overlong)
+    bad = crafted_bag(tmp_path / 'bad.mcap', ch, extra_record=overlong)
     with BagReader(bad) as r:
         assert len(list(r.messages())) == 1
         with pytest.raises(BagError, match='runs past the data section'):
@@ -231,13 +178,13 @@ def test_verify_checks_record_lengths(tmp_path: Path) -> None:
     assert proc.returncode == 1 and 'runs past the data section' in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1 and 'Traceback' not in proc.stderr
     # the summary's message count must match what the data holds
-    wrong = _crafted_bag(tmp_path / 'count.mcap', chunk, message_count=5)
+    wrong = crafted_bag(tmp_path / 'count.mcap', ch, message_count=5)
     with BagReader(wrong) as r, pytest.raises(BagError, match='summary says 5 messages, read 1'):
         r.verify()
 
 
 def test_cli_on_a_bomb_is_one_line(tmp_path: Path, zstd_zeros: bytes) -> None:
-    bag = _crafted_bag(tmp_path / 'bomb.mcap', _chunk(zstd_zeros, compression='zstd',
+    bag = crafted_bag(tmp_path / 'bomb.mcap', chunk(zstd_zeros, compression='zstd',
                                                       declared=4 * 1024 * MIB))
     for args in ([str(bag), '--verify'], [str(bag), '--recover', '--verify']):
         proc = subprocess.run([sys.executable, '-m', 'rover_bag', *args], capture_output=True,
@@ -251,20 +198,6 @@ def test_cli_on_a_bomb_is_one_line(tmp_path: Path, zstd_zeros: bytes) -> None:
 
 
 # -- metadata.yaml ----------------------------------------------------------------------------
-def _bag_dir(path: Path) -> Path:
-    with BagDirectoryWriter(path) as w:
-        w.add_topic(TopicInfo(name='/e', type='std_msgs/msg/Empty'))
-        w.write('/e', b'\x00\x01\x00\x00', log_time_ns=1)
-    return path
-
-
-def _set_files(bag: Path, files: list[str]) -> None:
-    meta_path = bag / 'metadata.yaml'
-    meta = yaml.safe_load(meta_path.read_text())
-    meta['rosbag2_bagfile_information']['relative_file_paths'] = files
-    meta_path.write_text(yaml.safe_dump(meta))
-
-
 @pytest.mark.parametrize('entry, why', [
     ('/etc/passwd', 'not inside the bag directory'),
     ('../x', 'not inside the bag directory'),
@@ -272,11 +205,11 @@ def _set_files(bag: Path, files: list[str]) -> None:
     ('link.mcap', 'leads out of the bag directory'),
 ])
 def test_metadata_may_only_name_files_inside_the_bag(tmp_path: Path, entry: str, why: str) -> None:
-    bag = _bag_dir(tmp_path / 'b')
+    bag = bag_dir(tmp_path / 'b')
     outside = tmp_path / 'outside.mcap'
     outside.write_bytes((bag / 'b_0.mcap').read_bytes())
     os.symlink(outside, bag / 'link.mcap')
-    _set_files(bag, [entry])
+    set_files(bag, [entry])
     with pytest.raises(BagError, match=why):
         BagReader(bag)
     proc = subprocess.run([sys.executable, '-m', 'rover_bag', 'info', str(bag)],
@@ -286,26 +219,18 @@ def test_metadata_may_only_name_files_inside_the_bag(tmp_path: Path, entry: str,
 
 
 def test_a_symlink_inside_the_bag_is_fine(tmp_path: Path) -> None:
-    bag = _bag_dir(tmp_path / 'b')
+    bag = bag_dir(tmp_path / 'b')
     os.symlink('b_0.mcap', bag / 'alias.mcap')
-    _set_files(bag, ['alias.mcap'])
+    set_files(bag, ['alias.mcap'])
     with BagReader(bag) as r:
         assert r.info.message_count == 1
 
 
-def _laughs(levels: int = 9, key: str = 'lol') -> str:
-    lines = ['a0: &a0 [x, x, x, x, x, x, x, x, x, x]']
-    for i in range(1, levels):
-        lines.append(f'a{i}: &a{i} [' + ', '.join([f'*a{i - 1}'] * 10) + ']')
-    lines.append(f'{key}: *a{levels - 1}')
-    return '\n'.join(lines) + '\n'
-
-
 def test_metadata_yaml_billion_laughs_duplicates_and_size(tmp_path: Path,
                                                           monkeypatch: pytest.MonkeyPatch) -> None:
-    bag = _bag_dir(tmp_path / 'b')
+    bag = bag_dir(tmp_path / 'b')
     meta = bag / 'metadata.yaml'
-    meta.write_text('rosbag2_bagfile_information:\n  x: 1\n' + _laughs())
+    meta.write_text('rosbag2_bagfile_information:\n  x: 1\n' + laughs())
     errors: list[str] = []
 
     def read() -> None:
@@ -330,11 +255,11 @@ def test_many_tiny_messages_are_streamed_not_held(tmp_path: Path) -> None:
     # reader's peak is compared with that of such a list, for a chunk of 8000 messages.
     import zlib
     n = 8000
-    raw = b''.join(_message_record(i) for i in range(n))
-    chunk = _chunk(zstandard.compress(raw), compression='zstd', declared=len(raw),
+    raw = b''.join(message_record(i) for i in range(n))
+    ch = chunk(zstandard.compress(raw), compression='zstd', declared=len(raw),
                    crc=zlib.crc32(raw))
-    chunk.message_end_time = 1000 + n
-    bag = _crafted_bag(tmp_path / 'many.mcap', chunk, message_count=n)
+    ch.message_end_time = 1000 + n
+    bag = crafted_bag(tmp_path / 'many.mcap', ch, message_count=n)
     counted: list[int] = []
 
     def read(recover: bool) -> None:
@@ -342,7 +267,7 @@ def test_many_tiny_messages_are_streamed_not_held(tmp_path: Path) -> None:
             counted.append(sum(1 for _ in r.messages()))
             counted.append(r.verify())
 
-    as_list = _peak_mib(lambda: recover.chunk_records(chunk))
+    as_list = _peak_mib(lambda: recover.chunk_records(ch))
     for recover_ in (False, True):
         assert _peak_mib(lambda: read(recover_)) < min(1.0, as_list / 4)
     assert counted == [n] * 4

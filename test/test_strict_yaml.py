@@ -12,6 +12,7 @@ import tracemalloc
 from pathlib import Path
 
 import pytest
+from support.hostile import laughs
 
 from rover_bag import strict_yaml
 from rover_bag.strict_yaml import MAX_MESSAGE_CHARS, StrictYamlError, brief, load, one_line
@@ -22,15 +23,6 @@ from rover_common.scenario import ScenarioError, load_scenario
 
 SCENARIO = default_config_path('scenario_paper.yaml')
 PARAMS = default_config_path('params.yaml')
-
-
-def _laughs(key: str, indent: str = '', levels: int = 9) -> str:
-    """Return a "billion laughs" document: ``key`` expands to 10**levels items (aliases)."""
-    lines = [f'{indent}a0: &a0 [x, x, x, x, x, x, x, x, x, x]']
-    for i in range(1, levels):
-        lines.append(f'{indent}a{i}: &a{i} [' + ', '.join([f'*a{i - 1}'] * 10) + ']')
-    lines.append(f'{indent}{key}: *a{levels - 1}')
-    return '\n'.join(lines) + '\n'
 
 
 def _peak_mib(action: object) -> float:
@@ -82,7 +74,7 @@ def test_messages_are_one_bounded_line() -> None:
 
 def test_scenario_billion_laughs_is_refused_in_bounded_memory(tmp_path: Path) -> None:
     p = tmp_path / 'laughs.yaml'
-    p.write_text('scenario:\n' + _laughs('landmarks', '  '))
+    p.write_text('scenario:\n' + laughs('landmarks', '  '))
     errors: list[str] = []
 
     def read() -> None:
@@ -97,7 +89,7 @@ def test_scenario_billion_laughs_is_refused_in_bounded_memory(tmp_path: Path) ->
 
 def test_params_billion_laughs_is_refused(tmp_path: Path) -> None:
     p = tmp_path / 'params.yaml'
-    p.write_text('simulator:\n  ros__parameters:\n' + _laughs('landmarks', '    '))
+    p.write_text('simulator:\n  ros__parameters:\n' + laughs('landmarks', '    '))
     with pytest.raises(ParamError, match=rf'{p}:3:9: params file is not valid YAML: anchor'):
         load_params_file(p)
 
