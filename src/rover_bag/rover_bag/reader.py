@@ -160,7 +160,7 @@ class BagReader:
         try:
             yield from self._indexed_messages(self._summary, wanted, start_ns)
         except McapFormatError as exc:
-            raise BagError(f'{self.path} is corrupt: {exc}') from exc
+            raise BagError(_corrupt(self.path, exc)) from exc
 
     def verify(self) -> int:
         """Read every record and check every length, CRC and count; returns the messages read.
@@ -187,7 +187,7 @@ class BagReader:
             for ci in summary.chunk_indexes:
                 self._mcap.check_chunk_index(ci.chunk_start_offset, ci.chunk_length)
         except McapFormatError as exc:
-            raise BagError(f'{self.path} is corrupt: {exc}') from exc
+            raise BagError(_corrupt(self.path, exc)) from exc
         read = sum(counts.values())
         stats = summary.statistics
         if stats is not None:
@@ -415,6 +415,12 @@ class BagReader:
                 yield BagMessage(topic=channel.topic, type=schema.name if schema else '',
                                  log_time_ns=record.log_time,
                                  publish_time_ns=record.publish_time, data=bytes(record.data))
+
+
+def _corrupt(path: Path, exc: McapFormatError) -> str:
+    """Return ``PATH is corrupt: WHY``, the path said once (the scanner's error may name it)."""
+    text = str(exc)
+    return text if text.startswith(f'{path} is corrupt') else f'{path} is corrupt: {text}'
 
 
 def _topic_summary(channel: Channel, schema: Schema | None, count: int,
