@@ -280,9 +280,12 @@ class SimulatorNode(RoverNode):
             if self._graph_ready() or self._startup_over(now):
                 self._start()
             return
-        if self.k == 0 and self.received_for_k is None and not self._startup_over(now):
+        refusing = self.foreign_mode == 'refuse' and bool(self.foreign)
+        if (self.k == 0 and self.received_for_k is None and not self._startup_over(now)
+                and not refusing):
             # The wall clock starts with the first command: before it, the graph is still
-            # discovering itself (multi-process), which is not a late command.
+            # discovering itself (multi-process), which is not a late command. While foreign
+            # commands are refused, none may come: the clock starts, the last command is held.
             return
         self._count_overrun(now)
         if self.received_for_k is None:

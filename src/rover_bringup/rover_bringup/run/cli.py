@@ -212,6 +212,18 @@ def hiccup_line(g: dict[str, Any]) -> str:
             f"{g.get('longest_step_wait_s', 0.0):.2f} s")
 
 
+def foreign_line(g: dict[str, Any]) -> str:
+    """Return the line on foreign publishers seen, with the messages taken meanwhile ('' none)."""
+    seen = g.get('foreign_publishers') or {}
+    if not seen:
+        return ''
+    taken = (g.get('simulator') or {}).get('foreign_messages') or {}
+    return ('  foreign publishers: ' + '; '.join(
+        f"{t}: {', '.join(v)}" + (f' ({taken[t]} messages taken by the simulator while it was '
+                                  f'there)' if taken.get(t) else '')
+        for t, v in seen.items()))
+
+
 def report(summary: dict[str, Any], rows: list[dict[str, float]], json_path: str | None,
            trajectory_path: str | None) -> int:
     """Print one rover's summary, write its JSON/CSV; its exit code."""
@@ -220,6 +232,9 @@ def report(summary: dict[str, Any], rows: list[dict[str, float]], json_path: str
     hiccups = hiccup_line(summary['graph'])
     if hiccups:
         print(hiccups)
+    foreign = foreign_line(summary['graph'])
+    if foreign:
+        print(foreign)
     if 'recording' in summary:
         rec = summary['recording']
         print(f"  recorded to {rec.get('path')}: {rec.get('total_recorded')} messages"

@@ -27,7 +27,7 @@ import signal
 import sys
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
@@ -308,7 +308,11 @@ class GraphRun:
         limit = self.plan.first_step_limit_s if m.next_ns == 0 else self.cfg.stall_timeout_s
         waited = m.waited_s(now)
         if waited > limit:
-            return Outcome.stalled(m.next_ns * 1e-9, m.missing_topics(), waited)
+            o = Outcome.stalled(m.next_ns * 1e-9, m.missing_topics(), waited)
+            if self.foreign_seen:  # real time: an intruder was there, say so
+                o = replace(o, reason=o.reason + '; ' + '; '.join(
+                    describe(t, v) for t, v in self.foreign_seen.items()))
+            return o
         return None
 
     def _foreign(self, now: float) -> tuple[str, list[str]] | None:
@@ -354,13 +358,13 @@ class GraphRun:
         self._drain()
         if sup is not None:
             sup.interrupt([n for n, _ in sup.children if n != 'simulator'])
-        for viewer in self._viewers:
-            viewer.close()
-        if self.recorder is not None:
+        if self.recorder is not None:  # the bag first: a stuck viewer cannot hold it open
             try:
                 self.recorder.close()
             except Exception as exc:  # noqa: BLE001 - report, keep stopping
                 print(f'[launch] recorder close failed: {exc}', file=sys.stderr)
+        for viewer in self._viewers:
+            viewer.close()
         self.stop_s = time.monotonic() - t_stop  # graph stopped, bag finalised
         if sup is not None:
             sup.stop()  # escalate (SIGTERM, SIGKILL) and reap every child
@@ -489,7 +493,9 @@ class GraphRun:
                 'command_timeouts': st.get('timeouts'), 'latency_p50_s': pct(0.50),
                 'latency_p99_s': pct(0.99), 'latency_max_s': lat[-1] if lat else None,
                 'period_s': self.plan.dt_s, 'barrier_wait_s': st.get('barrier_wait_s'),
-                'barrier_missing': st.get('barrier_missing')}
+                'barrier_missing': st.get('barrier_missing'),
+                'foreign_publishers': st.get('foreign_publishers') or {},
+                'foreign_messages': st.get('foreign_messages') or {}}
         if self.recorder is not None:
             s['recording'] = self.recorder.run_report(
                 counted=self.published_counts(), seen=m.counts, sim_steps=self.published_steps,
