@@ -1,15 +1,30 @@
-"""Fault matrix: run every fault of issue 9 against the launcher and print what happened.
+"""Fault matrix: run every fault of issues 9 and 15 and print what happened.
 
-    python bench/faults.py [--only NAME ...] [--markdown]
+    python bench/faults.py [--only NAME ...] [--json rows.json]
 
-Each row: the fault, the outcome, the launcher's exit code, and the messages lost (published
-minus recorded, summed over the graph topics, from the launcher's JSON; for a SIGKILLed
-launcher, what `--recover` reads back). Runs one fault at a time (2-core machine); the whole
-matrix takes a few minutes. The real-time pauses (ekf_slam or the simulator SIGSTOPped 0.2,
-0.5, 1 or 2 s, then SIGCONTed) report the steps the monitor gave up, its longest wait for a
-step, the late commands and the simulator's overruns; test_faults_pauses.py runs the 2 s
-ones. The launcher-process helpers (LaunchProcess, node_pids, alive) are
-test/support/processes.py's, shared with test/test_faults_*.py.
+Each row: the fault, the outcome, the exit code, the messages lost (published minus recorded,
+summed over the graph topics, from the launcher's JSON; for a SIGKILLed launcher, what
+`--recover` reads back), the one-line message (how the run ended, or the last stderr line of
+a command that refused its input) and the row's wall time. Runs one fault at a time (2-core
+machine; the two-runs rows run two launchers at once); the whole matrix takes about 20
+minutes. The results table, with the test of `make test` that covers each row, is in
+docs/trust.md ("The fault matrix").
+
+Issue 9: killed, stalled and signalled nodes and launchers, bad scenarios, a damaged bag, a
+future-stamped detection array. The real-time pauses (ekf_slam or the simulator SIGSTOPped
+0.2, 0.5, 1 or 2 s, then SIGCONTed) report the steps the monitor gave up, its longest wait for
+a step, the late commands and the simulator's overruns; test_faults_pauses.py runs the 2 s
+ones.
+
+Issue 15: two runs at once, intruders on /control/thrust and /clock, the wall timeout in
+every executor, out-of-bounds run lengths, full disks (a 2 MiB tmpfs mounted here when we
+may, as root; else RLIMIT_FSIZE), hostile files crafted here, small (test/support/hostile.py:
+zstd and CRC-0 bombs, billion laughs, metadata.yaml pointing outside its bag), more landmarks
+in view than ``max_detections_per_scan``, stuck and resetting Foxglove clients
+(test/support/foxglove_clients.py). Peak memory of a command is its VmHWM, polled.
+
+The launcher-process helpers (LaunchProcess, node_pids, alive, scenario_file,
+dense_scenario) are test/support/processes.py's, shared with test/test_faults_*.py.
 """
 from __future__ import annotations
 
@@ -424,6 +439,563 @@ def fault_pause_realtime(tmp: Path, node: str, pause_s: float) -> Row:
             'exit_code': rc, 'lost': None, 'summary': s}
 
 
+# -- issue 15: other runs, intruders, limits, full disks, hostile files, viewers -------------
+SHORT_S = 9.0  # the two-runs and intruder runs: 101 steps
+
+
+def _strip_domain_env() -> dict[str, str]:
+    """Return the environment without a ROS domain choice (a new user's shell: domain 0)."""
+    return {k: v for k, v in os.environ.items()
+            if k not in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')}
+
+
+def _graph_message(s: dict[str, Any] | None, out: str = '') -> str:
+    """Return a launcher run's one-line message: how it ended (what failed), or its last line."""
+    if s and 'graph' in s:
+        g = s['graph']
+        msg = str(g.get('end_reason'))
+        rec = s.get('recording') or {}
+        if rec.get('write_error'):
+            msg += f"; {rec['write_error']}"
+        return msg
+    lines = [x for x in out.splitlines() if x.strip()]
+    return lines[-1].strip() if lines else ''
+
+
+def run_cli(args: Sequence[str], *, timeout_s: float = 300.0,
+            preexec_fn: Callable[[], None] | None = None,
+            env: dict[str, str] | None = None) -> dict[str, Any]:
+    """Run ``python ARGS``: exit code, stdout, stderr, last stderr line, peak RSS, wall time."""
+    t0 = time.monotonic()
+    proc = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, cwd=str(ROOT),
+                            preexec_fn=preexec_fn, env=env, start_new_session=True)
+    got: dict[str, str] = {}
+    readers = [threading.Thread(target=lambda k=k, f=f: got.__setitem__(k, f.read()), daemon=True)
+               for k, f in (('out', proc.stdout), ('err', proc.stderr))]
+    for r in readers:
+        r.start()
+    peak_kib = [0]
+
+    def watch() -> None:
+        # the child's own high-water mark (ru_maxrss would include this process's, via fork)
+        while proc.poll() is None:
+            try:
+                for line in Path(f'/proc/{proc.pid}/status').read_text().splitlines():
+                    if line.startswith('VmHWM:'):
+                        peak_kib[0] = max(peak_kib[0], int(line.split()[1]))
+            except (OSError, ValueError):
+                pass
+            time.sleep(0.02)
+    watcher = threading.Thread(target=watch, daemon=True)
+    watcher.start()
+    try:
+        proc.wait(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    watcher.join(timeout=5)
+    for r in readers:
+        r.join(timeout=10)
+    err = [x for x in got.get('err', '').splitlines() if x.strip()]
+    return {'rc': proc.returncode, 'out': got.get('out', ''), 'err': got.get('err', ''),
+            'last': err[-1].strip() if err else '', 'err_lines': len(err),
+            'rss_mib': peak_kib[0] / 1024, 'wall_s': time.monotonic() - t0}
+
+
+def _cli_row(what: str, r: dict[str, Any], **extra: Any) -> Row:
+    """Return a row from one :func:`run_cli` result."""
+    return {'outcome': f"{what}: {r['err_lines']} stderr line(s), peak RSS "
+                       f"{r['rss_mib']:.0f} MiB, {r['wall_s']:.1f} s; "
+                       f"{'TRACEBACK' if 'Traceback' in r['err'] else 'no traceback'}",
+            'exit_code': r['rc'], 'lost': None, 'message': r['last'], **extra}
+
+
+def fault_two_runs(tmp: Path, processes: str, same_domain: bool = False) -> Row:
+    """Two lockstep launchers at once on one machine, nothing set in the environment.
+
+    ``same_domain``: both forced onto one domain (``--domain N``): each must see the other's
+    nodes as foreign and end at once, exit 6, naming them.
+    """
+    from rover_bringup.domain import claim_domain
+    scen = str(scenario_file(tmp / 's.yaml', SHORT_S))
+    claim = claim_domain() if same_domain else None
+    extra = ['--domain', str(claim.domain_id)] if claim else []
+    procs = []
+    try:
+        for name in ('a', 'b'):
+            (tmp / name).mkdir()
+            procs.append(LaunchProcess(['--quiet', '--processes', processes, '--scenario', scen,
+                                        '--trajectory', str(tmp / name / 'traj.csv'), *extra],
+                                       tmp / name, env=_strip_domain_env()))
+        got = [lp.finish(600.0) for lp in procs]
+    finally:
+        for lp in procs:
+            lp.kill()
+        if claim:
+            claim.release()
+    rcs = [g[0] for g in got]
+    sums = [g[2] or {} for g in got]
+    doms = [s.get('graph', {}).get('ros_domain', {}).get('domain_id') for s in sums]
+    foreign = [s.get('graph', {}).get('foreign_publishers') or {} for s in sums]
+    trajs = [tmp / n / 'traj.csv' for n in ('a', 'b')]
+    same = all(t.exists() for t in trajs) and trajs[0].read_bytes() == trajs[1].read_bytes()
+    named = sorted({who for f in foreign for v in f.values() for who in v})
+    return {'outcome': f'domains {doms[0]} and {doms[1]}; exits {rcs[0]} and {rcs[1]}; '
+                       + (f'foreign publishers named: {", ".join(named)}' if named
+                          else 'no foreign publishers')
+                       + ('' if same_domain else
+                          f"; trajectories bit-identical: {'yes' if same else 'NO'}"),
+            'exit_code': rcs[0] if rcs[0] == rcs[1] else f'{rcs[0]}/{rcs[1]}', 'lost': None,
+            'message': _graph_message(sums[0], got[0][1])}
+
+
+class Intruder:
+    """An intruder node on ``domain_id``, in a thread of its own.
+
+    Once the run's /clock reaches ``start_s`` it publishes on ``topic`` at ``rate_hz``, as a
+    ``ros2 topic pub -r 200`` started mid-run would.
+    """
+
+    def __init__(self, domain_id: int, topic: str, kind: str, rate_hz: float = 200.0,
+                 start_s: float = 3.0) -> None:
+        self.domain_id, self.topic, self.kind, self.rate_hz = domain_id, topic, kind, rate_hz
+        self.start_s = start_s
+        self.sent = 0
+        self.started_at_s: float | None = None  # the run's sim time when it began publishing
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def __enter__(self) -> 'Intruder':
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=10.0)
+
+    def _message(self) -> Any:
+        if self.kind == 'thrust':  # the issue's `ros2 topic pub /control/thrust` (0.6 N)
+            from geometry_msgs.msg import WrenchStamped
+            m = WrenchStamped()
+            m.header.frame_id = 'base_link'
+            m.wrench.force.x = 0.6
+            return m
+        from rosgraph_msgs.msg import Clock  # a stale clock: always t = 0
+        return Clock()
+
+    def _run(self) -> None:
+        from rosgraph_msgs.msg import Clock
+        from support.bag_fixtures import ros_test_env
+
+        from rover_common.ros import CLOCK_QOS, CLOCK_SUB_QOS
+        msg = self._message()
+        with ros_test_env(domain_id=self.domain_id) as env:
+            node = env.node('intruder')
+            now: list[float] = [0.0]
+            node.create_subscription(Clock, CLOCK, lambda m: now.__setitem__(
+                0, m.clock.sec + m.clock.nanosec * 1e-9), CLOCK_SUB_QOS)
+            while not self._stop.is_set() and now[0] < self.start_s:
+                env.executor.spin_once(timeout_sec=0.01)
+            if self._stop.is_set():
+                return
+            self.started_at_s = now[0]
+            pub = node.create_publisher(type(msg), self.topic,
+                                        CLOCK_QOS if self.kind == 'clock' else 10)
+            period, next_t = 1.0 / self.rate_hz, time.monotonic()
+            while not self._stop.is_set():
+                env.executor.spin_once(timeout_sec=0.0)
+                pub.publish(msg)
+                self.sent += 1
+                next_t += period
+                self._stop.wait(max(0.0, next_t - time.monotonic()))
+
+
+def _first_difference(a: Path, b: Path) -> tuple[int, int, int | None]:
+    """(rows of a, rows of b, index of the first row that differs, None if one is a prefix)."""
+    ra = a.read_text().splitlines() if a.exists() else []
+    rb = b.read_text().splitlines() if b.exists() else []
+    for i, (x, y) in enumerate(zip(ra, rb)):
+        if x != y:
+            return len(ra) - 1, len(rb) - 1, i - 1  # header row excluded
+    return len(ra) - 1, len(rb) - 1, None
+
+
+def fault_intruder(tmp: Path, kind: str, clock: str = 'lockstep', refuse: bool = False) -> Row:
+    """Start a foreign publisher of ``kind`` (thrust or clock) on the run's domain mid-run.
+
+    Lockstep: the run must end with exit 6 naming it, and the trajectory up to its end is
+    compared with a clean run's (a step that differs took a foreign message). Real time: the
+    run goes on; the intruder and the messages taken meanwhile are reported.
+    """
+    from rover_bringup.domain import claim_domain
+    topic = CLOCK if kind == 'clock' else graph.default_name('thrust')
+    duration = 40.0 if clock == 'lockstep' else 8.0
+    scen = str(scenario_file(tmp / 's.yaml', duration))
+    base = ['--quiet', '--clock', clock, '--scenario', scen]
+    if refuse:
+        params = tmp / 'params.yaml'
+        params.write_text((CONFIG / 'params.yaml').read_text().replace(
+            'foreign_publishers: report', 'foreign_publishers: refuse'))
+        base += ['--params', str(params)]
+    ref = tmp / 'ref.csv'
+    if clock == 'lockstep':
+        (tmp / 'ref').mkdir()
+        LaunchProcess([*base, '--trajectory', str(ref)], tmp / 'ref').finish(600.0)
+    claim = claim_domain()
+    try:
+        with Intruder(claim.domain_id, topic, kind) as intruder:
+            lp = LaunchProcess([*base, '--domain', str(claim.domain_id),
+                                '--trajectory', str(tmp / 'run.csv')], tmp)
+            try:
+                rc, out, s = lp.finish(600.0)
+            finally:
+                lp.kill()
+            sent, began = intruder.sent, intruder.started_at_s
+    finally:
+        claim.release()
+    g = (s or {}).get('graph', {})
+    sim = g.get('simulator') or {}
+    text = (f"intruder from sim t={began if began is None else round(began, 2)} s, {sent} "
+            f"messages sent; {g.get('end_kind')} at sim {(s or {}).get('sim_time_s')} s; "
+            f"named {g.get('foreign_publishers') or 'nobody'}")
+    if clock == 'lockstep':
+        n_ref, n_run, diff = _first_difference(ref, tmp / 'run.csv')
+        text += (f'; trajectory = the clean run\'s for all {n_run} steps it has' if diff is None
+                 else f'; trajectory departs from the clean run at step {diff} of {n_run}')
+    else:
+        text += (f"; simulator counted {sim.get('foreign_messages') or 0} foreign messages, "
+                 f"{sim.get('late_commands')} late commands")
+    return {'outcome': text, 'exit_code': rc, 'lost': None, 'message': _graph_message(s, out)}
+
+
+def _node_stats(s: dict[str, Any] | None) -> list[dict[str, Any]]:
+    """Every node's stats dict found in the summary (the simulator's, and the others')."""
+    found: list[dict[str, Any]] = []
+
+    def walk(v: Any) -> None:
+        if isinstance(v, dict):
+            if 'foreign_messages' in v:
+                found.append(v)
+            else:
+                for x in v.values():
+                    walk(x)
+    walk((s or {}).get('graph', {}))
+    return found
+
+
+def fault_wall_timeout(tmp: Path, extra: Sequence[str], timeout_s: float = 3.0) -> Row:
+    """``--wall-timeout`` on a long run: exit 5, soon after the limit."""
+    lp = LaunchProcess(['--quiet', '--wall-timeout', str(timeout_s), *extra,
+                        '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
+    try:
+        rc, out, s = lp.finish(300.0)
+    finally:
+        lp.kill()
+    took = time.monotonic() - lp.t0
+    g = (s or {}).get('graph', {})
+    stop_s = g.get('stop_s')
+    return {'outcome': f'{g.get("end_kind")} at sim {(s or {}).get("sim_time_s")} s; run wall '
+                       f'time {(s or {}).get("wall_time_s", float("nan")):.1f} s (limit '
+                       f'{timeout_s:g} s), graph stop '
+                       f'{stop_s if stop_s is None else round(stop_s, 1)} s; the launcher '
+                       f'process exited {took:.1f} s after it was started',
+            'exit_code': rc, 'lost': None, 'message': _graph_message(s, out)}
+
+
+def fault_run_length(tmp: Path, what: str, runner: str) -> Row:
+    """``duration_s: 1e9`` (unreachable goal) or ``dt_s: 1e-9``: exit 2, one line, at once."""
+    scen = scenario_file(tmp / 's.yaml', 1e9 if what == 'duration' else 30.0)
+    args = ['--scenario', str(scen)] + (['--set', 'simulator.dt_s=1e-9'] if what == 'dt' else [])
+    module = 'rover_bringup.launcher' if runner == 'launcher' else 'rover_bringup.headless'
+    r = run_cli(['-m', module, '--quiet', *args] if runner == 'launcher'
+                else ['-m', module, *args], timeout_s=120.0)
+    return _cli_row(runner, r)
+
+
+_DISK_MIB = 2
+
+
+class SmallDisk:
+    """A ``_DISK_MIB`` MiB tmpfs mounted at ``path`` (we run as root), or None if mount fails."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        path.mkdir(parents=True, exist_ok=True)
+        r = subprocess.run(['mount', '-t', 'tmpfs', '-o', f'size={_DISK_MIB}m', 'tmpfs',
+                            str(path)], capture_output=True, text=True)
+        self.mounted = r.returncode == 0
+        self.why = r.stderr.strip()
+
+    def fill(self) -> None:
+        """Fill the disk to the last byte (unbuffered writes until ENOSPC)."""
+        with open(self.path / 'filler', 'wb', buffering=0) as f:
+            for size in (65536, 1):
+                try:
+                    while True:
+                        f.write(b'\0' * size)
+                except OSError:
+                    pass
+
+    def close(self) -> None:
+        """Unmount it."""
+        if self.mounted:
+            subprocess.run(['umount', str(self.path)], capture_output=True)
+
+
+def _fsize_limit(limit: int) -> Callable[[], None]:
+    def apply() -> None:
+        import resource
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past the limit fails: EFBIG
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+    return apply
+
+
+def fault_disk_full_recording(tmp: Path, layout: str) -> Row:
+    """Record to a 2 MiB tmpfs (``layout`` mcap: one file, dir: a bag directory) until full."""
+    disk = SmallDisk(tmp / 'disk')
+    try:
+        base = disk.path if disk.mounted else tmp
+        bag = base / ('run.mcap' if layout == 'mcap' else 'run_bag')
+        lp_args = ['--quiet', '--record', str(bag), '--scenario',
+                   str(scenario_file(tmp / 's.yaml', 200.0))]
+        r = run_cli(['-m', 'rover_bringup.launcher', '--json', str(tmp / 'summary.json'),
+                     *lp_args], timeout_s=600.0,
+                    preexec_fn=None if disk.mounted else _fsize_limit(_DISK_MIB * 2**20))
+        s = json.loads((tmp / 'summary.json').read_text()) if (tmp / 'summary.json').exists() \
+            else None
+        rec = (s or {}).get('recording', {})
+        n, why = recovered_count(bag) if bag.exists() else (0, 'no bag')
+        how = (f'{_DISK_MIB} MiB tmpfs' if disk.mounted
+               else f'RLIMIT_FSIZE {_DISK_MIB} MiB (mount failed: {disk.why})')
+        errors = sum(1 for x in (r['out'] + r['err']).splitlines() if 'error' in x.lower())
+        return {'outcome': f"{how}: {(s or {}).get('graph', {}).get('end_kind')}; "
+                           f"{errors} error line(s); summary recorded "
+                           f"{rec.get('total_recorded')}, lost to the write error "
+                           f"{rec.get('lost_to_write_error')}; --recover reads {n}"
+                           + (' (= recorded)' if n == rec.get('total_recorded')
+                              else ' (DIFFERS)'),
+                'exit_code': r['rc'], 'lost': lost(s),
+                'message': next((x for x in r['err'].splitlines() if 'recording failed' in x),
+                                r['last'])}
+    finally:
+        disk.close()
+
+
+def fault_disk_full_at_start(tmp: Path, how: str) -> Row:
+    """Start a recording that cannot start: a full disk, or a path that cannot be created."""
+    disk = SmallDisk(tmp / 'disk') if how == 'full' else None
+    try:
+        if disk is not None and disk.mounted:
+            disk.fill()
+            bag = disk.path / 'run.mcap'
+            what = f'{_DISK_MIB} MiB tmpfs, full'
+        elif how == 'full':  # no mount: /dev/full fails every write with ENOSPC
+            bag = Path('/dev/full')
+            what = '/dev/full (mount failed)'
+        else:
+            (tmp / 'file').write_text('x')
+            bag = tmp / 'file' / 'run.mcap'  # a path under a regular file: ENOTDIR
+            what = 'a path under a regular file'
+        r = run_cli(['-m', 'rover_bringup.launcher', '--quiet', '--record', str(bag),
+                     '--scenario', str(scenario_file(tmp / 's.yaml', 30.0))], timeout_s=300.0)
+        left = [p.name for p in bag.parent.glob('run*')] if bag.parent.is_dir() else []
+        return _cli_row(f"{what}; files left: {left or 'none'}", r)
+    finally:
+        if disk is not None:
+            disk.close()
+
+
+def _zstd_bomb(expand_gib: int) -> bytes:
+    """Concatenated zstd frames of 64 MiB of zeros: ~2 KiB each, ``expand_gib`` GiB in all."""
+    import zstandard
+    frame = zstandard.ZstdCompressor(level=19).compress(bytes(64 * 2**20))
+    return frame * (16 * expand_gib)
+
+
+def fault_bag_bomb(tmp: Path, kind: str) -> Row:
+    """Put a crafted hostile MCAP through ``bag --verify``, ``--recover --verify``, ``bag play``.
+
+    ``zstd``: a zstd chunk that expands to 4 GiB and says so; ``zstd-liar``: the same chunk
+    declaring 1 000 bytes; ``crc0``: a CRC-0 chunk of garbage declaring 4 GiB (the issue's
+    8.8 KB bomb); ``crc0-64m``: one declaring 64 MiB, under the cap.
+    """
+    from support.hostile import chunk, crafted_bag
+    gib = 4 * 2**30
+    if kind == 'zstd':
+        c = chunk(_zstd_bomb(4), compression='zstd', declared=gib)
+    elif kind == 'zstd-liar':
+        c = chunk(_zstd_bomb(4), compression='zstd', declared=1000)
+    elif kind == 'crc0':
+        c = chunk(os.urandom(8800), compression='', declared=gib, crc=0)
+    else:
+        import zstandard
+        c = chunk(zstandard.compress(bytes(64 * 2**20)), compression='zstd',
+                  declared=64 * 2**20, crc=0)
+    bag = crafted_bag(tmp / 'bomb.mcap', c)
+    size = bag.stat().st_size
+    runs = {'--verify': run_cli(['-m', 'rover_bag', str(bag), '--verify'], timeout_s=600),
+            '--recover --verify': run_cli(['-m', 'rover_bag', str(bag), '--recover', '--verify'],
+                                          timeout_s=600),
+            'play': run_cli(['-m', 'rover_bag', 'play', str(bag)], timeout_s=600)}
+    parts = [f"{k}: exit {r['rc']}, {r['rss_mib']:.0f} MiB, {r['wall_s']:.1f} s"
+             + (' TRACEBACK' if 'Traceback' in r['err'] else '') for k, r in runs.items()]
+    worst = max(runs.values(), key=lambda r: r['rss_mib'])
+    return {'outcome': f'{size / 1024:.1f} KiB file; ' + '; '.join(parts)
+                       + f"; peak RSS {worst['rss_mib']:.0f} MiB",
+            'exit_code': runs['--verify']['rc'], 'lost': None,
+            'message': runs['--verify']['last']}
+
+
+def fault_yaml_laughs(tmp: Path, where: str) -> Row:
+    """Give ``where`` a "billion laughs" YAML file (10**9 items by aliases)."""
+    from support.hostile import bag_dir, laughs
+    if where == 'metadata.yaml':
+        bag = bag_dir(tmp / 'b')
+        (bag / 'metadata.yaml').write_text('rosbag2_bagfile_information:\n  x: 1\n' + laughs())
+        r = run_cli(['-m', 'rover_bag', 'info', str(bag)])
+    elif where == 'scenario':
+        p = tmp / 'laughs.yaml'
+        p.write_text('scenario:\n' + laughs('landmarks', '  '))
+        r = run_cli(['-m', 'rover_bringup.launcher', '--quiet', '--scenario', str(p)])
+    elif where == 'params':
+        p = tmp / 'params.yaml'
+        p.write_text('simulator:\n  ros__parameters:\n' + laughs('landmarks', '    '))
+        r = run_cli(['-m', 'rover_bringup.launcher', '--quiet', '--params', str(p)])
+    else:  # duplicate keys: not last-wins
+        p = tmp / 'dup.yaml'
+        p.write_text((CONFIG / 'scenario_paper.yaml').read_text().replace(
+            'scenario:\n', 'scenario:\n  duration_s: 10.0\n', 1) + '  duration_s: 20.0\n')
+        r = run_cli(['-m', 'rover_bringup.launcher', '--quiet', '--scenario', str(p)])
+    return _cli_row(f"{len(r['last'])}-char message", r)
+
+
+def fault_metadata_outside(tmp: Path, entry: str) -> Row:
+    """Read a bag directory whose ``metadata.yaml`` names ``entry`` (outside it) as its file."""
+    from support.hostile import bag_dir, set_files
+    bag = bag_dir(tmp / 'b')
+    set_files(bag, [entry])
+    r = run_cli(['-m', 'rover_bag', 'info', str(bag)])
+    return _cli_row('bag info', r)
+
+
+def fault_dense_world(tmp: Path, n: int = 2000, processes: str = 'many') -> Row:
+    """``n`` landmarks all in view (over ``max_detections_per_scan``): graph = headless."""
+    from support.processes import dense_scenario
+    scen = dense_scenario(tmp / 'dense.yaml', n, 1.8)
+    h = run_cli(['-m', 'rover_bringup.headless', '--scenario', str(scen), '--trajectory',
+                 str(tmp / 'headless.csv')], timeout_s=600)
+    lp = LaunchProcess(['--quiet', '--processes', processes, '--scenario', str(scen),
+                        '--trajectory', str(tmp / 'graph.csv')], tmp)
+    try:
+        rc, out, s = lp.finish(600.0)
+    finally:
+        lp.kill()
+    a, b = tmp / 'headless.csv', tmp / 'graph.csv'
+    same = a.exists() and b.exists() and a.read_bytes() == b.read_bytes()
+    trunc = [st for st in _node_stats(s) if 'truncated_scans' in st]
+    return {'outcome': f"{n} landmarks in view, {processes} processes: graph "
+                       f"{(s or {}).get('graph', {}).get('end_kind')} ({(s or {}).get('steps')} "
+                       f"steps), headless exit {h['rc']}; trajectories bit-identical: "
+                       f"{'yes' if same else 'NO'}"
+                       + (f"; scans truncated {trunc[0].get('truncated_scans')}" if trunc else ''),
+            'exit_code': rc, 'lost': None, 'message': _graph_message(s, out)}
+
+
+def _foxglove_run(tmp: Path, record: bool = True) -> tuple[LaunchProcess, int | None]:
+    """Start a long lockstep run with ``--foxglove 0``; (the launcher, the bridge's port)."""
+    import re
+    args = ['--foxglove', '0', '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))]
+    if record:
+        args += ['--record', str(tmp / 'run.mcap')]
+    lp = LaunchProcess(args, tmp)
+    if not lp.wait_progress(120.0):
+        return lp, None
+    for line in lp.lines:
+        m = re.search(r'ws://127\.0\.0\.1:(\d+)', line)
+        if m:
+            return lp, int(m.group(1))
+    return lp, None
+
+
+def fault_foxglove_stuck(tmp: Path) -> Row:
+    """Connect a Foxglove client to every topic that stops reading; then SIGINT the run."""
+    from support.foxglove_clients import subscribed_client
+    lp, port = _foxglove_run(tmp)
+    try:
+        if port is None:
+            return {'outcome': 'never started', 'exit_code': None, 'lost': None}
+        import socket
+        sock = socket.socket()
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # fills at once
+        sock.connect(('127.0.0.1', port))
+        ws = subscribed_client(port, topics=None, max_queue=1, sock=sock)  # one frame, no more
+        time.sleep(10.0)  # the fault: the client stays connected, not reading, while sent to
+        t0 = time.monotonic()
+        os.kill(lp.proc.pid, signal.SIGINT)
+        rc, out, s = lp.finish(120.0)
+        took = time.monotonic() - t0
+        ws.socket.close()
+    finally:
+        lp.kill()
+    bag = tmp / 'run.mcap'
+    v = run_cli(['-m', 'rover_bag', str(bag), '--verify'])
+    blocked = 'Foxglove server stop still blocked' in out
+    stop_s = (s or {}).get('graph', {}).get('stop_s')
+    stop_text = '?' if stop_s is None else f'{stop_s:.2f}'
+    server = 'timed out, left to a daemon thread' if blocked else 'returned in time'
+    return {'outcome': f"{(s or {}).get('graph', {}).get('end_kind')}; exited {took:.2f} s "
+                       f"after SIGINT, graph stop (bag closed) {stop_text} s; server stop "
+                       f"{server}; bag --verify exit {v['rc']}",
+            'exit_code': rc, 'lost': lost(s), 'message': _graph_message(s, out),
+            'took_s': took}
+
+
+def fault_foxglove_resets(tmp: Path, n: int = 300) -> Row:
+    """``n`` Foxglove client sessions that subscribe to everything and reset (RST)."""
+    from support.foxglove_clients import reset, subscribed_client
+    lp, port = _foxglove_run(tmp, record=False)
+    done = 0
+    try:
+        if port is None:
+            return {'outcome': 'never started', 'exit_code': None, 'lost': None}
+        for _ in range(n):
+            if lp.proc.poll() is not None:
+                break
+            ws = subscribed_client(port, topics=None)
+            ws.recv()  # a message frame: the server is sending to this client
+            reset(ws)
+            done += 1
+        os.kill(lp.proc.pid, signal.SIGINT)
+        rc, out, s = lp.finish(120.0)
+    finally:
+        lp.kill()
+    noise = sum(1 for x in out.splitlines()
+                if 'Broken pipe' in x or 'Connection reset' in x or 'os error' in x)
+    return {'outcome': f"{done} sessions reset; {noise} 'Broken pipe'/'Connection reset' log "
+                       f"lines; run {(s or {}).get('graph', {}).get('end_kind')} (SIGINTed after)",
+            'exit_code': rc, 'lost': None, 'message': _graph_message(s, out)}
+
+
+def fault_foxglove_stuck_bridge(tmp: Path) -> Row:
+    """Close the bridge alone while it floods 200 kB strings to a client that stopped reading."""
+    from support.foxglove_clients import flooding_bridge, subscribed_client
+    with flooding_bridge() as (bridge, stop):
+        ws = subscribed_client(bridge.port, max_queue=1)
+        deadline = time.monotonic() + 60.0
+        while bridge.relayed.get('/big', 0) < 2000 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        stop.set()
+        t0 = time.monotonic()
+        bridge.close()
+        took = time.monotonic() - t0
+        timed_out = bridge.stop_timed_out
+        ws.socket.close()
+    return {'outcome': f"{bridge.relayed.get('/big', 0)} frames queued to the stuck client; "
+                       f"close() returned in {took:.2f} s (stop_timed_out {timed_out})",
+            'exit_code': None, 'lost': None, 'message': '', 'took_s': took}
+
+
 FAULTS: dict[str, Callable[[Path], Row]] = {
     'clean run (many processes, 30 s)': lambda t: fault_clean_run(t),
     'clean run next to 2 CPU hogs (many processes, 30 s)': fault_clean_run_loaded,
@@ -445,6 +1017,50 @@ FAULTS: dict[str, Callable[[Path], Row]] = {
     'scenario YAML syntax error': lambda t: fault_config(t, 'YAML syntax error'),
     'undecodable scenario file': lambda t: fault_config(t, 'undecodable file'),
     'paper bag with 20 flipped bytes': fault_damaged_bag,
+    # issue 15
+    'two lockstep runs at once, one process each, no domain set':
+        lambda t: fault_two_runs(t, 'one'),
+    'two lockstep runs at once, --processes many, no domain set':
+        lambda t: fault_two_runs(t, 'many'),
+    'two lockstep runs forced onto one domain (--domain N), one process each':
+        lambda t: fault_two_runs(t, 'one', same_domain=True),
+    'two lockstep runs forced onto one domain (--domain N), --processes many':
+        lambda t: fault_two_runs(t, 'many', same_domain=True),
+    'intruder publishing /control/thrust at 200 Hz, lockstep':
+        lambda t: fault_intruder(t, 'thrust'),
+    'intruder publishing /control/thrust at 200 Hz, real time':
+        lambda t: fault_intruder(t, 'thrust', 'realtime'),
+    'intruder publishing /control/thrust at 200 Hz, real time, foreign_publishers: refuse':
+        lambda t: fault_intruder(t, 'thrust', 'realtime', refuse=True),
+    'stale /clock publisher (t = 0 at 200 Hz), lockstep': lambda t: fault_intruder(t, 'clock'),
+    **{f'--wall-timeout 3, {name}': (lambda t, extra=extra: fault_wall_timeout(t, extra))
+       for name, extra in (('one process, EventsExecutor (lockstep)', ()),
+                           ('one process, --executor single', ('--executor', 'single')),
+                           ('one process, real time', ('--clock', 'realtime')),
+                           ('--processes many', ('--processes', 'many')))},
+    **{f'{what} ({runner})': (lambda t, k=k, runner=runner: fault_run_length(t, k, runner))
+       for k, what in (('duration', 'duration_s: 1e9'), ('dt', 'dt_s: 1e-9 (--set)'))
+       for runner in ('launcher', 'headless')},
+    'disk full during recording, one .mcap': lambda t: fault_disk_full_recording(t, 'mcap'),
+    'disk full during recording, bag directory': lambda t: fault_disk_full_recording(t, 'dir'),
+    'disk full before the start': lambda t: fault_disk_full_at_start(t, 'full'),
+    'unwritable recording path': lambda t: fault_disk_full_at_start(t, 'unwritable'),
+    'zstd bomb MCAP (131 KB, expands to 4 GiB, declares it)': lambda t: fault_bag_bomb(t, 'zstd'),
+    'zstd bomb MCAP (131 KB, expands to 4 GiB, declares 1000 B)':
+        lambda t: fault_bag_bomb(t, 'zstd-liar'),
+    'CRC-0 bomb MCAP (8.8 KB of garbage declaring 4 GiB)': lambda t: fault_bag_bomb(t, 'crc0'),
+    'CRC-0 bomb MCAP (zeros declaring 64 MiB, under the cap)':
+        lambda t: fault_bag_bomb(t, 'crc0-64m'),
+    **{f'YAML billion laughs in {where}': (lambda t, where=where: fault_yaml_laughs(t, where))
+       for where in ('metadata.yaml', 'scenario', 'params')},
+    'YAML duplicate key in a scenario': lambda t: fault_yaml_laughs(t, 'duplicate'),
+    'metadata.yaml naming /etc/passwd': lambda t: fault_metadata_outside(t, '/etc/passwd'),
+    'metadata.yaml naming ../x': lambda t: fault_metadata_outside(t, '../x'),
+    '2 000 landmarks in view (> max_detections_per_scan 64), --processes many':
+        fault_dense_world,
+    'stuck Foxglove client (bridge alone, 200 kB frames), close()': fault_foxglove_stuck_bridge,
+    'stuck Foxglove client subscribed to every topic, launcher SIGINTed': fault_foxglove_stuck,
+    '300 Foxglove client sessions with abrupt resets (RST)': fault_foxglove_resets,
 }
 
 
@@ -468,14 +1084,16 @@ def main(argv: Sequence[str] | None = None) -> int:
             row['fault'], row['wall_s'] = name, time.monotonic() - t0
         rows.append(row)
         print(f"[faults] {name}: {row['outcome']} (exit {row.get('exit_code')}, "
-              f"lost {row.get('lost')}, "
-              f"{row['wall_s']:.0f} s)", file=sys.stderr, flush=True)
-    print('| fault | outcome | exit code | messages lost |')
-    print('|---|---|---|---|')
+              f"lost {row.get('lost')}, {row['wall_s']:.0f} s)\n[faults]   message: "
+              f"{row.get('message') or '-'}", file=sys.stderr, flush=True)
+    print('| fault | outcome | exit code | messages lost | message | time [s] |')
+    print('|---|---|---|---|---|---|')
     for r in rows:
         lost_s = '-' if r.get('lost') is None else str(r['lost'])
         code = '-' if r.get('exit_code') is None else str(r['exit_code'])
-        print(f"| {r['fault']} | {r['outcome']} | {code} | {lost_s} |")
+        msg = (r.get('message') or '-').replace('|', '\\|')
+        print(f"| {r['fault']} | {r['outcome']} | {code} | {lost_s} | {msg} | "
+              f"{r['wall_s']:.0f} |")
     if args.json:
         slim = [{k: v for k, v in r.items() if k != 'summary'} for r in rows]
         Path(args.json).write_text(json.dumps(slim, indent=2, default=str) + '\n')

@@ -5,10 +5,9 @@ landmarks in view here).
 """
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
-import numpy as np
+from support.processes import dense_scenario
 
 from rover_bringup.config import default_config_path, resolve_all
 from rover_bringup.launcher import LaunchConfig, launch
@@ -16,19 +15,6 @@ from rover_bringup.runner import run
 from rover_slam.stepper import SlamStepper
 
 N_LANDMARKS = 300
-
-
-def _dense(tmp_path: Path) -> Path:
-    rng = np.random.default_rng(7)
-    r = 2.5 * np.sqrt(rng.uniform(0.05, 1.0, N_LANDMARKS))  # all within the 3 m range
-    a = rng.uniform(-math.pi, math.pi, N_LANDMARKS)
-    pts = ', '.join(f'[{1.0 + x:.4f}, {3.0 + y:.4f}]' for x, y in zip(r * np.cos(a),
-                                                                      r * np.sin(a)))
-    p = tmp_path / 'dense.yaml'
-    p.write_text('scenario:\n  name: dense\n  seed: 2\n  duration_s: 0.9\n'
-                 '  start: [1.0, 3.0, 0.0]\n  goal: [9.0, 1.0]\n  rough_regions: []\n'
-                 f'  landmarks: [{pts}]\n')
-    return p
 
 
 def test_the_nearest_detections_are_used() -> None:
@@ -42,7 +28,7 @@ def test_the_nearest_detections_are_used() -> None:
 
 
 def test_300_landmarks_in_view_graph_equals_headless(tmp_path: Path) -> None:
-    scenario = _dense(tmp_path)
+    scenario = dense_scenario(tmp_path / 'dense.yaml', N_LANDMARKS, 0.9)
     params = str(default_config_path('params.yaml'))
     headless = run(resolve_all(params, str(scenario), {}))
     summary, rows = launch(LaunchConfig(params=params, scenario=str(scenario), quiet=True,

@@ -2,7 +2,8 @@
 
 :class:`LaunchProcess` runs ``python -m rover_bringup.launcher`` in its own session and collects
 its output; :func:`node_pids` finds its node children by module (from the graph table);
-:func:`scenario_file` writes the paper scenario with another duration.
+:func:`scenario_file` writes the paper scenario with another duration, :func:`dense_scenario`
+a short world with many landmarks in view.
 """
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ import threading
 import time
 from pathlib import Path
 from queue import Empty, Queue
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 import yaml
 
@@ -67,15 +68,34 @@ def scenario_file(path: Path, duration_s: float, **extra: Any) -> Path:
     return path
 
 
+def dense_scenario(path: Path, n_landmarks: int, duration_s: float, seed: int = 7) -> Path:
+    """Write a short scenario with ``n_landmarks`` all within 2.5 m of the start (in view)."""
+    import math
+
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    r = 2.5 * np.sqrt(rng.uniform(0.05, 1.0, n_landmarks))  # all within the 3 m range
+    a = rng.uniform(-math.pi, math.pi, n_landmarks)
+    pts = ', '.join(f'[{1.0 + x:.4f}, {3.0 + y:.4f}]' for x, y in zip(r * np.cos(a),
+                                                                      r * np.sin(a)))
+    path.write_text(f'scenario:\n  name: dense\n  seed: 2\n  duration_s: {duration_s}\n'
+                    '  start: [1.0, 3.0, 0.0]\n  goal: [9.0, 1.0]\n  rough_regions: []\n'
+                    f'  landmarks: [{pts}]\n')
+    return path
+
+
 class LaunchProcess:
     """The launcher CLI in its own session, its output collected line by line."""
 
-    def __init__(self, args: Sequence[str], workdir: Path) -> None:
+    def __init__(self, args: Sequence[str], workdir: Path,
+                 env: Mapping[str, str] | None = None) -> None:
         self.json = workdir / 'summary.json'
         self.cmd = [sys.executable, '-m', 'rover_bringup.launcher', '--json', str(self.json),
                     *args]
+        self.t0 = time.monotonic()
         self.proc = subprocess.Popen(self.cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                     text=True, start_new_session=True, cwd=str(ROOT))
+                                     text=True, start_new_session=True, cwd=str(ROOT),
+                                     env=None if env is None else dict(env))
         self.lines: list[str] = []
         self._queue: Queue[str] = Queue()
         out = self.proc.stdout
