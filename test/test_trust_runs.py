@@ -23,6 +23,7 @@ from rclpy.executors import SingleThreadedExecutor
 
 from rover_bringup.config import default_config_path
 from rover_bringup.launcher import LaunchConfig, launch
+from rover_bringup.run.cli import foreign_line
 
 RUN_TIMEOUT_S = 600  # a hang detector on a loaded machine, not a timing claim
 
@@ -58,6 +59,14 @@ def test_a_realtime_run_reports_an_intruder_and_goes_on(tmp_path: Path) -> None:
     g = summary['graph']
     assert g['end_kind'] == 'duration', g['end_reason']  # real time goes on
     assert g['foreign_publishers'] == {'/control/thrust': ['/intruder']}
+    # the simulator's own view, and the commands it took while the intruder was there (the
+    # controller's: a message has no publisher identity in rclpy, so they are all suspect)
+    sim = g['simulator']
+    assert sim['foreign_publishers'] == {'/control/thrust': ['/intruder']}
+    taken = sim['foreign_messages']['/control/thrust']
+    assert taken >= 1
+    assert foreign_line(g) == (f'  foreign publishers: /control/thrust: /intruder ({taken} '
+                               f'messages taken by the simulator while it was there)')
 
 
 def test_a_full_disk_during_recording_ends_the_run_with_its_own_code(tmp_path: Path) -> None:
