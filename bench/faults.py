@@ -1082,6 +1082,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 row = {'outcome': f'bench error: {type(exc).__name__}: {exc}',
                        'exit_code': None, 'lost': None}
             row['fault'], row['wall_s'] = name, time.monotonic() - t0
+            for key in ('outcome', 'message'):  # the temporary directory's name is noise
+                if isinstance(row.get(key), str):
+                    row[key] = row[key].replace(tmp + '/', '')
         rows.append(row)
         print(f"[faults] {name}: {row['outcome']} (exit {row.get('exit_code')}, "
               f"lost {row.get('lost')}, {row['wall_s']:.0f} s)\n[faults]   message: "
