@@ -1082,6 +1082,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 row = {'outcome': f'bench error: {type(exc).__name__}: {exc}',
                        'exit_code': None, 'lost': None}
             row['fault'], row['wall_s'] = name, time.monotonic() - t0
+            if 'message' not in row:  # the issue-9 rows: how the run ended
+                row['message'] = (_graph_message(row['summary']) if row.get('summary')
+                                  else row['outcome'] if 'stderr_lines' in row else '')
             for key in ('outcome', 'message'):  # the temporary directory's name is noise
                 if isinstance(row.get(key), str):
                     row[key] = row[key].replace(tmp + '/', '')
