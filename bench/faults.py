@@ -151,15 +151,18 @@ def fault_kill_launcher(tmp: Path) -> Row:
     SIGKILL the launcher; a stand-alone recorder_node (not killed) is the witness of what was
     published, so the tail the launcher's recorder lost is counted.
     """
+    from rover_bringup.domain import claim_domain
     bag = tmp / 'run.mcap'
     witness_bag = tmp / 'witness.mcap'
+    claim = claim_domain()  # the witness must be on the launcher's (private) domain
     witness = subprocess.Popen([sys.executable, '-m', 'rover_bringup.recorder_node',
                                 '-o', str(witness_bag), '--all', '--discovery-period', '0.05',
                                 '--ros-args', '-r', '__node:=witness_recorder'],
-                               cwd=str(ROOT),
+                               cwd=str(ROOT), env={**os.environ,
+                                                   'ROS_DOMAIN_ID': str(claim.domain_id)},
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     lp = LaunchProcess(['--processes', 'many', '--record', str(bag),
-                        '--wait-for', 'witness_recorder',
+                        '--wait-for', 'witness_recorder', '--domain', str(claim.domain_id),
                         '--scenario', str(scenario_file(tmp / 's.yaml', 400.0))], tmp)
     pids: list[int] = []
     try:
@@ -179,6 +182,7 @@ def fault_kill_launcher(tmp: Path) -> Row:
         lp.kill()
         witness.send_signal(signal.SIGINT)
         witness.wait(timeout=30)
+        claim.release()
     n, why = recovered_count(bag)
     got, ref = _stamps(bag, True), _stamps(witness_bag, False)
     tail = 0
@@ -281,7 +285,7 @@ def fault_damaged_bag(tmp: Path, flips: int = 20) -> Row:
             'lost': total - n, 'recovered': n, 'total': total}
 
 
-def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
+def _inject_future_detections(stop: threading.Event, sent: list[int], domain_id: int) -> None:
     """Own context: at clock step 100 publish a 10000-point PoseArray stamped at step 105."""
     import rclpy
     from geometry_msgs.msg import Pose, PoseArray
@@ -291,7 +295,7 @@ def _inject_future_detections(stop: threading.Event, sent: list[int]) -> None:
     from rover_common import codec
     from rover_common.ros import CLOCK_QOS, STEP_QOS, ReadyAnnouncer, all_matched, writers_matched
     ctx = Context()
-    rclpy.init(context=ctx)
+    rclpy.init(context=ctx, domain_id=domain_id)
     node = rclpy.create_node('fault_injector', context=ctx)
     pub = node.create_publisher(PoseArray, DETECTIONS, STEP_QOS)
     dt = 90_000_000
@@ -324,23 +328,27 @@ def fault_future_detections(tmp: Path) -> Row:
     scen = str(scenario_file(tmp / 's.yaml', 30.0))
     ref = LaunchProcess(['--quiet', '--scenario', scen, '--trajectory', str(tmp / 'ref.csv')], tmp)
     ref.finish(300.0)
+    from rover_bringup.domain import claim_domain
+    claim = claim_domain()  # the injector must be on the launcher's (private) domain
     stop, sent = threading.Event(), []
-    th = threading.Thread(target=_inject_future_detections, args=(stop, sent), daemon=True)
+    th = threading.Thread(target=_inject_future_detections, args=(stop, sent, claim.domain_id),
+                          daemon=True)
     th.start()
     time.sleep(1.0)
     lp = LaunchProcess(['--quiet', '--record', str(tmp / 'run.mcap'), '--scenario', scen,
-                        '--trajectory', str(tmp / 'faked.csv'), '--wait-for', 'fault_injector'],
-                       tmp)
+                        '--trajectory', str(tmp / 'faked.csv'), '--wait-for', 'fault_injector',
+                        '--domain', str(claim.domain_id)], tmp)
     rc, out, s = lp.finish(300.0)
     stop.set()
     th.join(timeout=10)
-    same = (tmp / 'ref.csv').read_bytes() == (tmp / 'faked.csv').read_bytes()
-    rec = s['recording']['topics'][DETECTIONS] if s else {}
-    return {'outcome': f"{'sent' if sent else 'NOT sent'}; dropped by ekf_slam (the bag has "
-                       f"{rec.get('recorded')} = {rec.get('published')} steps + the fake); "
-                       f"trajectory "
-                       f"bit-identical to the clean run: "
-                       f"{'yes' if same else 'NO'}",
+    claim.release()
+    n_ref, n_run, diff = _first_difference(tmp / 'ref.csv', tmp / 'faked.csv')
+    kind = (s or {}).get('graph', {}).get('end_kind')
+    same = ('bit-identical to the clean run' if diff is None and n_ref == n_run
+            else f"the clean run's for all {n_run} of its steps" if diff is None
+            else f'departs from the clean run at step {diff}')
+    return {'outcome': f"{'sent' if sent else 'NOT sent'}; {kind} (the injector is a second "
+                       f"publisher on {DETECTIONS}); trajectory {same}",
             'exit_code': rc, 'lost': lost(s), 'summary': s}
 
 
