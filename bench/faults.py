@@ -382,15 +382,18 @@ def fault_realtime_watchdog(tmp: Path) -> Row:
             'exit_code': rc, 'lost': lost(s), 'summary': s}
 
 
-def wait_sim_time(t_s: float, timeout_s: float = 60.0) -> bool:
-    """Wait until the graph's /clock reaches ``t_s``; False after ``timeout_s`` of wall time."""
+def wait_sim_time(t_s: float, timeout_s: float = 60.0, domain_id: int | None = None) -> bool:
+    """Wait until the graph's /clock reaches ``t_s``; False after ``timeout_s`` of wall time.
+
+    ``domain_id``: the run's ROS domain (default: the environment's).
+    """
     import rclpy
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
     from rosgraph_msgs.msg import Clock
     from rover_common.ros import CLOCK_SUB_QOS
     ctx = Context()
-    rclpy.init(context=ctx)
+    rclpy.init(context=ctx, domain_id=domain_id)
     node = rclpy.create_node('fault_clock_watch', context=ctx)
     seen: list[float] = []
     node.create_subscription(Clock, CLOCK, lambda m: seen.append(
@@ -423,15 +426,19 @@ def run_with_pause(tmp: Path, node: str, pause_s: float, duration_s: float = 12.
 
     Returns the launcher's (exit code, output, summary) once the run has ended.
     """
+    from rover_bringup.domain import claim_domain
+    claim = claim_domain()  # the clock watcher must be on the launcher's (private) domain
     lp = LaunchProcess(['--processes', 'many', '--clock', 'realtime',
+                        '--domain', str(claim.domain_id),
                         '--scenario', str(scenario_file(tmp / 's.yaml', duration_s))], tmp)
     try:
-        if not lp.wait_progress(120.0) or not wait_sim_time(2.0):
+        if not lp.wait_progress(120.0) or not wait_sim_time(2.0, domain_id=claim.domain_id):
             return None, ''.join(lp.lines), None
         pause_node(lp, node, pause_s)
         return lp.finish(duration_s + 120.0)
     finally:
         lp.kill()
+        claim.release()
 
 
 def fault_pause_realtime(tmp: Path, node: str, pause_s: float) -> Row:
