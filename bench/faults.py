@@ -1079,12 +1079,127 @@ FAULTS: dict[str, Callable[[Path], Row]] = {
 }
 
 
+# Which test of `make test` covers each row (first matching substring of the fault's name).
+COVERED_BY: tuple[tuple[str, str], ...] = (
+    ('clean run (many', 'test_launcher_options.py::test_multi_process_recording_loses_nothing'),
+    ('SIGKILL ekf_slam', 'test_faults_supervision.py::'
+                         'test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic'),
+    ('SIGSTOP ekf_slam (stalled', 'test_faults_supervision.py::'
+                                  'test_a_stalled_node_ends_the_run_within_the_stall_timeout '
+                                  '(di_controller)'),
+    ('SIGKILL launcher', 'test_faults_supervision.py::'
+                         'test_children_die_with_a_sigkilled_launcher'),
+    ('SIGINT launcher', 'test_graph.py::test_launcher_cli_stops_on_sigint'),
+    ('SIGSTOP ekf_slam in real time (watchdog)', 'test_faults_watchdog.py::'
+     'test_stale_inputs_command_zero_thrust_once_per_step_then_resume'),
+    ('SIGSTOP ekf_slam 2.0 s', 'test_faults_pauses.py::'
+                               'test_a_paused_node_in_real_time_does_not_end_the_run[ekf_slam-2.0]'),
+    ('SIGSTOP simulator 2.0 s', 'test_faults_pauses.py::'
+     'test_a_paused_node_in_real_time_does_not_end_the_run[simulator-2.0]'),
+    ('future-stamped', 'test_faults_inputs.py::'
+                       'test_a_fake_input_ends_a_lockstep_run_naming_its_publisher'),
+    ('landmarks invisible', 'test_faults_dropouts.py::'
+                            'test_landmark_dropout_slam_coasts_and_the_run_goes_on'),
+    ('scenario without goal', 'test_faults_config.py::'
+                              'test_a_scenario_without_a_required_key_fails'),
+    ('scenario YAML syntax', 'test_faults_config.py::'
+                             'test_yaml_errors_are_one_line_with_file_line_and_column'),
+    ('undecodable', 'test_faults_config.py::test_undecodable_files_are_named'),
+    ('flipped bytes', 'test_bag_format.py::test_corrupt_chunk_raises_bag_error_while_reading'),
+    ('at once, one process each, no domain', 'test_two_runs.py::'
+     'test_two_lockstep_runs_at_once_get_two_domains_and_equal_results'),
+    ('forced onto one domain', 'test_intruders.py::test_foreign_publishers_of_the_thrust '
+                               '(the same node name twice; unit)'),
+    ('/control/thrust at 200 Hz, lockstep', 'test_faults_inputs.py::'
+     'test_a_fake_input_ends_a_lockstep_run_naming_its_publisher; test_intruders.py::'
+     'test_a_lockstep_simulator_ends_the_run_naming_the_intruder'),
+    ('refuse', 'test_intruders.py::'
+               'test_a_node_names_counts_and_optionally_refuses_a_second_publisher[refuse] '
+               '(one node)'),
+    ('/control/thrust at 200 Hz, real time', 'test_trust_runs.py::'
+     'test_a_realtime_run_reports_an_intruder_and_goes_on'),
+    ('EventsExecutor', 'test_faults_pauses.py::'
+                       'test_the_wall_timeout_ends_a_run_in_every_executor_and_mode[one-events]'),
+    ('--executor single', 'test_faults_pauses.py::'
+                          'test_the_wall_timeout_ends_a_run_in_every_executor_and_mode[one-single]'),
+    ('--wall-timeout 3, one process, real time', 'test_faults_pauses.py::'
+     'test_the_wall_timeout_ends_a_run_in_every_executor_and_mode[one-realtime]'),
+    ('--wall-timeout 3, --processes many', 'test_faults_pauses.py::'
+     'test_the_wall_timeout_ends_a_run_in_every_executor_and_mode[many]'),
+    ('(headless)', 'test_limits.py::test_headless_refuses_out_of_bounds_runs_in_one_line'),
+    ('(launcher)', 'test_limits.py::test_run_length_bounds (the check both runners use)'),
+    ('during recording, one .mcap', 'test_trust_runs.py::'
+     'test_a_full_disk_during_recording_ends_the_run_with_its_own_code (RLIMIT_FSIZE)'),
+    ('during recording, bag directory', 'test_bag_write_errors.py::'
+                                        'test_full_disk_in_a_bag_directory (writer)'),
+    ('disk full before the start', 'test_bag_write_errors.py::'
+     'test_recorder_that_cannot_start_raises_one_line_and_leaves_nothing'),
+    ('unwritable', 'test_bag_cli.py::test_record_that_cannot_create_its_bag_exits_2_in_one_line'),
+    ('declares it)', 'test_bag_hostile.py::test_cli_on_a_bomb_is_one_line'),
+    ('declares 1000 B', 'test_bag_hostile.py::'
+                        'test_zstd_bomb_that_lies_about_its_size_stops_at_the_declared_size'),
+    ('declaring 4 GiB', 'test_bag_hostile.py::test_crc0_chunk_claiming_4_gib_is_refused_at_once'),
+    ('declaring 64 MiB', 'test_bag_hostile.py::'
+                         'test_crc0_garbage_chunk_under_the_cap_costs_one_step_not_its_claim'),
+    ('laughs in metadata.yaml', 'test_bag_hostile.py::'
+                                'test_metadata_yaml_billion_laughs_duplicates_and_size'),
+    ('laughs in scenario', 'test_strict_yaml.py::'
+                           'test_scenario_billion_laughs_is_refused_in_bounded_memory'),
+    ('laughs in params', 'test_strict_yaml.py::test_params_billion_laughs_is_refused'),
+    ('duplicate key', 'test_strict_yaml.py::'
+                      'test_duplicate_keys_are_refused_in_scenario_params_and_profiles'),
+    ('metadata.yaml naming', 'test_bag_hostile.py::'
+                             'test_metadata_may_only_name_files_inside_the_bag'),
+    ('landmarks in view', 'test_dense_world.py::test_300_landmarks_in_view_graph_equals_headless'),
+    ('bridge alone', 'test_foxglove_faults.py::'
+                     'test_a_client_that_stops_reading_does_not_hold_the_close'),
+    ('abrupt resets', 'test_foxglove_faults.py::test_clients_that_reset_are_counted_not_logged'),
+)
+
+
+def covered_by(fault: str) -> str:
+    """Return the test of `make test` that covers ``fault``, or 'bench only'."""
+    return next((t for key, t in COVERED_BY if key in fault), 'bench only')
+
+
+def _cell(value: Any) -> str:
+    return '-' if value is None or value == '' else str(value).replace('|', '\\|')
+
+
+def print_tables(rows: list[Row], doc: bool = False) -> None:
+    """Print the rows as a Markdown table (``doc``: the docs/trust.md columns)."""
+    if doc:
+        print('| fault | outcome | exit code | messages lost | covered by (`make test`) |')
+        print('|---|---|---|---|---|')
+    else:
+        print('| fault | outcome | exit code | messages lost | message | time [s] | covered by |')
+        print('|---|---|---|---|---|---|---|')
+    for r in rows:
+        cells = [r['fault'], r['outcome'], r.get('exit_code'), r.get('lost')]
+        if not doc:
+            cells += [r.get('message'), f"{r['wall_s']:.0f}"]
+        test = covered_by(r['fault'])
+        cells.append(test if test == 'bench only' else f'`{test}`')
+        print('| ' + ' | '.join(_cell(c) for c in cells) + ' |')
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the fault matrix (command line); print the table."""
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--only', nargs='+', default=[], help='substrings of fault names to run')
     ap.add_argument('--json', help='write the rows as JSON here')
+    ap.add_argument('--from-json', nargs='+', default=[], metavar='FILE',
+                    help="print the table of earlier runs' --json files (a later file's row "
+                         'replaces an earlier one of the same fault); run nothing')
+    ap.add_argument('--doc', action='store_true',
+                    help='print the docs/trust.md table (fault, outcome, exit code, lost, test)')
     args = ap.parse_args(argv)
+    if args.from_json:
+        by_name: dict[str, Row] = {}
+        for f in args.from_json:
+            by_name.update({r['fault']: r for r in json.loads(Path(f).read_text())})
+        print_tables([by_name[n] for n in FAULTS if n in by_name], doc=args.doc)
+        return 0
     rows = []
     for name, fn in FAULTS.items():
         if args.only and not any(o.lower() in name.lower() for o in args.only):
@@ -1107,14 +1222,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"[faults] {name}: {row['outcome']} (exit {row.get('exit_code')}, "
               f"lost {row.get('lost')}, {row['wall_s']:.0f} s)\n[faults]   message: "
               f"{row.get('message') or '-'}", file=sys.stderr, flush=True)
-    print('| fault | outcome | exit code | messages lost | message | time [s] |')
-    print('|---|---|---|---|---|---|')
-    for r in rows:
-        lost_s = '-' if r.get('lost') is None else str(r['lost'])
-        code = '-' if r.get('exit_code') is None else str(r['exit_code'])
-        msg = (r.get('message') or '-').replace('|', '\\|')
-        print(f"| {r['fault']} | {r['outcome']} | {code} | {lost_s} | {msg} | "
-              f"{r['wall_s']:.0f} |")
+    print_tables(rows, doc=args.doc)
     if args.json:
         slim = [{k: v for k, v in r.items() if k != 'summary'} for r in rows]
         Path(args.json).write_text(json.dumps(slim, indent=2, default=str) + '\n')
