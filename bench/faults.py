@@ -44,6 +44,7 @@ from typing import Any, Callable, Sequence
 import yaml
 
 from rover_common import graph
+from rover_common.run_end import EXIT_CODES
 
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / 'src' / 'rover_bringup' / 'config'
@@ -534,6 +535,11 @@ def fault_two_runs(tmp: Path, processes: str, same_domain: bool = False) -> Row:
     """
     from rover_bringup.domain import claim_domain
     scen = str(scenario_file(tmp / 's.yaml', SHORT_S))
+    ref = tmp / 'ref' / 'traj.csv'
+    if same_domain:  # a run that ends normally must have the clean run's trajectory
+        (tmp / 'ref').mkdir()
+        LaunchProcess(['--quiet', '--processes', processes, '--scenario', scen,
+                       '--trajectory', str(ref)], tmp / 'ref').finish(600.0)
     claim = claim_domain() if same_domain else None
     extra = ['--domain', str(claim.domain_id)] if claim else []
     procs = []
@@ -556,11 +562,20 @@ def fault_two_runs(tmp: Path, processes: str, same_domain: bool = False) -> Row:
     trajs = [tmp / n / 'traj.csv' for n in ('a', 'b')]
     same = all(t.exists() for t in trajs) and trajs[0].read_bytes() == trajs[1].read_bytes()
     named = sorted({who for f in foreign for v in f.values() for who in v})
+    checks = ''
+    if same_domain:  # a run that did not end as foreign: was it the clean run?
+        for name, rc_, traj in zip('ab', rcs, trajs):
+            if rc_ != EXIT_CODES['foreign']:
+                n_ref, n_run, diff = _first_difference(ref, traj)
+                checks += (f'; run {name} (exit {rc_}): trajectory '
+                           + ('= the clean run' if diff is None and n_ref == n_run
+                              else f'DIFFERS from the clean run at step {diff}'))
+    else:
+        checks = f"; trajectories bit-identical: {'yes' if same else 'NO'}"
     return {'outcome': f'domains {doms[0]} and {doms[1]}; exits {rcs[0]} and {rcs[1]}; '
-                       + (f'foreign publishers named: {", ".join(named)}' if named
-                          else 'no foreign publishers')
-                       + ('' if same_domain else
-                          f"; trajectories bit-identical: {'yes' if same else 'NO'}"),
+                       + (f'foreign publishers named: {", ".join(named[:2])}'
+                          + (f' and {len(named) - 2} more' if len(named) > 2 else '')
+                          if named else 'no foreign publishers') + checks,
             'exit_code': rcs[0] if rcs[0] == rcs[1] else f'{rcs[0]}/{rcs[1]}', 'lost': None,
             'message': _graph_message(sums[0], got[0][1])}
 
