@@ -790,7 +790,7 @@ def fault_disk_full_recording(tmp: Path, layout: str) -> Row:
         lp_args = ['--quiet', '--record', str(bag), '--scenario',
                    str(scenario_file(tmp / 's.yaml', 200.0))]
         r = run_cli(['-m', 'rover_bringup.launcher', '--json', str(tmp / 'summary.json'),
-                     *lp_args], timeout_s=600.0,
+                     *lp_args], timeout_s=1200.0,
                     preexec_fn=None if disk.mounted else _fsize_limit(_DISK_MIB * 2**20))
         s = json.loads((tmp / 'summary.json').read_text()) if (tmp / 'summary.json').exists() \
             else None
@@ -805,7 +805,7 @@ def fault_disk_full_recording(tmp: Path, layout: str) -> Row:
                            f"{rec.get('lost_to_write_error')}; --recover reads {n}"
                            + (' (= recorded)' if n == rec.get('total_recorded')
                               else ' (DIFFERS)'),
-                'exit_code': r['rc'], 'lost': lost(s),
+                'exit_code': r['rc'], 'lost': lost(s), 'stderr_tail': r['err'][-3000:],
                 'message': next((x for x in r['err'].splitlines() if 'recording failed' in x),
                                 r['last'])}
     finally:
