@@ -135,3 +135,10 @@ def test_cli_unwritable_trajectory_is_one_line_exit_2(tmp_path, capsys) -> None:
     err = capsys.readouterr().err
     assert err.startswith('headless_run: error: ') and err.count('\n') == 1
     assert sorted(p.name for p in tmp_path.iterdir()) == ['f']
+
+
+def test_cli_exit_code_is_the_run_end_as_the_launchers(tmp_path, capsys):
+    # a 1 s duration ends by its duration: exit 1 (rover_common.run_end.EXIT_CODES), never 0
+    assert headless.main(['--scenario', '', '--set', 'simulator.duration_s=1.0',
+                          '--no-progress']) == 1
+    assert 'headless_run: exit 1 (duration)' in capsys.readouterr().err

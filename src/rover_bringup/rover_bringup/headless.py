@@ -23,6 +23,7 @@ from typing import Sequence
 from rover_bringup.config import RunError, default_config_path, resolve_all
 from rover_bringup.runner import PROGRESS_EVERY_S, TrajectoryWriter, format_summary, run
 from rover_common.params import ParamError
+from rover_common.run_end import EXIT_CODES
 from rover_common.scenario import ScenarioError
 
 
@@ -41,7 +42,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--trajectory', help='write the per-step trajectory as CSV here')
     ap.add_argument('--out', help='prefix: writes PREFIX.summary.json and PREFIX.trajectory.csv')
     ap.add_argument('--max-steps', type=int, default=None, metavar='N',
-                    help='stop after step N (N + 1 rows) whatever the duration')
+                    help='stop after step N (N + 1 rows) whatever the duration (exit 0; '
+                         'otherwise the exit code is the end\'s, as the launcher\'s)')
     ap.add_argument('--progress', action=argparse.BooleanOptionalAction, default=True,
                     help='print a progress line to stderr on long runs (default: on)')
     ap.add_argument('--progress-every', type=float, default=PROGRESS_EVERY_S, metavar='S',
@@ -81,7 +83,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f'summary written to {json_path}')
     if traj_path:
         print(f'trajectory written to {traj_path}')
-    return 0
+    # the launcher's exit codes (rover_common.run_end.EXIT_CODES): a run that did not reach
+    # the goal is never exit 0; a --max-steps stop is what was asked (0)
+    code = EXIT_CODES.get(result.end_kind, 0) if result.end_kind else 0
+    if code:
+        print(f'headless_run: exit {code} ({result.summary.get("end_reason")})', file=sys.stderr)
+    return code
 
 
 if __name__ == '__main__':

@@ -45,6 +45,7 @@ class RunResult:
 
     summary: dict[str, Any]
     rows: list[dict[str, float]] = field(default_factory=list)
+    end_kind: str | None = None   # RunEnd.kind ('goal', 'duration', ...); None: max_steps stop
 
 
 def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None,
@@ -117,7 +118,7 @@ def run(values: Mapping[str, Mapping[str, Any]], *, max_steps: int | None = None
                                   final_landmarks=log.final_landmarks, end_reason=log.reason)
     finally:
         metrics.open_speeds.close()
-    return RunResult(summary, log.rows if keep_rows else [])
+    return RunResult(summary, log.rows if keep_rows else [], log.end.kind)
 
 
 def progress_line(t_ns: int, steps: int, goal_distance_m: float, duration_s: float,
