@@ -1125,13 +1125,13 @@ COVERED_BY: tuple[tuple[str, str], ...] = (
      'test_two_lockstep_runs_at_once_get_two_domains_and_equal_results'),
     ('forced onto one domain', 'test_intruders.py::test_foreign_publishers_of_the_thrust '
                                '(the same node name twice; unit)'),
-    ('/control/thrust at 200 Hz, lockstep', 'test_faults_inputs.py::'
+    ('thrust at 200 Hz, lockstep', 'test_faults_inputs.py::'
      'test_a_fake_input_ends_a_lockstep_run_naming_its_publisher; test_intruders.py::'
      'test_a_lockstep_simulator_ends_the_run_naming_the_intruder'),
     ('refuse', 'test_intruders.py::'
                'test_a_node_names_counts_and_optionally_refuses_a_second_publisher[refuse] '
                '(one node)'),
-    ('/control/thrust at 200 Hz, real time', 'test_trust_runs.py::'
+    ('thrust at 200 Hz, real time', 'test_trust_runs.py::'
      'test_a_realtime_run_reports_an_intruder_and_goes_on'),
     ('EventsExecutor', 'test_faults_pauses.py::'
                        'test_the_wall_timeout_ends_a_run_in_every_executor_and_mode[one-events]'),
