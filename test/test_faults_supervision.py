@@ -80,7 +80,7 @@ def test_a_killed_node_ends_the_run_named_and_the_bag_keeps_every_topic(tmp_path
 
 
 def test_a_stalled_node_ends_the_run_within_the_stall_timeout(tmp_path: Path) -> None:
-    lp = _start(tmp_path, '--stall-timeout', '2')
+    lp = _start(tmp_path, '--stall-timeout', '5')
     try:
         pid = node_pids(lp.proc.pid)['di_controller']
         os.kill(pid, signal.SIGSTOP)
@@ -89,8 +89,12 @@ def test_a_stalled_node_ends_the_run_within_the_stall_timeout(tmp_path: Path) ->
         lp.kill()
     assert rc == EXIT_CODES['stalled'] == 4, out
     assert summary is not None and summary['graph']['end_kind'] == 'stalled'
-    assert summary['graph']['failure']['missing_topics'] == ['/control/thrust'], summary['graph']
-    assert 'stalled: step t=' in out and 'missing /control/thrust' in out
+    # the stopped controller's thrust is missing; on a loaded machine a step's guidance outputs
+    # can be late too (seen once at load 10 with a 2 s stall timeout), never a later node's
+    missing = summary['graph']['failure']['missing_topics']
+    assert missing[-1] == '/control/thrust', summary['graph']
+    assert set(missing) <= {'/guidance/setpoint', '/guidance/velocity', '/control/thrust'}, missing
+    assert 'stalled: step t=' in out and '/control/thrust)' in out
     assert not alive(pid)
 
 
