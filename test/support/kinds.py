@@ -73,6 +73,7 @@ MODULES: dict[str, str] = {
     'test_slam_map.py': 'core',
     'test_slam_process_noise.py': 'core',
     'test_strict_yaml.py': 'core',
+    'test_strict_yaml_parsers.py': 'core',
     'test_terrain_dynamics.py': 'core',
     'test_wire.py': 'core',
     'test_dense_world.py': 'ros',

@@ -16,6 +16,18 @@ Every refusal is a :class:`StrictYamlError` of one line, ``source:line:column: p
 that occurs twice).
 :func:`one_line` and :func:`brief` bound any text that a file's content can reach (an error
 message), so no message is longer than :data:`MAX_MESSAGE_CHARS`.
+
+Two parsers, one behaviour. With libyaml (:data:`HAVE_LIBYAML`, PyYAML's C extension) a
+document is read in two C passes: the first walks libyaml's events only (no node is
+built) and refuses anchors, aliases, deep nesting and a second document where the pure
+composer would, with the same words and positions; the second composes it in C (no alias
+can be left to share nodes) and constructs it with the same Python constructor and
+resolver as the pure loader, which also refuses duplicate keys, merge keys and unknown
+tags. The pure-Python loader reads what libyaml would read or word otherwise: a document
+with a syntax error (libyaml's words differ), a tab or an inner byte-order mark, an
+explicit tag, a ``?`` in a flow scalar; it is also the whole loader without libyaml. Both
+give the same data or the same error (test_strict_yaml_parsers). A 10 000-landmark
+scenario loads 8 times faster with libyaml (``bench/bench_yaml.py``).
 """
 
 from __future__ import annotations
@@ -25,10 +37,22 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from yaml.composer import ComposerError
 from yaml.constructor import ConstructorError
-from yaml.nodes import MappingNode, Node
+from yaml.events import (AliasEvent, DocumentEndEvent, MappingEndEvent, MappingStartEvent,
+                         ScalarEvent, SequenceEndEvent, SequenceStartEvent, StreamEndEvent)
+from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
+from yaml.parser import ParserError
+from yaml.reader import ReaderError
+from yaml.scanner import ScannerError
+
+try:  # PyYAML's libyaml binding (yaml.__with_libyaml__)
+    from yaml.cyaml import CParser, CSafeLoader
+except ImportError:  # pragma: no cover - a PyYAML built without libyaml
+    CParser = CSafeLoader = None
 
 __all__ = [
+    'HAVE_LIBYAML',
     'MAX_DEPTH',
     'MAX_DOCUMENT_BYTES',
     'MAX_MESSAGE_CHARS',
@@ -38,11 +62,14 @@ __all__ = [
     'load',
     'load_file',
     'one_line',
+    'read_file',
 ]
 
 MAX_DOCUMENT_BYTES = 8 * 1024 * 1024  # a scenario of 100 000 landmarks is about 3 MiB
 MAX_DEPTH = 64                        # nesting levels (our files use at most 5)
 MAX_MESSAGE_CHARS = 300               # an error message, on one line
+# Parse with libyaml (read at each load: a test sets it False to run the pure-Python loader).
+HAVE_LIBYAML = bool(getattr(yaml, '__with_libyaml__', False)) and CParser is not None
 
 
 def one_line(text: object, limit: int = MAX_MESSAGE_CHARS) -> str:
@@ -88,30 +115,38 @@ class StrictYamlError(ValueError):
         super().__init__(one_line(f'{where}: {self.problem}'))
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """SafeLoader without anchors, aliases, merge keys, duplicate keys or deep nesting."""
+def _refusal(what: str, event: Any) -> ConstructorError:
+    return ConstructorError(None, None, what, event.start_mark)
 
-    def __init__(self, stream: str) -> None:
-        super().__init__(stream)
-        self._depth = 0
 
-    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
-        event = self.peek_event()
-        if isinstance(event, yaml.AliasEvent):
-            raise ConstructorError(None, None, f'alias *{event.anchor} is not allowed '
-                                   f'(anchors and aliases are refused)', event.start_mark)
-        anchor = getattr(event, 'anchor', None)
-        if anchor is not None:
-            raise ConstructorError(None, None, f'anchor &{anchor} is not allowed '
-                                   f'(anchors and aliases are refused)', event.start_mark)
-        self._depth += 1
+def _anchor(anchor: str) -> str:
+    return f'anchor &{anchor} is not allowed (anchors and aliases are refused)'
+
+
+def _alias(anchor: str) -> str:
+    return f'alias *{anchor} is not allowed (anchors and aliases are refused)'
+
+
+_DEEP = f'nested deeper than {MAX_DEPTH} levels'
+_TAG = 'tag:yaml.org,2002:'
+
+
+class _StrictConstructor:
+    """Constructor mixin: refuse merge keys and duplicate keys (first line named).
+
+    A tagged value that cannot be built (``!!int abc``) is a YAML error at its node too
+    (PyYAML lets a ValueError, KeyError... out).
+    """
+
+    def construct_object(self, node: Node, deep: bool = False) -> Any:
         try:
-            if self._depth > MAX_DEPTH:
-                raise ConstructorError(None, None, f'nested deeper than {MAX_DEPTH} levels',
-                                       event.start_mark)
-            return super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
+            return super().construct_object(node, deep=deep)  # type: ignore[misc]
+        except (ArithmeticError, AttributeError, LookupError, TypeError, ValueError) as exc:
+            tag = node.tag.replace(_TAG, '!!')
+            text = brief(node.value, 60) if isinstance(node, ScalarNode) else 'node'
+            detail = f' ({exc})' if isinstance(exc, (ArithmeticError, ValueError)) else ''
+            raise ConstructorError(None, None, f'bad {tag} value {text}{detail}',
+                                   node.start_mark) from exc
 
     def construct_mapping(self, node: MappingNode, deep: bool = False) -> dict[Any, Any]:
         if isinstance(node, MappingNode):
@@ -120,7 +155,7 @@ class _StrictLoader(yaml.SafeLoader):
                 if key_node.tag == 'tag:yaml.org,2002:merge':
                     raise ConstructorError(None, None, 'merge keys (<<) are not allowed',
                                            key_node.start_mark)
-                key = self.construct_object(key_node, deep=deep)
+                key = self.construct_object(key_node, deep=deep)  # type: ignore[attr-defined]
                 try:
                     first = seen.get(key)
                 except TypeError:  # unhashable: SafeConstructor refuses it below
@@ -130,7 +165,160 @@ class _StrictLoader(yaml.SafeLoader):
                         None, None, f'duplicate key {brief(key, 60)} (first at line '
                         f'{first.line + 1})', key_node.start_mark)
                 seen[key] = key_node.start_mark
-        return super().construct_mapping(node, deep=deep)
+        return super().construct_mapping(node, deep=deep)  # type: ignore[misc]
+
+
+class _StrictLoader(_StrictConstructor, yaml.SafeLoader):
+    """Pure-Python SafeLoader without anchors, aliases, merge or duplicate keys, deep nesting."""
+
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent):
+            raise _refusal(_alias(event.anchor), event)
+        anchor = getattr(event, 'anchor', None)
+        if anchor is not None:
+            raise _refusal(_anchor(anchor), event)
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise _refusal(_DEEP, event)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+class _Unusual(Exception):
+    """A node :meth:`_FastLoader.build` leaves to PyYAML's constructor."""
+
+
+if CSafeLoader is not None:
+    class _FastLoader(_StrictConstructor, CSafeLoader):  # type: ignore[misc, valid-type]
+        """libyaml's parser and composer, the pure loader's constructor and resolver.
+
+        The tree (an alias-free one: see :func:`_refuse_expansions`) is first built by
+        :meth:`build`, a plain recursion for the usual nodes; any other node (a tag other
+        than str, int, float, bool, null, seq or map, a collection key, a repeated key)
+        hands the whole tree to PyYAML's constructor, which builds or refuses it exactly as
+        the pure loader does.
+        """
+
+        def get_single_data(self) -> Any:
+            node = self.get_single_node()
+            if node is None:
+                return None
+            self._scalars = {_TAG + 'str': self.construct_yaml_str,
+                             _TAG + 'int': self.construct_yaml_int,
+                             _TAG + 'float': self.construct_yaml_float,
+                             _TAG + 'bool': self.construct_yaml_bool,
+                             _TAG + 'null': self.construct_yaml_null}
+            try:
+                return self.build(node)
+            except _Unusual:
+                return self.construct_document(node)
+
+        def build(self, node: Node) -> Any:
+            """Return a node's data as SafeConstructor would; :class:`_Unusual` if unsure."""
+            kind = type(node)
+            if kind is ScalarNode:
+                scalar = self._scalars.get(node.tag)
+                if scalar is None:
+                    raise _Unusual
+                try:
+                    return scalar(node)  # SafeConstructor's own function for the tag
+                except Exception:  # noqa: BLE001 - the constructor words it
+                    raise _Unusual from None
+            if kind is SequenceNode and node.tag == _TAG + 'seq':
+                return [self.build(item) for item in node.value]
+            if kind is MappingNode and node.tag == _TAG + 'map':
+                data: dict[Any, Any] = {}
+                for key_node, value_node in node.value:
+                    if type(key_node) is not ScalarNode:
+                        raise _Unusual
+                    key = self.build(key_node)
+                    if key in data:
+                        raise _Unusual  # the constructor words the duplicate key
+                    data[key] = self.build(value_node)
+                return data
+            raise _Unusual
+
+
+class _PurePath(Exception):
+    """A document where libyaml and PyYAML may read differently: the pure loader reads it."""
+
+
+def _refuse_expansions(text: str) -> None:
+    """First libyaml pass, events only: refuse what the pure composer refuses, as it does.
+
+    Anchors, aliases and nesting deeper than :data:`MAX_DEPTH` (a node's depth counts
+    itself, so a scalar in 64 nested lists is too deep), in document order, then a second
+    document. Nothing is built, so a "billion laughs" document costs its text only.
+    :class:`_PurePath` where libyaml (0.2.5) reads what PyYAML refuses or reads otherwise:
+    an explicit tag (``!!str 5``: rare in data files), a plain scalar with ``?`` in a flow
+    collection.
+    """
+    parser = CParser(text)
+    try:
+        parser.get_event()  # stream start
+        if parser.check_event(StreamEndEvent):
+            return
+        parser.get_event()  # document start
+        root = None
+        opened: list[bool] = []  # the open collections: flow style or not
+        flow = 0  # how many of them are flow collections
+        while True:
+            event = parser.get_event()
+            kind = type(event)
+            if kind is ScalarEvent or kind is SequenceStartEvent or kind is MappingStartEvent:
+                if event.anchor is not None:
+                    raise _refusal(_anchor(event.anchor), event)
+                if len(opened) >= MAX_DEPTH:
+                    raise _refusal(_DEEP, event)
+                if event.tag is not None:  # libyaml reads some tags otherwise (!~!, ! and ,)
+                    raise _PurePath
+                if kind is ScalarEvent:
+                    if flow and not event.style and '?' in event.value:  # plain: style ''
+                        raise _PurePath
+                else:
+                    opened.append(bool(event.flow_style))
+                    flow += opened[-1]
+                if root is None:
+                    root = event
+            elif kind is SequenceEndEvent or kind is MappingEndEvent:
+                flow -= opened.pop()
+            elif kind is AliasEvent:
+                raise _refusal(_alias(event.anchor), event)
+            elif kind is DocumentEndEvent:
+                break
+        if not parser.check_event(StreamEndEvent):
+            event = parser.get_event()
+            raise ComposerError('expected a single document in the stream',
+                                None if root is None else root.start_mark,
+                                'but found another document', event.start_mark)
+    finally:
+        parser.dispose()
+
+
+def _single_data(loader: Any) -> Any:
+    try:
+        return loader.get_single_data()
+    finally:
+        loader.dispose()
+
+
+def _parse(text: str) -> Any:
+    """Return the document's data or raise PyYAML's error (see the module docstring)."""
+    # libyaml allows a tab in a plain scalar, and a byte-order mark inside the text
+    if HAVE_LIBYAML and '\t' not in text and text.find('\ufeff', 1) < 0:
+        try:
+            _refuse_expansions(text)
+            return _single_data(_FastLoader(text))
+        except (ReaderError, ScannerError, ParserError, _PurePath):
+            pass  # libyaml's syntax error: the pure loader words it (and is the reference)
+    return _single_data(_StrictLoader(text))
 
 
 def load(text: str | bytes, *, source: str = '<yaml>', max_bytes: int | None = None) -> Any:
@@ -153,9 +341,8 @@ def load(text: str | bytes, *, source: str = '<yaml>', max_bytes: int | None = N
         except UnicodeDecodeError as exc:
             raise StrictYamlError(source, f'not UTF-8 text (bad byte at offset {exc.start})'
                                   ) from exc
-    loader = _StrictLoader(text)
     try:
-        return loader.get_single_data()
+        return _parse(text)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         problem = str(exc.problem or exc.context or 'syntax error')
@@ -168,15 +355,13 @@ def load(text: str | bytes, *, source: str = '<yaml>', max_bytes: int | None = N
         raise StrictYamlError(source, str(exc)) from exc
     except RecursionError as exc:
         raise StrictYamlError(source, 'nested too deeply') from exc
-    finally:
-        loader.dispose()
 
 
-def load_file(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> Any:
-    """Read and parse a YAML file strictly; reads at most ``max_bytes + 1`` bytes of it.
+def read_file(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> bytes:
+    """Return a file's bytes, reading at most ``max_bytes + 1`` of them (a size-bounded read).
 
-    OSError (missing, unreadable) propagates for the caller to word; every problem with the
-    content is a :class:`StrictYamlError` naming the file.
+    OSError (missing, unreadable) propagates; a file over ``max_bytes``
+    (:data:`MAX_DOCUMENT_BYTES` by default) is a :class:`StrictYamlError` naming it.
     """
     if max_bytes is None:
         max_bytes = MAX_DOCUMENT_BYTES
@@ -196,7 +381,19 @@ def load_file(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> 
             size += len(piece)
     if size > max_bytes:
         raise too_big
-    return load(b''.join(pieces), source=str(p), max_bytes=max_bytes)
+    return b''.join(pieces)
+
+
+def load_file(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> Any:
+    """Read and parse a YAML file strictly; reads at most ``max_bytes + 1`` bytes of it.
+
+    OSError (missing, unreadable) propagates for the caller to word; every problem with the
+    content is a :class:`StrictYamlError` naming the file.
+    """
+    if max_bytes is None:
+        max_bytes = MAX_DOCUMENT_BYTES
+    return load(read_file(path, max_bytes=max_bytes), source=str(Path(path)),
+                max_bytes=max_bytes)
 
 
 class _NoAliasDumper(yaml.SafeDumper):

@@ -7,10 +7,11 @@ resolves the same names from the same params YAML, so both build identical cores
 from __future__ import annotations
 
 import array
+import contextlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Iterator, Mapping, Sequence
 
 from rover_bag import strict_yaml
 from rover_bag.strict_yaml import brief, one_line
@@ -105,9 +106,26 @@ def read_yaml(path: str | Path, error: type[ValueError], what: str) -> Any:
     duplicate keys, at most ``strict_yaml.MAX_DOCUMENT_BYTES``. Problems with the content
     read ``file:line:col: <what> is not valid YAML: problem`` (1-based, like a compiler).
     """
+    return parse_yaml(read_yaml_bytes(path, error, what), path, error, what)
+
+
+def read_yaml_bytes(path: str | Path, error: type[ValueError], what: str) -> bytes:
+    """Return a YAML file's bytes (size-bounded); problems raise ``error`` as :func:`read_yaml`."""
+    with _worded(Path(path), error, what):
+        return strict_yaml.read_file(path)
+
+
+def parse_yaml(content: bytes, path: str | Path, error: type[ValueError], what: str) -> Any:
+    """Parse the bytes of a YAML file (:func:`read_yaml_bytes`) strictly, as :func:`read_yaml`."""
     p = Path(path)
+    with _worded(p, error, what):
+        return strict_yaml.load(content, source=str(p))
+
+
+@contextlib.contextmanager
+def _worded(p: Path, error: type[ValueError], what: str) -> Iterator[None]:
     try:
-        return strict_yaml.load_file(p)
+        yield
     except strict_yaml.StrictYamlError as exc:
         if exc.problem.startswith('not UTF-8'):
             raise error(f'{p}: {what} is {exc.problem}') from exc

@@ -18,6 +18,7 @@ duration_s (400 s) have defaults, listed in ``defaults_used``; landmark_dropouts
 """
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,7 +26,7 @@ from typing import Any, Mapping
 
 from rover_bag.strict_yaml import brief, one_line
 from rover_common import limits
-from rover_common.params import read_yaml
+from rover_common.params import parse_yaml, read_yaml_bytes
 
 
 # start, goal, rough_regions and landmarks must be given; these have defaults (README), and a
@@ -186,12 +187,29 @@ def _scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Read a scenario YAML file; raises ScenarioError with the file name on any problem."""
+    """Read a scenario YAML file; raises ScenarioError with the file name on any problem.
+
+    The file is read each time but parsed once per content: every stepper of a headless
+    run (and its scoring) reads the same file, so the last Scenario is kept under the
+    SHA-256 of the bytes it came from (a Scenario is immutable and holds no path).
+    """
     p = Path(path)
-    doc = read_yaml(p, ScenarioError, 'scenario file')
+    content = read_yaml_bytes(p, ScenarioError, 'scenario file')
+    digest = hashlib.sha256(content).digest()
+    parsed = _PARSED.get(digest)
+    if parsed is not None:
+        return parsed
+    doc = parse_yaml(content, p, ScenarioError, 'scenario file')
     if not isinstance(doc, Mapping) or 'scenario' not in doc:
         raise ScenarioError(f'scenario file {p} must have a top-level "scenario:" mapping')
     try:
-        return scenario_from_mapping(doc['scenario'])
+        scenario = scenario_from_mapping(doc['scenario'])
     except ScenarioError as exc:
         raise ScenarioError(f'{p}: {exc}') from exc
+    _PARSED.clear()  # one entry: a run reads one scenario
+    _PARSED[digest] = scenario
+    return scenario
+
+
+# SHA-256 of a scenario file's bytes -> its Scenario: the last one load_scenario parsed.
+_PARSED: dict[bytes, Scenario] = {}
