@@ -43,6 +43,7 @@ from array import array
 from collections import deque
 from typing import Any, Final, Iterable, Mapping, Sequence
 
+from rover_common import stats
 from rover_common.run_end import ProgressClock
 from rover_guidance.goal_claim import CHI2_2_95, GoalStatus, radius95_m
 
@@ -60,19 +61,24 @@ MEDIAN_MEMORY_VALUES: Final[int] = 1 << 16  # ours: open-ground speeds kept in m
 
 
 def nees_band(dof: int, samples: int, confidence: float = 0.95) -> tuple[float, float]:
-    """Two-sided ``confidence`` interval of the mean of ``samples`` chi^2(``dof``) draws."""
-    from scipy.stats import chi2  # here, not at import: scipy.stats takes about 1 s to import
+    """Two-sided ``confidence`` interval of the mean of ``samples`` chi^2(``dof``) draws.
+
+    ``chi2_ppf(alpha / 2, dof * samples) / samples`` to ``chi2_ppf(1 - alpha / 2, ...) /
+    samples`` (:func:`rover_common.stats.chi2_ppf`, correctly rounded).
+    """
     lo = (1.0 - confidence) / 2.0
     n = dof * samples
-    return float(chi2.ppf(lo, n)) / samples, float(chi2.ppf(1.0 - lo, n)) / samples
+    return stats.chi2_ppf(lo, n) / samples, stats.chi2_ppf(1.0 - lo, n) / samples
 
 
 def calibration_band(runs: int, p: float = 0.95,
                      confidence: float = 0.95) -> tuple[float, float]:
-    """Two-sided ``confidence`` interval of the inside-fraction of ``runs`` Bernoulli(p) runs."""
-    from scipy.stats import binom
+    """Two-sided ``confidence`` interval of the inside-fraction of ``runs`` Bernoulli(p) runs.
+
+    The binomial quantiles (:func:`rover_common.stats.binom_ppf`) over ``runs``.
+    """
     lo = (1.0 - confidence) / 2.0
-    return float(binom.ppf(lo, runs, p)) / runs, float(binom.ppf(1.0 - lo, runs, p)) / runs
+    return stats.binom_ppf(lo, runs, p) / runs, stats.binom_ppf(1.0 - lo, runs, p) / runs
 
 
 def pose_nees(row: Mapping[str, float]) -> float | None:
