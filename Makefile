@@ -57,8 +57,13 @@ lint: venv
 	$(VENV)/bin/mypy
 
 # Everything: lint, then every test (markers core, ros, process; test/support/kinds.py).
-test: build dask-extra lint
-	$(PY) -m pytest -q test
+# colcon and the lint run at once (colcon builds its packages in a dependency chain and leaves
+# a core idle); the tests in TEST_JOBS pytest-xdist workers, whole modules each, the longest
+# first (test/support/schedule.py), every worker on a DDS domain of its own.
+TEST_JOBS ?= 2
+test: dask-extra
+	$(MAKE) --no-print-directory -j2 build lint
+	$(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope test
 
 # The pure cores and codecs without the slow tests (marker core): no DDS, no process, no build.
 # Bytecode is kept here (in the ignored __pycache__ dirs): pytest then rewrites each test

@@ -3,7 +3,8 @@
 Every DDS participant of this run (in-process contexts and the processes the tests start,
 which inherit os.environ) shares one domain derived from the pid, in 100-200 so that it
 differs from other runs on the machine and from the 40-60 that test_bag_* pick for
-themselves (their ros_test_env sets and then restores these variables).
+themselves (their ros_test_env sets and then restores these variables). Under pytest-xdist
+each worker has a domain of its own (test/support/domains.py).
 """
 from __future__ import annotations
 
@@ -11,9 +12,11 @@ import os
 import sys
 from pathlib import Path
 
+from support.domains import session_domain
+
 ROOT = Path(__file__).resolve().parent.parent
 
-os.environ['ROS_DOMAIN_ID'] = str(100 + os.getpid() % 101)
+os.environ['ROS_DOMAIN_ID'] = str(session_domain(100, 101))
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 if not os.environ.get('AMENT_PREFIX_PATH'):
     os.environ['AMENT_PREFIX_PATH'] = f'{ROOT / "install"}:{ROOT / ".venv"}'
@@ -36,7 +39,7 @@ from rover_bringup.dds import use_fast_discovery  # noqa: E402
 
 use_fast_discovery()
 
-from support import kinds  # noqa: E402
+from support import kinds, schedule  # noqa: E402
 from support.kind_guard import KindGuard  # noqa: E402
 
 _GUARD = KindGuard()
@@ -49,7 +52,13 @@ def pytest_configure(config: pytest.Config) -> None:
 
 @pytest.hookimpl(tryfirst=True)  # before -m selects by these markers
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Mark each test with its kind (core, ros or process) and slow, from support/kinds.py."""
+    """Mark each test with its kind (core, ros or process) and slow, from support/kinds.py.
+
+    In a pytest-xdist worker, also put the longest scopes first (support/schedule.py); every
+    worker sorts the same way, so they all collect the same list, as xdist requires.
+    """
+    if os.environ.get('PYTEST_XDIST_WORKER'):
+        items.sort(key=lambda item: schedule.rank(item.nodeid))  # stable: file order within
     for item in items:
         module = item.path.name
         if module not in kinds.MODULES:
@@ -89,3 +98,18 @@ def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """Record the short run (test/support/short_run.py) once per test session."""
     from support.short_run import record_short_run
     return record_short_run(tmp_path_factory.mktemp('shortrun'))
+
+
+@pytest.hookimpl(optionalhook=True)  # a hook of pytest-xdist, if installed
+def pytest_xdist_make_scheduler(config: pytest.Config, log: object) -> object:
+    """With ``--dist loadscope``: whole scopes of support/schedule.py, the longest first."""
+    if config.getvalue('dist') != 'loadscope':
+        return None
+    from xdist.scheduler import LoadScopeScheduling
+
+    class ScopeScheduling(LoadScopeScheduling):  # type: ignore[misc]
+        def _split_scope(self, nodeid: str) -> str:
+            return schedule.scope_of(nodeid)
+
+    config.option.loadscopereorder = False  # keep the collection's order (longest first)
+    return ScopeScheduling(config, log)

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from support import kinds
+from support import kinds, schedule
 
 TEST_DIR = Path(__file__).resolve().parent
 
@@ -62,3 +62,19 @@ def test_every_collected_test_has_exactly_one_kind_marker(request: pytest.Fixtur
              for item in request.session.items]
     assert [w for w in wrong if len(w[1]) != 1] == []
     assert request.node.get_closest_marker('core') is not None
+
+
+def test_the_xdist_schedule_names_only_modules_and_tests_that_exist() -> None:
+    """support/schedule.py: its groups and its longest-first list name what exists."""
+    tests = {f'{m}::{t}' for m, tree in _modules().items() for t in _tests(tree)}
+    gone = [k for k in schedule.GROUPS if k not in tests and k not in _modules()]
+    assert gone == [], 'support/schedule.py GROUPS names modules or tests that are gone'
+    scopes = set(schedule.GROUPS.values()) | set(_modules())
+    assert [s for s in schedule.LONGEST if s not in scopes] == []
+    assert len(set(schedule.LONGEST)) == len(schedule.LONGEST)
+    assert schedule.scope_of('test/test_campaign.py::test_cli_errors_are_one_line[a-b]') \
+        == 'test_campaign.py'
+    assert schedule.scope_of(
+        'test/test_campaign.py::test_fixed_seed_campaign_succeeds_by_truth') == 'fixed_campaign'
+    assert schedule.scope_of('test/test_figures.py::test_cli_error_paths') == 'run_bag'
+    assert schedule.rank('test/test_wire.py::test_no_ros_imports') == len(schedule.LONGEST)

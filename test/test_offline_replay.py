@@ -3,8 +3,10 @@ from __future__ import annotations
 
 import os
 
+from support.domains import session_domain
+
 # DDS isolation before any rclpy context exists (Fast DDS accepts domain ids up to 232).
-os.environ['ROS_DOMAIN_ID'] = str(200 + (os.getpid() + 16) % 33)
+os.environ['ROS_DOMAIN_ID'] = str(session_domain(200, 33, 16))  # per xdist worker
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 
 import subprocess  # noqa: E402

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import fcntl
 import itertools
 import os
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Callable, Iterator
+from typing import IO, Callable, Iterator
 
 import rclpy
 from rclpy.context import Context
@@ -15,14 +16,37 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
+from rover_bringup.domain import LOCK_DIR
+from support.domains import worker_slice
+
 __all__ = ['RosTestEnv', 'ros_test_env', 'unique_domain_id']
 
 _counter = itertools.count()
 
 
 def unique_domain_id(low: int = 40, high: int = 60) -> int:
-    """Return a domain id in ``[low, high]`` differing between calls and processes."""
-    return low + (os.getpid() * 7 + next(_counter)) % (high - low + 1)
+    """Return a domain id in ``[low, high]`` differing between calls and processes.
+
+    Under pytest-xdist from this worker's share of them only (support/domains.py).
+    """
+    ids = worker_slice(low, high)
+    return ids[(os.getpid() * 7 + next(_counter)) % len(ids)]
+
+
+def _hold_domain(domain_id: int) -> IO[bytes] | None:
+    """Take the launcher's lock on ``domain_id`` (rover_bringup.domain); None if it is held.
+
+    A launcher that claims a domain of its own (test_two_runs.py, perhaps in another xdist
+    worker at the same time) then skips this one.
+    """
+    LOCK_DIR.mkdir(parents=True, exist_ok=True)
+    fh = open(LOCK_DIR / f'{domain_id}.lock', 'ab')  # noqa: SIM115 - held while in use
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        fh.close()
+        return None
+    return fh
 
 
 @dataclass
@@ -65,6 +89,22 @@ def ros_test_env(*, domain_id: int | None = None) -> Iterator[RosTestEnv]:
     duration (so subprocesses started inside inherit them) and restores them afterwards.
     """
     did = unique_domain_id() if domain_id is None else domain_id
+    lock = _hold_domain(did)
+    for _ in range(20 if domain_id is None else 0):  # held by a launcher: take another one
+        if lock is not None:
+            break
+        did = unique_domain_id()
+        lock = _hold_domain(did)
+    try:
+        with _ros_env(did) as env:
+            yield env
+    finally:
+        if lock is not None:
+            lock.close()
+
+
+@contextmanager
+def _ros_env(did: int) -> Iterator[RosTestEnv]:
     saved = {k: os.environ.get(k) for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')}
     os.environ['ROS_DOMAIN_ID'] = str(did)
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'

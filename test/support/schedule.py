@@ -1,0 +1,59 @@
+"""How ``pytest -n N --dist loadscope`` (pytest-xdist; ``make test``) shares the suite out.
+
+A worker takes whole *scopes*: a test module, so that its module fixtures run once, or a
+group of :data:`GROUPS`: the modules that share the session fixture ``run_bag`` (one
+recording, not one per worker), and the campaign tests split in two (the fixed-seed campaign
+apart from the engine and CLI tests, so that the longest fixture of the suite shares its
+worker with nothing it waits for). The scopes go out longest first (:data:`LONGEST`, from
+``--durations`` on an idle 2-core machine), so that no long one starts last; the others
+follow in file order. Without xdist none of this applies: test/conftest.py only reorders in
+a worker.
+"""
+from __future__ import annotations
+
+# A module, or a test (module::function, all its parameters), -> the scope it runs in.
+GROUPS: dict[str, str] = {
+    'test_figures.py': 'run_bag',
+    'test_live_replay.py': 'run_bag',
+    'test_offline_replay.py': 'run_bag',
+    'test_campaign.py::test_fixed_seed_campaign_succeeds_by_truth': 'fixed_campaign',
+    'test_campaign.py::test_fixed_seed_campaign_slam_is_consistent_without_duplicates':
+        'fixed_campaign',
+}
+
+# The longest scopes, longest first (seconds on an idle 2-core machine in the comments).
+LONGEST: tuple[str, ...] = (
+    'fixed_campaign',
+    'run_bag',
+    'test_issue17.py',
+    'test_faults_pauses.py',
+    'test_faults_inputs.py',
+    'test_ros2_run_layout.py',
+    'test_closed_loop.py',
+    'test_faults_supervision.py',
+    'test_campaign.py',
+    'test_namespaces.py',
+    'test_foxglove_bridge.py',
+    'test_graph.py',
+    'test_trust_runs.py',
+    'test_launcher_options.py',
+    'test_two_runs.py',
+    'test_slam_process_noise.py',
+    'test_ekf_slam.py',
+    'test_nodes.py',
+    'test_bag_dir.py',
+)
+
+
+def scope_of(nodeid: str) -> str:
+    """Return the scope of the test ``nodeid`` (``test/test_x.py::test_y[param]``)."""
+    path, _, rest = nodeid.partition('::')
+    module = path.rsplit('/', 1)[-1]
+    function = rest.split('[', 1)[0]
+    return GROUPS.get(f'{module}::{function}') or GROUPS.get(module) or module
+
+
+def rank(nodeid: str) -> int:
+    """Return where the scope of ``nodeid`` goes out (a sort key: the longest first)."""
+    scope = scope_of(nodeid)
+    return LONGEST.index(scope) if scope in LONGEST else len(LONGEST)
