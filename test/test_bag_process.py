@@ -24,6 +24,10 @@ from rover_bag.reader import BagError, BagReader, decode
 from support.bag_fixtures import RosTestEnv, ros_test_env
 from rover_bag.writer import BagWriter, TopicInfo
 
+# A hang guard, not a timing claim: it covers a fresh rclpy process starting and discovering
+# on a loaded machine (20 s was too little next to a second pytest-xdist worker there).
+UP_TIMEOUT_S = 120.0
+
 
 @pytest.fixture
 def env() -> Iterator[RosTestEnv]:
@@ -75,7 +79,7 @@ def test_sigkill_leaves_a_readable_file_up_to_the_last_chunk(env: RosTestEnv,
     path = tmp_path / 'killed.mcap'
     proc = _start_recorder(path, topic)
     try:
-        _publish_until(env, topic, lambda: _recovered_count(path) >= 50, 20.0)
+        _publish_until(env, topic, lambda: _recovered_count(path) >= 50, UP_TIMEOUT_S)
     finally:
         proc.send_signal(signal.SIGKILL)
         proc.communicate(timeout=10)
@@ -98,7 +102,7 @@ def test_signal_finalises_the_bag(env: RosTestEnv, tmp_path: Path, sig: signal.S
     path = tmp_path / 'stopped.mcap'
     proc = _start_recorder(path, topic)
     try:
-        _publish_until(env, topic, lambda: _recovered_count(path) >= 20, 20.0)
+        _publish_until(env, topic, lambda: _recovered_count(path) >= 20, UP_TIMEOUT_S)
         proc.send_signal(sig)
         _, err = proc.communicate(timeout=10)
     finally:
@@ -133,7 +137,7 @@ def test_play_cli_publishes_the_bag(env: RosTestEnv, tmp_path: Path) -> None:
          '--wait-for-subscribers', '10'],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        assert env.spin_until(lambda: len(got) == 5 and proc.poll() is not None, 20.0), got
+        assert env.spin_until(lambda: len(got) == 5 and proc.poll() is not None, UP_TIMEOUT_S), got
     finally:
         if proc.poll() is None:
             proc.kill()

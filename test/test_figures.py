@@ -21,6 +21,8 @@ from rover_bag import BagReader, BagWriter, TopicInfo, WriterError  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.run_context import load_run_context  # noqa: E402
 
+HANG_S = 300  # a hang guard for a figures CLI process on a loaded machine, not a timing claim
+
 PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
 SUFFIXES = ('fig5_trajectory', 'fig6_states', 'fig7_disturbance', 'fig8_control')
 REPO = Path(__file__).resolve().parent.parent
@@ -79,7 +81,7 @@ def test_cli_prints_paths_and_writes_beside_the_bag(run_bag: Path, tmp_path: Pat
     bag = tmp_path / 'copy.mcap'
     shutil.copy(run_bag, bag)
     proc = subprocess.run([sys.executable, '-m', 'rover_bringup.figures', str(bag)], env=_env(),
-                          capture_output=True, text=True, timeout=60)
+                          capture_output=True, text=True, timeout=HANG_S)
     assert proc.returncode == 0, proc.stderr
     lines = proc.stdout.split()
     assert lines == [str(tmp_path / f'copy_{s}.png') for s in SUFFIXES]
@@ -139,7 +141,7 @@ def test_cli_error_in_a_fresh_process_has_no_traceback(tmp_path: Path) -> None:
         env=_env(),
         capture_output=True,
         text=True,
-        timeout=60,
+        timeout=HANG_S,
     )
     assert proc.returncode == 2
     assert proc.stdout == ''
