@@ -4,10 +4,10 @@ A worker takes whole *scopes*: a test module, so that its module fixtures run on
 group of :data:`GROUPS`: the modules that share the session fixture ``run_bag`` (one
 recording, not one per worker), and the campaign tests split in two (the fixed-seed campaign
 apart from the engine and CLI tests, so that the longest fixture of the suite shares its
-worker with nothing it waits for). The scopes go out longest first (:data:`LONGEST`, from
-``--durations`` on an idle 2-core machine), so that no long one starts last; the others
-follow in file order. Without xdist none of this applies: test/conftest.py only reorders in
-a worker.
+worker with nothing it waits for). The scopes go out longest first (:data:`LONGEST`, by
+``--durations`` and CPU time measured on the 2-core machine), so that no long one starts
+last; the others follow in file order. Without xdist none of this applies: test/conftest.py
+only reorders in a worker.
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ GROUPS: dict[str, str] = {
         'fixed_campaign',
 }
 
-# The longest scopes, longest first (seconds on an idle 2-core machine in the comments).
+# The longest scopes, longest first.
 LONGEST: tuple[str, ...] = (
     'fixed_campaign',
     'run_bag',
