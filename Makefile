@@ -14,20 +14,30 @@ PKGS   := rover_bag rover_common rover_sim rover_observer rover_guidance rover_s
 SRCPATH := $(subst $(eval) ,:,$(addprefix $(CURDIR)/src/,$(PKGS)))
 export PYTHONPATH := $(SRCPATH)
 export AMENT_PREFIX_PATH := $(CURDIR)/install:$(CURDIR)/$(VENV)
-export PYTHONDONTWRITEBYTECODE := 1
+# Bytecode is cached out of the source tree (git-ignored .pycache/): every process the tests
+# start then imports compiled modules instead of compiling numpy, rclpy and ours again.
+unexport PYTHONDONTWRITEBYTECODE
+export PYTHONPYCACHEPREFIX := $(CURDIR)/.pycache
 
 .PHONY: venv dask-extra build run reference headless lint test test-fast test-ros bench campaign clean
+
+# The packages are installed with uv (pinned below; pip when uv cannot run): it fetches in
+# parallel and takes about 1 minute where pip takes about 5 on this 2-core machine.
+UV_VERSION := 0.13.15
+UV := $(VENV)/bin/uv
+PIP_INSTALL = { $(UV) pip install -q --python $(PY) -r $(1) || $(PY) -m pip install -q -r $(1) $(QUIET_PIP); }
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q -r requirements.txt $(QUIET_PIP)
+	$(PY) -m pip install -q uv==$(UV_VERSION) $(QUIET_PIP) || true
+	$(call PIP_INSTALL,requirements.txt)
 	touch $@
 
 # The optional Dask engine of the campaign; `make test` installs it (its engine test needs it).
 dask-extra: $(VENV)/.dask-stamp
 $(VENV)/.dask-stamp: $(VENV)/.stamp requirements-dask.txt
-	$(PY) -m pip install -q -r requirements-dask.txt $(QUIET_PIP)
+	$(call PIP_INSTALL,requirements-dask.txt)
 	touch $@
 
 # colcon build into build/ and install/ (the layout `ros2 run` reads).
@@ -66,10 +76,8 @@ test: dask-extra
 	$(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope test
 
 # The pure cores and codecs without the slow tests (marker core): no DDS, no process, no build.
-# Bytecode is kept here (in the ignored __pycache__ dirs): pytest then rewrites each test
-# module's asserts once, not on every run.
 test-fast: venv
-	env -u PYTHONDONTWRITEBYTECODE $(PY) -m pytest -q -m 'core and not slow' test
+	$(PY) -m pytest -q -m 'core and not slow' test
 
 # The in-process rclpy/DDS tests (marker ros).
 test-ros: build
