@@ -2,25 +2,28 @@
 
 The paper's "goal reached" is the estimate within the tolerance. Here the claim also needs the
 SLAM covariance ``P_xy``: the goal is **reached** when the estimate is within the stop radius
-and the true position is within ``claim_radius_m`` of the goal with probability >= 95 % under
-the estimate's Gaussian N(p_hat, P_xy). ``claim_radius_m`` = 0.35 m is the success radius of
-the metrics (tolerance 0.3 m + 0.05 m). Two rules compute that (``claim_rule``):
+and the true position is within ``claim_radius_m`` of the goal with probability >=
+``confidence`` (the parameter ``claim_confidence``, ours: 0.99) under the estimate's Gaussian
+N(p_hat, P_xy). The issue's wording is 95 %; at 0.95 a calibrated filter must be wrong about
+one marginal claim in twenty, and it was: 4 false claims in 133 claims on 200 long worlds
+(docs/results.md), and 0 of 76 at 0.99. ``claim_radius_m`` = 0.35 m is the success radius of the
+metrics (tolerance 0.3 m + 0.05 m). Two rules compute that (``claim_rule``):
 
 * ``probability`` (ours, the default): :func:`probability_within_m`, the Gaussian mass of the
   disc of radius ``claim_radius_m`` around the goal, computed exactly (a 1-D quadrature along
-  the ellipse's major axis of the exact normal CDF across it), >= ``confidence``
-  (``claim_confidence``, ours: 0.99; at the issue's 0.95 each marginal claim is false one time
-  in twenty, and 4 of 133 claims on 200 long worlds were: docs/results.md);
+  the ellipse's major axis of the exact normal CDF across it), >= ``confidence``;
 * ``radius`` (ours, the first cut): ``d + r95 <= claim_radius_m`` with ``r95`` the 95 %
   position radius (:func:`radius95_m`: ``sqrt(chi2_2(0.95) lambda_max(P_xy))``, the circle that
-  holds the 95 % ellipse). It implies the first (the disc of radius r95 around the estimate
-  holds >= 95 % and lies inside the goal disc) but is stricter: a thin ellipse, as dead
-  reckoning leaves across the track, holds 95 % in a 1.96-sigma strip, not 2.45 sigma.
+  holds the 95 % ellipse). It implies the first at 0.95 (the disc of radius r95 around the
+  estimate holds >= 95 % and lies inside the goal disc) but is stricter: a thin ellipse, as
+  dead reckoning leaves across the track, holds 95 % in a 1.96-sigma strip, not 2.45 sigma.
 
 When the rule fails at ``goal_stop_radius_m`` but holds nearer the goal, down to
 ``min_stop_radius_m`` (with the estimate's offset along either axis of the ellipse, the worse
 of the two), the rover drives closer: its stop radius (:attr:`GoalClaim.stop_radius_m`, which
-the guidance holds at) shrinks to the largest radius at which the rule holds.
+the guidance holds at) shrinks to the largest radius at which the rule holds (a bisection).
+The covariance's principal axes (:func:`principal_axes`) are decomposed once per step and
+shared by every quadrature of that step.
 
 **Re-localisation** (a named behaviour): when the estimate is at the goal but the claim fails,
 the rover drives toward the mapped landmark nearest to it until its estimate is within
@@ -35,7 +38,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
-from typing import Sequence
+from typing import NamedTuple, Sequence
 
 import numpy as np
 
@@ -60,13 +63,26 @@ def radius95_m(p_xx: float, p_xy: float, p_yy: float) -> float:
     return math.sqrt(CHI2_2_95 * max(0.0, lam))
 
 
-def _phi(z: float) -> float:
-    """Return the standard normal CDF at ``z``."""
-    return 0.5 * math.erfc(-z / math.sqrt(2.0))
+class PrincipalAxes(NamedTuple):
+    """Principal axes of a 2x2 covariance: the major axis (cos, sin) and both sigmas [m]."""
+
+    cos: float
+    sin: float
+    sigma1_m: float   # along the major axis (the larger)
+    sigma2_m: float   # across it
+
+
+def principal_axes(p_xx: float, p_xy: float, p_yy: float) -> PrincipalAxes:
+    """Eigen-decomposition of ``[[p_xx, p_xy], [p_xy, p_yy]]`` (negative eigenvalues as 0)."""
+    half_tr, half_diff = 0.5 * (p_xx + p_yy), 0.5 * (p_xx - p_yy)
+    root = math.hypot(half_diff, p_xy)
+    lam1, lam2 = max(0.0, half_tr + root), max(0.0, half_tr - root)
+    theta = 0.5 * math.atan2(2.0 * p_xy, p_xx - p_yy)   # the major axis
+    return PrincipalAxes(math.cos(theta), math.sin(theta), math.sqrt(lam1), math.sqrt(lam2))
 
 
 def probability_within_m(dx_m: float, dy_m: float, p_xx: float, p_xy: float, p_yy: float,
-                         radius_m: float) -> float:
+                         radius_m: float, *, axes: PrincipalAxes | None = None) -> float:
     """P(|p - g| <= radius_m) for p ~ N(g + (dx, dy), [[p_xx, p_xy], [p_xy, p_yy]]) (ours).
 
     In the ellipse's principal axes (sigma_1 >= sigma_2, offset (m_1, m_2)) the mass of the disc
@@ -74,46 +90,62 @@ def probability_within_m(dx_m: float, dy_m: float, p_xx: float, p_xy: float, p_y
     ``h = sqrt(R^2 - u^2)``, over the part of [-R, R] within 9 sigma_1 of m_1 (64-point
     Gauss-Legendre). Closed forms it meets: ``1 - exp(-R^2 / 2 s^2)`` when isotropic and centred,
     ``Phi((R - m) / s) - Phi((-R - m) / s)`` when the ellipse is a segment (sigma_2 = 0).
+    ``axes``: :func:`principal_axes` of this covariance, when the caller has it already.
     """
     r = float(radius_m)
     if not r > 0.0:
         return 0.0
-    half_tr, half_diff = 0.5 * (p_xx + p_yy), 0.5 * (p_xx - p_yy)
-    root = math.hypot(half_diff, p_xy)
-    lam1, lam2 = max(0.0, half_tr + root), max(0.0, half_tr - root)
-    theta = 0.5 * math.atan2(2.0 * p_xy, p_xx - p_yy)   # the major axis
-    c, s = math.cos(theta), math.sin(theta)
-    m1, m2 = c * dx_m + s * dy_m, -s * dx_m + c * dy_m
-    s1, s2 = math.sqrt(lam1), math.sqrt(lam2)
+    if axes is None:
+        axes = principal_axes(p_xx, p_xy, p_yy)
+    c, s = axes.cos, axes.sin
+    return _disc_mass(c * dx_m + s * dy_m, -s * dx_m + c * dy_m, axes, r)
+
+
+_SQRT2 = math.sqrt(2.0)
+_SQRT_2PI = math.sqrt(2.0 * math.pi)
+
+
+def _disc_mass(m1: float, m2: float, axes: PrincipalAxes, r: float) -> float:
+    """Return the mass of the disc of radius ``r`` > 0 with the offset (m1, m2) in ``axes``."""
+    s1, s2 = axes.sigma1_m, axes.sigma2_m
     if s1 <= 1e-12 * r:   # a point
         return 1.0 if math.hypot(m1, m2) <= r else 0.0
     lo, hi = max(-r, m1 - 9.0 * s1), min(r, m1 + 9.0 * s1)
     if lo >= hi:
         return 0.0
     half, mid = 0.5 * (hi - lo), 0.5 * (hi + lo)
+    segment = s2 <= 1e-12 * r
+    erfc, exp, sqrt = math.erfc, math.exp, math.sqrt
+    rr = r * r
     total = 0.0
     for x, w in zip(_GL_NODES, _GL_WEIGHTS):
         u = mid + half * x
-        h = math.sqrt(max(0.0, r * r - u * u))
-        if s2 <= 1e-12 * r:
+        h = sqrt(max(0.0, rr - u * u))
+        if segment:
             across = 1.0 if abs(m2) <= h else 0.0
-        else:
-            across = _phi((h - m2) / s2) - _phi((-h - m2) / s2)
+        else:   # Phi((h - m2) / s2) - Phi((-h - m2) / s2)
+            across = 0.5 * erfc(-((h - m2) / s2) / _SQRT2) - 0.5 * erfc(-((-h - m2) / s2) / _SQRT2)
         z = (u - m1) / s1
-        total += w * math.exp(-0.5 * z * z) * across
-    return min(1.0, max(0.0, total * half / (s1 * math.sqrt(2.0 * math.pi))))
+        total += w * exp(-0.5 * z * z) * across
+    return min(1.0, max(0.0, total * half / (s1 * _SQRT_2PI)))
 
 
-def _worst_at(distance_m: float, cov: tuple[float, float, float], radius_m: float) -> float:
-    """Return the claim's probability with the estimate ``distance_m`` off the goal.
+def _claim_holds_at(distance_m: float, axes: PrincipalAxes, radius_m: float, confidence: float,
+                    order: list[int]) -> bool:
+    """Whether the claim holds with the estimate ``distance_m`` off the goal (the worse case).
 
-    The offset lies along either axis of the ellipse; the smaller of the two.
+    The offset lies along either axis of the ellipse; both must hold (``min(P_1, P_2) >=
+    confidence``). The axis in ``order[0]`` is tried first, and the one that fails goes first
+    next time, so a failing distance usually costs one quadrature.
     """
-    p_xx, p_xy, p_yy = cov
-    theta = 0.5 * math.atan2(2.0 * p_xy, p_xx - p_yy)
-    c, s = math.cos(theta), math.sin(theta)
-    return min(probability_within_m(distance_m * c, distance_m * s, *cov, radius_m),
-               probability_within_m(-distance_m * s, distance_m * c, *cov, radius_m))
+    c, s = axes.cos, axes.sin
+    for k in tuple(order):
+        dx, dy = (distance_m * c, distance_m * s) if k == 0 else (-distance_m * s, distance_m * c)
+        if not _disc_mass(c * dx + s * dy, -s * dx + c * dy, axes, radius_m) >= confidence:
+            if order[0] != k:
+                order.reverse()
+            return False
+    return True
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -124,7 +156,7 @@ class ClaimConfig:
     goal_y_m: float
     goal_stop_radius_m: float     # the estimate holds this close to the goal
     min_stop_radius_m: float      # ... or closer, down to this, for a certain claim
-    claim_radius_m: float         # truth within this at 95 % for a certain claim; 0 = the paper's
+    claim_radius_m: float         # truth within this at `confidence` for a claim; 0 = the paper's
     relocalise_attempts: int      # detours to a landmark before "uncertain"; 0 = none
     relocalise_range_m: float     # a detour ends this close (by the estimate) to its landmark
     relocalise_timeout_s: float   # ... or after this long
@@ -176,12 +208,15 @@ class GoalClaim:
         d = math.hypot(dx, dy)
         r95 = 0.0 if cov_xy is None else radius95_m(*cov_xy)
         self.stop_radius_m = cfg.goal_stop_radius_m
+        axes = None   # the covariance's principal axes, once per step (rule 'probability')
         if cfg.claim_radius_m > 0.0 and d <= cfg.goal_stop_radius_m:
+            if cov_xy is not None and cfg.claim_rule == 'probability':
+                axes = principal_axes(*cov_xy)
             # beyond goal_stop_radius_m the stop radius (<= it) changes nothing
-            self.stop_radius_m = self._stop_radius(r95, cov_xy)
+            self.stop_radius_m = self._stop_radius(r95, cov_xy, axes)
         if d > self.stop_radius_m:
             return self.target
-        if cfg.claim_radius_m <= 0.0 or self._certain(dx, dy, d, r95, cov_xy):
+        if cfg.claim_radius_m <= 0.0 or self._certain(dx, dy, d, r95, cov_xy, axes):
             self.status, self.radius95_m = GoalStatus.REACHED, r95
         elif self.attempts < cfg.relocalise_attempts and landmarks_xy:
             self.attempts += 1
@@ -193,18 +228,24 @@ class GoalClaim:
         return self.target
 
     def _certain(self, dx: float, dy: float, d: float, r95: float,
-                 cov_xy: tuple[float, float, float] | None) -> bool:
+                 cov_xy: tuple[float, float, float] | None,
+                 axes: PrincipalAxes | None) -> bool:
         cfg = self.config
         if cov_xy is None:
             return d <= cfg.claim_radius_m
         if cfg.claim_rule == 'radius':
             return d + r95 <= cfg.claim_radius_m
-        return probability_within_m(dx, dy, *cov_xy, cfg.claim_radius_m) >= cfg.confidence
+        return probability_within_m(dx, dy, *cov_xy, cfg.claim_radius_m,
+                                    axes=axes) >= cfg.confidence
 
-    def _stop_radius(self, r95: float, cov_xy: tuple[float, float, float] | None) -> float:
+    def _stop_radius(self, r95: float, cov_xy: tuple[float, float, float] | None,
+                     axes: PrincipalAxes | None) -> float:
         """Return the largest stop radius in [min_stop, goal_stop] at which the claim holds.
 
-        Else goal_stop: the claim then fails there (re-localise, or uncertain).
+        Else goal_stop: the claim then fails there (re-localise, or uncertain). ``axes``: the
+        principal axes of ``cov_xy`` (rule 'probability'). Each distance tries first the axis of
+        the offset that failed last (:func:`_claim_holds_at`): at most 44 quadratures, about 33
+        when it bisects (``bench/bench_goal_claim.py``), with the same result as both always.
         """
         cfg = self.config
         lo_r, hi_r = cfg.min_stop_radius_m, cfg.goal_stop_radius_m
@@ -213,9 +254,12 @@ class GoalClaim:
         if cfg.claim_rule == 'radius':
             slack = cfg.claim_radius_m - r95
             return min(hi_r, slack) if lo_r <= slack else hi_r
+        if axes is None:
+            axes = principal_axes(*cov_xy)
+        radius, confidence, order = float(cfg.claim_radius_m), cfg.confidence, [0, 1]
 
         def ok(dist: float) -> bool:
-            return _worst_at(dist, cov_xy, cfg.claim_radius_m) >= cfg.confidence
+            return _claim_holds_at(dist, axes, radius, confidence, order)
         if ok(hi_r) or not ok(lo_r):
             return hi_r
         for _ in range(20):   # bisection to 1e-7 of the 0.1 m interval
