@@ -138,6 +138,7 @@ def _row(index: int, **changes):
         'landmarks_mapped': 5, 'landmarks_true': 5, 'nees_mean': 2.9,
         'nees_band_95': [0.2158, 9.3484], 'final_position_nees': 1.2,
         'final_inside_ellipse_95': True, 'final_radius95_m': 0.08,
+        'predicted_success_probability': 0.98,
     }
     row.update(changes)
     return row
@@ -155,13 +156,16 @@ def _report_rows():
                                  'detection_latency_s': None, 'max_depth_m': 0.21}],
                slam_final_position_error_m=0.46, duplicate_landmarks=2, landmarks_mapped=7,
                nees_mean=11.7, final_position_nees=30.1, final_inside_ellipse_95=False,
-               final_radius95_m=0.2, goal_time_over_straight_line_time=1.62)
+               final_radius95_m=0.2, goal_time_over_straight_line_time=1.62,
+               predicted_success_probability=0.3)
     uncertain = _row(2, worlds='long', goal_reached=False, goal_claim='uncertain',
                      end_reason='goal reached, uncertain (95 % radius 0.34 m)',
                      relocalisations=1, relocalisation_time_s=50.0,
-                     goal_reached_time_s=330.0, goal_time_over_straight_line_time=1.65)
+                     goal_reached_time_s=330.0, goal_time_over_straight_line_time=1.65,
+                     predicted_success_probability=0.66)
     stuck = _row(3, goal_reached=False, goal_claim=None, end_reason='no progress for 120 s',
-                 goal_reached_time_s=None, goal_time_over_straight_line_time=None)
+                 goal_reached_time_s=None, goal_time_over_straight_line_time=None,
+                 predicted_success_probability=None)
     slow = _row(4, goal_reached_time_s=290.0, goal_time_over_straight_line_time=1.45)
     return [_row(0), bad, uncertain, stuck, slow]
 
@@ -237,6 +241,16 @@ def test_report_lists_every_run_that_misses_a_target_with_what_it_missed(hand_re
     # per-profile targets; the standard runs that succeeded without a detour: (1.1 + 1.45) / 2
     assert '| target | all | long | standard |' in report
     assert '| mean goal time / ideal <= 1.3 on standard worlds | yes | n/a | yes |' in report
+
+
+def test_report_shows_the_success_the_filter_predicts_beside_the_measured(hand_report):
+    _, report, _ = hand_report
+    assert '## Predicted success (issue 17)' in report
+    # means of predicted_success_probability: all (0.98 + 0.3 + 0.66 + 0.98) / 4 (one run has
+    # none), long 0.66, standard (0.98 + 0.3 + 0.98) / 3; the truth: world 1 misses the goal
+    assert '| all | 5 | 80.0 % | 99.0 % | 80.0 % | 73.0 % (4 runs) |' in report
+    assert '| long | 1 | 100.0 % | 97.0 % | 100.0 % | 66.0 % |' in report
+    assert '| standard | 4 | 75.0 % | 99.0 % | 75.0 % | 75.3 % (3 runs) |' in report
 
 
 def test_report_plots_exist_with_integer_count_axes(hand_report):

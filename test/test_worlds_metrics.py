@@ -164,6 +164,28 @@ def test_summary_success_by_truth(one_disc):
     assert s['goal_reached'] and not s['success'] and not s['success_checks']['true_goal']
 
 
+def test_predicted_success_probability_isotropic_closed_form(one_disc):
+    # final estimate on the goal with P_xy = s^2 I: P(|p - g| <= R) = 1 - exp(-R^2 / (2 s^2)),
+    # R = tolerance 0.3 + 0.05 m (quadrature error 4e-7); the truth (0.2 m off) plays no part
+    sim, sensor = one_disc
+    s2 = 0.15 ** 2
+    want = 1.0 - math.exp(-0.35 ** 2 / (2.0 * s2))          # 0.93439...
+    last = _row(9.0, 6.0, 0.2, est=(6.0, 0.0, 0.0), cov=(s2, 0.0, 0.0, s2, 0.0, 1e-4), hold=True)
+    assert metrics.predicted_success_probability(last, (6.0, 0.0), 0.35) == pytest.approx(
+        want, abs=1e-6)
+    rows = [_row(0.09 * k, 0.05 * k, 0.0) for k in range(100)] + [last]
+    assert _summary(sim, sensor, rows)['predicted_success_probability'] == pytest.approx(
+        want, abs=1e-6)
+    # a point estimate: 1 inside the success disc, 0 outside
+    point = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    assert metrics.predicted_success_probability(
+        _row(9.0, 6.0, 0.0, est=(6.0, 0.34, 0.0), cov=point), (6.0, 0.0), 0.35) == 1.0
+    assert metrics.predicted_success_probability(
+        _row(9.0, 6.0, 0.0, est=(6.0, 0.36, 0.0), cov=point), (6.0, 0.0), 0.35) == 0.0
+    assert metrics.predicted_success_probability({'x_est_m': 6.0, 'y_est_m': 0.0},
+                                                 (6.0, 0.0), 0.35) is None
+
+
 def test_summary_entry_latency_and_penetration(one_disc):
     sim, sensor = one_disc
     # straight along y = 0 through the disc edge at x = 2.5; depth 0.205 m at x = 2.705

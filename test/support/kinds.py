@@ -109,6 +109,8 @@ TESTS: dict[str, str] = {
     'test_campaign.py::test_report_lists_every_run_that_misses_a_target_with_what_it_missed':
         'core',
     'test_campaign.py::test_report_plots_exist_with_integer_count_axes': 'core',
+    'test_campaign.py::test_report_shows_the_success_the_filter_predicts_beside_the_measured':
+        'core',
     'test_ekf_slam.py::test_core_imports_neither_rclpy_nor_filterpy': 'process',
     'test_faults_barrier.py::test_parse_names': 'core',
     'test_faults_dropouts.py::test_in_dropout_is_half_open': 'core',

@@ -6,6 +6,9 @@
 * the success table (:func:`success_table`) of every group of runs (all, then each world
   profile), from :func:`aggregate`: each figure with the target of issue 8 or 17 it is judged
   against;
+* the success the filter predicts per world profile (:func:`predicted_table`: the mean of the
+  runs' ``predicted_success_probability``, ``rover_bringup.metrics``) beside the measured
+  success and its target;
 * the targets per world profile (``## Targets (issues 8 and 17)``);
 * **every run that misses a per-run target** (:data:`RUN_TARGETS`, :func:`run_misses`) with
   the target, the measured value, its world file and seed and the command that re-runs it
@@ -63,9 +66,18 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     inside = [r['final_inside_ellipse_95'] for r in rows
               if r.get('final_inside_ellipse_95') is not None]
     cal_lo, cal_hi = calibration_band(len(inside)) if inside else (math.nan, math.nan)
+    predicted = [r['predicted_success_probability'] for r in rows
+                 if r.get('predicted_success_probability') is not None]
+    checked = [r['success_checks']['true_goal'] for r in rows
+               if 'true_goal' in (r.get('success_checks') or {})]
+    # issue 17: success by truth >= 99 % on every profile, >= 97 % on `long` (physics may forbid)
+    success_min = 0.97 if all(r.get('worlds') == 'long' for r in rows) else 0.99
     figures = {
         'runs': len(rows),
-        'success': _frac(rows, lambda r: r['success']),
+        'success': _frac(rows, lambda r: r['success']), 'success_target': success_min,
+        'true_goal': (sum(checked) / len(checked)) if checked else math.nan,
+        'predicted_success': statistics.fmean(predicted) if predicted else None,
+        'predicted_runs': len(predicted),
         'goal_reached_estimate': _frac(rows, lambda r: r['goal_reached']),
         'false_claims': sum(bool(r.get('false_claim')) for r in rows),
         'goal_uncertain': _frac(rows, lambda r: r.get('goal_claim') == 'uncertain'),
@@ -97,8 +109,6 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         'goal_time_ratio_mean': statistics.fmean(ratios) if ratios else None,
         'goal_time_ratio_mean_standard': standard,
     }
-    # issue 17: success by truth >= 99 % on every profile, >= 97 % on `long` (physics may forbid)
-    success_min = 0.97 if all(r.get('worlds') == 'long' for r in rows) else 0.99
     figures['targets'] = {
         'success >= 99 % (long: 97 %)': figures['success'] >= success_min,
         '0 false detections': figures['false_detections'] == 0,
@@ -160,6 +170,27 @@ def success_table(groups: Mapping[str, Mapping[str, Any]]) -> str:
             f"{_pct(a['calibration_band_95'][1])}) | "
             f"{_num(a['goal_time_ratio_mean'], '.2f')} |")
     return '\n'.join(lines)
+
+
+def predicted_table(groups: Mapping[str, Mapping[str, Any]]) -> list[str]:
+    """Report lines: per group, the success the filter predicts beside the measured one."""
+    lines = ['## Predicted success (issue 17)', '',
+             'Predicted is the mean over the runs of the probability, under each run\'s final '
+             'estimate N(p_hat, P_xy), that the true position is within tolerance + 0.05 m of '
+             'the goal (`predicted_success_probability`): the rate of that check of success a '
+             'calibrated filter predicts for these worlds, so a target above it asks more than '
+             'the rover\'s own final uncertainty allows.', '',
+             '| worlds | runs | success (truth) | target | true final distance <= tol + 0.05 m '
+             '| predicted by the filter |', '|---|---|---|---|---|---|']
+    for name, a in groups.items():
+        if not a.get('runs'):
+            continue
+        lines.append(f"| {name} | {a['runs']} | {_pct(a['success'])} | "
+                     f"{_pct(a['success_target'])} | {_pct(a['true_goal'])} | "
+                     f"{_pct(a['predicted_success'])}"
+                     + (f" ({a['predicted_runs']} runs)" if a['predicted_runs'] != a['runs']
+                        else '') + ' |')
+    return lines
 
 
 # ----------------------------------------------------------------------------- per-run targets
@@ -491,7 +522,8 @@ def write_report(rows: Sequence[Mapping[str, Any]], out: Path, *, command: str,
     shown_groups = {k: a for k, a in groups.items() if a.get('runs')}
     lines = ['# Campaign report', '', f'Command: `{command}`', '',
              'Success is judged on the true state (`rover_bringup.metrics`).', '',
-             success_table(groups), '', '## Targets (issues 8 and 17)', '',
+             success_table(groups), '', *predicted_table(groups), '',
+             '## Targets (issues 8 and 17)', '',
              '| target | ' + ' | '.join(shown_groups) + ' |',
              '|---|' + '---|' * len(shown_groups)]
     for k in groups['all'].get('targets', {}):

@@ -33,6 +33,13 @@ the final estimate's 95 % position ellipse (2-dof NEES <= chi^2_2(0.95) = 5.99,
 :func:`position_nees`) and the 95 % position radius (:func:`radius95_m`). For a consistent
 filter the fraction of runs inside is 95 %; a campaign of M runs reports it with its
 binomial band (:func:`calibration_band`).
+
+**Predicted success** (issue 17). ``predicted_success_probability`` is the probability, under
+the final estimate's Gaussian N(p_hat, P_xy) (its final position and 2x2 position covariance),
+that the true position is within ``goal_tolerance_m + SUCCESS_MARGIN_M`` of the goal
+(``rover_guidance.goal_claim.probability_within_m``): the chance of the distance check of
+success that the rover itself can see. Over a campaign its mean is the success rate a calibrated
+filter predicts for those worlds, against the measured rate.
 """
 from __future__ import annotations
 
@@ -44,7 +51,7 @@ from collections import deque
 from typing import Any, Final, Iterable, Mapping, Sequence
 
 from rover_common.run_end import ProgressClock
-from rover_guidance.goal_claim import CHI2_2_95, GoalStatus, radius95_m
+from rover_guidance.goal_claim import CHI2_2_95, GoalStatus, probability_within_m, radius95_m
 
 SUCCESS_MARGIN_M: Final[float] = 0.05      # ours (issue 8): true final distance <= tol + this
 MAX_PENETRATION_M: Final[float] = 0.15     # ours (issue 8)
@@ -104,6 +111,19 @@ def position_nees(row: Mapping[str, float]) -> float | None:
     if not (a > 0.0 and det > 0.0):
         return None
     return (d * ex * ex - 2.0 * b * ex * ey + a * ey * ey) / det
+
+
+def predicted_success_probability(row: Mapping[str, float], goal: tuple[float, float],
+                                  radius_m: float) -> float | None:
+    """P(true position within ``radius_m`` of ``goal``) under the row's N(p_hat, P_xy).
+
+    None without a covariance in the row. For an isotropic P_xy = s^2 I centred on the goal it
+    is ``1 - exp(-R^2 / (2 s^2))``.
+    """
+    if 'p_xx' not in row:
+        return None
+    return probability_within_m(row['x_est_m'] - goal[0], row['y_est_m'] - goal[1],
+                                row['p_xx'], row['p_xy'], row['p_yy'], radius_m)
 
 
 def landmark_duplicates(mapped: Sequence[tuple[float, float]],
@@ -439,6 +459,8 @@ class RunMetrics:
             'final_inside_ellipse_95': None if final_nees is None else final_nees <= CHI2_2_95,
             'final_radius95_m': (radius95_m(last['p_xx'], last['p_xy'], last['p_yy'])
                                  if 'p_xx' in last else None),
+            'predicted_success_probability': predicted_success_probability(
+                last, goal, tolerance_m + SUCCESS_MARGIN_M),
             'landmarks_mapped': int(last['landmarks_mapped']),
             'landmarks_true': self.landmarks_true,
             'landmarks_seen': len(self.seen) if sensor is not None else None,
