@@ -185,11 +185,12 @@ def predicted_table(groups: Mapping[str, Mapping[str, Any]]) -> list[str]:
     for name, a in groups.items():
         if not a.get('runs'):
             continue
+        n = a['predicted_runs']
+        predicted = ('n/a (not in these rows)' if not n
+                     else _pct(a['predicted_success']) if n == a['runs']
+                     else f"{_pct(a['predicted_success'])} ({n} runs)")
         lines.append(f"| {name} | {a['runs']} | {_pct(a['success'])} | "
-                     f"{_pct(a['success_target'])} | {_pct(a['true_goal'])} | "
-                     f"{_pct(a['predicted_success'])}"
-                     + (f" ({a['predicted_runs']} runs)" if a['predicted_runs'] != a['runs']
-                        else '') + ' |')
+                     f"{_pct(a['success_target'])} | {_pct(a['true_goal'])} | {predicted} |")
     return lines
 
 
