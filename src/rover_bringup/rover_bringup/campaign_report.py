@@ -186,9 +186,9 @@ def predicted_table(groups: Mapping[str, Mapping[str, Any]]) -> list[str]:
         if not a.get('runs'):
             continue
         n = a['predicted_runs']
+        shown = f"{100 * a['predicted_success']:.2f} %" if n else ''   # 99.99 % is not 100 %
         predicted = ('n/a (not in these rows)' if not n
-                     else _pct(a['predicted_success']) if n == a['runs']
-                     else f"{_pct(a['predicted_success'])} ({n} runs)")
+                     else shown if n == a['runs'] else f'{shown} ({n} runs)')
         lines.append(f"| {name} | {a['runs']} | {_pct(a['success'])} | "
                      f"{_pct(a['success_target'])} | {_pct(a['true_goal'])} | {predicted} |")
     return lines
