@@ -21,7 +21,8 @@ CORE_MODULES = (
     'rover_control.di', 'rover_control.settings', 'rover_control.stepper',
     'rover_common.params', 'rover_common.scenario', 'rover_common.codec', 'rover_common.sync',
     'rover_common.graph', 'rover_common.messages', 'rover_common.wire', 'rover_common.run_end',
-    'rover_common.paper',
+    'rover_common.paper', 'rover_common.names', 'rover_common.intruders',
+    'rover_bringup.run.plan',
     'rover_bringup.headless', 'rover_bringup.runner', 'rover_bringup.config',
 )
 

@@ -15,7 +15,8 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
-from rover_common.ros import STEP_QOS, ReadyAnnouncer, StartBarrier, all_matched, parse_names
+from rover_common.names import parse_names
+from rover_common.ros import STEP_QOS, ReadyAnnouncer, StartBarrier, all_matched
 
 
 def _spin(ex: Any, until: Any, timeout_s: float) -> bool:

@@ -135,8 +135,8 @@ _STUCK_STOP = textwrap.dedent('''
     from pathlib import Path
     from rover_bag.writer import BagWriter
     from rover_bringup.config import default_config_path
-    from rover_bringup.run.graph_run import (GraphRun, LaunchConfig, Outcome, StopInterrupted,
-                                             StopSignals)
+    from rover_bringup.run.graph_run import GraphRun, LaunchConfig, Outcome
+    from rover_bringup.run.stop import StopInterrupted, StopSignals
     IGNORE, SLOW_BAG = sys.argv[2] == 'ignore', sys.argv[2] == 'slow_bag'
     run = GraphRun(LaunchConfig(params=str(default_config_path('params.yaml')),
                                 scenario=str(default_config_path('scenario_paper.yaml')),

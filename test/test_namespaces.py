@@ -33,7 +33,7 @@ from rover_bringup.config import resolve_all
 from rover_bringup.runner import run
 from rover_bringup.launcher import LaunchConfig, launch_rovers, parse_rover, per_rover_path
 from rover_common import codec, graph
-from rover_common.ros import normalize_namespace, resolve_topic
+from rover_common.names import normalize_namespace, resolve_topic
 
 DEFAULT_QOS = QoSProfile(depth=10)  # rclpy's default = `ros2 topic pub`'s: reliable, volatile
 CASES = node_cases()

@@ -19,7 +19,8 @@ from rover_bringup.config import ROS_BUILTINS
 from rover_bringup.run.plan import RECORDER_NODE, WATCHDOG_PERIODS
 from rover_common import graph
 from rover_common.params import load_params_file, node_params, resolve
-from rover_common.ros import CLOCK_NAME, CLOCK_TOPIC, normalize_namespace, resolve_topic
+from rover_common.names import normalize_namespace, resolve_topic
+from rover_common.ros import CLOCK_NAME, CLOCK_TOPIC
 
 CLOCKS = ('lockstep', 'realtime')
 # the recorder's node name (it joins the barrier) and the real-time watchdog, as the launcher

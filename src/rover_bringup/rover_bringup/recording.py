@@ -32,7 +32,7 @@ SIM_TOPICS = tuple(graph.default_name(k) for k in graph.NODES['simulator'].outpu
 
 def namespaced(topics: dict[str, str], namespace: str = '/') -> dict[str, str]:
     """Topic-table names (default namespace) -> the names the rover uses in ``namespace``."""
-    from rover_common.ros import resolve_topic
+    from rover_common.names import resolve_topic
     return {resolve_topic(namespace, t.lstrip('/')): typ for t, typ in topics.items()}
 
 

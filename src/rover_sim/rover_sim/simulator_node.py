@@ -40,8 +40,8 @@ from typing import Any, Mapping
 from rclpy.clock import Clock as RosClock, ClockType
 
 from rover_common.messages import CODECS, BadMessage, Thrust, Velocity
-from rover_common.ros import (BARRIER_SETTLE_S, RoverNode, StartBarrier, parse_names, run_node,
-                              writers_matched)
+from rover_common.names import parse_names
+from rover_common.ros import BARRIER_SETTLE_S, RoverNode, StartBarrier, run_node, writers_matched
 from rover_common.intruders import describe
 from rover_common.run_end import EXIT_CODES, RunEnd
 from rover_sim.stepper import build_sim_stepper

@@ -8,6 +8,7 @@
 * :mod:`.supervisor` -- child processes: spawn environment, command lines, exits, stopping;
 * :mod:`.graph_run` -- one run: start, spin, stop, summary, its one :class:`~.graph_run.Outcome`;
   ``launch_rovers``;
+* :mod:`.stop` -- the stop of a run in phases, and the signals that hurry it;
 * :mod:`.cli` -- the command line (``python -m rover_bringup.launcher``).
 
 This package imports nothing itself, so that the headless runner can use the assembler

@@ -59,7 +59,7 @@ from rover_bringup.run.graph_run import launch_rovers
 from rover_bringup.run.plan import STALL_TIMEOUT_S, LaunchConfig
 from rover_bringup.runner import format_summary, write_trajectory
 from rover_common.params import ParamError
-from rover_common.ros import normalize_namespace
+from rover_common.names import normalize_namespace
 from rover_common.scenario import ScenarioError
 
 PROG = 'launch_graph'

@@ -26,8 +26,9 @@ from rosgraph_msgs.msg import Clock
 from rover_bringup.run.assembler import LOST_STEP_GRACE_S, Step, StepAssembler, StepLog
 from rover_bringup.run.plan import MONITOR_NODE, array_limits
 from rover_common import codec, graph, messages
+from rover_common.names import resolve_topic
 from rover_common.ros import (CLOCK_SUB_QOS, CLOCK_TOPIC, MAX_CLOCK_JUMP_NS, STEP_SUB_QOS,
-                              ReadyAnnouncer, all_matched, message_class, resolve_topic)
+                              ReadyAnnouncer, all_matched, message_class)
 
 # What the monitor assembles per step: graph key -> its ROS message class.
 MONITOR_TOPICS = {k: message_class(graph.topic(k).type) for k in graph.MONITOR_INPUTS}

@@ -16,7 +16,7 @@ from typing import Any, Mapping
 from rover_bringup.config import NODE_SPECS, RunError, resolve_all, validate_all
 from rover_common import graph
 from rover_common.params import defaults_used, load_params_file, resolve
-from rover_common.ros import normalize_namespace
+from rover_common.names import normalize_namespace
 
 WATCHDOG_PERIODS = 3  # ours: real time, controller inputs older than this -> zero thrust
 STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
