@@ -656,7 +656,9 @@ def fault_intruder(tmp: Path, kind: str, clock: str = 'lockstep', refuse: bool =
 
     Lockstep: the run must end with exit 6 naming it, and the trajectory up to its end is
     compared with a clean run's (a step that differs took a foreign message). Real time: the
-    run goes on; the intruder and the messages taken meanwhile are reported.
+    run goes on; the intruder and the messages taken meanwhile are reported. Real time with
+    ``foreign_publishers: refuse``: the observer refuses the thrust, its steps cannot
+    complete, and after the stall timeout the run ends as foreign (exit 6), naming both.
     """
     from rover_bringup.domain import claim_domain
     topic = CLOCK if kind == 'clock' else graph.default_name('thrust')
@@ -1128,7 +1130,8 @@ COVERED_BY: tuple[tuple[str, str], ...] = (
     ('thrust at 200 Hz, lockstep', 'test_faults_inputs.py::'
      'test_a_fake_input_ends_a_lockstep_run_naming_its_publisher; test_intruders.py::'
      'test_a_lockstep_simulator_ends_the_run_naming_the_intruder'),
-    ('refuse', 'test_intruders.py::'
+    ('refuse', 'test_trust_runs.py::test_a_realtime_run_refusing_an_intruder_ends_as_foreign; '
+               'test_intruders.py::'
                'test_a_node_names_counts_and_optionally_refuses_a_second_publisher[refuse] '
                '(one node)'),
     ('thrust at 200 Hz, real time', 'test_trust_runs.py::'

@@ -11,7 +11,8 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
-from rover_common.intruders import Endpoint, foreign_publishers
+from rover_common import graph
+from rover_common.intruders import Endpoint, foreign_publishers, refusing_readers
 
 WAIT_S = 20.0  # bound on a condition wait (discovery), not a timing claim
 
@@ -29,6 +30,17 @@ WAIT_S = 20.0  # bound on a condition wait (discovery), not a timing claim
 def test_foreign_publishers_of_the_thrust(endpoints: list[Endpoint], namespace: str,
                                           expected: list[str]) -> None:
     assert foreign_publishers('thrust', endpoints, namespace) == expected
+
+
+def test_refusing_readers_are_the_readers_of_the_topic_in_refuse_mode() -> None:
+    refuse = {n: 'refuse' for n in graph.NODES}
+    # the thrust: the simulator (its command) and the observer (eq. (12)'s input) read it
+    assert refusing_readers('thrust', refuse) == ['dac_observer', 'simulator']
+    assert refusing_readers('thrust', {**refuse, 'dac_observer': 'report'}) == ['simulator']
+    assert refusing_readers('thrust', {}) == []  # the default reports, refuses nothing
+    # the clock: every node but the simulator reads it
+    assert refusing_readers('clock', refuse) == sorted(n for n in graph.NODES
+                                                       if n != 'simulator')
 
 
 def _spin(ex: Any, until: Callable[[], bool]) -> bool:

@@ -1,6 +1,8 @@
 """Whole launcher runs that must not look right when they are not (issue: trust).
 
-* a real-time run with an intruder on /control/thrust goes on and reports it;
+* a real-time run with an intruder on /control/thrust goes on and reports it; with
+  ``foreign_publishers: refuse`` the steps that need the refused topic cannot complete, and
+  the run ends as foreign (exit 6) naming the topic and the intruder, not as stalled;
 * a recording that hits a full disk (RLIMIT_FSIZE here) ends the run with exit 7, one line
   naming the path and the error, and the bag holds what the summary says it holds.
 """
@@ -20,10 +22,13 @@ import yaml
 from geometry_msgs.msg import WrenchStamped
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
+from rosgraph_msgs.msg import Clock
 
 from rover_bringup.config import default_config_path
 from rover_bringup.launcher import LaunchConfig, launch
 from rover_bringup.run.cli import foreign_line
+from rover_common import graph
+from rover_common.ros import CLOCK_SUB_QOS, CLOCK_TOPIC
 
 RUN_TIMEOUT_S = 600  # a hang detector on a loaded machine, not a timing claim
 
@@ -67,6 +72,46 @@ def test_a_realtime_run_reports_an_intruder_and_goes_on(tmp_path: Path) -> None:
     assert taken >= 1
     assert foreign_line(g) == (f'  foreign publishers: /control/thrust: /intruder ({taken} '
                                f'messages taken by the simulator while it was there)')
+
+
+def test_a_realtime_run_refusing_an_intruder_ends_as_foreign(tmp_path: Path) -> None:
+    params = tmp_path / 'params.yaml'
+    params.write_text(default_config_path('params.yaml').read_text().replace(
+        'foreign_publishers: report', 'foreign_publishers: refuse'))
+    thrust = graph.default_name('thrust')
+    ctx = Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node('intruder', context=ctx)
+    pubs: list[object] = []
+
+    def on_clock(msg: Clock) -> None:  # joins once the run is under way (sim t >= 1 s)
+        if msg.clock.sec >= 1 and not pubs:
+            pubs.append(node.create_publisher(WrenchStamped, thrust, 10))
+    node.create_subscription(Clock, CLOCK_TOPIC, on_clock, CLOCK_SUB_QOS)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    stop = threading.Event()
+    spinner = threading.Thread(target=lambda: [ex.spin_once(timeout_sec=0.05)
+                                               for _ in iter(stop.is_set, True)], daemon=True)
+    spinner.start()
+    try:
+        summary, rows = launch(LaunchConfig(
+            params=str(params), scenario=str(_short(tmp_path, 120.0)), clock='realtime',
+            quiet=True, wall_timeout_s=RUN_TIMEOUT_S))
+    finally:
+        stop.set()
+        spinner.join(timeout=5)
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
+    assert pubs, 'the intruder never joined'
+    g = summary['graph']
+    assert (g['end_kind'], g['exit_code']) == ('foreign', 6), g['end_reason']
+    f = g['failure']
+    assert f['topic'] == thrust and f['publishers'] == ['/intruder']
+    # the observer reads the thrust (eq. (12)'s input) and refuses it: its step cannot come
+    assert 'dac_observer' in f['refused_by'] and 'simulator' in f['refused_by']
+    assert g['end_reason'].startswith(f'foreign publisher on {thrust}: /intruder, refused by ')
+    assert f['stalled_step_s'] >= 1.0 and rows and rows[-1]['t_s'] < f['stalled_step_s']
 
 
 def test_a_full_disk_during_recording_ends_the_run_with_its_own_code(tmp_path: Path) -> None:

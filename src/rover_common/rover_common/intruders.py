@@ -9,15 +9,18 @@ topic. A run therefore checks its graph for endpoints it did not start:
 * one publisher alone is never foreign, whoever it is: a bag player or a robot's driver may
   stand in for the simulator (replay, "use it with your robot").
 
-rclpy hands a subscription no publisher identity per message, so a foreign message cannot
-be told from the graph's own: the nodes count the messages that arrive on a topic while a
-foreign publisher is on it, and with ``foreign_publishers: refuse`` drop them all (the
-controller's watchdog then holds the rover) until it has gone.
+rclpy (Jazzy) hands a subscription no publisher identity per message: its message info has
+the source and receive timestamps and the sequence numbers, not the sender's gid. So a foreign
+message cannot be told from the graph's own: the nodes count the messages that arrive on a
+topic while a foreign publisher is on it, and with ``foreign_publishers: refuse`` drop them
+all until it has gone. A step that needs a refused topic then cannot complete
+(:func:`refusing_readers`); in real time the launcher ends such a run as ``foreign`` once the
+step has waited the stall timeout (lockstep ends at once anyway).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable
+from typing import Iterable, Mapping
 
 from rover_common import graph
 from rover_common.params import ParamSpec
@@ -29,6 +32,7 @@ GUARD_SPECS = (
         "arrive while it is there, log it once) or 'refuse' (also drop them); a lockstep run "
         "ends at once either way")),
 )
+FOREIGN_DEFAULT = str(GUARD_SPECS[0].default)
 FOREIGN_CHECK_PERIOD_S = 0.5  # ours: how often a node looks at its topics' publishers
 
 
@@ -74,3 +78,16 @@ def foreign_publishers(key: str, endpoints: Iterable[Endpoint], namespace: str) 
 def describe(topic: str, foreign: Iterable[str]) -> str:
     """One line naming the topic and the foreign publishers."""
     return f'foreign publisher on {topic}: {", ".join(foreign)}'
+
+
+def refusing_readers(key: str, modes: Mapping[str, str]) -> list[str]:
+    """Return the graph's nodes that read topic ``key`` and refuse it (``modes``: node -> mode).
+
+    While a foreign publisher is on ``key``, a node with ``foreign_publishers: refuse`` drops
+    every message of it, the graph's own too: a step that needs one cannot complete. The
+    clock is read by every node but its publisher (the step clock of ``RoverNode``).
+    """
+    readers = graph.readers_of(key)
+    if key == 'clock':
+        readers = [n for n in graph.NODES if n not in graph.publishers_of(key)]
+    return sorted(n for n in readers if modes.get(n, FOREIGN_DEFAULT) == 'refuse')

@@ -32,7 +32,8 @@ also watch the graph's topics for foreign publishers (rover_common.intruders).
 
 Exit codes (rover_common.run_end.EXIT_CODES): 0 goal reached, 1 duration reached without
 the goal, 2 bad configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
-6 a foreign publisher on the graph's topics (lockstep), 7 the recording failed (a write
+6 a foreign publisher on the graph's topics (lockstep; in real time, one on a topic that
+``foreign_publishers: refuse`` kept a step from completing), 7 the recording failed (a write
 error: full disk, I/O error; the bag is cut back to its last complete record), 130
 interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
 

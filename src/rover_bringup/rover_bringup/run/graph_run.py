@@ -21,9 +21,10 @@ whoever sees the end first:
 * the spinning thread: an exception out of a node's callback (one process).
 
 Exit codes (EXIT_CODES): 0 goal reached, 1 duration reached without the goal, 2 bad
-configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
-6 a foreign publisher (lockstep), 7 the recording failed, 8 no progress, 9 goal reached
-uncertain, 130 interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
+configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout, 6 a foreign
+publisher (lockstep; real time: a step kept from completing by a refused topic), 7 the
+recording failed, 8 no progress, 9 goal reached uncertain, 130 interrupted by SIGINT
+(Ctrl-C), 143 interrupted by SIGTERM.
 """
 from __future__ import annotations
 
@@ -54,7 +55,8 @@ from rover_bringup.run.supervisor import ChildExit, Supervisor
 from rover_common import graph
 from rover_common.names import normalize_namespace, resolve_topic
 from rover_common.ros import ReadyAnnouncer, make_executor
-from rover_common.intruders import FOREIGN_CHECK_PERIOD_S, Endpoint, describe, foreign_publishers
+from rover_common.intruders import (FOREIGN_CHECK_PERIOD_S, Endpoint, describe,
+                                    foreign_publishers, refusing_readers)
 from rover_common.run_end import EXIT_CODES
 
 # How a run ended -> the launcher's exit code: rover_common.run_end.EXIT_CODES (shared with
@@ -129,6 +131,18 @@ class Outcome:
                       {'topic': topic, 'publishers': foreign, 'sim_time_s': sim_t_s})
 
     @classmethod
+    def refused(cls, topic: str, foreign: list[str], readers: list[str], step_s: float,
+                missing: list[str], waited_s: float) -> Outcome:
+        """Return the end by a step that a refused topic kept from completing (real time)."""
+        return cls.of('foreign', f'{describe(topic, foreign)}, refused by {", ".join(readers)} '
+                                 f'(foreign_publishers: refuse): step t={step_s:.2f} s '
+                                 f'incomplete after {waited_s:.1f} s (missing '
+                                 f'{", ".join(missing)})',
+                      {'topic': topic, 'publishers': foreign, 'sim_time_s': step_s,
+                       'refused_by': readers, 'stalled_step_s': step_s,
+                       'missing_topics': missing, 'waited_s': waited_s})
+
+    @classmethod
     def recording_failed(cls, error: str, sim_t_s: float) -> Outcome:
         """Return the end by a recording that could not be written (full disk, I/O error)."""
         return cls.of('recording_failed', f'recording failed at sim t={sim_t_s:.2f} s: {error}',
@@ -161,6 +175,8 @@ class GraphRun(GraphStop):
         self._owned = [k for k in graph.TOPICS if graph.publishers_of(k)]
         self._foreign_checked = -math.inf
         self.foreign_seen: dict[str, list[str]] = {}
+        self.foreign_now: dict[str, tuple[str, list[str]]] = {}  # at the last look: topic ->
+        # (its graph key, its foreign publishers)
         self.published_steps: int | None = None
         self.stats_file = ''
         self._final_sim_stats: dict[str, Any] | None = None
@@ -316,6 +332,11 @@ class GraphRun(GraphStop):
         limit = self.plan.first_step_limit_s if m.next_ns == 0 else self.cfg.stall_timeout_s
         waited = m.waited_s(now)
         if waited > limit:
+            for topic, (key, found) in self.foreign_now.items():
+                readers = refusing_readers(key, self.plan.foreign_modes)
+                if readers:  # the step waits for what a node refuses: the intruder's doing
+                    return Outcome.refused(topic, found, readers, m.next_ns * 1e-9,
+                                           m.missing_topics(), waited)
             o = Outcome.stalled(m.next_ns * 1e-9, m.missing_topics(), waited)
             if self.foreign_seen:  # real time: an intruder was there, say so
                 o = replace(o, reason=o.reason + '; ' + '; '.join(
@@ -327,13 +348,17 @@ class GraphRun(GraphStop):
         """Look for foreign publishers on the graph's topics (every FOREIGN_CHECK_PERIOD_S).
 
         Return the first topic with one and its publishers; every one seen is kept for the
-        summary (``graph.foreign_publishers``). Real time goes on (the nodes count and, with
-        ``foreign_publishers: refuse``, drop); lockstep ends at once.
+        summary (``graph.foreign_publishers``), and what is there now in ``foreign_now``.
+        Lockstep ends at once. Real time goes on (the nodes count and, with
+        ``foreign_publishers: refuse``, drop); a step that then waits the stall timeout while
+        a node refuses a topic with a foreign publisher ends the run as ``foreign``
+        (:meth:`Outcome.refused`), not as stalled.
         """
         if now - self._foreign_checked < FOREIGN_CHECK_PERIOD_S or self.monitor is None:
             return None
         self._foreign_checked = now
         first = None
+        now_seen: dict[str, tuple[str, list[str]]] = {}
         for key in self._owned:
             topic = resolve_topic(self.namespace, graph.topic(key).name)
             try:
@@ -346,6 +371,8 @@ class GraphRun(GraphStop):
                 seen = self.foreign_seen.setdefault(topic, [])
                 seen += [f for f in found if f not in seen]
                 first = first or (topic, found)
+                now_seen[topic] = (key, found)
+        self.foreign_now = now_seen
         return first
 
     # -- stop ---------------------------------------------------------------------------

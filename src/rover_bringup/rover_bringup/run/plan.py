@@ -15,8 +15,9 @@ from typing import Any, Mapping
 
 from rover_bringup.config import NODE_SPECS, RunError, resolve_all, validate_all
 from rover_common import graph
-from rover_common.params import defaults_used, load_params_file, resolve
+from rover_common.intruders import FOREIGN_DEFAULT
 from rover_common.names import normalize_namespace
+from rover_common.params import defaults_used, load_params_file, node_params, resolve
 
 WATCHDOG_PERIODS = 3  # ours: real time, controller inputs older than this -> zero thrust
 STALL_TIMEOUT_S = 5.0  # ours: wall time a step may take before the run counts as stalled
@@ -56,6 +57,7 @@ class RunPlan:
     goal: tuple[float, float]  # the scenario's goal (x, y) [m]
     limits: dict[str, int]  # topic key -> the longest array its readers accept
     first_step_limit_s: float  # wall time step 0 may take (start barrier + stall timeout)
+    foreign_modes: dict[str, str] = field(default_factory=dict)  # node -> foreign_publishers
 
     @property
     def live_view(self) -> bool:
@@ -70,7 +72,8 @@ def plan_run(cfg: LaunchConfig) -> RunPlan:
     if unknown:
         raise RunError(f'unknown node(s) in overrides: {sorted(unknown)}')
     values = resolve_all(cfg.params, cfg.scenario, cfg.overrides)
-    left = defaults_used(load_params_file(cfg.params), NODE_SPECS)
+    params = load_params_file(cfg.params)
+    left = defaults_used(params, NODE_SPECS)
     if left:
         print(f'[launch] params file {cfg.params}: defaults used: {", ".join(left)}',
               file=sys.stderr, flush=True)
@@ -89,7 +92,10 @@ def plan_run(cfg: LaunchConfig) -> RunPlan:
     return RunPlan(cfg=cfg, namespace=namespace, values=values, overrides=overrides,
                    dt_s=sim.dt_s, duration_s=float(sim_values['duration_s']),
                    goal=(float(goal[0]), float(goal[1])), limits=array_limits(values),
-                   first_step_limit_s=startup_s + cfg.stall_timeout_s)
+                   first_step_limit_s=startup_s + cfg.stall_timeout_s,
+                   foreign_modes={n: str(node_params(params, n).get('foreign_publishers',
+                                                                    FOREIGN_DEFAULT))
+                                  for n in NODE_SPECS})
 
 
 def node_overrides(cfg: LaunchConfig, *, stats_file: str = '') -> dict[str, dict[str, Any]]:
