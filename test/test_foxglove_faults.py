@@ -124,6 +124,8 @@ def test_the_stop_closes_the_bag_before_the_bridge_with_a_stuck_client(graph: An
     run.stop()
     assert events == ['bag closed', ('bridge stop begins', True), 'bridge stopped']
     assert run.stop_log.index('close bag') < run.stop_log.index('close viewers')
+    assert {'close bag', 'close viewers'} <= set(run.stop_phase_s)  # each phase is timed
+    assert all(t >= 0.0 for t in run.stop_phase_s.values())
     assert bridge.stop_timed_out  # the stuck client held the server stop: the bound was hit
     assert _finalised(tmp_path / 'run.mcap')
 

@@ -25,7 +25,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'launch_graph = rover_bringup.launcher:main',
+            'launch_graph = rover_bringup.launcher:run',
             'headless_run = rover_bringup.headless:main',
             'campaign = rover_bringup.campaign:main',
             'record = rover_bringup.recorder_node:main',

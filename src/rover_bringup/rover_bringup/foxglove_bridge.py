@@ -42,10 +42,11 @@ from rover_common.params import ParamSpec
 from rover_common.ros import RoverNode, run_node
 
 DEFAULT_PORT = 8765  # the Foxglove app's default for "Foxglove WebSocket"
-# ours: the longest a bridge's close waits for foxglove-sdk's server stop, which blocks for
-# tens of seconds while a client that stopped reading holds its socket; past it the stop
-# finishes on a daemon thread and the run goes on shutting down
-STOP_TIMEOUT_S = 0.8
+# ours: the longest a bridge's close waits for foxglove-sdk's server stop. The stop takes
+# 1-3 ms without a stuck client (2 CPU hogs on 2 cores), but blocks for as long as a client
+# that stopped reading keeps its socket open; past this the stop finishes on a daemon thread
+# (which the process exit does not wait for) and the run goes on shutting down
+STOP_TIMEOUT_S = 0.5
 BRIDGE_SPECS = (
     ParamSpec(
         name='port',
@@ -229,9 +230,11 @@ class FoxgloveBridge:
     def close(self, timeout_s: float = STOP_TIMEOUT_S) -> None:
         """Stop the server and drop the subscriptions, in at most about ``timeout_s``.
 
-        Idempotent. A client that stopped reading can hold foxglove-sdk's server stop for
-        tens of seconds: the stop then goes on on a daemon thread, ``stop_timed_out`` is set
-        and a warning says so, and the caller is not held.
+        Idempotent. A client that stopped reading holds foxglove-sdk's server stop for as
+        long as it keeps its socket open: the stop then goes on on a daemon thread,
+        ``stop_timed_out`` is set and one line on stderr says so, and the caller is not held.
+        The line is printed, not logged: an rclpy logger call costs 0.7-1 s under load (its
+        caller lookup, ``inspect.getframeinfo``), more than the wait itself.
         """
         if self._closed:
             return
@@ -249,9 +252,9 @@ class FoxgloveBridge:
         stopper.join(timeout_s)
         if stopper.is_alive():
             self.stop_timed_out = True
-            self.node.get_logger().warning(
-                f'Foxglove server stop still blocked after {timeout_s:.1f} s (a client stopped '
-                f'reading); left to finish in the background')
+            print(f'[{self.node.get_name()}] Foxglove server stop still blocked after '
+                  f'{timeout_s:.1f} s (a client stopped reading); left to finish in the '
+                  f'background', file=sys.stderr, flush=True)
 
     def _stop_server(self) -> None:
         for channel in self.channels.values():

@@ -60,11 +60,18 @@ MEDIAN_MEMORY_VALUES: Final[int] = 1 << 16  # ours: open-ground speeds kept in m
 
 
 def nees_band(dof: int, samples: int, confidence: float = 0.95) -> tuple[float, float]:
-    """Two-sided ``confidence`` interval of the mean of ``samples`` chi^2(``dof``) draws."""
-    from scipy.stats import chi2  # here, not at import: scipy.stats takes about 1 s to import
+    """Two-sided ``confidence`` interval of the mean of ``samples`` chi^2(``dof``) draws.
+
+    The chi^2(n) quantile is ``2 gammaincinv(n/2, q)``, which is what ``scipy.stats.chi2.ppf``
+    computes (the same floats), from ``scipy.special``: every run's summary has this band, and
+    importing ``scipy.stats`` costs about 1 s idle and 6-40 s on a loaded machine (a launcher
+    spent that between its stop and its exit), ``scipy.special`` a tenth of it.
+    """
+    from scipy.special import gammaincinv  # here, not at import
     lo = (1.0 - confidence) / 2.0
     n = dof * samples
-    return float(chi2.ppf(lo, n)) / samples, float(chi2.ppf(1.0 - lo, n)) / samples
+    return (float(2.0 * gammaincinv(n / 2.0, lo)) / samples,
+            float(2.0 * gammaincinv(n / 2.0, 1.0 - lo)) / samples)
 
 
 def calibration_band(runs: int, p: float = 0.95,

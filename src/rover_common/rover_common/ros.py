@@ -5,6 +5,7 @@ This is the only module of rover_common that imports rclpy; the cores never do.
 from __future__ import annotations
 
 import ctypes
+import gc
 import importlib
 import math
 import os
@@ -577,4 +578,5 @@ def run_node(factory: Callable[[], Node], args: Sequence[str] | None = None) -> 
         executor.shutdown(timeout_sec=1.0) if hasattr(executor, 'shutdown') else None
         node.destroy_node()
         rclpy.try_shutdown()
+    gc.freeze()  # the process ends: its last garbage collection need not walk what is left
     return int(getattr(node, 'exit_code', 0))

@@ -425,6 +425,7 @@ class GraphRun(GraphStop):
                       'end_reason': o.reason, 'end_kind': o.kind, 'exit_code': o.exit_code,
                       'failure': o.failure, 'stop_s': self.stop_s,
                       'stop_phases': list(self.stop_log),
+                      'stop_phase_s': dict(self.stop_phase_s),
                       'stop_hurried_by': (None if self.hurried is None
                                           else signal.Signals(self.hurried).name),
                       'steps_lost_by_monitor': m.lost_steps,

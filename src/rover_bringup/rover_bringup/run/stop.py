@@ -70,6 +70,7 @@ class GraphStop:
         self.stopping = False  # stop() has begun
         self.hurried: int | None = None  # the signal that hurried the stop (None: not hurried)
         self.stop_log: list[str] = []  # the stop's phases as they begin ('... cut short')
+        self.stop_phase_s: dict[str, float] = {}  # how long each phase took [s, steady clock]
         self.interruptible = False  # the phase in progress may be cut short (StopSignals)
         self.phase: str | None = None  # the stop phase in progress
         self.exit_after_phase: int | None = None  # exit with this code once the phase is done
@@ -127,6 +128,7 @@ class GraphStop:
         """Run the stop phase ``name``; a signal (StopInterrupted) may cut it short."""
         self.stop_log.append(name)
         self.phase = name
+        t0 = time.monotonic()
         try:
             self.interruptible = interruptible
             run()
@@ -135,6 +137,7 @@ class GraphStop:
         finally:
             self.interruptible = False
             self.phase = None
+            self.stop_phase_s[name] = round(time.monotonic() - t0, 3)
         if self.exit_after_phase is not None:  # a last signal came during the bag's close
             os._exit(self.exit_after_phase)
 
