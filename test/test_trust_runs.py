@@ -96,7 +96,7 @@ def test_a_realtime_run_refusing_an_intruder_ends_as_foreign(tmp_path: Path) -> 
     spinner.start()
     try:
         summary, rows = launch(LaunchConfig(
-            params=str(params), scenario=str(_short(tmp_path, 120.0)), clock='realtime',
+            params=str(params), scenario=str(_short(tmp_path, 12.0)), clock='realtime',
             quiet=True, wall_timeout_s=RUN_TIMEOUT_S))
     finally:
         stop.set()
@@ -108,7 +108,8 @@ def test_a_realtime_run_refusing_an_intruder_ends_as_foreign(tmp_path: Path) -> 
     assert (g['end_kind'], g['exit_code']) == ('foreign', 6), g['end_reason']
     f = g['failure']
     assert f['topic'] == thrust and f['publishers'] == ['/intruder']
-    # the observer reads the thrust (eq. (12)'s input) and refuses it: its step cannot come
+    # the observer reads the thrust (eq. (12)'s input) and refuses it: it computes with a held
+    # command once later odometries are in, so the run's last steps can never complete
     assert 'dac_observer' in f['refused_by'] and 'simulator' in f['refused_by']
     assert g['end_reason'].startswith(f'foreign publisher on {thrust}: /intruder, refused by ')
     assert f['stalled_step_s'] >= 1.0 and rows and rows[-1]['t_s'] < f['stalled_step_s']

@@ -13,9 +13,10 @@ rclpy (Jazzy) hands a subscription no publisher identity per message: its messag
 the source and receive timestamps and the sequence numbers, not the sender's gid. So a foreign
 message cannot be told from the graph's own: the nodes count the messages that arrive on a
 topic while a foreign publisher is on it, and with ``foreign_publishers: refuse`` drop them
-all until it has gone. A step that needs a refused topic then cannot complete
-(:func:`refusing_readers`); in real time the launcher ends such a run as ``foreign`` once the
-step has waited the stall timeout (lockstep ends at once anyway).
+all until it has gone (:func:`refusing_readers`). A refused thrust holds the rover (the
+simulator and the observer go on with a held command) and the run's last steps can never
+complete; in real time the launcher ends a run whose step has waited the stall timeout while
+a topic is refused as ``foreign`` (lockstep ends at once anyway).
 """
 from __future__ import annotations
 
@@ -84,8 +85,8 @@ def refusing_readers(key: str, modes: Mapping[str, str]) -> list[str]:
     """Return the graph's nodes that read topic ``key`` and refuse it (``modes``: node -> mode).
 
     While a foreign publisher is on ``key``, a node with ``foreign_publishers: refuse`` drops
-    every message of it, the graph's own too: a step that needs one cannot complete. The
-    clock is read by every node but its publisher (the step clock of ``RoverNode``).
+    every message of it, the graph's own too. The clock is read by every node but its
+    publisher (the step clock of ``RoverNode``).
     """
     readers = graph.readers_of(key)
     if key == 'clock':
