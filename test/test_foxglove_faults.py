@@ -124,6 +124,8 @@ def test_the_stop_closes_the_bag_before_the_bridge_with_a_stuck_client(graph: An
     run.stop()
     assert events == ['bag closed', ('bridge stop begins', True), 'bridge stopped']
     assert run.stop_log.index('close bag') < run.stop_log.index('close viewers')
+    assert {'close bag', 'close viewers'} <= set(run.stop_phase_s)  # each phase is timed
+    assert all(t >= 0.0 for t in run.stop_phase_s.values())
     assert bridge.stop_timed_out  # the stuck client held the server stop: the bound was hit
     assert _finalised(tmp_path / 'run.mcap')
 
@@ -135,8 +137,8 @@ _STUCK_STOP = textwrap.dedent('''
     from pathlib import Path
     from rover_bag.writer import BagWriter
     from rover_bringup.config import default_config_path
-    from rover_bringup.run.graph_run import (GraphRun, LaunchConfig, Outcome, StopInterrupted,
-                                             StopSignals)
+    from rover_bringup.run.graph_run import GraphRun, LaunchConfig, Outcome
+    from rover_bringup.run.stop import StopInterrupted, StopSignals
     IGNORE, SLOW_BAG = sys.argv[2] == 'ignore', sys.argv[2] == 'slow_bag'
     run = GraphRun(LaunchConfig(params=str(default_config_path('params.yaml')),
                                 scenario=str(default_config_path('scenario_paper.yaml')),
