@@ -19,14 +19,12 @@ import os
 import signal
 import sys
 import time
-from typing import TYPE_CHECKING, Any, Callable, Sequence
+from typing import Any, Callable, Sequence
 
 import rclpy
 
 from rover_common.run_end import EXIT_CODES
 
-if TYPE_CHECKING:
-    from rover_bringup.run.graph_run import GraphRun
 
 # the phases of a stop, in order (GraphStop.stop; 'close bag' is never cut short)
 STOP_PHASES = ('stop simulator', 'drain', 'interrupt nodes', 'close bag', 'close viewers',
@@ -229,7 +227,7 @@ class StopSignals:
 
     SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
-    def __init__(self, runs: Sequence[GraphRun]) -> None:
+    def __init__(self, runs: Sequence[GraphStop]) -> None:
         self.runs = list(runs)
         self.old: dict[int, Any] = {}
         # numbers the signals that come during a stop; next() is atomic, so a handler that
