@@ -62,6 +62,7 @@ class GraphStop:
     _nodes: list[Any]
     _viewers: list[Any]
     sim_node: Any
+    stop_signal: list[int]   # the signals StopSignals received while the run went on
 
     def _init_stop(self) -> None:
         self.stop_s: float | None = None  # graph stopped and bag finalised, after the end [s]
