@@ -248,9 +248,15 @@ def test_report_shows_the_success_the_filter_predicts_beside_the_measured(hand_r
     assert '## Predicted success (issue 17)' in report
     # means of predicted_success_probability: all (0.98 + 0.3 + 0.66 + 0.98) / 4 (one run has
     # none), long 0.66, standard (0.98 + 0.3 + 0.98) / 3; the truth: world 1 misses the goal
-    assert '| all | 5 | 80.0 % | 99.0 % | 80.0 % | 73.00 % (4 runs) |' in report
-    assert '| long | 1 | 100.0 % | 97.0 % | 100.0 % | 66.00 % |' in report
-    assert '| standard | 4 | 75.0 % | 99.0 % | 75.0 % | 75.33 % (3 runs) |' in report
+    lines = report.splitlines()
+    assert any(ln.startswith('| all | 5 | 80.0 % | 99.0 % | 80.0 % | 73.00 % (4 runs) |')
+               for ln in lines)
+    assert any(ln.startswith('| long | 1 | 100.0 % | 97.0 % | 100.0 % | 66.00 % |')
+               for ln in lines)
+    assert any(ln.startswith('| standard | 4 | 75.0 % | 99.0 % | 75.0 % | 75.33 % (3 runs) |')
+               for ln in lines)
+    # the SLAM final error's column: the hand rows carry no prediction of it
+    assert sum(ln.endswith('| n/a (not in these rows) |') for ln in lines) >= 3
 
 
 def test_report_plots_exist_with_integer_count_axes(hand_report):

@@ -184,6 +184,14 @@ def test_predicted_success_probability_isotropic_closed_form(one_disc):
         _row(9.0, 6.0, 0.0, est=(6.0, 0.36, 0.0), cov=point), (6.0, 0.0), 0.35) == 0.0
     assert metrics.predicted_success_probability({'x_est_m': 6.0, 'y_est_m': 0.0},
                                                  (6.0, 0.0), 0.35) is None
+    # the SLAM final error <= 0.10 m under N(0, s^2 I): 1 - exp(-0.1^2 / (2 s^2)), whatever
+    # the estimate's offset from the goal
+    want_slam = 1.0 - math.exp(-0.10 ** 2 / (2.0 * s2))     # 0.19926...
+    assert metrics.predicted_error_within_probability(last, 0.10) == pytest.approx(
+        want_slam, abs=1e-6)
+    assert _summary(sim, sensor, rows)['predicted_slam_final_error_ok_probability'] == (
+        pytest.approx(want_slam, abs=1e-6))
+    assert metrics.predicted_error_within_probability({'x_est_m': 6.0}, 0.10) is None
 
 
 def test_summary_entry_latency_and_penetration(one_disc):

@@ -26,12 +26,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
-from rover_bringup.metrics import (DETECTION_DEADLINE_S, MAX_PENETRATION_M, SUCCESS_MARGIN_M,
-                                   calibration_band, nees_band)
+from rover_bringup.metrics import (DETECTION_DEADLINE_S, MAX_PENETRATION_M, SLAM_FINAL_ERROR_M,
+                                   SUCCESS_MARGIN_M, calibration_band, nees_band)
 from rover_guidance.goal_claim import CHI2_2_95
 
 # Targets of issue 8 (ours) and issue 17
-SLAM_FINAL_ERROR_M = 0.10
 CALIBRATION_MIN = 0.93   # issue 17: true final position inside the 95 % ellipse
 RUN_NEES_MAX = 9.35      # issue 17: upper end of the 95 % band of one chi2(3) draw
 GOAL_TIME_RATIO_MAX = 1.3   # issue 17: goal time / ideal on the standard profile
@@ -68,6 +67,8 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     cal_lo, cal_hi = calibration_band(len(inside)) if inside else (math.nan, math.nan)
     predicted = [r['predicted_success_probability'] for r in rows
                  if r.get('predicted_success_probability') is not None]
+    predicted_slam = [r['predicted_slam_final_error_ok_probability'] for r in rows
+                      if r.get('predicted_slam_final_error_ok_probability') is not None]
     checked = [r['success_checks']['true_goal'] for r in rows
                if 'true_goal' in (r.get('success_checks') or {})]
     # issue 17: success by truth >= 99 % on every profile, >= 97 % on `long` (physics may forbid)
@@ -78,6 +79,9 @@ def aggregate(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         'true_goal': (sum(checked) / len(checked)) if checked else math.nan,
         'predicted_success': statistics.fmean(predicted) if predicted else None,
         'predicted_runs': len(predicted),
+        'predicted_slam_final_error_ok': (statistics.fmean(predicted_slam) if predicted_slam
+                                          else None),
+        'predicted_slam_runs': len(predicted_slam),
         'goal_reached_estimate': _frac(rows, lambda r: r['goal_reached']),
         'false_claims': sum(bool(r.get('false_claim')) for r in rows),
         'goal_uncertain': _frac(rows, lambda r: r.get('goal_claim') == 'uncertain'),
@@ -172,6 +176,14 @@ def success_table(groups: Mapping[str, Mapping[str, Any]]) -> str:
     return '\n'.join(lines)
 
 
+def _predicted(mean: float | None, n: int, runs: int) -> str:
+    """Show a mean predicted probability with two decimals (99.99 % is not 100 %), or why none."""
+    if not n or mean is None:
+        return 'n/a (not in these rows)'
+    shown = f'{100 * mean:.2f} %'
+    return shown if n == runs else f'{shown} ({n} runs)'
+
+
 def predicted_table(groups: Mapping[str, Mapping[str, Any]]) -> list[str]:
     """Report lines: per group, the success the filter predicts beside the measured one."""
     lines = ['## Predicted success (issue 17)', '',
@@ -179,18 +191,20 @@ def predicted_table(groups: Mapping[str, Mapping[str, Any]]) -> list[str]:
              'estimate N(p_hat, P_xy), that the true position is within tolerance + 0.05 m of '
              'the goal (`predicted_success_probability`): the rate of that check of success a '
              'calibrated filter predicts for these worlds, so a target above it asks more than '
-             'the rover\'s own final uncertainty allows.', '',
+             'the rover\'s own final uncertainty allows. The same for the SLAM final error: the '
+             'mean probability under N(0, P_xy) that it is at most 0.10 m '
+             '(`predicted_slam_final_error_ok_probability`).', '',
              '| worlds | runs | success (truth) | target | true final distance <= tol + 0.05 m '
-             '| predicted by the filter |', '|---|---|---|---|---|---|']
+             '| predicted by the filter | SLAM final error <= 0.10 m | predicted by the filter |',
+             '|---|---|---|---|---|---|---|---|']
     for name, a in groups.items():
         if not a.get('runs'):
             continue
-        n = a['predicted_runs']
-        shown = f"{100 * a['predicted_success']:.2f} %" if n else ''   # 99.99 % is not 100 %
-        predicted = ('n/a (not in these rows)' if not n
-                     else shown if n == a['runs'] else f'{shown} ({n} runs)')
+        predicted = _predicted(a['predicted_success'], a['predicted_runs'], a['runs'])
+        slam = _predicted(a['predicted_slam_final_error_ok'], a['predicted_slam_runs'], a['runs'])
         lines.append(f"| {name} | {a['runs']} | {_pct(a['success'])} | "
-                     f"{_pct(a['success_target'])} | {_pct(a['true_goal'])} | {predicted} |")
+                     f"{_pct(a['success_target'])} | {_pct(a['true_goal'])} | {predicted} | "
+                     f"{_pct(a['slam_final_error_ok'])} | {slam} |")
     return lines
 
 

@@ -39,7 +39,9 @@ the final estimate's Gaussian N(p_hat, P_xy) (its final position and 2x2 positio
 that the true position is within ``goal_tolerance_m + SUCCESS_MARGIN_M`` of the goal
 (``rover_guidance.goal_claim.probability_within_m``): the chance of the distance check of
 success that the rover itself can see. Over a campaign its mean is the success rate a calibrated
-filter predicts for those worlds, against the measured rate.
+filter predicts for those worlds, against the measured rate. In the same way
+``predicted_slam_final_error_ok_probability`` is the probability under N(0, P_xy) that the
+final position error is at most ``SLAM_FINAL_ERROR_M`` (issue 17's 0.10 m target).
 """
 from __future__ import annotations
 
@@ -57,6 +59,7 @@ from rover_guidance.goal_claim import CHI2_2_95, GoalStatus, probability_within_
 SUCCESS_MARGIN_M: Final[float] = 0.05      # ours (issue 8): true final distance <= tol + this
 MAX_PENETRATION_M: Final[float] = 0.15     # ours (issue 8)
 DETECTION_DEADLINE_S: Final[float] = 2.0   # ours (issue 8)
+SLAM_FINAL_ERROR_M: Final[float] = 0.10     # issue 17: final SLAM position error target
 ENTRY_DEPTH_M: Final[float] = 0.02         # ours: a region counts as entered this deep
 EARLY_DETECTION_S: Final[float] = 1.0      # ours: a detection this long before the centre
 #                                            crosses the edge (a track touched first) counts
@@ -117,6 +120,16 @@ def position_nees(row: Mapping[str, float]) -> float | None:
     if not (a > 0.0 and det > 0.0):
         return None
     return (d * ex * ex - 2.0 * b * ex * ey + a * ey * ey) / det
+
+
+def predicted_error_within_probability(row: Mapping[str, float], radius_m: float) -> float | None:
+    """P(|true - estimated position| <= ``radius_m``) under the row's N(0, P_xy); None without P.
+
+    For an isotropic P_xy = s^2 I it is ``1 - exp(-R^2 / (2 s^2))``.
+    """
+    if 'p_xx' not in row:
+        return None
+    return probability_within_m(0.0, 0.0, row['p_xx'], row['p_xy'], row['p_yy'], radius_m)
 
 
 def predicted_success_probability(row: Mapping[str, float], goal: tuple[float, float],
@@ -467,6 +480,8 @@ class RunMetrics:
                                  if 'p_xx' in last else None),
             'predicted_success_probability': predicted_success_probability(
                 last, goal, tolerance_m + SUCCESS_MARGIN_M),
+            'predicted_slam_final_error_ok_probability': predicted_error_within_probability(
+                last, SLAM_FINAL_ERROR_M),
             'landmarks_mapped': int(last['landmarks_mapped']),
             'landmarks_true': self.landmarks_true,
             'landmarks_seen': len(self.seen) if sensor is not None else None,
