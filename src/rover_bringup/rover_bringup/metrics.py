@@ -274,6 +274,7 @@ class RunMetrics:
         # the longest stretch without progress while moving (before the goal hold)
         self._stall_clock = ProgressClock()
         self.stall = 0.0
+        self.closer = 0.0   # the longest stretch without a new best distance (ProgressClock)
 
     def add(self, r: Mapping[str, float]) -> None:
         """Take the next trajectory row."""
@@ -351,11 +352,13 @@ class RunMetrics:
         holds = r['v_x_mps'] == 0.0 and r['v_y_mps'] == 0.0
         if self.goal_t is None and not holds:  # moving: the steps before the goal hold
             if relocalising:
-                self._stall_clock = ProgressClock()
+                self._stall_clock = self._stall_clock.fresh()
             else:
+                t_ns = round(t * 1e9)
                 self.stall = max(self.stall, self._stall_clock.update(
-                    round(t * 1e9), math.hypot(r['x_est_m'] - goal[0], r['y_est_m'] - goal[1]),
+                    t_ns, math.hypot(r['x_est_m'] - goal[0], r['y_est_m'] - goal[1]),
                     (r['x_est_m'], r['y_est_m'])))
+                self.closer = max(self.closer, self._stall_clock.since_best_s(t_ns))
         if self.goal_t is None and holds:
             self.goal_t = t
             self.claim = 'uncertain' if status == GoalStatus.UNCERTAIN else 'reached'
@@ -411,6 +414,7 @@ class RunMetrics:
             'steps': self.steps,
             'sim_time_s': round(sim_t, 6), 'end_reason': end_reason,
             'longest_without_progress_s': round(self.stall, 6),
+            'longest_without_closer_s': round(self.closer, 6),
             'success': all(checks.values()), 'success_checks': checks,
             'goal_reached': claim == 'reached', 'goal_reached_time_s': goal_t,
             'goal_claim': claim, 'goal_claim_radius95_m': self.claim_r95,

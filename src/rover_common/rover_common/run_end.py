@@ -9,6 +9,15 @@ than ever before nor entered ground it had not been on (a square of ``PROGRESS_C
 visited before) ends with the reason ``'no progress for N s'`` instead of circling until the
 duration runs out. Both use the SLAM estimate (what the rover knows). New ground counts so
 that a long detour around a hazard is progress; an orbit or a stall revisits its ground.
+
+New ground counts only for ``PROGRESS_DETOUR_S`` after the distance last reached a new best:
+a detour must get closer in the end. So a rover that wanders back and forth by the goal,
+entering a fresh square now and then but never closer (goalside world 162 of seed 11: between
+two discs, 1.25 m from the goal at best), ends ``no_progress_s`` after the last square it
+entered within that bound, at most ``PROGRESS_DETOUR_S + no_progress_s`` after its best, and at
+least ``no_progress_s`` after it (a run whose distance reaches a new best at least every
+``no_progress_s`` never ends so). A goalside detour around a disc goes about 50 s without a new
+best (docs/results.md, issue 17).
 """
 from __future__ import annotations
 
@@ -20,6 +29,7 @@ from rover_common.codec import step_time_ns
 GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long (at rest)
 PROGRESS_M = 0.05    # ours: progress = the distance to the goal comes this far below its best,
 PROGRESS_CELL_M = 0.25  # ours: ... or the rover enters a square of this side not visited before
+PROGRESS_DETOUR_S = 60.0  # ours: ... at most this long after the distance's last new best
 NO_PROGRESS_KIND = 'no_progress'
 UNCERTAIN_KIND = 'goal_uncertain'
 RELOCALISING, UNCERTAIN = 2, 3   # Velocity.goal_status codes (rover_common.messages.GOAL_STATUSES)
@@ -29,45 +39,60 @@ class ProgressClock:
     """Time since the rover last progressed [s]: closer to the goal than ever, or new ground.
 
     Progress: the distance to the goal comes ``progress_m`` below its best, or the position
-    (when given) enters a ``cell_m`` square never visited before.
+    (when given) enters a ``cell_m`` square never visited before, less than ``detour_s`` after
+    the distance last reached a new best (a square entered later is visited, not progress).
+    :attr:`best_ns` is the stamp of that last new best.
     """
 
-    def __init__(self, progress_m: float = PROGRESS_M, cell_m: float = PROGRESS_CELL_M) -> None:
+    def __init__(self, progress_m: float = PROGRESS_M, cell_m: float = PROGRESS_CELL_M,
+                 detour_s: float = PROGRESS_DETOUR_S) -> None:
         self.progress_m = progress_m
         self.cell_m = cell_m
+        self.detour_s = detour_s
         self.best_m: float | None = None
+        self.best_ns = 0
         self.last_ns = 0
         self._visited: set[tuple[int, int]] = set()
+
+    def fresh(self) -> ProgressClock:
+        """Return a new clock with the same constants (a restart)."""
+        return ProgressClock(self.progress_m, self.cell_m, self.detour_s)
 
     def update(self, stamp_ns: int, distance_m: float,
                position: tuple[float, float] | None = None) -> float:
         """Take the step's distance (and position); return the time without progress [s]."""
         progressed = False
         if self.best_m is None or distance_m <= self.best_m - self.progress_m:
-            self.best_m, progressed = distance_m, True
+            self.best_m, self.best_ns, progressed = distance_m, stamp_ns, True
         if position is not None:
             cell = (math.floor(position[0] / self.cell_m), math.floor(position[1] / self.cell_m))
             if cell not in self._visited:
                 self._visited.add(cell)
-                progressed = True
+                if (stamp_ns - self.best_ns) * 1e-9 < self.detour_s:
+                    progressed = True
         if progressed:
             self.last_ns = stamp_ns
         return (stamp_ns - self.last_ns) * 1e-9
+
+    def since_best_s(self, stamp_ns: int) -> float:
+        """Time since the distance last reached a new best [s] (0 before any step)."""
+        return 0.0 if self.best_m is None else (stamp_ns - self.best_ns) * 1e-9
 
 
 def longest_without_progress_s(stamps_ns: list[int], distances_m: list[float],
                                relocalising: list[bool] | None = None,
                                positions: list[tuple[float, float]] | None = None,
                                progress_m: float = PROGRESS_M,
-                               cell_m: float = PROGRESS_CELL_M) -> float:
+                               cell_m: float = PROGRESS_CELL_M,
+                               detour_s: float = PROGRESS_DETOUR_S) -> float:
     """Return the longest stretch without progress of a run [s], as :class:`RunEnd` times it.
 
     (:class:`ProgressClock` over the steps, restarted at every step flagged ``relocalising``.)
     """
-    clock, worst = ProgressClock(progress_m, cell_m), 0.0
+    clock, worst = ProgressClock(progress_m, cell_m, detour_s), 0.0
     for i, (t, d) in enumerate(zip(stamps_ns, distances_m)):
         if relocalising is not None and relocalising[i]:
-            clock = ProgressClock(progress_m, cell_m)
+            clock = clock.fresh()
             continue
         worst = max(worst, clock.update(t, d, None if positions is None else positions[i]))
     return worst
@@ -144,7 +169,7 @@ class RunEnd:
             self.radius95_m = radius95_m
         stalled = 0.0
         if goal_status == RELOCALISING:
-            self._progress = ProgressClock(self._progress.progress_m, self._progress.cell_m)
+            self._progress = self._progress.fresh()
         elif distance_m is not None and self.goal_ns is None:
             stalled = self._progress.update(stamp_ns, distance_m, position)
         if self.goal_ns is not None and stamp_ns * 1e-9 - self.goal_ns * 1e-9 >= self.settle_s:
