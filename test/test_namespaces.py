@@ -132,7 +132,10 @@ def test_default_qos_publishers_match_markers_monitor_recorder(tmp_path: Path) -
             for t, typ in GRAPH_TOPICS.items()}
     assert '/guidance/hazards' in pubs  # read by the marker node
     markers = MarkersNode(context=ctx)
-    monitor = MonitorNode(context=ctx, duration_s=1.0, dt_s=0.09, goal=(7.0, 4.0), quiet=True)
+    monitor = MonitorNode(context=ctx, duration_s=1.0, dt_s=0.09, goal=(7.0, 4.0),
+                          no_progress_s=120.0, quiet=True)
+    # the monitor ends a run as the headless runner does, no progress included
+    assert (monitor.log.goal, monitor.log.end.no_progress_s) == ((7.0, 4.0), 120.0)
     rec = GraphRecorder(context=ctx, path=str(tmp_path / 'qos.mcap'))
     nodes = [probe, markers, monitor]
     for n in nodes + [rec.node]:

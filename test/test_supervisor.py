@@ -100,6 +100,11 @@ def test_the_live_view_spawns_its_marker_node_through_the_run(tmp_path: Path) ->
 
 def test_an_outcome_carries_its_exit_code_and_the_first_end_wins() -> None:
     assert Outcome.ended('goal').exit_code == 0 and Outcome.ended('duration').exit_code == 1
+    # the monitor's RunEnd kinds (rover_common.run_end): their own codes, the reason kept
+    stuck = Outcome.ended('no progress for 120 s', 'no_progress')
+    assert stuck.exit_code == 8 and stuck.reason == 'no progress for 120 s'
+    assert Outcome.ended('goal reached, uncertain (95 % radius 0.43 m)',
+                         'goal_uncertain').exit_code == 9
     assert Outcome.interrupted(signal.SIGTERM).exit_code == EXIT_CODES['interrupted_sigterm']
     died = Outcome.node_died(ChildExit('di_controller', -signal.SIGKILL), 3.5)
     assert died.failure == {'node': 'di_controller', 'returncode': -signal.SIGKILL,

@@ -33,8 +33,9 @@ also watch the graph's topics for foreign publishers (rover_common.intruders).
 Exit codes (rover_common.run_end.EXIT_CODES): 0 goal reached, 1 duration reached without
 the goal, 2 bad configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
 6 a foreign publisher on the graph's topics (lockstep), 7 the recording failed (a write
-error: full disk, I/O error; the bag is cut back to its last complete record), 130
-interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
+error: full disk, I/O error; the bag is cut back to its last complete record), 8 no progress
+(``simulator.no_progress_s``), 9 goal reached but uncertain, 130 interrupted by SIGINT
+(Ctrl-C), 143 interrupted by SIGTERM.
 
 This module is the command line only: the run is :mod:`rover_bringup.run.graph_run`.
 """

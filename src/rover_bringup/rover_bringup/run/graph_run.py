@@ -26,8 +26,9 @@ whoever sees the end first:
 * the spinning thread: an exception out of a node's callback (one process).
 
 Exit codes (EXIT_CODES): 0 goal reached, 1 duration reached without the goal, 2 bad
-configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout,
-130 interrupted by SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
+configuration or usage, 3 a node died, 4 the graph stalled, 5 wall timeout, 6 foreign
+publisher, 7 recording failed, 8 no progress, 9 goal reached uncertain, 130 interrupted by
+SIGINT (Ctrl-C), 143 interrupted by SIGTERM.
 """
 from __future__ import annotations
 
@@ -95,9 +96,13 @@ class Outcome:
         return cls(kind, reason, failure, EXIT_CODES.get(kind, 1))
 
     @classmethod
-    def ended(cls, reason: str) -> Outcome:
-        """Return the run's own end: 'goal' or 'duration' (``RunEnd``)."""
-        return cls.of(reason, reason)
+    def ended(cls, reason: str, kind: str | None = None) -> Outcome:
+        """Return the run's own end (``RunEnd``: its reason and kind; kind None: the reason).
+
+        'goal', 'duration', 'no progress for N s' (kind 'no_progress', exit 8), 'goal
+        reached, uncertain (...)' (kind 'goal_uncertain', exit 9).
+        """
+        return cls.of(reason if kind is None else kind, reason)
 
     @classmethod
     def interrupted(cls, signum: int) -> Outcome:
@@ -223,7 +228,9 @@ class GraphRun:
         rclpy.init(context=self.context, args=self.supervisor.context_args(),
                    signal_handler_options=SignalHandlerOptions.NO)
         self.monitor = MonitorNode(context=self.context, duration_s=plan.duration_s,
-                                   dt_s=plan.dt_s, goal=plan.goal, limits=plan.limits,
+                                   dt_s=plan.dt_s, goal=plan.goal,
+                                   no_progress_s=float(plan.values['simulator']['no_progress_s']),
+                                   limits=plan.limits,
                                    quiet=cfg.quiet, on_end=self._on_monitor_end)
         self.add_node(self.monitor)
         if cfg.record:
@@ -285,7 +292,8 @@ class GraphRun:
         return True
 
     def _on_monitor_end(self, reason: str) -> None:
-        self.end(Outcome.ended(reason))
+        kind = None if self.monitor is None else self.monitor.log.end.kind
+        self.end(Outcome.ended(reason, kind))
 
     # -- run ----------------------------------------------------------------------------
     def spin(self) -> Outcome:

@@ -38,14 +38,16 @@ class MonitorNode(Node):
     """Assembles per-step rows from the graph's topics; decides when the run is over.
 
     The run ends as the headless runner ends it (``rover_common.run_end.RunEnd``): the goal
-    plus the settle time, or the scenario's duration; ``on_end(reason)`` is then called once
-    (in the thread that completed the step). ``limits`` are the array limits of
-    :func:`rover_bringup.run.plan.array_limits` (an array longer than its readers accept is
-    dropped here too).
+    plus the settle time, no progress for ``no_progress_s`` (the simulator's parameter; 0 =
+    never), or the scenario's duration; ``on_end(reason)`` is then called once (in the thread
+    that completed the step; the end's kind is ``self.log.end.kind``). ``limits`` are the
+    array limits of :func:`rover_bringup.run.plan.array_limits` (an array longer than its
+    readers accept is dropped here too).
     """
 
     def __init__(self, *, context: Context, duration_s: float, dt_s: float,
-                 goal: tuple[float, float], limits: Mapping[str, int] | None = None,
+                 goal: tuple[float, float], no_progress_s: float = 0.0,
+                 limits: Mapping[str, int] | None = None,
                  progress_every_s: float = 20.0, quiet: bool = False,
                  on_end: Callable[[str], None] | None = None,
                  grace_s: float = LOST_STEP_GRACE_S) -> None:
@@ -53,7 +55,7 @@ class MonitorNode(Node):
         self.lock = threading.RLock()
         self.assembler = StepAssembler(tuple(MONITOR_TOPICS), codec.step_time_ns(1, dt_s),
                                        grace_s)
-        self.log = StepLog(duration_s, dt_s)
+        self.log = StepLog(duration_s, dt_s, goal=goal, no_progress_s=no_progress_s)
         self.goal = goal
         self.quiet = quiet
         self.on_end = on_end
