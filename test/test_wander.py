@@ -1,8 +1,9 @@
-"""Issue 17: a wander over fresh ground that never gets closer ends as no progress.
+"""Issue 17: a wander that re-drives its own tracks, never closer, ends as no progress.
 
-The no-progress rule (``rover_common.run_end``) counts a square not visited before as progress
-only for ``PROGRESS_DETOUR_S`` after the distance to the goal last reached a new best. Hand-made
-step sequences with hand-derived end steps, and goalside world 162 of seed 11 headless (the
+The no-progress rule (``rover_common.run_end``) also counts the time spent, since the distance
+to the goal last reached a new best, on ground already driven (a square first entered more
+than ``PROGRESS_FRESH_S`` before), however often a fresh square comes. Hand-made step
+sequences with hand-derived end steps, and goalside world 162 of seed 11 headless (the
 wanderer between two discs by the goal that used to end by its duration).
 """
 from __future__ import annotations
@@ -15,7 +16,7 @@ import yaml
 
 from rover_bringup.config import resolve_all
 from rover_bringup.runner import run
-from rover_common.run_end import (EXIT_CODES, PROGRESS_DETOUR_S, ProgressClock, RunEnd,
+from rover_common.run_end import (EXIT_CODES, PROGRESS_FRESH_S, ProgressClock, RunEnd,
                                   longest_without_progress_s)
 
 PARAMS = Path(__file__).resolve().parent.parent / 'src/rover_bringup/config/params.yaml'
@@ -27,7 +28,7 @@ def _ns(k: int) -> int:
     return round(k * DT * NS)
 
 
-def _run_end(path, goal=(0.0, 0.0), no_progress_s=10.0, duration_s=10_000.0):
+def _run_end(path, goal=(0.0, 0.0), no_progress_s=60.0, duration_s=10_000.0):
     """Feed ``path(k) -> (x, y)`` to a RunEnd; return (the step it ends at, the end)."""
     end, k = RunEnd(duration_s, DT, no_progress_s=no_progress_s), 0
     while True:
@@ -38,45 +39,37 @@ def _run_end(path, goal=(0.0, 0.0), no_progress_s=10.0, duration_s=10_000.0):
         k += 1
 
 
-def test_the_detour_bound_is_ours_and_a_minute():
-    assert PROGRESS_DETOUR_S == 60.0
-    assert ProgressClock().detour_s == PROGRESS_DETOUR_S
+def test_fresh_ground_is_ours_and_twenty_seconds():
+    assert PROGRESS_FRESH_S == 20.0
+    assert ProgressClock().fresh_s == PROGRESS_FRESH_S
 
 
-def test_fresh_ground_counts_only_within_the_bound_after_the_best():
-    """Straight away from the goal at 0.01 m per step: a new square every 25 steps, no best.
+def test_time_on_old_ground_ends_a_run_that_finds_a_fresh_square_every_30_s():
+    """In square A from step 0, one step in a new square every 333 steps (29.97 s), never closer.
 
-    x = 1.125 + 0.01 k crosses a multiple of 0.25 m between steps 12 and 13, 37 and 38, ...:
-    squares are entered at k = 13 + 25 m. The best is step 0's; squares count while
-    k DT < 60 s (k < 666.7): the last one counted is k = 663. With no_progress_s = 10 s the run
-    ends at the first k with (k - 663) DT >= 10 s: k = 775 (69.75 s).
+    The time since the last progress never exceeds 29.97 s (the old rule alone never ends it
+    with no_progress_s = 60 s). Steps in A count as old ground once A was first entered more
+    than 20 s before: from k = 223 (20.07 s), one period each; the steps in new squares
+    (k = 333, 666, ...) do not. 60 s is 667 periods (666 give 59.94 s): 667 old steps after
+    k = 222, with k = 333 and 666 between, end the run at k = 222 + 667 + 2 = 891 (80.19 s).
     """
-    k, end = _run_end(lambda k: (1.125 + 0.01 * k, 0.0))
-    assert end.kind == 'no_progress' and end.reason == 'no progress for 10 s'
-    assert k == 775
-    # the same walk, every square counted (no bound): never ends (checked over 2000 steps)
-    clock = ProgressClock(detour_s=math.inf)
-    assert max(clock.update(_ns(k), 1.125 + 0.01 * k, (1.125 + 0.01 * k, 0.0))
-               for k in range(2000)) == pytest.approx(24 * DT)
+    def position(k):
+        m, r = divmod(k, 333)
+        return (0.1 + 0.25 * m, 0.1) if r == 0 and m > 0 else (0.1, 0.1)
 
-
-def test_a_wander_around_the_goal_over_fresh_ground_ends_after_the_bound():
-    """A circle of radius 2 m around the goal at 0.05 m/s: never closer, fresh squares.
-
-    The lap takes 2 pi 2 / 0.05 = 251 s, so within the first 70 s every square is new; the best
-    is step 0's. New squares count until 60 s; the last counted one comes at most one square's
-    crossing (0.25 m diagonal: < 7.1 s) before: the run ends 10 s after it, in (63, 70] s.
-    """
-    w = 0.05 / 2.0   # rad/s
-    k, end = _run_end(lambda k: (2.0 * math.cos(w * k * DT), 2.0 * math.sin(w * k * DT)))
-    assert end.kind == 'no_progress'
-    assert 60.0 + 10.0 - 7.1 < k * DT <= 60.0 + 10.0 + DT
-    # before the bound (the old rule): fresh squares keep it going the whole lap
-    clock = ProgressClock(detour_s=math.inf)
-    worst = max(clock.update(_ns(k), 2.0, (2.0 * math.cos(w * k * DT),
-                                           2.0 * math.sin(w * k * DT)))
-                for k in range(round(240.0 / DT)))
-    assert worst < 10.0
+    end, k = RunEnd(10_000.0, DT, no_progress_s=60.0), 0
+    while end.update(_ns(k), False, 5.0, position=position(k)) is None:
+        k += 1
+    assert end.kind == 'no_progress' and end.reason == 'no progress for 60 s'
+    assert k == 891
+    # the old rule alone: the time since the last progress, at most 332 periods
+    clock = ProgressClock(fresh_s=math.inf)
+    assert max(clock.update(_ns(j), 5.0, position(j)) for j in range(3000)) == pytest.approx(
+        332 * DT)
+    # a new best resets the time on old ground: 0.05 m closer every 60 s never ends it
+    end = RunEnd(10_000.0, DT, no_progress_s=60.0)
+    assert all(end.update(_ns(j), False, 5.0 - 0.05 * (j // 600), position=position(j)) is None
+               for j in range(3000))
 
 
 def test_a_back_and_forth_wander_drifting_onto_fresh_ground_ends():
@@ -84,58 +77,55 @@ def test_a_back_and_forth_wander_drifting_onto_fresh_ground_ends():
 
     Every second sweep (20 s each at 0.05 m/s) is on a new column of 0.25 m squares, so fresh
     ground comes at least every 25 s: with no_progress_s = 60 s the old rule never ends it.
-    The best is where |y| <= 0.216 m on the first sweep (d <= 2.062 - 0.05 m), at 5.7 s; it
-    never gets closer. Squares count until 65.7 s: it ends 60 s after the last one counted,
-    in [60, 125.7] s.
+    It never gets closer after 5.7 s (|y| <= 0.216 m on the first sweep: d <= 2.062 - 0.05 m).
+    Each repeated sweep re-drives squares of the one before; the part first entered more than
+    20 s before (at least its last 5 s of 20) is old ground: at least 5 s per 40 s, so 60 s of
+    it within 12 cycles (480 s) plus the first 40 s.
     """
     def path(k):
         sweep, f = divmod(k * DT / 20.0, 1.0)
         y = (f if sweep % 2 == 0 else 1.0 - f) - 0.5
         return -(2.0 + 0.125 * sweep), y     # the goal at (0, 0)
-    k, end = _run_end(path, no_progress_s=60.0)
-    assert end.kind == 'no_progress' and 60.0 <= k * DT <= 5.7 + 60.0 + 60.0 + DT
-    stamps = [_ns(j) for j in range(round(600.0 / DT))]
+    k, end = _run_end(path)
+    assert end.kind == 'no_progress' and 60.0 <= k * DT <= 40.0 + 480.0
+    stamps = [_ns(j) for j in range(round(800.0 / DT))]
     pts = [path(j) for j in range(len(stamps))]
     dist = [math.hypot(x, y) for x, y in pts]
-    assert longest_without_progress_s(stamps, dist, positions=pts, detour_s=math.inf) < 30.0
+    assert longest_without_progress_s(stamps, dist, positions=pts, fresh_s=math.inf) < 30.0
 
 
-def test_a_long_detour_that_gets_closer_in_the_end_goes_on():
-    """A detour 3 m sideways (60 s) on fresh ground, then along the goal line: never ends.
+def test_a_long_detour_on_fresh_ground_that_gets_closer_in_the_end_goes_on():
+    """A U-shaped detour 4 m sideways, then along the goal line: 122 s without a new best.
 
-    Start (5, 0), goal (0, 0), 0.05 m/s: up to (5, 3) (60 s, the distance grows to 5.83 m),
-    then toward (0, 3): a new best (<= 4.95 m) at x <= 3.94 m, 21 s later; then down to the
-    goal. 81 s without a new best, more than no_progress_s = 60 s: the distance alone would
-    end it. The squares of the first leg count (they come within 60 s of the best), the last
-    at y = 2.75 m (55.1 s); the new best comes at 81.3 s: 26.2 s without progress.
+    Start (5, 0), goal (0, 0), 0.05 m/s: up to (5, 4) (80 s, the distance grows to 6.4 m),
+    then toward (-1, 4): a new best (<= 4.95 m) at x <= 2.92 m, 41.6 s later; then down to
+    (0, 0)... every square on the way is new: no old ground, a fresh square every 5 s. The
+    distance alone (a clock on the best) would end it at 60 s.
     """
     v = 0.05
 
     def path(k):
         s = v * k * DT   # the arc length driven
-        if s <= 3.0:
+        if s <= 4.0:
             return 5.0, s
-        if s <= 8.0:
-            return 5.0 - (s - 3.0), 3.0
-        return 0.0, max(0.0, 3.0 - (s - 8.0))
+        if s <= 9.0:
+            return 5.0 - (s - 4.0), 4.0
+        return 0.0, max(0.0, 4.0 - (s - 9.0))
 
-    end = RunEnd(10_000.0, DT, no_progress_s=60.0)
-    k = 0
+    end, clock = RunEnd(10_000.0, DT, no_progress_s=60.0), ProgressClock()
+    k, since_best = 0, 0.0
     while path(k) != (0.0, 0.0):
         x, y = path(k)
         assert end.update(_ns(k), False, math.hypot(x, y), position=(x, y)) is None
+        clock.update(_ns(k), math.hypot(x, y), (x, y))
+        since_best = max(since_best, clock.since_best_s(_ns(k)))
         k += 1
+    assert since_best == pytest.approx(121.6, abs=0.1) and clock.old_ground_ns == 0
     stamps = [_ns(j) for j in range(k)]
     pts = [path(j) for j in range(k)]
     dist = [math.hypot(x, y) for x, y in pts]
-    # the last square counted at k = 612, the new best at k = 903: 290 steps between
-    assert longest_without_progress_s(stamps, dist, positions=pts) == pytest.approx(290 * DT)
-    assert longest_without_progress_s(stamps, dist) > 80.0   # without the squares: 81 s
-    clock = ProgressClock()
-    for t, d, p in zip(stamps, dist, pts):
-        clock.update(t, d, p)
-        if t == _ns(778):   # 70.02 s: no new best since step 0
-            assert clock.since_best_s(t) == pytest.approx(778 * DT)
+    assert longest_without_progress_s(stamps, dist, positions=pts) <= 5.0 + DT
+    assert longest_without_progress_s(stamps, dist) > 120.0   # without the squares
 
 
 # ----------------------------------------------------------------------------- headless
@@ -159,9 +149,10 @@ WORLD_162 = {'scenario': {
 def test_goalside_world_162_ends_as_no_progress(tmp_path):
     """World 162 wanders between the two discs by the goal and ends as no progress.
 
-    It reaches 1.25 m of the goal at 161.7 s, then wanders between the discs (new squares
-    up to 187 s after that best): it used to end by its duration (405.3 s, exit 1); now it ends
-    no_progress_s = 120 s after the last square counted (168.6 s), at 288.6 s (exit 8).
+    It reaches 1.25 m of the goal at 161.7 s, then wanders between the discs, re-driving its
+    tracks with a fresh square now and then (the last 187 s after that best): it used to end by
+    its duration (405.3 s, exit 1); now its time on old ground since that best reaches
+    no_progress_s = 120 s at 336.1 s (exit 8).
     """
     scenario = tmp_path / 'world_162.yaml'
     scenario.write_text(yaml.safe_dump(WORLD_162))
@@ -169,6 +160,7 @@ def test_goalside_world_162_ends_as_no_progress(tmp_path):
     s = res.summary
     assert res.end_kind == 'no_progress' and EXIT_CODES[res.end_kind] == 8
     assert s['end_reason'] == 'no progress for 120 s'
-    assert s['sim_time_s'] < 300.0 and s['goal_claim'] is None and not s['success']
+    assert s['sim_time_s'] == pytest.approx(336.06) and s['goal_claim'] is None
+    assert not s['success']
     assert s['longest_without_progress_s'] >= 120.0
     assert s['longest_without_closer_s'] == pytest.approx(s['sim_time_s'] - 161.73, abs=0.1)

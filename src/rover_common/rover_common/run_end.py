@@ -10,14 +10,15 @@ visited before) ends with the reason ``'no progress for N s'`` instead of circli
 duration runs out. Both use the SLAM estimate (what the rover knows). New ground counts so
 that a long detour around a hazard is progress; an orbit or a stall revisits its ground.
 
-New ground counts only for ``PROGRESS_DETOUR_S`` after the distance last reached a new best:
-a detour must get closer in the end. So a rover that wanders back and forth by the goal,
-entering a fresh square now and then but never closer (goalside world 162 of seed 11: between
-two discs, 1.25 m from the goal at best), ends ``no_progress_s`` after the last square it
-entered within that bound, at most ``PROGRESS_DETOUR_S + no_progress_s`` after its best, and at
-least ``no_progress_s`` after it (a run whose distance reaches a new best at least every
-``no_progress_s`` never ends so). A goalside detour around a disc goes about 50 s without a new
-best (docs/results.md, issue 17).
+Ground it had been on counts against it even while it enters fresh squares now and then: a
+rover that has spent ``no_progress_s`` since its distance last reached a new best on ground it
+had already been on (in a square it first entered more than ``PROGRESS_FRESH_S`` before) ends
+the same way. So a rover that wanders back and forth by the goal, re-driving its own tracks
+with a fresh square every half minute but never closer (goalside world 162 of seed 11: between
+two discs, 1.25 m from the goal at best), ends as no progress; a detour, however long, that
+drives on fresh ground (goalside world 190: 270 s without a new best, around both discs, about
+70 s of it on old ground) goes on until it gets closer. The time without progress
+(:class:`ProgressClock`) is the larger of the two.
 """
 from __future__ import annotations
 
@@ -29,34 +30,37 @@ from rover_common.codec import step_time_ns
 GOAL_SETTLE_S = 2.0  # ours: after the goal is reached the run goes on this long (at rest)
 PROGRESS_M = 0.05    # ours: progress = the distance to the goal comes this far below its best,
 PROGRESS_CELL_M = 0.25  # ours: ... or the rover enters a square of this side not visited before
-PROGRESS_DETOUR_S = 60.0  # ours: ... at most this long after the distance's last new best
+PROGRESS_FRESH_S = 20.0  # ours: a square is fresh ground this long after it is first entered
 NO_PROGRESS_KIND = 'no_progress'
 UNCERTAIN_KIND = 'goal_uncertain'
 RELOCALISING, UNCERTAIN = 2, 3   # Velocity.goal_status codes (rover_common.messages.GOAL_STATUSES)
 
 
 class ProgressClock:
-    """Time since the rover last progressed [s]: closer to the goal than ever, or new ground.
+    """Time without progress [s]: since closer to the goal than ever or new ground, or on old.
 
     Progress: the distance to the goal comes ``progress_m`` below its best, or the position
-    (when given) enters a ``cell_m`` square never visited before, less than ``detour_s`` after
-    the distance last reached a new best (a square entered later is visited, not progress).
-    :attr:`best_ns` is the stamp of that last new best.
+    (when given) enters a ``cell_m`` square never visited before. :meth:`update` returns the
+    larger of the time since the last progress and the time spent, since the last new best,
+    in squares first entered more than ``fresh_s`` before (old ground; a step counts its
+    period). :attr:`best_ns` is the stamp of the last new best.
     """
 
     def __init__(self, progress_m: float = PROGRESS_M, cell_m: float = PROGRESS_CELL_M,
-                 detour_s: float = PROGRESS_DETOUR_S) -> None:
+                 fresh_s: float = PROGRESS_FRESH_S) -> None:
         self.progress_m = progress_m
         self.cell_m = cell_m
-        self.detour_s = detour_s
+        self.fresh_s = fresh_s
         self.best_m: float | None = None
         self.best_ns = 0
         self.last_ns = 0
-        self._visited: set[tuple[int, int]] = set()
+        self.old_ground_ns = 0   # time on old ground since the last new best [ns]
+        self._prev_ns: int | None = None
+        self._first_ns: dict[tuple[int, int], int] = {}   # square -> when first entered
 
     def fresh(self) -> ProgressClock:
         """Return a new clock with the same constants (a restart)."""
-        return ProgressClock(self.progress_m, self.cell_m, self.detour_s)
+        return ProgressClock(self.progress_m, self.cell_m, self.fresh_s)
 
     def update(self, stamp_ns: int, distance_m: float,
                position: tuple[float, float] | None = None) -> float:
@@ -64,15 +68,19 @@ class ProgressClock:
         progressed = False
         if self.best_m is None or distance_m <= self.best_m - self.progress_m:
             self.best_m, self.best_ns, progressed = distance_m, stamp_ns, True
+            self.old_ground_ns = 0
         if position is not None:
             cell = (math.floor(position[0] / self.cell_m), math.floor(position[1] / self.cell_m))
-            if cell not in self._visited:
-                self._visited.add(cell)
-                if (stamp_ns - self.best_ns) * 1e-9 < self.detour_s:
-                    progressed = True
+            first = self._first_ns.setdefault(cell, stamp_ns)
+            if first == stamp_ns:
+                progressed = True
+            elif (not progressed and self._prev_ns is not None
+                  and (stamp_ns - first) * 1e-9 > self.fresh_s):
+                self.old_ground_ns += stamp_ns - self._prev_ns
+        self._prev_ns = stamp_ns
         if progressed:
             self.last_ns = stamp_ns
-        return (stamp_ns - self.last_ns) * 1e-9
+        return max(stamp_ns - self.last_ns, self.old_ground_ns) * 1e-9
 
     def since_best_s(self, stamp_ns: int) -> float:
         """Time since the distance last reached a new best [s] (0 before any step)."""
@@ -84,12 +92,12 @@ def longest_without_progress_s(stamps_ns: list[int], distances_m: list[float],
                                positions: list[tuple[float, float]] | None = None,
                                progress_m: float = PROGRESS_M,
                                cell_m: float = PROGRESS_CELL_M,
-                               detour_s: float = PROGRESS_DETOUR_S) -> float:
+                               fresh_s: float = PROGRESS_FRESH_S) -> float:
     """Return the longest stretch without progress of a run [s], as :class:`RunEnd` times it.
 
     (:class:`ProgressClock` over the steps, restarted at every step flagged ``relocalising``.)
     """
-    clock, worst = ProgressClock(progress_m, cell_m, detour_s), 0.0
+    clock, worst = ProgressClock(progress_m, cell_m, fresh_s), 0.0
     for i, (t, d) in enumerate(zip(stamps_ns, distances_m)):
         if relocalising is not None and relocalising[i]:
             clock = clock.fresh()

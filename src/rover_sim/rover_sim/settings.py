@@ -16,7 +16,7 @@ import numpy as np
 
 from rover_common import graph, limits, paper
 from rover_common.params import ParamSpec, resolve
-from rover_common.run_end import PROGRESS_CELL_M, PROGRESS_DETOUR_S, PROGRESS_M
+from rover_common.run_end import PROGRESS_CELL_M, PROGRESS_FRESH_S, PROGRESS_M
 from rover_common.scenario import Scenario, load_scenario
 from rover_sim.dynamics import CrawlerDynamics, OdometryNoise, RoverParameters, RoverState
 from rover_sim.sensor import RangeBearingSensor, SensorConfig
@@ -63,8 +63,9 @@ SIM_SPECS = COMMON_SPECS + (
     P('duration_s', 400.0, 'simulated time after which the simulator stops stepping [s]'),
     P('no_progress_s', 120.0, "the run ends as 'no progress for N s' when for this long the "
       f"SLAM estimate has neither come {PROGRESS_M:g} m closer to the goal than ever before "
-      f'nor entered a {PROGRESS_CELL_M:g} m square it had not visited within '
-      f'{PROGRESS_DETOUR_S:g} s of its last new best distance [s] (rover_common.run_end; the '
+      f'nor entered a {PROGRESS_CELL_M:g} m square it had not visited, or when it has spent '
+      'this long since its last new best distance on ground it had been on (a square first '
+      f'entered more than {PROGRESS_FRESH_S:g} s before) [s] (rover_common.run_end; the '
       'headless runner and the launcher; 0 = never)'),
     P('substeps', 9, 'internal integration steps per control period'),
     P('start_pose', [1.0, 3.0, 0.0], 'start x [m], y [m] (Table II), psi [rad] (ours)'),
