@@ -130,9 +130,9 @@ class RunEnd:
     ``update(stamp_ns, hold, distance_m)`` is called once per step in stamp order with the
     guidance's hold flag (``Velocity.hold``: the goal is reached) and the estimated distance
     to the goal; it returns ``'goal'`` once the goal was reached ``settle_s`` ago,
-    ``'no progress for N s'`` (:attr:`kind` ``'no_progress'``) once the distance has not
-    progressed for ``no_progress_s`` (0, or no distance given: never), ``'duration'`` at
-    the last step, else None.
+    ``'no progress for N s'`` (:attr:`kind` ``'no_progress'``) once the time without progress
+    (:class:`ProgressClock`) reaches ``no_progress_s`` (0, or no distance given: never),
+    ``'duration'`` at the last step, else None.
     """
 
     duration_s: float
