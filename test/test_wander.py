@@ -78,16 +78,16 @@ def test_a_back_and_forth_wander_drifting_onto_fresh_ground_ends():
     Every second sweep (20 s each at 0.05 m/s) is on a new column of 0.25 m squares, so fresh
     ground comes at least every 25 s: with no_progress_s = 60 s the old rule never ends it.
     It never gets closer after 5.7 s (|y| <= 0.216 m on the first sweep: d <= 2.062 - 0.05 m).
-    Each repeated sweep re-drives squares of the one before; the part first entered more than
-    20 s before (at least its last 5 s of 20) is old ground: at least 5 s per 40 s, so 60 s of
-    it within 12 cycles (480 s) plus the first 40 s.
+    Each second sweep re-drives the squares of the one before it in reverse: its last two
+    squares (10 s), first entered 25-40 s before, are old ground, 10 s per 40-s cycle: 60 s of
+    it after six cycles, about 260 s (asserted: within twelve, 5 s per cycle, plus 40 s).
     """
     def path(k):
         sweep, f = divmod(k * DT / 20.0, 1.0)
         y = (f if sweep % 2 == 0 else 1.0 - f) - 0.5
         return -(2.0 + 0.125 * sweep), y     # the goal at (0, 0)
     k, end = _run_end(path)
-    assert end.kind == 'no_progress' and 60.0 <= k * DT <= 40.0 + 480.0
+    assert end.kind == 'no_progress' and 240.0 <= k * DT <= 40.0 + 480.0
     stamps = [_ns(j) for j in range(round(800.0 / DT))]
     pts = [path(j) for j in range(len(stamps))]
     dist = [math.hypot(x, y) for x, y in pts]
