@@ -83,9 +83,13 @@ class Outcome:
         return cls(kind, reason, failure, EXIT_CODES.get(kind, 1))
 
     @classmethod
-    def ended(cls, reason: str) -> Outcome:
-        """Return the run's own end: 'goal' or 'duration' (``RunEnd``)."""
-        return cls.of(reason, reason)
+    def ended(cls, reason: str, kind: str | None = None) -> Outcome:
+        """Return the run's own end (``RunEnd``: its reason and kind; kind None: the reason).
+
+        'goal', 'duration', 'no progress for N s' (kind 'no_progress', exit 8), 'goal
+        reached, uncertain (...)' (kind 'goal_uncertain', exit 9).
+        """
+        return cls.of(reason if kind is None else kind, reason)
 
     @classmethod
     def interrupted(cls, signum: int) -> Outcome:
@@ -219,7 +223,9 @@ class GraphRun(GraphStop):
         rclpy.init(context=self.context, args=self.supervisor.context_args(),
                    signal_handler_options=SignalHandlerOptions.NO)
         self.monitor = MonitorNode(context=self.context, duration_s=plan.duration_s,
-                                   dt_s=plan.dt_s, goal=plan.goal, limits=plan.limits,
+                                   dt_s=plan.dt_s, goal=plan.goal,
+                                   no_progress_s=float(plan.values['simulator']['no_progress_s']),
+                                   limits=plan.limits,
                                    quiet=cfg.quiet, on_end=self._on_monitor_end)
         self.add_node(self.monitor)
         if cfg.record:
@@ -281,7 +287,8 @@ class GraphRun(GraphStop):
         return True
 
     def _on_monitor_end(self, reason: str) -> None:
-        self.end(Outcome.ended(reason))
+        kind = None if self.monitor is None else self.monitor.log.end.kind
+        self.end(Outcome.ended(reason, kind))
 
     # -- run ----------------------------------------------------------------------------
     def spin(self) -> Outcome:
