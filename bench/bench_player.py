@@ -7,7 +7,7 @@ span (``PlayStats.wall_s``) and the span between the first and last message rece
 a ratio to the ideal 1.0 s / rate, then the time from ``Player.stop()`` to the end of a looping
 playback (the player sleeps in slices of at most 50 ms).
 
-Run: ``source /work/wt/env.sh && python bench/bench_player.py [--rate 4] [--repeat 5]``.
+Run: ``source setup.bash && python bench/bench_player.py [--rate 4] [--repeat 5]``.
 """
 from __future__ import annotations
 

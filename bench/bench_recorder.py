@@ -7,7 +7,7 @@ all), then the recorder's node is spun until every message is written, either by
 followed by ``Recorder.take_pending`` (how it runs now). Prints messages per second and the
 ratio. A lockstep many-process paper run sends about 2000 recorded messages per second.
 
-Run: ``source /work/wt-env.sh && python bench/bench_recorder.py [--per-topic 900]``.
+Run: ``source setup.bash && python bench/bench_recorder.py [--per-topic 900]``.
 """
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ For PoseStamped, PoseArray of 8 planar points and PoseWithCovarianceStamped it t
 rclpy build+serialize_message, our encode, rclpy deserialize_message (+ reading the fields
 the nodes need) and our decode, and prints microseconds per message and the ratios.
 
-Run: ``source /work/wt-env.sh && python bench/bench_wire.py [--repeat 5] [--number 20000]``.
+Run: ``source setup.bash && python bench/bench_wire.py [--repeat 5] [--number 20000]``.
 """
 from __future__ import annotations
 

@@ -9,7 +9,7 @@ and with PyYAML's own ``CSafeLoader`` (no strict checks) for scale. Each is time
 loaded machine) and its wall time are printed, then the pure/libyaml ratio. Last, the time
 of ``load_scenario`` read twice (the second read parses nothing: the same bytes).
 
-Run: ``source /work/wt/env.sh && python bench/bench_yaml.py [--landmarks 10000]``.
+Run: ``source setup.bash && python bench/bench_yaml.py [--landmarks 10000]``.
 """
 from __future__ import annotations
 

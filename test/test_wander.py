@@ -130,8 +130,8 @@ def test_a_long_detour_on_fresh_ground_that_gets_closer_in_the_end_goes_on():
 
 # ----------------------------------------------------------------------------- headless
 
-# goalside world 162 of seed 11 (rover_bringup.worlds, /work/camp/goalside_final): two discs
-# of 0.69 m with a 0.68 m gap in front of the goal, a small one on the way
+# goalside world 162 of seed 11 (rover_bringup.worlds; campaign --seed 11 --worlds goalside):
+# two discs of 0.69 m with a 0.68 m gap in front of the goal, a small one on the way
 WORLD_162 = {'scenario': {
     'name': 'goalside-11-162', 'seed': 621700470,
     'start': [6.9699, 2.4611, 0.012454], 'goal': [10.893, -0.2254], 'duration_s': 405.3,
