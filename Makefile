@@ -93,4 +93,4 @@ bench: build
 	$(PY) bench/bench_graph.py
 
 clean:
-	rm -rf build install log build.log
+	rm -rf build install log build.log .pycache

@@ -12,7 +12,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
 from rover_common import graph
-from rover_common.intruders import Endpoint, foreign_publishers, refusing_readers
+from rover_common.intruders import Endpoint, downstream_of, foreign_publishers, refusing_readers
 
 WAIT_S = 20.0  # bound on a condition wait (discovery), not a timing claim
 
@@ -41,6 +41,16 @@ def test_refusing_readers_are_the_readers_of_the_topic_in_refuse_mode() -> None:
     # the clock: every node but the simulator reads it
     assert refusing_readers('clock', refuse) == sorted(n for n in graph.NODES
                                                        if n != 'simulator')
+
+
+def test_downstream_of_follows_the_loop() -> None:
+    # every node of the graph is in its loop: whichever refuses a topic, what it publishes
+    # feeds every step topic (controller -> thrust -> simulator -> ... -> controller)
+    loop = {t for n in graph.NODES.values() for t in n.outputs}
+    for name in graph.NODES:
+        assert downstream_of([name]) == loop, name
+    # no node (a viewer, a name outside the graph): nothing a step waits for
+    assert downstream_of([]) == set() == downstream_of(['no_such_node'])
 
 
 def _spin(ex: Any, until: Callable[[], bool]) -> bool:

@@ -293,6 +293,8 @@ def _refuse_expansions(text: str) -> None:
                 raise _refusal(_alias(event.anchor), event)
             elif kind is DocumentEndEvent:
                 break
+            elif event is None or kind is StreamEndEvent:  # not from libyaml 0.2.5: be safe
+                raise _PurePath
         if not parser.check_event(StreamEndEvent):
             event = parser.get_event()
             raise ComposerError('expected a single document in the stream',

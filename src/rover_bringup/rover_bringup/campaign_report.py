@@ -180,7 +180,7 @@ def _predicted(mean: float | None, n: int, runs: int) -> str:
     """Show a mean predicted probability with two decimals (99.99 % is not 100 %), or why none."""
     if not n or mean is None:
         return 'n/a (not in these rows)'
-    shown = f'{100 * mean:.2f} %'
+    shown = '> 99.99 %' if 0.9999 < mean < 1.0 else f'{100 * mean:.2f} %'
     return shown if n == runs else f'{shown} ({n} runs)'
 
 

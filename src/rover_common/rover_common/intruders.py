@@ -81,6 +81,26 @@ def describe(topic: str, foreign: Iterable[str]) -> str:
     return f'foreign publisher on {topic}: {", ".join(foreign)}'
 
 
+def downstream_of(nodes: Iterable[str]) -> set[str]:
+    """Return the topic keys that ``nodes`` publish, and those of every node fed by them (closure).
+
+    The graph's loop (controller -> thrust -> simulator -> ...) makes this most of the step
+    topics for any node in it; a viewer's outputs feed nothing.
+    """
+    topics: set[str] = set()
+    todo = [n for n in nodes if n in graph.NODES]
+    seen: set[str] = set()
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        new = set(graph.NODES[name].outputs) - topics
+        topics |= new
+        todo += [n.name for n in graph.NODES.values() if new & set(n.inputs)]
+    return topics
+
+
 def refusing_readers(key: str, modes: Mapping[str, str]) -> list[str]:
     """Return the graph's nodes that read topic ``key`` and refuse it (``modes``: node -> mode).
 

@@ -90,8 +90,10 @@ class StepLog:
 
     ``take(t_ns, values)`` logs one step from the values of its ``MONITOR_INPUTS`` topics and
     returns why the run ends with it ('goal' once the goal was reached the settle time ago,
-    'no progress for N s' when ``goal`` is given and the SLAM estimate's distance to it has not
-    progressed for ``no_progress_s``, 'duration' at the last step; ``RunEnd``), else None.
+    'goal reached, uncertain (95 % radius X m)' for an uncertain claim, 'no progress for N s'
+    when ``goal`` is given and the rover has not progressed for ``no_progress_s``
+    (``rover_common.run_end.ProgressClock``: no closer to the goal, or only old ground),
+    'duration' at the last step; ``RunEnd``), else None.
     Steps after the end are not logged.
 
     Each row goes to every callable of ``sinks`` (a streaming summary, a CSV writer), and is
@@ -115,7 +117,7 @@ class StepLog:
 
     @property
     def reason(self) -> str | None:
-        """Why the run ended ('goal', 'duration'), None while it goes on."""
+        """Why the run ended (``RunEnd.reason``: goal, uncertain, no progress, duration)."""
         return self.end.reason
 
     @property

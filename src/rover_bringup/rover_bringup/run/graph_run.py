@@ -56,7 +56,7 @@ from rover_common import graph
 from rover_common.names import normalize_namespace, resolve_topic
 from rover_common.ros import ReadyAnnouncer, make_executor
 from rover_common.intruders import (FOREIGN_CHECK_PERIOD_S, Endpoint, describe,
-                                    foreign_publishers, refusing_readers)
+                                    downstream_of, foreign_publishers, refusing_readers)
 from rover_common.run_end import EXIT_CODES
 
 # How a run ended -> the launcher's exit code: rover_common.run_end.EXIT_CODES (shared with
@@ -339,9 +339,12 @@ class GraphRun(GraphStop):
         limit = self.plan.first_step_limit_s if m.next_ns == 0 else self.cfg.stall_timeout_s
         waited = m.waited_s(now)
         if waited > limit:
+            missing = set(m.missing_keys())
             for topic, (key, found) in self.foreign_now.items():
                 readers = refusing_readers(key, self.plan.foreign_modes)
-                if readers:  # the step waits for what a node refuses: the intruder's doing
+                # the step waits for what a refusing node (or one it feeds) publishes: the
+                # intruder's doing; a refusing viewer feeds no step topic
+                if readers and missing & downstream_of(readers):
                     return Outcome.refused(topic, found, readers, m.next_ns * 1e-9,
                                            m.missing_topics(), waited)
             o = Outcome.stalled(m.next_ns * 1e-9, m.missing_topics(), waited)

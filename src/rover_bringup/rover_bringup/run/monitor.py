@@ -110,6 +110,11 @@ class MonitorNode(Node):
         """The stamps of the steps given up [s]."""
         return [t * 1e-9 for t in self.assembler.lost]
 
+    def missing_keys(self) -> list[str]:
+        """Topic keys (rover_common.graph) the next step still waits for."""
+        with self.lock:
+            return list(self.assembler.missing())
+
     def missing_topics(self) -> list[str]:
         """Topics the next step still waits for."""
         with self.lock:
