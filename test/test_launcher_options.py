@@ -86,3 +86,21 @@ def test_multi_process_recording_loses_nothing(tmp_path: Path) -> None:
     rec = summary['recording']
     assert rec['lost'] == 0, rec['topics']
     assert all(c['recorded'] == len(rows) for c in rec['topics'].values()), rec['topics']
+
+
+def test_the_launcher_ends_on_no_progress_on_the_step_the_headless_runner_does(tmp_path: Path):
+    # the paper run goes 4.5 s at most without progress: with no_progress_s 3 s both end on
+    # the same step (18.63 s), as 'no progress for 3 s', exit 8 (the monitor's RunEnd)
+    over = {'simulator': {'no_progress_s': 3.0}}
+    summary, rows = launch(LaunchConfig(params=str(PARAMS), scenario=str(SCENARIO),
+                                        quiet=True, wall_timeout_s=120.0, overrides=over))
+    g = summary['graph']
+    assert (g['end_kind'], g['exit_code']) == ('no_progress', 8), g['end_reason']
+    assert summary['end_reason'] == 'no progress for 3 s'
+    out = tmp_path / 'h'
+    assert headless.main(['--set', 'simulator.no_progress_s=3', '--no-progress',
+                          '--out', str(out)]) == 8
+    h = yaml.safe_load((tmp_path / 'h.summary.json').read_text())   # JSON is YAML
+    assert (h['end_reason'], h['steps'], h['sim_time_s']) == (
+        summary['end_reason'], summary['steps'], summary['sim_time_s'])
+    assert len(rows) == h['steps']

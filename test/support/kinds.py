@@ -140,6 +140,8 @@ TESTS: dict[str, str] = {
     'test_launch_file.py::test_launch_file_runs_the_paper_scenario_to_the_goal': 'process',
     'test_launcher_options.py::test_clock_mode_and_overrides_reach_the_nodes': 'process',
     'test_launcher_options.py::test_multi_process_recording_loses_nothing': 'process',
+    'test_launcher_options.py::test_the_launcher_ends_on_no_progress_on_the_step_the_headless_runner_does':
+        'ros',
     'test_namespaces.py::test_namespace_helpers': 'core',
     'test_namespaces.py::test_namespaced_rover_many_processes_cli': 'process',
     'test_nodes.py::test_invalid_parameter_process_exits_with_message': 'process',

@@ -429,7 +429,7 @@ class GraphRun(GraphStop):
         assert m is not None, 'summary() before start()'
         o = self.outcome or Outcome.of('unknown', 'not ended')
         s = summarize(m.rows, **scoring_context(self.values), wall_s=wall_s,
-                      final_landmarks=m.final_landmarks)
+                      final_landmarks=m.final_landmarks, end_reason=m.log.reason)
         s['graph'] = {'processes': self.cfg.processes, 'clock': self.cfg.clock,
                       'namespace': self.namespace,
                       'end_reason': o.reason, 'end_kind': o.kind, 'exit_code': o.exit_code,
