@@ -69,10 +69,9 @@ lint: venv
 # Everything: lint, then every test (markers core, ros, process; test/support/kinds.py).
 # colcon and the lint run at once (colcon builds its packages in a dependency chain and leaves
 # a core idle); the tests in TEST_JOBS pytest-xdist workers, whole modules each, the longest
-# first (test/support/schedule.py), every worker on a DDS domain of its own. Three workers on
-# the 2 cores: real-time runs, launched processes and DDS discovery leave a core idle at times
-# (2 workers kept 159 % of 200 % busy), and a third fills it.
-TEST_JOBS ?= 3
+# first (test/support/schedule.py), every worker on a DDS domain of its own. Two workers keep
+# the 2 cores 159 % busy (6 min 48 s on a fresh clone); three were slower (7 min 6 s).
+TEST_JOBS ?= 2
 test: dask-extra
 	$(MAKE) --no-print-directory -j2 build lint
 	$(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope test
