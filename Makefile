@@ -22,7 +22,7 @@ export PYTHONPYCACHEPREFIX := $(CURDIR)/.pycache
 .PHONY: venv dask-extra build run reference headless lint test test-fast test-ros bench campaign clean
 
 # The packages are installed with uv (pinned below; pip when uv cannot run): it fetches in
-# parallel and takes about 1 minute where pip takes about 5 on this 2-core machine.
+# parallel and takes about 20 s where pip takes about 5 minutes on this 2-core machine.
 UV_VERSION := 0.13.15
 UV := $(VENV)/bin/uv
 PIP_INSTALL = { $(UV) pip install -q --python $(PY) -r $(1) || $(PY) -m pip install -q -r $(1) $(QUIET_PIP); }
