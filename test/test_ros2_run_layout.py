@@ -222,6 +222,7 @@ def test_six_nodes_by_hand_run_to_the_goal_as_headless(install: Path) -> None:
 
     reference = run(resolve_all(str(PARAMS_FILE), str(SCENARIO_FILE), {}))
     last = reference.rows[-1]
+    last_ns = round(last['t_s'] * 1e9)
     env = {k: v for k, v in os.environ.items() if k != 'PYTHONPATH'}
     env.update(PYTHONPATH=str(_site_packages(install)), AMENT_PREFIX_PATH=f'{install}:{VENV}',
                PYTHONDONTWRITEBYTECODE='1')
@@ -245,8 +246,10 @@ def test_six_nodes_by_hand_run_to_the_goal_as_headless(install: Path) -> None:
         deadline = time.monotonic() + RUN_TIMEOUT_S
         while sim.poll() is None and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
-        for _ in range(20):  # what is already queued
-            executor.spin_once(timeout_sec=0.01)
+        # what is already queued or on its way (the simulator waited for its acks)
+        end = time.monotonic() + 5.0
+        while time.monotonic() < end and (not truth or max(truth)[0] < last_ns):
+            executor.spin_once(timeout_sec=0.05)
         sim_out = procs['simulator'].output
         assert sim.poll() == 0, f'simulator: exit {sim.poll()} (run not over in time?):\n{sim_out}'
         t_end = last['t_s']

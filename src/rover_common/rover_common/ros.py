@@ -24,6 +24,7 @@ from rclpy.task import Future
 from rclpy.signals import SignalHandlerOptions
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.clock import Clock as RosClock, ClockType
+from rclpy.duration import Duration
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
@@ -336,6 +337,22 @@ class RoverNode(Node):
         self._pubs[key] = (pub, t.default_name)
         self.published.setdefault(t.default_name, 0)
         self._watched[pub.topic_name] = key
+
+    def wait_for_delivery(self, timeout_s: float = 1.0) -> bool:
+        """Wait (at most ``timeout_s``) until reliable subscribers acked all that was published.
+
+        A node that ends a run and exits (the simulator, ``end_run``) calls this first, so that
+        its last messages reach their readers instead of dying with the process. True when all
+        were acknowledged in time.
+        """
+        end = time.monotonic() + timeout_s
+        acked = True
+        for pub, _ in self._pubs.values():
+            left = end - time.monotonic()
+            if left <= 0.0:
+                return False
+            acked = bool(pub.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9)))) and acked
+        return acked
 
     def publish(self, key: str, data: bytes) -> None:
         """Publish serialized CDR ``data`` on topic ``key`` and count it."""

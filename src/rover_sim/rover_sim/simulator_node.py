@@ -48,6 +48,7 @@ from rover_sim.stepper import build_sim_stepper
 
 MAX_LATENCIES = 200_000  # command latencies kept for the statistics (ours)
 OVERRUN_PERIODS = 1.5  # ours: real time, a tick this many periods after the last is an overrun
+END_DELIVERY_S = 1.0  # ours: the end of a run waits this long at most for its last messages' acks
 
 
 class SimulatorNode(RoverNode):
@@ -196,6 +197,7 @@ class SimulatorNode(RoverNode):
             self.exit_code = EXIT_CODES.get(reason, 1)
         log = self.get_logger().info if self.exit_code == 0 else self.get_logger().error
         log(f'simulator: run ended at t={t:.2f} s, {reason}: {what}; exiting')
+        self.wait_for_delivery(END_DELIVERY_S)  # the last step's messages reach their readers
 
     def on_foreign(self, topic: str, foreign: list[str]) -> None:
         """Lockstep: a foreign publisher ends the run at once (``end_run``); else counted."""
