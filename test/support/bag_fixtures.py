@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import fcntl
 import itertools
 import os
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import IO, Callable, Iterator
+from typing import Callable, Iterator
 
 import rclpy
 from rclpy.context import Context
@@ -16,7 +15,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
-from rover_bringup.domain import LOCK_DIR
+from rover_bringup.domain import lock_domain
 from support.domains import worker_slice
 
 __all__ = ['RosTestEnv', 'ros_test_env', 'unique_domain_id']
@@ -31,22 +30,6 @@ def unique_domain_id(low: int = 40, high: int = 60) -> int:
     """
     ids = worker_slice(low, high)
     return ids[(os.getpid() * 7 + next(_counter)) % len(ids)]
-
-
-def _hold_domain(domain_id: int) -> IO[bytes] | None:
-    """Take the launcher's lock on ``domain_id`` (rover_bringup.domain); None if it is held.
-
-    A launcher that claims a domain of its own (test_two_runs.py, perhaps in another xdist
-    worker at the same time) then skips this one.
-    """
-    LOCK_DIR.mkdir(parents=True, exist_ok=True)
-    fh = open(LOCK_DIR / f'{domain_id}.lock', 'ab')  # noqa: SIM115 - held while in use
-    try:
-        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except OSError:
-        fh.close()
-        return None
-    return fh
 
 
 @dataclass
@@ -89,12 +72,12 @@ def ros_test_env(*, domain_id: int | None = None) -> Iterator[RosTestEnv]:
     duration (so subprocesses started inside inherit them) and restores them afterwards.
     """
     did = unique_domain_id() if domain_id is None else domain_id
-    lock = _hold_domain(did)
+    lock = lock_domain(did)  # a launcher claiming its own domain then skips this one
     for _ in range(20 if domain_id is None else 0):  # held by a launcher: take another one
         if lock is not None:
             break
         did = unique_domain_id()
-        lock = _hold_domain(did)
+        lock = lock_domain(did)  # a launcher claiming its own domain then skips this one
     try:
         with _ros_env(did) as env:
             yield env

@@ -73,7 +73,8 @@ def domain_in_use(domain_id: int) -> bool:
     return False
 
 
-def _lock(domain_id: int) -> IO[bytes] | None:
+def lock_domain(domain_id: int) -> IO[bytes] | None:
+    """Take this machine's lock on ``domain_id`` (held while the file stays open); None if held."""
     LOCK_DIR.mkdir(parents=True, exist_ok=True)
     fh = open(LOCK_DIR / f'{domain_id}.lock', 'ab')  # noqa: SIM115 - held for the run
     try:
@@ -105,7 +106,7 @@ def claim_domain(requested: int | None = None,
     start = os.getpid() % n
     for j in range(n):
         d = AUTO_RANGE[(start + j) % n]
-        fh = _lock(d)
+        fh = lock_domain(d)
         if fh is None:
             continue
         if domain_in_use(d):
