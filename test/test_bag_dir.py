@@ -18,8 +18,8 @@ from rclpy.serialization import deserialize_message, serialize_message
 
 from rover_bag.__main__ import format_ros2_info
 from rover_bag.reader import BagError, BagReader, resolve_bag_file
-from rover_bag.writer import (BagDirectoryWriter, TopicInfo, WriterError, WriterOptions,
-                                      bag_directory_file, open_writer)
+from rover_bag.bag_dir import BagDirectoryWriter, bag_directory_file, open_writer
+from rover_bag.writer import TopicInfo, WriterError, WriterOptions
 
 rosbags = pytest.importorskip('rosbags')
 from rosbags.rosbag2 import Reader as RosbagsReader  # noqa: E402

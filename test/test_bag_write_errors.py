@@ -27,8 +27,8 @@ from std_msgs.msg import UInt32
 from rover_bag import writer as writer_mod
 from rover_bag.reader import BagError, BagReader
 from rover_bag.recorder import Recorder, RecorderError, RecorderOptions
-from rover_bag.writer import (BagDirectoryWriter, BagWriter, TopicInfo, WriterError,
-                              WriterOptions)
+from rover_bag.bag_dir import BagDirectoryWriter
+from rover_bag.writer import BagWriter, TopicInfo, WriterError, WriterOptions
 from support.bag_fixtures import RosTestEnv, ros_test_env
 
 SMALL_CHUNKS = WriterOptions(chunk_size=1024, compression='none', flush_interval_s=None)

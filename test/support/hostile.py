@@ -19,7 +19,8 @@ from mcap.records import (Channel, Chunk, ChunkIndex, DataEnd, Footer, Header, M
                           Statistics)
 
 from rover_bag.recover import MAGIC
-from rover_bag.writer import BagDirectoryWriter, TopicInfo
+from rover_bag.bag_dir import BagDirectoryWriter
+from rover_bag.writer import TopicInfo
 
 MIB = 1024 * 1024
 

@@ -45,7 +45,7 @@ _LAZY = {
     'SchemaError': 'schema', 'message_definition': 'schema', 'type_hash': 'schema',
     'StrictYamlError': 'strict_yaml',
     'BagWriter': 'writer', 'TopicInfo': 'writer', 'WriterError': 'writer',
-    'WriterOptions': 'writer', 'open_writer': 'writer',
+    'WriterOptions': 'writer', 'open_writer': 'bag_dir',
     'Recorder': 'recorder', 'RecorderError': 'recorder', 'RecorderOptions': 'recorder',
     'LOG_TIME_POLICIES': 'recorder',
     'Player': 'player', 'PlayerError': 'player', 'PlayOptions': 'player',

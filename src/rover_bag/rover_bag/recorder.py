@@ -77,7 +77,8 @@ from .qos import QosProfile
 from .reader import BagError, get_message_class
 from .schema import SchemaError, normalize_type_name
 from .strict_yaml import one_line
-from .writer import TopicInfo, WriterError, WriterOptions, open_writer
+from .bag_dir import open_writer
+from .writer import TopicInfo, WriterError, WriterOptions
 
 __all__ = [
     'LOG_TIME_POLICIES',
