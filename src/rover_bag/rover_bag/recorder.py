@@ -78,6 +78,7 @@ from .reader import BagError, get_message_class
 from .schema import SchemaError, normalize_type_name
 from .strict_yaml import one_line
 from .bag_dir import open_writer
+from .stamps import is_stamped, stamp_ns_of
 from .writer import TopicInfo, WriterError, WriterOptions
 
 __all__ = [
@@ -91,9 +92,6 @@ __all__ = [
 ]
 
 LOG_TIME_POLICIES = ('receive', 'stamp')  # RecorderOptions.log_time
-# First field types whose CDR bytes start with a builtin_interfaces/Time (int32 sec,
-# uint32 nanosec right after the 4-byte encapsulation header): the 'stamp' policy's stamps.
-_STAMP_FIELD_TYPES = ('std_msgs/Header', 'builtin_interfaces/Time')
 
 TopicSpec = Union[Mapping[str, Union[str, type, None]], Iterable[str]]
 
@@ -155,34 +153,6 @@ def profile_from_rclpy(qos: QoSProfile) -> QosProfile:
         liveliness_lease_duration_ns=qos.liveliness_lease_duration.nanoseconds,
         avoid_ros_namespace_conventions=bool(qos.avoid_ros_namespace_conventions),
     )
-
-
-def stamp_ns_of(data: bytes) -> int | None:
-    """Return the time at the start of a CDR message (``header.stamp``, a Clock's value), ns.
-
-    For types whose first field is a ``std_msgs/Header`` or a ``builtin_interfaces/Time``:
-    sec (int32) and nanosec (uint32) follow the 4-byte encapsulation header, in its byte
-    order. None when the bytes are too short, the time is zero or negative, or nanosec is
-    not below 1e9 (not a time).
-    """
-    if len(data) < 12:
-        return None
-    order = 'little' if data[1] & 1 else 'big'
-    sec = int.from_bytes(data[4:8], order, signed=True)
-    nanosec = int.from_bytes(data[8:12], order)
-    if sec < 0 or nanosec >= 1_000_000_000 or (sec == 0 and nanosec == 0):
-        return None
-    return sec * 1_000_000_000 + nanosec
-
-
-def _is_stamped(msg_type: type) -> bool:
-    """Tell whether a message class starts with a Header or a Time (see stamp_ns_of)."""
-    try:
-        fields = msg_type.get_fields_and_field_types()  # type: ignore[attr-defined]
-    except AttributeError:
-        return False
-    first = next(iter(fields.values()), '')
-    return first in _STAMP_FIELD_TYPES
 
 
 def _type_name_of(value: str | type | None) -> str | None:
@@ -558,7 +528,7 @@ class Recorder:
                 self._skip(name, str(exc))
                 return
 
-        self._stamped[name] = _is_stamped(msg_type)
+        self._stamped[name] = is_stamped(msg_type)
 
         def callback(data: bytes, info: Mapping[str, Any]) -> None:
             if self._batching:
