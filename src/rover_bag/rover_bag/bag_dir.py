@@ -13,10 +13,10 @@ from pathlib import Path
 from typing import Mapping
 
 from . import strict_yaml
+from .reader import BAG_METADATA_FILE
 from .writer import (BagWriter, WriterError, WriterOptions, _missing_parents, _os_error_text,
                      _remove_dirs)
 
-BAG_METADATA_FILE = 'metadata.yaml'
 
 
 def is_bag_directory_target(path: str | os.PathLike[str]) -> bool:
