@@ -148,9 +148,23 @@ def test_every_array_limit_is_a_parameter_of_each_reader() -> None:
                 f'{name} reads {key} but has no parameter {t.array_limit} (its array limit)')
 
 
+def _readme_topic_rows() -> tuple[list[str], list[list[str]]]:
+    """Return the header and the rows of the README's topic table (the first under Topics)."""
+    section = README.read_text().split('\n## Topics\n', 1)[1].split('\n## ', 1)[0]
+    lines = [line for line in section.splitlines() if line.startswith('|')]
+    cells = [[c.strip() for c in line.strip('|').split(' | ')] for line in lines]
+    assert len(cells) >= 2 and set(''.join(lines[1].split('|'))) == {'-'}, (
+        'the README topic table needs a header row, then |---|')
+    return cells[0], cells[2:]
+
+
 def test_readme_topic_table_lists_every_recorded_topic() -> None:
-    text = README.read_text()
-    for name in graph.topics_of_type():
+    header, rows = _readme_topic_rows()
+    assert header[:3] == ['topic', 'type', 'frame']
+    assert all(len(row) == len(header) for row in rows), 'a README topic row has missing cells'
+    types = {name.strip('`'): row[1] for row in rows for name in row[0].split(', ')}
+    for name, ros_type in graph.topics_of_type().items():
         if name.startswith('/viz/'):
             continue  # the viewers' marker topics are described with the markers node
-        assert f'`{name}`' in text, f'topic {name} missing from the README topic table'
+        assert name in types, f'topic {name} missing from the README topic table'
+        assert types[name] == ros_type.replace('/msg/', '/'), f'{name}: README type is wrong'
