@@ -53,6 +53,7 @@ paper:                    # every printed choice of the paper at once
 before_issue17:           # main before issue 17: no cone rule, claim by the estimate, no end
   potential_guidance:     # for want of progress, the standard EKF's Jacobians
     capture_goal_scale_m: 0.0
+    circulation_cluster_gap_m: 0.0
     claim_radius_m: 0.0
     relocalise_attempts: 0
   simulator:

@@ -60,6 +60,7 @@ class GuidanceConfig:
     mode: AvoidanceMode             # ours: REGION (ORIGIN_FREE, PAPER selectable)
     circulation_gain: float         # ours: tangential / radial ratio of the hazard field
     circulation: Circulation        # ours: GOAL_DIRECTED (FIXED = side fixed at onset)
+    circulation_cluster_gap_m: float  # ours (issue 17): hazards this close: one side, no flip
     default_side: int               # ours: +1 deviate to the right (hazard passes on the left)
     lookahead_norm: LookaheadNorm   # ours: EUCLIDEAN (PER_AXIS = printed)
     goal_tolerance_m: float         # ours: success radius (judged on the truth)
@@ -88,6 +89,7 @@ class GuidanceConfig:
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0.0:
                 raise GuidanceError(f'{name} must be a finite number > 0, got {v!r}')
         for name in ('obstacle_c_r', 'hazard_c_r', 'sigmoid_z_bar', 'circulation_gain',
+                     'circulation_cluster_gap_m',
                      'hazard_merge_radius_m', 'max_speed_mps', 'goal_capture_radius_m',
                      'capture_goal_scale_m',
                      'approach_speed_floor_mps', 'hazard_inflation_m', 'hazard_episode_gap_s'):

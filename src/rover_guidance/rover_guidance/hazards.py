@@ -133,6 +133,8 @@ class HazardMemory:
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
         self._track: deque[tuple[float, float]] = deque(maxlen=max(3, 2 * self._gap_steps))
         self._quiet_steps = 0     # steps since the detection last held
+        # REGION: least distance between the points of hazards i < j (for the clusters)
+        self._pair_gap_m: dict[tuple[int, int], float] = {}
 
     def hazard_points(self) -> list[tuple[float, float]]:
         """Return every remembered hazard point in the map [m] (the hazards topic).
@@ -249,6 +251,34 @@ class HazardMemory:
             if all(math.hypot(p.x_m - q.x_m, p.y_m - q.y_m) >= cfg.hazard_point_spacing_m
                    for q in points) and self._point_count() < cfg.hazard_max_points:
                 points.append(p)
+                if points is h.points:
+                    self._note_pair_gaps(h, p)
+
+    def _note_pair_gaps(self, h: Hazard, p: HazardPoint) -> None:
+        """REGION: lower the least point distance between ``h`` and every other hazard."""
+        i = self.hazards.index(h)
+        for j, other in enumerate(self.hazards):
+            if j == i or not other.points:
+                continue
+            d = min(math.hypot(p.x_m - q.x_m, p.y_m - q.y_m) for q in other.points)
+            key = (min(i, j), max(i, j))
+            self._pair_gap_m[key] = min(d, self._pair_gap_m.get(key, math.inf))
+
+    def in_cluster(self, index: int) -> bool:
+        """Ours: whether hazard ``index`` is one of two or more forming one obstacle.
+
+        Hazards are linked when their remembered points (REGION; the centres in ORIGIN_FREE)
+        come within ``circulation_cluster_gap_m`` of each other: the field of eq. (35) does
+        not pass between them (docs/design.md), so for the circulation they are one obstacle.
+        """
+        gap = self.config.circulation_cluster_gap_m
+        if gap <= 0.0:
+            return False
+        if self.config.mode is AvoidanceMode.REGION:
+            return any(d <= gap for (i, j), d in self._pair_gap_m.items() if index in (i, j))
+        cx, cy = self.hazards[index].centre
+        return any(math.hypot(cx - h.centre[0], cy - h.centre[1]) <= gap
+                   for j, h in enumerate(self.hazards) if j != index)
 
     def hazard_field(self, x: float, y: float, detected: bool) -> tuple[float, float]:
         """Minus the gradient of the hazard potentials (35), plus our circulation term.
@@ -267,7 +297,8 @@ class HazardMemory:
             return vx, vy
         to_goal = cfg.goal_x_m - x, cfg.goal_y_m - y
         px = py = 0.0          # GOAL_DIRECTED: the summed radial push of every hazard
-        for h in self.hazards:
+        strongest, strongest_push = -1, 0.0   # GOAL_DIRECTED: the hazard pushing hardest
+        for index, h in enumerate(self.hazards):
             if cfg.mode is AvoidanceMode.REGION:
                 if detected and self._episode_points:
                     if h is not self._active:
@@ -291,6 +322,8 @@ class HazardMemory:
             if cfg.circulation is Circulation.GOAL_DIRECTED:
                 px -= gx
                 py -= gy
+                if math.hypot(gx, gy) > strongest_push:
+                    strongest, strongest_push = index, math.hypot(gx, gy)
                 if self._side is None:
                     self._side = h.side
                 continue
@@ -300,8 +333,12 @@ class HazardMemory:
             vy += -gy - k * gx
         if self._side is not None and (px or py):
             # one circulation for the summed push: two parts of a region seen as two hazards
-            # must not turn the rover opposite ways (their tangents would cancel: a stall)
-            self._side = goal_side(px, py, *to_goal, self._side)
+            # must not turn the rover opposite ways (their tangents would cancel: a stall).
+            # Around hazards that form one obstacle (in_cluster) the side holds: flipping it
+            # when the push turns from one of them to the next swept the rover to and fro
+            # in front of the gap between them (a boundary is followed one way, as by Bug2)
+            if strongest < 0 or not self.in_cluster(strongest):
+                self._side = goal_side(px, py, *to_goal, self._side)
             k = cfg.circulation_gain * self._side * circulation_weight(px, py, *to_goal)
             vx += px - k * py
             vy += py + k * px
