@@ -482,3 +482,69 @@ def _two_hazards_astride(**kw):
 def test_one_circulation_for_hazards_astride_the_path():
     x, y, reached = _streamline(_two_hazards_astride(), 3.0, 0.0)
     assert reached, (x, y)
+
+
+# -- hazards that form one obstacle (issue 17: goalside world 162 of seed 11) ---------------
+def _gap_axis_back_push(w_m, f=0.5, c_r=0.3, l_r=0.6):
+    """Largest push against the goal, on the axis of the gap between two points w apart.
+
+    At s before the gap line each point is at rho = sqrt(s^2 + (w/2)^2); the lateral parts
+    cancel, the parts along the axis add: 2 (C_r / (L_r f)) exp(-rho / (L_r f)) s / rho.
+    """
+    lr = l_r * f
+    return max(2.0 * c_r / lr * math.exp(-math.hypot(s, w_m / 2) / lr) * s
+               / math.hypot(s, w_m / 2) for s in [0.001 * k for k in range(1, 3000)])
+
+
+def test_the_field_blocks_a_gap_narrower_than_the_cluster_gap():
+    """The default 1.45 m: between points at f = 0.5 the push exceeds C_s = 0.06 up to 1.46 m."""
+    gap = default_config(goal_x_m=10.0, goal_y_m=0.0).circulation_cluster_gap_m
+    assert gap == 1.45
+    assert _gap_axis_back_push(1.45) > 0.06 > _gap_axis_back_push(1.48)
+    assert _gap_axis_back_push(1.45, f=1.0) > 0.06   # a stronger detection blocks wider gaps
+
+
+def _pair(dx_m, **kw):
+    """Two hazards, one point each at f = 0.5: (0, 0) and (dx, 0); goal (10, 0); side +1."""
+    g = PotentialGuidance(config=_cfg(**kw))
+    g.hazards.append(Hazard(-0.5, 0.0, 0.0, 0.5, 1, points=[HazardPoint(0.0, 0.0, 0.5)]))
+    g.hazards.append(Hazard(dx_m - 0.5, 0.0, 0.0, 0.5, 1, points=[HazardPoint(dx_m, 0.0, 0.5)]))
+    g._side = 1
+    return g
+
+
+def test_cluster_links_hazards_whose_points_come_within_the_gap():
+    assert _pair(1.2).in_cluster(0) and _pair(1.45).in_cluster(1)
+    assert not _pair(1.5).in_cluster(0)
+    assert not _pair(1.2, circulation_cluster_gap_m=0.0).in_cluster(0)   # the earlier rule
+    g = _pair(2.0)
+    assert g.pair_gap_m(0, 1) == pytest.approx(2.0)
+    g.hazards[1].points.append(HazardPoint(0.8, 0.6, 0.5))   # a new point: 1.0 m from (0, 0)
+    assert g.pair_gap_m(1, 0) == pytest.approx(1.0) and g.in_cluster(0)
+
+
+@pytest.mark.parametrize('dx, gap, side', [(1.2, 1.45, 1), (1.2, 0.0, -1), (1.6, 1.45, -1)])
+def test_the_side_holds_around_hazards_that_form_one_obstacle(dx, gap, side):
+    """At (0, 0.5), above the first point, the goal (10, 0) is along the CW tangent.
+
+    Pushes (C_r / (L_r f) = 1): from (0, 0), exp(-0.5 / 0.3) = 0.188876 along +y; from
+    (dx, 0) at rho = hypot(dx, 0.5), exp(-rho / 0.3) along (-dx, 0.5) / rho. For dx = 1.2
+    the sum is p = (-0.012114, 0.193923); the goal direction (10, -0.5): sin phi =
+    (-p_y 10 + p_x (-0.5)) / (|p| |g|) = -0.9937, |sin phi| >= 0.5: the goal-directed rule
+    flips to -1 (CW, eastward). With the hazards one obstacle (1.2 m <= 1.45 m) the side
+    holds at +1 (CCW, westward: the way the rover was going round). 1.6 m apart: not one.
+    """
+    g = _pair(dx, circulation_cluster_gap_m=gap)
+    out = _quiet(g, 0.0, 0.5)
+    assert g._side == side
+    rho = math.hypot(dx, 0.5)
+    px = -math.exp(-rho / 0.3) * dx / rho
+    py = math.exp(-0.5 / 0.3) + math.exp(-rho / 0.3) * 0.5 / rho
+    if dx == 1.2:
+        assert (px, py) == pytest.approx((-0.012114, 0.193923), abs=1e-6)
+    w = circulation_weight(px, py, 10.0, -0.5)
+    k = side * w
+    steer = 0.06 / math.sqrt(100.25 + 0.3)
+    assert (out.v_x_mps, out.v_y_mps) == pytest.approx(
+        (steer * 10.0 + px - k * py, -steer * 0.5 + py + k * px), abs=1e-9)
+    assert (out.v_x_mps < 0.0) == (side == 1)   # held: westward, round the far end

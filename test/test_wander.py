@@ -3,8 +3,10 @@
 The no-progress rule (``rover_common.run_end``) also counts the time spent, since the distance
 to the goal last reached a new best, on ground already driven (a square first entered more
 than ``PROGRESS_FRESH_S`` before), however often a fresh square comes. Hand-made step
-sequences with hand-derived end steps, and goalside world 162 of seed 11 headless (the
-wanderer between two discs by the goal that used to end by its duration).
+sequences with hand-derived end steps, and goalside world 162 of seed 11 headless: with the
+earlier circulation, the wanderer between two discs by the goal that used to end by its
+duration; with the discs one obstacle for the circulation (``circulation_cluster_gap_m``), it
+reaches the goal.
 """
 from __future__ import annotations
 
@@ -146,17 +148,21 @@ WORLD_162 = {'scenario': {
                   [7.0094, 0.1215]]}}
 
 
+def _world_162(tmp_path, **guidance):
+    scenario = tmp_path / 'world_162.yaml'
+    scenario.write_text(yaml.safe_dump(WORLD_162))
+    return run(resolve_all(PARAMS, scenario, {'potential_guidance': guidance}), keep_rows=False)
+
+
 def test_goalside_world_162_ends_as_no_progress(tmp_path):
-    """World 162 wanders between the two discs by the goal and ends as no progress.
+    """With the earlier circulation (``circulation_cluster_gap_m: 0``) it ends as no progress.
 
     It reaches 1.25 m of the goal at 161.7 s, then wanders between the discs, re-driving its
     tracks with a fresh square now and then (the last 187 s after that best): it used to end by
     its duration (405.3 s, exit 1); now its time on old ground since that best reaches
     no_progress_s = 120 s at 336.1 s (exit 8).
     """
-    scenario = tmp_path / 'world_162.yaml'
-    scenario.write_text(yaml.safe_dump(WORLD_162))
-    res = run(resolve_all(PARAMS, scenario), keep_rows=False)
+    res = _world_162(tmp_path, circulation_cluster_gap_m=0.0)
     s = res.summary
     assert res.end_kind == 'no_progress' and EXIT_CODES[res.end_kind] == 8
     assert s['end_reason'] == 'no progress for 120 s'
@@ -164,3 +170,19 @@ def test_goalside_world_162_ends_as_no_progress(tmp_path):
     assert not s['success']
     assert s['longest_without_progress_s'] >= 120.0
     assert s['longest_without_closer_s'] == pytest.approx(s['sim_time_s'] - 161.73, abs=0.1)
+
+
+def test_goalside_world_162_reaches_the_goal_round_the_two_discs(tmp_path):
+    """The two discs are one obstacle for the circulation: it goes round, not to and fro.
+
+    Their remembered points come 1.18 m apart (<= circulation_cluster_gap_m = 1.45 m), so the
+    side it was circulating the first disc with (+1, CCW) holds at the second one: round the
+    second disc's far side to the goal (381.24 s, exit 0), never deeper than 0.083 m in it.
+    """
+    res = _world_162(tmp_path)
+    s = res.summary
+    assert res.end_kind == 'goal' and EXIT_CODES[res.end_kind] == 0
+    assert s['success'] and s['goal_claim'] == 'reached' and not s['false_claim']
+    assert s['goal_reached_time_s'] == pytest.approx(381.24)
+    assert s['final_true_distance_to_goal_m'] <= 0.3
+    assert s['max_depth_in_rough_m'] <= 0.15 and s['false_detections_on_normal_ground'] == 0

@@ -133,8 +133,8 @@ class HazardMemory:
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
         self._track: deque[tuple[float, float]] = deque(maxlen=max(3, 2 * self._gap_steps))
         self._quiet_steps = 0     # steps since the detection last held
-        # REGION: least distance between the points of hazards i < j (for the clusters)
-        self._pair_gap_m: dict[tuple[int, int], float] = {}
+        # REGION: (i, j) -> (points of i and j seen, their least distance) for the clusters
+        self._pair_gap_m: dict[tuple[int, int], tuple[int, int, float]] = {}
 
     def hazard_points(self) -> list[tuple[float, float]]:
         """Return every remembered hazard point in the map [m] (the hazards topic).
@@ -251,18 +251,21 @@ class HazardMemory:
             if all(math.hypot(p.x_m - q.x_m, p.y_m - q.y_m) >= cfg.hazard_point_spacing_m
                    for q in points) and self._point_count() < cfg.hazard_max_points:
                 points.append(p)
-                if points is h.points:
-                    self._note_pair_gaps(h, p)
 
-    def _note_pair_gaps(self, h: Hazard, p: HazardPoint) -> None:
-        """REGION: lower the least point distance between ``h`` and every other hazard."""
-        i = self.hazards.index(h)
-        for j, other in enumerate(self.hazards):
-            if j == i or not other.points:
-                continue
-            d = min(math.hypot(p.x_m - q.x_m, p.y_m - q.y_m) for q in other.points)
-            key = (min(i, j), max(i, j))
-            self._pair_gap_m[key] = min(d, self._pair_gap_m.get(key, math.inf))
+    def pair_gap_m(self, i: int, j: int) -> float:
+        """REGION: least distance between the points of hazards ``i`` and ``j`` [m].
+
+        Cached; a hazard's points are only ever appended, so only new points are compared.
+        """
+        i, j = min(i, j), max(i, j)
+        a, b = self.hazards[i].points, self.hazards[j].points
+        na, nb, d = self._pair_gap_m.get((i, j), (0, 0, math.inf))
+        if (na, nb) != (len(a), len(b)):
+            for p, qs in [(p, b) for p in a[na:]] + [(q, a[:na]) for q in b[nb:]]:
+                for q in qs:
+                    d = min(d, math.hypot(p.x_m - q.x_m, p.y_m - q.y_m))
+            self._pair_gap_m[(i, j)] = (len(a), len(b), d)
+        return d
 
     def in_cluster(self, index: int) -> bool:
         """Ours: whether hazard ``index`` is one of two or more forming one obstacle.
@@ -275,7 +278,8 @@ class HazardMemory:
         if gap <= 0.0:
             return False
         if self.config.mode is AvoidanceMode.REGION:
-            return any(d <= gap for (i, j), d in self._pair_gap_m.items() if index in (i, j))
+            return any(self.pair_gap_m(index, j) <= gap for j in range(len(self.hazards))
+                       if j != index)
         cx, cy = self.hazards[index].centre
         return any(math.hypot(cx - h.centre[0], cy - h.centre[1]) <= gap
                    for j, h in enumerate(self.hazards) if j != index)
