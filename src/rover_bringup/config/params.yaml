@@ -98,7 +98,8 @@ potential_guidance:
     avoidance_mode: region           # ours (origin_free: ours, one point; paper: eqs. 32-33)
     circulation_gain: 1.0            # ours
     circulation: goal_directed       # ours (fixed = side chosen at the onset)
-    circulation_cluster_gap_m: 1.45  # ours (issue 17): hazards this close: one side, no flip (0 = earlier)
+    circulation_cluster_gap_m: 1.45  # ours (issue 17): hazards this close are one obstacle (0 = earlier)
+    circulation_cluster_flips: 1     # ours (issue 17): side flips around such an obstacle
     default_side: 1                  # ours
     lookahead_norm: euclidean        # ours (per_axis = printed)
     goal_tolerance_m: 0.3            # ours: success radius (truth)

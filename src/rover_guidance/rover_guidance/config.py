@@ -60,7 +60,8 @@ class GuidanceConfig:
     mode: AvoidanceMode             # ours: REGION (ORIGIN_FREE, PAPER selectable)
     circulation_gain: float         # ours: tangential / radial ratio of the hazard field
     circulation: Circulation        # ours: GOAL_DIRECTED (FIXED = side fixed at onset)
-    circulation_cluster_gap_m: float  # ours (issue 17): hazards this close: one side, no flip
+    circulation_cluster_gap_m: float  # ours (issue 17): hazards this close: one obstacle
+    circulation_cluster_flips: int  # ours (issue 17): side flips around one such obstacle
     default_side: int               # ours: +1 deviate to the right (hazard passes on the left)
     lookahead_norm: LookaheadNorm   # ours: EUCLIDEAN (PER_AXIS = printed)
     goal_tolerance_m: float         # ours: success radius (judged on the truth)
@@ -103,6 +104,11 @@ class GuidanceConfig:
                 or self.hazard_max_points < 1):
             raise GuidanceError(f'hazard_max_points must be an integer >= 1, '
                                 f'got {self.hazard_max_points!r}')
+        if (not isinstance(self.circulation_cluster_flips, int)
+                or isinstance(self.circulation_cluster_flips, bool)
+                or self.circulation_cluster_flips < 0):
+            raise GuidanceError(f'circulation_cluster_flips must be an integer >= 0, '
+                                f'got {self.circulation_cluster_flips!r}')
         if self.default_side not in (-1, 1):
             raise GuidanceError('default_side must be +1 or -1')
         if not isinstance(self.mode, AvoidanceMode):

@@ -106,6 +106,7 @@ class Hazard:
     side: int
     centre: tuple[float, float] = field(default=(0.0, 0.0))
     points: list[HazardPoint] = field(default_factory=list)
+    flips: int = 0   # GOAL_DIRECTED: side flips made while this hazard pushed hardest
 
 
 ENTRY_MIN_M = 0.06   # ours: REGION: shorter moves before an onset do not tell the entry direction
@@ -267,22 +268,41 @@ class HazardMemory:
             self._pair_gap_m[(i, j)] = (len(a), len(b), d)
         return d
 
-    def in_cluster(self, index: int) -> bool:
-        """Ours: whether hazard ``index`` is one of two or more forming one obstacle.
+    def _linked(self, i: int, j: int) -> bool:
+        """Whether hazards i and j come within ``circulation_cluster_gap_m`` (see cluster)."""
+        gap = self.config.circulation_cluster_gap_m
+        if gap <= 0.0 or i == j:
+            return False
+        if self.config.mode is AvoidanceMode.REGION:
+            return self.pair_gap_m(i, j) <= gap
+        (ax, ay), (bx, by) = self.hazards[i].centre, self.hazards[j].centre
+        return math.hypot(ax - bx, ay - by) <= gap
+
+    def cluster(self, index: int) -> list[int]:
+        """Ours: the hazards that form one obstacle with hazard ``index`` (itself included).
 
         Hazards are linked when their remembered points (REGION; the centres in ORIGIN_FREE)
         come within ``circulation_cluster_gap_m`` of each other: the field of eq. (35) does
         not pass between them (docs/design.md), so for the circulation they are one obstacle.
         """
-        gap = self.config.circulation_cluster_gap_m
-        if gap <= 0.0:
-            return False
-        if self.config.mode is AvoidanceMode.REGION:
-            return any(self.pair_gap_m(index, j) <= gap for j in range(len(self.hazards))
-                       if j != index)
-        cx, cy = self.hazards[index].centre
-        return any(math.hypot(cx - h.centre[0], cy - h.centre[1]) <= gap
-                   for j, h in enumerate(self.hazards) if j != index)
+        out, todo = [index], [index]
+        while todo:
+            i = todo.pop()
+            for j in range(len(self.hazards)):
+                if j not in out and self._linked(i, j):
+                    out.append(j)
+                    todo.append(j)
+        return sorted(out)
+
+    def _side_may_flip(self, index: int) -> bool:
+        """GOAL_DIRECTED: whether the side may flip while hazard ``index`` pushes hardest.
+
+        Alone, always; one of an obstacle of several hazards, while the obstacle's hazards
+        have made fewer than ``circulation_cluster_flips`` flips between them.
+        """
+        members = self.cluster(index)
+        return (len(members) < 2 or sum(self.hazards[i].flips for i in members)
+                < self.config.circulation_cluster_flips)
 
     def hazard_field(self, x: float, y: float, detected: bool) -> tuple[float, float]:
         """Minus the gradient of the hazard potentials (35), plus our circulation term.
@@ -338,11 +358,14 @@ class HazardMemory:
         if self._side is not None and (px or py):
             # one circulation for the summed push: two parts of a region seen as two hazards
             # must not turn the rover opposite ways (their tangents would cancel: a stall).
-            # Around hazards that form one obstacle (in_cluster) the side holds: flipping it
-            # when the push turns from one of them to the next swept the rover to and fro
-            # in front of the gap between them (a boundary is followed one way, as by Bug2)
-            if strongest < 0 or not self.in_cluster(strongest):
-                self._side = goal_side(px, py, *to_goal, self._side)
+            # Around hazards that form one obstacle (cluster) the side flips at most
+            # circulation_cluster_flips times: flipping at each in turn swept the rover to and
+            # fro in front of the gap between two discs (goalside world 162 of seed 11)
+            if strongest < 0 or self._side_may_flip(strongest):
+                side = goal_side(px, py, *to_goal, self._side)
+                if side != self._side and strongest >= 0:
+                    self.hazards[strongest].flips += 1
+                self._side = side
             k = cfg.circulation_gain * self._side * circulation_weight(px, py, *to_goal)
             vx += px - k * py
             vy += py + k * px

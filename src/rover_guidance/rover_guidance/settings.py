@@ -57,10 +57,15 @@ GUIDANCE_SPECS = (
     ParamSpec(name='circulation_cluster_gap_m', default=1.45,
               description="circulation 'goal_directed': hazards whose remembered points come "
                           'this close are one obstacle, around which the side of the '
-                          'circulation does not flip (ours, issue 17: the field of eq. (35) at '
-                          'f = 0.5 blocks any gap between two points closer than 1.46 m, and '
-                          'flipping sides between two such hazards swept the rover to and fro '
-                          'in front of the gap) [m]; 0 = every hazard alone (the earlier rule)'),
+                          'circulation flips at most circulation_cluster_flips times (ours, '
+                          'issue 17: the field of eq. (35) at f = 0.5 blocks any gap between two '
+                          'points closer than 1.46 m; flipping at each of two such hazards in '
+                          'turn swept the rover to and fro in front of the gap) [m]; 0 = every '
+                          'hazard alone (the earlier rule)'),
+    ParamSpec(name='circulation_cluster_flips', default=1,
+              description='side flips of the goal-directed circulation around one obstacle of '
+                          'several hazards (circulation_cluster_gap_m), counted over its hazards '
+                          'since each was met (ours, issue 17); 0 = the side never flips there'),
     ParamSpec(name='default_side', default=1,
               description='+1: deviate right of a hazard dead ahead, -1: left'),
     ParamSpec(name='lookahead_norm', default='euclidean',
@@ -165,7 +170,7 @@ def default_values() -> dict[str, Any]:
 # Core field -> parameter, where the spec's value goes into the config as it is.
 _SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r',
          'sigmoid_gamma', 'sigmoid_z_bar', 'hazard_distance_r_m', 'circulation_gain',
-         'circulation_cluster_gap_m', 'default_side', 'goal_tolerance_m', 'goal_stop_radius_m',
+         'circulation_cluster_gap_m', 'circulation_cluster_flips', 'default_side', 'goal_tolerance_m', 'goal_stop_radius_m',
          'goal_capture_radius_m', 'capture_goal_scale_m',
          'approach_speed_floor_mps', 'hazard_merge_radius_m', 'hazard_point_spacing_m',
          'hazard_inflation_m', 'hazard_max_points', 'hazard_episode_gap_s', 'dt_s',
