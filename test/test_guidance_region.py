@@ -514,29 +514,41 @@ def _pair(dx_m, **kw):
 
 
 def test_cluster_links_hazards_whose_points_come_within_the_gap():
-    assert _pair(1.2).in_cluster(0) and _pair(1.45).in_cluster(1)
-    assert not _pair(1.5).in_cluster(0)
-    assert not _pair(1.2, circulation_cluster_gap_m=0.0).in_cluster(0)   # the earlier rule
+    assert _pair(1.2).cluster(0) == [0, 1] and _pair(1.45).cluster(1) == [0, 1]
+    assert _pair(1.5).cluster(0) == [0]
+    assert _pair(1.2, circulation_cluster_gap_m=0.0).cluster(0) == [0]   # the earlier rule
     g = _pair(2.0)
     assert g.pair_gap_m(0, 1) == pytest.approx(2.0)
     g.hazards[1].points.append(HazardPoint(0.8, 0.6, 0.5))   # a new point: 1.0 m from (0, 0)
-    assert g.pair_gap_m(1, 0) == pytest.approx(1.0) and g.in_cluster(0)
+    assert g.pair_gap_m(1, 0) == pytest.approx(1.0) and g.cluster(0) == [0, 1]
+    # links chain: a third hazard 1.4 m beyond the second joins the first's obstacle
+    g.hazards.append(Hazard(2.0, 0.0, 0.0, 0.5, 1, points=[HazardPoint(2.2, 0.6, 0.5)]))
+    assert g.cluster(0) == [0, 1, 2]
 
 
-@pytest.mark.parametrize('dx, gap, side', [(1.2, 1.45, 1), (1.2, 0.0, -1), (1.6, 1.45, -1)])
-def test_the_side_holds_around_hazards_that_form_one_obstacle(dx, gap, side):
+@pytest.mark.parametrize('dx, gap, flips, made, side', [
+    (1.2, 1.45, 1, 1, 1),    # one obstacle, its one flip made (at the first disc): held
+    (1.2, 1.45, 0, 0, 1),    # one obstacle, no flip allowed: held
+    (1.2, 1.45, 1, 0, -1),   # one obstacle, its one flip still to make: flips
+    (1.2, 0.0, 1, 1, -1),    # the earlier rule: every hazard alone, flips
+    (1.6, 1.45, 1, 1, -1),   # 1.6 m apart: not one obstacle, flips
+])
+def test_the_side_flips_at_most_so_often_around_one_obstacle(dx, gap, flips, made, side):
     """At (0, 0.5), above the first point, the goal (10, 0) is along the CW tangent.
 
     Pushes (C_r / (L_r f) = 1): from (0, 0), exp(-0.5 / 0.3) = 0.188876 along +y; from
     (dx, 0) at rho = hypot(dx, 0.5), exp(-rho / 0.3) along (-dx, 0.5) / rho. For dx = 1.2
     the sum is p = (-0.012114, 0.193923); the goal direction (10, -0.5): sin phi =
     (-p_y 10 + p_x (-0.5)) / (|p| |g|) = -0.9937, |sin phi| >= 0.5: the goal-directed rule
-    flips to -1 (CW, eastward). With the hazards one obstacle (1.2 m <= 1.45 m) the side
-    holds at +1 (CCW, westward: the way the rover was going round). 1.6 m apart: not one.
+    flips to -1 (CW, eastward). With the hazards one obstacle (1.2 m <= 1.45 m) whose flips
+    (``made``, on the first hazard) reached circulation_cluster_flips, the side holds at +1
+    (CCW, westward: the way the rover was going round).
     """
-    g = _pair(dx, circulation_cluster_gap_m=gap)
+    g = _pair(dx, circulation_cluster_gap_m=gap, circulation_cluster_flips=flips)
+    g.hazards[0].flips = made
     out = _quiet(g, 0.0, 0.5)
     assert g._side == side
+    assert g.hazards[0].flips == made + (side == -1)   # a flip counts on the hardest pusher
     rho = math.hypot(dx, 0.5)
     px = -math.exp(-rho / 0.3) * dx / rho
     py = math.exp(-0.5 / 0.3) + math.exp(-rho / 0.3) * 0.5 / rho
@@ -548,3 +560,11 @@ def test_the_side_holds_around_hazards_that_form_one_obstacle(dx, gap, side):
     assert (out.v_x_mps, out.v_y_mps) == pytest.approx(
         (steer * 10.0 + px - k * py, -steer * 0.5 + py + k * px), abs=1e-9)
     assert (out.v_x_mps < 0.0) == (side == 1)   # held: westward, round the far end
+
+
+def test_cluster_flips_validation():
+    for bad in (-1, 1.5, True):
+        with pytest.raises(GuidanceError, match='circulation_cluster_flips'):
+            _cfg(circulation_cluster_flips=bad)
+    with pytest.raises(GuidanceError, match='circulation_cluster_gap_m'):
+        _cfg(circulation_cluster_gap_m=-0.1)

@@ -175,9 +175,10 @@ def test_goalside_world_162_ends_as_no_progress(tmp_path):
 def test_goalside_world_162_reaches_the_goal_round_the_two_discs(tmp_path):
     """The two discs are one obstacle for the circulation: it goes round, not to and fro.
 
-    Their remembered points come 1.18 m apart (<= circulation_cluster_gap_m = 1.45 m), so the
-    side it was circulating the first disc with (+1, CCW) holds at the second one: round the
-    second disc's far side to the goal (381.24 s, exit 0), never deeper than 0.083 m in it.
+    Their remembered points come 1.18 m apart (<= circulation_cluster_gap_m = 1.45 m), and the
+    side made its one flip (circulation_cluster_flips) at the first disc (115.4 s, to +1, CCW):
+    at the second it holds, round that disc's far side to the goal (381.24 s, exit 0), never
+    deeper than 0.083 m in it.
     """
     res = _world_162(tmp_path)
     s = res.summary
