@@ -170,8 +170,8 @@ def default_values() -> dict[str, Any]:
 # Core field -> parameter, where the spec's value goes into the config as it is.
 _SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r',
          'sigmoid_gamma', 'sigmoid_z_bar', 'hazard_distance_r_m', 'circulation_gain',
-         'circulation_cluster_gap_m', 'circulation_cluster_flips', 'default_side', 'goal_tolerance_m', 'goal_stop_radius_m',
-         'goal_capture_radius_m', 'capture_goal_scale_m',
+         'circulation_cluster_gap_m', 'circulation_cluster_flips', 'default_side',
+         'goal_tolerance_m', 'goal_stop_radius_m', 'goal_capture_radius_m', 'capture_goal_scale_m',
          'approach_speed_floor_mps', 'hazard_merge_radius_m', 'hazard_point_spacing_m',
          'hazard_inflation_m', 'hazard_max_points', 'hazard_episode_gap_s', 'dt_s',
          'max_speed_mps', 'reverse_while_detected')
