@@ -106,6 +106,7 @@ class Hazard:
     side: int
     centre: tuple[float, float] = field(default=(0.0, 0.0))
     points: list[HazardPoint] = field(default_factory=list)
+    flips: int = 0   # GOAL_DIRECTED: side flips made while this hazard pushed hardest
 
 
 ENTRY_MIN_M = 0.06   # ours: REGION: shorter moves before an onset do not tell the entry direction
@@ -133,6 +134,8 @@ class HazardMemory:
         self._episode_points: list[HazardPoint] = []   # REGION: this detection episode's points
         self._track: deque[tuple[float, float]] = deque(maxlen=max(3, 2 * self._gap_steps))
         self._quiet_steps = 0     # steps since the detection last held
+        # REGION: (i, j) -> (points of i and j seen, their least distance) for the clusters
+        self._pair_gap_m: dict[tuple[int, int], tuple[int, int, float]] = {}
 
     def hazard_points(self) -> list[tuple[float, float]]:
         """Return every remembered hazard point in the map [m] (the hazards topic).
@@ -250,6 +253,57 @@ class HazardMemory:
                    for q in points) and self._point_count() < cfg.hazard_max_points:
                 points.append(p)
 
+    def pair_gap_m(self, i: int, j: int) -> float:
+        """REGION: least distance between the points of hazards ``i`` and ``j`` [m].
+
+        Cached; a hazard's points are only ever appended, so only new points are compared.
+        """
+        i, j = min(i, j), max(i, j)
+        a, b = self.hazards[i].points, self.hazards[j].points
+        na, nb, d = self._pair_gap_m.get((i, j), (0, 0, math.inf))
+        if (na, nb) != (len(a), len(b)):
+            for p, qs in [(p, b) for p in a[na:]] + [(q, a[:na]) for q in b[nb:]]:
+                for q in qs:
+                    d = min(d, math.hypot(p.x_m - q.x_m, p.y_m - q.y_m))
+            self._pair_gap_m[(i, j)] = (len(a), len(b), d)
+        return d
+
+    def _linked(self, i: int, j: int) -> bool:
+        """Whether hazards i and j come within ``circulation_cluster_gap_m`` (see cluster)."""
+        gap = self.config.circulation_cluster_gap_m
+        if gap <= 0.0 or i == j:
+            return False
+        if self.config.mode is AvoidanceMode.REGION:
+            return self.pair_gap_m(i, j) <= gap
+        (ax, ay), (bx, by) = self.hazards[i].centre, self.hazards[j].centre
+        return math.hypot(ax - bx, ay - by) <= gap
+
+    def cluster(self, index: int) -> list[int]:
+        """Ours: the hazards that form one obstacle with hazard ``index`` (itself included).
+
+        Hazards are linked when their remembered points (REGION; the centres in ORIGIN_FREE)
+        come within ``circulation_cluster_gap_m`` of each other: the field of eq. (35) does
+        not pass between them (docs/design.md), so for the circulation they are one obstacle.
+        """
+        out, todo = [index], [index]
+        while todo:
+            i = todo.pop()
+            for j in range(len(self.hazards)):
+                if j not in out and self._linked(i, j):
+                    out.append(j)
+                    todo.append(j)
+        return sorted(out)
+
+    def _side_may_flip(self, index: int) -> bool:
+        """GOAL_DIRECTED: whether the side may flip while hazard ``index`` pushes hardest.
+
+        Alone, always; one of an obstacle of several hazards, while the obstacle's hazards
+        have made fewer than ``circulation_cluster_flips`` flips between them.
+        """
+        members = self.cluster(index)
+        return (len(members) < 2 or sum(self.hazards[i].flips for i in members)
+                < self.config.circulation_cluster_flips)
+
     def hazard_field(self, x: float, y: float, detected: bool) -> tuple[float, float]:
         """Minus the gradient of the hazard potentials (35), plus our circulation term.
 
@@ -267,7 +321,8 @@ class HazardMemory:
             return vx, vy
         to_goal = cfg.goal_x_m - x, cfg.goal_y_m - y
         px = py = 0.0          # GOAL_DIRECTED: the summed radial push of every hazard
-        for h in self.hazards:
+        strongest, strongest_push = -1, 0.0   # GOAL_DIRECTED: the hazard pushing hardest
+        for index, h in enumerate(self.hazards):
             if cfg.mode is AvoidanceMode.REGION:
                 if detected and self._episode_points:
                     if h is not self._active:
@@ -291,6 +346,8 @@ class HazardMemory:
             if cfg.circulation is Circulation.GOAL_DIRECTED:
                 px -= gx
                 py -= gy
+                if math.hypot(gx, gy) > strongest_push:
+                    strongest, strongest_push = index, math.hypot(gx, gy)
                 if self._side is None:
                     self._side = h.side
                 continue
@@ -300,8 +357,15 @@ class HazardMemory:
             vy += -gy - k * gx
         if self._side is not None and (px or py):
             # one circulation for the summed push: two parts of a region seen as two hazards
-            # must not turn the rover opposite ways (their tangents would cancel: a stall)
-            self._side = goal_side(px, py, *to_goal, self._side)
+            # must not turn the rover opposite ways (their tangents would cancel: a stall).
+            # Around hazards that form one obstacle (cluster) the side flips at most
+            # circulation_cluster_flips times: flipping at each in turn swept the rover to and
+            # fro in front of the gap between two discs (goalside world 162 of seed 11)
+            if strongest < 0 or self._side_may_flip(strongest):
+                side = goal_side(px, py, *to_goal, self._side)
+                if side != self._side and strongest >= 0:
+                    self.hazards[strongest].flips += 1
+                self._side = side
             k = cfg.circulation_gain * self._side * circulation_weight(px, py, *to_goal)
             vx += px - k * py
             vy += py + k * px
