@@ -1,9 +1,11 @@
 """Each known cause of EKF-SLAM error and inconsistency, measured by removing it (issue 17).
 
     python bench/slam_causes.py [--n 40] [--seed 11] [--worlds long] [--jobs 2] [--only NAME ...]
+                                [--scenarios DIR]
 
 Runs the same campaign worlds (world i depends only on the seed and i) once per variant, each
-variant removing one cause from the simulated truth or the filter, and prints per variant:
+variant removing one cause from the simulated truth or the filter (``--scenarios DIR``: the world
+files of DIR instead, e.g. a campaign's misses), and prints per variant:
 
 * the mean squared true final position error and its **share** of ours
   (``1 - MSE(variant) / MSE(ours)``: how much of the error the removed cause makes);
@@ -82,6 +84,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--worlds', default='long')
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--only', action='append', default=[], choices=sorted(VARIANTS))
+    ap.add_argument('--scenarios', default=None, help='run the *.yaml worlds of this directory')
     args = ap.parse_args(argv)
     params = str(default_config_path('params.yaml'))
     names = [v for v in VARIANTS if not args.only or v in args.only or v == 'ours']
@@ -90,13 +93,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         for name in names:
             overrides = parse_overrides(list(VARIANTS[name]))
             tasks = build_tasks(n=args.n, seed=args.seed, worlds=args.worlds,
-                                out=Path(tmp) / name.replace(' ', '_'), scenarios=None,
+                                out=Path(tmp) / name.replace(' ', '_'), scenarios=args.scenarios,
                                 params=params, overrides=overrides)
             rows, _ = execute(tasks, jobs=args.jobs)
             results[name] = stats(rows)
             print(f'{name}: done', file=sys.stderr, flush=True)
     base = results['ours']['mse_m2']
-    print(f'# {args.n} {args.worlds} worlds, seed {args.seed}; share = 1 - MSE / MSE(ours)')
+    where = args.scenarios or f'{args.n} {args.worlds} worlds, seed {args.seed}'
+    print(f'# {where}; share = 1 - MSE / MSE(ours)')
     print('| variant | final err RMS | share of MSE | p95 | <= 0.10 m | heading RMS | '
           'run NEES median | runs NEES > 9.35 | calibration | mean r95 | reached / uncertain '
           '| false claims | success |')

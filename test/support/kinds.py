@@ -72,6 +72,7 @@ MODULES: dict[str, str] = {
     'test_shell_setup.py': 'process',
     'test_slam_map.py': 'core',
     'test_slam_process_noise.py': 'core',
+    'test_slam_iterated.py': 'core',
     'test_stats.py': 'core',
     'test_strict_yaml.py': 'core',
     'test_strict_yaml_parsers.py': 'core',

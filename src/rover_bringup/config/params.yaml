@@ -69,6 +69,7 @@ ekf_slam:
     process_noise_model: odometry    # ours (table3 = paper: system_noise_var per step)
     motion_discretization: midpoint  # ours (euler = eq. 38 as printed)
     linearization: first_estimates   # ours (issue 17: FEJ-EKF; current = the standard EKF)
+    update_iterations: 1             # paper (the EKF update; > 1 = iterated EKF, needs current)
     system_noise_var: [0.0001, 0.0001, 0.00030461741978670857]   # paper Table III (table3)
     odometry_noise_std: [0.002, 0.005]        # ours (= simulator odom_speed/yaw_rate_std)
     model_error_std: [0.0001, 0.00003, 0.00003]  # ours (floor, per sqrt(s): along, cross, yaw)

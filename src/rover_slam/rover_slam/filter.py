@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 
 from rover_common.angles import wrap_angle_slam
 from rover_slam.association import associate, check_gates, mahalanobis_sq, validate_ids
+from rover_slam.iterated import iterated_update
 from rover_slam.landmark_map import (
     LandmarkBook,
     augment,
@@ -69,6 +70,9 @@ class EkfSlamConfig:
     motion_discretization: MotionDiscretization
     # Where F and H are evaluated: FIRST_ESTIMATES (ours, FEJ) or CURRENT (standard EKF).
     linearization: Linearization
+    # Linearisations per range/bearing update: 1 = the EKF (paper); > 1 = the iterated EKF
+    # (ours, rover_slam.iterated; needs linearization CURRENT, FEJ fixes H at first estimates).
+    update_iterations: int
     # TABLE3 profile: per-step pose noise Q_sys diag (m^2, m^2, rad^2), paper Table III.
     system_noise_cov_diag: tuple[float, float, float]
     # ODOMETRY profile (ours): the filter's model of the odometry noise, sigma_V (m/s) and
@@ -113,6 +117,17 @@ class EkfSlamConfig:
             raise EkfSlamError(
                 f"linearization must be one of {known}, got {self.linearization!r}"
             ) from exc
+        iterations = self.update_iterations
+        if isinstance(iterations, bool) or not isinstance(iterations, (int, np.integer)) or (
+            iterations < 1
+        ):
+            raise EkfSlamError(f"update_iterations must be an integer >= 1, got {iterations!r}")
+        set_field(self, "update_iterations", int(iterations))
+        if iterations > 1 and self.linearization is not Linearization.CURRENT:
+            raise EkfSlamError(
+                "update_iterations > 1 (the iterated EKF) needs linearization 'current', got "
+                f"{self.linearization.value!r} (first estimates fix H)"
+            )
         set_field(
             self,
             "initial_pose_cov_diag",
@@ -175,6 +190,7 @@ class EkfSlam:
         # at its initialisation, and the position predicted for this step (p_k|k-1)
         self._fej = config.linearization is Linearization.FIRST_ESTIMATES
         self._first_landmarks: list[tuple[float, float]] = []
+        self._iterations = config.update_iterations
         self._predicted_xy: tuple[float, float] | None = None
         self._book = LandmarkBook(
             confirm_sightings=config.confirm_sightings,
@@ -372,7 +388,6 @@ class EkfSlam:
         )
 
     # ------------------------------------------------------------------ update
-    # ------------------------------------------------------------------ update
 
     def update(
         self, observations: Sequence[RangeBearing], *, landmark_ids: Sequence[int] | None = None
@@ -521,7 +536,12 @@ class EkfSlam:
         )
 
     def _update_one(self, z_r: float, z_b: float, j: int) -> float | None:
-        """Make one sequential EKF update with landmark j; return its NIS. O(n^2)."""
+        """Make one sequential EKF (or IEKF) update with landmark j; return its NIS. O(n^2)."""
+        if self._iterations > 1:
+            return iterated_update(
+                self._x, self._P, z_r, z_b, j, r_range_m2=self._r_range_m2,
+                r_bearing_rad2=self._r_bearing_rad2, iterations=self._iterations,
+            )
         terms = sparse_innovation(
             self._x, self._P, z_r, z_b, j, r_range_m2=self._r_range_m2,
             r_bearing_rad2=self._r_bearing_rad2, linearize_at=self._linearize_at(j),

@@ -38,6 +38,10 @@ SLAM_SPECS = (
                           "F from the previous prediction, H at each landmark's first estimate "
                           "and the predicted position) or 'current' (paper: standard EKF, at "
                           "the current estimate)"),
+    ParamSpec(name='update_iterations', default=1,
+              description="linearisations per range/bearing update: 1 (paper: the EKF) or more "
+                          "(ours: the iterated EKF, re-linearising eqs. 39-40 at each iterate "
+                          "until it stops moving; needs linearization 'current')"),
     ParamSpec(name='system_noise_var', default=[0.01 ** 2, 0.01 ** 2, (math.pi / 180.0) ** 2],
               source='paper',
               description="system noise variances per step [m^2, m^2, rad^2] (Table III); used "
@@ -98,7 +102,7 @@ def slam_config(v: Mapping[str, Any]) -> EkfSlamConfig:
     return EkfSlamConfig(
         process_noise_model=v['process_noise_model'],
         motion_discretization=v['motion_discretization'],
-        linearization=v['linearization'],
+        linearization=v['linearization'], update_iterations=v['update_iterations'],
         system_noise_cov_diag=tuple(v['system_noise_var']),
         odometry_noise_std=tuple(v['odometry_noise_std']),
         model_error_std=tuple(v['model_error_std']),
