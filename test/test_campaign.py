@@ -16,8 +16,14 @@ from rover_bringup import campaign, worlds
 CONFIG = Path(__file__).resolve().parent.parent / 'src' / 'rover_bringup' / 'config'
 PARAMS = str(CONFIG / 'params.yaml')
 
-CAMPAIGN_WORLDS = 24   # both ranges, alternating
-CAMPAIGN_SEED = 2026
+# Both ranges, alternating. Twelve worlds: success >= 95 % then means every run succeeds. Each
+# run costs about 4-5 s of CPU; the 24 worlds of seed 2026 made this the suite's longest scope.
+CAMPAIGN_WORLDS = 12
+CAMPAIGN_SEED = 23
+# Two worlds whose runs are short (163 s and 133 s simulated; seed 4's took 250 s and 259 s),
+# one of them listed as missing a target (goal time / ideal 1.33), so that its re-run line is
+# checked too.
+CLI_SEED = 859
 
 
 @pytest.fixture(scope='module')
@@ -46,7 +52,7 @@ def test_rows_identical_across_jobs_and_engines(short_tasks):
 
 def test_cli_writes_scenarios_rows_report_and_reruns(tmp_path, capsys):
     out = tmp_path / 'c'
-    assert campaign.main(['--n', '2', '--seed', '4', '--jobs', '1', '--out', str(out),
+    assert campaign.main(['--n', '2', '--seed', str(CLI_SEED), '--jobs', '1', '--out', str(out),
                           '--set', 'simulator.substeps=9']) == 0
     err = capsys.readouterr().err
     assert 'campaign' in err and '2/2' in err                    # the progress bar

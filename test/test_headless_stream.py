@@ -58,15 +58,21 @@ def test_streamed_rows_are_the_kept_rows_and_the_summary_is_the_same(values) -> 
 
 
 def _retained_growth(values, keep_rows: bool, at: tuple[int, int]) -> int:
-    """Bytes the run holds at step at[1] more than at step at[0] (tracemalloc, after a gc)."""
+    """Bytes the run holds at step at[1] more than at step at[0] (tracemalloc, after a gc).
+
+    Tracing starts at step at[0] (it slows every allocation about fivefold): what the run
+    allocates from then on and still holds at at[1]. Blocks allocated before and freed in
+    between are not subtracted, so this is an upper bound on what it grows by.
+    """
     held: dict[int, int] = {}
 
     def probe(row: dict[str, float]) -> None:
         k = round(row['t_s'] / 0.09)
         if k in at:
             gc.collect()  # also empties the interpreter's free lists, which tracemalloc counts
+            if k == at[0]:
+                tracemalloc.start()
             held[k] = tracemalloc.get_traced_memory()[0]
-    tracemalloc.start()
     try:
         run(values, max_steps=at[1], keep_rows=keep_rows, on_row=probe)
     finally:

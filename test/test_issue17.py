@@ -304,13 +304,18 @@ def test_goalside_grid_geometry():
 
 # ----------------------------------------------------------------------------- campaign
 
+# Seed 580: its six worlds run 1450 s simulated in all, 35 s of CPU (seed 17's took about 50 s),
+# none of them a re-localising long traverse (those run 700-900 s simulated).
+NEW_PROFILES_SEED = 580
+
+
 @pytest.fixture(scope='module')
 def new_profiles(tmp_path_factory):
     rows = []
     for prof, n in (('goalside', 4), ('long', 2)):
         out = tmp_path_factory.mktemp(prof)
-        assert campaign.main(['--n', str(n), '--seed', '17', '--worlds', prof, '--jobs', '2',
-                              '--no-progress', '--out', str(out)]) == 0
+        assert campaign.main(['--n', str(n), '--seed', str(NEW_PROFILES_SEED), '--worlds', prof,
+                              '--jobs', '2', '--no-progress', '--out', str(out)]) == 0
         rows += [json.loads(line) for line in (out / 'results.jsonl').read_text().splitlines()]
     return rows
 

@@ -3,11 +3,10 @@
 A worker takes whole *scopes*: a test module, so that its module fixtures run once, or a
 group of :data:`GROUPS`: the modules that share the session fixture ``run_bag`` (one
 recording, not one per worker), and the campaign tests split in two (the fixed-seed campaign
-apart from the engine and CLI tests, so that the longest fixture of the suite shares its
-worker with nothing it waits for). The scopes go out longest first (:data:`LONGEST`, by
-``--durations`` and CPU time measured on the 2-core machine), so that no long one starts
-last; the others follow in file order. Without xdist none of this applies: test/conftest.py
-only reorders in a worker.
+apart from the engine and CLI tests, so that the two halves can run on both workers at once).
+The scopes go out longest first (:data:`LONGEST`, by ``--durations`` and CPU time measured on
+the 2-core machine), so that no long one starts last; the others follow in file order. Without
+xdist none of this applies: test/conftest.py only reorders in a worker.
 """
 from __future__ import annotations
 
@@ -21,27 +20,30 @@ GROUPS: dict[str, str] = {
         'fixed_campaign',
 }
 
-# The longest scopes, longest first.
+# The longest scopes, longest first (wall seconds of the whole suite's --durations under load,
+# 2026-12-17, after issue 17's test cuts: run_bag 150, fixed_campaign 65, test_faults_pauses 62,
+# ... test_bag_hostile 19). Every scope after these takes under 13 s, so the worker that ends
+# first waits at most that long for the other.
 LONGEST: tuple[str, ...] = (
-    'fixed_campaign',
     'run_bag',
-    'test_issue17.py',
+    'fixed_campaign',
     'test_faults_pauses.py',
-    'test_faults_inputs.py',
-    'test_ros2_run_layout.py',
+    'test_campaign.py',
+    'test_trust_runs.py',
     'test_closed_loop.py',
     'test_faults_supervision.py',
-    'test_campaign.py',
-    'test_namespaces.py',
-    'test_foxglove_bridge.py',
-    'test_graph.py',
-    'test_trust_runs.py',
+    'test_ros2_run_layout.py',
+    'test_headless_stream.py',
     'test_launcher_options.py',
-    'test_two_runs.py',
-    'test_slam_process_noise.py',
-    'test_ekf_slam.py',
-    'test_nodes.py',
+    'test_faults_inputs.py',
+    'test_namespaces.py',
+    'test_graph.py',
+    'test_foxglove_faults.py',
     'test_bag_dir.py',
+    'test_foxglove_bridge.py',
+    'test_ekf_slam.py',
+    'test_issue17.py',
+    'test_bag_hostile.py',
 )
 
 
