@@ -5,7 +5,9 @@ worlds meets the autonomy targets (judged on the true state).
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
+import io
 import json
 from pathlib import Path
 
@@ -18,12 +20,9 @@ PARAMS = str(CONFIG / 'params.yaml')
 
 # Both ranges, alternating. Twelve worlds: success >= 95 % then means every run succeeds. Each
 # run costs about 4-5 s of CPU; the 24 worlds of seed 2026 made this the suite's longest scope.
+# The command line test reads this campaign too (it ran two worlds of its own, twice).
 CAMPAIGN_WORLDS = 12
 CAMPAIGN_SEED = 23
-# Two worlds whose runs are short (163 s and 133 s simulated; seed 4's took 250 s and 259 s),
-# one of them listed as missing a target (goal time / ideal 1.33), so that its re-run line is
-# checked too.
-CLI_SEED = 859
 
 
 @pytest.fixture(scope='module')
@@ -50,18 +49,31 @@ def test_rows_identical_across_jobs_and_engines(short_tasks):
     assert all('wall_time_s' not in r for r in one)
 
 
-def test_cli_writes_scenarios_rows_report_and_reruns(tmp_path, capsys):
-    out = tmp_path / 'c'
-    assert campaign.main(['--n', '2', '--seed', str(CLI_SEED), '--jobs', '1', '--out', str(out),
-                          '--set', 'simulator.substeps=9']) == 0
-    err = capsys.readouterr().err
-    assert 'campaign' in err and '2/2' in err                    # the progress bar
+@pytest.fixture(scope='module')
+def fixed_campaign(tmp_path_factory):
+    """Run the fixed-seed campaign through the command line, with its progress bar and a --set.
+
+    ``simulator.substeps=9`` is the default: the rows are those of the defaults.
+    """
+    out = tmp_path_factory.mktemp('campaign')
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        assert campaign.main(['--n', str(CAMPAIGN_WORLDS), '--seed', str(CAMPAIGN_SEED),
+                              '--jobs', '2', '--out', str(out),
+                              '--set', 'simulator.substeps=9']) == 0, err.getvalue()
     rows = [json.loads(line) for line in (out / 'results.jsonl').read_text().splitlines()]
-    assert [r['index'] for r in rows] == [0, 1]
+    return campaign.aggregate(rows), rows, out, err.getvalue()
+
+
+def test_cli_writes_scenarios_rows_report_and_reruns(fixed_campaign, tmp_path):
+    _, rows, out, err = fixed_campaign
+    n = CAMPAIGN_WORLDS
+    assert 'campaign' in err and f'{n}/{n}' in err               # the progress bar
+    assert [r['index'] for r in rows] == list(range(n))
     files = sorted(p.name for p in (out / 'scenarios').iterdir())
-    assert files == ['world_0000.yaml', 'world_0001.yaml']
+    assert files == [f'world_{i:04d}.yaml' for i in range(n)]
     report = (out / 'report.md').read_text()
-    assert '| all | 2 |' in report and 'cdf_final_distance.png' in report
+    assert f'| all | {n} |' in report and 'cdf_final_distance.png' in report
     assert '## Runs that miss a target (' in report and '## Re-localised runs (' in report
     for png in ('cdf_penetration.png', 'cdf_slam_final_error.png', 'goal_time_ratio.png'):
         assert (out / png).stat().st_size > 1000 and f'({png})' in report
@@ -69,13 +81,14 @@ def test_cli_writes_scenarios_rows_report_and_reruns(tmp_path, capsys):
     if '| scenarios/world_' in report:
         assert f'--scenario {out}/scenarios/world_' in report
         assert '--set simulator.substeps=9`' in report
-    # --scenarios re-runs the written worlds and gives the same rows
+    # --scenarios re-runs the written worlds and gives the same rows (the first two: --n 2)
     again = tmp_path / 'again'
-    assert campaign.main(['--scenarios', str(out / 'scenarios'), '--jobs', '1', '--no-progress',
-                          '--out', str(again)]) == 0
+    assert campaign.main(['--scenarios', str(out / 'scenarios'), '--n', '2', '--jobs', '1',
+                          '--no-progress', '--out', str(again)]) == 0
     rows2 = [json.loads(line) for line in (again / 'results.jsonl').read_text().splitlines()]
+    assert [r['world_file'] for r in rows2] == ['world_0000.yaml', 'world_0001.yaml']
     strip = ('worlds',)
-    assert ([{k: v for k, v in r.items() if k not in strip} for r in rows]
+    assert ([{k: v for k, v in r.items() if k not in strip} for r in rows[:2]]
             == [{k: v for k, v in r.items() if k not in strip} for r in rows2])
 
 
@@ -98,17 +111,8 @@ def test_scenarios_dir_errors_name_the_file(tmp_path, capsys):
     assert 'bad.yaml' in capsys.readouterr().err
 
 
-@pytest.fixture(scope='module')
-def fixed_campaign(tmp_path_factory):
-    out = tmp_path_factory.mktemp('campaign')
-    assert campaign.main(['--n', str(CAMPAIGN_WORLDS), '--seed', str(CAMPAIGN_SEED), '--jobs', '2',
-                          '--no-progress', '--out', str(out)]) == 0
-    rows = [json.loads(line) for line in (out / 'results.jsonl').read_text().splitlines()]
-    return campaign.aggregate(rows), rows
-
-
 def test_fixed_seed_campaign_succeeds_by_truth(fixed_campaign):
-    agg, rows = fixed_campaign
+    agg, rows, _, _ = fixed_campaign
     failed = [(r['world_file'], [k for k, ok in r['success_checks'].items() if not ok])
               for r in rows if not r['success']]
     assert agg['success'] >= 0.95, failed
@@ -117,7 +121,7 @@ def test_fixed_seed_campaign_succeeds_by_truth(fixed_campaign):
 
 
 def test_fixed_seed_campaign_slam_is_consistent_without_duplicates(fixed_campaign):
-    agg, rows = fixed_campaign
+    agg, rows, _, _ = fixed_campaign
     assert agg['nees_in_band'], (agg['nees_mean'], agg['nees_band_95'])
     assert agg['no_duplicates'] == 1.0, [(r['world_file'], r['duplicate_landmarks']) for r in rows]
 

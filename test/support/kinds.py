@@ -106,7 +106,6 @@ TESTS: dict[str, str] = {
     'test_bag_write_errors.py::test_recorder_on_a_full_disk': 'ros',
     'test_bag_write_errors.py::test_recorder_that_cannot_start_raises_one_line_and_leaves_nothing':
         'ros',
-    'test_campaign.py::test_cli_writes_scenarios_rows_report_and_reruns': 'core',
     'test_campaign.py::test_cli_errors_are_one_line': 'core',
     'test_campaign.py::test_scenarios_dir_errors_name_the_file': 'core',
     'test_campaign.py::test_report_lists_every_run_that_misses_a_target_with_what_it_missed':
@@ -152,6 +151,7 @@ TESTS: dict[str, str] = {
 # Fixtures (of test/conftest.py) that need more than a core test may do.
 FIXTURES: dict[str, str] = {
     'run_bag': 'ros',  # records a short graph run in this process
+    'fixed_campaign': 'process',  # test_campaign.py: a campaign in a pool of 2 processes
 }
 
 SLOW: frozenset[str] = frozenset({

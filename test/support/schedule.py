@@ -3,7 +3,8 @@
 A worker takes whole *scopes*: a test module, so that its module fixtures run once, or a
 group of :data:`GROUPS`: the modules that share the session fixture ``run_bag`` (one
 recording, not one per worker), and the campaign tests split in two (the fixed-seed campaign
-apart from the engine and CLI tests, so that the two halves can run on both workers at once).
+and the CLI test that reads it apart from the engine and report tests, so that the two halves
+can run on both workers at once).
 The scopes go out longest first (:data:`LONGEST`, by ``--durations`` and CPU time measured on
 the 2-core machine), so that no long one starts last; the others follow in file order. Without
 xdist none of this applies: test/conftest.py only reorders in a worker.
@@ -16,19 +17,19 @@ GROUPS: dict[str, str] = {
     'test_live_replay.py': 'run_bag',
     'test_offline_replay.py': 'run_bag',
     'test_campaign.py::test_fixed_seed_campaign_succeeds_by_truth': 'fixed_campaign',
+    'test_campaign.py::test_cli_writes_scenarios_rows_report_and_reruns': 'fixed_campaign',
     'test_campaign.py::test_fixed_seed_campaign_slam_is_consistent_without_duplicates':
         'fixed_campaign',
 }
 
 # The longest scopes, longest first (wall seconds of the whole suite's --durations under load,
-# 2026-12-17, after issue 17's test cuts: run_bag 150, fixed_campaign 65, test_faults_pauses 62,
+# 2026-12-17, after issue 17's test cuts: run_bag 150, fixed_campaign 75, test_faults_pauses 62,
 # ... test_bag_hostile 19). Every scope after these takes under 13 s, so the worker that ends
 # first waits at most that long for the other.
 LONGEST: tuple[str, ...] = (
     'run_bag',
     'fixed_campaign',
     'test_faults_pauses.py',
-    'test_campaign.py',
     'test_trust_runs.py',
     'test_closed_loop.py',
     'test_faults_supervision.py',
@@ -42,6 +43,7 @@ LONGEST: tuple[str, ...] = (
     'test_bag_dir.py',
     'test_foxglove_bridge.py',
     'test_ekf_slam.py',
+    'test_campaign.py',
     'test_issue17.py',
     'test_bag_hostile.py',
 )
