@@ -24,13 +24,15 @@ GROUPS: dict[str, str] = {
 
 # The longest scopes, longest first (wall seconds of the whole suite's --durations under load,
 # 2026-12-17, after issue 17's test cuts: run_bag 150, fixed_campaign 75, test_faults_pauses 62,
-# ... test_bag_hostile 19). Every scope after these takes under 13 s, so the worker that ends
-# first waits at most that long for the other.
+# ... test_bag_hostile 19), except that the fixed-seed campaign (a pool of 2 processes: CPU
+# for both cores) goes out first, beside the real-time runs of test_faults_pauses.py and
+# test_trust_runs.py (which mostly wait), and run_bag after them. Every scope after these
+# takes under 13 s, so the worker that ends first waits at most that long for the other.
 LONGEST: tuple[str, ...] = (
-    'run_bag',
     'fixed_campaign',
     'test_faults_pauses.py',
     'test_trust_runs.py',
+    'run_bag',
     'test_closed_loop.py',
     'test_faults_supervision.py',
     'test_ros2_run_layout.py',
