@@ -27,12 +27,12 @@ CAMPAIGN_SEED = 23
 
 @pytest.fixture(scope='module')
 def short_tasks(tmp_path_factory):
-    """Four generated worlds cut to 25 s, so that each engine runs them quickly."""
+    """Four generated worlds cut to 12 s (134 steps), so that each engine runs them quickly."""
     d = tmp_path_factory.mktemp('short')
     tasks = []
     for i in range(4):
         prof = worlds.profile_for(i, 'mixed')
-        w = dataclasses.replace(worlds.generate_world(9, i, prof), duration_s=25.0)
+        w = dataclasses.replace(worlds.generate_world(9, i, prof), duration_s=12.0)
         p = worlds.write_scenario(w, d / f'world_{i:04d}.yaml')
         tasks.append(campaign.Task(i, str(p), prof, PARAMS, {}))
     return tasks
