@@ -83,14 +83,22 @@ class RangeBearingSensor:
     def __init__(self, *, config: SensorConfig, landmarks_xy: Sequence[Sequence[float]]) -> None:
         self.config = config
         self.landmarks = validate_landmarks(landmarks_xy)
+        # the same doubles as Python floats: the per-step loops do not convert numpy scalars
+        self._landmarks_xy = tuple((float(lx), float(ly)) for lx, ly in self.landmarks)
 
     def visible(self, x_m: float, y_m: float, psi_rad: float) -> list[int]:
-        """Return the landmarks inside the range limit and field of view (noise-free test)."""
+        """Return the landmarks inside the range limit and field of view (noise-free test).
+
+        Eqs. (39)-(40) as :func:`range_bearing` computes them; the bearing only for the
+        landmarks within range.
+        """
         half_fov = 0.5 * self.config.field_of_view_rad
+        lo, hi = self.config.min_range_m, self.config.max_range_m
         out = []
-        for j, (lx, ly) in enumerate(self.landmarks):
-            r, phi = range_bearing(x_m, y_m, psi_rad, float(lx), float(ly))
-            if self.config.min_range_m <= r <= self.config.max_range_m and abs(phi) <= half_fov:
+        for j, (lx, ly) in enumerate(self._landmarks_xy):
+            dx, dy = lx - x_m, ly - y_m
+            if lo <= math.hypot(dx, dy) <= hi and abs(
+                    wrap_angle(math.atan2(dy, dx) - psi_rad)) <= half_fov:
                 out.append(j)
         return out
 
@@ -105,8 +113,7 @@ class RangeBearingSensor:
                 raise SensorError(f'pose {name} must be finite, got {v!r}')
         out: list[Detection] = []
         for j in self.visible(x_m, y_m, psi_rad):
-            r, phi = range_bearing(x_m, y_m, psi_rad, float(self.landmarks[j, 0]),
-                                   float(self.landmarks[j, 1]))
+            r, phi = range_bearing(x_m, y_m, psi_rad, *self._landmarks_xy[j])
             n_r, n_phi = rng.standard_normal(2)
             r_meas = max(0.5 * self.config.min_range_m,
                          r + self.config.range_noise_std_m * float(n_r))
