@@ -20,9 +20,11 @@ PARAMS = str(CONFIG / 'params.yaml')
 
 # Both ranges, alternating. Twelve worlds: success >= 95 % then means every run succeeds. Each
 # run costs about 4-5 s of CPU; the 24 worlds of seed 2026 made this the suite's longest scope.
-# The command line test reads this campaign too (it ran two worlds of its own, twice).
+# Seed 694: short routes (63 m in all; seed 23's 12 took 79 m): 2128 s simulated, 50 s of CPU
+# (seed 23: 2465 s, 59 s). The command line test reads this campaign too (it ran two worlds of
+# its own, twice).
 CAMPAIGN_WORLDS = 12
-CAMPAIGN_SEED = 23
+CAMPAIGN_SEED = 694
 
 
 @pytest.fixture(scope='module')
