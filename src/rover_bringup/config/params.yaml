@@ -101,6 +101,7 @@ potential_guidance:
     circulation: goal_directed       # ours (fixed = side chosen at the onset)
     circulation_cluster_gap_m: 1.45  # ours (issue 17): hazards this close are one obstacle (0 = earlier)
     circulation_cluster_flips: 1     # ours (issue 17): side flips around such an obstacle
+    backout_circulation_gain: 2.0    # ours (issue 17): held side's tangent while backing out (0 = earlier)
     default_side: 1                  # ours
     lookahead_norm: euclidean        # ours (per_axis = printed)
     goal_tolerance_m: 0.3            # ours: success radius (truth)

@@ -62,6 +62,7 @@ class GuidanceConfig:
     circulation: Circulation        # ours: GOAL_DIRECTED (FIXED = side fixed at onset)
     circulation_cluster_gap_m: float  # ours (issue 17): hazards this close: one obstacle
     circulation_cluster_flips: int  # ours (issue 17): side flips around one such obstacle
+    backout_circulation_gain: float  # ours (issue 17): tangent of the held side while backing out
     default_side: int               # ours: +1 deviate to the right (hazard passes on the left)
     lookahead_norm: LookaheadNorm   # ours: EUCLIDEAN (PER_AXIS = printed)
     goal_tolerance_m: float         # ours: success radius (judged on the truth)
@@ -90,7 +91,7 @@ class GuidanceConfig:
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0.0:
                 raise GuidanceError(f'{name} must be a finite number > 0, got {v!r}')
         for name in ('obstacle_c_r', 'hazard_c_r', 'sigmoid_z_bar', 'circulation_gain',
-                     'circulation_cluster_gap_m',
+                     'circulation_cluster_gap_m', 'backout_circulation_gain',
                      'hazard_merge_radius_m', 'max_speed_mps', 'goal_capture_radius_m',
                      'capture_goal_scale_m',
                      'approach_speed_floor_mps', 'hazard_inflation_m', 'hazard_episode_gap_s'):

@@ -304,6 +304,25 @@ class HazardMemory:
         return (len(members) < 2 or sum(self.hazards[i].flips for i in members)
                 < self.config.circulation_cluster_flips)
 
+    def _backout_tangent_gain(self, index: int, bx: float, by: float,
+                              to_goal: tuple[float, float]) -> float:
+        """Ours (issue 17): the signed tangent/back-out ratio while hazard ``index`` is detected.
+
+        While the goal-directed side is held by the cluster rule (``index`` is one of an
+        obstacle of several hazards whose flips are spent), the back-out B gets the tangent
+        of that side, ``k side (-B_y, B_x)`` with ``k = backout_circulation_gain (1 + cos
+        phi) / 2`` (:func:`circulation_weight`), so the rover leaves the edge along it instead
+        of reversing onto its own track (the edge-following stutter of goalside world 162 of
+        seed 11). 0 elsewhere, and when the gain is 0 (the earlier back-out).
+        """
+        cfg = self.config
+        if (cfg.backout_circulation_gain <= 0.0 or self._side is None
+                or cfg.circulation is not Circulation.GOAL_DIRECTED
+                or len(self.cluster(index)) < 2 or self._side_may_flip(index)):
+            return 0.0
+        return (cfg.backout_circulation_gain * self._side
+                * circulation_weight(bx, by, *to_goal))
+
     def hazard_field(self, x: float, y: float, detected: bool) -> tuple[float, float]:
         """Minus the gradient of the hazard potentials (35), plus our circulation term.
 
@@ -333,8 +352,11 @@ class HazardMemory:
                                              l_r=cfg.hazard_l_r,
                                              inflation_m=cfg.hazard_inflation_m)
                     push = math.hypot(gx, gy)
-                    vx -= push * math.cos(self._episode_psi)
-                    vy -= push * math.sin(self._episode_psi)
+                    bx = -push * math.cos(self._episode_psi)
+                    by = -push * math.sin(self._episode_psi)
+                    k = self._backout_tangent_gain(index, bx, by, to_goal)
+                    vx += bx - k * by
+                    vy += by + k * bx
                     continue
                 if not h.points:
                     continue

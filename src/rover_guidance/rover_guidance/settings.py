@@ -66,6 +66,12 @@ GUIDANCE_SPECS = (
               description='side flips of the goal-directed circulation around one obstacle of '
                           'several hazards (circulation_cluster_gap_m), counted over its hazards '
                           'since each was met (ours, issue 17); 0 = the side never flips there'),
+    ParamSpec(name='backout_circulation_gain', default=2.0,
+              description='while the detection holds and the side of the circulation is held by '
+                          'the cluster rule (circulation_cluster_flips spent), the back-out '
+                          'gets the tangent of that side, this ratio times (1 + cos phi) / 2 '
+                          '(ours, issue 17: reversing onto its own track made following a '
+                          "disc's edge stutter, a few cm at a time); 0 = the earlier back-out"),
     ParamSpec(name='default_side', default=1,
               description='+1: deviate right of a hazard dead ahead, -1: left'),
     ParamSpec(name='lookahead_norm', default='euclidean',
@@ -170,7 +176,8 @@ def default_values() -> dict[str, Any]:
 # Core field -> parameter, where the spec's value goes into the config as it is.
 _SAME = ('c_s', 'l_s', 'obstacle_c_r', 'obstacle_l_r', 'hazard_c_r', 'hazard_l_r',
          'sigmoid_gamma', 'sigmoid_z_bar', 'hazard_distance_r_m', 'circulation_gain',
-         'circulation_cluster_gap_m', 'circulation_cluster_flips', 'default_side',
+         'circulation_cluster_gap_m', 'circulation_cluster_flips', 'backout_circulation_gain',
+         'default_side',
          'goal_tolerance_m', 'goal_stop_radius_m', 'goal_capture_radius_m', 'capture_goal_scale_m',
          'approach_speed_floor_mps', 'hazard_merge_radius_m', 'hazard_point_spacing_m',
          'hazard_inflation_m', 'hazard_max_points', 'hazard_episode_gap_s', 'dt_s',
