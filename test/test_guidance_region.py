@@ -568,3 +568,43 @@ def test_cluster_flips_validation():
             _cfg(circulation_cluster_flips=bad)
     with pytest.raises(GuidanceError, match='circulation_cluster_gap_m'):
         _cfg(circulation_cluster_gap_m=-0.1)
+
+
+@pytest.mark.parametrize('dx, gap, flips, made, gain, side, k_expected', [
+    (1.2, 1.45, 1, 1, 2.0, 1, 2.0),     # one obstacle, its one flip made: the side is held
+    (1.2, 1.45, 1, 1, 2.0, -1, -2.0),   # held at -1: the other tangent
+    (1.2, 1.45, 1, 1, 0.0, 1, 0.0),     # backout_circulation_gain 0: the earlier back-out
+    (1.2, 1.45, 1, 0, 2.0, 1, 0.0),     # its flip still to make: not held, plain back-out
+    (1.2, 0.0, 1, 1, 2.0, 1, 0.0),      # every hazard alone (the earlier cluster rule)
+    (1.6, 1.45, 1, 1, 2.0, 1, 0.0),     # 1.6 m apart: not one obstacle
+])
+def test_backing_out_gets_the_held_sides_tangent(dx, gap, flips, made, gain, side, k_expected):
+    """Detected at (0, 0.5), having entered the first hazard heading south (-pi/2).
+
+    The episode's point (0, 0) at f = 0.5 pushes C_r / (L_r f) exp(-0.5 / (L_r f)) =
+    exp(-0.5 / 0.3) = 0.188876 (C_r = 0.3, L_r = 0.6); the back-out B is that along the
+    reverse of the entry, (0, 0.188876). Goal (10, 0): to_goal (10, -0.5), cos phi =
+    -(B . g) / (|B| |g|) = 0.5 / 10.012492 = 0.049938, weight (1 + cos phi) / 2 = 0.524969.
+    Held, the field is B + k side (-B_y, B_x), k = gain * weight: (-1.049938 * 0.188876 side,
+    0.188876) for gain 2; otherwise B alone.
+    """
+    g = _pair(dx, circulation_cluster_gap_m=gap, circulation_cluster_flips=flips,
+              backout_circulation_gain=gain)
+    g.hazards[0].flips = made
+    g._side = side
+    g._active = g.hazards[0]
+    g._episode_points = [HazardPoint(0.0, 0.0, 0.5)]
+    g._episode_psi = -0.5 * math.pi
+    push = math.exp(-0.5 / 0.3)
+    w = 0.5 * (1.0 + 0.5 / math.hypot(10.0, 0.5))
+    assert w == pytest.approx(0.524969, abs=1e-6)
+    k = k_expected * w
+    hx, hy = g.hazard_field(0.0, 0.5, True)
+    assert (hx, hy) == pytest.approx((-k * push, push), abs=1e-12)
+    assert g._side == side and g.hazards[0].flips == made   # the back-out flips nothing
+
+
+def test_backout_circulation_gain_validation():
+    with pytest.raises(GuidanceError, match='backout_circulation_gain'):
+        _cfg(backout_circulation_gain=-0.5)
+    assert _cfg().backout_circulation_gain == 2.0

@@ -177,13 +177,64 @@ def test_goalside_world_162_reaches_the_goal_round_the_two_discs(tmp_path):
 
     Their remembered points come 1.18 m apart (<= circulation_cluster_gap_m = 1.45 m), and the
     side made its one flip (circulation_cluster_flips) at the first disc (115.4 s, to +1, CCW):
-    at the second it holds, round that disc's far side to the goal (381.24 s, exit 0), never
-    deeper than 0.083 m in it.
+    at the second it holds, round that disc's far side to the goal. Meeting that disc head-on
+    (158.2 s), the back-out gets the held side's tangent (backout_circulation_gain): the rover
+    leaves the edge along it at once, 1.53 s on rough ground, 8 detection onsets, goal at
+    303.21 s (exit 0), never deeper than 0.015 m.
     """
     res = _world_162(tmp_path)
     s = res.summary
     assert res.end_kind == 'goal' and EXIT_CODES[res.end_kind] == 0
     assert s['success'] and s['goal_claim'] == 'reached' and not s['false_claim']
-    assert s['goal_reached_time_s'] == pytest.approx(381.24)
+    assert s['goal_reached_time_s'] == pytest.approx(303.21)
     assert s['final_true_distance_to_goal_m'] <= 0.3
-    assert s['max_depth_in_rough_m'] <= 0.15 and s['false_detections_on_normal_ground'] == 0
+    assert s['time_in_rough_s'] <= 5.0 and s['detections'] <= 10
+    assert s['max_depth_in_rough_m'] <= 0.05 and s['false_detections_on_normal_ground'] == 0
+
+
+def test_goalside_world_162_edge_stutter_with_the_earlier_back_out(tmp_path):
+    """``backout_circulation_gain: 0`` (the earlier back-out): the edge-following stutter.
+
+    Detected, the back-out along the reverse of the entry direction points the rover's rear
+    outward (reverse_while_detected) and turns it back to face the disc; it stops, the
+    detection drops, the tangent turns it along the edge and it drives off while still
+    turning, half into the disc: a few mm a cycle, 83.16 s on rough ground, 51 onsets, goal at
+    381.24 s.
+    """
+    res = _world_162(tmp_path, backout_circulation_gain=0.0)
+    s = res.summary
+    assert res.end_kind == 'goal' and s['goal_reached_time_s'] == pytest.approx(381.24)
+    assert s['time_in_rough_s'] == pytest.approx(83.16) and s['detections'] == 51
+
+
+# goalside world 24 of seed 29 (campaign --n 25 --seed 29 --worlds goalside): world 162's twin,
+# two 0.72 m discs with a 0.62 m gap before the goal
+WORLD_24 = {'scenario': {
+    'name': 'goalside-29-24', 'seed': 226441598,
+    'start': [4.6786, 1.8048, 2.538057], 'goal': [1.1207, 5.3464], 'duration_s': 421.2,
+    'rough_regions': [
+        {'x_m': 0.8108, 'y_m': 4.2002, 'radius_m': 0.72, 'strength_c_c': 1.2888,
+         'sharpness_l_c': 40.0},
+        {'x_m': 2.2655, 'y_m': 5.6616, 'radius_m': 0.72, 'strength_c_c': 1.3471,
+         'sharpness_l_c': 40.0},
+        {'x_m': 3.0475, 'y_m': 3.1033, 'radius_m': 0.7243, 'strength_c_c': 2.1065,
+         'sharpness_l_c': 40.0}],
+    'landmarks': [[3.7553, 3.6588], [3.6872, 5.7294], [6.1731, 2.8103]]}}
+
+
+def test_goalside_world_24_of_seed_29_reaches_the_goal_in_time(tmp_path):
+    """World 162's twin: with the earlier back-out it arrived 0.193 m off as its 421.2 s ran out.
+
+    (exit 1, no goal claim, 78.66 s on rough ground, 55 onsets); now the goal at 356.04 s with a
+    claim, 7.65 s on rough ground.
+    """
+    scenario = tmp_path / 'world_24.yaml'
+    scenario.write_text(yaml.safe_dump(WORLD_24))
+    res = run(resolve_all(PARAMS, scenario, {}), keep_rows=False)
+    s = res.summary
+    assert res.end_kind == 'goal' and EXIT_CODES[res.end_kind] == 0
+    assert s['success'] and s['goal_claim'] == 'reached' and not s['false_claim']
+    assert s['goal_reached_time_s'] == pytest.approx(356.04)
+    assert s['goal_reached_time_s'] <= 0.9 * 421.2
+    assert s['time_in_rough_s'] <= 15.0 and s['false_detections_on_normal_ground'] == 0
+    assert s['max_depth_in_rough_m'] <= 0.05
