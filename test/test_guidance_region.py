@@ -572,7 +572,7 @@ def test_cluster_flips_validation():
 
 @pytest.mark.parametrize('dx, gap, flips, made, gain, side, k_expected', [
     (1.2, 1.45, 1, 1, 2.0, 1, 2.0),     # one obstacle, its one flip made: the side is held
-    (1.2, 1.45, 1, 1, 2.0, -1, -2.0),   # held at -1: the other tangent
+    (1.2, 1.45, 1, 1, 2.0, -1, 0.0),    # held at -1: that tangent leads toward (1.2, 0): none
     (1.2, 1.45, 1, 1, 0.0, 1, 0.0),     # backout_circulation_gain 0: the earlier back-out
     (1.2, 1.45, 1, 0, 2.0, 1, 0.0),     # its flip still to make: not held, plain back-out
     (1.2, 0.0, 1, 1, 2.0, 1, 0.0),      # every hazard alone (the earlier cluster rule)
@@ -585,8 +585,11 @@ def test_backing_out_gets_the_held_sides_tangent(dx, gap, flips, made, gain, sid
     exp(-0.5 / 0.3) = 0.188876 (C_r = 0.3, L_r = 0.6); the back-out B is that along the
     reverse of the entry, (0, 0.188876). Goal (10, 0): to_goal (10, -0.5), cos phi =
     -(B . g) / (|B| |g|) = 0.5 / 10.012492 = 0.049938, weight (1 + cos phi) / 2 = 0.524969.
-    Held, the field is B + k side (-B_y, B_x), k = gain * weight: (-1.049938 * 0.188876 side,
-    0.188876) for gain 2; otherwise B alone.
+    Held, the field is B + k side (-B_y, B_x), k = gain * weight: (-1.049938 * 0.188876,
+    0.188876) for side +1 and gain 2, a direction D leading away from both points within
+    1.45 m: D . (X - (0, 0)) = 0.5 |B| > 0, D . (X - (1.2, 0)) = (1.2 * 1.049938 + 0.5) |B|
+    > 0. For side -1, D . (X - (1.2, 0)) = (-1.2 * 1.049938 + 0.5) |B| < 0 (toward the other
+    hazard's point, 1.30 m away): B alone, as when not held.
     """
     g = _pair(dx, circulation_cluster_gap_m=gap, circulation_cluster_flips=flips,
               backout_circulation_gain=gain)

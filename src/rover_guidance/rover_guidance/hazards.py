@@ -304,7 +304,7 @@ class HazardMemory:
         return (len(members) < 2 or sum(self.hazards[i].flips for i in members)
                 < self.config.circulation_cluster_flips)
 
-    def _backout_tangent_gain(self, index: int, bx: float, by: float,
+    def _backout_tangent_gain(self, index: int, x: float, y: float, bx: float, by: float,
                               to_goal: tuple[float, float]) -> float:
         """Ours (issue 17): the signed tangent/back-out ratio while hazard ``index`` is detected.
 
@@ -313,15 +313,27 @@ class HazardMemory:
         of that side, ``k side (-B_y, B_x)`` with ``k = backout_circulation_gain (1 + cos
         phi) / 2`` (:func:`circulation_weight`), so the rover leaves the edge along it instead
         of reversing onto its own track (the edge-following stutter of goalside world 162 of
-        seed 11). 0 elsewhere, and when the gain is 0 (the earlier back-out).
+        seed 11), provided the resulting direction leads away from (or square to) every
+        remembered point of the obstacle within ``circulation_cluster_gap_m`` of X: B is the
+        reverse of the entry direction, the outward normal only for a head-on entry. 0
+        elsewhere, and when the gain is 0 (the earlier back-out).
         """
         cfg = self.config
         if (cfg.backout_circulation_gain <= 0.0 or self._side is None
-                or cfg.circulation is not Circulation.GOAL_DIRECTED
-                or len(self.cluster(index)) < 2 or self._side_may_flip(index)):
+                or cfg.circulation is not Circulation.GOAL_DIRECTED):
             return 0.0
-        return (cfg.backout_circulation_gain * self._side
-                * circulation_weight(bx, by, *to_goal))
+        members = self.cluster(index)
+        if len(members) < 2 or self._side_may_flip(index):
+            return 0.0
+        k = cfg.backout_circulation_gain * self._side * circulation_weight(bx, by, *to_goal)
+        dx, dy = bx - k * by, by + k * bx
+        reach = cfg.circulation_cluster_gap_m
+        for i in members:
+            for p in self.hazards[i].points:
+                rx, ry = x - p.x_m, y - p.y_m
+                if math.hypot(rx, ry) <= reach and dx * rx + dy * ry < 0.0:
+                    return 0.0
+        return k
 
     def hazard_field(self, x: float, y: float, detected: bool) -> tuple[float, float]:
         """Minus the gradient of the hazard potentials (35), plus our circulation term.
@@ -354,7 +366,7 @@ class HazardMemory:
                     push = math.hypot(gx, gy)
                     bx = -push * math.cos(self._episode_psi)
                     by = -push * math.sin(self._episode_psi)
-                    k = self._backout_tangent_gain(index, bx, by, to_goal)
+                    k = self._backout_tangent_gain(index, x, y, bx, by, to_goal)
                     vx += bx - k * by
                     vy += by + k * bx
                     continue
