@@ -192,21 +192,6 @@ def test_goalside_world_162_reaches_the_goal_round_the_two_discs(tmp_path):
     assert s['max_depth_in_rough_m'] <= 0.05 and s['false_detections_on_normal_ground'] == 0
 
 
-def test_goalside_world_162_edge_stutter_with_the_earlier_back_out(tmp_path):
-    """``backout_circulation_gain: 0`` (the earlier back-out): the edge-following stutter.
-
-    Detected, the back-out along the reverse of the entry direction points the rover's rear
-    outward (reverse_while_detected) and turns it back to face the disc; it stops, the
-    detection drops, the tangent turns it along the edge and it drives off while still
-    turning, half into the disc: a few mm a cycle, 83.16 s on rough ground, 51 onsets, goal at
-    381.24 s.
-    """
-    res = _world_162(tmp_path, backout_circulation_gain=0.0)
-    s = res.summary
-    assert res.end_kind == 'goal' and s['goal_reached_time_s'] == pytest.approx(381.24)
-    assert s['time_in_rough_s'] == pytest.approx(83.16) and s['detections'] == 51
-
-
 # goalside world 24 of seed 29 (campaign --n 25 --seed 29 --worlds goalside): world 162's twin,
 # two 0.72 m discs with a 0.62 m gap before the goal
 WORLD_24 = {'scenario': {

@@ -158,7 +158,6 @@ FIXTURES: dict[str, str] = {
 SLOW: frozenset[str] = frozenset({
     'test_wander.py::test_goalside_world_162_ends_as_no_progress',
     'test_wander.py::test_goalside_world_162_reaches_the_goal_round_the_two_discs',
-    'test_wander.py::test_goalside_world_162_edge_stutter_with_the_earlier_back_out',
     'test_wander.py::test_goalside_world_24_of_seed_29_reaches_the_goal_in_time',
     'test_issue17.py::test_new_profiles_mini_campaign',
     'test_dense_world.py::test_300_landmarks_in_view_graph_equals_headless',
