@@ -70,7 +70,7 @@ lint: venv
 # colcon and the lint run at once (colcon builds its packages in a dependency chain and leaves
 # a core idle); the tests in TEST_JOBS pytest-xdist workers, whole modules each, the longest
 # first (test/support/schedule.py), every worker on a DDS domain of its own. Two workers keep
-# the 2 cores 158 % busy (6 min 15 s on a fresh clone); three were slower (7 min 6 s).
+# the 2 cores 150-158 % busy (6 min 15 s to 7 min 23 s on a fresh clone); three were slower.
 TEST_JOBS ?= 2
 test: dask-extra
 	$(MAKE) --no-print-directory -j2 build lint
