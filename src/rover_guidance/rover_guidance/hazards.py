@@ -295,12 +295,15 @@ class HazardMemory:
         return sorted(out)
 
     def _side_may_flip(self, index: int) -> bool:
-        """GOAL_DIRECTED: whether the side may flip while hazard ``index`` pushes hardest.
+        """GOAL_DIRECTED: whether the side may flip while hazard ``index`` pushes hardest."""
+        return self._obstacle_may_flip(self.cluster(index))
+
+    def _obstacle_may_flip(self, members: list[int]) -> bool:
+        """Whether the side may flip around the obstacle ``members`` (see :meth:`cluster`).
 
         Alone, always; one of an obstacle of several hazards, while the obstacle's hazards
         have made fewer than ``circulation_cluster_flips`` flips between them.
         """
-        members = self.cluster(index)
         return (len(members) < 2 or sum(self.hazards[i].flips for i in members)
                 < self.config.circulation_cluster_flips)
 
@@ -323,7 +326,7 @@ class HazardMemory:
                 or cfg.circulation is not Circulation.GOAL_DIRECTED):
             return 0.0
         members = self.cluster(index)
-        if len(members) < 2 or self._side_may_flip(index):
+        if self._obstacle_may_flip(members):   # alone, or a flip still to spend
             return 0.0
         k = cfg.backout_circulation_gain * self._side * circulation_weight(bx, by, *to_goal)
         dx, dy = bx - k * by, by + k * bx
