@@ -71,7 +71,7 @@ lint: venv
 # a core idle); the tests in TEST_JOBS pytest-xdist workers, whole modules each, the longest
 # first (test/support/schedule.py), every worker on a DDS domain of its own. Two workers keep
 # the 2 cores 150-158 % busy (6 min 15 s to 7 min 23 s on a fresh clone); three were slower.
-TEST_JOBS ?= 2
+TEST_JOBS ?= 3
 test: dask-extra
 	$(MAKE) --no-print-directory -j2 build lint
 	$(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope test

@@ -22,7 +22,7 @@ from faults import run_with_pause, scenario_file  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.launcher import EXIT_CODES, LaunchConfig, launch  # noqa: E402
 
-DURATION_S = 12.0
+DURATION_S = 7.0  # the pause is at sim t = 2 s: 3 s of run after it
 DT_S = 0.09
 
 

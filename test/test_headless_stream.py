@@ -91,8 +91,8 @@ def test_a_streaming_run_does_not_grow_with_its_steps(values) -> None:
     # what may grow: 8 B per open-ground speed (up to MEDIAN_MEMORY_VALUES), the squares
     # visited: bounded, and far below a row per step
     assert grown < 32 * 1024, f'the run holds {grown} B more after {at[1] - at[0]} more steps'
-    # and the measure sees held rows: keeping them grows what the run holds by about that much
-    assert _retained_growth(values, True, at) > held / 2
+    # and the measure sees held rows: keeping 150 of them grows what the run holds by about that
+    assert _retained_growth(values, True, (150, 300)) > 150 * row_bytes / 2
 
 
 def test_progress_lines_come_every_interval_to_stderr(values) -> None:

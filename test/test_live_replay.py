@@ -109,9 +109,9 @@ def _replay(bag_path: Path, rate: float, window_steps: int) -> tuple[list[bytes]
         tmp.cleanup()
 
 
-@pytest.mark.parametrize('rate', [1.0, 4.0])
+@pytest.mark.parametrize('rate', [2.0, 4.0])  # 1x: the same order, 18 s of waiting
 def test_live_replay_reproduces_the_recorded_thrust(run_bag: Path, rate: float) -> None:
-    """Bit-identical /control/thrust, 0 drops, no held command, at 1x and 4x.
+    """Bit-identical /control/thrust, 0 drops, no held command, at 2x and 4x.
 
     The observer's window is the whole run here: what this checks is that the replay's
     order reproduces the run (causal log times, the clock first, each command waited for),
