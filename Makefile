@@ -23,15 +23,21 @@ export PYTHONPYCACHEPREFIX := $(CURDIR)/.pycache
 
 # The packages are installed with uv (pinned below; pip when uv cannot run): it fetches in
 # parallel and takes about 20 s where pip takes about 5 minutes on this 2-core machine.
+# The venv starts without pip (ensurepip takes 7 s): $(PYTHON)'s own pip puts uv in it, and uv
+# then installs pip too, for the user. Without a pip in $(PYTHON), or without uv, the venv gets
+# ensurepip's pip and everything goes through pip.
 UV_VERSION := 0.13.15
+# pip for the venv's user: the version ensurepip of Python 3.11.7 gives
+PIP_VERSION := 23.2.1
 UV := $(VENV)/bin/uv
-PIP_INSTALL = { $(UV) pip install -q --python $(PY) -r $(1) || $(PY) -m pip install -q -r $(1) $(QUIET_PIP); }
+ENSURE_PIP = { $(PY) -m pip --version >/dev/null 2>&1 || $(PY) -m ensurepip -q; }
+PIP_INSTALL = { $(UV) pip install -q --python $(PY) $(2) -r $(1) || { $(ENSURE_PIP) && $(PY) -m pip install -q -r $(1) $(QUIET_PIP); }; }
 
 venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
-	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q uv==$(UV_VERSION) $(QUIET_PIP) || true
-	$(call PIP_INSTALL,requirements.txt)
+	$(PYTHON) -m venv --without-pip $(VENV)
+	$(PYTHON) -m pip --python $(PY) install -q uv==$(UV_VERSION) $(QUIET_PIP) || { $(ENSURE_PIP) && $(PY) -m pip install -q uv==$(UV_VERSION) $(QUIET_PIP); } || true
+	$(call PIP_INSTALL,requirements.txt,pip==$(PIP_VERSION))
 	touch $@
 
 # The optional Dask engine of the campaign; `make test` installs it (its engine test needs it).
@@ -66,15 +72,25 @@ lint: venv
 	$(VENV)/bin/ruff check src test bench
 	$(VENV)/bin/mypy
 
-# Everything: lint, then every test (markers core, ros, process; test/support/kinds.py).
-# colcon and the lint run at once (colcon builds its packages in a dependency chain and leaves
-# a core idle); the tests in TEST_JOBS pytest-xdist workers, whole modules each, the longest
-# first (test/support/schedule.py), every worker on a DDS domain of its own. Two workers keep
-# the 2 cores 150-158 % busy (6 min 15 s to 7 min 23 s on a fresh clone); three were slower.
+# Everything: lint and every test (markers core, ros, process; test/support/kinds.py).
+# colcon, then ruff + mypy, run in the background while the tests run (they read src/); the
+# tests of the colcon install wait for build/make-test.rc, the build's exit code
+# (test/support/build.py); the build's and the lint's output follow the tests'. The tests run in TEST_JOBS
+# pytest-xdist workers, whole modules each, the longest first (test/support/schedule.py), every
+# worker on a DDS domain of its own; three keep the 2 cores busy beside the real-time tests that
+# mostly wait (docs/results.md, "The test suite"). A failed build or lint fails `make test`.
 TEST_JOBS ?= 3
+BUILD_RC := $(CURDIR)/build/make-test.rc
 test: dask-extra
-	$(MAKE) --no-print-directory -j2 build lint
-	$(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope test
+	@mkdir -p build && rm -f $(BUILD_RC) build/make-test.log
+	@{ $(MAKE) --no-print-directory build >build/make-test.log 2>&1; b=$$?; \
+	   echo $$b >$(BUILD_RC).part && mv $(BUILD_RC).part $(BUILD_RC); \
+	   $(MAKE) --no-print-directory lint >>build/make-test.log 2>&1; l=$$?; exit $$((b || l)); } & \
+	setup=$$!; \
+	ROVER_BUILD_RC=$(BUILD_RC) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope test; t=$$?; \
+	wait $$setup; s=$$?; cat build/make-test.log; \
+	if [ $$s -ne 0 ]; then echo "make test: the build or the lint failed (above)"; fi; \
+	exit $$((t || s))
 
 # The pure cores and codecs without the slow tests (marker core): no DDS, no process, no build.
 test-fast: venv

@@ -4,8 +4,9 @@ The colcon install is what `ros2 run` needs: executables at lib/<pkg>/<exe>, the
 format-3 package.xml; each node executable, run with only the install's site-packages on
 PYTHONPATH, says it is up and exits with code 0 on SIGINT.
 
-Uses install/ when it is up to date with src/ (``make test`` builds it first); otherwise the
-Makefile's colcon command builds a fresh install into a temporary directory.
+Uses install/ when it is up to date with src/ (``make test`` builds it beside the tests, and
+the tests wait for that build: test/support/build.py); otherwise the Makefile's colcon command
+builds a fresh install into a temporary directory.
 """
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from pathlib import Path
 from typing import Iterator
 
 import pytest
+from support.build import wait_for_build
 
 ROOT = Path(__file__).resolve().parent.parent
 VENV = ROOT / '.venv'
@@ -68,6 +70,7 @@ def _stale(install: Path) -> bool:
 
 @pytest.fixture(scope='module')
 def install(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    wait_for_build()  # make test builds install/ beside the tests
     here = ROOT / 'install'
     if here.is_dir() and not _stale(here):
         return here

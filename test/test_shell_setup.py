@@ -6,14 +6,16 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from support.build import wait_for_build
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.mark.skipif(shutil.which('bash') is None
-                    or not (ROOT / 'install' / 'setup.bash').is_file(),
-                    reason='needs bash and a colcon install (make build)')
+@pytest.mark.skipif(shutil.which('bash') is None, reason='needs bash')
 def test_setup_bash_gives_a_bare_shell_the_packages_the_wheels_and_the_index() -> None:
+    wait_for_build()  # make test builds install/ beside the tests
+    if not (ROOT / 'install' / 'setup.bash').is_file():
+        pytest.skip('needs a colcon install (make build)')
     script = (
         'source setup.bash && '
         'python -c "import rclpy, rover_sim, rover_bringup.launcher; '

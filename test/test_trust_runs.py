@@ -118,7 +118,7 @@ def test_a_realtime_run_refusing_an_intruder_ends_as_foreign(tmp_path: Path) -> 
 def test_a_full_disk_during_recording_ends_the_run_with_its_own_code(tmp_path: Path) -> None:
     def small_files() -> None:
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past the limit fails: EFBIG
-        resource.setrlimit(resource.RLIMIT_FSIZE, (300_000, 300_000))
+        resource.setrlimit(resource.RLIMIT_FSIZE, (100_000, 100_000))
     bag, out = tmp_path / 'run.mcap', tmp_path / 'summary.json'
     proc = subprocess.run(
         [sys.executable, '-m', 'rover_bringup.launcher', '--scenario', str(_short(tmp_path, 60)),
@@ -129,6 +129,7 @@ def test_a_full_disk_during_recording_ends_the_run_with_its_own_code(tmp_path: P
     assert len(lines) == 1 and f'cannot write to {bag}: File too large' in lines[0], lines
     rec = json.loads(out.read_text())['recording']
     assert rec['write_error'] == f'cannot write to {bag}: File too large'
+    assert rec['total_recorded'] > 100, rec  # the chunks before the limit: what survives
     recovered = subprocess.run([sys.executable, '-m', 'rover_bag', str(bag), '--recover'],
                                capture_output=True, text=True, timeout=120)
     assert f"Messages:     {rec['total_recorded']}" in recovered.stdout, recovered.stdout

@@ -26,8 +26,10 @@ GROUPS: dict[str, str] = {
 # 2026-12-17, after issue 17's test cuts: run_bag 150, fixed_campaign 75, test_faults_pauses 62,
 # ... test_bag_hostile 19), except that the fixed-seed campaign (a pool of 2 processes: CPU
 # for both cores) goes out first, beside the real-time runs of test_faults_pauses.py and
-# test_trust_runs.py (which mostly wait), and run_bag after them. Every scope after these
-# takes under 13 s, so the worker that ends first waits at most that long for the other.
+# test_trust_runs.py (which mostly wait), and run_bag after them; test_ros2_run_layout.py reads
+# the colcon install that `make test` builds beside the first scopes (test/support/build.py), so
+# it goes out once they are under way. Every scope after these takes under 13 s, so the worker
+# that ends first waits at most that long for the others.
 LONGEST: tuple[str, ...] = (
     'fixed_campaign',
     'test_faults_pauses.py',
@@ -35,8 +37,8 @@ LONGEST: tuple[str, ...] = (
     'run_bag',
     'test_closed_loop.py',
     'test_faults_supervision.py',
-    'test_ros2_run_layout.py',
     'test_headless_stream.py',
+    'test_ros2_run_layout.py',
     'test_launcher_options.py',
     'test_faults_inputs.py',
     'test_namespaces.py',
