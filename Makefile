@@ -80,6 +80,7 @@ lint: venv
 # worker on a DDS domain of its own; three keep the 2 cores busy beside the real-time tests that
 # mostly wait (docs/results.md, "The test suite"). A failed build or lint fails `make test`.
 TEST_JOBS ?= 3
+TESTS ?= test
 BUILD_RC := $(CURDIR)/build/make-test.rc
 test: dask-extra
 	@mkdir -p build && rm -f $(BUILD_RC) build/make-test.log
@@ -87,7 +88,7 @@ test: dask-extra
 	   echo $$b >$(BUILD_RC).part && mv $(BUILD_RC).part $(BUILD_RC); \
 	   $(MAKE) --no-print-directory lint >>build/make-test.log 2>&1; l=$$?; exit $$((b || l)); } & \
 	setup=$$!; \
-	ROVER_BUILD_RC=$(BUILD_RC) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope test; t=$$?; \
+	ROVER_BUILD_RC=$(BUILD_RC) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope $(TESTS); t=$$?; \
 	wait $$setup; s=$$?; cat build/make-test.log; \
 	if [ $$s -ne 0 ]; then echo "make test: the build or the lint failed (above)"; fi; \
 	exit $$((t || s))
