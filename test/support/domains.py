@@ -1,7 +1,7 @@
 """The ROS domains of a test run: one per pytest process, distinct between pytest-xdist workers.
 
 A plain ``pytest`` run is one process: its domains are derived from its pid, as before. Under
-pytest-xdist (``make test`` runs ``pytest -n 2``) every worker is a process of its own that
+pytest-xdist (``make test`` runs ``pytest -n 3``) every worker is a process of its own that
 imports test/conftest.py; the workers of one run share ``PYTEST_XDIST_TESTRUNUID`` and are
 numbered by ``PYTEST_XDIST_WORKER`` (``gw0``, ``gw1``, ...), so that worker ``i`` takes the
 ``i``-th domain after the run's base and no two workers of a run share one.
