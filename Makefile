@@ -1,6 +1,6 @@
 # Two commands do everything on a fresh machine:
 #   make run   - venv + pinned deps, colcon build, run the paper scenario
-#   make test  - same set-up, then ruff and mypy (make lint) and the whole pytest suite
+#   make test  - the venv, then colcon, ruff and mypy (make lint) beside the whole pytest suite
 # The fast loop while editing: make test-fast (the pure cores and codecs, no build; under 30 s).
 # Both are idempotent: the venv is rebuilt only when requirements.txt changes.
 
@@ -27,8 +27,8 @@ export PYTHONPYCACHEPREFIX := $(CURDIR)/.pycache
 # then installs pip too, for the user. Without a pip in $(PYTHON), or without uv, the venv gets
 # ensurepip's pip and everything goes through pip.
 UV_VERSION := 0.13.15
-# pip for the venv's user: the version ensurepip of Python 3.11.7 gives
-PIP_VERSION := 23.2.1
+# pip for the venv's user: the version $(PYTHON)'s ensurepip would have given
+PIP_VERSION := $(shell $(PYTHON) -c 'import ensurepip; print(ensurepip.version())' 2>/dev/null)
 UV := $(VENV)/bin/uv
 ENSURE_PIP = { $(PY) -m pip --version >/dev/null 2>&1 || $(PY) -m ensurepip -q; }
 PIP_INSTALL = { $(UV) pip install -q --python $(PY) $(2) -r $(1) || { $(ENSURE_PIP) && $(PY) -m pip install -q -r $(1) $(QUIET_PIP); }; }
@@ -37,7 +37,7 @@ venv: $(VENV)/.stamp
 $(VENV)/.stamp: requirements.txt
 	$(PYTHON) -m venv --without-pip $(VENV)
 	$(PYTHON) -m pip --python $(PY) install -q uv==$(UV_VERSION) $(QUIET_PIP) || { $(ENSURE_PIP) && $(PY) -m pip install -q uv==$(UV_VERSION) $(QUIET_PIP); } || true
-	$(call PIP_INSTALL,requirements.txt,pip==$(PIP_VERSION))
+	$(call PIP_INSTALL,requirements.txt,$(if $(PIP_VERSION),pip==$(PIP_VERSION),pip))
 	touch $@
 
 # The optional Dask engine of the campaign; `make test` installs it (its engine test needs it).
@@ -67,7 +67,7 @@ headless: venv
 	$(PY) -m rover_bringup.headless --out bags/paper_run_headless
 
 # ruff (pyflakes, pycodestyle, pep257 docstrings; ruff.toml) and mypy on the pure cores
-# (mypy.ini) at 0 findings, before the tests.
+# (mypy.ini) at 0 findings (`make test` runs it beside the tests).
 lint: venv
 	$(VENV)/bin/ruff check src test bench
 	$(VENV)/bin/mypy
@@ -84,10 +84,11 @@ TESTS ?= test
 BUILD_RC := $(CURDIR)/build/make-test.rc
 test: dask-extra
 	@mkdir -p build && rm -f $(BUILD_RC) build/make-test.log
-	@{ $(MAKE) --no-print-directory build >build/make-test.log 2>&1; b=$$?; \
-	   echo $$b >$(BUILD_RC).part && mv $(BUILD_RC).part $(BUILD_RC); \
+	@set -m; trap 'kill -TERM -- -$$setup 2>/dev/null' INT TERM; \
+	{ $(MAKE) --no-print-directory build >build/make-test.log 2>&1; b=$$?; \
+	   echo $$b >$(BUILD_RC).part && mv $(BUILD_RC).part $(BUILD_RC); [ $$b -lt 128 ] || exit $$b; \
 	   $(MAKE) --no-print-directory lint >>build/make-test.log 2>&1; l=$$?; exit $$((b || l)); } & \
-	setup=$$!; \
+	setup=$$!; set +m; \
 	ROVER_BUILD_RC=$(BUILD_RC) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadscope $(TESTS); t=$$?; \
 	wait $$setup; s=$$?; cat build/make-test.log; \
 	if [ $$s -ne 0 ]; then echo "make test: the build or the lint failed (above)"; fi; \

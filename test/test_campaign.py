@@ -83,14 +83,14 @@ def test_cli_writes_scenarios_rows_report_and_reruns(fixed_campaign, tmp_path):
     if '| scenarios/world_' in report:
         assert f'--scenario {out}/scenarios/world_' in report
         assert '--set simulator.substeps=9`' in report
-    # --scenarios re-runs the written worlds and gives the same rows (the first: --n 1)
+    # --scenarios re-runs the written worlds and gives the same rows (the first two: --n 2)
     again = tmp_path / 'again'
-    assert campaign.main(['--scenarios', str(out / 'scenarios'), '--n', '1', '--jobs', '1',
+    assert campaign.main(['--scenarios', str(out / 'scenarios'), '--n', '2', '--jobs', '1',
                           '--no-progress', '--out', str(again)]) == 0
     rows2 = [json.loads(line) for line in (again / 'results.jsonl').read_text().splitlines()]
-    assert [r['world_file'] for r in rows2] == ['world_0000.yaml']
+    assert [r['world_file'] for r in rows2] == ['world_0000.yaml', 'world_0001.yaml']
     strip = ('worlds',)
-    assert ([{k: v for k, v in r.items() if k not in strip} for r in rows[:1]]
+    assert ([{k: v for k, v in r.items() if k not in strip} for r in rows[:2]]
             == [{k: v for k, v in r.items() if k not in strip} for r in rows2])
 
 

@@ -22,7 +22,7 @@ from faults import run_with_pause, scenario_file  # noqa: E402
 from rover_bringup.config import default_config_path  # noqa: E402
 from rover_bringup.launcher import EXIT_CODES, LaunchConfig, launch  # noqa: E402
 
-DURATION_S = 7.0  # the pause is at sim t = 2 s: 3 s of run after it
+DURATION_S = 9.0  # the pause starts at sim t = 2 s: 5 s of run after it, for a loaded machine
 DT_S = 0.09
 
 

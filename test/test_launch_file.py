@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from support.build import wait_for_build
 
 from rover_bringup.launch_plan import (RECORDER_NODE, REALTIME_WATCHDOG_PERIODS, PlanError,
                                        plan)
@@ -89,6 +90,7 @@ _LAUNCH_MISSING = [m for m in ('launch', 'launch_ros') if importlib.util.find_sp
     'so only a full ROS 2 install can run the launch file'))
 def test_launch_file_runs_the_paper_scenario_to_the_goal(tmp_path: Path) -> None:
     """LaunchService on the installed launch file: the run ends at the goal, status 0."""
+    wait_for_build()  # make test builds install/ beside the tests
     install = ROOT / 'install'
     code = ('import sys\n'
             'from launch import LaunchService\n'

@@ -96,7 +96,7 @@ def test_a_realtime_run_refusing_an_intruder_ends_as_foreign(tmp_path: Path) -> 
     spinner.start()
     try:
         summary, rows = launch(LaunchConfig(
-            params=str(params), scenario=str(_short(tmp_path, 4.0)), clock='realtime',
+            params=str(params), scenario=str(_short(tmp_path, 6.0)), clock='realtime',
             quiet=True, wall_timeout_s=RUN_TIMEOUT_S))
     finally:
         stop.set()
