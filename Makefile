@@ -75,10 +75,12 @@ lint: venv
 # Everything: lint and every test (markers core, ros, process; test/support/kinds.py).
 # colcon, then ruff + mypy, run in the background while the tests run (they read src/); the
 # tests of the colcon install wait for build/make-test.rc, the build's exit code
-# (test/support/build.py); the build's and the lint's output follow the tests'. The tests run in TEST_JOBS
-# pytest-xdist workers, whole modules each, the longest first (test/support/schedule.py), every
-# worker on a DDS domain of its own; three keep the 2 cores busy beside the real-time tests that
-# mostly wait (docs/results.md, "The test suite"). A failed build or lint fails `make test`.
+# (test/support/build.py); the build's and the lint's output follow the tests'. A failed build
+# or lint fails `make test`; an interrupt stops the background job too. The tests run in
+# TEST_JOBS pytest-xdist workers, whole modules each, the longest first
+# (test/support/schedule.py), every worker on a DDS domain of its own; three keep the 2 cores
+# busy beside the real-time tests that mostly wait (docs/results.md, "The test suite").
+# `make test TESTS=test/test_x.py` runs a part of the suite the same way.
 TEST_JOBS ?= 3
 TESTS ?= test
 BUILD_RC := $(CURDIR)/build/make-test.rc

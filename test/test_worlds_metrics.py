@@ -127,6 +127,23 @@ def test_landmark_duplicates_hand_values():
     assert metrics.landmark_duplicates([], true) == (0, 0)
 
 
+def test_landmark_duplicates_pair_one_to_one():
+    # two true landmarks 0.06 m apart, each mapped 0.05 m off toward the other's side: the
+    # nearest true landmark of both mapped ones is the second; one to one, neither is a duplicate
+    true = [(0.0, 0.0), (0.06, 0.0)]
+    assert metrics.landmark_duplicates([(0.05, 0.0), (0.11, 0.0)], true) == (0, 2)
+    # a real duplicate beside them: three mapped, two true
+    assert metrics.landmark_duplicates([(0.05, 0.0), (0.11, 0.0), (0.2, 0.0)], true) == (1, 2)
+    # an augmenting path two long: a -> t1 first, b (only t1 in reach) takes t1, a moves to t0;
+    # c (t0 and t2 in reach) then needs t2
+    true = [(0.0, 0.0), (0.45, 0.0), (0.0, 0.9)]
+    mapped = [(0.3, 0.0), (0.9, 0.0), (0.0, 0.45)]
+    assert metrics.landmark_duplicates(mapped, true) == (0, 3)
+    # nothing within LANDMARK_MATCH_M pairs
+    assert metrics.landmark_duplicates([(0.0, metrics.LANDMARK_MATCH_M + 0.01)], [(0.0, 0.0)]) \
+        == (1, 0)
+
+
 @pytest.fixture(scope='module')
 def one_disc(tmp_path_factory):
     """Build the simulator and sensor of a world with one disc of radius 0.5 m at (3, 0)."""

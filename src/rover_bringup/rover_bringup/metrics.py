@@ -147,20 +147,57 @@ def predicted_success_probability(row: Mapping[str, float], goal: tuple[float, f
 
 def landmark_duplicates(mapped: Sequence[tuple[float, float]],
                         true_xy: Sequence[tuple[float, float]]) -> tuple[int, int]:
-    """(duplicates, matched): mapped landmarks beyond one per true landmark, and true ones matched.
+    """(duplicates, matched): mapped landmarks left over by a one-to-one match, and the pairs.
 
-    Each mapped landmark is given to its nearest true landmark when that one is within
-    ``LANDMARK_MATCH_M``; a mapped landmark with none is spurious and counts as a duplicate.
+    Mapped and true landmarks are paired one to one, each pair within ``LANDMARK_MATCH_M``, as
+    many pairs as there can be (a maximum bipartite matching: augmenting paths, the nearest
+    candidate tried first). A mapped landmark left without a partner is a duplicate (two mapped
+    for one true landmark) or spurious. Two true landmarks closer together than the map's error
+    are not scored as a duplicate and a missing landmark, as giving each mapped landmark its
+    nearest true one did (issue 17: four of seed 11's 200 ``long`` worlds).
     """
-    claimed: set[int] = set()
+    cell = LANDMARK_MATCH_M
+    grid: dict[tuple[int, int], list[int]] = {}
+    for j, (x, y) in enumerate(true_xy):
+        grid.setdefault((math.floor(x / cell), math.floor(y / cell)), []).append(j)
+    candidates: list[list[int]] = []
     for mx, my in mapped:
-        if not true_xy:
+        cx, cy = math.floor(mx / cell), math.floor(my / cell)
+        near = sorted((math.hypot(mx - true_xy[j][0], my - true_xy[j][1]), j)
+                      for gx in (cx - 1, cx, cx + 1) for gy in (cy - 1, cy, cy + 1)
+                      for j in grid.get((gx, gy), ()))
+        candidates.append([j for d, j in near if d <= LANDMARK_MATCH_M])
+    owner: dict[int, int] = {}  # true landmark -> the mapped one paired with it
+    for i in range(len(mapped)):
+        _augment(i, candidates, owner)
+    return len(mapped) - len(owner), len(owner)
+
+
+def _augment(start: int, candidates: Sequence[Sequence[int]], owner: dict[int, int]) -> bool:
+    """Pair mapped landmark ``start`` along an augmenting path (Kuhn), if there is one.
+
+    Depth-first over the candidates, without recursion; on reaching a free true landmark every
+    mapped landmark on the path takes the true one it was trying.
+    """
+    seen: set[int] = set()
+    trying: dict[int, int] = {}
+    stack = [(start, iter(candidates[start]))]
+    while stack:
+        i, untried = stack[-1]
+        for j in untried:
+            if j in seen:
+                continue
+            seen.add(j)
+            trying[i] = j
+            if j not in owner:
+                for m, _ in stack:
+                    owner[trying[m]] = m
+                return True
+            stack.append((owner[j], iter(candidates[owner[j]])))
             break
-        j = min(range(len(true_xy)),
-                key=lambda i: math.hypot(mx - true_xy[i][0], my - true_xy[i][1]))
-        if math.hypot(mx - true_xy[j][0], my - true_xy[j][1]) <= LANDMARK_MATCH_M:
-            claimed.add(j)
-    return len(mapped) - len(claimed), len(claimed)
+        else:
+            stack.pop()
+    return False
 
 
 def scoring_context(values: Mapping[str, Mapping[str, Any]],
