@@ -139,6 +139,8 @@ def test_landmark_duplicates_pair_one_to_one():
     true = [(0.0, 0.0), (0.45, 0.0), (0.0, 0.9)]
     mapped = [(0.3, 0.0), (0.9, 0.0), (0.0, 0.45)]
     assert metrics.landmark_duplicates(mapped, true) == (0, 3)
+    # a non-finite mapped landmark is spurious, not an error
+    assert metrics.landmark_duplicates([(math.nan, 0.0), (0.0, 0.01)], [(0.0, 0.0)]) == (1, 1)
     # nothing within LANDMARK_MATCH_M pairs
     assert metrics.landmark_duplicates([(0.0, metrics.LANDMARK_MATCH_M + 0.01)], [(0.0, 0.0)]) \
         == (1, 0)

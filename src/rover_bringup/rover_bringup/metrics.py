@@ -162,6 +162,9 @@ def landmark_duplicates(mapped: Sequence[tuple[float, float]],
         grid.setdefault((math.floor(x / cell), math.floor(y / cell)), []).append(j)
     candidates: list[list[int]] = []
     for mx, my in mapped:
+        if not (math.isfinite(mx) and math.isfinite(my)):  # spurious, whatever the map holds
+            candidates.append([])
+            continue
         cx, cy = math.floor(mx / cell), math.floor(my / cell)
         near = sorted((math.hypot(mx - true_xy[j][0], my - true_xy[j][1]), j)
                       for gx in (cx - 1, cx, cx + 1) for gy in (cy - 1, cy, cy + 1)
