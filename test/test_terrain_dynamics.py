@@ -431,6 +431,25 @@ def test_sensor_visibility_range_min_range_fov():
     assert narrow.visible(0.0, 0.0, 0.0) == [0, 7]
 
 
+def test_noise_free_observations_are_range_bearing_bit_for_bit():
+    # visible() and observe() inline eqs. (39)-(40) for speed: the same doubles as range_bearing
+    landmarks = [[2.0, 0.5], [-1.0, 2.0], [0.3, -2.9], [2.9, 0.1], [0.02, 0.0], [-2.5, -1.5]]
+    sensor = RangeBearingSensor(config=_sensor_config(range_noise_std_m=0.0,
+                                                      bearing_noise_std_rad=0.0),
+                                landmarks_xy=landmarks)
+    rng = np.random.default_rng(3)
+    seen = 0
+    for x, y, psi in rng.uniform([-1.0, -1.0, -math.pi], [1.0, 1.0, math.pi], size=(200, 3)):
+        dets = sensor.observe(float(x), float(y), float(psi), np.random.default_rng(0))
+        assert [d.landmark_index for d in dets] == sensor.visible(float(x), float(y), float(psi))
+        for d in dets:
+            lx, ly = landmarks[d.landmark_index]
+            assert (d.range_m, d.bearing_rad) == range_bearing(float(x), float(y), float(psi),
+                                                               lx, ly)
+        seen += len(dets)
+    assert seen > 200
+
+
 def test_sensor_noise_statistics():
     cfg = _sensor_config(range_noise_std_m=0.01, bearing_noise_std_rad=math.pi / 180.0)
     sensor = RangeBearingSensor(config=cfg, landmarks_xy=[(2.0, 1.0)])

@@ -87,19 +87,26 @@ class RangeBearingSensor:
         self._landmarks_xy = tuple((float(lx), float(ly)) for lx, ly in self.landmarks)
 
     def visible(self, x_m: float, y_m: float, psi_rad: float) -> list[int]:
-        """Return the landmarks inside the range limit and field of view (noise-free test).
+        """Return the landmarks inside the range limit and field of view (noise-free test)."""
+        return [j for j, _r, _phi in self._in_view(x_m, y_m, psi_rad)]
 
-        Eqs. (39)-(40) as :func:`range_bearing` computes them; the bearing only for the
-        landmarks within range.
+    def _in_view(self, x_m: float, y_m: float,
+                 psi_rad: float) -> list[tuple[int, float, float]]:
+        """(index, r, phi) of each visible landmark, noise-free.
+
+        Eqs. (39)-(40) with :func:`range_bearing`'s operations, inlined (calling it for every
+        landmark at every step took ten times as long); the bearing only within range.
         """
         half_fov = 0.5 * self.config.field_of_view_rad
         lo, hi = self.config.min_range_m, self.config.max_range_m
         out = []
         for j, (lx, ly) in enumerate(self._landmarks_xy):
             dx, dy = lx - x_m, ly - y_m
-            if lo <= math.hypot(dx, dy) <= hi and abs(
-                    wrap_angle(math.atan2(dy, dx) - psi_rad)) <= half_fov:
-                out.append(j)
+            r = math.hypot(dx, dy)
+            if lo <= r <= hi:
+                phi = wrap_angle(math.atan2(dy, dx) - psi_rad)
+                if abs(phi) <= half_fov:
+                    out.append((j, r, phi))
         return out
 
     def observe(self, x_m: float, y_m: float, psi_rad: float,
@@ -112,8 +119,7 @@ class RangeBearingSensor:
             if not math.isfinite(v):
                 raise SensorError(f'pose {name} must be finite, got {v!r}')
         out: list[Detection] = []
-        for j in self.visible(x_m, y_m, psi_rad):
-            r, phi = range_bearing(x_m, y_m, psi_rad, *self._landmarks_xy[j])
+        for j, r, phi in self._in_view(x_m, y_m, psi_rad):
             n_r, n_phi = rng.standard_normal(2)
             r_meas = max(0.5 * self.config.min_range_m,
                          r + self.config.range_noise_std_m * float(n_r))
