@@ -131,6 +131,41 @@ def test_probability_rule_claims_a_thin_ellipse_the_radius_rule_refuses():
     assert c99.status is GoalStatus.UNCERTAIN and c99.stop_radius_m == 0.15
 
 
+def test_stop_radius_keeps_a_margin_of_scaled_sigmas():
+    # stop_sigma_scale k: hold at 0.15 only if the claim holds there with k sigma
+    iso = (0.045 ** 2, 0.0, 0.045 ** 2)
+    # k = 1: sigma 0.045 holds at 0.15 (the earlier rule)
+    c1 = _claim(claim_rule='probability', confidence=0.99)
+    c1.update(0.14, 0.0, iso, [])
+    assert c1.status is GoalStatus.REACHED and c1.stop_radius_m == 0.15
+    # k = 2: sigma 0.09 holds at 0.05 (0.9987) but not at 0.15 (0.9787): bisect to P = 0.99
+    assert probability_within_m(0.05, 0.0, 0.0081, 0.0, 0.0081, 0.35) > 0.99
+    assert probability_within_m(0.15, 0.0, 0.0081, 0.0, 0.0081, 0.35) < 0.99
+    c2 = _claim(claim_rule='probability', confidence=0.99, stop_sigma_scale=2.0)
+    c2.update(0.14, 0.0, iso, [])
+    assert c2.status is GoalStatus.DRIVING and 0.05 < c2.stop_radius_m < 0.14
+    assert probability_within_m(c2.stop_radius_m, 0.0, 0.0081, 0.0, 0.0081,
+                                0.35) == pytest.approx(0.99, abs=1e-4)
+    c2.update(c2.stop_radius_m - 0.005, 0.0, iso, [])
+    assert c2.status is GoalStatus.REACHED
+    # k = 2, sigma 0.06: k sigma holds nowhere (0.980 at 0.05), sigma itself does: go to 0.05
+    wide = (0.0036, 0.0, 0.0036)
+    c3 = _claim(claim_rule='probability', confidence=0.99, stop_sigma_scale=2.0)
+    c3.update(0.14, 0.0, wide, [])
+    assert c3.status is GoalStatus.DRIVING and c3.stop_radius_m == 0.05
+    c3.update(0.049, 0.0, wide, [])
+    assert c3.status is GoalStatus.REACHED
+    # the radius rule: slack = 0.35 - k r95; sigma 0.04 (r95 0.098), k = 2: 0.154 -> 0.15;
+    # sigma 0.06 (r95 0.147): 0.056; sigma 0.09 (r95 0.220): 2 r95 leaves < 0.05, r95 0.13
+    for sigma, want in ((0.04, 0.15), (0.06, 0.35 - 2 * radius95_m(0.0036, 0, 0.0036)),
+                        (0.09, 0.05)):
+        c = _claim(stop_sigma_scale=2.0)
+        c.update(0.14, 0.0, (sigma ** 2, 0.0, sigma ** 2), [])
+        assert c.stop_radius_m == pytest.approx(want, abs=1e-9)
+    with pytest.raises(ValueError, match='stop_sigma_scale'):
+        _claim(stop_sigma_scale=0.5)
+
+
 def test_relocalisation_detour_to_the_nearest_landmark_and_back():
     c = _claim()
     big = (0.04, 0.0, 0.04)   # r95 = 0.49 m

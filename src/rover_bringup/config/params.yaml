@@ -110,6 +110,7 @@ potential_guidance:
     claim_rule: probability          # ours (issue 17): exact Gaussian mass (radius = d + 95 % radius <= claim_radius_m)
     claim_confidence: 0.99           # ours (issue 17 asks 0.95: 4 false claims in 133 on long worlds)
     claim_min_stop_radius_m: 0.05    # ours (issue 17): drive this close for a certain claim
+    claim_stop_sigma_scale: 2.0      # ours (issue 17): hold early only with 2x the sigmas (1 = earlier)
     relocalise_attempts: 1           # ours (issue 17): detours to the nearest landmark (0 = none)
     relocalise_range_m: 1.5          # ours: a detour turns back this close to its landmark
     relocalise_timeout_s: 400.0      # ours: ... or after this long

@@ -163,12 +163,15 @@ class ClaimConfig:
     dt_s: float
     claim_rule: str = 'probability'   # 'probability' (exact Gaussian mass) | 'radius' (d + r95)
     confidence: float = 0.99          # rule 'probability': P(truth within claim_radius_m) >= this
+    stop_sigma_scale: float = 1.0     # the stop radius as if the sigmas were this much larger
 
     def __post_init__(self) -> None:
         if self.claim_rule not in CLAIM_RULES:
             raise ValueError(f'claim_rule must be one of {CLAIM_RULES}, got {self.claim_rule!r}')
         if not 0.5 <= self.confidence < 1.0:
             raise ValueError(f'confidence must be in [0.5, 1), got {self.confidence!r}')
+        if not 1.0 <= self.stop_sigma_scale <= 10.0:
+            raise ValueError(f'stop_sigma_scale must be in [1, 10], got {self.stop_sigma_scale!r}')
 
 
 class GoalClaim:
@@ -240,28 +243,41 @@ class GoalClaim:
 
     def _stop_radius(self, r95: float, cov_xy: tuple[float, float, float] | None,
                      axes: PrincipalAxes | None) -> float:
-        """Return the largest stop radius in [min_stop, goal_stop] at which the claim holds.
+        """Return the stop radius in [min_stop, goal_stop]: where the claim holds with margin.
 
-        Else goal_stop: the claim then fails there (re-localise, or uncertain). ``axes``: the
-        principal axes of ``cov_xy`` (rule 'probability'). Each distance tries first the axis of
-        the offset that failed last (:func:`_claim_holds_at`): at most 44 quadratures, about 33
-        when it bisects (``bench/bench_goal_claim.py``), with the same result as both always.
+        The largest radius at which the claim holds with the sigmas scaled by
+        ``stop_sigma_scale`` (a margin against a filter more confident than it should be);
+        if that holds nowhere in the interval but the claim itself holds at min_stop, min_stop
+        (as close as the rover goes). Else goal_stop: the claim then fails there (re-localise,
+        or uncertain). ``axes``: the principal axes of ``cov_xy`` (rule 'probability'). Each
+        distance tries first the axis of the offset that failed last (:func:`_claim_holds_at`):
+        at most 44 quadratures per scale, about 33 when it bisects
+        (``bench/bench_goal_claim.py``), with the same result as both always.
         """
         cfg = self.config
         lo_r, hi_r = cfg.min_stop_radius_m, cfg.goal_stop_radius_m
         if cov_xy is None:
             return hi_r
+        k = cfg.stop_sigma_scale
         if cfg.claim_rule == 'radius':
-            slack = cfg.claim_radius_m - r95
-            return min(hi_r, slack) if lo_r <= slack else hi_r
+            slack = cfg.claim_radius_m - k * r95
+            if lo_r <= slack:
+                return min(hi_r, slack)
+            return lo_r if lo_r <= cfg.claim_radius_m - r95 else hi_r
         if axes is None:
             axes = principal_axes(*cov_xy)
-        radius, confidence, order = float(cfg.claim_radius_m), cfg.confidence, [0, 1]
+        radius, confidence = float(cfg.claim_radius_m), cfg.confidence
+        wide = axes if k == 1.0 else axes._replace(sigma1_m=k * axes.sigma1_m,
+                                                   sigma2_m=k * axes.sigma2_m)
+        order = [0, 1]
 
         def ok(dist: float) -> bool:
-            return _claim_holds_at(dist, axes, radius, confidence, order)
-        if ok(hi_r) or not ok(lo_r):
+            return _claim_holds_at(dist, wide, radius, confidence, order)
+        if ok(hi_r):
             return hi_r
+        if not ok(lo_r):
+            return lo_r if wide is not axes and _claim_holds_at(
+                lo_r, axes, radius, confidence, [0, 1]) else hi_r
         for _ in range(20):   # bisection to 1e-7 of the 0.1 m interval
             mid = 0.5 * (lo_r + hi_r)
             lo_r, hi_r = (mid, hi_r) if ok(mid) else (lo_r, mid)

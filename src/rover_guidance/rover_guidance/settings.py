@@ -100,6 +100,11 @@ GUIDANCE_SPECS = (
               description='when the claim fails at goal_stop_radius_m but holds nearer, the '
                           'rover drives closer, down to this distance, to make a certain claim '
                           '[m] (ours)'),
+    ParamSpec(name='claim_stop_sigma_scale', default=2.0,
+              description='the rover holds at goal_stop_radius_m only where the claim would hold '
+                          'with the position sigmas this many times larger, else it drives closer '
+                          '(down to claim_min_stop_radius_m): a margin against a filter more '
+                          'confident than it should be (ours, issue 17; 1 = earlier; in [1, 10])'),
     ParamSpec(name='relocalise_attempts', default=1,
               description='re-localisation detours (drive to within relocalise_range_m of the '
                           'nearest mapped landmark, then back) before the claim is '
@@ -214,6 +219,9 @@ def claim_config(v: Mapping[str, Any]) -> ClaimConfig:
                             f"{v['claim_min_stop_radius_m']!r}")
     if not 0.5 <= v['claim_confidence'] < 1.0:
         raise GuidanceError(f"claim_confidence must be in [0.5, 1), got {v['claim_confidence']!r}")
+    if not 1.0 <= v['claim_stop_sigma_scale'] <= 10.0:
+        raise GuidanceError('claim_stop_sigma_scale must be in [1, 10], got '
+                            f"{v['claim_stop_sigma_scale']!r}")
     if v['claim_rule'] not in CLAIM_RULES:
         raise GuidanceError(f"claim_rule must be one of {', '.join(CLAIM_RULES)}, got "
                             f"{v['claim_rule']!r}")
@@ -226,7 +234,8 @@ def claim_config(v: Mapping[str, Any]) -> ClaimConfig:
                        claim_radius_m=v['claim_radius_m'], relocalise_attempts=attempts,
                        relocalise_range_m=v['relocalise_range_m'],
                        relocalise_timeout_s=v['relocalise_timeout_s'], dt_s=v['dt_s'],
-                       claim_rule=v['claim_rule'], confidence=v['claim_confidence'])
+                       claim_rule=v['claim_rule'], confidence=v['claim_confidence'],
+                       stop_sigma_scale=v['claim_stop_sigma_scale'])
 
 
 def build_guidance(v: Mapping[str, Any]) -> PotentialGuidance:
