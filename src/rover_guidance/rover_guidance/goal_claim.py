@@ -22,6 +22,12 @@ When the rule fails at ``goal_stop_radius_m`` but holds nearer the goal, down to
 ``min_stop_radius_m`` (with the estimate's offset along either axis of the ellipse, the worse
 of the two), the rover drives closer: its stop radius (:attr:`GoalClaim.stop_radius_m`, which
 the guidance holds at) shrinks to the largest radius at which the rule holds (a bisection).
+The radius is chosen with a margin (``stop_sigma_scale``, the parameter
+``claim_stop_sigma_scale``, ours: 2): the rule must hold there with the position sigmas scaled
+by it, or the rover drives on, down to ``min_stop_radius_m`` if the scaled rule holds nowhere
+but the rule itself holds there. A claim at the very edge of what the covariance allows was
+false whenever the filter was far in its tail (seed 53's standard worlds 24 and 35, heading 5
+sigma off: docs/results.md); the claim itself is still judged with the filter's covariance.
 The covariance's principal axes (:func:`principal_axes`) are decomposed once per step and
 shared by every quadrature of that step.
 
