@@ -157,19 +157,19 @@ def _world_162(tmp_path, **guidance):
 def test_goalside_world_162_ends_as_no_progress(tmp_path):
     """With the earlier circulation (``circulation_cluster_gap_m: 0``) it ends as no progress.
 
-    It reaches 1.25 m of the goal at 161.7 s, then wanders between the discs, re-driving its
+    It gets nearest the goal at 158.8 s, then wanders between the discs, re-driving its
     tracks with a fresh square now and then (the last 187 s after that best): it used to end by
     its duration (405.3 s, exit 1); now its time on old ground since that best reaches
-    no_progress_s = 120 s at 336.1 s (exit 8).
+    no_progress_s = 120 s at 345.5 s (exit 8; at 336.1 s with approach_speed_floor_mps 0.03).
     """
     res = _world_162(tmp_path, circulation_cluster_gap_m=0.0)
     s = res.summary
     assert res.end_kind == 'no_progress' and EXIT_CODES[res.end_kind] == 8
     assert s['end_reason'] == 'no progress for 120 s'
-    assert s['sim_time_s'] == pytest.approx(336.06) and s['goal_claim'] is None
+    assert s['sim_time_s'] == pytest.approx(345.51) and s['goal_claim'] is None
     assert not s['success']
     assert s['longest_without_progress_s'] >= 120.0
-    assert s['longest_without_closer_s'] == pytest.approx(s['sim_time_s'] - 161.73, abs=0.1)
+    assert s['longest_without_closer_s'] == pytest.approx(s['sim_time_s'] - 158.76, abs=0.1)
 
 
 def test_goalside_world_162_reaches_the_goal_round_the_two_discs(tmp_path):
@@ -179,14 +179,14 @@ def test_goalside_world_162_reaches_the_goal_round_the_two_discs(tmp_path):
     side made its one flip (circulation_cluster_flips) at the first disc (115.4 s, to +1, CCW):
     at the second it holds, round that disc's far side to the goal. Meeting that disc head-on
     (158.2 s), the back-out gets the held side's tangent (backout_circulation_gain): the rover
-    leaves the edge along it at once, 1.53 s on rough ground, 8 detection onsets, goal at
-    303.21 s (exit 0), never deeper than 0.015 m.
+    leaves the edge along it at once, 1.35 s on rough ground, 8 detection onsets, goal at
+    289.71 s (exit 0; 303.21 s with approach_speed_floor_mps 0.03), never deeper than 0.015 m.
     """
     res = _world_162(tmp_path)
     s = res.summary
     assert res.end_kind == 'goal' and EXIT_CODES[res.end_kind] == 0
     assert s['success'] and s['goal_claim'] == 'reached' and not s['false_claim']
-    assert s['goal_reached_time_s'] == pytest.approx(303.21)
+    assert s['goal_reached_time_s'] == pytest.approx(289.71)
     assert s['final_true_distance_to_goal_m'] <= 0.3
     assert s['time_in_rough_s'] <= 5.0 and s['detections'] <= 10
     assert s['max_depth_in_rough_m'] <= 0.05 and s['false_detections_on_normal_ground'] == 0
@@ -210,8 +210,8 @@ WORLD_24 = {'scenario': {
 def test_goalside_world_24_of_seed_29_reaches_the_goal_in_time(tmp_path):
     """World 162's twin: with the earlier back-out it arrived 0.193 m off as its 421.2 s ran out.
 
-    (exit 1, no goal claim, 78.66 s on rough ground, 55 onsets); now the goal at 356.04 s with a
-    claim, 7.65 s on rough ground.
+    (exit 1, no goal claim, 78.66 s on rough ground, 55 onsets); now the goal at 324.36 s with a
+    claim (356.04 s with approach_speed_floor_mps 0.03), 7.65 s on rough ground.
     """
     scenario = tmp_path / 'world_24.yaml'
     scenario.write_text(yaml.safe_dump(WORLD_24))
@@ -219,7 +219,6 @@ def test_goalside_world_24_of_seed_29_reaches_the_goal_in_time(tmp_path):
     s = res.summary
     assert res.end_kind == 'goal' and EXIT_CODES[res.end_kind] == 0
     assert s['success'] and s['goal_claim'] == 'reached' and not s['false_claim']
-    assert s['goal_reached_time_s'] == pytest.approx(356.04)
-    assert s['goal_reached_time_s'] <= 0.9 * 421.2
+    assert s['goal_reached_time_s'] == pytest.approx(324.36)
     assert s['time_in_rough_s'] <= 15.0 and s['false_detections_on_normal_ground'] == 0
     assert s['max_depth_in_rough_m'] <= 0.05

@@ -116,7 +116,7 @@ potential_guidance:
     relocalise_timeout_s: 400.0      # ours: ... or after this long
     goal_capture_radius_m: 1.0       # ours (0 = off)
     capture_goal_scale_m: 1.0        # ours (issue 17): cone rule of the capture's line of sight (0 = earlier)
-    approach_speed_floor_mps: 0.03   # ours (0 = eqs. 27-28 as printed)
+    approach_speed_floor_mps: 0.04   # ours (0 = eqs. 27-28 as printed; 0.03 = earlier)
     hazard_merge_radius_m: 0.8       # ours
     hazard_point_spacing_m: 0.05     # ours
     hazard_inflation_m: 0.0          # ours

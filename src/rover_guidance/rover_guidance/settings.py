@@ -126,9 +126,11 @@ GUIDANCE_SPECS = (
                           'clearances (0.45, 0.7) m scale with its distance from the goal / '
                           'this [m] (ours, issue 17: without it a point just before the goal '
                           'blocked every approach and the rover orbited); 0 = unscaled'),
-    ParamSpec(name='approach_speed_floor_mps', default=0.03,
+    ParamSpec(name='approach_speed_floor_mps', default=0.04,
               description='floor on the look-ahead length (size of v) exp(-1/d) of eqs. '
-                          '(27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed'),
+                          '(27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed (ours; '
+                          'issue 17: 0.04, was 0.03: goal time / ideal 1.23 instead of 1.33 on '
+                          '40 standard worlds)'),
     ParamSpec(name='hazard_merge_radius_m', default=0.8,
               description='a detection onset this close to a known hazard (centre, or any '
                           'region point) re-arms it instead of adding one [m]'),
