@@ -35,6 +35,8 @@ MIN_K = 20   # partial sums of fewer steps are left out (their sqrt(k) scaling i
 
 def largest_partial_sum(noise: np.ndarray) -> tuple[float, int]:
     """``max_k |S_k| / sqrt(k)`` over k >= MIN_K of the standardised noise, and its k."""
+    if noise.size < MIN_K:
+        raise SystemExit(f'a run of {noise.size} steps is too short (at least {MIN_K})')
     k = np.arange(1, noise.size + 1)
     z = np.abs(np.cumsum(noise)) / np.sqrt(k)
     j = int(np.argmax(z[MIN_K - 1:])) + MIN_K - 1
@@ -70,9 +72,9 @@ def analyse(path: str, overrides: Any, streams: int) -> dict[str, Any]:
     finally:
         sim_stepper.SimulatorStepper.outputs = original  # type: ignore[method-assign]
     rows, summary = result.rows, result.summary
-    zs = [math.remainder(r['psi_rad'] - r['psi_est_rad'], math.tau) / math.sqrt(r['p_psipsi'])
-          for r in rows if r['p_psipsi'] > 0.0]
-    i = int(np.argmax(np.abs(zs)))
+    zs = [(math.remainder(r['psi_rad'] - r['psi_est_rad'], math.tau) / math.sqrt(r['p_psipsi']),
+           r['t_s']) for r in rows if r['p_psipsi'] > 0.0]
+    heading_z, heading_t = max(zs, key=lambda zt: abs(zt[0]))
     std = float(values['simulator']['odom_yaw_rate_std_radps'])
     if not std > 0.0:
         raise SystemExit(f'{path}: the odometry has no yaw-rate noise (std {std})')
@@ -85,7 +87,7 @@ def analyse(path: str, overrides: Any, streams: int) -> dict[str, Any]:
         'r95_m': radius95_m(last['p_xx'], last['p_xy'], last['p_yy']),
         'claim': summary.get('goal_claim'),
         'true_dist_m': summary.get('final_true_distance_to_goal_m'),
-        'heading_z': zs[i], 'heading_z_t_s': rows[i]['t_s'],
+        'heading_z': heading_z, 'heading_z_t_s': heading_t,
         'noise_sum_z': z_sum, 'noise_sum_k': k,
         'streams_reaching': stream_tail(z_sum, noise.size, streams) if streams else None,
     }

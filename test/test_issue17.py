@@ -16,8 +16,10 @@ from rover_bringup import campaign, metrics, worlds
 from rover_bringup.runner import make_row
 from rover_common.messages import CODECS, BadMessage, Velocity
 from rover_common.run_end import RunEnd, longest_without_progress_s
+from rover_guidance.config import GuidanceError
 from rover_guidance.goal_claim import (ClaimConfig, GoalClaim, GoalStatus, probability_within_m,
                                        radius95_m)
+from rover_guidance.settings import claim_config, default_values
 
 DT = 0.09
 NS = 10 ** 9
@@ -156,7 +158,8 @@ def test_stop_radius_keeps_a_margin_of_scaled_sigmas():
     c3.update(0.049, 0.0, wide, [])
     assert c3.status is GoalStatus.REACHED
     # the radius rule: slack = 0.35 - k r95; sigma 0.04 (r95 0.098), k = 2: 0.154 -> 0.15;
-    # sigma 0.06 (r95 0.147): 0.056; sigma 0.09 (r95 0.220): 2 r95 leaves < 0.05, r95 0.13
+    # sigma 0.06 (r95 0.147): 0.056; sigma 0.09 (r95 0.220): 0.35 - 2 r95 < 0.05 but
+    # 0.35 - r95 = 0.13 >= 0.05: min_stop
     for sigma, want in ((0.04, 0.15), (0.06, 0.35 - 2 * radius95_m(0.0036, 0, 0.0036)),
                         (0.09, 0.05)):
         c = _claim(stop_sigma_scale=2.0)
@@ -164,6 +167,14 @@ def test_stop_radius_keeps_a_margin_of_scaled_sigmas():
         assert c.stop_radius_m == pytest.approx(want, abs=1e-9)
     with pytest.raises(ValueError, match='stop_sigma_scale'):
         _claim(stop_sigma_scale=0.5)
+
+
+def test_claim_stop_sigma_scale_is_validated():
+    v = default_values()
+    assert claim_config(v).stop_sigma_scale == 2.0   # the default (ours)
+    for bad in (0.5, 10.5, math.nan):
+        with pytest.raises(GuidanceError, match='claim_stop_sigma_scale'):
+            claim_config({**v, 'claim_stop_sigma_scale': bad})
 
 
 def test_relocalisation_detour_to_the_nearest_landmark_and_back():

@@ -16,12 +16,14 @@ paper_guidance:           # the whole guidance as printed (eqs. 21-28, 32-36), n
     claim_radius_m: 0.0
     relocalise_attempts: 0
 point_hazards:            # landed main before issue 8: one origin-free point per detection
-  potential_guidance:
+  potential_guidance:     # (and no goal claim by the covariance: issue 17 came later)
     avoidance_mode: origin_free
     circulation: fixed
     goal_stop_radius_m: 0.3
     goal_capture_radius_m: 0.0
     approach_speed_floor_mps: 0.0
+    claim_radius_m: 0.0
+    relocalise_attempts: 0
 table3_noise:             # Table III's fixed system noise per step instead of ours (rest ours)
   ekf_slam:
     process_noise_model: table3
@@ -51,8 +53,9 @@ paper:                    # every printed choice of the paper at once
     confirm_sightings: 1
     merge_gate: 0.0
 before_issue17:           # main before issue 17: no cone rule, claim by the estimate, no end
-  potential_guidance:     # for want of progress, the standard EKF's Jacobians
+  potential_guidance:     # for want of progress, the standard EKF's Jacobians, floor 0.03
     capture_goal_scale_m: 0.0
+    approach_speed_floor_mps: 0.03
     circulation_cluster_gap_m: 0.0
     claim_radius_m: 0.0
     relocalise_attempts: 0

@@ -97,14 +97,15 @@ GUIDANCE_SPECS = (
                           'claim_radius_m) >= this (ours: the issue asks 0.95, which made 4 false '
                           'claims in 133 on 200 long worlds; in [0.5, 1))'),
     ParamSpec(name='claim_min_stop_radius_m', default=0.05,
-              description='when the claim fails at goal_stop_radius_m but holds nearer, the '
-                          'rover drives closer, down to this distance, to make a certain claim '
-                          '[m] (ours)'),
+              description='when the claim (or its margin, claim_stop_sigma_scale) fails at '
+                          'goal_stop_radius_m but holds nearer, the rover drives closer, down to '
+                          'this distance, to make a certain claim [m] (ours)'),
     ParamSpec(name='claim_stop_sigma_scale', default=2.0,
               description='the rover holds at goal_stop_radius_m only where the claim would hold '
                           'with the position sigmas this many times larger, else it drives closer '
                           '(down to claim_min_stop_radius_m): a margin against a filter more '
-                          'confident than it should be (ours, issue 17; 1 = earlier; in [1, 10])'),
+                          'confident than it should be (ours, issue 17; 1 = earlier; in [1, 10]; '
+                          'with approach_speed_floor_mps 0 the approach to it is unbounded)'),
     ParamSpec(name='relocalise_attempts', default=1,
               description='re-localisation detours (drive to within relocalise_range_m of the '
                           'nearest mapped landmark, then back) before the claim is '
@@ -129,8 +130,8 @@ GUIDANCE_SPECS = (
     ParamSpec(name='approach_speed_floor_mps', default=0.04,
               description='floor on the look-ahead length (size of v) exp(-1/d) of eqs. '
                           '(27)-(28) [m/s, with the implicit 1 s of (27)]; 0 = as printed (ours; '
-                          'issue 17: 0.04, was 0.03: goal time / ideal 1.23 instead of 1.33 on '
-                          '40 standard worlds)'),
+                          'issue 17: 0.04, was 0.03: goal time / ideal on standard worlds '
+                          '1.20-1.21 instead of 1.297-1.306)'),
     ParamSpec(name='hazard_merge_radius_m', default=0.8,
               description='a detection onset this close to a known hazard (centre, or any '
                           'region point) re-arms it instead of adding one [m]'),
