@@ -21,7 +21,7 @@ from rover_guidance import goal_claim as gc
 
 CONFIG = dict(goal_x_m=0.0, goal_y_m=0.0, goal_stop_radius_m=0.15, min_stop_radius_m=0.05,
               claim_radius_m=0.35, relocalise_attempts=1, relocalise_range_m=1.0,
-              relocalise_timeout_s=60.0, dt_s=0.09, confidence=0.99)
+              relocalise_timeout_s=60.0, dt_s=0.09, confidence=0.99, stop_sigma_scale=1.0)
 
 
 def before(claim: gc.GoalClaim, cov: tuple[float, float, float]) -> float:

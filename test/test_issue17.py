@@ -29,7 +29,7 @@ def _claim(**kw):
     base = dict(goal_x_m=0.0, goal_y_m=0.0, goal_stop_radius_m=0.15, min_stop_radius_m=0.05,
                 claim_radius_m=0.35, claim_rule='radius',
                 relocalise_attempts=1, relocalise_range_m=1.5, relocalise_timeout_s=10.0,
-                dt_s=DT)
+                dt_s=DT, stop_sigma_scale=1.0)   # the hand values below: no margin
     base.update(kw)
     return GoalClaim(ClaimConfig(**base))
 

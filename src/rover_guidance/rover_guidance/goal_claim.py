@@ -167,9 +167,9 @@ class ClaimConfig:
     relocalise_range_m: float     # a detour ends this close (by the estimate) to its landmark
     relocalise_timeout_s: float   # ... or after this long
     dt_s: float
+    stop_sigma_scale: float           # the stop radius as if the sigmas were this much larger
     claim_rule: str = 'probability'   # 'probability' (exact Gaussian mass) | 'radius' (d + r95)
     confidence: float = 0.99          # rule 'probability': P(truth within claim_radius_m) >= this
-    stop_sigma_scale: float = 1.0     # the stop radius as if the sigmas were this much larger
 
     def __post_init__(self) -> None:
         if self.claim_rule not in CLAIM_RULES:
@@ -273,8 +273,7 @@ class GoalClaim:
         if axes is None:
             axes = principal_axes(*cov_xy)
         radius, confidence = float(cfg.claim_radius_m), cfg.confidence
-        wide = axes if k == 1.0 else axes._replace(sigma1_m=k * axes.sigma1_m,
-                                                   sigma2_m=k * axes.sigma2_m)
+        wide = axes._replace(sigma1_m=k * axes.sigma1_m, sigma2_m=k * axes.sigma2_m)
         order = [0, 1]
 
         def ok(dist: float) -> bool:
@@ -282,7 +281,7 @@ class GoalClaim:
         if ok(hi_r):
             return hi_r
         if not ok(lo_r):
-            return lo_r if wide is not axes and _claim_holds_at(
+            return lo_r if k != 1.0 and _claim_holds_at(
                 lo_r, axes, radius, confidence, [0, 1]) else hi_r
         for _ in range(20):   # bisection to 1e-7 of the 0.1 m interval
             mid = 0.5 * (lo_r + hi_r)
